@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.16)
+project(QuadLayout VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(QUADLAYOUT_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" OFF)
+option(QUADLAYOUT_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+set(QUADLAYOUT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+  "The team's shared folder (real meshes, reference implementation); tests skip without it")
+
+if (QUADLAYOUT_ENABLE_ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+include(CTest)
+
+add_subdirectory(Filters/Core) # plain CMake, no VTK
+
+if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager
+    RemotingClientServerStream)
+else ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+    IOCore IOGeometry IOLegacy IOPLY IOXML)
+endif ()
+
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/Readers/vtk.module"
+  REQUEST_MODULES  QuadLayout::Filters QuadLayout::Readers
+  PROVIDES_MODULES quadlayout_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(MODULES ${quadlayout_modules} INSTALL_EXPORT QuadLayout
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/QuadLayout")
+
+add_subdirectory(Examples)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,9 @@
+set(classes
+  vtkQuadMeshValidator
+  vtkSingularityExtractor)
+
+vtk_module_add_module(QuadLayout::Filters
+  CLASSES ${classes}
+  PRIVATE_CLASSES vtkQuadMeshConversion
+  PRIVATE_HEADERS vtkQuadLayoutArrays.h)
+vtk_module_link(QuadLayout::Filters PRIVATE QuadLayoutCore)

@@ -1,0 +1,34 @@
+#ifndef vtkQuadMeshConversion_h
+#define vtkQuadMeshConversion_h
+
+#include "PolygonMesh.h"
+#include "QuadMesh.h"
+
+#include <string>
+
+class vtkPolyData;
+
+/**
+ * @class vtkQuadMeshConversion
+ * @brief private: vtkPolyData <-> ql::PolygonMesh / ql::QuadMesh, shared by the filters.
+ *
+ * Point ids are kept: point i of the polydata is vertex i of the core mesh, so that ports
+ * (PortFrom, PortTo) mean the same in every filter. Only polygons are converted; vertex and
+ * line cells are ignored, triangle strips are refused.
+ */
+class vtkQuadMeshConversion
+{
+public:
+  /// Copies points and polygons. Returns false (with `why`) when the input has triangle strips.
+  static bool ToPolygonMesh(vtkPolyData* input, ql::PolygonMesh& mesh, std::string& why);
+
+  /// ToPolygonMesh, then ql::toQuadMesh: false with the validator's summary in `why` when the
+  /// input is not a valid quad mesh.
+  static bool ToCore(vtkPolyData* input, ql::PolygonMesh& geometry, ql::QuadMesh& mesh,
+    std::string& why);
+
+  /// Points and polygons of `mesh` as new polydata.
+  static void ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData* output);
+};
+
+#endif

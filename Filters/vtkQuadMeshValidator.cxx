@@ -1,0 +1,170 @@
+#include "vtkQuadMeshValidator.h"
+
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "ValidateQuadMesh.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedIntArray.h>
+
+#include <string>
+
+vtkStandardNewMacro(vtkQuadMeshValidator);
+
+namespace
+{
+/// "non-quad face" -> "NumberOfNonQuadFaces"-style field names, one per problem kind.
+const char* countArrayName(ql::ProblemKind kind)
+{
+  switch (kind)
+  {
+    case ql::ProblemKind::EmptyMesh:
+      return "NumberOfEmptyMeshProblems";
+    case ql::ProblemKind::NonQuadFace:
+      return "NumberOfNonQuadFaces";
+    case ql::ProblemKind::PointIdOutOfRange:
+      return "NumberOfPointIdsOutOfRange";
+    case ql::ProblemKind::RepeatedVertex:
+      return "NumberOfRepeatedVertexFaces";
+    case ql::ProblemKind::DegenerateFace:
+      return "NumberOfDegenerateFaces";
+    case ql::ProblemKind::NonManifoldEdge:
+      return "NumberOfNonManifoldEdges";
+    case ql::ProblemKind::NonManifoldVertex:
+      return "NumberOfNonManifoldVertices";
+    case ql::ProblemKind::InconsistentOrientation:
+      return "NumberOfInconsistentlyOrientedEdges";
+    case ql::ProblemKind::NonOrientable:
+      return "NumberOfNonOrientableComponents";
+    case ql::ProblemKind::UnusedPoint:
+      return "NumberOfUnusedPoints";
+    case ql::ProblemKind::NonFiniteCoordinate:
+      return "NumberOfNonFinitePoints";
+  }
+  return "NumberOfUnknownProblems";
+}
+
+void addIntField(vtkFieldData* fields, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkQuadMeshValidator::vtkQuadMeshValidator() = default;
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshValidator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RepairOrientation: " << this->RepairOrientation << "\n";
+  os << indent << "DropUnusedPoints: " << this->DropUnusedPoints << "\n";
+  os << indent << "MaximumMessagesPerKind: " << this->MaximumMessagesPerKind << "\n";
+  os << indent << "IsValid: " << this->IsValid << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->IsValid = false;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    output->Initialize();
+    if (input)
+      addIntField(output->GetFieldData(), vtkQuadLayoutArrays::IsValidQuadMesh, 0);
+    return 1; // empty in, empty out
+  }
+
+  ql::PolygonMesh mesh;
+  std::string why;
+  if (!vtkQuadMeshConversion::ToPolygonMesh(input, mesh, why))
+  {
+    vtkErrorMacro(<< "Cannot validate the input: " << why << ".");
+    return 0;
+  }
+  ql::ValidationOptions options;
+  options.repairOrientation = this->RepairOrientation;
+  options.dropUnusedPoints = this->DropUnusedPoints;
+  options.maximumProblemsPerKind = this->MaximumMessagesPerKind;
+  const ql::ValidationReport report = ql::validateQuadMesh(mesh, options);
+  this->UpdateProgress(0.8);
+
+  vtkNew<vtkPolyData> result;
+  result->ShallowCopy(input);
+  if (report.flippedFaces > 0 || report.droppedPoints > 0)
+  {
+    // Rebuild points and polygons; cell order is kept so that cell data stays aligned.
+    vtkNew<vtkPolyData> repaired;
+    vtkQuadMeshConversion::ToPolyData(report.repaired, repaired);
+    result->SetPolys(repaired->GetPolys());
+    if (report.droppedPoints > 0)
+    {
+      result->SetPoints(repaired->GetPoints());
+      if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
+      {
+        vtkWarningMacro(<< "DropUnusedPoints removes the input's vertex and line cells.");
+        result->SetVerts(nullptr);
+        result->SetLines(nullptr);
+        result->GetCellData()->Initialize();
+      }
+      vtkNew<vtkPointData> pointData;
+      pointData->CopyAllocate(input->GetPointData(), repaired->GetNumberOfPoints());
+      vtkNew<vtkIdTypeArray> original;
+      original->SetName(vtkQuadLayoutArrays::OriginalPointId);
+      for (size_t i = 0; i < report.repairedToInputPoint.size(); ++i)
+      {
+        pointData->CopyData(input->GetPointData(), report.repairedToInputPoint[i],
+          static_cast<vtkIdType>(i));
+        original->InsertNextValue(report.repairedToInputPoint[i]);
+      }
+      result->GetPointData()->ShallowCopy(pointData);
+      result->GetPointData()->AddArray(original);
+    }
+  }
+
+  vtkNew<vtkUnsignedIntArray> validity;
+  validity->SetName(vtkQuadLayoutArrays::QuadValidity);
+  validity->SetNumberOfValues(result->GetNumberOfCells());
+  validity->Fill(0);
+  // Polygons follow verts and lines in VTK's cell numbering.
+  const vtkIdType firstPolygon = result->GetNumberOfVerts() + result->GetNumberOfLines();
+  for (size_t f = 0; f < report.faceValidity.size(); ++f)
+    validity->SetValue(firstPolygon + static_cast<vtkIdType>(f), report.faceValidity[f]);
+  result->GetCellData()->AddArray(validity);
+
+  vtkFieldData* fields = result->GetFieldData();
+  this->IsValid = report.isValid();
+  addIntField(fields, vtkQuadLayoutArrays::IsValidQuadMesh, this->IsValid ? 1 : 0);
+  for (size_t k = 0; k < report.problemCounts.size(); ++k)
+    addIntField(fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);
+  addIntField(fields, vtkQuadLayoutArrays::ConnectedComponents, report.connectedComponents);
+  addIntField(fields, vtkQuadLayoutArrays::FlippedFaces, report.flippedFaces);
+  addIntField(fields, vtkQuadLayoutArrays::DroppedPoints, report.droppedPoints);
+  vtkNew<vtkStringArray> messages;
+  messages->SetName(vtkQuadLayoutArrays::ValidationMessages);
+  for (const ql::ValidationProblem& problem : report.problems)
+    messages->InsertNextValue(problem.message);
+  fields->AddArray(messages);
+
+  output->ShallowCopy(result);
+  return 1;
+}

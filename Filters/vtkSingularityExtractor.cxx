@@ -1,0 +1,225 @@
+#include "vtkSingularityExtractor.h"
+
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "BaseComplex.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <exception>
+#include <map>
+
+vtkStandardNewMacro(vtkSingularityExtractor);
+
+namespace
+{
+template <typename ArrayT>
+vtkNew<ArrayT> namedArray(const char* name, vtkIdType size = 0)
+{
+  vtkNew<ArrayT> array;
+  array->SetName(name);
+  array->SetNumberOfValues(size);
+  return array;
+}
+
+void addIntField(vtkFieldData* fields, const char* name, int value)
+{
+  auto array = namedArray<vtkIntArray>(name, 1);
+  array->SetValue(0, value);
+  fields->AddArray(array);
+}
+
+/// Output 0: the mesh with per-point and per-face annotations and the counts.
+void annotateMesh(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseComplex& bc,
+  vtkPolyData* output)
+{
+  output->ShallowCopy(input);
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  auto valence = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Valence, numberOfPoints);
+  auto boundary = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsBoundary, numberOfPoints);
+  auto singular = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsSingular, numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    valence->SetValue(v, mesh.valence(static_cast<int>(v)));
+    boundary->SetValue(v, mesh.isBoundaryVertex(static_cast<int>(v)) ? 1 : 0);
+    singular->SetValue(v, mesh.isSingular(static_cast<int>(v)) ? 1 : 0);
+  }
+  output->GetPointData()->AddArray(valence);
+  output->GetPointData()->AddArray(boundary);
+  output->GetPointData()->AddArray(singular);
+
+  auto patchId = namedArray<vtkIntArray>(vtkQuadLayoutArrays::BaseComplexPatchId, input->GetNumberOfCells());
+  patchId->Fill(-1);
+  const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (int f = 0; f < mesh.numberOfFaces(); ++f)
+    patchId->SetValue(firstPolygon + f, bc.patchOfFace[f]);
+  output->GetCellData()->AddArray(patchId);
+
+  vtkFieldData* fields = output->GetFieldData();
+  int interior = 0, onBoundary = 0;
+  std::map<int, int> byValence;
+  for (const auto& [k, count] : bc.interiorSingularitiesByValence)
+  {
+    interior += count;
+    byValence[k] += count;
+  }
+  for (const auto& [k, count] : bc.boundarySingularitiesByValence)
+  {
+    onBoundary += count;
+    byValence[k] += count;
+  }
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfSingularities, bc.numberOfSingularities);
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfInteriorSingularities, interior);
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfBoundarySingularities, onBoundary);
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfSeparatrices, static_cast<int>(bc.separatrices.size()));
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfTraces, static_cast<int>(bc.traces.traces.size()));
+  addIntField(fields, vtkQuadLayoutArrays::NumberOfBaseComplexPatches, static_cast<int>(bc.patches.size()));
+  addIntField(fields, vtkQuadLayoutArrays::LongestSeparatrix, bc.longestSeparatrix);
+  vtkNew<vtkIntArray> histogram;
+  histogram->SetName(vtkQuadLayoutArrays::SingularitiesByValence);
+  histogram->SetNumberOfComponents(2);
+  histogram->SetComponentName(0, "Valence");
+  histogram->SetComponentName(1, "Count");
+  for (const auto& [k, count] : byValence)
+  {
+    const int tuple[2] = { k, count };
+    histogram->InsertNextTypedTuple(tuple);
+  }
+  fields->AddArray(histogram);
+}
+
+/// Output 1: one vertex cell per singular vertex.
+void extractSingularities(vtkPolyData* input, const ql::QuadMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  auto pointId = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PointId);
+  auto valence = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Valence);
+  auto boundary = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsBoundary);
+  for (int v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    if (!mesh.isSingular(v))
+      continue;
+    const vtkIdType id = points->InsertNextPoint(input->GetPoint(v));
+    verts->InsertNextCell(1, &id);
+    pointId->InsertNextValue(v);
+    valence->InsertNextValue(mesh.valence(v));
+    boundary->InsertNextValue(mesh.isBoundaryVertex(v) ? 1 : 0);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->GetPointData()->AddArray(pointId);
+  output->GetPointData()->AddArray(valence);
+  output->GetPointData()->AddArray(boundary);
+}
+
+/// Output 2: one polyline per separatrix of B, on the input's points.
+void extractSeparatrices(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseComplex& bc,
+  vtkPolyData* output)
+{
+  vtkNew<vtkCellArray> lines;
+  auto id = namedArray<vtkIntArray>(vtkQuadLayoutArrays::SeparatrixId);
+  auto from = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom);
+  auto to = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo);
+  auto endKind = namedArray<vtkIntArray>(vtkQuadLayoutArrays::EndKind);
+  auto length = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Length);
+  std::vector<vtkIdType> ids;
+  for (size_t s = 0; s < bc.separatrices.size(); ++s)
+  {
+    const ql::Trace& trace = bc.traces.traces[bc.separatrices[s]];
+    ids.assign(1, trace.startVertex);
+    for (ql::Halfedge h : trace.halfedges)
+      ids.push_back(mesh.tip(h));
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    id->InsertNextValue(static_cast<int>(s));
+    from->InsertNextValue(mesh.tail(trace.port));
+    to->InsertNextValue(mesh.tip(trace.port));
+    endKind->InsertNextValue(trace.end == ql::SeparatrixEnd::Singular ? 0 : 1);
+    length->InsertNextValue(trace.length());
+  }
+  output->SetPoints(input->GetPoints());
+  output->SetLines(lines);
+  for (vtkIntArray* array : { id.Get(), endKind.Get(), length.Get() })
+    output->GetCellData()->AddArray(array);
+  output->GetCellData()->AddArray(from);
+  output->GetCellData()->AddArray(to);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkSingularityExtractor::vtkSingularityExtractor()
+{
+  this->SetNumberOfOutputPorts(3);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkSingularityExtractor::GetSingularitiesOutput()
+{
+  return this->GetOutput(1);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkSingularityExtractor::GetSeparatricesOutput()
+{
+  return this->GetOutput(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkSingularityExtractor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+int vtkSingularityExtractor::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* singularities = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* separatrices = vtkPolyData::GetData(outputVector, 2);
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1; // empty in, empty out
+
+  ql::PolygonMesh geometry;
+  ql::QuadMesh mesh;
+  std::string why;
+  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
+  {
+    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
+                  << ". Run vtkQuadMeshValidator to list every problem.");
+    return 0;
+  }
+  try
+  {
+    const ql::BaseComplex bc = ql::extractBaseComplex(mesh);
+    this->UpdateProgress(0.7);
+    vtkNew<vtkPolyData> annotated, vertices, lines;
+    annotateMesh(input, mesh, bc, annotated);
+    extractSingularities(input, mesh, vertices);
+    extractSeparatrices(input, mesh, bc, lines);
+    output->ShallowCopy(annotated);
+    singularities->ShallowCopy(vertices);
+    separatrices->ShallowCopy(lines);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Base complex extraction failed: " << e.what());
+    return 0;
+  }
+  return 1;
+}
