@@ -1,4 +1,5 @@
 set(classes
+  vtkQuadMeshSource
   vtkQuadMeshValidator
   vtkSingularityExtractor)
 

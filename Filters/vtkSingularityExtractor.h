@@ -12,7 +12,8 @@
  *   non-polygon cells);
  * - field data (vtkIntArray, one value each) `NumberOfSingularities`,
  *   `NumberOfInteriorSingularities`, `NumberOfBoundarySingularities`, `NumberOfSeparatrices`,
- *   `NumberOfTraces`, `NumberOfBaseComplexPatches`, `LongestSeparatrix`, and
+ *   `NumberOfTraces`, `NumberOfBaseComplexPatches`, `LongestSeparatrix`,
+ *   `NumberOfBoundaryLoops`, `EulerCharacteristic`, and
  *   `SingularitiesByValence` (2 components: valence, count; interior and boundary together).
  *
  * Output port 1: the singular vertices as vertex cells, with point arrays `PointId`

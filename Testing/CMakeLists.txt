@@ -7,9 +7,11 @@ set(shared_dir_definition "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
 add_executable(QuadLayoutCoreTests
   Core/TestQuadMesh.cxx
   Core/TestValidateQuadMesh.cxx
-  Core/TestBaseComplex.cxx)
+  Core/TestBaseComplex.cxx
+  Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})
+target_include_directories(QuadLayoutCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 gtest_discover_tests(QuadLayoutCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
 # --- Filters and readers: the VTK side, and the checks on the shared real meshes.
@@ -17,11 +19,13 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshValidator.cxx
   Filters/TestSingularityExtractor.cxx
   Filters/TestSharedMeshes.cxx
-  Filters/FilterTestUtilities.cxx)
+  Filters/FilterTestUtilities.cxx
+  Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE
   QuadLayout::Filters QuadLayout::Readers QuadLayoutCore VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel GTest::gtest_main)
 target_include_directories(QuadLayoutFiltersTests PRIVATE
-  "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+  "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_compile_definitions(QuadLayoutFiltersTests PRIVATE ${shared_dir_definition})
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "MeshGenerators.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -25,7 +26,9 @@ public:
       mesh_.points.push_back(position);
     return it->second;
   }
-  void quad(int a, int b, int c, int d) { mesh_.polygons.push_back({ a, b, c, d }); }
+  /// Corners are given as ids already made, in order: ids must not depend on the unspecified
+  /// evaluation order of function arguments.
+  void quad(const std::array<int, 4>& ids) { mesh_.polygons.push_back({ ids[0], ids[1], ids[2], ids[3] }); }
   PolygonMesh take() { return std::move(mesh_); }
 
 private:
@@ -43,7 +46,14 @@ PolygonMesh makePolyomino(const std::vector<std::pair<int, int>>& cells)
     return builder.point({ x, y, 0, 0 }, Vec3(x, y, 0.0));
   };
   for (const auto& [i, j] : unique)
-    builder.quad(corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+  {
+    std::array<int, 4> ids;
+    ids[0] = corner(i, j);
+    ids[1] = corner(i + 1, j);
+    ids[2] = corner(i + 1, j + 1);
+    ids[3] = corner(i, j + 1);
+    builder.quad(ids);
+  }
   return builder.take();
 }
 
@@ -91,7 +101,12 @@ PolygonMesh makeSubdividedCube(int k)
       for (int b = 0; b < k; ++b)
       {
         const Eigen::Vector3i p = origin + a * u + b * v;
-        builder.quad(lattice(p), lattice(p + u), lattice(p + u + v), lattice(p + v));
+        std::array<int, 4> ids;
+        ids[0] = lattice(p);
+        ids[1] = lattice(p + u);
+        ids[2] = lattice(p + u + v);
+        ids[3] = lattice(p + v);
+        builder.quad(ids);
       }
   return builder.take();
 }
@@ -143,7 +158,12 @@ PolygonMesh makeCubeWithSplitFace(int k)
         const auto at = [&](int i, int j) {
           return point(bilinear(p00, p10, p11, p01, double(i) / k, double(j) / k));
         };
-        result.polygons.push_back({ at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1) });
+        std::vector<int> ids(4);
+        ids[0] = at(a, b);
+        ids[1] = at(a + 1, b);
+        ids[2] = at(a + 1, b + 1);
+        ids[3] = at(a, b + 1);
+        result.polygons.push_back(ids);
       }
   };
   gridQuad(in[0], in[1], in[2], in[3]);
@@ -206,7 +226,14 @@ PolygonMesh makeSectorDisk(int valence, int size)
   for (int s = 0; s < valence; ++s)
     for (int a = 0; a < size; ++a)
       for (int b = 0; b < size; ++b)
-        builder.quad(point(s, a, b), point(s, a + 1, b), point(s, a + 1, b + 1), point(s, a, b + 1));
+      {
+        std::array<int, 4> ids;
+        ids[0] = point(s, a, b);
+        ids[1] = point(s, a + 1, b);
+        ids[2] = point(s, a + 1, b + 1);
+        ids[3] = point(s, a, b + 1);
+        builder.quad(ids);
+      }
   return builder.take();
 }
 

@@ -2,6 +2,8 @@
 
 #include "UnionFind.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -397,6 +399,9 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
         id = newId[id];
     report.droppedPoints = numberOfPoints - static_cast<int>(report.repaired.points.size());
   }
+  // Harmless findings last, so that the first lines of a summary say why a mesh is invalid.
+  std::stable_partition(report.problems.begin(), report.problems.end(),
+    [](const ValidationProblem& p) { return p.kind != ProblemKind::UnusedPoint; });
   return report;
 }
 

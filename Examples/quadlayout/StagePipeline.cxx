@@ -1,0 +1,118 @@
+#include "StagePipeline.h"
+
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkQuadMeshReader.h>
+#include <vtkQuadMeshSource.h>
+#include <vtkQuadMeshValidator.h>
+#include <vtkSingularityExtractor.h>
+#include <vtkStringArray.h>
+
+#include <chrono>
+#include <sstream>
+
+namespace qlcli
+{
+
+namespace
+{
+/// Collects the error messages of one algorithm, so that the CLI can print them as one line.
+class ErrorCollector : public vtkCommand
+{
+public:
+  static ErrorCollector* New() { return new ErrorCollector; }
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    if (callData && message.empty())
+      message = static_cast<const char*>(callData);
+  }
+  std::string message;
+};
+
+/// VTK's error text starts with "ERROR: In file, line N\nvtkClass (0x...): "; keep the tail.
+std::string withoutVtkPrefix(const std::string& message)
+{
+  const size_t colon = message.find("): ");
+  std::string tail = colon == std::string::npos ? message : message.substr(colon + 3);
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' '))
+    tail.pop_back();
+  return tail;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+StagePipeline::StagePipeline(const std::string& meshPath)
+{
+  if (meshPath.empty())
+  {
+    inputName_ = "bundled default input (bent shell plate with three staggered holes)";
+    source_ = vtkSmartPointer<vtkQuadMeshSource>::New();
+  }
+  else
+  {
+    inputName_ = meshPath;
+    auto reader = vtkSmartPointer<vtkQuadMeshReader>::New();
+    reader->SetFileName(meshPath.c_str());
+    source_ = reader;
+  }
+  validator_ = vtkSmartPointer<vtkQuadMeshValidator>::New();
+  validator_->SetInputConnection(source_->GetOutputPort());
+  extractor_ = vtkSmartPointer<vtkSingularityExtractor>::New();
+  extractor_->SetInputConnection(validator_->GetOutputPort());
+}
+
+//------------------------------------------------------------------------------
+StagePipeline::~StagePipeline() = default;
+
+//------------------------------------------------------------------------------
+void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::string& stage)
+{
+  vtkNew<ErrorCollector> errors;
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, errors);
+  const auto start = std::chrono::steady_clock::now();
+  const int ok = algorithm->GetExecutive()->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  algorithm->RemoveObserver(tag);
+  times_.push_back({ stage, seconds });
+  if (!ok || !errors->message.empty())
+    throw InputError(stage + " failed: " +
+      (errors->message.empty() ? std::string("no details") : withoutVtkPrefix(errors->message)));
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::runBaseComplex()
+{
+  times_.clear();
+  timedUpdate(source_, "read");
+  if (source_->GetOutput()->GetNumberOfCells() == 0)
+    throw InputError(inputName_ + " holds no faces (empty mesh)");
+  timedUpdate(validator_, "validate");
+  if (!validator_->GetIsValid())
+  {
+    std::ostringstream out;
+    out << inputName_ << " is not a valid quad mesh:";
+    auto* messages = vtkStringArray::SafeDownCast(
+      validator_->GetOutput()->GetFieldData()->GetAbstractArray(
+        vtkQuadLayoutArrays::ValidationMessages));
+    const vtkIdType shown = messages ? std::min<vtkIdType>(messages->GetNumberOfValues(), 10) : 0;
+    for (vtkIdType i = 0; i < shown; ++i)
+      out << "\n  " << messages->GetValue(i);
+    if (messages && messages->GetNumberOfValues() > shown)
+      out << "\n  ... (" << messages->GetNumberOfValues() - shown << " more)";
+    throw InputError(out.str());
+  }
+  timedUpdate(extractor_, "base complex");
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::invalidate()
+{
+  source_->Modified();
+}
+
+} // namespace qlcli

@@ -1,0 +1,63 @@
+#ifndef QL_CLI_STAGE_PIPELINE_H
+#define QL_CLI_STAGE_PIPELINE_H
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyDataAlgorithm;
+class vtkQuadMeshValidator;
+class vtkSingularityExtractor;
+
+namespace qlcli
+{
+
+/// Thrown when a stage fails on the input: the message names the problem; exit code 1.
+class InputError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Wall time of one stage.
+struct StageTime
+{
+  std::string stage;
+  double seconds = 0.0;
+};
+
+/// The CLI's pipeline: source (a file reader, or the bundled default input when no file is
+/// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor, each stage updated and timed in
+/// turn so that the figures say where the time goes.
+class StagePipeline
+{
+public:
+  /// `meshPath` empty: the bundled default input (vtkQuadMeshSource's ShellPlate).
+  explicit StagePipeline(const std::string& meshPath);
+  ~StagePipeline();
+
+  /// Runs read, validate, extract. Throws InputError on unreadable or invalid input.
+  void runBaseComplex();
+  /// Forces every stage to run again on the next run (for benchmarks).
+  void invalidate();
+
+  const std::string& inputName() const { return inputName_; }
+  vtkQuadMeshValidator* validator() { return validator_; }
+  vtkSingularityExtractor* extractor() { return extractor_; }
+  const std::vector<StageTime>& times() const { return times_; }
+
+private:
+  void timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::string& stage);
+
+  std::string inputName_;
+  vtkSmartPointer<vtkPolyDataAlgorithm> source_;
+  vtkSmartPointer<vtkQuadMeshValidator> validator_;
+  vtkSmartPointer<vtkSingularityExtractor> extractor_;
+  std::vector<StageTime> times_;
+};
+
+} // namespace qlcli
+
+#endif

@@ -1,0 +1,184 @@
+#include "StatsCommand.h"
+
+#include "CommandLine.h"
+#include "JsonWriter.h"
+#include "StagePipeline.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkQuadMeshValidator.h>
+#include <vtkSingularityExtractor.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+
+namespace qlcli
+{
+
+namespace
+{
+namespace arrays = vtkQuadLayoutArrays;
+
+long long field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? static_cast<long long>(array->GetTuple1(0)) : 0;
+}
+
+/// The figures of `stats`, in the order they are printed.
+JsonObject baseComplexFigures(StagePipeline& pipeline)
+{
+  vtkPolyData* mesh = pipeline.extractor()->GetOutput();
+  vtkPolyData* validated = pipeline.validator()->GetOutput();
+  JsonObject json;
+  json.add("input", pipeline.inputName());
+  json.add("vertices", static_cast<long long>(mesh->GetNumberOfPoints()));
+  json.add("faces", static_cast<long long>(mesh->GetNumberOfPolys()));
+  json.add("boundary_loops", field(mesh, arrays::NumberOfBoundaryLoops));
+  json.add("euler_characteristic", field(mesh, arrays::EulerCharacteristic));
+  json.add("connected_components", field(validated, arrays::ConnectedComponents));
+  json.add("unused_points", field(validated, "NumberOfUnusedPoints"));
+  json.add("singularities", field(mesh, arrays::NumberOfSingularities));
+  json.add("interior_singularities", field(mesh, arrays::NumberOfInteriorSingularities));
+  json.add("boundary_singularities", field(mesh, arrays::NumberOfBoundarySingularities));
+  JsonObject byValence;
+  if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
+    for (vtkIdType i = 0; i < histogram->GetNumberOfTuples(); ++i)
+      byValence.add(std::to_string(static_cast<int>(histogram->GetComponent(i, 0))),
+        static_cast<long long>(histogram->GetComponent(i, 1)));
+  json.add("singularities_by_valence", byValence);
+  json.add("separatrices", field(mesh, arrays::NumberOfSeparatrices));
+  json.add("traces", field(mesh, arrays::NumberOfTraces));
+  json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));
+  json.add("base_complex_patches", field(mesh, arrays::NumberOfBaseComplexPatches));
+  return json;
+}
+
+void printTable(StagePipeline& pipeline)
+{
+  vtkPolyData* mesh = pipeline.extractor()->GetOutput();
+  vtkPolyData* validated = pipeline.validator()->GetOutput();
+  const auto row = [](const char* name, long long value) {
+    std::cout << "  " << std::left << std::setw(28) << name << value << "\n";
+  };
+  std::cout << pipeline.inputName() << "\n";
+  row("vertices", mesh->GetNumberOfPoints());
+  row("faces", mesh->GetNumberOfPolys());
+  row("boundary loops", field(mesh, arrays::NumberOfBoundaryLoops));
+  row("Euler characteristic", field(mesh, arrays::EulerCharacteristic));
+  row("connected components", field(validated, arrays::ConnectedComponents));
+  std::cout << "  " << std::left << std::setw(28) << "validity problems"
+            << "none" << (field(validated, "NumberOfUnusedPoints") > 0 ? " (unused points: " +
+                 std::to_string(field(validated, "NumberOfUnusedPoints")) + ")" : std::string())
+            << "\n";
+  row("singular vertices", field(mesh, arrays::NumberOfSingularities));
+  if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
+    for (vtkIdType i = 0; i < histogram->GetNumberOfTuples(); ++i)
+      std::cout << "    valence " << std::left << std::setw(18)
+                << static_cast<int>(histogram->GetComponent(i, 0))
+                << static_cast<long long>(histogram->GetComponent(i, 1)) << "\n";
+  row("  on the boundary", field(mesh, arrays::NumberOfBoundarySingularities));
+  row("separatrices of B", field(mesh, arrays::NumberOfSeparatrices));
+  row("longest separatrix (edges)", field(mesh, arrays::LongestSeparatrix));
+  row("patches of B", field(mesh, arrays::NumberOfBaseComplexPatches));
+  if (field(mesh, arrays::NumberOfSingularities) == 0)
+    std::cout << "  note: no singular vertex: there is no layout to optimise (the mesh is "
+                 "passed through unchanged)\n";
+}
+
+std::string meshArgument(const Arguments& arguments)
+{
+  if (arguments.positional().size() > 1)
+    throw UsageError("expected at most one mesh file, got " +
+      std::to_string(arguments.positional().size()));
+  return arguments.positional().empty() ? std::string() : arguments.positional()[0];
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int runStats(int argc, char** argv, int first)
+{
+  const Arguments arguments(argc, argv, first, { "json" }, {});
+  StagePipeline pipeline(meshArgument(arguments));
+  pipeline.runBaseComplex();
+  if (arguments.has("json"))
+  {
+    JsonObject json = baseComplexFigures(pipeline);
+    JsonObject times;
+    for (const StageTime& t : pipeline.times())
+      times.add(t.stage, t.seconds);
+    json.add("seconds", times);
+    json.write(std::cout);
+    std::cout << "\n";
+  }
+  else
+    printTable(pipeline);
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int runBench(int argc, char** argv, int first)
+{
+  const Arguments arguments(argc, argv, first, { "json" }, { "repeat" });
+  const int repeat = arguments.integer("repeat", 10, 1, 100000);
+  StagePipeline pipeline(meshArgument(arguments));
+  std::vector<std::vector<double>> samples;
+  std::vector<std::string> stages;
+  for (int r = 0; r < repeat; ++r)
+  {
+    pipeline.invalidate();
+    pipeline.runBaseComplex();
+    double total = 0;
+    for (size_t s = 0; s < pipeline.times().size(); ++s)
+    {
+      if (r == 0)
+      {
+        stages.push_back(pipeline.times()[s].stage);
+        samples.emplace_back();
+      }
+      samples[s].push_back(pipeline.times()[s].seconds);
+      total += pipeline.times()[s].seconds;
+    }
+    if (r == 0)
+    {
+      stages.push_back("total");
+      samples.emplace_back();
+    }
+    samples.back().push_back(total);
+  }
+  JsonObject json;
+  json.add("input", pipeline.inputName());
+  json.add("repeat", repeat);
+  json.add("faces", static_cast<long long>(pipeline.extractor()->GetOutput()->GetNumberOfPolys()));
+  JsonObject perStage;
+  for (size_t s = 0; s < stages.size(); ++s)
+  {
+    std::vector<double>& v = samples[s];
+    std::sort(v.begin(), v.end());
+    JsonObject stat;
+    stat.add("min_seconds", v.front());
+    stat.add("median_seconds", v[v.size() / 2]);
+    stat.add("max_seconds", v.back());
+    perStage.add(stages[s], stat);
+  }
+  json.add("stages", perStage);
+  if (arguments.has("json"))
+  {
+    json.write(std::cout);
+    std::cout << "\n";
+  }
+  else
+  {
+    std::cout << pipeline.inputName() << ", " << repeat << " runs (min / median seconds)\n";
+    for (size_t s = 0; s < stages.size(); ++s)
+      std::cout << "  " << std::left << std::setw(14) << stages[s] << std::fixed
+                << std::setprecision(4) << samples[s].front() << " / " << samples[s][samples[s].size() / 2]
+                << "\n";
+  }
+  return 0;
+}
+
+} // namespace qlcli

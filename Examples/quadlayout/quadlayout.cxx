@@ -1,0 +1,75 @@
+// quadlayout: optimal coarse quad layouts of quad meshes (Razafindrazaka & Polthier), from the
+// command line. Each subcommand runs the VTK pipeline of QuadLayout's stage filters.
+#include "CommandLine.h"
+#include "StagePipeline.h"
+#include "StatsCommand.h"
+
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkStringOutputWindow.h>
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+const char* const usage = R"(usage: quadlayout <command> [MESH] [options]
+
+MESH is a quad mesh file (.obj .off .ply .vtk .vtp); without it, the bundled default input
+is used: a bent shell plate with three staggered rectangular holes (generated in code).
+
+commands:
+  stats [MESH] [--json]
+      Validate the mesh and extract its base complex. Prints vertices, faces, boundary loops,
+      Euler characteristic, validity problems, singular vertices by valence, separatrices and
+      patches of the base complex B. --json prints one JSON object with (at least) the integer
+      keys vertices, faces, boundary_loops, euler_characteristic, singularities, separatrices,
+      base_complex_patches, and the wall time per stage under "seconds".
+  bench [MESH] [--repeat N] [--json]
+      Run the stages of `stats` N times (default 10) and report the minimum, median and
+      maximum wall time per stage (JSON with --json).
+  help, --help, -h
+      This text.
+
+exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
+names the problem and where: file and line, face, edge or point id), 2 usage error.
+)";
+} // namespace
+
+int main(int argc, char** argv)
+{
+  // Errors reach the user through the CLI's own messages (the stages' error observers), not
+  // through VTK's output window.
+  vtkNew<vtkStringOutputWindow> quietOutputWindow;
+  vtkOutputWindow::SetInstance(quietOutputWindow);
+  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
+    !std::strcmp(argv[1], "-h"))
+  {
+    std::cout << usage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try
+  {
+    if (command == "stats")
+      return qlcli::runStats(argc, argv, 2);
+    if (command == "bench")
+      return qlcli::runBench(argc, argv, 2);
+    throw qlcli::UsageError("unknown command '" + command + "'");
+  }
+  catch (const qlcli::UsageError& e)
+  {
+    std::cerr << "quadlayout: " << e.what() << "\n(run quadlayout --help for usage)\n";
+    return 2;
+  }
+  catch (const qlcli::InputError& e)
+  {
+    std::cerr << "quadlayout: " << e.what() << "\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "quadlayout: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
