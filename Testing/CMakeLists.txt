@@ -29,3 +29,16 @@ target_include_directories(QuadLayoutFiltersTests PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_compile_definitions(QuadLayoutFiltersTests PRIVATE ${shared_dir_definition})
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
+
+# --- Readers and writers: every format, every error path, fuzzed input, the shared meshes.
+add_executable(QuadLayoutReadersTests
+  Readers/ReaderTestUtilities.cxx
+  Readers/TestQuadMeshOBJReader.cxx
+  Readers/TestQuadMeshOFFReader.cxx
+  Readers/TestQuadMeshReader.cxx)
+target_link_libraries(QuadLayoutReadersTests PRIVATE
+  QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  GTest::gtest_main)
+target_compile_definitions(QuadLayoutReadersTests PRIVATE
+  "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
+gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIMEOUT 60)
