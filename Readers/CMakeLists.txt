@@ -1,7 +1,9 @@
 set(classes
   vtkQuadMeshOBJReader
   vtkQuadMeshOFFReader
-  vtkQuadMeshReader)
+  vtkQuadMeshOFFWriter
+  vtkQuadMeshReader
+  vtkQuadMeshWriter)
 
 # EXPORT_MACRO_PREFIX: the headers use QUADLAYOUTREADERS_EXPORT (the default would be
 # VTKQUADLAYOUTREADERS_EXPORT, from the library name).

@@ -35,7 +35,8 @@ add_executable(QuadLayoutReadersTests
   Readers/ReaderTestUtilities.cxx
   Readers/TestQuadMeshOBJReader.cxx
   Readers/TestQuadMeshOFFReader.cxx
-  Readers/TestQuadMeshReader.cxx)
+  Readers/TestQuadMeshReader.cxx
+  Readers/TestQuadMeshWriters.cxx)
 target_link_libraries(QuadLayoutReadersTests PRIVATE
   QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   GTest::gtest_main)

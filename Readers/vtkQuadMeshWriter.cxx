@@ -1,0 +1,154 @@
+#include "vtkQuadMeshWriter.h"
+
+#include "vtkQuadMeshErrorCapture.h"
+#include "vtkQuadMeshOFFWriter.h"
+
+#include <vtkErrorCode.h>
+#include <vtkInformation.h>
+#include <vtkNew.h>
+#include <vtkOBJWriter.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+vtkStandardNewMacro(vtkQuadMeshWriter);
+
+namespace
+{
+//------------------------------------------------------------------------------
+std::string LowerCaseExtension(const char* fileName)
+{
+  std::string extension = std::filesystem::path(fileName).extension().string();
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+/// Runs `writer` on `input` with its messages captured; true when it reported success.
+template<typename Writer>
+bool RunWriter(Writer* writer,
+  vtkPolyData* input,
+  const char* fileName,
+  vtkQuadMeshErrorCapture* capture,
+  unsigned long& errorCode)
+{
+  writer->SetInputData(input);
+  writer->SetFileName(fileName);
+  capture->Watch(writer);
+  const int written = writer->Write();
+  errorCode = writer->GetErrorCode();
+  return written != 0 && !capture->Failed && errorCode == vtkErrorCode::NoError;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkQuadMeshWriter::vtkQuadMeshWriter() = default;
+
+//------------------------------------------------------------------------------
+vtkQuadMeshWriter::~vtkQuadMeshWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkQuadMeshWriter::GetSupportedExtensions()
+{
+  return ".obj .off .vtk .vtp";
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkQuadMeshWriter::GetInput()
+{
+  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
+}
+
+//------------------------------------------------------------------------------
+int vtkQuadMeshWriter::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshWriter::WriteData()
+{
+  vtkPolyData* input = this->GetInput();
+  if (!input)
+  {
+    vtkErrorMacro(<< "No polydata to write.");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No FileName set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+
+  const std::string extension = LowerCaseExtension(this->FileName);
+  vtkNew<vtkQuadMeshErrorCapture> capture;
+  unsigned long code = vtkErrorCode::NoError;
+  bool written = false;
+  if (extension == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
+  }
+  else if (extension == ".vtk")
+  {
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetFileTypeToBinary(); // ASCII legacy files keep 11 significant digits only
+    written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
+  }
+  else if (extension == ".obj")
+  {
+    vtkNew<vtkOBJWriter> writer;
+    written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
+  }
+  else if (extension == ".off")
+  {
+    vtkNew<vtkQuadMeshOFFWriter> writer;
+    written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
+  }
+  else
+  {
+    vtkErrorMacro(<< this->FileName << ": unsupported extension '" << extension << "'"
+                  << (extension == ".stl" ? " (STL stores triangles only)" : "")
+                  << "; supported: " << GetSupportedExtensions() << ".");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return;
+  }
+
+  if (!written)
+  {
+    std::string why = !capture->Errors.empty() ? capture->Errors : capture->Warnings;
+    if (why.empty())
+    {
+      why = std::string("writing failed (") + vtkErrorCode::GetStringFromErrorCode(code) + ")";
+    }
+    const bool named = why.find(this->FileName) != std::string::npos;
+    vtkErrorMacro(<< (named ? "" : std::string(this->FileName) + ": ") << why);
+    this->SetErrorCode(code != vtkErrorCode::NoError ? code : vtkErrorCode::UnknownError);
+    return;
+  }
+  if (!capture->Warnings.empty())
+  {
+    vtkWarningMacro(<< capture->Warnings);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

@@ -1,0 +1,69 @@
+/**
+ * @class   vtkQuadMeshWriter
+ * @brief   writes a vtkPolyData in the format its file name's extension names
+ *
+ * The extension decides, ignoring case: `.vtp` vtkXMLPolyDataWriter (binary, appended),
+ * `.vtk` vtkPolyDataWriter (legacy, binary, so that coordinates survive exactly), `.obj`
+ * vtkOBJWriter (polygons of any size, shortest round-trip coordinates), `.off`
+ * vtkQuadMeshOFFWriter. Written with vtkQuadMeshReader in mind: reading the file back gives the
+ * same points (bit for bit) and polygons in the same order.
+ *
+ * Input (port 0): vtkPolyData.
+ *
+ * Errors (vtkErrorMacro naming the file; Write() returns 0; GetErrorCode() is set): no
+ * FileName, no input, an unsupported extension (the message lists the supported ones; `.stl`
+ * says why it is not one), and any failure of the format's writer, e.g. an unwritable path (its
+ * messages are repeated once, not printed twice).
+ *
+ * Parameter: FileName (no default).
+ *
+ * @sa vtkQuadMeshReader vtkQuadMeshOFFWriter
+ */
+#ifndef vtkQuadMeshWriter_h
+#define vtkQuadMeshWriter_h
+
+#include "vtkQuadLayoutReadersModule.h"
+#include "vtkWriter.h"
+
+class vtkPolyData;
+
+class QUADLAYOUTREADERS_EXPORT vtkQuadMeshWriter : public vtkWriter
+{
+public:
+  static vtkQuadMeshWriter* New();
+  vtkTypeMacro(vtkQuadMeshWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The file to write; its extension selects the format. Default none.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * The polydata to write.
+   */
+  vtkPolyData* GetInput();
+
+  /**
+   * The extensions this writer accepts, as ".obj .off .vtk .vtp".
+   */
+  static const char* GetSupportedExtensions();
+
+protected:
+  vtkQuadMeshWriter();
+  ~vtkQuadMeshWriter() override;
+
+  void WriteData() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkQuadMeshWriter(const vtkQuadMeshWriter&) = delete;
+  void operator=(const vtkQuadMeshWriter&) = delete;
+};
+
+#endif
