@@ -315,7 +315,7 @@ bool OBJParser::ParseFaceVertex(std::string_view element, PolygonSoup& soup)
   }
   if (index < 0)
   {
-    if (-index > known)
+    if (index < -known)
     {
       return this->Fail(this->StatementLine,
         "face uses relative vertex " + std::to_string(index) + ", but only " +

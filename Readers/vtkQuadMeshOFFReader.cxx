@@ -154,9 +154,10 @@ bool OFFParser::ParseHeader(std::vector<std::string_view>& rest)
       rest = this->Tokens;
     }
     long long dimension = 0;
-    if (!ParseInteger(rest.front(), dimension) || dimension < 1)
+    if (!ParseInteger(rest.front(), dimension) || dimension < 1 || dimension > 1000)
     {
-      return this->Fail("expected the dimension of an nOFF file (a positive integer), found " +
+      return this->Fail(
+        "expected the dimension of an nOFF file (an integer from 1 to 1000), found " +
         Quote(rest.front()));
     }
     this->Dimension = dimension + (this->Header.FourD ? 1 : 0);

@@ -36,7 +36,9 @@ add_executable(QuadLayoutReadersTests
   Readers/TestQuadMeshOBJReader.cxx
   Readers/TestQuadMeshOFFReader.cxx
   Readers/TestQuadMeshReader.cxx
-  Readers/TestQuadMeshWriters.cxx)
+  Readers/TestQuadMeshWriters.cxx
+  Readers/TestReaderFuzz.cxx
+  Readers/TestSharedMeshFiles.cxx)
 target_link_libraries(QuadLayoutReadersTests PRIVATE
   QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   GTest::gtest_main)
