@@ -4,6 +4,7 @@ set(classes
   vtkSingularityExtractor)
 
 vtk_module_add_module(QuadLayout::Filters
+  EXPORT_MACRO_PREFIX QUADLAYOUTFILTERS
   CLASSES ${classes}
   PRIVATE_CLASSES vtkQuadMeshConversion
   PRIVATE_HEADERS vtkQuadLayoutArrays.h)

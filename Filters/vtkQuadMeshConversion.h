@@ -1,6 +1,8 @@
 #ifndef vtkQuadMeshConversion_h
 #define vtkQuadMeshConversion_h
 
+#include "vtkQuadLayoutFiltersModule.h" // for the export macro
+
 #include "PolygonMesh.h"
 #include "QuadMesh.h"
 
@@ -14,9 +16,10 @@ class vtkPolyData;
  *
  * Point ids are kept: point i of the polydata is vertex i of the core mesh, so that ports
  * (PortFrom, PortTo) mean the same in every filter. Only polygons are converted; vertex and
- * line cells are ignored, triangle strips are refused.
+ * line cells are ignored, triangle strips are refused. Exported only so that the tests and the
+ * CLI of this project can use it; its header is not installed.
  */
-class vtkQuadMeshConversion
+class QUADLAYOUTFILTERS_EXPORT vtkQuadMeshConversion
 {
 public:
   /// Copies points and polygons. Returns false (with `why`) when the input has triangle strips.

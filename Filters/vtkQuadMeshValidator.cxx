@@ -75,6 +75,7 @@ void vtkQuadMeshValidator::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RepairOrientation: " << this->RepairOrientation << "\n";
   os << indent << "DropUnusedPoints: " << this->DropUnusedPoints << "\n";
+  os << indent << "RejectDegenerateFaces: " << this->RejectDegenerateFaces << "\n";
   os << indent << "MaximumMessagesPerKind: " << this->MaximumMessagesPerKind << "\n";
   os << indent << "IsValid: " << this->IsValid << "\n";
 }
@@ -104,6 +105,7 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
   ql::ValidationOptions options;
   options.repairOrientation = this->RepairOrientation;
   options.dropUnusedPoints = this->DropUnusedPoints;
+  options.degenerateFacesAreErrors = this->RejectDegenerateFaces;
   options.maximumProblemsPerKind = this->MaximumMessagesPerKind;
   const ql::ValidationReport report = ql::validateQuadMesh(mesh, options);
   this->UpdateProgress(0.8);
@@ -153,6 +155,10 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
 
   vtkFieldData* fields = result->GetFieldData();
   this->IsValid = report.isValid();
+  if (this->IsValid && report.count(ql::ProblemKind::DegenerateFace) > 0)
+    vtkWarningMacro(<< report.count(ql::ProblemKind::DegenerateFace)
+                    << " faces have zero area (coincident points); they are kept, and the "
+                       "remeshed surface interpolates them as they are.");
   addIntField(fields, vtkQuadLayoutArrays::IsValidQuadMesh, this->IsValid ? 1 : 0);
   for (size_t k = 0; k < report.problemCounts.size(); ++k)
     addIntField(fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);

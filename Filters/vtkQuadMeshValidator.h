@@ -56,6 +56,16 @@ public:
 
   ///@{
   /**
+   * Treat zero-area faces as errors. Default off: they are reported (bit 8 of QuadValidity,
+   * `NumberOfDegenerateFaces`, a warning) but the method works on connectivity alone.
+   */
+  vtkSetMacro(RejectDegenerateFaces, bool);
+  vtkGetMacro(RejectDegenerateFaces, bool);
+  vtkBooleanMacro(RejectDegenerateFaces, bool);
+  ///@}
+
+  ///@{
+  /**
    * Maximum number of messages listed per problem kind (counts stay exact). Default 100.
    */
   vtkSetClampMacro(MaximumMessagesPerKind, int, 1, VTK_INT_MAX);
@@ -73,6 +83,7 @@ protected:
 
   bool RepairOrientation = false;
   bool DropUnusedPoints = false;
+  bool RejectDegenerateFaces = false;
   int MaximumMessagesPerKind = 100;
   bool IsValid = false;
 

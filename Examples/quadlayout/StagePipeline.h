@@ -1,15 +1,15 @@
 #ifndef QL_CLI_STAGE_PIPELINE_H
 #define QL_CLI_STAGE_PIPELINE_H
 
-#include <vtkNew.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkQuadMeshValidator.h>
+#include <vtkSingularityExtractor.h>
 #include <vtkSmartPointer.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-class vtkPolyDataAlgorithm;
-class vtkQuadMeshValidator;
-class vtkSingularityExtractor;
 
 namespace qlcli
 {
@@ -44,8 +44,8 @@ public:
   void invalidate();
 
   const std::string& inputName() const { return inputName_; }
-  vtkQuadMeshValidator* validator() { return validator_; }
-  vtkSingularityExtractor* extractor() { return extractor_; }
+  vtkQuadMeshValidator* validator() { return validator_.Get(); }
+  vtkSingularityExtractor* extractor() { return extractor_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
 
 private:

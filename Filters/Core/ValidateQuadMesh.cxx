@@ -106,6 +106,8 @@ bool ValidationReport::isValid() const
     const auto kind = static_cast<ProblemKind>(k);
     if (kind == ProblemKind::UnusedPoint)
       continue; // harmless: an unused point has valence 0 and is never singular
+    if (kind == ProblemKind::DegenerateFace && !degenerateFacesAreErrors)
+      continue; // harmless for the combinatorial method
     if (kind == ProblemKind::InconsistentOrientation && flippedFaces > 0 &&
       count(ProblemKind::NonOrientable) == 0)
       continue; // repaired
@@ -151,6 +153,7 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
   const int numberOfPoints = static_cast<int>(mesh.points.size());
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
   report.faceValidity.assign(numberOfFaces, 0);
+  report.degenerateFacesAreErrors = options.degenerateFacesAreErrors;
   report.repaired = mesh;
 
   if (numberOfPoints == 0 || numberOfFaces == 0)
@@ -401,7 +404,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
   }
   // Harmless findings last, so that the first lines of a summary say why a mesh is invalid.
   std::stable_partition(report.problems.begin(), report.problems.end(),
-    [](const ValidationProblem& p) { return p.kind != ProblemKind::UnusedPoint; });
+    [&](const ValidationProblem& p) {
+      return p.kind != ProblemKind::UnusedPoint &&
+        (p.kind != ProblemKind::DegenerateFace || options.degenerateFacesAreErrors);
+    });
   return report;
 }
 

@@ -67,6 +67,10 @@ struct ValidationOptions
   /// A face is degenerate when its vector area is below this times the squared bounding-box
   /// diagonal.
   double degenerateAreaTolerance = 1e-14;
+  /// Zero-area faces are always reported; by default they do not make the mesh invalid, as the
+  /// method works on connectivity alone (integer metric, DESIGN §2) and field-aligned remeshers
+  /// (QuadriFlow) leave such faces with coincident points. Set to reject them.
+  bool degenerateFacesAreErrors = false;
   /// Stop listing problems of one kind after this many (the counts stay exact).
   int maximumProblemsPerKind = 100;
 };
@@ -80,12 +84,13 @@ struct ValidationReport
   int connectedComponents = 0;             ///< components of faces joined by edges
   int flippedFaces = 0;                    ///< faces flipped by repairOrientation
   int droppedPoints = 0;                   ///< points removed by dropUnusedPoints
+  bool degenerateFacesAreErrors = false;   ///< copied from the options
   PolygonMesh repaired;                    ///< the input with the requested repairs applied
   /// Maps repaired point ids to input point ids (identity unless points were dropped).
   std::vector<int> repairedToInputPoint;
 
-  /// True when `repaired` is a valid quad mesh (unused points only count when not dropped; they
-  /// do not make a mesh invalid, see isValidIgnoringUnused).
+  /// True when `repaired` is a valid quad mesh. Unused points and (unless asked otherwise)
+  /// degenerate faces are reported but harmless: they do not make a mesh invalid.
   bool isValid() const;
   int count(ProblemKind kind) const { return problemCounts[static_cast<int>(kind)]; }
   /// One line per problem, then the totals: for error messages.

@@ -191,3 +191,18 @@ TEST(ValidateQuadMesh, PointIdOutOfRange)
   EXPECT_FALSE(report.isValid());
   EXPECT_THROW(ql::toQuadMesh(mesh), ql::InvalidMeshError);
 }
+
+TEST(ValidateQuadMesh, DegenerateFacesAreReportedAndRejectedOnRequest)
+{
+  // A QuadriFlow-style face: distinct point ids, two of them at the same position.
+  ql::PolygonMesh mesh = ql::makeGrid(2, 1);
+  mesh.points[mesh.polygons[1][1]] = mesh.points[mesh.polygons[1][2]];
+  mesh.points[mesh.polygons[1][0]] = mesh.points[mesh.polygons[1][3]];
+  const auto report = ql::validateQuadMesh(mesh);
+  EXPECT_EQ(report.count(ql::ProblemKind::DegenerateFace), 1);
+  EXPECT_TRUE(report.faceValidity[1] & ql::FaceIsDegenerate);
+  EXPECT_TRUE(report.isValid()) << "degenerate faces are harmless by default";
+  ql::ValidationOptions strict;
+  strict.degenerateFacesAreErrors = true;
+  EXPECT_FALSE(ql::validateQuadMesh(mesh, strict).isValid());
+}

@@ -2,12 +2,14 @@
 #include "vtkQuadLayoutArrays.h"
 
 #include "MeshGenerators.h"
+#include "ValidateQuadMesh.h"
 #include "vtkQuadMeshValidator.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedIntArray.h>
