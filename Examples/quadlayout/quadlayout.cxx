@@ -4,6 +4,7 @@
 #include "StagePipeline.h"
 #include "StatsCommand.h"
 
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkStringOutputWindow.h>
@@ -42,6 +43,7 @@ int main(int argc, char** argv)
   // through VTK's output window.
   vtkNew<vtkStringOutputWindow> quietOutputWindow;
   vtkOutputWindow::SetInstance(quietOutputWindow);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // the executive's failure echo
   if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
     !std::strcmp(argv[1], "-h"))
   {
