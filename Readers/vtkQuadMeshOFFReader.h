@@ -23,6 +23,8 @@
  *
  * Parameter: FileName (no default).
  *
+ * DESIGN §1 (`Readers/`: OFF).
+ *
  * @sa vtkQuadMeshReader vtkQuadMeshOBJReader vtkQuadMeshOFFWriter
  */
 #ifndef vtkQuadMeshOFFReader_h

@@ -18,6 +18,8 @@
  *
  * Parameter: FileName (no default).
  *
+ * The first box of DESIGN §1 ("reader ─▶ vtkQuadMeshValidator ─▶ ...").
+ *
  * @sa vtkQuadMeshOFFReader vtkQuadMeshOBJReader vtkQuadMeshWriter vtkQuadMeshValidator
  */
 #ifndef vtkQuadMeshReader_h

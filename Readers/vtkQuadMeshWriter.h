@@ -17,6 +17,8 @@
  *
  * Parameter: FileName (no default).
  *
+ * The last box of DESIGN §1 ("... ─▶ writer / ParaView").
+ *
  * @sa vtkQuadMeshReader vtkQuadMeshOFFWriter
  */
 #ifndef vtkQuadMeshWriter_h
