@@ -8,6 +8,8 @@ add_executable(QuadLayoutCoreTests
   Core/TestQuadMesh.cxx
   Core/TestValidateQuadMesh.cxx
   Core/TestBaseComplex.cxx
+  Core/TestPortGraph.cxx
+  Core/TestConflicts.cxx
   Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})

@@ -4,8 +4,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(QuadLayoutCore STATIC
   BaseComplex.cxx
+  Conflicts.cxx
   MeshGenerators.cxx
+  PortGraph.cxx
+  PortGraphCheck.cxx
+  PortGraphProblem.cxx
   QuadMesh.cxx
+  RasteriseSeparatrix.cxx
   TraceSeparatrices.cxx
   ValidateQuadMesh.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
