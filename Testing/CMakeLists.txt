@@ -8,6 +8,7 @@ add_executable(QuadLayoutCoreTests
   Core/TestQuadMesh.cxx
   Core/TestValidateQuadMesh.cxx
   Core/TestBaseComplex.cxx
+  Core/TestLayout.cxx
   Core/TestPortGraph.cxx
   Core/TestConflicts.cxx
   Common/BaseComplexChecks.cxx)

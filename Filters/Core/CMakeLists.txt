@@ -5,6 +5,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(QuadLayoutCore STATIC
   BaseComplex.cxx
   Conflicts.cxx
+  ExactGeometry.cxx
+  Layout.cxx
+  LayoutCheck.cxx
+  LayoutLines.cxx
   MeshGenerators.cxx
   PortGraph.cxx
   PortGraphCheck.cxx
