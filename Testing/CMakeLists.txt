@@ -22,6 +22,7 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshValidator.cxx
   Filters/TestSingularityExtractor.cxx
   Filters/TestSharedMeshes.cxx
+  Filters/TestPortGraphSharedMeshes.cxx
   Filters/FilterTestUtilities.cxx
   Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE
