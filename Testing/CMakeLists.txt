@@ -9,6 +9,7 @@ add_executable(QuadLayoutCoreTests
   Core/TestValidateQuadMesh.cxx
   Core/TestBaseComplex.cxx
   Core/TestLayout.cxx
+  Core/TestPatchRemesher.cxx
   Core/TestPortGraph.cxx
   Core/TestConflicts.cxx
   Common/BaseComplexChecks.cxx)

@@ -10,6 +10,7 @@ add_library(QuadLayoutCore STATIC
   LayoutCheck.cxx
   LayoutLines.cxx
   MeshGenerators.cxx
+  PatchRemesher.cxx
   PortGraph.cxx
   PortGraphCheck.cxx
   PortGraphProblem.cxx
