@@ -12,6 +12,7 @@ add_executable(QuadLayoutCoreTests
   Core/TestPatchRemesher.cxx
   Core/TestPortGraph.cxx
   Core/TestConflicts.cxx
+  Core/TestConstrainedMatching.cxx
   Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})

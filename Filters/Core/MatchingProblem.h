@@ -37,6 +37,10 @@ struct MatchingProblem
   /// Every conflicting pair of the instance; optional (only the "all rows up front" comparison
   /// model and tests use it).
   std::function<ConflictPairs()> allConflicts;
+  /// Extra "no-good" rows Σ_{e∈S} x_e <= |S| - 1, one per entry, each a set of edge ids
+  /// (any order, no duplicates, at least one id): the layout stage's safety net (DESIGN §6).
+  /// Optional; B must satisfy every one of them.
+  std::vector<std::vector<int>> noGoods;
 };
 
 } // namespace ql

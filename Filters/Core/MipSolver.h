@@ -1,0 +1,52 @@
+#ifndef QL_MIP_SOLVER_H
+#define QL_MIP_SOLVER_H
+
+#include <memory>
+#include <vector>
+
+namespace ql
+{
+
+/// How a MIP solve ended.
+enum class MipStatus
+{
+  Optimal,    ///< proven optimal (within the allowed gap)
+  Feasible,   ///< stopped (time limit) with a solution
+  NoSolution, ///< stopped (time limit) without a solution
+  Infeasible, ///< proven infeasible
+  Failed,     ///< numerical trouble or a solver error
+};
+
+/// A small mixed-integer programming interface (STYLE §3), minimisation only: columns, rows
+/// lower <= a·x <= upper, a MIP start, one solve. Only CbcMipSolver.cxx includes CBC, as
+/// LEMON's lemon/cbc.h hides it. An object is used for one solve.
+class MipSolver
+{
+public:
+  virtual ~MipSolver() = default;
+  /// Adds a column with its objective coefficient and bounds; returns its index (0, 1, ...).
+  virtual int addColumn(double cost, double lower, double upper, bool integer) = 0;
+  /// Adds lower <= Σ coefficients[i]·x[columns[i]] <= upper; ±infinity for a one-sided row.
+  virtual void addRow(const std::vector<int>& columns, const std::vector<double>& coefficients,
+    double lower, double upper) = 0;
+  /// A feasible solution to start from (one value per column).
+  virtual void setMipStart(const std::vector<double>& values) = 0;
+  virtual void setTimeLimit(double seconds) = 0;
+  /// Stop when (objective - bound) <= gap · |objective|.
+  virtual void setRelativeGap(double gap) = 0;
+  virtual void setThreads(int threads, bool deterministic) = 0;
+  virtual MipStatus solve() = 0;
+  /// The best solution found (one value per column); empty if none.
+  virtual std::vector<double> solution() const = 0;
+  /// Objective of solution().
+  virtual double objective() const = 0;
+  /// Proven lower bound on the optimum.
+  virtual double bestBound() const = 0;
+};
+
+/// CBC 2.10 through its C API, silent (log level 0).
+std::unique_ptr<MipSolver> makeCbcMipSolver();
+
+} // namespace ql
+
+#endif
