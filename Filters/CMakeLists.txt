@@ -1,4 +1,5 @@
 set(classes
+  vtkPortGraphBuilder
   vtkQuadMeshSource
   vtkQuadMeshValidator
   vtkSingularityExtractor)
@@ -6,6 +7,6 @@ set(classes
 vtk_module_add_module(QuadLayout::Filters
   EXPORT_MACRO_PREFIX QUADLAYOUTFILTERS
   CLASSES ${classes}
-  PRIVATE_CLASSES vtkQuadMeshConversion
+  PRIVATE_CLASSES vtkPortGraphPolyData vtkQuadMeshConversion
   PRIVATE_HEADERS vtkQuadLayoutArrays.h)
 vtk_module_link(QuadLayout::Filters PRIVATE QuadLayoutCore)

@@ -34,6 +34,24 @@ constexpr const char* NumberOfBaseComplexPatches = "NumberOfBaseComplexPatches";
 constexpr const char* LongestSeparatrix = "LongestSeparatrix";
 constexpr const char* NumberOfBoundaryLoops = "NumberOfBoundaryLoops";
 constexpr const char* EulerCharacteristic = "EulerCharacteristic";
+
+// vtkPortGraphBuilder
+constexpr const char* EdgeId = "EdgeId";             // cell, int: edge of G
+constexpr const char* BaseLength = "BaseLength";     // cell, int: n
+constexpr const char* OffsetLength = "OffsetLength"; // cell, int: m
+constexpr const char* Side = "Side";                 // cell, int: +1 left, -1 right, 0 B
+constexpr const char* InBaseComplex = "InBaseComplex"; // cell, unsigned char
+constexpr const char* IsDiagonal = "IsDiagonal";       // cell, unsigned char
+constexpr const char* NumberOfGraphNodes = "NumberOfGraphNodes";
+constexpr const char* NumberOfGraphEdges = "NumberOfGraphEdges";
+constexpr const char* NumberOfBaseComplexEdges = "NumberOfBaseComplexEdges";
+constexpr const char* NumberOfDisjointConflicts = "NumberOfDisjointConflicts";
+constexpr const char* NumberOfDiagonalConflicts = "NumberOfDiagonalConflicts";
+constexpr const char* NumberOfFlatConflicts = "NumberOfFlatConflicts";
+constexpr const char* ConflictPairs = "ConflictPairs"; // field, id, 2 components
+constexpr const char* Epsilon = "Epsilon";             // field, double
+constexpr const char* GraphSeconds = "GraphSeconds";   // field, double
+constexpr const char* ConflictSeconds = "ConflictSeconds"; // field, double
 }
 
 #endif

@@ -2,6 +2,8 @@
 add_executable(quadlayout
   quadlayout.cxx
   CommandLine.cxx
+  GraphCommand.cxx
+  PipelineFigures.cxx
   JsonWriter.cxx
   StagePipeline.cxx
   StatsCommand.cxx)

@@ -1,5 +1,6 @@
 #include "JsonWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -92,6 +93,25 @@ JsonObject& JsonObject::add(const std::string& key, const std::vector<std::strin
     list += (i ? ", " : "") + jsonQuote(values[i]);
   members_.emplace_back(key, list + "]");
   return *this;
+}
+
+//------------------------------------------------------------------------------
+JsonObject& JsonObject::append(const JsonObject& other)
+{
+  members_.insert(members_.end(), other.members_.begin(), other.members_.end());
+  return *this;
+}
+
+//------------------------------------------------------------------------------
+void JsonObject::writeTable(std::ostream& out) const
+{
+  for (const auto& [key, value] : members_)
+  {
+    std::string label = key;
+    std::replace(label.begin(), label.end(), '_', ' ');
+    out << "  " << label << std::string(label.size() < 28 ? 28 - label.size() : 1, ' ') << value
+        << "\n";
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -22,7 +22,12 @@ public:
   JsonObject& add(const std::string& key, const JsonObject& value);
   JsonObject& add(const std::string& key, const std::vector<std::string>& values);
 
+  /// Adds every member of `other` after this object's members.
+  JsonObject& append(const JsonObject& other);
+
   void write(std::ostream& out, int indent = 0) const;
+  /// One "  key  value" line per member, for the plain-text output of the commands.
+  void writeTable(std::ostream& out) const;
 
 private:
   std::vector<std::pair<std::string, std::string>> members_; ///< key, serialised value

@@ -63,6 +63,8 @@ StagePipeline::StagePipeline(const std::string& meshPath)
   validator_->SetInputConnection(source_->GetOutputPort());
   extractor_ = vtkSmartPointer<vtkSingularityExtractor>::New();
   extractor_->SetInputConnection(validator_->GetOutputPort());
+  graphBuilder_ = vtkSmartPointer<vtkPortGraphBuilder>::New();
+  graphBuilder_->SetInputConnection(validator_->GetOutputPort());
 }
 
 //------------------------------------------------------------------------------
@@ -107,6 +109,14 @@ void StagePipeline::runBaseComplex()
     throw InputError(out.str());
   }
   timedUpdate(extractor_, "base complex");
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::runPortGraph(double epsilon)
+{
+  runBaseComplex();
+  graphBuilder_->SetEpsilon(epsilon);
+  timedUpdate(graphBuilder_, "port graph");
 }
 
 //------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 #define QL_CLI_STAGE_PIPELINE_H
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkPortGraphBuilder.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
 #include <vtkSmartPointer.h>
@@ -29,8 +30,8 @@ struct StageTime
 };
 
 /// The CLI's pipeline: source (a file reader, or the bundled default input when no file is
-/// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor, each stage updated and timed in
-/// turn so that the figures say where the time goes.
+/// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor -> vtkPortGraphBuilder, each stage
+/// updated and timed in turn so that the figures say where the time goes.
 class StagePipeline
 {
 public:
@@ -40,12 +41,15 @@ public:
 
   /// Runs read, validate, extract. Throws InputError on unreadable or invalid input.
   void runBaseComplex();
+  /// runBaseComplex, then the port graph with reduction tolerance `epsilon`.
+  void runPortGraph(double epsilon);
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
 
   const std::string& inputName() const { return inputName_; }
   vtkQuadMeshValidator* validator() { return validator_.Get(); }
   vtkSingularityExtractor* extractor() { return extractor_.Get(); }
+  vtkPortGraphBuilder* graphBuilder() { return graphBuilder_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
 
 private:
@@ -55,6 +59,7 @@ private:
   vtkSmartPointer<vtkPolyDataAlgorithm> source_;
   vtkSmartPointer<vtkQuadMeshValidator> validator_;
   vtkSmartPointer<vtkSingularityExtractor> extractor_;
+  vtkSmartPointer<vtkPortGraphBuilder> graphBuilder_;
   std::vector<StageTime> times_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "CommandLine.h"
 #include "JsonWriter.h"
+#include "PipelineFigures.h"
 #include "StagePipeline.h"
 #include "vtkQuadLayoutArrays.h"
 
@@ -22,41 +23,7 @@ namespace
 {
 namespace arrays = vtkQuadLayoutArrays;
 
-long long field(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? static_cast<long long>(array->GetTuple1(0)) : 0;
-}
-
-/// The figures of `stats`, in the order they are printed.
-JsonObject baseComplexFigures(StagePipeline& pipeline)
-{
-  vtkPolyData* mesh = pipeline.extractor()->GetOutput();
-  vtkPolyData* validated = pipeline.validator()->GetOutput();
-  JsonObject json;
-  json.add("input", pipeline.inputName());
-  json.add("vertices", static_cast<long long>(mesh->GetNumberOfPoints()));
-  json.add("faces", static_cast<long long>(mesh->GetNumberOfPolys()));
-  json.add("boundary_loops", field(mesh, arrays::NumberOfBoundaryLoops));
-  json.add("euler_characteristic", field(mesh, arrays::EulerCharacteristic));
-  json.add("connected_components", field(validated, arrays::ConnectedComponents));
-  json.add("unused_points", field(validated, "NumberOfUnusedPoints"));
-  json.add("singularities", field(mesh, arrays::NumberOfSingularities));
-  json.add("interior_singularities", field(mesh, arrays::NumberOfInteriorSingularities));
-  json.add("boundary_singularities", field(mesh, arrays::NumberOfBoundarySingularities));
-  JsonObject byValence;
-  if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
-    for (vtkIdType i = 0; i < histogram->GetNumberOfTuples(); ++i)
-      byValence.add(std::to_string(static_cast<int>(histogram->GetComponent(i, 0))),
-        static_cast<long long>(histogram->GetComponent(i, 1)));
-  json.add("singularities_by_valence", byValence);
-  json.add("separatrices", field(mesh, arrays::NumberOfSeparatrices));
-  json.add("traces", field(mesh, arrays::NumberOfTraces));
-  json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));
-  json.add("base_complex_patches", field(mesh, arrays::NumberOfBaseComplexPatches));
-  return json;
-}
-
+//------------------------------------------------------------------------------
 void printTable(StagePipeline& pipeline)
 {
   vtkPolyData* mesh = pipeline.extractor()->GetOutput();
@@ -89,6 +56,9 @@ void printTable(StagePipeline& pipeline)
                  "passed through unchanged)\n";
 }
 
+} // namespace
+
+//------------------------------------------------------------------------------
 std::string meshArgument(const Arguments& arguments)
 {
   if (arguments.positional().size() > 1)
@@ -96,7 +66,6 @@ std::string meshArgument(const Arguments& arguments)
       std::to_string(arguments.positional().size()));
   return arguments.positional().empty() ? std::string() : arguments.positional()[0];
 }
-} // namespace
 
 //------------------------------------------------------------------------------
 int runStats(int argc, char** argv, int first)
@@ -107,10 +76,7 @@ int runStats(int argc, char** argv, int first)
   if (arguments.has("json"))
   {
     JsonObject json = baseComplexFigures(pipeline);
-    JsonObject times;
-    for (const StageTime& t : pipeline.times())
-      times.add(t.stage, t.seconds);
-    json.add("seconds", times);
+    json.add("seconds", stageTimes(pipeline));
     json.write(std::cout);
     std::cout << "\n";
   }
@@ -122,15 +88,22 @@ int runStats(int argc, char** argv, int first)
 //------------------------------------------------------------------------------
 int runBench(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" }, { "repeat" });
+  const Arguments arguments(argc, argv, first, { "json" }, { "repeat", "until", "epsilon" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
+  const std::string until = arguments.text("until", "graph");
+  if (until != "graph" && until != "base-complex")
+    throw UsageError("--until expects base-complex or graph, got '" + until + "'");
+  const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   std::vector<std::vector<double>> samples;
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
     pipeline.invalidate();
-    pipeline.runBaseComplex();
+    if (until == "graph")
+      pipeline.runPortGraph(epsilon);
+    else
+      pipeline.runBaseComplex();
     double total = 0;
     for (size_t s = 0; s < pipeline.times().size(); ++s)
     {

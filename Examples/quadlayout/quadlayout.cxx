@@ -26,9 +26,16 @@ commands:
       patches of the base complex B. --json prints one JSON object with (at least) the integer
       keys vertices, faces, boundary_loops, euler_characteristic, singularities, separatrices,
       base_complex_patches, and the wall time per stage under "seconds".
-  bench [MESH] [--repeat N] [--json]
-      Run the stages of `stats` N times (default 10) and report the minimum, median and
-      maximum wall time per stage (JSON with --json).
+  graph [MESH] [--epsilon E] [--json]
+      Build the port graph G of candidate separatrices and count its conflicts: the paper's
+      Table 1 columns (singularities, graph_edges, conflicts_disjunctive, conflicts_diagonal)
+      plus conflicts_flat and the time per stage. E is the reduction tolerance on the ratio
+      offset/base (default 0 = no reduction; it changes the optimum, so it is reported).
+      --json adds graph_edges, conflicts_disjunctive, conflicts_diagonal, graph_seconds to the
+      keys of stats.
+  bench [MESH] [--repeat N] [--until base-complex|graph] [--epsilon E] [--json]
+      Run the stages up to --until (default graph) N times (default 10) and report the
+      minimum, median and maximum wall time per stage (JSON with --json).
   help, --help, -h
       This text.
 
@@ -55,6 +62,8 @@ int main(int argc, char** argv)
   {
     if (command == "stats")
       return qlcli::runStats(argc, argv, 2);
+    if (command == "graph")
+      return qlcli::runGraph(argc, argv, 2);
     if (command == "bench")
       return qlcli::runBench(argc, argv, 2);
     throw qlcli::UsageError("unknown command '" + command + "'");

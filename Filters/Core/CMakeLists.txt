@@ -23,6 +23,7 @@ add_library(QuadLayoutCore STATIC
   MinCostMatching.cxx
   PatchRemesher.cxx
   PortGraph.cxx
+  PortGraphAssembly.cxx
   PortGraphCheck.cxx
   PortGraphProblem.cxx
   QuadMesh.cxx

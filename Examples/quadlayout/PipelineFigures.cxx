@@ -1,0 +1,84 @@
+#include "PipelineFigures.h"
+
+#include "StagePipeline.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+namespace qlcli
+{
+
+namespace arrays = vtkQuadLayoutArrays;
+
+//------------------------------------------------------------------------------
+long long field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? static_cast<long long>(array->GetTuple1(0)) : 0;
+}
+
+//------------------------------------------------------------------------------
+double realField(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+JsonObject baseComplexFigures(StagePipeline& pipeline)
+{
+  vtkPolyData* mesh = pipeline.extractor()->GetOutput();
+  vtkPolyData* validated = pipeline.validator()->GetOutput();
+  JsonObject json;
+  json.add("input", pipeline.inputName());
+  json.add("vertices", static_cast<long long>(mesh->GetNumberOfPoints()));
+  json.add("faces", static_cast<long long>(mesh->GetNumberOfPolys()));
+  json.add("boundary_loops", field(mesh, arrays::NumberOfBoundaryLoops));
+  json.add("euler_characteristic", field(mesh, arrays::EulerCharacteristic));
+  json.add("connected_components", field(validated, arrays::ConnectedComponents));
+  json.add("unused_points", field(validated, "NumberOfUnusedPoints"));
+  json.add("singularities", field(mesh, arrays::NumberOfSingularities));
+  json.add("interior_singularities", field(mesh, arrays::NumberOfInteriorSingularities));
+  json.add("boundary_singularities", field(mesh, arrays::NumberOfBoundarySingularities));
+  JsonObject byValence;
+  if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
+    for (vtkIdType i = 0; i < histogram->GetNumberOfTuples(); ++i)
+      byValence.add(std::to_string(static_cast<int>(histogram->GetComponent(i, 0))),
+        static_cast<long long>(histogram->GetComponent(i, 1)));
+  json.add("singularities_by_valence", byValence);
+  json.add("separatrices", field(mesh, arrays::NumberOfSeparatrices));
+  json.add("traces", field(mesh, arrays::NumberOfTraces));
+  json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));
+  json.add("base_complex_patches", field(mesh, arrays::NumberOfBaseComplexPatches));
+  return json;
+}
+
+//------------------------------------------------------------------------------
+JsonObject portGraphFigures(StagePipeline& pipeline)
+{
+  vtkPolyData* graph = pipeline.graphBuilder()->GetOutput(0);
+  JsonObject json;
+  json.add("epsilon", pipeline.graphBuilder()->GetEpsilon());
+  json.add("graph_nodes", field(graph, arrays::NumberOfGraphNodes));
+  json.add("graph_edges", field(graph, arrays::NumberOfGraphEdges));
+  json.add("graph_edges_in_base_complex", field(graph, arrays::NumberOfBaseComplexEdges));
+  json.add("conflicts_disjunctive", field(graph, arrays::NumberOfDisjointConflicts));
+  json.add("conflicts_diagonal", field(graph, arrays::NumberOfDiagonalConflicts));
+  json.add("conflicts_flat", field(graph, arrays::NumberOfFlatConflicts));
+  json.add("graph_seconds", realField(graph, arrays::GraphSeconds));
+  json.add("conflict_seconds", realField(graph, arrays::ConflictSeconds));
+  return json;
+}
+
+//------------------------------------------------------------------------------
+JsonObject stageTimes(const StagePipeline& pipeline)
+{
+  JsonObject times;
+  for (const StageTime& t : pipeline.times())
+    times.add(t.stage, t.seconds);
+  return times;
+}
+
+} // namespace qlcli

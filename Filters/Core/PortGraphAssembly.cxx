@@ -1,0 +1,126 @@
+#include "PortGraphAssembly.h"
+
+#include "RasteriseSeparatrix.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+namespace ql
+{
+
+namespace
+{
+/// The halfedge from `from` to `to`, or invalidIndex.
+Halfedge findHalfedge(const QuadMesh& mesh, Vertex from, Vertex to)
+{
+  if (from < 0 || from >= mesh.numberOfVertices())
+    return invalidIndex;
+  for (const Halfedge h : mesh.outgoing(from))
+    if (mesh.tip(h) == to)
+      return h;
+  return invalidIndex;
+}
+
+std::string recordName(size_t index, const PortGraphEdgeRecord& r)
+{
+  return "graph edge " + std::to_string(index) + " (port " + std::to_string(r.fromA) + "->" +
+    std::to_string(r.toA) + ")";
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<PortGraphEdgeRecord> portGraphRecords(const QuadMesh& mesh, const PortGraph& graph)
+{
+  std::vector<PortGraphEdgeRecord> records;
+  records.reserve(graph.edges.size());
+  for (const PortGraphEdge& e : graph.edges)
+  {
+    PortGraphEdgeRecord r;
+    r.fromA = mesh.tail(e.portA);
+    r.toA = mesh.tip(e.portA);
+    if (e.portB != invalidIndex)
+    {
+      r.fromB = mesh.tail(e.portB);
+      r.toB = mesh.tip(e.portB);
+    }
+    else
+      r.fromB = e.vertexB;
+    r.side = e.side;
+    r.base = e.base;
+    r.offset = e.offset;
+    r.inBaseComplex = e.inBaseComplex;
+    records.push_back(r);
+  }
+  return records;
+}
+
+//------------------------------------------------------------------------------
+PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
+  const std::vector<PortGraphEdgeRecord>& records, double epsilon)
+{
+  // B is determined by the mesh: build it exactly as buildPortGraph does (no candidates), then
+  // check that the records list the same separatrices.
+  PortGraphOptions onlyBase;
+  PortGraph graph;
+  {
+    PortGraph full = buildPortGraph(mesh, traces, onlyBase);
+    graph.portOfNode = std::move(full.portOfNode);
+    graph.nodeOfHalfedge = std::move(full.nodeOfHalfedge);
+    graph.virtualNodeTrace = std::move(full.virtualNodeTrace);
+    full.edges.resize(full.numberOfBaseEdges);
+    graph.edges = std::move(full.edges);
+    graph.numberOfBaseEdges = full.numberOfBaseEdges;
+  }
+  graph.epsilon = epsilon;
+  std::map<Halfedge, int> baseEdgeOfPort;
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+    baseEdgeOfPort[graph.edges[e].portA] = e;
+
+  std::vector<char> baseSeen(graph.numberOfBaseEdges, 0);
+  RasterScratch scratch;
+  for (size_t k = 0; k < records.size(); ++k)
+  {
+    const PortGraphEdgeRecord& r = records[k];
+    const Halfedge portA = findHalfedge(mesh, r.fromA, r.toA);
+    if (portA == invalidIndex || !mesh.isPort(portA))
+      throw PortGraphRecordError(recordName(k, r) + ": its start is not a port of the mesh");
+    if (r.inBaseComplex)
+    {
+      const auto it = baseEdgeOfPort.find(portA);
+      if (it == baseEdgeOfPort.end() || baseSeen[it->second])
+        throw PortGraphRecordError(recordName(k, r) + ": not a separatrix of B, or listed twice");
+      baseSeen[it->second] = 1;
+      continue;
+    }
+    const Halfedge portB = findHalfedge(mesh, r.fromB, r.toB);
+    if (portB == invalidIndex || !mesh.isPort(portB))
+      throw PortGraphRecordError(recordName(k, r) + ": its far end is not a port of the mesh");
+    if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
+      throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
+    PortGraphEdge e;
+    e.portA = portA;
+    e.portB = portB;
+    e.nodeA = graph.nodeOfHalfedge[portA];
+    e.nodeB = graph.nodeOfHalfedge[portB];
+    e.vertexA = r.fromA;
+    e.vertexB = r.fromB;
+    e.side = r.side;
+    e.base = r.base;
+    e.offset = r.offset;
+    e.isDiagonal = r.base == r.offset;
+    e.foundFromA = true;
+    RasterResult raster = rasteriseCandidate(mesh, portA, r.side, r.base, r.offset, r.fromB, scratch);
+    if (raster.outcome != RasterOutcome::Realised)
+      throw PortGraphRecordError(recordName(k, r) + ": its straight segment cannot be realised");
+    e.pieces = std::move(raster.pieces);
+    graph.edges.push_back(std::move(e));
+  }
+  if (std::count(baseSeen.begin(), baseSeen.end(), 1) != graph.numberOfBaseEdges)
+    throw PortGraphRecordError("the graph lists " +
+      std::to_string(std::count(baseSeen.begin(), baseSeen.end(), 1)) + " of the " +
+      std::to_string(graph.numberOfBaseEdges) + " separatrices of B");
+  return graph;
+}
+
+} // namespace ql

@@ -1,0 +1,156 @@
+#include "vtkPortGraphBuilder.h"
+
+#include "vtkPortGraphPolyData.h"
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "Conflicts.h"
+#include "PortGraph.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <exception>
+#include <numeric>
+
+vtkStandardNewMacro(vtkPortGraphBuilder);
+
+namespace
+{
+void addIntField(vtkFieldData* fields, const char* name, long long value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(static_cast<int>(value));
+  fields->AddArray(array);
+}
+
+void addDoubleField(vtkFieldData* fields, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkPortGraphBuilder::vtkPortGraphBuilder()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkPortGraphBuilder::GetGraphOutput()
+{
+  return this->GetOutput(1);
+}
+
+//------------------------------------------------------------------------------
+void vtkPortGraphBuilder::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "OutputConflictPairs: " << this->OutputConflictPairs << "\n";
+  os << indent << "ComputeConflictCounts: " << this->ComputeConflictCounts << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* graphOutput = vtkPolyData::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1; // empty in, empty out
+
+  ql::PolygonMesh geometry;
+  ql::QuadMesh mesh;
+  std::string why;
+  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
+  {
+    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
+                  << ". Run vtkQuadMeshValidator to list every problem.");
+    return 0;
+  }
+  try
+  {
+    // Phase 1: G itself (DESIGN §3).
+    const auto graphStart = std::chrono::steady_clock::now();
+    ql::PortGraphOptions options;
+    options.epsilon = this->Epsilon;
+    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+    const ql::PortGraph graph = ql::buildPortGraph(mesh, traces, options);
+    const double graphSeconds = secondsSince(graphStart);
+    this->UpdateProgress(0.5);
+    if (this->GetAbortExecute())
+      return 1;
+
+    // Phase 2: conflict counts (DESIGN §4), by full enumeration; the solver queries lazily.
+    const auto conflictStart = std::chrono::steady_clock::now();
+    ql::ConflictSets conflicts;
+    if (this->ComputeConflictCounts || this->OutputConflictPairs)
+      conflicts = ql::enumerateConflicts(mesh, graph);
+    const double conflictSeconds = secondsSince(conflictStart);
+    this->UpdateProgress(0.8);
+
+    vtkNew<vtkPolyData> passed, lines;
+    passed->ShallowCopy(input);
+    vtkFieldData* fields = passed->GetFieldData();
+    int singular = 0;
+    for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+      singular += mesh.isSingular(v) ? 1 : 0;
+    addIntField(fields, vtkQuadLayoutArrays::NumberOfSingularities, singular);
+    addIntField(fields, vtkQuadLayoutArrays::NumberOfGraphNodes, graph.numberOfNodes());
+    addIntField(fields, vtkQuadLayoutArrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));
+    addIntField(fields, vtkQuadLayoutArrays::NumberOfBaseComplexEdges, graph.numberOfBaseEdges);
+    if (this->ComputeConflictCounts || this->OutputConflictPairs)
+    {
+      addIntField(fields, vtkQuadLayoutArrays::NumberOfDisjointConflicts, static_cast<long long>(conflicts.disjoint.size()));
+      addIntField(fields, vtkQuadLayoutArrays::NumberOfDiagonalConflicts, static_cast<long long>(conflicts.diagonal.size()));
+      addIntField(fields, vtkQuadLayoutArrays::NumberOfFlatConflicts, static_cast<long long>(conflicts.flat.size()));
+    }
+    addDoubleField(fields, vtkQuadLayoutArrays::Epsilon, this->Epsilon);
+    addDoubleField(fields, vtkQuadLayoutArrays::GraphSeconds, graphSeconds);
+    addDoubleField(fields, vtkQuadLayoutArrays::ConflictSeconds, conflictSeconds);
+    if (this->OutputConflictPairs)
+    {
+      vtkNew<vtkIdTypeArray> pairs;
+      pairs->SetName(vtkQuadLayoutArrays::ConflictPairs);
+      pairs->SetNumberOfComponents(2);
+      for (const auto& [e, f] : conflicts.all())
+      {
+        const vtkIdType tuple[2] = { e, f };
+        pairs->InsertNextTypedTuple(tuple);
+      }
+      fields->AddArray(pairs);
+    }
+
+    std::vector<int> all(graph.edges.size());
+    std::iota(all.begin(), all.end(), 0);
+    vtkPortGraphPolyData::Write(mesh, geometry, graph, all, lines);
+    addDoubleField(lines->GetFieldData(), vtkQuadLayoutArrays::Epsilon, this->Epsilon);
+    output->ShallowCopy(passed);
+    graphOutput->ShallowCopy(lines);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Port graph construction failed: " << e.what());
+    return 0;
+  }
+  return 1;
+}

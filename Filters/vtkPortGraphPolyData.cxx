@@ -1,0 +1,146 @@
+#include "vtkPortGraphPolyData.h"
+
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace
+{
+/// Position on the surface of a point of a face's unit square (bilinear in the quad).
+ql::Vec3 surfacePoint(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, ql::Face f,
+  const ql::FacePoint& p, std::int64_t denominator)
+{
+  const double x = double(p.x) / double(denominator), y = double(p.y) / double(denominator);
+  const auto& q = mesh.face(f);
+  return (1 - x) * (1 - y) * geometry.points[q[0]] + x * (1 - y) * geometry.points[q[1]] +
+    x * y * geometry.points[q[2]] + (1 - x) * y * geometry.points[q[3]];
+}
+
+template <typename ArrayT>
+vtkNew<ArrayT> namedArray(const char* name, int components = 1)
+{
+  vtkNew<ArrayT> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  return array;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkPortGraphPolyData::Write(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry,
+  const ql::PortGraph& graph, const std::vector<int>& edges, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto edgeId = namedArray<vtkIntArray>(vtkQuadLayoutArrays::EdgeId);
+  auto from = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom, 2);
+  auto to = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo, 2);
+  auto base = namedArray<vtkIntArray>(vtkQuadLayoutArrays::BaseLength);
+  auto offset = namedArray<vtkIntArray>(vtkQuadLayoutArrays::OffsetLength);
+  auto side = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Side);
+  auto inB = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::InBaseComplex);
+  auto diagonal = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsDiagonal);
+  const std::vector<ql::PortGraphEdgeRecord> records = ql::portGraphRecords(mesh, graph);
+  std::vector<vtkIdType> ids;
+  for (const int id : edges)
+  {
+    const ql::PortGraphEdge& e = graph.edges[id];
+    ids.clear();
+    if (e.inBaseComplex)
+    { // along mesh edges: the trace's vertices
+      ids.push_back(points->InsertNextPoint(geometry.points[e.vertexA].data()));
+      const std::size_t steps = e.pieces.size() / 2; // two pieces per halfedge
+      for (std::size_t k = 0; k < steps; ++k)
+      {
+        const ql::SeparatrixPiece& piece = e.pieces[2 * k];
+        ids.push_back(points->InsertNextPoint(
+          surfacePoint(mesh, geometry, piece.face, piece.to, piece.denominator).data()));
+      }
+    }
+    else
+    {
+      const ql::SeparatrixPiece& first = e.pieces.front();
+      ids.push_back(points->InsertNextPoint(
+        surfacePoint(mesh, geometry, first.face, first.from, first.denominator).data()));
+      for (const ql::SeparatrixPiece& piece : e.pieces)
+        ids.push_back(points->InsertNextPoint(
+          surfacePoint(mesh, geometry, piece.face, piece.to, piece.denominator).data()));
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    const ql::PortGraphEdgeRecord& r = records[id];
+    edgeId->InsertNextValue(id);
+    const vtkIdType fromPair[2] = { r.fromA, r.fromB };
+    const vtkIdType toPair[2] = { r.toA, r.toB };
+    from->InsertNextTypedTuple(fromPair);
+    to->InsertNextTypedTuple(toPair);
+    base->InsertNextValue(r.base);
+    offset->InsertNextValue(r.offset);
+    side->InsertNextValue(r.side);
+    inB->InsertNextValue(r.inBaseComplex ? 1 : 0);
+    diagonal->InsertNextValue(e.isDiagonal ? 1 : 0);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(edgeId);
+  cd->AddArray(from);
+  cd->AddArray(to);
+  cd->AddArray(base);
+  cd->AddArray(offset);
+  cd->AddArray(side);
+  cd->AddArray(inB);
+  cd->AddArray(diagonal);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPortGraphPolyData::Read(vtkPolyData* input, std::vector<ql::PortGraphEdgeRecord>& records,
+  std::vector<int>& edgeIds, std::string& why)
+{
+  records.clear();
+  edgeIds.clear();
+  vtkCellData* cd = input->GetCellData();
+  const vtkIdType n = input->GetNumberOfCells();
+  const auto get = [&](const char* name, int components) -> vtkDataArray* {
+    vtkDataArray* a = cd->GetArray(name);
+    if (!a || a->GetNumberOfComponents() != components || a->GetNumberOfTuples() != n)
+    {
+      why = std::string("the port graph input lacks the cell array ") + name + " (" +
+        std::to_string(components) + " component(s), one per edge); connect output port 1 of "
+        "vtkPortGraphBuilder";
+      return nullptr;
+    }
+    return a;
+  };
+  vtkDataArray* id = get(vtkQuadLayoutArrays::EdgeId, 1);
+  vtkDataArray* from = id ? get(vtkQuadLayoutArrays::PortFrom, 2) : nullptr;
+  vtkDataArray* to = from ? get(vtkQuadLayoutArrays::PortTo, 2) : nullptr;
+  vtkDataArray* base = to ? get(vtkQuadLayoutArrays::BaseLength, 1) : nullptr;
+  vtkDataArray* offset = base ? get(vtkQuadLayoutArrays::OffsetLength, 1) : nullptr;
+  vtkDataArray* side = offset ? get(vtkQuadLayoutArrays::Side, 1) : nullptr;
+  vtkDataArray* inB = side ? get(vtkQuadLayoutArrays::InBaseComplex, 1) : nullptr;
+  if (!inB)
+    return false;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    ql::PortGraphEdgeRecord r;
+    r.fromA = static_cast<int>(from->GetComponent(c, 0));
+    r.fromB = static_cast<int>(from->GetComponent(c, 1));
+    r.toA = static_cast<int>(to->GetComponent(c, 0));
+    r.toB = static_cast<int>(to->GetComponent(c, 1));
+    r.base = static_cast<int>(base->GetComponent(c, 0));
+    r.offset = static_cast<int>(offset->GetComponent(c, 0));
+    r.side = static_cast<int>(side->GetComponent(c, 0));
+    r.inBaseComplex = inB->GetComponent(c, 0) != 0;
+    records.push_back(r);
+    edgeIds.push_back(static_cast<int>(id->GetComponent(c, 0)));
+  }
+  return true;
+}
