@@ -24,6 +24,7 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshValidator.cxx
   Filters/TestSingularityExtractor.cxx
   Filters/TestSharedMeshes.cxx
+  Filters/TestLayoutSharedMeshes.cxx
   Filters/TestPortGraphBuilder.cxx
   Filters/TestPortGraphSharedMeshes.cxx
   Filters/FilterTestUtilities.cxx
