@@ -53,3 +53,6 @@ target_link_libraries(QuadLayoutReadersTests PRIVATE
 target_compile_definitions(QuadLayoutReadersTests PRIVATE
   "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
 gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIMEOUT 60)
+
+# --- Benchmarks (Google Benchmark), not run by ctest.
+add_subdirectory(Benchmarks)

@@ -1,0 +1,6 @@
+# Benchmarks (Google Benchmark), built on demand and never run by ctest.
+find_package(benchmark QUIET)
+if (benchmark_FOUND)
+  add_executable(QuadLayoutBenchmarks BenchmarkMatching.cxx)
+  target_link_libraries(QuadLayoutBenchmarks PRIVATE QuadLayoutCore benchmark::benchmark)
+endif ()
