@@ -183,16 +183,23 @@ std::vector<char> epsilonDrops(const std::vector<PortGraphEdge>& candidates,
 } // namespace
 
 //------------------------------------------------------------------------------
-PortGraph buildPortGraph(const QuadMesh& mesh,
-  const TraceSet& traces,
-  const PortGraphOptions& options)
+PortGraph buildBaseComplexGraph(const QuadMesh& mesh, const TraceSet& traces)
 {
   PortGraph graph;
-  graph.epsilon = options.epsilon;
   graph.nodeOfHalfedge = traces.traceOfPort;
   for (const Trace& trace : traces.traces)
     graph.portOfNode.push_back(trace.port);
   addBaseEdges(mesh, traces, graph);
+  return graph;
+}
+
+//------------------------------------------------------------------------------
+PortGraph buildPortGraph(const QuadMesh& mesh,
+  const TraceSet& traces,
+  const PortGraphOptions& options)
+{
+  PortGraph graph = buildBaseComplexGraph(mesh, traces);
+  graph.epsilon = options.epsilon;
   PortGraphStatistics& stats = graph.statistics;
 
   // Discoveries of both ends, merged by (port pair, n, m, side) before the helix rule (§3.5).

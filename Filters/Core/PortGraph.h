@@ -94,6 +94,10 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
   const TraceSet& traces,
   const PortGraphOptions& options = {});
 
+/// The nodes of G and its B edges only (no candidates): the first part of buildPortGraph, with
+/// the same node numbering. Cost: O(total trace length).
+PortGraph buildBaseComplexGraph(const QuadMesh& mesh, const TraceSet& traces);
+
 /// Same, tracing the separatrices itself.
 PortGraph buildPortGraph(const QuadMesh& mesh, const PortGraphOptions& options = {});
 

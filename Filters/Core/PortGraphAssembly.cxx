@@ -59,19 +59,9 @@ std::vector<PortGraphEdgeRecord> portGraphRecords(const QuadMesh& mesh, const Po
 PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
   const std::vector<PortGraphEdgeRecord>& records, double epsilon)
 {
-  // B is determined by the mesh: build it exactly as buildPortGraph does (no candidates), then
-  // check that the records list the same separatrices.
-  PortGraphOptions onlyBase;
-  PortGraph graph;
-  {
-    PortGraph full = buildPortGraph(mesh, traces, onlyBase);
-    graph.portOfNode = std::move(full.portOfNode);
-    graph.nodeOfHalfedge = std::move(full.nodeOfHalfedge);
-    graph.virtualNodeTrace = std::move(full.virtualNodeTrace);
-    full.edges.resize(full.numberOfBaseEdges);
-    graph.edges = std::move(full.edges);
-    graph.numberOfBaseEdges = full.numberOfBaseEdges;
-  }
+  // B is determined by the mesh: build it as buildPortGraph does, then check that the records
+  // list the same separatrices.
+  PortGraph graph = buildBaseComplexGraph(mesh, traces);
   graph.epsilon = epsilon;
   std::map<Halfedge, int> baseEdgeOfPort;
   for (int e = 0; e < graph.numberOfBaseEdges; ++e)
