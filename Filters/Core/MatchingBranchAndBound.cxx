@@ -518,9 +518,9 @@ private:
       return true;
     }
     offer(x);
-    if (lambdaSum_ == 0.0 || matchingWeight(problem_, x) <= bound + 1e-9 * std::max(1.0, bound))
+    if (lambdaSum_ == 0.0 || prunable(bound))
     {
-      return false; // the relaxation's optimum is feasible: the node is solved
+      return false; // the relaxation's optimum is feasible (and, with multipliers, tight)
     }
     // Feasible but without complementary slackness: fall back to the plain weights.
     const std::vector<double> lagrangianCost = cost_;
@@ -620,8 +620,10 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const Match
   result.objective = best.objective;
   if (finished)
   {
-    // Pruning allowed `relativeGap`: the bound is then only that close to the objective.
-    const double scale = std::max({ 1.0, std::abs(best.objective), std::abs(base.objective) });
+    // Pruning allowed `relativeGap`: the bound is then only that close to the objective. A node
+    // pruned when the incumbent was o >= objective had bound >= o - gap·max(1, |o|), which is
+    // >= objective - gap·max(1, |objective|) whatever the signs.
+    const double scale = std::max(1.0, std::abs(best.objective));
     result.lowerBound = std::max(roundBound(conflictFreeBound, search.integral()),
       best.objective - options.relativeGap * scale);
     result.lowerBound = std::min(result.lowerBound, best.objective);

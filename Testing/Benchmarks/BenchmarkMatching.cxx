@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -77,7 +78,9 @@ void solve(benchmark::State& state, int index, ql::SolverStrategy strategy)
   state.counters["iterations"] = result.iterations;
   state.counters["rows"] = result.conflictRowsUsed;
   state.counters["pairsFound"] = result.conflictPairsFound;
-  state.SetLabel(std::string(ql::toString(result.status)));
+  // The objective also goes into the label: Benchmark 1.7's tabular output garbles some counters.
+  state.SetLabel(std::string(ql::toString(result.status)) + " objective " +
+    std::to_string(static_cast<long long>(std::llround(result.objective))));
 }
 
 const int kRegistered = [] {

@@ -114,7 +114,7 @@ private:
 
 /// Certificate of a result: feasible, objective consistent, never worse than B, bound below.
 void expectCertificate(const ql::MatchingProblem& problem, const ql::MatchingResult& result,
-  const std::string& context)
+  const std::string& context, double allowedGap = 0.0)
 {
   SCOPED_TRACE(context);
   ASSERT_TRUE(result.status == ql::SolveStatus::Optimal ||
@@ -130,7 +130,7 @@ void expectCertificate(const ql::MatchingProblem& problem, const ql::MatchingRes
   EXPECT_GE(result.gap, 0.0);
   if (result.status == ql::SolveStatus::Optimal)
   {
-    EXPECT_NEAR(result.gap, 0.0, 1e-9);
+    EXPECT_LE(result.gap, allowedGap + 1e-9) << result.message;
   }
 }
 
@@ -239,6 +239,41 @@ TEST(ConstrainedMatching, SmallRandomInstancesMatchBruteForce)
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, plain);
     EXPECT_NEAR(result.objective, expected, 1e-9)
       << describe(seed, plain.strategy, "without Lagrangian");
+  }
+}
+
+TEST(ConstrainedMatching, CopyGadgetAndNoLagrangianMatchBruteForce)
+{
+  for (std::uint32_t seed = 200; seed <= 260; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options;
+    options.virtualNodeGadget = ql::VirtualNodeGadget::Copy;
+    options.lagrangianBounds = seed % 2 == 0;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "copy gadget"));
+    EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, options.strategy, "copy");
+  }
+}
+
+TEST(ConstrainedMatching, RelativeGapIsHonoured)
+{
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = 14;
+  instance.rows = 14;
+  instance.radius = 5.0;
+  instance.coneSlope = 1.2;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound,
+         ql::SolverStrategy::CbcLazyCliques })
+  {
+    ql::MatchingOptions options;
+    options.strategy = strategy;
+    options.relativeGap = 0.1;
+    options.timeLimitSeconds = 5.0;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, ql::toString(strategy), options.relativeGap);
   }
 }
 
