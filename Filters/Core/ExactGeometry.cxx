@@ -29,8 +29,8 @@ Int128 gcd128(Int128 a, Int128 b)
 
 std::int64_t narrow(Int128 v)
 {
-  QL_ASSERT(v <= std::numeric_limits<std::int64_t>::max() &&
-      v >= std::numeric_limits<std::int64_t>::min(),
+  QL_ASSERT(
+    v <= std::numeric_limits<std::int64_t>::max() && v >= std::numeric_limits<std::int64_t>::min(),
     "exact coordinate overflows 64 bits (denominators too large)");
   return static_cast<std::int64_t>(v);
 }
@@ -58,8 +58,10 @@ ExactPoint makeExactPoint(Int128 x, Int128 y, Int128 denominator)
 //------------------------------------------------------------------------------
 ExactLine lineThrough(const ExactPoint& p, const ExactPoint& q)
 {
-  const Int128 a = static_cast<Int128>(p.y) * q.denominator - static_cast<Int128>(p.denominator) * q.y;
-  const Int128 b = static_cast<Int128>(p.denominator) * q.x - static_cast<Int128>(p.x) * q.denominator;
+  const Int128 a =
+    static_cast<Int128>(p.y) * q.denominator - static_cast<Int128>(p.denominator) * q.y;
+  const Int128 b =
+    static_cast<Int128>(p.denominator) * q.x - static_cast<Int128>(p.x) * q.denominator;
   const Int128 c = static_cast<Int128>(p.x) * q.y - static_cast<Int128>(p.y) * q.x;
   QL_ASSERT(a != 0 || b != 0, "line through two equal points");
   Int128 g = gcd128(gcd128(a, b), c);
@@ -86,9 +88,8 @@ ExactPoint intersectLines(const ExactLine& l, const ExactLine& m)
 //------------------------------------------------------------------------------
 bool sameLine(const ExactLine& l, const ExactLine& m)
 {
-  const auto c = [](std::int64_t p, std::int64_t q, std::int64_t r, std::int64_t s) {
-    return static_cast<Int128>(p) * s == static_cast<Int128>(q) * r;
-  };
+  const auto c = [](std::int64_t p, std::int64_t q, std::int64_t r, std::int64_t s)
+  { return static_cast<Int128>(p) * s == static_cast<Int128>(q) * r; };
   return c(l.a, l.b, m.a, m.b) && c(l.a, l.c, m.a, m.c) && c(l.b, l.c, m.b, m.c);
 }
 

@@ -49,8 +49,7 @@ int sideIndex(const ExactPoint& p)
 
 bool insideSquare(const ExactPoint& p)
 {
-  return p.denominator > 0 && p.x >= 0 && p.y >= 0 && p.x <= p.denominator &&
-    p.y <= p.denominator;
+  return p.denominator > 0 && p.x >= 0 && p.y >= 0 && p.x <= p.denominator && p.y <= p.denominator;
 }
 
 struct Chord
@@ -73,7 +72,9 @@ struct WorkPolygon
 };
 
 /// Cuts `polygon` by the chord's line; appends one or two convex pieces to `out`.
-void splitPolygon(const WorkPolygon& polygon, const Chord& chord, std::vector<WorkPolygon>& out,
+void splitPolygon(const WorkPolygon& polygon,
+  const Chord& chord,
+  std::vector<WorkPolygon>& out,
   std::vector<std::pair<int, int>>& overlaps)
 {
   const int n = static_cast<int>(polygon.points.size());
@@ -185,8 +186,7 @@ public:
       const bool flip = o != invalidIndex && o < h;
       key = { 2 * std::int64_t(flip ? o : h), flip ? d - t[side] : t[side], 0, d };
     }
-    const auto [it, inserted] =
-      ids_.emplace(key, static_cast<int>(layout_.pointFace.size()));
+    const auto [it, inserted] = ids_.emplace(key, static_cast<int>(layout_.pointFace.size()));
     if (inserted)
     {
       layout_.pointFace.push_back(f);
@@ -201,7 +201,7 @@ private:
   std::unordered_map<PointKey, int, PointKeyHash> ids_;
 };
 
-/// Sign of (x1/d1, y1/d1) inside the closed convex polygon.
+/// Whether p lies in the closed convex polygon (exact: each edge line against a corner off it).
 bool polygonContains(const Layout& layout, const LayoutPolygon& polygon, const ExactPoint& p)
 {
   for (int a = 0; a < polygon.numberOfCorners; ++a)
@@ -269,11 +269,11 @@ private:
             side = s;
         if (side >= 0)
         {
-          const bool whole = (piece.from == squareCorner[side] &&
-                               piece.to == squareCorner[(side + 1) & 3]) ||
+          const bool whole =
+            (piece.from == squareCorner[side] && piece.to == squareCorner[(side + 1) & 3]) ||
             (piece.to == squareCorner[side] && piece.from == squareCorner[(side + 1) & 3]);
-          QL_ASSERT(whole, "line " << l << " covers only part of side " << side << " of face "
-                                   << piece.face);
+          QL_ASSERT(whole,
+            "line " << l << " covers only part of side " << side << " of face " << piece.face);
           const Halfedge h = QuadMesh::halfedge(piece.face, side);
           const Halfedge o = mesh_.opposite(h);
           if (cutLine_[h] < 0)
@@ -286,8 +286,8 @@ private:
           "line " << l << " has a piece ending inside face " << piece.face);
         chords.push_back({ piece.face, Chord{ l, lineThrough(piece.from, piece.to) } });
       }
-    std::stable_sort(chords.begin(), chords.end(),
-      [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(
+      chords.begin(), chords.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     chordStart_.assign(mesh_.numberOfFaces() + 1, 0);
     for (const auto& [f, chord] : chords)
     {
@@ -330,7 +330,10 @@ private:
       {
         beginPolygon(f);
         for (size_t i = 0; i < polygon.points.size(); ++i)
-          addCorner(f, polygon.points[i], polygon.edges[i].side, polygon.edges[i].support,
+          addCorner(f,
+            polygon.points[i],
+            polygon.edges[i].side,
+            polygon.edges[i].support,
             polygon.edges[i].line);
       }
     }
@@ -392,7 +395,8 @@ private:
         for (int b = start[o]; b < start[o + 1] && twin < 0; ++b)
           if (isReverse(e, onHalfedge[b]))
             twin = onHalfedge[b];
-        QL_ASSERT(twin >= 0, "the cuts of the two faces of edge ("
+        QL_ASSERT(twin >= 0,
+          "the cuts of the two faces of edge ("
             << mesh_.tail(h) << ", " << mesh_.tip(h)
             << ") do not match: a selected line ends inside the mesh or is discontinuous");
         (cut ? corners[e].across : corners[e].glued) = twin;
@@ -410,7 +414,8 @@ private:
       if (q - p > 1)
       {
         const int first = layout_.polygons[p].firstCorner;
-        const int last = layout_.polygons[q - 1].firstCorner + layout_.polygons[q - 1].numberOfCorners;
+        const int last =
+          layout_.polygons[q - 1].firstCorner + layout_.polygons[q - 1].numberOfCorners;
         for (int e = first; e < last; ++e)
         {
           if (corners[e].side >= 0 || corners[e].across >= 0)
@@ -421,8 +426,8 @@ private:
               corners[e].across = g;
               corners[g].across = e;
             }
-          QL_ASSERT(corners[e].across >= 0, "chord edge without other side in face "
-              << layout_.polygons[p].face);
+          QL_ASSERT(corners[e].across >= 0,
+            "chord edge without other side in face " << layout_.polygons[p].face);
         }
       }
       p = q;
@@ -431,7 +436,8 @@ private:
 
   Halfedge halfedgeOf(int c) const
   {
-    return QuadMesh::halfedge(layout_.polygons[layout_.polygonOfCorner[c]].face, layout_.corners[c].side);
+    return QuadMesh::halfedge(
+      layout_.polygons[layout_.polygonOfCorner[c]].face, layout_.corners[c].side);
   }
 
   bool isReverse(int e, int g) const
@@ -447,7 +453,8 @@ private:
     UnionFind components(static_cast<int>(layout_.polygons.size()));
     for (size_t c = 0; c < layout_.corners.size(); ++c)
       if (layout_.corners[c].glued >= 0)
-        components.unite(layout_.polygonOfCorner[c], layout_.polygonOfCorner[layout_.corners[c].glued]);
+        components.unite(
+          layout_.polygonOfCorner[c], layout_.polygonOfCorner[layout_.corners[c].glued]);
     std::vector<int> labels;
     layout_.patches.resize(components.label(labels));
     for (size_t p = 0; p < layout_.polygons.size(); ++p)
@@ -562,16 +569,19 @@ private:
   CornerAngle wedgeAngle(int first, int last) const
   {
     const auto& corners = layout_.corners;
-    const auto outgoing = [&](int c) {
-      return directionAlong(corners[c].support, corners[c].position,
-        corners[layout_.nextCorner(c)].position);
+    const auto outgoing = [&](int c)
+    {
+      return directionAlong(
+        corners[c].support, corners[c].position, corners[layout_.nextCorner(c)].position);
     };
-    const auto backwards = [&](int c) {
+    const auto backwards = [&](int c)
+    {
       const int p = layout_.previousCorner(c);
       return directionAlong(corners[p].support, corners[c].position, corners[p].position);
     };
     const Direction start = outgoing(first);
-    const auto upper = [&](const Direction& d) {
+    const auto upper = [&](const Direction& d)
+    {
       const Int128 x = cross(start, d);
       return x > 0 || (x == 0 && dot(start, d) > 0);
     };
@@ -723,9 +733,9 @@ private:
   const std::vector<SelectedLine>& lines_;
   Layout layout_;
   PointTable points_;
-  std::vector<int> cutLine_;     ///< per halfedge: the selected line along it, or -1
-  std::vector<Chord> chords_;    ///< grouped by face
-  std::vector<int> chordStart_;  ///< per face + 1
+  std::vector<int> cutLine_;    ///< per halfedge: the selected line along it, or -1
+  std::vector<Chord> chords_;   ///< grouped by face
+  std::vector<int> chordStart_; ///< per face + 1
   std::vector<int> chainOfCorner_, chainFirst_, chainLast_, wedgeOfChain_;
   std::vector<char> chainIsCycle_;
   std::vector<int> nextBoundary_, halfArcOfEdge_;

@@ -3,6 +3,7 @@
 
 #include "ExactGeometry.h"
 #include "QuadMesh.h"
+#include "SeparatrixPiece.h"
 #include "TraceSeparatrices.h"
 
 #include <string>
@@ -32,6 +33,10 @@ struct SelectedLine
 /// The lines of the base complex B in the format of buildLayout: one per separatrix
 /// (TraceSet::uniqueSeparatrices order), each edge as a side piece in both adjacent faces.
 std::vector<SelectedLine> layoutLinesOfBaseComplex(const QuadMesh& mesh, const TraceSet& traces);
+
+/// A port-graph edge's realisation (PortGraphEdge::pieces, DESIGN §3) as a selected line:
+/// each piece's scaled integers over its common denominator, normalised.
+SelectedLine selectedLineOfPieces(const std::vector<SeparatrixPiece>& pieces);
 
 /// Angle of a patch corner in the integer-grid metric (DESIGN §6).
 enum class CornerAngle
@@ -80,7 +85,7 @@ struct LayoutArc
 {
   int fromNode = -1; ///< -1 for a node-free closed loop
   int toNode = -1;
-  int line = -1;      ///< selected line, -1 for a boundary arc
+  int line = -1;         ///< selected line, -1 for a boundary arc
   int leftHalfArc = -1;  ///< the side seen from the patch on its left (from → to)
   int rightHalfArc = -1; ///< the other side (to → from); -1 for a boundary arc
 };
@@ -92,7 +97,7 @@ struct LayoutPatch
   /// Boundary cycles, counter-clockwise (patch on the left), as half-arc indices. The wedge
   /// between consecutive half-arcs is at the node where the first ends.
   std::vector<std::vector<int>> boundaryCycles;
-  std::vector<int> visits;        ///< wedges along the boundary cycles, in order
+  std::vector<int> visits;             ///< wedges along the boundary cycles, in order
   std::vector<int> innerSingularNodes; ///< singular vertices strictly inside the patch
   int convexCorners = 0, flatVisits = 0, reflexVisits = 0;
   bool hasNodelessBoundary = false; ///< a boundary cycle without any node
@@ -139,7 +144,7 @@ struct Layout
   std::vector<int> patchOfFace; ///< the patch containing each face's centre (lowest polygon)
   std::vector<Face> pointFace;  ///< per arrangement point: a face containing it
   std::vector<ExactPoint> pointPosition; ///< per point: its position in pointFace
-  std::vector<int> nodeOfPoint; ///< per point: node index or -1
+  std::vector<int> nodeOfPoint;          ///< per point: node index or -1
   /// Pairs of selected lines that share a segment (identical or overlapping pieces).
   std::vector<std::pair<int, int>> overlappingLines;
   int numberOfLines = 0;
@@ -167,13 +172,13 @@ Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)
 /// What checkLayout can find wrong (DESIGN §6).
 enum class LayoutProblemKind
 {
-  WrongCornerCount,      ///< a patch without exactly 4 convex corners
-  FlatVisit,             ///< a wedge of exactly 180°
-  ReflexVisit,           ///< a wedge of more than 180°
-  SingularVertexInside,  ///< a singular vertex strictly inside a patch
-  NotADisk,              ///< several boundary cycles, or one without node
-  OverlappingLines,      ///< two selected lines share a segment
-  EulerCharacteristic    ///< V - E + F != χ(M)
+  WrongCornerCount,     ///< a patch without exactly 4 convex corners
+  FlatVisit,            ///< a wedge of exactly 180°
+  ReflexVisit,          ///< a wedge of more than 180°
+  SingularVertexInside, ///< a singular vertex strictly inside a patch
+  NotADisk,             ///< several boundary cycles, or one without node
+  OverlappingLines,     ///< two selected lines share a segment
+  EulerCharacteristic   ///< V - E + F != χ(M)
 };
 
 /// One problem, with the culprits for the solver's safety net (DESIGN §6).

@@ -53,7 +53,10 @@ std::vector<int> linesBoundingPatch(const Layout& layout, int patch)
 LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
 {
   LayoutCheck check;
-  const auto add = [&](LayoutProblemKind kind, int patch, int node, std::vector<int> lines,
+  const auto add = [&](LayoutProblemKind kind,
+                     int patch,
+                     int node,
+                     std::vector<int> lines,
                      const std::string& message) {
     check.problems.push_back({ kind, patch, node, std::move(lines), message });
   };
@@ -77,14 +80,22 @@ LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
           << " (between lines " << wedge.lineAtStart << " and " << wedge.lineAtEnd << ")";
       add(wedge.angle == CornerAngle::Flat ? LayoutProblemKind::FlatVisit
                                            : LayoutProblemKind::ReflexVisit,
-        p, wedge.node, wedge.angle == CornerAngle::Flat ? linesOfWedge(wedge) : bounding,
+        p,
+        wedge.node,
+        wedge.angle == CornerAngle::Flat ? linesOfWedge(wedge) : bounding,
         out.str());
     }
     for (int node : patch.innerSingularNodes)
-      add(LayoutProblemKind::SingularVertexInside, p, node, bounding,
+      add(LayoutProblemKind::SingularVertexInside,
+        p,
+        node,
+        bounding,
         name + " holds singular vertex " + std::to_string(layout.nodes[node].vertex) + " inside");
     if (patch.boundaryCycles.size() != 1 || patch.hasNodelessBoundary)
-      add(LayoutProblemKind::NotADisk, p, -1, bounding,
+      add(LayoutProblemKind::NotADisk,
+        p,
+        -1,
+        bounding,
         name + " is not a disk bounded by arcs: " + std::to_string(patch.boundaryCycles.size()) +
           " boundary cycles" + (patch.hasNodelessBoundary ? ", one without node" : ""));
     if (patch.convexCorners != 4 || patch.visits.size() != 4)
@@ -97,7 +108,10 @@ LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
     }
   }
   for (const auto& [a, b] : layout.overlappingLines)
-    add(LayoutProblemKind::OverlappingLines, -1, -1, { a, b },
+    add(LayoutProblemKind::OverlappingLines,
+      -1,
+      -1,
+      { a, b },
       "lines " + std::to_string(a) + " and " + std::to_string(b) + " share a segment");
 
   // Euler check: V = nodes, E = (Σ wedges + boundary nodes) / 2, F = patches.

@@ -27,4 +27,16 @@ std::vector<SelectedLine> layoutLinesOfBaseComplex(const QuadMesh& mesh, const T
   return lines;
 }
 
+//------------------------------------------------------------------------------
+SelectedLine selectedLineOfPieces(const std::vector<SeparatrixPiece>& pieces)
+{
+  SelectedLine line;
+  line.pieces.reserve(pieces.size());
+  for (const SeparatrixPiece& piece : pieces)
+    line.pieces.push_back({ piece.face,
+      makeExactPoint(piece.from.x, piece.from.y, piece.denominator),
+      makeExactPoint(piece.to.x, piece.to.y, piece.denominator) });
+  return line;
+}
+
 } // namespace ql

@@ -226,9 +226,11 @@ private:
     for (int polygon : patch.polygons)
     {
       QL_ASSERT(developed_[polygon], "patch polygons are not glued together");
-      const Vec2 a = apply(transform_[polygon], Vec2(0, 0)), b = apply(transform_[polygon], Vec2(1, 1));
+      const Vec2 a = apply(transform_[polygon], Vec2(0, 0)),
+                 b = apply(transform_[polygon], Vec2(1, 1));
       cells_.emplace_back(static_cast<int>(std::lround(std::min(a.x(), b.x()))),
-        static_cast<int>(std::lround(std::min(a.y(), b.y()))), polygon);
+        static_cast<int>(std::lround(std::min(a.y(), b.y()))),
+        polygon);
     }
     std::sort(cells_.begin(), cells_.end());
     return true;
@@ -300,7 +302,8 @@ private:
     for (int i = 0; i < 4; ++i)
     {
       const int c = layout_.wedges[patch.visits[i]].firstCorner;
-      corner[i] = apply(transform_[layout_.polygonOfCorner[c]], toVec2(layout_.corners[c].position));
+      corner[i] =
+        apply(transform_[layout_.polygonOfCorner[c]], toVec2(layout_.corners[c].position));
     }
     const int n = k_ + 1;
     grid_.assign(static_cast<size_t>(n) * n, -1);
@@ -308,8 +311,8 @@ private:
     const auto uvOf = [&](int i, int j) { return Vec2(double(i) / k_, double(j) / k_); };
     const int cornerIJ[4][2] = { { 0, 0 }, { k_, 0 }, { k_, k_ }, { 0, k_ } };
     for (int i = 0; i < 4; ++i)
-      at(cornerIJ[i][0], cornerIJ[i][1]) = nodeVertex(layout_.wedges[patch.visits[i]].node,
-        uvOf(cornerIJ[i][0], cornerIJ[i][1]));
+      at(cornerIJ[i][0], cornerIJ[i][1]) =
+        nodeVertex(layout_.wedges[patch.visits[i]].node, uvOf(cornerIJ[i][0], cornerIJ[i][1]));
     // Sides: half-arc cycle[s] runs from visit s to visit s + 1; samples shared per arc.
     for (int s = 0; s < 4; ++s)
     {
@@ -363,8 +366,10 @@ private:
 } // namespace
 
 //------------------------------------------------------------------------------
-RemeshResult remeshLayout(const QuadMesh& mesh, const std::vector<Vec3>& positions,
-  const Layout& layout, const RemeshOptions& options)
+RemeshResult remeshLayout(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const Layout& layout,
+  const RemeshOptions& options)
 {
   return Remesher(mesh, positions, layout, options.resolution).run();
 }

@@ -49,8 +49,10 @@ struct RemeshResult
 /// keeps every singular vertex with its valence, χ and the boundary loops.
 /// Preconditions: `layout` was built on `mesh`; positions has one entry per vertex.
 /// Cost: O(F + patches × K²) with a hash-free cell lookup per patch.
-RemeshResult remeshLayout(const QuadMesh& mesh, const std::vector<Vec3>& positions,
-  const Layout& layout, const RemeshOptions& options = {});
+RemeshResult remeshLayout(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const Layout& layout,
+  const RemeshOptions& options = {});
 
 } // namespace ql
 

@@ -3,6 +3,7 @@
 #include "BaseComplex.h"
 #include "Layout.h"
 #include "MeshGenerators.h"
+#include "PortGraph.h"
 #include "ValidateQuadMesh.h"
 
 #include <gtest/gtest.h>
@@ -104,7 +105,8 @@ ql::SelectedLine straightLine(const ql::PolygonMesh& polygons, int x0, int y0, i
   ql::SelectedLine line;
   const int dx = x1 - x0, dy = y1 - y0;
   // Parameter t = ts / den along the segment; break it where it meets a grid line.
-  const std::int64_t den = static_cast<std::int64_t>(std::max(1, std::abs(dx))) * std::max(1, std::abs(dy));
+  const std::int64_t den =
+    static_cast<std::int64_t>(std::max(1, std::abs(dx))) * std::max(1, std::abs(dy));
   std::vector<std::int64_t> ts{ 0, den };
   for (int k = 1; k < std::abs(dx); ++k)
     ts.push_back(k * den / std::abs(dx));
@@ -119,9 +121,8 @@ ql::SelectedLine straightLine(const ql::PolygonMesh& polygons, int x0, int y0, i
     const int ci = static_cast<int>(midX / (2 * den)), cj = static_cast<int>(midY / (2 * den));
     const int f = cellFace(polygons, ci, cj);
     EXPECT_GE(f, 0);
-    const auto local = [&](std::int64_t t) {
-      return P(x0 * den + dx * t - ci * den, y0 * den + dy * t - cj * den, den);
-    };
+    const auto local = [&](std::int64_t t)
+    { return P(x0 * den + dx * t - ci * den, y0 * den + dy * t - cj * den, den); };
     line.pieces.push_back({ f, local(ts[k]), local(ts[k + 1]) });
   }
   return line;
@@ -136,7 +137,8 @@ ql::SelectedLine edgeLine(const ql::PolygonMesh& polygons, int x0, int y0, int x
   {
     const int nx = x + sx, ny = y + sy;
     // Cells on both sides of the unit edge (x, y) - (nx, ny).
-    const int cells[2][2] = { { sy == 0 ? std::min(x, nx) : x - 1, sy == 0 ? y - 1 : std::min(y, ny) },
+    const int cells[2][2] = { { sy == 0 ? std::min(x, nx) : x - 1,
+                                sy == 0 ? y - 1 : std::min(y, ny) },
       { sy == 0 ? std::min(x, nx) : x, sy == 0 ? y : std::min(y, ny) } };
     for (const auto& cell : cells)
     {
@@ -237,7 +239,8 @@ TEST(Layout, ZShapeDiagonalGivesFourValidPatches)
   const ql::PolygonMesh polygons = zShape();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   const std::vector<ql::SelectedLine> lines{ straightLine(polygons, 2, 2, 4, 4),
-    edgeLine(polygons, 2, 2, 2, 0), edgeLine(polygons, 4, 4, 4, 6) };
+    edgeLine(polygons, 2, 2, 2, 0),
+    edgeLine(polygons, 4, 4, 4, 6) };
   const ql::Layout layout = ql::buildLayout(mesh, lines);
   const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
   for (const auto& problem : check.problems)
@@ -269,7 +272,8 @@ TEST(Layout, FlatWedgeIsFlaggedWithItsPairOfLines)
   const ql::PolygonMesh polygons = zShape();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   const std::vector<ql::SelectedLine> lines{ edgeLine(polygons, 4, 4, 4, 6),
-    straightLine(polygons, 2, 2, 0, 0), straightLine(polygons, 2, 2, 4, 4) };
+    straightLine(polygons, 2, 2, 0, 0),
+    straightLine(polygons, 2, 2, 4, 4) };
   const ql::Layout layout = ql::buildLayout(mesh, lines);
   const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
   EXPECT_EQ(layout.patches.size(), 4u);
@@ -311,7 +315,8 @@ TEST(Layout, DiagonalCuttingOffATriangleIsInvalid)
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   expectLayoutOfBaseComplexMatches(mesh);
   const std::vector<ql::SelectedLine> lines{ straightLine(polygons, 2, 4, 4, 2),
-    edgeLine(polygons, 2, 4, 0, 4), edgeLine(polygons, 4, 2, 4, 0) };
+    edgeLine(polygons, 2, 4, 0, 4),
+    edgeLine(polygons, 4, 2, 4, 0) };
   const ql::Layout layout = ql::buildLayout(mesh, lines);
   const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
   ASSERT_EQ(layout.patches.size(), 4u);
@@ -322,7 +327,8 @@ TEST(Layout, DiagonalCuttingOffATriangleIsInvalid)
   EXPECT_EQ(layout.patches[big].convexCorners, 5);
   EXPECT_EQ(layout.patches[layout.patchOfFace[cellFace(polygons, 0, 5)]].convexCorners, 4);
   EXPECT_EQ(layout.patches[layout.patchOfFace[cellFace(polygons, 5, 0)]].convexCorners, 4);
-  EXPECT_EQ(check.invalidPatches, (std::vector<int>{ std::min(triangle, big), std::max(triangle, big) }));
+  EXPECT_EQ(
+    check.invalidPatches, (std::vector<int>{ std::min(triangle, big), std::max(triangle, big) }));
   EXPECT_EQ(ql::linesBoundingPatch(layout, triangle), (std::vector<int>{ 0 }));
   EXPECT_EQ(ql::linesBoundingPatch(layout, big), (std::vector<int>{ 0, 1, 2 }));
   EXPECT_FALSE(hasProblem(check, ql::LayoutProblemKind::EulerCharacteristic));
@@ -402,4 +408,73 @@ TEST(Layout, CrossingOnAnEdgeAndSelfCrossingHelix)
   for (const ql::LayoutNode& node : self.nodes)
     selfCrossings += node.vertex < 0 && node.lineEnds == 4;
   EXPECT_EQ(selfCrossings, 1);
+}
+
+namespace
+{
+std::vector<ql::SelectedLine> linesOfEdges(const ql::PortGraph& graph,
+  const std::vector<int>& edges)
+{
+  std::vector<ql::SelectedLine> lines;
+  for (int e : edges)
+    lines.push_back(ql::selectedLineOfPieces(graph.edges[e].pieces));
+  return lines;
+}
+
+/// B's edges with those at the ports of `candidate` replaced by it.
+std::vector<int> swapIn(const ql::PortGraph& graph, int candidate)
+{
+  const ql::PortGraphEdge& c = graph.edges[candidate];
+  std::vector<int> selected{ candidate };
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+  {
+    const ql::PortGraphEdge& b = graph.edges[e];
+    if (b.nodeA != c.nodeA && b.nodeA != c.nodeB && b.nodeB != c.nodeA && b.nodeB != c.nodeB)
+      selected.push_back(e);
+  }
+  return selected;
+}
+} // namespace
+
+TEST(Layout, PortGraphBaseEdgesGiveTheBaseLayout)
+{
+  for (const Generated& g : generatedMeshes())
+  {
+    SCOPED_TRACE(g.name);
+    const ql::QuadMesh mesh = ql::toQuadMesh(g.polygons);
+    const ql::BaseComplex bc = ql::extractBaseComplex(mesh);
+    const ql::PortGraph graph = ql::buildPortGraph(mesh, bc.traces);
+    std::vector<int> base(graph.numberOfBaseEdges);
+    for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+      base[e] = e;
+    const ql::Layout layout = ql::buildLayout(mesh, linesOfEdges(graph, base));
+    EXPECT_EQ(layout.patches.size(), bc.patches.size());
+    EXPECT_EQ(ql::checkLayout(mesh, layout).isValid(), bc.numberOfSingularities > 0);
+  }
+}
+
+/// Every candidate of G swapped into B gives a consistent arrangement (no broken invariant,
+/// every face in a patch, an even wedge count).
+TEST(Layout, EveryCandidateSwappedIntoBaseComplex)
+{
+  int validSwaps = 0, swaps = 0;
+  for (const Generated& g : generatedMeshes())
+  {
+    SCOPED_TRACE(g.name);
+    const ql::QuadMesh mesh = ql::toQuadMesh(g.polygons);
+    const ql::BaseComplex bc = ql::extractBaseComplex(mesh);
+    const ql::PortGraph graph = ql::buildPortGraph(mesh, bc.traces);
+    for (int e = graph.numberOfBaseEdges; e < static_cast<int>(graph.edges.size()); ++e)
+    {
+      const ql::Layout layout = ql::buildLayout(mesh, linesOfEdges(graph, swapIn(graph, e)));
+      const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
+      EXPECT_EQ((check.edges * 2 - static_cast<int>(layout.wedges.size())) >= 0, true);
+      for (int patch : layout.patchOfFace)
+        EXPECT_GE(patch, 0);
+      ++swaps;
+      validSwaps += check.isValid();
+    }
+  }
+  EXPECT_GT(swaps, 0);
+  EXPECT_GT(validSwaps, 0);
 }

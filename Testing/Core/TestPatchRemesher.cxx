@@ -15,7 +15,10 @@
 namespace
 {
 /// Distance from p to the triangle abc (closest point by region, Ericson §5.1.5).
-double distanceToTriangle(const ql::Vec3& p, const ql::Vec3& a, const ql::Vec3& b, const ql::Vec3& c)
+double distanceToTriangle(const ql::Vec3& p,
+  const ql::Vec3& a,
+  const ql::Vec3& b,
+  const ql::Vec3& c)
 {
   const ql::Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -53,8 +56,11 @@ std::map<std::pair<bool, int>, int> singularValences(const ql::QuadMesh& mesh)
 
 /// Every invariant of DESIGN §6 on the remeshed output of `layout`. The input quads must be
 /// planar for the distance check (true for every generated mesh).
-void expectRemeshInvariants(const ql::PolygonMesh& input, const ql::QuadMesh& mesh,
-  const ql::Layout& layout, int k, bool checkDistance = true)
+void expectRemeshInvariants(const ql::PolygonMesh& input,
+  const ql::QuadMesh& mesh,
+  const ql::Layout& layout,
+  int k,
+  bool checkDistance = true)
 {
   ql::RemeshOptions options;
   options.resolution = k;
@@ -147,7 +153,8 @@ TEST(PatchRemesher, CubeHasSixPatchesOfKSquared)
 {
   const ql::PolygonMesh polygons = ql::makeSubdividedCube(3);
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
-  const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
+  const ql::RemeshResult result =
+    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
   ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed);
   EXPECT_EQ(result.mesh.polygons.size(), 6u * 81u);
   EXPECT_EQ(result.mesh.points.size(), 6u * 81u + 2u); // F = 486, E = 972, V = E - F + 2
@@ -160,7 +167,8 @@ TEST(PatchRemesher, TorusWithoutSingularityPassesThrough)
 {
   const ql::PolygonMesh polygons = ql::makeTorusGrid(8, 5);
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
-  const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
+  const ql::RemeshResult result =
+    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
   EXPECT_EQ(result.status, ql::RemeshStatus::PassedThrough);
   EXPECT_NE(result.message.find("no singular vertex"), std::string::npos);
   EXPECT_EQ(result.mesh.polygons.size(), polygons.polygons.size());

@@ -8,6 +8,7 @@
 #include "BaseComplex.h"
 #include "Layout.h"
 #include "PatchRemesher.h"
+#include "PortGraph.h"
 #include "ValidateQuadMesh.h"
 #include "vtkQuadMeshReader.h"
 
@@ -29,6 +30,50 @@ std::map<std::pair<bool, int>, int> singularValences(const ql::QuadMesh& mesh)
     if (mesh.isSingular(v))
       ++histogram[{ mesh.isBoundaryVertex(v), mesh.valence(v) }];
   return histogram;
+}
+
+/// Every candidate of G swapped into B (replacing the B edges at its ports): the arrangement
+/// builds without a broken invariant, and every valid result remeshes with the invariants.
+void checkCandidateSwaps(const ql::QuadMesh& mesh,
+  const ql::PolygonMesh& polygons,
+  const ql::BaseComplex& bc)
+{
+  const ql::PortGraph graph = ql::buildPortGraph(mesh, bc.traces);
+  int valid = 0;
+  for (int e = graph.numberOfBaseEdges; e < static_cast<int>(graph.edges.size()); ++e)
+  {
+    const ql::PortGraphEdge& c = graph.edges[e];
+    std::vector<ql::SelectedLine> lines{ ql::selectedLineOfPieces(c.pieces) };
+    for (int b = 0; b < graph.numberOfBaseEdges; ++b)
+    {
+      const ql::PortGraphEdge& edge = graph.edges[b];
+      if (edge.nodeA != c.nodeA && edge.nodeA != c.nodeB && edge.nodeB != c.nodeA &&
+        edge.nodeB != c.nodeB)
+        lines.push_back(ql::selectedLineOfPieces(edge.pieces));
+    }
+    const ql::Layout layout = ql::buildLayout(mesh, lines);
+    const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
+    bool allDisks = true;
+    for (const ql::LayoutProblem& problem : check.problems)
+      allDisks = allDisks && problem.kind != ql::LayoutProblemKind::NotADisk &&
+        problem.kind != ql::LayoutProblemKind::SingularVertexInside;
+    if (allDisks) // the Euler formula holds for every decomposition into disks
+      EXPECT_EQ(check.eulerCharacteristic, mesh.eulerCharacteristic()) << "candidate " << e;
+    if (!check.isValid())
+      continue;
+    ++valid;
+    ql::RemeshOptions options;
+    options.resolution = 2;
+    const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layout, options);
+    ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << "candidate " << e;
+    const ql::QuadMesh remeshed = ql::toQuadMesh(result.mesh);
+    EXPECT_EQ(remeshed.eulerCharacteristic(), mesh.eulerCharacteristic()) << "candidate " << e;
+    EXPECT_EQ(
+      static_cast<int>(result.mesh.polygons.size()), 4 * static_cast<int>(layout.patches.size()));
+    EXPECT_EQ(singularValences(remeshed), singularValences(mesh)) << "candidate " << e;
+  }
+  std::cout << "[ layout ]   " << graph.edges.size() - graph.numberOfBaseEdges
+            << " candidates swapped into B, " << valid << " valid layouts remeshed\n";
 }
 
 void checkLayoutAndRemesh(const std::string& path)
@@ -83,9 +128,10 @@ void checkLayoutAndRemesh(const std::string& path)
     EXPECT_EQ(remeshed.boundaryLoops().size(), mesh.boundaryLoops().size());
     EXPECT_EQ(singularValences(remeshed), singularValences(mesh));
   }
-  const auto ms = [](Clock::duration d) {
-    return std::chrono::duration<double, std::milli>(d).count();
-  };
+  if (mesh.numberOfFaces() <= 1100 && bc.numberOfSingularities > 0 && allGrids)
+    checkCandidateSwaps(mesh, polygons, bc);
+  const auto ms = [](Clock::duration d)
+  { return std::chrono::duration<double, std::milli>(d).count(); };
   std::cout << "[ layout ] " << path.substr(path.find_last_of('/') + 1) << ": F "
             << mesh.numberOfFaces() << ", B patches " << bc.patches.size() << ", layout patches "
             << layout.patches.size() << ", nodes " << layout.nodes.size() << ", arcs "
