@@ -1,4 +1,5 @@
 set(classes
+  vtkConstrainedMatching
   vtkPortGraphBuilder
   vtkQuadMeshSource
   vtkQuadMeshValidator

@@ -52,6 +52,21 @@ constexpr const char* ConflictPairs = "ConflictPairs"; // field, id, 2 component
 constexpr const char* Epsilon = "Epsilon";             // field, double
 constexpr const char* GraphSeconds = "GraphSeconds";   // field, double
 constexpr const char* ConflictSeconds = "ConflictSeconds"; // field, double
+
+// vtkConstrainedMatching
+constexpr const char* Weight = "Weight";                             // cell, double
+constexpr const char* Objective = "Objective";                       // field, double
+constexpr const char* BaseComplexObjective = "BaseComplexObjective"; // field, double
+constexpr const char* LowerBound = "LowerBound";                     // field, double
+constexpr const char* Gap = "Gap";                                   // field, double
+constexpr const char* SolveSeconds = "SolveSeconds";                 // field, double
+constexpr const char* Alpha = "Alpha";                               // field, double
+constexpr const char* Status = "Status";                             // field, string
+constexpr const char* Strategy = "Strategy";                         // field, string
+constexpr const char* ConflictRowsUsed = "ConflictRowsUsed";         // field, int
+constexpr const char* Iterations = "Iterations";                     // field, int
+constexpr const char* NoGoodRounds = "NoGoodRounds";                 // field, int
+constexpr const char* NumberOfLayoutPatches = "NumberOfLayoutPatches"; // field, int
 }
 
 #endif

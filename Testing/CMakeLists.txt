@@ -8,11 +8,12 @@ add_executable(QuadLayoutCoreTests
   Core/TestQuadMesh.cxx
   Core/TestValidateQuadMesh.cxx
   Core/TestBaseComplex.cxx
-  Core/TestLayout.cxx
-  Core/TestPatchRemesher.cxx
   Core/TestPortGraph.cxx
   Core/TestConflicts.cxx
+  Core/TestLayout.cxx
+  Core/TestPatchRemesher.cxx
   Core/TestConstrainedMatching.cxx
+  Core/TestOptimalLayout.cxx
   Common/BaseComplexChecks.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})
@@ -26,6 +27,7 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestSharedMeshes.cxx
   Filters/TestLayoutSharedMeshes.cxx
   Filters/TestPortGraphBuilder.cxx
+  Filters/TestOptimalLayoutSharedMeshes.cxx
   Filters/TestPortGraphSharedMeshes.cxx
   Filters/FilterTestUtilities.cxx
   Common/BaseComplexChecks.cxx)

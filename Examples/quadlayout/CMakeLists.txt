@@ -5,6 +5,7 @@ add_executable(quadlayout
   GraphCommand.cxx
   PipelineFigures.cxx
   JsonWriter.cxx
+  MatchCommand.cxx
   StagePipeline.cxx
   StatsCommand.cxx)
 target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers

@@ -6,6 +6,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 namespace qlcli
 {
@@ -69,6 +70,31 @@ JsonObject portGraphFigures(StagePipeline& pipeline)
   json.add("conflicts_flat", field(graph, arrays::NumberOfFlatConflicts));
   json.add("graph_seconds", realField(graph, arrays::GraphSeconds));
   json.add("conflict_seconds", realField(graph, arrays::ConflictSeconds));
+  return json;
+}
+
+//------------------------------------------------------------------------------
+JsonObject matchingFigures(StagePipeline& pipeline)
+{
+  vtkPolyData* selected = pipeline.matcher()->GetOutput();
+  vtkStringArray* status =
+    vtkStringArray::SafeDownCast(selected->GetFieldData()->GetAbstractArray(arrays::Status));
+  vtkStringArray* strategy =
+    vtkStringArray::SafeDownCast(selected->GetFieldData()->GetAbstractArray(arrays::Strategy));
+  JsonObject json;
+  json.add("alpha", pipeline.matcher()->GetAlpha());
+  json.add("status", status && status->GetNumberOfValues() ? status->GetValue(0) : "Unknown");
+  json.add("strategy", strategy && strategy->GetNumberOfValues() ? strategy->GetValue(0) : "");
+  json.add("objective", realField(selected, arrays::Objective));
+  json.add("base_complex_objective", realField(selected, arrays::BaseComplexObjective));
+  json.add("lower_bound", realField(selected, arrays::LowerBound));
+  json.add("gap", realField(selected, arrays::Gap));
+  json.add("selected_edges", static_cast<long long>(selected->GetNumberOfCells()));
+  json.add("conflict_rows_used", field(selected, arrays::ConflictRowsUsed));
+  json.add("iterations", field(selected, arrays::Iterations));
+  json.add("no_good_rounds", field(selected, arrays::NoGoodRounds));
+  json.add("layout_patches", field(selected, arrays::NumberOfLayoutPatches));
+  json.add("solve_seconds", realField(selected, arrays::SolveSeconds));
   return json;
 }
 

@@ -23,6 +23,10 @@ JsonObject baseComplexFigures(StagePipeline& pipeline);
 /// graph_seconds and more (the paper's Table 1 columns).
 JsonObject portGraphFigures(StagePipeline& pipeline);
 
+/// The figures `match` adds: status, objective, base_complex_objective, lower_bound,
+/// solve_seconds and more.
+JsonObject matchingFigures(StagePipeline& pipeline);
+
 /// Wall time per stage, in the order the stages ran.
 JsonObject stageTimes(const StagePipeline& pipeline);
 

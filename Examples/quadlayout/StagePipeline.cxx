@@ -65,6 +65,9 @@ StagePipeline::StagePipeline(const std::string& meshPath)
   extractor_->SetInputConnection(validator_->GetOutputPort());
   graphBuilder_ = vtkSmartPointer<vtkPortGraphBuilder>::New();
   graphBuilder_->SetInputConnection(validator_->GetOutputPort());
+  matcher_ = vtkSmartPointer<vtkConstrainedMatching>::New();
+  matcher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
+  matcher_->SetGraphConnection(graphBuilder_->GetOutputPort(1));
 }
 
 //------------------------------------------------------------------------------
@@ -117,6 +120,13 @@ void StagePipeline::runPortGraph(double epsilon)
   runBaseComplex();
   graphBuilder_->SetEpsilon(epsilon);
   timedUpdate(graphBuilder_, "port graph");
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::runMatching(double epsilon)
+{
+  runPortGraph(epsilon);
+  timedUpdate(matcher_, "matching");
 }
 
 //------------------------------------------------------------------------------

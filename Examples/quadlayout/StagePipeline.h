@@ -2,6 +2,7 @@
 #define QL_CLI_STAGE_PIPELINE_H
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkConstrainedMatching.h>
 #include <vtkPortGraphBuilder.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
@@ -30,7 +31,8 @@ struct StageTime
 };
 
 /// The CLI's pipeline: source (a file reader, or the bundled default input when no file is
-/// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor -> vtkPortGraphBuilder, each stage
+/// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor -> vtkPortGraphBuilder ->
+/// vtkConstrainedMatching, each stage
 /// updated and timed in turn so that the figures say where the time goes.
 class StagePipeline
 {
@@ -43,6 +45,9 @@ public:
   void runBaseComplex();
   /// runBaseComplex, then the port graph with reduction tolerance `epsilon`.
   void runPortGraph(double epsilon);
+  /// runPortGraph, then the constrained matching with the matcher's current parameters
+  /// (set them through matcher() first). A failed solve throws InputError.
+  void runMatching(double epsilon);
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
 
@@ -50,6 +55,7 @@ public:
   vtkQuadMeshValidator* validator() { return validator_.Get(); }
   vtkSingularityExtractor* extractor() { return extractor_.Get(); }
   vtkPortGraphBuilder* graphBuilder() { return graphBuilder_.Get(); }
+  vtkConstrainedMatching* matcher() { return matcher_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
 
 private:
@@ -60,6 +66,7 @@ private:
   vtkSmartPointer<vtkQuadMeshValidator> validator_;
   vtkSmartPointer<vtkSingularityExtractor> extractor_;
   vtkSmartPointer<vtkPortGraphBuilder> graphBuilder_;
+  vtkSmartPointer<vtkConstrainedMatching> matcher_;
   std::vector<StageTime> times_;
 };
 

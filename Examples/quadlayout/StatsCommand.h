@@ -7,6 +7,12 @@ namespace qlcli
 {
 
 class Arguments;
+}
+
+class vtkConstrainedMatching;
+
+namespace qlcli
+{
 
 /// The optional MESH argument of a subcommand; empty means the bundled default input.
 std::string meshArgument(const Arguments& arguments);
@@ -22,6 +28,13 @@ int runBench(int argc, char** argv, int first);
 /// `quadlayout graph [MESH] [--epsilon E] [--json]`: the port graph's figures (paper Table 1:
 /// |S|, |E_G|, |C_disj|, |C_diag|) with the time per stage.
 int runGraph(int argc, char** argv, int first);
+
+/// `quadlayout match [MESH] [--alpha A] [--epsilon E] [--time-limit S] [--strategy lemon|cbc|
+/// cbc-all-pairs] [--threads N] [--json]`: the optimal selection of separatrices (P1).
+int runMatch(int argc, char** argv, int first);
+
+/// Sets α, time limit, threads and strategy of `matcher` from the command line.
+int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher);
 
 } // namespace qlcli
 

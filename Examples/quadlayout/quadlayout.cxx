@@ -33,6 +33,15 @@ commands:
       offset/base (default 0 = no reduction; it changes the optimum, so it is reported).
       --json adds graph_edges, conflicts_disjunctive, conflicts_diagonal, graph_seconds to the
       keys of stats.
+  match [MESH] [--alpha A] [--epsilon E] [--time-limit S] [--strategy lemon|cbc|cbc-all-pairs]
+        [--threads N] [--json]
+      Solve the constrained matching P1: the optimal set of separatrices for offset weight A
+      (default 10), within S seconds (default 60; past it the best layout found is kept, with
+      status TimeLimit and its gap). lemon (default) is LEMON's matching inside a
+      branch-and-bound; cbc is COIN-OR CBC with lazily generated clique rows; cbc-all-pairs
+      puts every conflict pair in the model up front (for comparison). --json adds status,
+      objective, base_complex_objective, lower_bound, solve_seconds, layout_patches to the keys
+      of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph] [--epsilon E] [--json]
       Run the stages up to --until (default graph) N times (default 10) and report the
       minimum, median and maximum wall time per stage (JSON with --json).
@@ -64,6 +73,8 @@ int main(int argc, char** argv)
       return qlcli::runStats(argc, argv, 2);
     if (command == "graph")
       return qlcli::runGraph(argc, argv, 2);
+    if (command == "match")
+      return qlcli::runMatch(argc, argv, 2);
     if (command == "bench")
       return qlcli::runBench(argc, argv, 2);
     throw qlcli::UsageError("unknown command '" + command + "'");

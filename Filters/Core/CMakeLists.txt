@@ -21,6 +21,7 @@ add_library(QuadLayoutCore STATIC
   MatchingProblemGenerators.cxx
   MeshGenerators.cxx
   MinCostMatching.cxx
+  OptimalLayout.cxx
   PatchRemesher.cxx
   PortGraph.cxx
   PortGraphAssembly.cxx

@@ -1,0 +1,191 @@
+#include "vtkConstrainedMatching.h"
+
+#include "vtkPortGraphPolyData.h"
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "OptimalLayout.h"
+#include "PortGraphAssembly.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkConstrainedMatching);
+
+namespace
+{
+namespace arrays = vtkQuadLayoutArrays;
+
+void addDouble(vtkFieldData* fields, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+
+void addInt(vtkFieldData* fields, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+
+void addString(vtkFieldData* fields, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+
+ql::SolverStrategy toStrategy(int strategy)
+{
+  switch (strategy)
+  {
+    case vtkConstrainedMatching::CbcLazyCliques:
+      return ql::SolverStrategy::CbcLazyCliques;
+    case vtkConstrainedMatching::CbcAllPairs:
+      return ql::SolverStrategy::CbcAllPairs;
+    default:
+      return ql::SolverStrategy::LemonBranchAndBound;
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkConstrainedMatching::vtkConstrainedMatching()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkConstrainedMatching::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  (void)port;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkConstrainedMatching::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Alpha: " << this->Alpha << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "Strategy: " << this->Strategy << "\n";
+  os << indent << "Threads: " << this->Threads << "\n";
+  os << indent << "RelativeGap: " << this->RelativeGap << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* graphInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1; // empty in, empty out
+  if (!graphInput)
+  {
+    vtkErrorMacro(<< "No port graph on input port 1: connect output port 1 of vtkPortGraphBuilder.");
+    return 0;
+  }
+
+  ql::PolygonMesh geometry;
+  ql::QuadMesh mesh;
+  std::string why;
+  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
+  {
+    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
+                  << ". Run vtkQuadMeshValidator to list every problem.");
+    return 0;
+  }
+  std::vector<ql::PortGraphEdgeRecord> records;
+  std::vector<int> edgeIds;
+  if (!vtkPortGraphPolyData::Read(graphInput, records, edgeIds, why))
+  {
+    vtkErrorMacro(<< "Cannot read the port graph: " << why << ".");
+    return 0;
+  }
+  vtkDataArray* epsilonArray = graphInput->GetFieldData()->GetArray(arrays::Epsilon);
+  const double epsilon = epsilonArray ? epsilonArray->GetTuple1(0) : 0.0;
+  try
+  {
+    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+    const ql::PortGraph graph = ql::assemblePortGraph(mesh, traces, records, epsilon);
+    this->UpdateProgress(0.1);
+
+    ql::OptimalLayoutOptions options;
+    options.alpha = this->Alpha;
+    options.matching.timeLimitSeconds = this->TimeLimit;
+    options.matching.strategy = toStrategy(this->Strategy);
+    options.matching.threads = this->Threads;
+    options.matching.relativeGap = this->RelativeGap;
+    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
+    this->UpdateProgress(0.9);
+
+    const ql::MatchingResult& m = result.matching;
+    if (m.status == ql::SolveStatus::Failed || m.status == ql::SolveStatus::Infeasible)
+    {
+      vtkErrorMacro(<< "The matching failed: " << m.message);
+      return 0;
+    }
+    if (m.status == ql::SolveStatus::TimeLimit)
+      vtkWarningMacro(<< "Time limit of " << this->TimeLimit << " s reached: returning the best "
+                      << "layout found (objective " << m.objective << ", gap " << m.gap << ").");
+    if (result.fellBackToBaseComplex)
+      vtkWarningMacro(<< result.message);
+
+    vtkNew<vtkPolyData> selected;
+    vtkPortGraphPolyData::Write(mesh, geometry, graph, m.selectedEdges, selected);
+    vtkNew<vtkDoubleArray> weight;
+    weight->SetName(arrays::Weight);
+    for (const int e : m.selectedEdges)
+      weight->InsertNextValue(graph.edges[e].weight(this->Alpha));
+    selected->GetCellData()->AddArray(weight);
+
+    vtkFieldData* fields = selected->GetFieldData();
+    addDouble(fields, arrays::Objective, m.objective);
+    addDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
+    addDouble(fields, arrays::LowerBound, m.lowerBound);
+    addDouble(fields, arrays::Gap, m.gap);
+    addDouble(fields, arrays::SolveSeconds, m.solveSeconds);
+    addDouble(fields, arrays::Alpha, this->Alpha);
+    addDouble(fields, arrays::Epsilon, epsilon);
+    addString(fields, arrays::Status,
+      result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
+    addString(fields, arrays::Strategy, ql::toString(options.matching.strategy));
+    addInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
+    addInt(fields, arrays::Iterations, m.iterations);
+    addInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
+    addInt(fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
+    addInt(fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+    output->ShallowCopy(selected);
+  }
+  catch (const ql::PortGraphRecordError& e)
+  {
+    vtkErrorMacro(<< "The port graph does not fit the mesh: " << e.what()
+                  << ". Was it built on this mesh?");
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Constrained matching failed: " << e.what());
+    return 0;
+  }
+  return 1;
+}

@@ -1,0 +1,103 @@
+/**
+ * @class   vtkConstrainedMatching
+ * @brief   selects the optimal set of separatrices: the minimum-weight conflict-free perfect matching of the port graph
+ *
+ * Fourth stage of QuadLayout (DESIGN §5–6). Solves the binary program P1 on the port graph with
+ * weights w(e) = BaseLength + α·OffsetLength, then builds the layout of the solution and, should
+ * a patch come out invalid, forbids the culprits and solves again (the safety net of DESIGN §6;
+ * `NoGoodRounds` counts the rounds, 0 on every mesh we have seen).
+ *
+ * Inputs: port 0 the quad mesh (output 0 of vtkPortGraphBuilder), port 1 the port graph
+ * (output 1 of vtkPortGraphBuilder: its polylines and cell arrays). The graph is rebuilt from the
+ * arrays (ports are point-id pairs), so the mesh must be the one the graph was built on; a
+ * mismatch is an error naming the graph edge.
+ *
+ * Output port 0: the selected edges as polylines with the graph's cell arrays (`EdgeId`,
+ * `PortFrom`, `PortTo`, `BaseLength`, `OffsetLength`, `Side`, `InBaseComplex`, `IsDiagonal`) plus
+ * `Weight` (vtkDoubleArray). Field data: `Objective`, `BaseComplexObjective`, `LowerBound`,
+ * `Gap`, `SolveSeconds`, `Alpha`, `Epsilon` (vtkDoubleArray); `Status` and `Strategy`
+ * (vtkStringArray: "Optimal", "TimeLimit", "Infeasible", "Failed"); `ConflictRowsUsed`,
+ * `Iterations`, `NoGoodRounds`, `NumberOfLayoutPatches`, `NumberOfBaseComplexPatches`
+ * (vtkIntArray). A TimeLimit result is a valid layout at least as good as B: it comes with a
+ * warning and its gap. A mesh without singularity passes through with an empty selection.
+ *
+ * Parameters: Alpha (offset weight α, default 10, range [0, 1e6]); TimeLimit (seconds, default
+ * 60); Strategy (0 LEMON branch-and-bound, the default; 1 CBC with lazy clique rows; 2 CBC with
+ * every conflict pair up front, for comparison only); Threads (CBC threads, default 1);
+ * RelativeGap (stop within this relative gap, default 0 = prove the optimum).
+ *
+ * @sa vtkPortGraphBuilder vtkQuadLayoutRemesher
+ */
+#ifndef vtkConstrainedMatching_h
+#define vtkConstrainedMatching_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkQuadLayoutFiltersModule.h"
+
+class QUADLAYOUTFILTERS_EXPORT vtkConstrainedMatching : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkConstrainedMatching* New();
+  vtkTypeMacro(vtkConstrainedMatching, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Strategies
+  {
+    LemonBranchAndBound = 0,
+    CbcLazyCliques = 1,
+    CbcAllPairs = 2
+  };
+
+  ///@{
+  /// Offset weight α in w(e) = |base| + α·|offset| (DESIGN §5). Default 10 (the paper's).
+  vtkSetClampMacro(Alpha, double, 0.0, 1.0e6);
+  vtkGetMacro(Alpha, double);
+  ///@}
+
+  ///@{
+  /// Wall-clock limit of the solve in seconds; past it the best layout found is returned with
+  /// status TimeLimit and its gap. Default 60.
+  vtkSetClampMacro(TimeLimit, double, 0.001, 1.0e7);
+  vtkGetMacro(TimeLimit, double);
+  ///@}
+
+  ///@{
+  /// The solver engine (see Strategies). Default LemonBranchAndBound.
+  vtkSetClampMacro(Strategy, int, LemonBranchAndBound, CbcAllPairs);
+  vtkGetMacro(Strategy, int);
+  ///@}
+
+  ///@{
+  /// Threads for CBC (results stay deterministic). Default 1.
+  vtkSetClampMacro(Threads, int, 1, 256);
+  vtkGetMacro(Threads, int);
+  ///@}
+
+  ///@{
+  /// Stop once the relative gap is at most this. Default 0 (prove optimality).
+  vtkSetClampMacro(RelativeGap, double, 0.0, 1.0);
+  vtkGetMacro(RelativeGap, double);
+  ///@}
+
+  /// Connect the port graph (output port 1 of vtkPortGraphBuilder).
+  void SetGraphConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+protected:
+  vtkConstrainedMatching();
+  ~vtkConstrainedMatching() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Alpha = 10.0;
+  double TimeLimit = 60.0;
+  int Strategy = LemonBranchAndBound;
+  int Threads = 1;
+  double RelativeGap = 0.0;
+
+private:
+  vtkConstrainedMatching(const vtkConstrainedMatching&) = delete;
+  void operator=(const vtkConstrainedMatching&) = delete;
+};
+
+#endif
