@@ -66,7 +66,8 @@ void solve(benchmark::State& state, int index, ql::SolverStrategy strategy)
     options.strategy = strategy;
     options.timeLimitSeconds = timeLimit();
     result = ql::solveConstrainedMatching(problem, options);
-    benchmark::DoNotOptimize(result.objective);
+    // Not DoNotOptimize(result.objective): Benchmark 1.7's "+m,r" constraint garbles doubles.
+    benchmark::ClobberMemory();
   }
   state.counters["binaries"] = static_cast<double>(problem.edges.size());
   state.counters["conflicts"] = conflicts;
@@ -78,7 +79,6 @@ void solve(benchmark::State& state, int index, ql::SolverStrategy strategy)
   state.counters["iterations"] = result.iterations;
   state.counters["rows"] = result.conflictRowsUsed;
   state.counters["pairsFound"] = result.conflictPairsFound;
-  // The objective also goes into the label: Benchmark 1.7's tabular output garbles some counters.
   state.SetLabel(std::string(ql::toString(result.status)) + " objective " +
     std::to_string(static_cast<long long>(std::llround(result.objective))));
 }
