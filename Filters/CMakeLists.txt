@@ -1,7 +1,9 @@
 set(classes
   vtkConstrainedMatching
+  vtkOptimalBaseComplex
   vtkPortGraphBuilder
   vtkQuadMeshSource
+  vtkQuadLayoutRemesher
   vtkQuadMeshValidator
   vtkSingularityExtractor)
 

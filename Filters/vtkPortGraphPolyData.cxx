@@ -1,6 +1,7 @@
 #include "vtkPortGraphPolyData.h"
 
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,14 +14,12 @@
 
 namespace
 {
-/// Position on the surface of a point of a face's unit square (bilinear in the quad).
+/// Position on the surface of a point of a face's unit square.
 ql::Vec3 surfacePoint(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, ql::Face f,
   const ql::FacePoint& p, std::int64_t denominator)
 {
-  const double x = double(p.x) / double(denominator), y = double(p.y) / double(denominator);
-  const auto& q = mesh.face(f);
-  return (1 - x) * (1 - y) * geometry.points[q[0]] + x * (1 - y) * geometry.points[q[1]] +
-    x * y * geometry.points[q[2]] + (1 - x) * y * geometry.points[q[3]];
+  return vtkQuadMeshConversion::SurfacePoint(
+    mesh, geometry, f, double(p.x) / double(denominator), double(p.y) / double(denominator));
 }
 
 template <typename ArrayT>

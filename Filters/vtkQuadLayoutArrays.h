@@ -67,6 +67,24 @@ constexpr const char* ConflictRowsUsed = "ConflictRowsUsed";         // field, i
 constexpr const char* Iterations = "Iterations";                     // field, int
 constexpr const char* NoGoodRounds = "NoGoodRounds";                 // field, int
 constexpr const char* NumberOfLayoutPatches = "NumberOfLayoutPatches"; // field, int
+
+// vtkQuadLayoutRemesher
+constexpr const char* PatchId = "PatchId";             // cell, int: layout patch
+constexpr const char* PatchUV = "PatchUV";             // point, double, 2 components
+constexpr const char* LayoutPatchId = "LayoutPatchId"; // cell of the input, int
+constexpr const char* ArcId = "ArcId";                 // cell, int
+constexpr const char* FromNode = "FromNode";           // cell, int
+constexpr const char* ToNode = "ToNode";               // cell, int
+constexpr const char* LineId = "LineId";               // cell, int: selected separatrix, -1
+constexpr const char* NumberOfLayoutNodes = "NumberOfLayoutNodes";
+constexpr const char* NumberOfLayoutArcs = "NumberOfLayoutArcs";
+constexpr const char* GridResolution = "GridResolution";
+constexpr const char* PatchAspectRatio = "PatchAspectRatio";               // field, per patch
+constexpr const char* PatchMinimumCornerAngle = "PatchMinimumCornerAngle"; // field, per patch
+constexpr const char* PatchMaximumCornerAngle = "PatchMaximumCornerAngle"; // field, per patch
+constexpr const char* PatchMeanCornerAngle = "PatchMeanCornerAngle";       // field, per patch
+constexpr const char* AspectRatioStatistics = "AspectRatioStatistics";     // field, 3 comp
+constexpr const char* CornerAngleStatistics = "CornerAngleStatistics";     // field, 3 comp
 }
 
 #endif

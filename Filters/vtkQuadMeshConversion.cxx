@@ -86,3 +86,12 @@ void vtkQuadMeshConversion::ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData*
   output->SetPoints(points);
   output->SetPolys(polys);
 }
+
+//------------------------------------------------------------------------------
+ql::Vec3 vtkQuadMeshConversion::SurfacePoint(
+  const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, ql::Face f, double x, double y)
+{
+  const auto& q = mesh.face(f);
+  return (1 - x) * (1 - y) * geometry.points[q[0]] + x * (1 - y) * geometry.points[q[1]] +
+    x * y * geometry.points[q[2]] + (1 - x) * y * geometry.points[q[3]];
+}

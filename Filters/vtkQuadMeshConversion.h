@@ -32,6 +32,11 @@ public:
 
   /// Points and polygons of `mesh` as new polydata.
   static void ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData* output);
+
+  /// The surface point at (x, y) of face f's unit square (corner i at (0,0), (1,0), (1,1),
+  /// (0,1)): bilinear in the quad, so points on a shared edge agree between its two faces.
+  static ql::Vec3 SurfacePoint(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry,
+    ql::Face f, double x, double y);
 };
 
 #endif

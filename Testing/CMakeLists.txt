@@ -28,6 +28,7 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestLayoutSharedMeshes.cxx
   Filters/TestPortGraphBuilder.cxx
   Filters/TestOptimalLayoutSharedMeshes.cxx
+  Filters/TestQuadLayoutRemesher.cxx
   Filters/TestPortGraphSharedMeshes.cxx
   Filters/FilterTestUtilities.cxx
   Common/BaseComplexChecks.cxx)

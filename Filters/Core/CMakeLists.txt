@@ -22,6 +22,7 @@ add_library(QuadLayoutCore STATIC
   MeshGenerators.cxx
   MinCostMatching.cxx
   OptimalLayout.cxx
+  PatchQuality.cxx
   PatchRemesher.cxx
   PortGraph.cxx
   PortGraphAssembly.cxx

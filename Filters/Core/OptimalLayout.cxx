@@ -57,13 +57,7 @@ std::vector<SelectedLine> linesOfEdges(const PortGraph& graph, const std::vector
   std::vector<SelectedLine> lines;
   lines.reserve(edges.size());
   for (const int e : edges)
-  {
-    SelectedLine line;
-    for (const SeparatrixPiece& piece : graph.edges[e].pieces)
-      line.pieces.push_back({ piece.face, makeExactPoint(piece.from.x, piece.from.y, piece.denominator),
-        makeExactPoint(piece.to.x, piece.to.y, piece.denominator) });
-    lines.push_back(std::move(line));
-  }
+    lines.push_back(selectedLineOfPieces(graph.edges[e].pieces));
   return lines;
 }
 

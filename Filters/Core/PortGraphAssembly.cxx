@@ -113,4 +113,33 @@ PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
   return graph;
 }
 
+//------------------------------------------------------------------------------
+std::vector<std::vector<SeparatrixPiece>> realiseRecords(const QuadMesh& mesh,
+  const TraceSet& traces, const std::vector<PortGraphEdgeRecord>& records)
+{
+  std::vector<std::vector<SeparatrixPiece>> realisations;
+  realisations.reserve(records.size());
+  RasterScratch scratch;
+  for (size_t k = 0; k < records.size(); ++k)
+  {
+    const PortGraphEdgeRecord& r = records[k];
+    const Halfedge portA = findHalfedge(mesh, r.fromA, r.toA);
+    if (portA == invalidIndex || !mesh.isPort(portA))
+      throw PortGraphRecordError(recordName(k, r) + ": its start is not a port of the mesh");
+    if (r.inBaseComplex)
+    {
+      realisations.push_back(
+        baseSeparatrixPieces(mesh, traces.traces[traces.traceOfPort[portA]].halfedges));
+      continue;
+    }
+    if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
+      throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
+    RasterResult raster = rasteriseCandidate(mesh, portA, r.side, r.base, r.offset, r.fromB, scratch);
+    if (raster.outcome != RasterOutcome::Realised)
+      throw PortGraphRecordError(recordName(k, r) + ": its straight segment cannot be realised");
+    realisations.push_back(std::move(raster.pieces));
+  }
+  return realisations;
+}
+
 } // namespace ql

@@ -43,6 +43,13 @@ std::vector<PortGraphEdgeRecord> portGraphRecords(const QuadMesh& mesh, const Po
 PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
   const std::vector<PortGraphEdgeRecord>& records, double epsilon);
 
+/// The realisation of each record on its own (B records from their traces, candidates
+/// re-rasterised), without requiring the records to form a whole graph: for a selection of
+/// edges, such as the matching's output. Throws PortGraphRecordError naming the record.
+/// Cost: O(total realisation length).
+std::vector<std::vector<SeparatrixPiece>> realiseRecords(const QuadMesh& mesh,
+  const TraceSet& traces, const std::vector<PortGraphEdgeRecord>& records);
+
 } // namespace ql
 
 #endif

@@ -1,0 +1,203 @@
+#include "FilterTestUtilities.h"
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "BaseComplex.h"
+#include "MeshGenerators.h"
+#include "ValidateQuadMesh.h"
+#include "vtkConstrainedMatching.h"
+#include "vtkOptimalBaseComplex.h"
+#include "vtkPortGraphBuilder.h"
+#include "vtkQuadLayoutRemesher.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace arrays = vtkQuadLayoutArrays;
+
+namespace
+{
+/// The explicit chain builder -> matching -> remesher on one input.
+struct Chain
+{
+  vtkNew<vtkPortGraphBuilder> builder;
+  vtkNew<vtkConstrainedMatching> matching;
+  vtkNew<vtkQuadLayoutRemesher> remesher;
+  explicit Chain(vtkPolyData* input)
+  {
+    builder->SetInputData(input);
+    matching->SetInputConnection(0, builder->GetOutputPort(0));
+    matching->SetGraphConnection(builder->GetOutputPort(1));
+    remesher->SetInputConnection(0, builder->GetOutputPort(0));
+    remesher->SetSelectionConnection(matching->GetOutputPort(0));
+  }
+};
+
+/// Counts the executions of an algorithm (EndEvent fires once per RequestData).
+struct ExecutionCounter
+{
+  int count = 0;
+  vtkNew<vtkCallbackCommand> callback;
+  explicit ExecutionCounter(vtkAlgorithm* algorithm)
+  {
+    callback->SetClientData(this);
+    callback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      ++static_cast<ExecutionCounter*>(self)->count;
+    });
+    algorithm->AddObserver(vtkCommand::EndEvent, callback);
+  }
+};
+
+std::map<int, int> singularValences(const ql::QuadMesh& mesh)
+{
+  std::map<int, int> histogram;
+  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    if (mesh.isSingular(v))
+      ++histogram[mesh.valence(v) * (mesh.isBoundaryVertex(v) ? -1 : 1)];
+  return histogram;
+}
+
+std::string stringField(vtkPolyData* data, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+} // namespace
+
+TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
+{
+  const ql::PolygonMesh polygons = ql::makeShellPlateWithHoles(2);
+  auto input = ql::test::toPolyData(polygons);
+  Chain chain(input);
+  chain.remesher->SetGridResolution(4);
+  const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
+  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+
+  vtkPolyData* out = chain.remesher->GetOutput(0);
+  const long long patches = ql::test::fieldValue(out, arrays::NumberOfLayoutPatches);
+  EXPECT_EQ(out->GetNumberOfPolys(), patches * 16);
+  EXPECT_LT(patches, ql::test::fieldValue(out, arrays::NumberOfBaseComplexPatches));
+  EXPECT_EQ(patches, ql::test::fieldValue(chain.matching->GetOutput(), arrays::NumberOfLayoutPatches));
+  auto* patchId = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray(arrays::PatchId));
+  ASSERT_NE(patchId, nullptr);
+  EXPECT_EQ(patchId->GetRange()[0], 0);
+  EXPECT_EQ(patchId->GetRange()[1], patches - 1);
+  auto* uv = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray(arrays::PatchUV));
+  ASSERT_NE(uv, nullptr);
+  EXPECT_EQ(uv->GetNumberOfComponents(), 2);
+  auto* aspect = out->GetFieldData()->GetArray(arrays::PatchAspectRatio);
+  ASSERT_NE(aspect, nullptr);
+  EXPECT_EQ(aspect->GetNumberOfTuples(), patches);
+  auto* angles = out->GetFieldData()->GetArray(arrays::CornerAngleStatistics);
+  ASSERT_NE(angles, nullptr);
+  EXPECT_GT(angles->GetComponent(0, 0), 0.0);
+  EXPECT_LT(angles->GetComponent(0, 1), 180.0);
+
+  // The remeshed mesh is a valid quad mesh with the input's topology and singularities.
+  ql::PolygonMesh remeshed;
+  std::string why;
+  ASSERT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(out, remeshed, why));
+  const ql::ValidationReport report = ql::validateQuadMesh(remeshed);
+  ASSERT_TRUE(report.isValid()) << report.summary();
+  const ql::QuadMesh before = ql::toQuadMesh(polygons), after = ql::toQuadMesh(remeshed);
+  EXPECT_EQ(after.eulerCharacteristic(), before.eulerCharacteristic());
+  EXPECT_EQ(after.boundaryLoops().size(), before.boundaryLoops().size());
+  EXPECT_EQ(singularValences(after), singularValences(before));
+  // And its own base complex is the layout.
+  EXPECT_EQ(static_cast<long long>(ql::extractBaseComplex(after).patches.size()), patches);
+
+  vtkPolyData* arcs = chain.remesher->GetLayoutOutput();
+  EXPECT_EQ(arcs->GetNumberOfLines(), ql::test::fieldValue(out, arrays::NumberOfLayoutArcs));
+  EXPECT_NE(arcs->GetCellData()->GetArray(arrays::IsBoundary), nullptr);
+  vtkPolyData* labelled = chain.remesher->GetLabelledInputOutput();
+  auto* layoutPatch = labelled->GetCellData()->GetArray(arrays::LayoutPatchId);
+  ASSERT_NE(layoutPatch, nullptr);
+  EXPECT_EQ(layoutPatch->GetRange()[1], patches - 1);
+}
+
+TEST(vtkQuadLayoutRemesher, ChangingAlphaRerunsOnlyTheMatchingAndAfter)
+{
+  auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
+  Chain chain(input);
+  ExecutionCounter builderRuns(chain.builder), matchingRuns(chain.matching),
+    remesherRuns(chain.remesher);
+  chain.remesher->Update();
+  EXPECT_EQ(builderRuns.count, 1);
+  EXPECT_EQ(matchingRuns.count, 1);
+  chain.matching->SetAlpha(1.0);
+  chain.remesher->Update();
+  EXPECT_EQ(builderRuns.count, 1) << "the graph does not depend on α";
+  EXPECT_EQ(matchingRuns.count, 2);
+  EXPECT_EQ(remesherRuns.count, 2);
+  chain.remesher->SetGridResolution(3);
+  chain.remesher->Update();
+  EXPECT_EQ(matchingRuns.count, 2) << "the selection does not depend on K";
+  EXPECT_EQ(remesherRuns.count, 3);
+  chain.builder->SetEpsilon(0.1);
+  chain.remesher->Update();
+  EXPECT_EQ(builderRuns.count, 2);
+  EXPECT_EQ(matchingRuns.count, 3);
+}
+
+TEST(vtkQuadLayoutRemesher, RejectsASelectionFromAnotherMesh)
+{
+  Chain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
+  chain.matching->Update();
+  vtkNew<vtkQuadLayoutRemesher> remesher;
+  remesher->SetInputData(ql::test::toPolyData(ql::makeSubdividedCube(3)));
+  remesher->SetInputData(1, chain.matching->GetOutput());
+  const auto outcome = ql::test::updateAndCollectErrors(remesher);
+  EXPECT_NE(outcome.filterError.find("does not fit the mesh"), std::string::npos)
+    << outcome.filterError;
+  EXPECT_TRUE(outcome.executiveError);
+}
+
+TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
+{
+  auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
+  Chain chain(input);
+  chain.remesher->Update();
+  vtkNew<vtkOptimalBaseComplex> whole;
+  whole->SetInputData(input);
+  const auto outcome = ql::test::updateAndCollectErrors(whole);
+  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+  vtkPolyData* out = whole->GetOutput(0);
+  EXPECT_EQ(out->GetNumberOfPolys(), chain.remesher->GetOutput(0)->GetNumberOfPolys());
+  EXPECT_EQ(out->GetNumberOfPoints(), chain.remesher->GetOutput(0)->GetNumberOfPoints());
+  EXPECT_EQ(ql::test::fieldValue(out, arrays::Objective),
+    ql::test::fieldValue(chain.matching->GetOutput(), arrays::Objective));
+  EXPECT_EQ(stringField(out, arrays::Status), "Optimal");
+  EXPECT_GT(ql::test::fieldValue(out, arrays::NumberOfGraphEdges), 0);
+  EXPECT_EQ(whole->GetLayoutOutput()->GetNumberOfLines(),
+    chain.remesher->GetLayoutOutput()->GetNumberOfLines());
+  EXPECT_EQ(whole->GetSelectionOutput()->GetNumberOfLines(),
+    chain.matching->GetOutput()->GetNumberOfLines());
+
+  whole->SetGridResolution(2);
+  whole->Update();
+  EXPECT_EQ(whole->GetOutput(0)->GetNumberOfPolys(),
+    4 * ql::test::fieldValue(whole->GetOutput(0), arrays::NumberOfLayoutPatches));
+}
+
+TEST(vtkOptimalBaseComplex, ReportsAnInnerStageError)
+{
+  ql::PolygonMesh mesh = ql::makeGrid(2, 1);
+  mesh.polygons[1] = { 1, 4, 5 };
+  vtkNew<vtkOptimalBaseComplex> whole;
+  whole->SetInputData(ql::test::toPolyData(mesh));
+  const auto outcome = ql::test::updateAndCollectErrors(whole);
+  EXPECT_NE(outcome.filterError.find("not a valid quad mesh"), std::string::npos)
+    << outcome.filterError;
+  EXPECT_TRUE(outcome.executiveError);
+}
