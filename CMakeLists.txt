@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(QuadLayout VERSION 0.1.0 LANGUAGES CXX)
+project(QuadLayout VERSION 0.1.0 LANGUAGES C CXX) # C: VTK's rendering modules look for MPI_C
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,7 +30,9 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
     RemotingClientServerStream)
 else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-    IOCore IOGeometry IOLegacy IOPLY IOXML)
+    IOCore IOGeometry IOLegacy IOPLY IOXML
+    OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
+    IOImage) # for the CLI's layout.png
 endif ()
 
 vtk_module_scan(

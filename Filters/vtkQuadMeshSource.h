@@ -4,7 +4,7 @@
  *
  * A source (no input) producing one of the generated meshes of the core library
  * (ql::MeshGenerators.h) as polydata with double points and quad polygons:
- * - ShellPlate (default): a bent 24 × 12 shell plate with three staggered rectangular holes,
+ * - ShellPlate (default): a bent 24 × 12 shell plate with six staggered rectangular holes,
  *   the `quadlayout` default input; Resolution = quads per unit length (default 2).
  * - Cube: the surface of a cube subdivided Resolution × Resolution per side.
  * - Torus: a torus grid of 4·Resolution × 2·Resolution quads (no singularity).

@@ -3,13 +3,26 @@ add_executable(quadlayout
   quadlayout.cxx
   CommandLine.cxx
   GraphCommand.cxx
-  PipelineFigures.cxx
   JsonWriter.cxx
   MatchCommand.cxx
+  PipelineFigures.cxx
+  RunCommand.cxx
   StagePipeline.cxx
   StatsCommand.cxx)
 target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 # vtkQuadLayoutArrays.h: the array names, shared with the filters
 target_include_directories(quadlayout PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
+
+# layout.png needs VTK's OpenGL rendering (offscreen through an X display such as xvfb); the
+# top level asks for those modules as optional components.
+if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
+  target_sources(quadlayout PRIVATE LayoutPicture.cxx)
+  target_link_libraries(quadlayout PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::InteractionStyle VTK::RenderingFreeType VTK::IOImage)
+  vtk_module_autoinit(TARGETS quadlayout MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+    VTK::RenderingFreeType)
+else ()
+  target_sources(quadlayout PRIVATE LayoutPictureUnavailable.cxx)
+endif ()
 install(TARGETS quadlayout RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

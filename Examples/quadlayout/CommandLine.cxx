@@ -16,9 +16,13 @@ Arguments::Arguments(int argc, char** argv, int first, const std::vector<std::st
   };
   for (int i = first; i < argc; ++i)
   {
-    const std::string word = argv[i];
+    std::string word = argv[i];
+    if (word == "-o")
+      word = "--output"; // the one short option, as in compilers
     if (word.size() < 3 || word.compare(0, 2, "--") != 0)
     {
+      if (word.size() > 1 && word[0] == '-')
+        throw UsageError("unknown option " + word);
       positional_.push_back(word);
       continue;
     }

@@ -13,6 +13,7 @@
 #include <vtkStringArray.h>
 
 #include <chrono>
+#include <iostream>
 #include <sstream>
 
 namespace qlcli
@@ -49,7 +50,7 @@ StagePipeline::StagePipeline(const std::string& meshPath)
 {
   if (meshPath.empty())
   {
-    inputName_ = "bundled default input (bent shell plate with three staggered holes)";
+    inputName_ = "bundled default input (bent shell plate with six staggered holes)";
     source_ = vtkSmartPointer<vtkQuadMeshSource>::New();
   }
   else
@@ -68,6 +69,9 @@ StagePipeline::StagePipeline(const std::string& meshPath)
   matcher_ = vtkSmartPointer<vtkConstrainedMatching>::New();
   matcher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
   matcher_->SetGraphConnection(graphBuilder_->GetOutputPort(1));
+  remesher_ = vtkSmartPointer<vtkQuadLayoutRemesher>::New();
+  remesher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
+  remesher_->SetSelectionConnection(matcher_->GetOutputPort(0));
 }
 
 //------------------------------------------------------------------------------
@@ -84,6 +88,9 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   algorithm->RemoveObserver(tag);
   times_.push_back({ stage, seconds });
+  if (progress_)
+    std::cerr << "quadlayout: " << stage << (ok && errors->message.empty() ? " done" : " FAILED")
+              << " in " << seconds << " s" << std::endl;
   if (!ok || !errors->message.empty())
     throw InputError(stage + " failed: " +
       (errors->message.empty() ? std::string("no details") : withoutVtkPrefix(errors->message)));
@@ -127,6 +134,13 @@ void StagePipeline::runMatching(double epsilon)
 {
   runPortGraph(epsilon);
   timedUpdate(matcher_, "matching");
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::runRemesh(double epsilon)
+{
+  runMatching(epsilon);
+  timedUpdate(remesher_, "layout and remesh");
 }
 
 //------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkConstrainedMatching.h>
 #include <vtkPortGraphBuilder.h>
+#include <vtkQuadLayoutRemesher.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
 #include <vtkSmartPointer.h>
@@ -32,7 +33,7 @@ struct StageTime
 
 /// The CLI's pipeline: source (a file reader, or the bundled default input when no file is
 /// given) -> vtkQuadMeshValidator -> vtkSingularityExtractor -> vtkPortGraphBuilder ->
-/// vtkConstrainedMatching, each stage
+/// vtkConstrainedMatching -> vtkQuadLayoutRemesher, each stage
 /// updated and timed in turn so that the figures say where the time goes.
 class StagePipeline
 {
@@ -48,14 +49,19 @@ public:
   /// runPortGraph, then the constrained matching with the matcher's current parameters
   /// (set them through matcher() first). A failed solve throws InputError.
   void runMatching(double epsilon);
+  /// runMatching, then the layout and its K×K remesh (set K through remesher() first).
+  void runRemesh(double epsilon);
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
+  /// Prints "quadlayout: <stage> done in <s> s" on stderr after each stage.
+  void setProgress(bool on) { progress_ = on; }
 
   const std::string& inputName() const { return inputName_; }
   vtkQuadMeshValidator* validator() { return validator_.Get(); }
   vtkSingularityExtractor* extractor() { return extractor_.Get(); }
   vtkPortGraphBuilder* graphBuilder() { return graphBuilder_.Get(); }
   vtkConstrainedMatching* matcher() { return matcher_.Get(); }
+  vtkQuadLayoutRemesher* remesher() { return remesher_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
 
 private:
@@ -67,7 +73,9 @@ private:
   vtkSmartPointer<vtkSingularityExtractor> extractor_;
   vtkSmartPointer<vtkPortGraphBuilder> graphBuilder_;
   vtkSmartPointer<vtkConstrainedMatching> matcher_;
+  vtkSmartPointer<vtkQuadLayoutRemesher> remesher_;
   std::vector<StageTime> times_;
+  bool progress_ = false;
 };
 
 } // namespace qlcli

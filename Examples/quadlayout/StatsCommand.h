@@ -33,6 +33,11 @@ int runGraph(int argc, char** argv, int first);
 /// cbc-all-pairs] [--threads N] [--json]`: the optimal selection of separatrices (P1).
 int runMatch(int argc, char** argv, int first);
 
+/// `quadlayout run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
+/// [--strategy ...] [--no-picture]`: the whole chain; writes layout.vtp, remeshed.vtp,
+/// remeshed.obj, stats.json and layout.png into DIR.
+int runRun(int argc, char** argv, int first);
+
 /// Sets α, time limit, threads and strategy of `matcher` from the command line.
 int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher);
 

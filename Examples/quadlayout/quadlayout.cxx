@@ -17,9 +17,17 @@ namespace
 const char* const usage = R"(usage: quadlayout <command> [MESH] [options]
 
 MESH is a quad mesh file (.obj .off .ply .vtk .vtp); without it, the bundled default input
-is used: a bent shell plate with three staggered rectangular holes (generated in code).
+is used: a bent shell plate with six staggered rectangular holes (generated in code).
 
 commands:
+  run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
+      [--strategy lemon|cbc|cbc-all-pairs] [--threads N] [--no-picture]
+      The whole chain: validation, base complex, port graph, optimal matching, layout and a
+      K×K remesh of every patch (K default 9). Writes into DIR: layout.vtp (the layout arcs),
+      remeshed.vtp and remeshed.obj (the remeshed quad mesh with PatchId), stats.json (every
+      stage's figures and times: the keys of match plus layout_patches, grid, total_seconds)
+      and layout.png (B beside the optimised layout; needs an X display: run it under
+      xvfb-run). A progress line per stage goes to stderr.
   stats [MESH] [--json]
       Validate the mesh and extract its base complex. Prints vertices, faces, boundary loops,
       Euler characteristic, validity problems, singular vertices by valence, separatrices and
@@ -73,6 +81,8 @@ int main(int argc, char** argv)
       return qlcli::runStats(argc, argv, 2);
     if (command == "graph")
       return qlcli::runGraph(argc, argv, 2);
+    if (command == "run")
+      return qlcli::runRun(argc, argv, 2);
     if (command == "match")
       return qlcli::runMatch(argc, argv, 2);
     if (command == "bench")

@@ -240,28 +240,31 @@ PolygonMesh makeSectorDisk(int valence, int size)
 //------------------------------------------------------------------------------
 PolygonMesh makeShellPlateWithHoles(int resolution)
 {
-  // Plate of 24 × 12 units with three staggered rectangular holes; the holes' concave corners
-  // are boundary vertices of valence 3 whose separatrices run past each other one or two rows
-  // apart: the near-miss strips that an optimal layout merges.
+  // Plate of 24 × 12 units with two rows of three rectangular holes staggered by half a unit: the holes'
+  // concave corners are boundary vertices of valence 3 whose separatrices run past each other
+  // one or two cells apart, the near-miss strips that an optimal layout merges.
   const int r = std::max(resolution, 1);
   struct Hole
   {
-    int x0, y0, x1, y1;
+    double x0, y0, x1, y1; // in units
   };
-  const Hole holes[] = { { 3, 3, 7, 7 }, { 10, 4, 14, 9 }, { 17, 2, 21, 6 } };
+  const Hole holes[] = { { 3, 3, 7, 7 }, { 10, 3.5, 14, 7.5 }, { 17, 2.5, 21, 6.5 },
+    { 3.5, 8.5, 6.5, 10.5 }, { 10.5, 9, 13.5, 10.5 }, { 16.5, 8, 20.5, 10 } };
+  const auto cell = [&](double units) { return static_cast<int>(std::floor(units * r)); };
   std::vector<std::pair<int, int>> cells;
   for (int j = 0; j < 12 * r; ++j)
     for (int i = 0; i < 24 * r; ++i)
     {
       bool inHole = false;
       for (const Hole& h : holes)
-        inHole = inHole || (i >= h.x0 * r && i < h.x1 * r && j >= h.y0 * r && j < h.y1 * r);
+        inHole = inHole ||
+          (i >= cell(h.x0) && i < cell(h.x1) && j >= cell(h.y0) && j < cell(h.y1));
       if (!inHole)
         cells.emplace_back(i, j);
     }
   PolygonMesh mesh = makePolyomino(cells);
-  // Bend the plate around a cylinder of radius 12 units (a quarter-ish shell), unit = 1/r.
-  const double radius = 12.0 * r;
+  // Bend the plate gently around a cylinder of radius 40 units (a shell panel), unit = 1/r.
+  const double radius = 40.0 * r;
   for (Vec3& p : mesh.points)
   {
     const double angle = p.x() / radius;

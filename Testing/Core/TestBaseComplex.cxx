@@ -171,8 +171,8 @@ TEST(BaseComplex, Valence2And8Vertices)
 TEST(BaseComplex, ShellPlateDefaultInput)
 {
   const Extracted e = extract(ql::makeShellPlateWithHoles(2));
-  EXPECT_EQ(e.bc.boundarySingularitiesByValence.at(3), 12); // 4 concave corners per hole
-  EXPECT_EQ(e.mesh.boundaryLoops().size(), 4u);
+  EXPECT_EQ(e.bc.boundarySingularitiesByValence.at(3), 24); // 4 concave corners per hole
+  EXPECT_EQ(e.mesh.boundaryLoops().size(), 7u);               // the rim and six holes
   EXPECT_EQ(e.bc.gridPatches, static_cast<int>(e.bc.patches.size()));
   EXPECT_GT(e.bc.patches.size(), 20u);
   expectConsistent(e);

@@ -1,0 +1,127 @@
+#include "CommandLine.h"
+#include "LayoutPicture.h"
+#include "PipelineFigures.h"
+#include "StagePipeline.h"
+#include "StatsCommand.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkQuadMeshWriter.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sys/stat.h>
+
+namespace qlcli
+{
+
+namespace
+{
+void writeMesh(vtkPolyData* data, const std::string& path)
+{
+  vtkNew<vtkQuadMeshWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  if (!writer->Write())
+    throw InputError("cannot write " + path);
+}
+
+void makeDirectory(const std::string& path)
+{
+  struct stat info;
+  if (stat(path.c_str(), &info) == 0)
+  {
+    if (!S_ISDIR(info.st_mode))
+      throw InputError(path + " exists and is not a directory");
+    return;
+  }
+  if (mkdir(path.c_str(), 0755) != 0)
+    throw InputError("cannot create the output directory " + path);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int runRun(int argc, char** argv, int first)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const Arguments arguments(argc, argv, first, { "no-picture" },
+    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads" });
+  const std::string directory = arguments.text("output", "");
+  if (directory.empty())
+    throw UsageError("run needs an output directory: -o DIR");
+  const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
+  StagePipeline pipeline(meshArgument(arguments));
+  pipeline.setProgress(true);
+  configureMatcher(arguments, pipeline.matcher());
+  pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
+  pipeline.runRemesh(epsilon);
+  makeDirectory(directory);
+
+  vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
+  vtkPolyData* arcs = pipeline.remesher()->GetLayoutOutput();
+  writeMesh(arcs, directory + "/layout.vtp");
+  writeMesh(remeshed, directory + "/remeshed.vtp");
+  writeMesh(remeshed, directory + "/remeshed.obj");
+
+  JsonObject json = baseComplexFigures(pipeline);
+  json.append(portGraphFigures(pipeline));
+  json.append(matchingFigures(pipeline));
+  json.add("grid", pipeline.remesher()->GetGridResolution());
+  json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
+  json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
+  json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
+  json.add("layout_arcs", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutArcs));
+  if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
+    json.add("patch_aspect_ratio", JsonObject().add("min", a->GetComponent(0, 0))
+      .add("max", a->GetComponent(0, 1)).add("mean", a->GetComponent(0, 2)));
+  if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
+    json.add("patch_corner_angle_degrees", JsonObject().add("min", a->GetComponent(0, 0))
+      .add("max", a->GetComponent(0, 1)).add("mean", a->GetComponent(0, 2)));
+
+  std::string pictureNote = "written";
+  if (!arguments.has("no-picture"))
+  {
+    LayoutPictureContent content;
+    content.input = pipeline.extractor()->GetOutput(0);
+    content.baseSeparatrices = pipeline.extractor()->GetSeparatricesOutput();
+    content.singularities = pipeline.extractor()->GetSingularitiesOutput();
+    content.remeshed = remeshed;
+    content.layoutArcs = arcs;
+    content.baseComplexPatches = static_cast<int>(
+      field(pipeline.extractor()->GetOutput(0), vtkQuadLayoutArrays::NumberOfBaseComplexPatches));
+    content.layoutPatches =
+      static_cast<int>(field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutPatches));
+    std::string why;
+    const auto pictureStart = std::chrono::steady_clock::now();
+    if (!writeLayoutPicture(content, directory + "/layout.png", 1600, 800, why))
+    {
+      pictureNote = "skipped: " + why;
+      std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;
+    }
+    else
+      std::cerr << "quadlayout: picture done in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - pictureStart).count()
+                << " s" << std::endl;
+  }
+  else
+    pictureNote = "not asked for";
+  json.add("picture", pictureNote);
+  json.add("seconds", stageTimes(pipeline));
+  json.add("total_seconds",
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::ofstream out(directory + "/stats.json");
+  json.write(out);
+  out << "\n";
+  if (!out)
+    throw InputError("cannot write " + directory + "/stats.json");
+  std::cerr << "quadlayout: wrote " << directory << "/{layout.vtp, remeshed.vtp, remeshed.obj, "
+            << "stats.json" << (pictureNote == "written" ? ", layout.png" : "") << "}" << std::endl;
+  json.writeTable(std::cout);
+  return 0;
+}
+
+} // namespace qlcli
