@@ -59,3 +59,6 @@ gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIM
 
 # --- Benchmarks (Google Benchmark), not run by ctest.
 add_subdirectory(Benchmarks)
+
+# --- The command-line program, as users run it.
+add_subdirectory(CLI)

@@ -1,0 +1,48 @@
+# The quadlayout CLI as users run it: exit codes, the JSON keys scripts depend on, the files of
+# `run`, and the error messages for bad input.
+set(cli "$<TARGET_FILE:quadlayout>")
+set(shared_real "${QUADLAYOUT_SHARED_DIR}/data/real")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/run-output")
+
+function(quadlayout_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT" "COMMAND;REGEX;FILES;CLEAN")
+  # Lists travel to the script joined by "|" (a ";" would split the -D argument).
+  string(REPLACE ";" "|" command "${arg_COMMAND}")
+  string(REPLACE ";" "|" regex "${arg_REGEX}")
+  string(REPLACE ";" "|" files "${arg_FILES}")
+  add_test(NAME "CLI.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${command}"
+    "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_REGEX=${regex}" "-DEXPECT_FILES=${files}"
+    "-DCLEAN_DIR=${arg_CLEAN}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+endfunction()
+
+quadlayout_cli_test(Help EXIT 0 COMMAND ${cli} --help REGEX "stats" "graph" "match" "run")
+quadlayout_cli_test(StatsJson EXIT 0 COMMAND ${cli} stats --json
+  REGEX "\"vertices\": [0-9]+" "\"faces\": [0-9]+" "\"boundary_loops\": [0-9]+"
+    "\"euler_characteristic\": -?[0-9]+" "\"singularities\": [0-9]+" "\"separatrices\": [0-9]+"
+    "\"base_complex_patches\": [0-9]+")
+quadlayout_cli_test(GraphJson EXIT 0 COMMAND ${cli} graph --json --epsilon 0.05
+  REGEX "\"graph_edges\": [0-9]+" "\"conflicts_disjunctive\": [0-9]+"
+    "\"conflicts_diagonal\": [0-9]+" "\"graph_seconds\": [0-9.e-]+" "\"base_complex_patches\"")
+quadlayout_cli_test(MatchJson EXIT 0 COMMAND ${cli} match --json --alpha 10
+  REGEX "\"status\": \"Optimal\"" "\"objective\": [0-9.]+" "\"base_complex_objective\": [0-9.]+"
+    "\"lower_bound\": [0-9.]+" "\"solve_seconds\": [0-9.e-]+" "\"graph_edges\"")
+quadlayout_cli_test(RunWritesEverything EXIT 0 CLEAN "${out}"
+  COMMAND ${cli} run -o "${out}" --grid 3 --no-picture
+  REGEX "layout and remesh done"
+  FILES "${out}/layout.vtp" "${out}/remeshed.vtp" "${out}/remeshed.obj" "${out}/stats.json")
+quadlayout_cli_test(UnknownCommand EXIT 2 COMMAND ${cli} frobnicate REGEX "unknown command")
+quadlayout_cli_test(BadOption EXIT 2 COMMAND ${cli} match --alpha -3 REGEX "--alpha expects")
+quadlayout_cli_test(MissingFile EXIT 1 COMMAND ${cli} stats /nonexistent/mesh.obj
+  REGEX "mesh.obj")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/part.stl" "solid part\nendsolid part\n")
+quadlayout_cli_test(StlIsRefused EXIT 1 COMMAND ${cli} stats "${CMAKE_CURRENT_BINARY_DIR}/part.stl"
+  REGEX "STL stores triangles only")
+if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
+  quadlayout_cli_test(InvalidMeshNamesTheFace EXIT 1
+    COMMAND ${cli} stats "${shared_real}/bad/crane_spot_control.obj"
+    REGEX "not a valid quad mesh" "face [0-9]+ has [35] corners, expected 4")
+  quadlayout_cli_test(RealMeshRun EXIT 0 CLEAN "${out}-fandisk"
+    COMMAND ${cli} run "${shared_real}/qex_fandisk.obj" -o "${out}-fandisk" --no-picture
+    REGEX "\"?layout patches\"? +94"
+    FILES "${out}-fandisk/stats.json" "${out}-fandisk/remeshed.obj")
+endif ()
