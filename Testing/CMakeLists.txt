@@ -29,9 +29,11 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestPortGraphBuilder.cxx
   Filters/TestOptimalLayoutSharedMeshes.cxx
   Filters/TestQuadLayoutRemesher.cxx
+  Filters/TestRemeshSharedMeshes.cxx
   Filters/TestPortGraphSharedMeshes.cxx
   Filters/FilterTestUtilities.cxx
-  Common/BaseComplexChecks.cxx)
+  Common/BaseComplexChecks.cxx
+  Common/SurfaceDistance.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE
   QuadLayout::Filters QuadLayout::Readers QuadLayoutCore VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel GTest::gtest_main)

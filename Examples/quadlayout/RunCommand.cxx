@@ -29,17 +29,23 @@ void writeMesh(vtkPolyData* data, const std::string& path)
     throw InputError("cannot write " + path);
 }
 
+/// mkdir -p: creates `path` and its missing parents.
 void makeDirectory(const std::string& path)
 {
-  struct stat info;
-  if (stat(path.c_str(), &info) == 0)
+  for (size_t slash = path.find('/', 1);; slash = path.find('/', slash + 1))
   {
-    if (!S_ISDIR(info.st_mode))
-      throw InputError(path + " exists and is not a directory");
-    return;
+    const std::string prefix = path.substr(0, slash);
+    struct stat info;
+    if (stat(prefix.c_str(), &info) == 0)
+    {
+      if (!S_ISDIR(info.st_mode))
+        throw InputError(prefix + " exists and is not a directory");
+    }
+    else if (mkdir(prefix.c_str(), 0755) != 0)
+      throw InputError("cannot create the output directory " + prefix);
+    if (slash == std::string::npos)
+      return;
   }
-  if (mkdir(path.c_str(), 0755) != 0)
-    throw InputError("cannot create the output directory " + path);
 }
 } // namespace
 
