@@ -32,6 +32,7 @@ constexpr const char* NumberOfSeparatrices = "NumberOfSeparatrices";
 constexpr const char* NumberOfTraces = "NumberOfTraces";
 constexpr const char* NumberOfBaseComplexPatches = "NumberOfBaseComplexPatches";
 constexpr const char* LongestSeparatrix = "LongestSeparatrix";
+constexpr const char* TotalTraceLength = "TotalTraceLength";
 constexpr const char* NumberOfBoundaryLoops = "NumberOfBoundaryLoops";
 constexpr const char* EulerCharacteristic = "EulerCharacteristic";
 

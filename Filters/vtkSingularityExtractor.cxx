@@ -88,6 +88,10 @@ void annotateMesh(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseCo
   addIntField(fields, vtkQuadLayoutArrays::NumberOfTraces, static_cast<int>(bc.traces.traces.size()));
   addIntField(fields, vtkQuadLayoutArrays::NumberOfBaseComplexPatches, static_cast<int>(bc.patches.size()));
   addIntField(fields, vtkQuadLayoutArrays::LongestSeparatrix, bc.longestSeparatrix);
+  int totalTraceLength = 0;
+  for (const ql::Trace& trace : bc.traces.traces)
+    totalTraceLength += trace.length();
+  addIntField(fields, vtkQuadLayoutArrays::TotalTraceLength, totalTraceLength);
   addIntField(fields, vtkQuadLayoutArrays::NumberOfBoundaryLoops,
     static_cast<int>(mesh.boundaryLoops().size()));
   addIntField(fields, vtkQuadLayoutArrays::EulerCharacteristic, mesh.eulerCharacteristic());

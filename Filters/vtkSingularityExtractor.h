@@ -13,7 +13,8 @@
  * - field data (vtkIntArray, one value each) `NumberOfSingularities`,
  *   `NumberOfInteriorSingularities`, `NumberOfBoundarySingularities`, `NumberOfSeparatrices`,
  *   `NumberOfTraces`, `NumberOfBaseComplexPatches`, `LongestSeparatrix`,
- *   `NumberOfBoundaryLoops`, `EulerCharacteristic`, and
+ *   `NumberOfBoundaryLoops`, `EulerCharacteristic`, `TotalTraceLength` (edges over all traces,
+ *   the size that graph construction grows with), and
  *   `SingularitiesByValence` (2 components: valence, count; interior and boundary together).
  *
  * Output port 1: the singular vertices as vertex cells, with point arrays `PointId`

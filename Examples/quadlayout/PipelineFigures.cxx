@@ -52,6 +52,7 @@ JsonObject baseComplexFigures(StagePipeline& pipeline)
   json.add("separatrices", field(mesh, arrays::NumberOfSeparatrices));
   json.add("traces", field(mesh, arrays::NumberOfTraces));
   json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));
+  json.add("total_trace_length", field(mesh, arrays::TotalTraceLength));
   json.add("base_complex_patches", field(mesh, arrays::NumberOfBaseComplexPatches));
   return json;
 }

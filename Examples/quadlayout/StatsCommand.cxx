@@ -126,6 +126,10 @@ int runBench(int argc, char** argv, int first)
   json.add("input", pipeline.inputName());
   json.add("repeat", repeat);
   json.add("faces", static_cast<long long>(pipeline.extractor()->GetOutput()->GetNumberOfPolys()));
+  json.add("total_trace_length",
+    field(pipeline.extractor()->GetOutput(), vtkQuadLayoutArrays::TotalTraceLength));
+  if (until == "graph")
+    json.add("graph_edges", field(pipeline.graphBuilder()->GetOutput(0), arrays::NumberOfGraphEdges));
   JsonObject perStage;
   for (size_t s = 0; s < stages.size(); ++s)
   {
