@@ -11,6 +11,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(QUADLAYOUT_WRAP_PYTHON "Wrap the VTK modules for Python (import quadlayout)" OFF)
 option(QUADLAYOUT_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" OFF)
 option(QUADLAYOUT_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
 set(QUADLAYOUT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
@@ -22,6 +23,7 @@ if (QUADLAYOUT_ENABLE_ASAN)
 endif ()
 
 include(CTest)
+include(cmake/QuadLayoutSmokeTest.cmake) # quadlayout_add_smoke_test, for examples and scripts
 
 add_subdirectory(Filters/Core) # plain CMake, no VTK
 
@@ -29,8 +31,12 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager
     RemotingClientServerStream)
 else ()
+  set(quadlayout_vtk_python_components)
+  if (QUADLAYOUT_WRAP_PYTHON)
+    set(quadlayout_vtk_python_components Python)
+  endif ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-    IOCore IOGeometry IOLegacy IOPLY IOXML
+    IOCore IOGeometry IOLegacy IOPLY IOXML ${quadlayout_vtk_python_components}
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
     IOImage) # for the CLI's layout.png
 endif ()
@@ -43,6 +49,31 @@ vtk_module_scan(
   ENABLE_TESTS     OFF)
 vtk_module_build(MODULES ${quadlayout_modules} INSTALL_EXPORT QuadLayout
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/QuadLayout")
+
+if (QUADLAYOUT_WRAP_PYTHON) # the package layout of VTK's Examples/Modules/Wrapping
+  vtk_module_python_default_destination(QUADLAYOUT_PYTHON_DESTINATION)
+  vtk_module_wrap_python(MODULES ${quadlayout_modules} TARGET QuadLayout::Python
+    PYTHON_PACKAGE "quadlayout" MODULE_DESTINATION "${QUADLAYOUT_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}" BUILD_STATIC OFF INSTALL_HEADERS OFF)
+  # The package imports its VTK dependencies first, then both wrapped modules.
+  set(QUADLAYOUT_PYTHONPATH "${CMAKE_BINARY_DIR}/${QUADLAYOUT_PYTHON_DESTINATION}")
+  file(GENERATE OUTPUT "${QUADLAYOUT_PYTHONPATH}/quadlayout/__init__.py" CONTENT
+"\"\"\"QuadLayout's VTK filters, source, readers and writers (vtkQuadMeshSource, vtkQuadMeshValidator,
+vtkSingularityExtractor, vtkPortGraphBuilder, vtkConstrainedMatching, vtkQuadMeshReader, ...).\"\"\"
+import vtkmodules.vtkCommonCore
+import vtkmodules.vtkCommonDataModel
+import vtkmodules.vtkCommonExecutionModel
+import vtkmodules.vtkIOCore
+
+from .vtkQuadLayoutFilters import *
+from .vtkQuadLayoutReaders import *
+")
+  install(FILES "${QUADLAYOUT_PYTHONPATH}/quadlayout/__init__.py"
+    DESTINATION "${QUADLAYOUT_PYTHON_DESTINATION}/quadlayout")
+  # The interpreter the tests and examples run: the one VTK's wrapping was built for.
+  set(QUADLAYOUT_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
+    "Python that runs the Python tests and examples (it must import vtkmodules)")
+endif ()
 
 add_subdirectory(Examples)
 if (BUILD_TESTING)

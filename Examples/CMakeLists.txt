@@ -1,1 +1,5 @@
 add_subdirectory(quadlayout)
+add_subdirectory(Cxx)
+if (QUADLAYOUT_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()

@@ -64,3 +64,14 @@ add_subdirectory(Benchmarks)
 
 # --- The command-line program, as users run it.
 add_subdirectory(CLI)
+
+# --- Python: the wrapped modules through the interpreter VTK was built for.
+if (QUADLAYOUT_WRAP_PYTHON)
+  quadlayout_add_smoke_test(NAME Python.PipelineDefaultInput EXPECT "PASSED"
+    ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
+    COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipeline.py")
+  quadlayout_add_smoke_test(NAME Python.PipelineSharedMesh EXPECT "PASSED"
+    ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
+    COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipeline.py"
+      "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj")
+endif ()
