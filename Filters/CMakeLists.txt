@@ -10,6 +10,6 @@ set(classes
 vtk_module_add_module(QuadLayout::Filters
   EXPORT_MACRO_PREFIX QUADLAYOUTFILTERS
   CLASSES ${classes}
-  PRIVATE_CLASSES vtkPortGraphPolyData vtkQuadMeshConversion
+  PRIVATE_CLASSES vtkPortGraphPolyData vtkQuadLayoutFieldData vtkQuadMeshConversion
   PRIVATE_HEADERS vtkQuadLayoutArrays.h)
 vtk_module_link(QuadLayout::Filters PRIVATE QuadLayoutCore)

@@ -2,6 +2,7 @@
 
 #include "vtkPortGraphPolyData.h"
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include "OptimalLayout.h"
@@ -26,30 +27,6 @@ vtkStandardNewMacro(vtkConstrainedMatching);
 namespace
 {
 namespace arrays = vtkQuadLayoutArrays;
-
-void addDouble(vtkFieldData* fields, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
-
-void addInt(vtkFieldData* fields, const char* name, int value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
-
-void addString(vtkFieldData* fields, const char* name, const std::string& value)
-{
-  vtkNew<vtkStringArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
 
 ql::SolverStrategy toStrategy(int strategy)
 {
@@ -92,7 +69,8 @@ void vtkConstrainedMatching::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* graphInput = vtkPolyData::GetData(inputVector[1]);
@@ -101,21 +79,18 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // empty in, empty out
   if (!graphInput)
   {
-    vtkErrorMacro(<< "No port graph on input port 1: connect output port 1 of vtkPortGraphBuilder.");
+    vtkErrorMacro(
+      << "No port graph on input port 1: connect output port 1 of vtkPortGraphBuilder.");
     return 0;
   }
 
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
-  std::string why;
-  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
-  {
-    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
-                  << ". Run vtkQuadMeshValidator to list every problem.");
+  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
     return 0;
-  }
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
+  std::string why;
   if (!vtkPortGraphPolyData::Read(graphInput, records, edgeIds, why))
   {
     vtkErrorMacro(<< "Cannot read the port graph: " << why << ".");
@@ -159,21 +134,25 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     selected->GetCellData()->AddArray(weight);
 
     vtkFieldData* fields = selected->GetFieldData();
-    addDouble(fields, arrays::Objective, m.objective);
-    addDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
-    addDouble(fields, arrays::LowerBound, m.lowerBound);
-    addDouble(fields, arrays::Gap, m.gap);
-    addDouble(fields, arrays::SolveSeconds, m.solveSeconds);
-    addDouble(fields, arrays::Alpha, this->Alpha);
-    addDouble(fields, arrays::Epsilon, epsilon);
-    addString(fields, arrays::Status,
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Objective, m.objective);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::LowerBound, m.lowerBound);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Gap, m.gap);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::SolveSeconds, m.solveSeconds);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Alpha, this->Alpha);
+    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, epsilon);
+    vtkQuadLayoutFieldData::AddString(fields,
+      arrays::Status,
       result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
-    addString(fields, arrays::Strategy, ql::toString(options.matching.strategy));
-    addInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
-    addInt(fields, arrays::Iterations, m.iterations);
-    addInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
-    addInt(fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
-    addInt(fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+    vtkQuadLayoutFieldData::AddString(
+      fields, arrays::Strategy, ql::toString(options.matching.strategy));
+    vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
+    vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
+    vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
     output->ShallowCopy(selected);
   }
   catch (const ql::PortGraphRecordError& e)

@@ -2,6 +2,7 @@
 
 #include "vtkPortGraphPolyData.h"
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include "Conflicts.h"
@@ -25,22 +26,6 @@ vtkStandardNewMacro(vtkPortGraphBuilder);
 
 namespace
 {
-void addIntField(vtkFieldData* fields, const char* name, long long value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(static_cast<int>(value));
-  fields->AddArray(array);
-}
-
-void addDoubleField(vtkFieldData* fields, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -70,7 +55,8 @@ void vtkPortGraphBuilder::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -80,13 +66,8 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
 
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
-  std::string why;
-  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
-  {
-    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
-                  << ". Run vtkQuadMeshValidator to list every problem.");
+  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
     return 0;
-  }
   try
   {
     // Phase 1: G itself (DESIGN §3).
@@ -114,19 +95,29 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     int singular = 0;
     for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
       singular += mesh.isSingular(v) ? 1 : 0;
-    addIntField(fields, vtkQuadLayoutArrays::NumberOfSingularities, singular);
-    addIntField(fields, vtkQuadLayoutArrays::NumberOfGraphNodes, graph.numberOfNodes());
-    addIntField(fields, vtkQuadLayoutArrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));
-    addIntField(fields, vtkQuadLayoutArrays::NumberOfBaseComplexEdges, graph.numberOfBaseEdges);
+    vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::NumberOfSingularities, singular);
+    vtkQuadLayoutFieldData::AddInt(
+      fields, vtkQuadLayoutArrays::NumberOfGraphNodes, graph.numberOfNodes());
+    vtkQuadLayoutFieldData::AddInt(
+      fields, vtkQuadLayoutArrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));
+    vtkQuadLayoutFieldData::AddInt(
+      fields, vtkQuadLayoutArrays::NumberOfBaseComplexEdges, graph.numberOfBaseEdges);
     if (this->ComputeConflictCounts || this->OutputConflictPairs)
     {
-      addIntField(fields, vtkQuadLayoutArrays::NumberOfDisjointConflicts, static_cast<long long>(conflicts.disjoint.size()));
-      addIntField(fields, vtkQuadLayoutArrays::NumberOfDiagonalConflicts, static_cast<long long>(conflicts.diagonal.size()));
-      addIntField(fields, vtkQuadLayoutArrays::NumberOfFlatConflicts, static_cast<long long>(conflicts.flat.size()));
+      vtkQuadLayoutFieldData::AddInt(fields,
+        vtkQuadLayoutArrays::NumberOfDisjointConflicts,
+        static_cast<long long>(conflicts.disjoint.size()));
+      vtkQuadLayoutFieldData::AddInt(fields,
+        vtkQuadLayoutArrays::NumberOfDiagonalConflicts,
+        static_cast<long long>(conflicts.diagonal.size()));
+      vtkQuadLayoutFieldData::AddInt(fields,
+        vtkQuadLayoutArrays::NumberOfFlatConflicts,
+        static_cast<long long>(conflicts.flat.size()));
     }
-    addDoubleField(fields, vtkQuadLayoutArrays::Epsilon, this->Epsilon);
-    addDoubleField(fields, vtkQuadLayoutArrays::GraphSeconds, graphSeconds);
-    addDoubleField(fields, vtkQuadLayoutArrays::ConflictSeconds, conflictSeconds);
+    vtkQuadLayoutFieldData::AddDouble(fields, vtkQuadLayoutArrays::Epsilon, this->Epsilon);
+    vtkQuadLayoutFieldData::AddDouble(fields, vtkQuadLayoutArrays::GraphSeconds, graphSeconds);
+    vtkQuadLayoutFieldData::AddDouble(
+      fields, vtkQuadLayoutArrays::ConflictSeconds, conflictSeconds);
     if (this->OutputConflictPairs)
     {
       vtkNew<vtkIdTypeArray> pairs;
@@ -143,7 +134,8 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     std::vector<int> all(graph.edges.size());
     std::iota(all.begin(), all.end(), 0);
     vtkPortGraphPolyData::Write(mesh, geometry, graph, all, lines);
-    addDoubleField(lines->GetFieldData(), vtkQuadLayoutArrays::Epsilon, this->Epsilon);
+    vtkQuadLayoutFieldData::AddDouble(
+      lines->GetFieldData(), vtkQuadLayoutArrays::Epsilon, this->Epsilon);
     output->ShallowCopy(passed);
     graphOutput->ShallowCopy(lines);
   }

@@ -1,6 +1,7 @@
 #include "vtkPortGraphPolyData.h"
 
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include <vtkCellArray.h>
@@ -15,38 +16,38 @@
 namespace
 {
 /// Position on the surface of a point of a face's unit square.
-ql::Vec3 surfacePoint(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, ql::Face f,
-  const ql::FacePoint& p, std::int64_t denominator)
+ql::Vec3 surfacePoint(const ql::QuadMesh& mesh,
+  const ql::PolygonMesh& geometry,
+  ql::Face f,
+  const ql::FacePoint& p,
+  std::int64_t denominator)
 {
   return vtkQuadMeshConversion::SurfacePoint(
     mesh, geometry, f, double(p.x) / double(denominator), double(p.y) / double(denominator));
 }
 
-template <typename ArrayT>
-vtkNew<ArrayT> namedArray(const char* name, int components = 1)
-{
-  vtkNew<ArrayT> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  return array;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
-void vtkPortGraphPolyData::Write(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry,
-  const ql::PortGraph& graph, const std::vector<int>& edges, vtkPolyData* output)
+void vtkPortGraphPolyData::Write(const ql::QuadMesh& mesh,
+  const ql::PolygonMesh& geometry,
+  const ql::PortGraph& graph,
+  const std::vector<int>& edges,
+  vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  auto edgeId = namedArray<vtkIntArray>(vtkQuadLayoutArrays::EdgeId);
-  auto from = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom, 2);
-  auto to = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo, 2);
-  auto base = namedArray<vtkIntArray>(vtkQuadLayoutArrays::BaseLength);
-  auto offset = namedArray<vtkIntArray>(vtkQuadLayoutArrays::OffsetLength);
-  auto side = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Side);
-  auto inB = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::InBaseComplex);
-  auto diagonal = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsDiagonal);
+  auto edgeId = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::EdgeId);
+  auto from = vtkQuadLayoutFieldData::Named<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom, 2);
+  auto to = vtkQuadLayoutFieldData::Named<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo, 2);
+  auto base = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::BaseLength);
+  auto offset = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::OffsetLength);
+  auto side = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::Side);
+  auto inB =
+    vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(vtkQuadLayoutArrays::InBaseComplex);
+  auto diagonal =
+    vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsDiagonal);
   const std::vector<ql::PortGraphEdgeRecord> records = ql::portGraphRecords(mesh, graph);
   std::vector<vtkIdType> ids;
   for (const int id : edges)
@@ -100,19 +101,23 @@ void vtkPortGraphPolyData::Write(const ql::QuadMesh& mesh, const ql::PolygonMesh
 }
 
 //------------------------------------------------------------------------------
-bool vtkPortGraphPolyData::Read(vtkPolyData* input, std::vector<ql::PortGraphEdgeRecord>& records,
-  std::vector<int>& edgeIds, std::string& why)
+bool vtkPortGraphPolyData::Read(vtkPolyData* input,
+  std::vector<ql::PortGraphEdgeRecord>& records,
+  std::vector<int>& edgeIds,
+  std::string& why)
 {
   records.clear();
   edgeIds.clear();
   vtkCellData* cd = input->GetCellData();
   const vtkIdType n = input->GetNumberOfCells();
-  const auto get = [&](const char* name, int components) -> vtkDataArray* {
+  const auto get = [&](const char* name, int components) -> vtkDataArray*
+  {
     vtkDataArray* a = cd->GetArray(name);
     if (!a || a->GetNumberOfComponents() != components || a->GetNumberOfTuples() != n)
     {
       why = std::string("the port graph input lacks the cell array ") + name + " (" +
-        std::to_string(components) + " component(s), one per edge); connect output port 1 of "
+        std::to_string(components) +
+        " component(s), one per edge); connect output port 1 of "
         "vtkPortGraphBuilder";
       return nullptr;
     }

@@ -2,6 +2,7 @@
 
 #include "vtkPortGraphPolyData.h"
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include "BaseComplex.h"
@@ -15,9 +16,9 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
-#include <vtkMath.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -33,15 +34,8 @@ namespace
 {
 namespace arrays = vtkQuadLayoutArrays;
 
-void addInt(vtkFieldData* fields, const char* name, int value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
-
-vtkNew<vtkDoubleArray> perPatchArray(const char* name, const std::vector<ql::PatchQuality>& q,
+vtkNew<vtkDoubleArray> perPatchArray(const char* name,
+  const std::vector<ql::PatchQuality>& q,
   double (*get)(const ql::PatchQuality&))
 {
   vtkNew<vtkDoubleArray> array;
@@ -65,7 +59,9 @@ void addSummary(vtkFieldData* fields, const char* name, const ql::QualitySummary
 }
 
 /// Output 1: each arc as a polyline through its polygon edges' corners.
-void writeArcs(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, const ql::Layout& layout,
+void writeArcs(const ql::QuadMesh& mesh,
+  const ql::PolygonMesh& geometry,
+  const ql::Layout& layout,
   vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
@@ -78,11 +74,15 @@ void writeArcs(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, const 
   toNode->SetName(arrays::ToNode);
   lineId->SetName(arrays::LineId);
   isBoundary->SetName(arrays::IsBoundary);
-  const auto insertPoint = [&](int point) {
+  const auto insertPoint = [&](int point)
+  {
     const ql::ExactPoint& p = layout.pointPosition[point];
-    return points->InsertNextPoint(vtkQuadMeshConversion::SurfacePoint(mesh, geometry,
-      layout.pointFace[point], double(p.x) / double(p.denominator),
-      double(p.y) / double(p.denominator)).data());
+    return points->InsertNextPoint(vtkQuadMeshConversion::SurfacePoint(mesh,
+      geometry,
+      layout.pointFace[point],
+      double(p.x) / double(p.denominator),
+      double(p.y) / double(p.denominator))
+                                     .data());
   };
   std::vector<vtkIdType> ids;
   for (size_t a = 0; a < layout.arcs.size(); ++a)
@@ -147,7 +147,8 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* selection = vtkPolyData::GetData(inputVector[1]);
@@ -164,15 +165,11 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
-  std::string why;
-  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
-  {
-    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
-                  << ". Run vtkQuadMeshValidator to list every problem.");
+  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
     return 0;
-  }
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
+  std::string why;
   if (selection->GetNumberOfCells() > 0 &&
     !vtkPortGraphPolyData::Read(selection, records, edgeIds, why))
   {
@@ -220,21 +217,28 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
     const int patches = static_cast<int>(layout.patches.size());
     vtkFieldData* fields = result->GetFieldData();
-    addInt(fields, arrays::NumberOfLayoutPatches, nothingToOptimise ? 0 : patches);
-    addInt(fields, arrays::NumberOfBaseComplexPatches,
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfLayoutPatches, nothingToOptimise ? 0 : patches);
+    vtkQuadLayoutFieldData::AddInt(fields,
+      arrays::NumberOfBaseComplexPatches,
       static_cast<int>(ql::extractBaseComplex(mesh).patches.size()));
-    addInt(fields, arrays::NumberOfLayoutNodes, static_cast<int>(layout.nodes.size()));
-    addInt(fields, arrays::NumberOfLayoutArcs, static_cast<int>(layout.arcs.size()));
-    addInt(fields, arrays::GridResolution, this->GridResolution);
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfLayoutNodes, static_cast<int>(layout.nodes.size()));
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfLayoutArcs, static_cast<int>(layout.arcs.size()));
+    vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, this->GridResolution);
     const std::vector<ql::PatchQuality> quality =
       ql::measurePatches(remeshed.mesh, remeshed.patchOfFace, patches);
-    fields->AddArray(perPatchArray(arrays::PatchAspectRatio, quality,
-      [](const ql::PatchQuality& q) { return q.aspectRatio; }));
-    fields->AddArray(perPatchArray(arrays::PatchMinimumCornerAngle, quality,
+    fields->AddArray(perPatchArray(
+      arrays::PatchAspectRatio, quality, [](const ql::PatchQuality& q) { return q.aspectRatio; }));
+    fields->AddArray(perPatchArray(arrays::PatchMinimumCornerAngle,
+      quality,
       [](const ql::PatchQuality& q) { return q.minimumCornerAngle; }));
-    fields->AddArray(perPatchArray(arrays::PatchMaximumCornerAngle, quality,
+    fields->AddArray(perPatchArray(arrays::PatchMaximumCornerAngle,
+      quality,
       [](const ql::PatchQuality& q) { return q.maximumCornerAngle; }));
-    fields->AddArray(perPatchArray(arrays::PatchMeanCornerAngle, quality,
+    fields->AddArray(perPatchArray(arrays::PatchMeanCornerAngle,
+      quality,
       [](const ql::PatchQuality& q) { return q.meanCornerAngle; }));
     ql::QualitySummary aspect, angle;
     ql::summarisePatches(quality, aspect, angle);

@@ -2,6 +2,7 @@
 
 #include "ValidateQuadMesh.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkNew.h>
@@ -12,7 +13,9 @@
 #include <exception>
 
 //------------------------------------------------------------------------------
-bool vtkQuadMeshConversion::ToPolygonMesh(vtkPolyData* input, ql::PolygonMesh& mesh, std::string& why)
+bool vtkQuadMeshConversion::ToPolygonMesh(vtkPolyData* input,
+  ql::PolygonMesh& mesh,
+  std::string& why)
 {
   mesh = ql::PolygonMesh();
   if (!input)
@@ -50,8 +53,10 @@ bool vtkQuadMeshConversion::ToPolygonMesh(vtkPolyData* input, ql::PolygonMesh& m
 }
 
 //------------------------------------------------------------------------------
-bool vtkQuadMeshConversion::ToCore(
-  vtkPolyData* input, ql::PolygonMesh& geometry, ql::QuadMesh& mesh, std::string& why)
+bool vtkQuadMeshConversion::ToCore(vtkPolyData* input,
+  ql::PolygonMesh& geometry,
+  ql::QuadMesh& mesh,
+  std::string& why)
 {
   if (!ToPolygonMesh(input, geometry, why))
     return false;
@@ -65,6 +70,21 @@ bool vtkQuadMeshConversion::ToCore(
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkQuadMeshConversion::ToCoreOrError(vtkAlgorithm* self,
+  vtkPolyData* input,
+  ql::PolygonMesh& geometry,
+  ql::QuadMesh& mesh)
+{
+  std::string why;
+  if (ToCore(input, geometry, mesh, why))
+    return true;
+  vtkErrorWithObjectMacro(self,
+    << "Input is not a valid quad mesh: " << why
+    << ". Run vtkQuadMeshValidator to list every problem.");
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -88,8 +108,11 @@ void vtkQuadMeshConversion::ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData*
 }
 
 //------------------------------------------------------------------------------
-ql::Vec3 vtkQuadMeshConversion::SurfacePoint(
-  const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry, ql::Face f, double x, double y)
+ql::Vec3 vtkQuadMeshConversion::SurfacePoint(const ql::QuadMesh& mesh,
+  const ql::PolygonMesh& geometry,
+  ql::Face f,
+  double x,
+  double y)
 {
   const auto& q = mesh.face(f);
   return (1 - x) * (1 - y) * geometry.points[q[0]] + x * (1 - y) * geometry.points[q[1]] +

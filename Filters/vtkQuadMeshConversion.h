@@ -8,6 +8,7 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 /**
@@ -29,6 +30,11 @@ public:
   /// input is not a valid quad mesh.
   static bool ToCore(vtkPolyData* input, ql::PolygonMesh& geometry, ql::QuadMesh& mesh,
     std::string& why);
+
+  /// ToCore for a filter's RequestData: on failure reports the standard error through `self`
+  /// ("Input is not a valid quad mesh: <first problems>. Run vtkQuadMeshValidator ...").
+  static bool ToCoreOrError(vtkAlgorithm* self, vtkPolyData* input, ql::PolygonMesh& geometry,
+    ql::QuadMesh& mesh);
 
   /// Points and polygons of `mesh` as new polydata.
   static void ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData* output);

@@ -1,6 +1,7 @@
 #include "vtkQuadMeshValidator.h"
 
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include "ValidateQuadMesh.h"
@@ -57,13 +58,6 @@ const char* countArrayName(ql::ProblemKind kind)
   return "NumberOfUnknownProblems";
 }
 
-void addIntField(vtkFieldData* fields, const char* name, int value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fields->AddArray(array);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -82,7 +76,8 @@ void vtkQuadMeshValidator::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -91,7 +86,8 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
   {
     output->Initialize();
     if (input)
-      addIntField(output->GetFieldData(), vtkQuadLayoutArrays::IsValidQuadMesh, 0);
+      vtkQuadLayoutFieldData::AddInt(
+        output->GetFieldData(), vtkQuadLayoutArrays::IsValidQuadMesh, 0);
     return 1; // empty in, empty out
   }
 
@@ -134,8 +130,8 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
       original->SetName(vtkQuadLayoutArrays::OriginalPointId);
       for (size_t i = 0; i < report.repairedToInputPoint.size(); ++i)
       {
-        pointData->CopyData(input->GetPointData(), report.repairedToInputPoint[i],
-          static_cast<vtkIdType>(i));
+        pointData->CopyData(
+          input->GetPointData(), report.repairedToInputPoint[i], static_cast<vtkIdType>(i));
         original->InsertNextValue(report.repairedToInputPoint[i]);
       }
       result->GetPointData()->ShallowCopy(pointData);
@@ -159,12 +155,15 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro(<< report.count(ql::ProblemKind::DegenerateFace)
                     << " faces have zero area (coincident points); they are kept, and the "
                        "remeshed surface interpolates them as they are.");
-  addIntField(fields, vtkQuadLayoutArrays::IsValidQuadMesh, this->IsValid ? 1 : 0);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::IsValidQuadMesh, this->IsValid ? 1 : 0);
   for (size_t k = 0; k < report.problemCounts.size(); ++k)
-    addIntField(fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);
-  addIntField(fields, vtkQuadLayoutArrays::ConnectedComponents, report.connectedComponents);
-  addIntField(fields, vtkQuadLayoutArrays::FlippedFaces, report.flippedFaces);
-  addIntField(fields, vtkQuadLayoutArrays::DroppedPoints, report.droppedPoints);
+    vtkQuadLayoutFieldData::AddInt(
+      fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::ConnectedComponents, report.connectedComponents);
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::FlippedFaces, report.flippedFaces);
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::DroppedPoints, report.droppedPoints);
   vtkNew<vtkStringArray> messages;
   messages->SetName(vtkQuadLayoutArrays::ValidationMessages);
   for (const ql::ValidationProblem& problem : report.problems)

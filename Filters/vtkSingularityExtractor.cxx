@@ -1,6 +1,7 @@
 #include "vtkSingularityExtractor.h"
 
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
 #include "BaseComplex.h"
@@ -26,31 +27,20 @@ vtkStandardNewMacro(vtkSingularityExtractor);
 
 namespace
 {
-template <typename ArrayT>
-vtkNew<ArrayT> namedArray(const char* name, vtkIdType size = 0)
-{
-  vtkNew<ArrayT> array;
-  array->SetName(name);
-  array->SetNumberOfValues(size);
-  return array;
-}
-
-void addIntField(vtkFieldData* fields, const char* name, int value)
-{
-  auto array = namedArray<vtkIntArray>(name, 1);
-  array->SetValue(0, value);
-  fields->AddArray(array);
-}
-
 /// Output 0: the mesh with per-point and per-face annotations and the counts.
-void annotateMesh(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseComplex& bc,
+void annotateMesh(vtkPolyData* input,
+  const ql::QuadMesh& mesh,
+  const ql::BaseComplex& bc,
   vtkPolyData* output)
 {
   output->ShallowCopy(input);
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  auto valence = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Valence, numberOfPoints);
-  auto boundary = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsBoundary, numberOfPoints);
-  auto singular = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsSingular, numberOfPoints);
+  auto valence =
+    vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::Valence, 1, numberOfPoints);
+  auto boundary = vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(
+    vtkQuadLayoutArrays::IsBoundary, 1, numberOfPoints);
+  auto singular = vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(
+    vtkQuadLayoutArrays::IsSingular, 1, numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     valence->SetValue(v, mesh.valence(static_cast<int>(v)));
@@ -61,7 +51,8 @@ void annotateMesh(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseCo
   output->GetPointData()->AddArray(boundary);
   output->GetPointData()->AddArray(singular);
 
-  auto patchId = namedArray<vtkIntArray>(vtkQuadLayoutArrays::BaseComplexPatchId, input->GetNumberOfCells());
+  auto patchId = vtkQuadLayoutFieldData::Named<vtkIntArray>(
+    vtkQuadLayoutArrays::BaseComplexPatchId, 1, input->GetNumberOfCells());
   patchId->Fill(-1);
   const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
   for (int f = 0; f < mesh.numberOfFaces(); ++f)
@@ -81,20 +72,29 @@ void annotateMesh(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseCo
     onBoundary += count;
     byValence[k] += count;
   }
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfSingularities, bc.numberOfSingularities);
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfInteriorSingularities, interior);
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfBoundarySingularities, onBoundary);
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfSeparatrices, static_cast<int>(bc.separatrices.size()));
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfTraces, static_cast<int>(bc.traces.traces.size()));
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfBaseComplexPatches, static_cast<int>(bc.patches.size()));
-  addIntField(fields, vtkQuadLayoutArrays::LongestSeparatrix, bc.longestSeparatrix);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfSingularities, bc.numberOfSingularities);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfInteriorSingularities, interior);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfBoundarySingularities, onBoundary);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfSeparatrices, static_cast<int>(bc.separatrices.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfTraces, static_cast<int>(bc.traces.traces.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::NumberOfBaseComplexPatches, static_cast<int>(bc.patches.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::LongestSeparatrix, bc.longestSeparatrix);
   int totalTraceLength = 0;
   for (const ql::Trace& trace : bc.traces.traces)
     totalTraceLength += trace.length();
-  addIntField(fields, vtkQuadLayoutArrays::TotalTraceLength, totalTraceLength);
-  addIntField(fields, vtkQuadLayoutArrays::NumberOfBoundaryLoops,
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::TotalTraceLength, totalTraceLength);
+  vtkQuadLayoutFieldData::AddInt(fields,
+    vtkQuadLayoutArrays::NumberOfBoundaryLoops,
     static_cast<int>(mesh.boundaryLoops().size()));
-  addIntField(fields, vtkQuadLayoutArrays::EulerCharacteristic, mesh.eulerCharacteristic());
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::EulerCharacteristic, mesh.eulerCharacteristic());
   vtkNew<vtkIntArray> histogram;
   histogram->SetName(vtkQuadLayoutArrays::SingularitiesByValence);
   histogram->SetNumberOfComponents(2);
@@ -114,9 +114,10 @@ void extractSingularities(vtkPolyData* input, const ql::QuadMesh& mesh, vtkPolyD
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> verts;
-  auto pointId = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PointId);
-  auto valence = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Valence);
-  auto boundary = namedArray<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsBoundary);
+  auto pointId = vtkQuadLayoutFieldData::Named<vtkIdTypeArray>(vtkQuadLayoutArrays::PointId);
+  auto valence = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::Valence);
+  auto boundary =
+    vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsBoundary);
   for (int v = 0; v < mesh.numberOfVertices(); ++v)
   {
     if (!mesh.isSingular(v))
@@ -135,15 +136,17 @@ void extractSingularities(vtkPolyData* input, const ql::QuadMesh& mesh, vtkPolyD
 }
 
 /// Output 2: one polyline per separatrix of B, on the input's points.
-void extractSeparatrices(vtkPolyData* input, const ql::QuadMesh& mesh, const ql::BaseComplex& bc,
+void extractSeparatrices(vtkPolyData* input,
+  const ql::QuadMesh& mesh,
+  const ql::BaseComplex& bc,
   vtkPolyData* output)
 {
   vtkNew<vtkCellArray> lines;
-  auto id = namedArray<vtkIntArray>(vtkQuadLayoutArrays::SeparatrixId);
-  auto from = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom);
-  auto to = namedArray<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo);
-  auto endKind = namedArray<vtkIntArray>(vtkQuadLayoutArrays::EndKind);
-  auto length = namedArray<vtkIntArray>(vtkQuadLayoutArrays::Length);
+  auto id = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::SeparatrixId);
+  auto from = vtkQuadLayoutFieldData::Named<vtkIdTypeArray>(vtkQuadLayoutArrays::PortFrom);
+  auto to = vtkQuadLayoutFieldData::Named<vtkIdTypeArray>(vtkQuadLayoutArrays::PortTo);
+  auto endKind = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::EndKind);
+  auto length = vtkQuadLayoutFieldData::Named<vtkIntArray>(vtkQuadLayoutArrays::Length);
   std::vector<vtkIdType> ids;
   for (size_t s = 0; s < bc.separatrices.size(); ++s)
   {
@@ -193,7 +196,8 @@ void vtkSingularityExtractor::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkSingularityExtractor::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -204,13 +208,8 @@ int vtkSingularityExtractor::RequestData(vtkInformation* vtkNotUsed(request),
 
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
-  std::string why;
-  if (!vtkQuadMeshConversion::ToCore(input, geometry, mesh, why))
-  {
-    vtkErrorMacro(<< "Input is not a valid quad mesh: " << why
-                  << ". Run vtkQuadMeshValidator to list every problem.");
+  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
     return 0;
-  }
   try
   {
     const ql::BaseComplex bc = ql::extractBaseComplex(mesh);
