@@ -3,9 +3,6 @@
 #include "StagePipeline.h"
 #include "StatsCommand.h"
 
-#include <iomanip>
-#include <iostream>
-
 namespace qlcli
 {
 
@@ -20,17 +17,7 @@ int runGraph(int argc, char** argv, int first)
   const JsonObject graph = portGraphFigures(pipeline);
   json.append(graph);
   json.add("seconds", stageTimes(pipeline));
-  if (arguments.has("json"))
-  {
-    json.write(std::cout);
-    std::cout << "\n";
-    return 0;
-  }
-  std::cout << pipeline.inputName() << " (epsilon " << epsilon << ")\n";
-  graph.writeTable(std::cout);
-  for (const StageTime& t : pipeline.times())
-    std::cout << "  " << std::left << std::setw(28) << (t.stage + " (s)") << std::fixed
-              << std::setprecision(4) << t.seconds << "\n";
+  printFigures(pipeline, arguments.has("json"), json, { graph }, epsilon);
   return 0;
 }
 

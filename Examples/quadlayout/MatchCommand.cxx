@@ -3,9 +3,6 @@
 #include "StagePipeline.h"
 #include "StatsCommand.h"
 
-#include <iomanip>
-#include <iostream>
-
 namespace qlcli
 {
 
@@ -37,22 +34,11 @@ int runMatch(int argc, char** argv, int first)
   configureMatcher(arguments, pipeline.matcher());
   pipeline.runMatching(epsilon);
   JsonObject json = baseComplexFigures(pipeline);
-  json.append(portGraphFigures(pipeline));
-  const JsonObject matching = matchingFigures(pipeline);
+  const JsonObject graph = portGraphFigures(pipeline), matching = matchingFigures(pipeline);
+  json.append(graph);
   json.append(matching);
   json.add("seconds", stageTimes(pipeline));
-  if (arguments.has("json"))
-  {
-    json.write(std::cout);
-    std::cout << "\n";
-    return 0;
-  }
-  std::cout << pipeline.inputName() << " (epsilon " << epsilon << ")\n";
-  portGraphFigures(pipeline).writeTable(std::cout);
-  matching.writeTable(std::cout);
-  for (const StageTime& t : pipeline.times())
-    std::cout << "  " << std::left << std::setw(28) << (t.stage + " (s)") << std::fixed
-              << std::setprecision(4) << t.seconds << "\n";
+  printFigures(pipeline, arguments.has("json"), json, { graph, matching }, epsilon);
   return 0;
 }
 

@@ -4,6 +4,8 @@
 #include "vtkQuadLayoutArrays.h"
 
 #include <vtkDataArray.h>
+#include <iomanip>
+#include <iostream>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -106,6 +108,24 @@ JsonObject stageTimes(const StagePipeline& pipeline)
   for (const StageTime& t : pipeline.times())
     times.add(t.stage, t.seconds);
   return times;
+}
+
+//------------------------------------------------------------------------------
+void printFigures(const StagePipeline& pipeline, bool asJson, const JsonObject& json,
+  const std::vector<JsonObject>& table, double epsilon)
+{
+  if (asJson)
+  {
+    json.write(std::cout);
+    std::cout << "\n";
+    return;
+  }
+  std::cout << pipeline.inputName() << " (epsilon " << epsilon << ")\n";
+  for (const JsonObject& part : table)
+    part.writeTable(std::cout);
+  for (const StageTime& t : pipeline.times())
+    std::cout << "  " << std::left << std::setw(28) << (t.stage + " (s)") << std::fixed
+              << std::setprecision(4) << t.seconds << "\n";
 }
 
 } // namespace qlcli

@@ -3,6 +3,8 @@
 
 #include "JsonWriter.h"
 
+#include <vector>
+
 class vtkPolyData;
 
 namespace qlcli
@@ -29,6 +31,11 @@ JsonObject matchingFigures(StagePipeline& pipeline);
 
 /// Wall time per stage, in the order the stages ran.
 JsonObject stageTimes(const StagePipeline& pipeline);
+
+/// Prints `json` as one JSON object (with --json) or `table` as aligned lines preceded by the
+/// input's name and followed by the time per stage: the output of graph and match.
+void printFigures(const StagePipeline& pipeline, bool asJson, const JsonObject& json,
+  const std::vector<JsonObject>& table, double epsilon);
 
 } // namespace qlcli
 

@@ -27,6 +27,27 @@ std::string recordName(size_t index, const PortGraphEdgeRecord& r)
   return "graph edge " + std::to_string(index) + " (port " + std::to_string(r.fromA) + "->" +
     std::to_string(r.toA) + ")";
 }
+
+/// The start port of record `k`, or PortGraphRecordError.
+Halfedge startPort(const QuadMesh& mesh, size_t k, const PortGraphEdgeRecord& r)
+{
+  const Halfedge port = findHalfedge(mesh, r.fromA, r.toA);
+  if (port == invalidIndex || !mesh.isPort(port))
+    throw PortGraphRecordError(recordName(k, r) + ": its start is not a port of the mesh");
+  return port;
+}
+
+/// The straight segment of candidate record `k` from `portA`, or PortGraphRecordError.
+std::vector<SeparatrixPiece> rasteriseRecord(const QuadMesh& mesh, size_t k,
+  const PortGraphEdgeRecord& r, Halfedge portA, RasterScratch& scratch)
+{
+  if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
+    throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
+  RasterResult raster = rasteriseCandidate(mesh, portA, r.side, r.base, r.offset, r.fromB, scratch);
+  if (raster.outcome != RasterOutcome::Realised)
+    throw PortGraphRecordError(recordName(k, r) + ": its straight segment cannot be realised");
+  return std::move(raster.pieces);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -72,9 +93,7 @@ PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
   for (size_t k = 0; k < records.size(); ++k)
   {
     const PortGraphEdgeRecord& r = records[k];
-    const Halfedge portA = findHalfedge(mesh, r.fromA, r.toA);
-    if (portA == invalidIndex || !mesh.isPort(portA))
-      throw PortGraphRecordError(recordName(k, r) + ": its start is not a port of the mesh");
+    const Halfedge portA = startPort(mesh, k, r);
     if (r.inBaseComplex)
     {
       const auto it = baseEdgeOfPort.find(portA);
@@ -86,8 +105,6 @@ PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
     const Halfedge portB = findHalfedge(mesh, r.fromB, r.toB);
     if (portB == invalidIndex || !mesh.isPort(portB))
       throw PortGraphRecordError(recordName(k, r) + ": its far end is not a port of the mesh");
-    if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
-      throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
     PortGraphEdge e;
     e.portA = portA;
     e.portB = portB;
@@ -100,10 +117,7 @@ PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
     e.offset = r.offset;
     e.isDiagonal = r.base == r.offset;
     e.foundFromA = true;
-    RasterResult raster = rasteriseCandidate(mesh, portA, r.side, r.base, r.offset, r.fromB, scratch);
-    if (raster.outcome != RasterOutcome::Realised)
-      throw PortGraphRecordError(recordName(k, r) + ": its straight segment cannot be realised");
-    e.pieces = std::move(raster.pieces);
+    e.pieces = rasteriseRecord(mesh, k, r, portA, scratch);
     graph.edges.push_back(std::move(e));
   }
   if (std::count(baseSeen.begin(), baseSeen.end(), 1) != graph.numberOfBaseEdges)
@@ -123,21 +137,14 @@ std::vector<std::vector<SeparatrixPiece>> realiseRecords(const QuadMesh& mesh,
   for (size_t k = 0; k < records.size(); ++k)
   {
     const PortGraphEdgeRecord& r = records[k];
-    const Halfedge portA = findHalfedge(mesh, r.fromA, r.toA);
-    if (portA == invalidIndex || !mesh.isPort(portA))
-      throw PortGraphRecordError(recordName(k, r) + ": its start is not a port of the mesh");
+    const Halfedge portA = startPort(mesh, k, r);
     if (r.inBaseComplex)
     {
       realisations.push_back(
         baseSeparatrixPieces(mesh, traces.traces[traces.traceOfPort[portA]].halfedges));
       continue;
     }
-    if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
-      throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
-    RasterResult raster = rasteriseCandidate(mesh, portA, r.side, r.base, r.offset, r.fromB, scratch);
-    if (raster.outcome != RasterOutcome::Realised)
-      throw PortGraphRecordError(recordName(k, r) + ": its straight segment cannot be realised");
-    realisations.push_back(std::move(raster.pieces));
+    realisations.push_back(rasteriseRecord(mesh, k, r, portA, scratch));
   }
   return realisations;
 }
