@@ -54,6 +54,9 @@ struct MatchingOptions
   /// Lagrangian multipliers on the conflicts found so far tighten the branch-and-bound's bounds.
   bool lagrangianBounds = true;
   VirtualNodeGadget virtualNodeGadget = VirtualNodeGadget::Automatic;
+  /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
+  /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
+  bool decomposeComponents = true;
 };
 
 /// How a solve ended (cf. LEMON's ProblemType).

@@ -3,6 +3,7 @@
 // pairs found so far; branches on a violated conflict (or no-good row) reported by the oracle.
 
 #include "Assert.h"
+#include "CliqueCover.h"
 #include "MatchingCheck.h"
 #include "MatchingEngines.h"
 #include "MinCostMatching.h"
@@ -98,6 +99,7 @@ public:
   void setIncumbent(const Incumbent& incumbent) { best_ = incumbent; }
   const Incumbent& incumbent() const { return best_; }
   int solves() const { return solves_; }
+  int numberOfRows() const { return static_cast<int>(rows_.size()); }
 
   //----------------------------------------------------------------------------------------------
   /// The root relaxation (λ = 0) and a dive from it. Returns false if the root is infeasible.
@@ -117,19 +119,37 @@ public:
   }
 
   //----------------------------------------------------------------------------------------------
-  /// Subgradient ascent on the Lagrangian dual of the known conflict rows (DESIGN §5 "Lagrangian
-  /// multipliers"); keeps the best multipliers in cost_. Returns the best Lagrangian bound.
-  double subgradient(double startBound, double timeShare)
+  /// The rows the multipliers live on: clique rows Σ_{e∈K} x_e <= 1 covering the conflict pairs
+  /// (DESIGN §5), all of them when the problem lists them (`allConflicts`, which also become
+  /// known partners for the tree), else those found so far. A clique row is far tighter than its
+  /// pairs: the Lagrangian dual is then the LP over the perfect-matching polytope and the cliques.
+  void buildRows()
+  {
+    if (problem_.allConflicts)
+    {
+      conflicts_.add(problem_.allConflicts());
+      allConflictsKnown_ = true;
+    }
+    rows_ = coverConflictsByCliques(problem_, conflicts_.pairs());
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Subgradient ascent (Polyak steps towards the incumbent) on the Lagrangian dual of the clique
+  /// rows; keeps the best multipliers in cost_ and dives from the Lagrangian solutions now and
+  /// then (their costs steer away from conflicts). Returns the best Lagrangian bound.
+  double subgradient(double startBound, double timeShare, int maximumIterations)
   {
     const double stopAt = deadline_.elapsed() + timeShare * std::max(0.0, deadline_.remaining());
     std::vector<char> allowed(problem_.edges.size(), 1);
-    std::vector<double> lambda(conflicts_.size(), 0.0);
+    const int numberOfRows = static_cast<int>(rows_.size());
+    std::vector<double> lambda(numberOfRows, 0.0);
     std::vector<double> bestLambda = lambda;
     double bestBound = startBound;
-    double theta = 1.0;
+    double theta = 2.0;
     int sinceImprovement = 0;
     std::vector<int> x;
-    for (int iteration = 0; iteration < 80 && theta > 1e-3; ++iteration)
+    std::vector<double> g(numberOfRows, 0.0);
+    for (int iteration = 0; iteration < maximumIterations && theta > 1e-4; ++iteration)
     {
       if (deadline_.expired() || deadline_.elapsed() > stopAt || prunable(bestBound))
       {
@@ -148,28 +168,29 @@ public:
         bestLambda = lambda;
         sinceImprovement = 0;
       }
-      else if (++sinceImprovement >= 4)
+      else if (++sinceImprovement >= 10)
       {
         theta *= 0.5;
         sinceImprovement = 0;
       }
-      const std::vector<std::vector<int>> violated = violations(x);
-      lambda.resize(conflicts_.size(), 0.0);
-      if (violated.empty())
+      if (iteration % 10 == 9)
       {
-        offer(x);
+        dive(allowed, x);
       }
-      // Subgradient g_r = x_e + x_f - 1 over the known pairs (the selection mask is still set).
+      // Subgradient g_K = Σ_{e∈K} x_e - 1.
       markSelection(x, true);
       double normSquared = 0.0;
-      std::vector<double> g(conflicts_.size(), 0.0);
-      for (int r = 0; r < conflicts_.size(); ++r)
+      for (int r = 0; r < numberOfRows; ++r)
       {
-        const auto& [e, f] = conflicts_.pairs()[r];
-        g[r] = selectedMask_[e] + selectedMask_[f] - 1.0;
-        if (g[r] > 0.0 || lambda[r] > 0.0)
+        double sum = -1.0;
+        for (int e : rows_[r])
         {
-          normSquared += g[r] * g[r];
+          sum += selectedMask_[e];
+        }
+        g[r] = sum;
+        if (sum > 0.0 || lambda[r] > 0.0)
+        {
+          normSquared += sum * sum;
         }
       }
       markSelection(x, false);
@@ -179,12 +200,11 @@ public:
         break;
       }
       const double step = theta * gapToClose / normSquared;
-      for (int r = 0; r < conflicts_.size(); ++r)
+      for (int r = 0; r < numberOfRows; ++r)
       {
         lambda[r] = std::max(0.0, lambda[r] + step * g[r]);
       }
     }
-    bestLambda.resize(conflicts_.size(), 0.0);
     setCosts(bestLambda);
     return bestBound;
   }
@@ -302,9 +322,10 @@ private:
     {
       if (lambda[r] > 0.0)
       {
-        const auto& [e, f] = conflicts_.pairs()[r];
-        cost_[e] += lambda[r];
-        cost_[f] += lambda[r];
+        for (int e : rows_[r])
+        {
+          cost_[e] += lambda[r];
+        }
         lambdaSum_ += lambda[r];
       }
     }
@@ -331,11 +352,31 @@ private:
   std::vector<std::vector<int>> violations(const std::vector<int>& x)
   {
     std::vector<std::vector<int>> violated;
-    const ConflictPairs pairs = problem_.conflictsAmong(x);
-    conflicts_.add(pairs);
-    for (const auto& [e, f] : pairs)
+    if (allConflictsKnown_)
     {
-      violated.push_back({ std::min(e, f), std::max(e, f) });
+      // Every pair is in the store: read the violated ones off the partner lists (the oracle's
+      // answer, without its geometry).
+      markSelection(x, true);
+      for (int e : x)
+      {
+        for (int f : conflicts_.partners(e))
+        {
+          if (f > e && selectedMask_[f])
+          {
+            violated.push_back({ e, f });
+          }
+        }
+      }
+      markSelection(x, false);
+    }
+    else
+    {
+      const ConflictPairs pairs = problem_.conflictsAmong(x);
+      conflicts_.add(pairs);
+      for (const auto& [e, f] : pairs)
+      {
+        violated.push_back({ std::min(e, f), std::max(e, f) });
+      }
     }
     if (!noGoods_.empty())
     {
@@ -556,11 +597,13 @@ private:
   std::vector<std::vector<int>> incident_;
   std::vector<std::vector<int>> noGoods_;
   std::vector<double> weight_;
-  std::vector<double> cost_;   ///< weight + Lagrangian multipliers of the pairs at each edge
+  std::vector<std::vector<int>> rows_; ///< clique rows carrying the multipliers
+  std::vector<double> cost_;   ///< weight + Lagrangian multipliers of the rows at each edge
   double lambdaSum_ = 0.0;     ///< Σ multipliers: subtracted from the matching value
   std::vector<char> selectedMask_;
   std::vector<int> rootSelection_;
   bool integral_ = true;
+  bool allConflictsKnown_ = false; ///< the store holds every pair: no oracle calls needed
   Incumbent best_;
   int solves_ = 0;
 };
@@ -611,8 +654,11 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const Match
   const double conflictFreeBound = bound;
   if (options.lagrangianBounds && !search.prunable(bound))
   {
-    bound = std::max(bound, search.subgradient(bound, 0.2));
+    search.buildRows();
+    bound = std::max(bound, search.subgradient(bound, 0.2, 300));
   }
+  const double lagrangianBound = bound;
+  const double rootSeconds = deadline.elapsed();
   finished = search.search(bound, bound, nodes);
 
   const Incumbent& best = search.incumbent();
@@ -639,7 +685,9 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const Match
   std::ostringstream message;
   message << (finished ? "optimal" : "time limit") << " after " << nodes << " nodes, "
           << search.solves() << " matchings, " << conflicts.size()
-          << " conflict pairs found; conflict-free bound " << conflictFreeBound;
+          << " conflict pairs found; conflict-free bound " << conflictFreeBound
+          << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
+          << " clique rows after " << rootSeconds << " s";
   result.message = message.str();
   return result;
 }

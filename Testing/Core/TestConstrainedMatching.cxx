@@ -371,6 +371,71 @@ TEST(ConstrainedMatching, EnginesAgreeOnCrossingSegmentInstances)
   }
 }
 
+TEST(ConstrainedMatching, IndependentComponentsAddUp)
+{
+  // Two random instances side by side (the second one's ids shifted, its oracle translated, a
+  // no-good row in it): one program with two components, whose optimum is the sum of theirs,
+  // with or without splitting, and with the no-good row kept where it belongs.
+  for (std::uint32_t seed = 1; seed <= 30; ++seed)
+  {
+    const ql::MatchingProblem a = ql::makeRandomMatchingProblem(smallOptions(seed));
+    ql::MatchingProblem b = ql::makeRandomMatchingProblem(smallOptions(seed + 1000));
+    int candidate = static_cast<int>(b.edges.size()) - 1;
+    while (candidate > 0 && b.edges[candidate].inBaseComplex)
+    {
+      --candidate;
+    }
+    ASSERT_FALSE(b.edges[candidate].inBaseComplex);
+    b.noGoods.push_back({ candidate }); // forbids a candidate of the second instance
+    ql::MatchingProblem both = a;
+    const int nodeShift = a.numberOfNodes;
+    const int edgeShift = static_cast<int>(a.edges.size());
+    both.numberOfNodes += b.numberOfNodes;
+    both.isVirtualNode.insert(both.isVirtualNode.end(), b.isVirtualNode.begin(),
+      b.isVirtualNode.end());
+    for (ql::MatchingEdge edge : b.edges)
+    {
+      edge.u += nodeShift;
+      edge.v += nodeShift;
+      both.edges.push_back(edge);
+    }
+    both.noGoods.push_back({ b.noGoods.back().front() + edgeShift });
+    ql::ConflictPairs all = a.allConflicts();
+    for (const auto& [e, f] : b.allConflicts())
+    {
+      all.emplace_back(e + edgeShift, f + edgeShift);
+    }
+    both.allConflicts = [all]() { return all; };
+    both.conflictsAmong = [all](const std::vector<int>& selected) {
+      ql::ConflictPairs found;
+      for (const auto& [e, f] : all)
+      {
+        if (std::binary_search(selected.begin(), selected.end(), e) &&
+          std::binary_search(selected.begin(), selected.end(), f))
+        {
+          found.emplace_back(e, f);
+        }
+      }
+      return found;
+    };
+    const double expected = BruteForce(a).solve() + BruteForce(b).solve();
+    for (bool decompose : { true, false })
+    {
+      ql::MatchingOptions options;
+      options.decomposeComponents = decompose;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(both, options);
+      const std::string what = describe(seed, options.strategy, decompose ? "split" : "whole");
+      expectCertificate(both, result, what);
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what;
+      EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
+      EXPECT_NEAR(result.lowerBound, expected, 1e-9) << what;
+      EXPECT_FALSE(std::binary_search(result.selectedEdges.begin(), result.selectedEdges.end(),
+        both.noGoods.back().front()))
+        << what;
+    }
+  }
+}
+
 TEST(ConstrainedMatching, IsDeterministic)
 {
   ql::CrossingSegmentsOptions instance;
