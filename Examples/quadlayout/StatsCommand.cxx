@@ -88,19 +88,26 @@ int runStats(int argc, char** argv, int first)
 //------------------------------------------------------------------------------
 int runBench(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" }, { "repeat", "until", "epsilon" });
+  const Arguments arguments(argc, argv, first, { "json" },
+    { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
-  if (until != "graph" && until != "base-complex")
-    throw UsageError("--until expects base-complex or graph, got '" + until + "'");
+  if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
+    throw UsageError("--until expects base-complex, graph, match or run, got '" + until + "'");
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
+  configureMatcher(arguments, pipeline.matcher());
+  pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
   std::vector<std::vector<double>> samples;
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
     pipeline.invalidate();
-    if (until == "graph")
+    if (until == "run")
+      pipeline.runRemesh(epsilon);
+    else if (until == "match")
+      pipeline.runMatching(epsilon);
+    else if (until == "graph")
       pipeline.runPortGraph(epsilon);
     else
       pipeline.runBaseComplex();
@@ -128,7 +135,7 @@ int runBench(int argc, char** argv, int first)
   json.add("faces", static_cast<long long>(pipeline.extractor()->GetOutput()->GetNumberOfPolys()));
   json.add("total_trace_length",
     field(pipeline.extractor()->GetOutput(), vtkQuadLayoutArrays::TotalTraceLength));
-  if (until == "graph")
+  if (until != "base-complex")
     json.add("graph_edges", field(pipeline.graphBuilder()->GetOutput(0), arrays::NumberOfGraphEdges));
   JsonObject perStage;
   for (size_t s = 0; s < stages.size(); ++s)
@@ -151,7 +158,7 @@ int runBench(int argc, char** argv, int first)
   {
     std::cout << pipeline.inputName() << ", " << repeat << " runs (min / median seconds)\n";
     for (size_t s = 0; s < stages.size(); ++s)
-      std::cout << "  " << std::left << std::setw(14) << stages[s] << std::fixed
+      std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / " << samples[s][samples[s].size() / 2]
                 << "\n";
   }

@@ -21,8 +21,9 @@ std::string meshArgument(const Arguments& arguments);
 /// code (0 success, 1 invalid input, 2 usage error is thrown as UsageError).
 int runStats(int argc, char** argv, int first);
 
-/// `quadlayout bench [MESH] [--repeat N] [--until base-complex|graph] [--epsilon E] [--json]`:
-/// times every stage up to `until` (default graph) N times; minimum, median, maximum per stage.
+/// `quadlayout bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E]
+/// [matching and grid options] [--json]`: times every stage up to `until` (default graph) N
+/// times; minimum, median, maximum per stage.
 int runBench(int argc, char** argv, int first);
 
 /// `quadlayout graph [MESH] [--epsilon E] [--json]`: the port graph's figures (paper Table 1:

@@ -50,9 +50,11 @@ commands:
       puts every conflict pair in the model up front (for comparison). --json adds status,
       objective, base_complex_objective, lower_bound, solve_seconds, layout_patches to the keys
       of graph.
-  bench [MESH] [--repeat N] [--until base-complex|graph] [--epsilon E] [--json]
-      Run the stages up to --until (default graph) N times (default 10) and report the
-      minimum, median and maximum wall time per stage (JSON with --json).
+  bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
+        [--grid K] [--time-limit S] [--strategy ...] [--json]
+      Run the stages up to --until (default graph; run = through layout and remesh, no
+      files) N times (default 10) and report the minimum, median and maximum wall time per
+      stage (JSON with --json).
   help, --help, -h
       This text.
 
