@@ -82,7 +82,7 @@ struct MatchingResult
   double baseComplexObjective = 0.0; ///< Σ w_e over B
   double lowerBound = 0.0;           ///< proven lower bound on the optimum (<= objective)
   double gap = 0.0;                  ///< (objective - lowerBound) / max(1, |objective|)
-  int conflictRowsUsed = 0;          ///< conflict pairs found (B&B) or conflict rows in the MIP
+  int conflictRowsUsed = 0;          ///< clique rows of the Lagrangian (B&B) or rows in the MIP
   int conflictPairsFound = 0;        ///< distinct conflicting pairs discovered by the oracle
   int iterations = 0;                ///< B&B nodes solved, or outer CBC rounds
   double solveSeconds = 0.0;         ///< wall clock

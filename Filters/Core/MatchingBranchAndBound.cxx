@@ -679,7 +679,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const Match
     result.lowerBound = roundBound(std::min(bound, best.objective), search.integral());
   }
   result.status = finished ? SolveStatus::Optimal : SolveStatus::TimeLimit;
-  result.conflictRowsUsed = conflicts.size();
+  // The rows that carried multipliers (clique rows), else the pairs the tree branched on.
+  result.conflictRowsUsed = search.numberOfRows() > 0 ? search.numberOfRows() : conflicts.size();
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
   std::ostringstream message;

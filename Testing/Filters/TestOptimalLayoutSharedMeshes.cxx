@@ -88,11 +88,16 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
     if (result.nothingToOptimise)
       continue;
-    // Optimality on every mesh is the matching stage's target (quadriflow_gargoyle still hits
-    // the limit); a TimeLimit result must still be a certified layout at least as good as B.
-    EXPECT_TRUE(result.matching.status == ql::SolveStatus::Optimal ||
-      result.matching.status == ql::SolveStatus::TimeLimit)
-      << result.matching.message;
+    // Proven optimal within the limit (measured: under 0.4 s each), except quadriflow_gargoyle
+    // at ε = 0.05, whose many tight conflicts leave a gap of ~10 % (bound ~5950, best 6567 after
+    // 30 s; it is optimal at ε = 0 in ~8 s). A TimeLimit result must still be a certified layout
+    // at least as good as B.
+    if (file == "quadriflow_gargoyle.obj")
+      EXPECT_TRUE(result.matching.status == ql::SolveStatus::Optimal ||
+        result.matching.status == ql::SolveStatus::TimeLimit)
+        << result.matching.message;
+    else
+      EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
     EXPECT_LE(result.matching.objective, result.matching.baseComplexObjective + 1e-9);
     EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
     EXPECT_LE(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
