@@ -210,6 +210,44 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   return result;
 }
 
+//------------------------------------------------------------------------------------------------
+/// The default engine with its CBC fallback (MatchingOptions::cbcFallback).
+MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
+  const MatchingOptions& options, const detail::Deadline& deadline)
+{
+  const bool fallback = options.cbcFallback && problem.allConflicts;
+  if (!fallback)
+  {
+    return detail::solveByBranchAndBound(problem, options, deadline);
+  }
+  const detail::Deadline firstShare(detail::Deadline::Clock::now(),
+    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
+      options.branchAndBoundMaximumSeconds));
+  MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
+  if (first.status != SolveStatus::TimeLimit ||
+    deadline.remaining() < options.fallbackMinimumSeconds ||
+    static_cast<long long>(problem.allConflicts().size()) > options.fallbackMaximumPairs)
+  {
+    return first;
+  }
+  MatchingOptions second = options;
+  second.strategy = SolverStrategy::CbcAllPairs;
+  const MatchingResult mip = detail::solveByMip(problem, second, deadline);
+  if (mip.status == SolveStatus::Failed || mip.selectedEdges.empty())
+  {
+    first.message += "; the CBC fallback failed: " + mip.message;
+    return first;
+  }
+  MatchingResult best = mip.objective < first.objective ? mip : first;
+  best.lowerBound = std::max(first.lowerBound, mip.lowerBound);
+  best.status = mip.status == SolveStatus::Optimal ? SolveStatus::Optimal : SolveStatus::TimeLimit;
+  best.iterations = first.iterations + mip.iterations;
+  best.conflictRowsUsed = std::max(first.conflictRowsUsed, mip.conflictRowsUsed);
+  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) +
+    " (bound " + std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
+  return best;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -256,7 +294,7 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
   else
   {
     result = options.strategy == SolverStrategy::LemonBranchAndBound
-      ? detail::solveByBranchAndBound(problem, options, deadline)
+      ? solveByBranchAndBoundThenCbc(problem, options, deadline)
       : detail::solveByMip(problem, options, deadline);
   }
 

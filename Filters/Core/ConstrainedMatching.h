@@ -57,6 +57,19 @@ struct MatchingOptions
   /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
   /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
   bool decomposeComponents = true;
+  /// LemonBranchAndBound only: when the branch-and-bound has not proven optimality within
+  /// `branchAndBoundShare` of the time limit, hand the rest of the time to CBC with every
+  /// conflict pair as a row (MIP start from the branch-and-bound's dives) and keep the better
+  /// result and the better bound. Needs `allConflicts`; skipped beyond `fallbackMaximumPairs`.
+  /// Measured: quadriflow_gargoyle at ε = 0.05 is proven optimal this way (CBC ~11 s), where the
+  /// branch-and-bound alone leaves a 9 % gap after 30 s.
+  bool cbcFallback = true;
+  double branchAndBoundShare = 0.25;
+  double branchAndBoundMaximumSeconds = 5.0; ///< and at most this long before the fallback
+  long long fallbackMaximumPairs = 400000;
+  /// No fallback with less time left than this: CBC 2.10.8 overruns short limits (and has
+  /// crashed when one struck during a short solve).
+  double fallbackMinimumSeconds = 2.0;
 };
 
 /// How a solve ended (cf. LEMON's ProblemType).

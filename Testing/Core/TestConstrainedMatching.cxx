@@ -242,6 +242,27 @@ TEST(ConstrainedMatching, SmallRandomInstancesMatchBruteForce)
   }
 }
 
+TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
+{
+  int fellBack = 0;
+  for (std::uint32_t seed = 300; seed <= 330; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options; // the default engine, but no time at all for its tree
+    options.branchAndBoundShare = 0.0;
+    options.decomposeComponents = false;
+    options.timeLimitSeconds = 30;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "CBC fallback"));
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, options.strategy, "");
+    EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, options.strategy, "fallback")
+                                                  << result.message;
+    fellBack += result.message.find("then CBC") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_GT(fellBack, 0) << "no instance reached the CBC fallback";
+}
+
 TEST(ConstrainedMatching, CopyGadgetAndNoLagrangianMatchBruteForce)
 {
   for (std::uint32_t seed = 200; seed <= 260; ++seed)

@@ -84,20 +84,14 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     graphOptions.epsilon = 0.05;
     const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
     ql::OptimalLayoutOptions options;
-    options.matching.timeLimitSeconds = 10;
+    // Proven optimal within the limit: under 0.4 s each, except quadriflow_gargoyle, whose many
+    // tight conflicts leave the branch-and-bound a ~9 % gap; its CBC fallback proves it in
+    // ~16 s (5 s of branch-and-bound, then CBC with all 16 468 pairs).
+    options.matching.timeLimitSeconds = file == "quadriflow_gargoyle.obj" ? 90 : 10;
     const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
     if (result.nothingToOptimise)
       continue;
-    // Proven optimal within the limit (measured: under 0.4 s each), except quadriflow_gargoyle
-    // at ε = 0.05, whose many tight conflicts leave a gap of ~10 % (bound ~5950, best 6567 after
-    // 30 s; it is optimal at ε = 0 in ~8 s). A TimeLimit result must still be a certified layout
-    // at least as good as B.
-    if (file == "quadriflow_gargoyle.obj")
-      EXPECT_TRUE(result.matching.status == ql::SolveStatus::Optimal ||
-        result.matching.status == ql::SolveStatus::TimeLimit)
-        << result.matching.message;
-    else
-      EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
+    EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
     EXPECT_LE(result.matching.objective, result.matching.baseComplexObjective + 1e-9);
     EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
     EXPECT_LE(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
