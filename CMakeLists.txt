@@ -30,6 +30,11 @@ add_subdirectory(Filters/Core) # plain CMake, no VTK
 if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager
     RemotingClientServerStream)
+  # ParaView's VTK (9.2) imports every VTK target but finds the dependencies of the requested
+  # modules only: ask it for what the filters, readers, tests and the CLI's picture link.
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
+    IOGeometry IOLegacy IOPLY IOXML
+    OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType IOImage)
 else ()
   set(quadlayout_vtk_python_components)
   if (QUADLAYOUT_WRAP_PYTHON)
@@ -73,6 +78,14 @@ from .vtkQuadLayoutReaders import *
   # The interpreter the tests and examples run: the one VTK's wrapping was built for.
   set(QUADLAYOUT_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
     "Python that runs the Python tests and examples (it must import vtkmodules)")
+endif ()
+
+if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN) # the plugin (ParaView/) on the modules built above
+  paraview_plugin_scan(PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/paraview.plugin"
+    PROVIDES_PLUGINS quadlayout_plugins ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}" LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS ${quadlayout_plugins})
 endif ()
 
 add_subdirectory(Examples)

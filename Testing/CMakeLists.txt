@@ -74,4 +74,18 @@ if (QUADLAYOUT_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
     COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipeline.py"
       "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj")
+  quadlayout_add_smoke_test(NAME Python.ParaViewProxiesMatchCxx EXPECT "PASSED"
+    ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
+    COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewXml.py"
+      "${CMAKE_SOURCE_DIR}/ParaView/QuadLayoutFilters.xml"
+      "${CMAKE_SOURCE_DIR}/ParaView/QuadLayoutReaders.xml")
+endif ()
+
+# --- ParaView: the plugin loaded in pvpython runs every proxy on a shared mesh.
+if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
+  find_program(QUADLAYOUT_PVPYTHON pvpython DOC "ParaView's pvpython, for the plugin test")
+  quadlayout_add_smoke_test(NAME ParaView.Plugin EXPECT "PASSED"
+    COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
+      "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj"
+      "${CMAKE_CURRENT_BINARY_DIR}")
 endif ()

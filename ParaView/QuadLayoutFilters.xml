@@ -1,0 +1,355 @@
+<ServerManagerConfiguration>
+  <!-- QuadLayout's source and stage filters. Defaults and ranges are those of the C++ classes
+       (Filters/*.h); the proxies follow ParaView's filters_filterscore.xml. -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="QuadMeshSource" class="vtkQuadMeshSource" label="Quad Mesh Source">
+      <Documentation
+        long_help="Makes the small quad meshes QuadLayout uses as examples and default input."
+        short_help="Example quad meshes.">
+        A generated quad mesh with double points: ShellPlate (default; a bent 24 x 12 shell
+        plate with three staggered rectangular holes, the quadlayout default input; Resolution
+        = quads per unit length), Cube (Resolution x Resolution quads per side), Torus
+        (4 Resolution x 2 Resolution quads, no singularity), Grid (Resolution x Resolution) or
+        GridWithHole (3 Resolution grid with a Resolution x Resolution hole).
+      </Documentation>
+      <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ShellPlate" />
+          <Entry value="1" text="Cube" />
+          <Entry value="2" text="Torus" />
+          <Entry value="3" text="Grid" />
+          <Entry value="4" text="GridWithHole" />
+        </EnumerationDomain>
+        <Documentation>Which mesh to make. Default ShellPlate.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
+        default_values="2">
+        <IntRangeDomain name="range" min="1" max="200" />
+        <Documentation>Size parameter of the shape, 1 to 200. Default 2.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="QuadMeshValidator" class="vtkQuadMeshValidator"
+      label="Quad Mesh Validator">
+      <Documentation
+        long_help="Annotates a polygonal surface with everything that keeps it from being a valid quad mesh."
+        short_help="Validate a quad mesh.">
+        First stage of QuadLayout. Passes the input through with the cell array QuadValidity
+        (bitfield per face, 0 when fine: 1 not a quad, 2 point id out of range, 4 repeated
+        vertex, 8 degenerate, 16 non-manifold edge, 32 non-manifold vertex, 64 inconsistently
+        oriented, 128 non-finite point) and the field data IsValidQuadMesh, NumberOf(Problem)
+        counts, ConnectedComponents, FlippedFaces, DroppedPoints and ValidationMessages. Colour
+        by QuadValidity to see the faulty faces. Later stages require a valid mesh.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A polygonal surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RepairOrientation" command="SetRepairOrientation"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Flip faces so that every orientable component is consistently
+          oriented (the lowest face id of each component keeps its orientation).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DropUnusedPoints" command="SetDropUnusedPoints"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Remove points no face uses (point array OriginalPointId records the
+          input id).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RejectDegenerateFaces" command="SetRejectDegenerateFaces"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Treat zero-area faces as errors (by default they are reported but
+          harmless).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumMessagesPerKind" command="SetMaximumMessagesPerKind"
+        number_of_elements="1" default_values="100" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Maximum number of ValidationMessages per problem kind (the counts stay
+          exact). Default 100.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SingularityExtractor" class="vtkSingularityExtractor"
+      label="Singularity Extractor">
+      <Documentation
+        long_help="Finds the singular vertices of a quad mesh and traces its base complex."
+        short_help="Singularities and base complex.">
+        Second stage of QuadLayout; requires a valid quad mesh. Output Mesh: the input with
+        point arrays Valence, IsBoundary, IsSingular, cell array BaseComplexPatchId and the
+        counts as field data (NumberOfSingularities, NumberOfSeparatrices,
+        NumberOfBaseComplexPatches, EulerCharacteristic, ...). Output Singularities: the
+        singular vertices (PointId, Valence, IsBoundary). Output Separatrices: the separatrices
+        of the base complex as polylines (SeparatrixId, PortFrom, PortTo, EndKind, Length).
+        No parameters.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A valid quad mesh (see Quad Mesh Validator).</Documentation>
+      </InputProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Singularities" index="1" />
+      <OutputPort name="Separatrices" index="2" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="PortGraphBuilder" class="vtkPortGraphBuilder" label="Port Graph Builder">
+      <Documentation
+        long_help="Builds the port graph G: every candidate separatrix of a quad mesh and their conflicts."
+        short_help="Candidate separatrices and conflicts.">
+        Third stage of QuadLayout; requires a valid quad mesh. Output Mesh: the input with the
+        graph's counts as field data (NumberOfGraphNodes, NumberOfGraphEdges,
+        NumberOfBaseComplexEdges, NumberOf(Disjoint|Diagonal|Flat)Conflicts, Epsilon,
+        GraphSeconds, ConflictSeconds). Output Port Graph: one polyline per edge of G (EdgeId,
+        PortFrom, PortTo, BaseLength, OffsetLength, Side, InBaseComplex, IsDiagonal); connect
+        both outputs to Constrained Matching.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A valid quad mesh.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Reduction tolerance on the ratio offset/base (DESIGN 3.7); 0 turns the
+          reduction off. It changes the optimum, so it is reported. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OutputConflictPairs" command="SetOutputConflictPairs"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Add the conflicting pairs as field data ConflictPairs (can be
+          large).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeConflictCounts" command="SetComputeConflictCounts"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Enumerate every conflict for the counts. Default on.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Port Graph" index="1" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ConstrainedMatching" class="vtkConstrainedMatching"
+      label="Constrained Matching">
+      <Documentation
+        long_help="Selects the optimal set of separatrices: the minimum-weight conflict-free perfect matching of the port graph."
+        short_help="Optimal separatrices.">
+        Fourth stage of QuadLayout. Solves P1 on the port graph with weights BaseLength +
+        Alpha OffsetLength and checks the layout of the solution. Input: the Mesh output of
+        Port Graph Builder; Graph: its Port Graph output (built on that same mesh). Output:
+        the selected edges as polylines with the graph's cell arrays plus Weight; field data
+        Objective, BaseComplexObjective, LowerBound, Gap, SolveSeconds, Alpha, Epsilon, Status,
+        Strategy, ConflictRowsUsed, Iterations, NoGoodRounds, NumberOfLayoutPatches and
+        NumberOfBaseComplexPatches. Past the time limit the best layout found comes with status
+        TimeLimit and its gap.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The quad mesh (output Mesh of Port Graph Builder).</Documentation>
+      </InputProperty>
+      <InputProperty name="Graph" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The port graph (output Port Graph of Port Graph Builder).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
+        default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>Offset weight alpha in w(e) = |base| + alpha |offset| (DESIGN 5).
+          Default 10, the paper's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1"
+        default_values="60">
+        <DoubleRangeDomain name="range" min="0.001" max="1e7" />
+        <Documentation>Wall-clock limit of the solve in seconds; past it the best layout
+          found is returned with status TimeLimit and its gap. Default 60.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Strategy" command="SetStrategy" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LEMON branch-and-bound" />
+          <Entry value="1" text="CBC with lazy clique rows" />
+          <Entry value="2" text="CBC with all conflict pairs" />
+        </EnumerationDomain>
+        <Documentation>The solver engine. Default LEMON branch-and-bound; CBC with all
+          conflict pairs is for comparison only.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Threads for CBC (results stay deterministic). Default 1.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelativeGap" command="SetRelativeGap" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Stop once the relative gap is at most this. Default 0 (prove
+          optimality).</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Selected Separatrices" index="0" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="QuadLayoutRemesher" class="vtkQuadLayoutRemesher"
+      label="Quad Layout Remesher">
+      <Documentation
+        long_help="Turns the selected separatrices into a quad layout and remeshes every patch with a K x K grid."
+        short_help="Layout and remesh.">
+        Last stage of QuadLayout. Input: the quad mesh; Selection: the output of Constrained
+        Matching. Output Remeshed: the new quad mesh with cell array PatchId, point array
+        PatchUV and the layout's field data (NumberOfLayoutPatches, NumberOfLayoutNodes,
+        NumberOfLayoutArcs, GridResolution, patch quality statistics). Output Layout Arcs: the
+        arcs as polylines (ArcId, FromNode, ToNode, LineId, IsBoundary). Output Labelled Input:
+        the input mesh with cell array LayoutPatchId.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The quad mesh the separatrices were selected on.</Documentation>
+      </InputProperty>
+      <InputProperty name="Selection" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The selected separatrices (output of Constrained
+          Matching).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="GridResolution" command="SetGridResolution"
+        number_of_elements="1" default_values="9">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Quads per patch side K. Default 9 (the paper's Figure 1).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Remeshed" index="0" />
+      <OutputPort name="Layout Arcs" index="1" />
+      <OutputPort name="Labelled Input" index="2" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="OptimalBaseComplex" class="vtkOptimalBaseComplex"
+      label="Optimal Base Complex">
+      <Documentation
+        long_help="The whole QuadLayout chain in one filter: quad mesh in, optimal layout and remeshed mesh out."
+        short_help="Port graph, matching and remesh in one.">
+        Runs Port Graph Builder, Constrained Matching and Quad Layout Remesher inside;
+        changing Alpha re-runs the matching and the remesh, changing GridResolution only the
+        remesh. Input: a valid quad mesh. Output Remeshed: the remeshed quad mesh (PatchId,
+        PatchUV) with the field data of all three stages (NumberOfGraphEdges, Objective,
+        BaseComplexObjective, Gap, Status, ...). Output Layout Arcs: ArcId, FromNode, ToNode,
+        LineId, IsBoundary. Output Selected Separatrices: the matching's output.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A valid quad mesh.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Reduction tolerance of the port graph. Default 0 (off).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
+        default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>Offset weight alpha of the matching. Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1"
+        default_values="60">
+        <DoubleRangeDomain name="range" min="0.001" max="1e7" />
+        <Documentation>Time limit of the matching in seconds. Default 60.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Strategy" command="SetStrategy" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LEMON branch-and-bound" />
+          <Entry value="1" text="CBC with lazy clique rows" />
+          <Entry value="2" text="CBC with all conflict pairs" />
+        </EnumerationDomain>
+        <Documentation>The matching's solver engine. Default LEMON
+          branch-and-bound.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>CBC threads. Default 1.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelativeGap" command="SetRelativeGap" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Accepted relative gap of the matching. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GridResolution" command="SetGridResolution"
+        number_of_elements="1" default_values="9">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Quads per patch side K of the remesh. Default 9.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Remeshed" index="0" />
+      <OutputPort name="Layout Arcs" index="1" />
+      <OutputPort name="Selected Separatrices" index="2" />
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

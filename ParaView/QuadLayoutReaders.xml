@@ -1,0 +1,67 @@
+<ServerManagerConfiguration>
+  <!-- QuadLayout's readers (File | Open through ReaderFactory) and its OFF writer
+       (File | Save Data through WriterFactory). -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="QuadMeshOFFReader" class="vtkQuadMeshOFFReader"
+      label="Quad Mesh OFF Reader">
+      <Documentation
+        long_help="Reads an ASCII Object File Format (.off) surface, keeping its polygons as they are."
+        short_help="Read an .off surface.">
+        Reads the Geomview OFF family (OFF, NOFF, COFF, CNOFF, STOFF, 4OFF, nOFF) as polydata
+        with double points and one polygon per face, of any size and in file order; normals,
+        colours and texture coordinates are ignored. Errors name the file and the line.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+        number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The .off file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off" file_description="OFF quad mesh files (QuadLayout)" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="QuadMeshOBJReader" class="vtkQuadMeshOBJReader"
+      label="Quad Mesh OBJ Reader">
+      <Documentation
+        long_help="Reads the vertices and faces of a Wavefront .obj file, keeping point ids and polygons."
+        short_help="Read an .obj surface with its connectivity.">
+        Unlike ParaView's OBJ reader, keeps one point per v line even when faces carry vt/vn
+        indices (the connectivity QuadLayout needs), and one polygon per f line of any size;
+        negative indices and mixed index forms work. Errors name the file and the line.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+        number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The .obj file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="obj"
+          file_description="Wavefront OBJ quad mesh files (QuadLayout, keeps connectivity)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="writers">
+    <WriterProxy name="QuadMeshOFFWriter" class="vtkQuadMeshOFFWriter"
+      label="Quad Mesh OFF Writer">
+      <Documentation short_help="Write polygons as an ASCII .off file.">
+        Writes the points and polygons of a polydata as ASCII OFF, coordinates in the shortest
+        text that reads back to the same double; other cells and all arrays are not written.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .off file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <Property name="FileName" show="0" />
+        <WriterFactory extensions="off" file_description="OFF quad mesh (QuadLayout)" />
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
