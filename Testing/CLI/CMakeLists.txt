@@ -46,3 +46,28 @@ if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
     REGEX "\"?layout patches\"? +94"
     FILES "${out}-fandisk/stats.json" "${out}-fandisk/remeshed.obj")
 endif ()
+
+# The independent checker of the team (../shared/reference/quadcheck.py, stdlib Python) as an
+# oracle on the remeshed output: pure quad, manifold, oriented, the input's χ, boundary loops and
+# singular valences, every patch a 9×9 grid, and the reference prototype's patch count (DESIGN
+# "Reference results", α = 10, ε = 0).
+find_package(Python3 COMPONENTS Interpreter)
+set(quadcheck "${QUADLAYOUT_SHARED_DIR}/reference/quadcheck.py")
+if (Python3_Interpreter_FOUND AND EXISTS "${quadcheck}")
+  foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq8:131"
+      "qm_aquadom_quad:15")
+    string(REPLACE ":" ";" parts "${case}")
+    list(GET parts 0 mesh)
+    list(GET parts 1 patches)
+    set(dir "${out}-${mesh}-k9")
+    quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}"
+      COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
+      FILES "${dir}/remeshed.obj")
+    set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
+    quadlayout_cli_test(Quadcheck.${mesh} EXIT 0
+      COMMAND "${Python3_EXECUTABLE}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+        "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
+      REGEX "RESULT: PASS")
+    set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
+  endforeach ()
+endif ()
