@@ -40,6 +40,16 @@ int eulerCharacteristicOfBaseComplexGraph(const QuadMesh& mesh, const BaseComple
 }
 
 //------------------------------------------------------------------------------
+std::map<int, int> singularValenceHistogram(const QuadMesh& mesh)
+{
+  std::map<int, int> histogram;
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    if (mesh.isSingular(v))
+      ++histogram[mesh.valence(v) * (mesh.isBoundaryVertex(v) ? -1 : 1)];
+  return histogram;
+}
+
+//------------------------------------------------------------------------------
 std::string checkReverseTraces(const QuadMesh& mesh, const TraceSet& traces)
 {
   for (size_t t = 0; t < traces.traces.size(); ++t)

@@ -4,6 +4,7 @@
 #include "BaseComplex.h"
 #include "QuadMesh.h"
 
+#include <map>
 #include <string>
 
 namespace ql
@@ -17,6 +18,10 @@ namespace test
 /// node-free closed chain counts as one node and one arc, faces = the patches. Equals χ(M)
 /// when every patch is a disk.
 int eulerCharacteristicOfBaseComplexGraph(const QuadMesh& mesh, const BaseComplex& bc);
+
+/// Singular vertices by valence, boundary valences counted as negative keys: equal histograms
+/// mean the same singularities (the remesher must keep them, DESIGN §6).
+std::map<int, int> singularValenceHistogram(const QuadMesh& mesh);
 
 /// Empty when every trace, traced from its other end, gives the same edges reversed; else a
 /// description of the first mismatch.

@@ -1,6 +1,7 @@
 #include "FilterTestUtilities.h"
 
 #include "vtkQuadMeshConversion.h"
+#include "vtkQuadMeshReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
@@ -12,6 +13,8 @@
 
 #include <algorithm>
 #include <fstream>
+
+#include <gtest/gtest.h>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -47,6 +50,20 @@ UpdateOutcome updateAndCollectErrors(vtkAlgorithm* algorithm)
     outcome.warning = filterErrors->GetWarningMessage();
   outcome.executiveError = executiveErrors->GetError();
   return outcome;
+}
+
+//------------------------------------------------------------------------------
+PolygonMesh readMesh(const std::string& path)
+{
+  vtkNew<vtkQuadMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  const UpdateOutcome outcome = updateAndCollectErrors(reader);
+  PolygonMesh mesh;
+  std::string why;
+  if (!outcome.filterError.empty() ||
+    !vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), mesh, why))
+    ADD_FAILURE() << "cannot read " << path << ": " << outcome.filterError << why;
+  return mesh;
 }
 
 //------------------------------------------------------------------------------

@@ -31,6 +31,10 @@ struct UpdateOutcome
 };
 UpdateOutcome updateAndCollectErrors(vtkAlgorithm* algorithm);
 
+/// Reads a mesh file with vtkQuadMeshReader into a PolygonMesh (point ids kept); a read error
+/// is a test failure (ADD_FAILURE naming the file) and gives an empty mesh.
+PolygonMesh readMesh(const std::string& path);
+
 /// The single value of an integer field-data array, or -1 when absent.
 long long fieldValue(vtkPolyData* data, const char* name);
 

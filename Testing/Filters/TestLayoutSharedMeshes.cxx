@@ -3,16 +3,13 @@
 // K = 3 remesh keeps χ, the boundary loops and the singular valences. Skips when the shared
 // folder is absent.
 #include "FilterTestUtilities.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "BaseComplex.h"
 #include "Layout.h"
 #include "PatchRemesher.h"
 #include "PortGraph.h"
 #include "ValidateQuadMesh.h"
-#include "vtkQuadMeshReader.h"
 
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -79,12 +76,7 @@ void checkCandidateSwaps(const ql::QuadMesh& mesh,
 void checkLayoutAndRemesh(const std::string& path)
 {
   SCOPED_TRACE(path);
-  vtkNew<vtkQuadMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ql::PolygonMesh polygons;
-  std::string why;
-  ASSERT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), polygons, why)) << why;
+  const ql::PolygonMesh polygons = ql::test::readMesh(path);
   const ql::ValidationReport report = ql::validateQuadMesh(polygons);
   ASSERT_TRUE(report.isValid()) << report.summary();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);

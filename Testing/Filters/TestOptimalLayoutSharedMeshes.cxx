@@ -1,15 +1,12 @@
 // The optimised layout on the shared real meshes: certificates everywhere, and the reference
 // prototype's optimum (DESIGN "Reference results", α = 10, ε = 0) where it was computed.
 #include "FilterTestUtilities.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "MatchingCheck.h"
 #include "OptimalLayout.h"
 #include "PortGraphProblem.h"
 #include "ValidateQuadMesh.h"
-#include "vtkQuadMeshReader.h"
 
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -20,12 +17,7 @@ namespace
 {
 ql::QuadMesh loadMesh(const std::string& path)
 {
-  vtkNew<vtkQuadMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ql::PolygonMesh polygons;
-  std::string why;
-  EXPECT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), polygons, why)) << why;
+  const ql::PolygonMesh polygons = ql::test::readMesh(path);
   return ql::toQuadMesh(polygons);
 }
 

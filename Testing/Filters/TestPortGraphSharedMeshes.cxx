@@ -2,14 +2,11 @@
 // on every mesh, and the reference prototype's figures (DESIGN "Reference results") on six.
 // Skips when the shared folder is absent.
 #include "FilterTestUtilities.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "Conflicts.h"
 #include "PortGraph.h"
 #include "ValidateQuadMesh.h"
-#include "vtkQuadMeshReader.h"
 
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -22,12 +19,7 @@ namespace
 {
 ql::QuadMesh load(const std::string& path)
 {
-  vtkNew<vtkQuadMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ql::PolygonMesh polygons;
-  std::string why;
-  EXPECT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), polygons, why)) << why;
+  const ql::PolygonMesh polygons = ql::test::readMesh(path);
   return ql::toQuadMesh(polygons);
 }
 

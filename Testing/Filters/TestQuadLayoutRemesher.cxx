@@ -1,3 +1,4 @@
+#include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadMeshConversion.h"
@@ -59,15 +60,6 @@ struct ExecutionCounter
   }
 };
 
-std::map<int, int> singularValences(const ql::QuadMesh& mesh)
-{
-  std::map<int, int> histogram;
-  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    if (mesh.isSingular(v))
-      ++histogram[mesh.valence(v) * (mesh.isBoundaryVertex(v) ? -1 : 1)];
-  return histogram;
-}
-
 std::string stringField(vtkPolyData* data, const char* name)
 {
   auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
@@ -113,7 +105,7 @@ TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
   const ql::QuadMesh before = ql::toQuadMesh(polygons), after = ql::toQuadMesh(remeshed);
   EXPECT_EQ(after.eulerCharacteristic(), before.eulerCharacteristic());
   EXPECT_EQ(after.boundaryLoops().size(), before.boundaryLoops().size());
-  EXPECT_EQ(singularValences(after), singularValences(before));
+  EXPECT_EQ(ql::test::singularValenceHistogram(after), ql::test::singularValenceHistogram(before));
   // And its own base complex is the layout.
   EXPECT_EQ(static_cast<long long>(ql::extractBaseComplex(after).patches.size()), patches);
 

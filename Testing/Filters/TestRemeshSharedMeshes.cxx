@@ -1,18 +1,16 @@
 // The whole chain on every shared mesh (real and QuadriFlow): the optimised layout remeshed,
 // checked against the invariants of DESIGN §6 — pure quads, manifold, oriented, the input's χ,
 // boundary loops and singular valences, patches × K² faces, on the input surface.
+#include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
 #include "SurfaceDistance.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "BaseComplex.h"
 #include "MeshGenerators.h"
 #include "OptimalLayout.h"
 #include "PatchRemesher.h"
 #include "ValidateQuadMesh.h"
-#include "vtkQuadMeshReader.h"
 
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -21,24 +19,10 @@
 
 namespace
 {
-std::map<int, int> singularValences(const ql::QuadMesh& mesh)
-{
-  std::map<int, int> histogram; // boundary valences negative
-  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    if (mesh.isSingular(v))
-      ++histogram[mesh.valence(v) * (mesh.isBoundaryVertex(v) ? -1 : 1)];
-  return histogram;
-}
-
 void checkWholeChain(const std::string& path)
 {
   SCOPED_TRACE(path);
-  vtkNew<vtkQuadMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ql::PolygonMesh input;
-  std::string why;
-  ASSERT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), input, why)) << why;
+  const ql::PolygonMesh input = ql::test::readMesh(path);
   const ql::QuadMesh mesh = ql::toQuadMesh(input);
 
   ql::PortGraphOptions graphOptions;
@@ -67,7 +51,7 @@ void checkWholeChain(const std::string& path)
   const ql::QuadMesh out = ql::toQuadMesh(remeshed.mesh);
   EXPECT_EQ(out.eulerCharacteristic(), mesh.eulerCharacteristic());
   EXPECT_EQ(out.boundaryLoops().size(), mesh.boundaryLoops().size());
-  EXPECT_EQ(singularValences(out), singularValences(mesh));
+  EXPECT_EQ(ql::test::singularValenceHistogram(out), ql::test::singularValenceHistogram(mesh));
   EXPECT_EQ(static_cast<int>(ql::extractBaseComplex(out).patches.size()), patches)
     << "the remeshed mesh's own base complex is the layout";
 

@@ -2,13 +2,10 @@
 // independent base complex cross-checks. Skips when the shared folder is absent.
 #include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "BaseComplex.h"
 #include "ValidateQuadMesh.h"
-#include "vtkQuadMeshReader.h"
 
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -25,13 +22,8 @@ struct Loaded
 
 Loaded load(const std::string& path)
 {
-  vtkNew<vtkQuadMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
   Loaded loaded;
-  std::string why;
-  EXPECT_TRUE(vtkQuadMeshConversion::ToPolygonMesh(reader->GetOutput(), loaded.polygons, why))
-    << why;
+  loaded.polygons = ql::test::readMesh(path);
   loaded.report = ql::validateQuadMesh(loaded.polygons);
   return loaded;
 }
