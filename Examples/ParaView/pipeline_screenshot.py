@@ -77,6 +77,8 @@ def main(argv):
     view.ResetCamera()
     camera.Zoom(1.3)
     Render(view)
+    if os.path.dirname(png):
+        os.makedirs(os.path.dirname(png), exist_ok=True)
     SaveScreenshot(png, view, ImageResolution=[1200, 800])
     written = os.path.isfile(png) and os.path.getsize(png) > 0
     print("pipeline_screenshot: wrote %s (%d layout patches)" % (png, patches) if written
