@@ -51,9 +51,12 @@ endif ()
 # oracle on the remeshed output: pure quad, manifold, oriented, the input's χ, boundary loops and
 # singular valences, every patch a 9×9 grid, and the reference prototype's patch count (DESIGN
 # "Reference results", α = 10, ε = 0).
-find_package(Python3 COMPONENTS Interpreter)
+# Its own variable, not find_package(Python3): that would fix the interpreter VTK's Python
+# wrapping must use (the one with vtkmodules) before QUADLAYOUT_WRAP_PYTHON is switched on.
+find_program(QUADLAYOUT_CHECKER_PYTHON NAMES python3 HINTS /usr/bin
+  DOC "Python 3 for the team's quadcheck.py (standard library only)")
 set(quadcheck "${QUADLAYOUT_SHARED_DIR}/reference/quadcheck.py")
-if (Python3_Interpreter_FOUND AND EXISTS "${quadcheck}")
+if (QUADLAYOUT_CHECKER_PYTHON AND EXISTS "${quadcheck}")
   foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq8:131"
       "qm_aquadom_quad:15")
     string(REPLACE ":" ";" parts "${case}")
@@ -65,7 +68,7 @@ if (Python3_Interpreter_FOUND AND EXISTS "${quadcheck}")
       FILES "${dir}/remeshed.obj")
     set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
     quadlayout_cli_test(Quadcheck.${mesh} EXIT 0
-      COMMAND "${Python3_EXECUTABLE}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
         "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
       REGEX "RESULT: PASS")
     set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
