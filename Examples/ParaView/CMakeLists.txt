@@ -4,7 +4,8 @@ find_program(QUADLAYOUT_XVFB_RUN xvfb-run DOC "xvfb-run, for offscreen rendering
 if (BUILD_TESTING AND QUADLAYOUT_PVBATCH AND QUADLAYOUT_XVFB_RUN)
   quadlayout_add_smoke_test(NAME Examples.ParaViewScreenshot
     EXPECT "pipeline_screenshot: wrote"
-    COMMAND "${QUADLAYOUT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${QUADLAYOUT_PVBATCH}"
+    COMMAND bash "${PROJECT_SOURCE_DIR}/cmake/run-under-xvfb.sh" "${QUADLAYOUT_XVFB_RUN}"
+      "${QUADLAYOUT_PVBATCH}"
       "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_screenshot.py" "$<TARGET_FILE:QuadLayout>" -
       "${CMAKE_CURRENT_BINARY_DIR}/quadlayout_pipeline.png")
 endif ()
