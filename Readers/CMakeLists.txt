@@ -10,4 +10,4 @@ set(classes
 vtk_module_add_module(QuadLayout::Readers
   EXPORT_MACRO_PREFIX QUADLAYOUTREADERS
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkQuadMeshErrorCapture.h vtkQuadMeshTextParsing.h)
+  PRIVATE_HEADERS vtkQuadMeshErrorCapture.h vtkQuadMeshFileNames.h vtkQuadMeshTextParsing.h)

@@ -1,6 +1,7 @@
 #include "vtkQuadMeshReader.h"
 
 #include "vtkQuadMeshErrorCapture.h"
+#include "vtkQuadMeshFileNames.h"
 #include "vtkQuadMeshOBJReader.h"
 #include "vtkQuadMeshOFFReader.h"
 
@@ -15,8 +16,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -25,17 +24,6 @@ vtkStandardNewMacro(vtkQuadMeshReader);
 
 namespace
 {
-//------------------------------------------------------------------------------
-std::string LowerCaseExtension(const char* fileName)
-{
-  std::string extension = std::filesystem::path(fileName).extension().string();
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 //------------------------------------------------------------------------------
 template<typename Reader>
 vtkSmartPointer<vtkAlgorithm> MakeReader(const char* fileName)
@@ -93,7 +81,7 @@ const char* vtkQuadMeshReader::GetSupportedExtensions()
 //------------------------------------------------------------------------------
 int vtkQuadMeshReader::CanReadFile(const char* fileName)
 {
-  return fileName && MakeReaderFor(LowerCaseExtension(fileName), fileName) ? 1 : 0;
+  return fileName && MakeReaderFor(vtkQuadMeshLowerCaseExtension(fileName), fileName) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -111,7 +99,7 @@ int vtkQuadMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   // Phase 1: the file exists and its extension names a format we read.
-  const std::string extension = LowerCaseExtension(this->FileName);
+  const std::string extension = vtkQuadMeshLowerCaseExtension(this->FileName);
   std::error_code ignored;
   const std::filesystem::path path(this->FileName);
   if (!std::filesystem::exists(path, ignored))

@@ -1,6 +1,7 @@
 #include "vtkQuadMeshWriter.h"
 
 #include "vtkQuadMeshErrorCapture.h"
+#include "vtkQuadMeshFileNames.h"
 #include "vtkQuadMeshOFFWriter.h"
 
 #include <vtkErrorCode.h>
@@ -12,26 +13,12 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <string>
 
 vtkStandardNewMacro(vtkQuadMeshWriter);
 
 namespace
 {
-//------------------------------------------------------------------------------
-std::string LowerCaseExtension(const char* fileName)
-{
-  std::string extension = std::filesystem::path(fileName).extension().string();
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 /// Runs `writer` on `input` with its messages captured; true when it reported success.
 template<typename Writer>
 bool RunWriter(Writer* writer,
@@ -94,7 +81,7 @@ void vtkQuadMeshWriter::WriteData()
     return;
   }
 
-  const std::string extension = LowerCaseExtension(this->FileName);
+  const std::string extension = vtkQuadMeshLowerCaseExtension(this->FileName);
   vtkNew<vtkQuadMeshErrorCapture> capture;
   unsigned long code = vtkErrorCode::NoError;
   bool written = false;
