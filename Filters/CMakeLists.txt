@@ -10,6 +10,6 @@ set(classes
 vtk_module_add_module(QuadLayout::Filters
   EXPORT_MACRO_PREFIX QUADLAYOUTFILTERS
   CLASSES ${classes}
-  PRIVATE_CLASSES vtkPortGraphPolyData vtkQuadLayoutFieldData vtkQuadMeshConversion
-  PRIVATE_HEADERS vtkQuadLayoutArrays.h)
+  HEADERS vtkQuadLayoutArrays.h # the output arrays' names: the filters' documented contract
+  PRIVATE_CLASSES vtkPortGraphPolyData vtkQuadLayoutFieldData vtkQuadMeshConversion)
 vtk_module_link(QuadLayout::Filters PRIVATE QuadLayoutCore)

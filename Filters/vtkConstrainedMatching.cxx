@@ -5,8 +5,8 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "OptimalLayout.h"
-#include "PortGraphAssembly.h"
+#include "Layout/OptimalLayout.h"
+#include "PortGraph/PortGraphAssembly.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>

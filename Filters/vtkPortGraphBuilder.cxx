@@ -5,8 +5,8 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "Conflicts.h"
-#include "PortGraph.h"
+#include "PortGraph/Conflicts.h"
+#include "PortGraph/PortGraph.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>

@@ -3,8 +3,8 @@
 
 #include "vtkQuadLayoutFiltersModule.h" // for the export macro
 
-#include "PolygonMesh.h"
-#include "PortGraphAssembly.h"
+#include "Mesh/PolygonMesh.h"
+#include "PortGraph/PortGraphAssembly.h"
 
 #include <string>
 #include <vector>

@@ -5,11 +5,11 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "BaseComplex.h"
-#include "Layout.h"
-#include "PatchQuality.h"
-#include "PatchRemesher.h"
-#include "PortGraphAssembly.h"
+#include "BaseComplex/BaseComplex.h"
+#include "Layout/Layout.h"
+#include "Remesh/PatchQuality.h"
+#include "Remesh/PatchRemesher.h"
+#include "PortGraph/PortGraphAssembly.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

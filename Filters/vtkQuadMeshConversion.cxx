@@ -1,6 +1,6 @@
 #include "vtkQuadMeshConversion.h"
 
-#include "ValidateQuadMesh.h"
+#include "Mesh/ValidateQuadMesh.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>

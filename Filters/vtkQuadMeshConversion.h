@@ -3,8 +3,8 @@
 
 #include "vtkQuadLayoutFiltersModule.h" // for the export macro
 
-#include "PolygonMesh.h"
-#include "QuadMesh.h"
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/QuadMesh.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 
 #include "vtkQuadMeshConversion.h"
 
-#include "MeshGenerators.h"
+#include "Mesh/MeshGenerators.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>

@@ -4,7 +4,7 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "ValidateQuadMesh.h"
+#include "Mesh/ValidateQuadMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -4,7 +4,7 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "BaseComplex.h"
+#include "BaseComplex/BaseComplex.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -3,45 +3,58 @@ include(GoogleTest)
 
 set(shared_dir_definition "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
 
-# --- Core: VTK-free algorithms.
+# --- Core: VTK-free algorithms, one folder per stage as in Filters/Core.
 add_executable(QuadLayoutCoreTests
-  Core/TestQuadMesh.cxx
-  Core/TestValidateQuadMesh.cxx
-  Core/TestBaseComplex.cxx
-  Core/TestPortGraph.cxx
-  Core/TestConflicts.cxx
-  Core/TestLayout.cxx
-  Core/TestPatchRemesher.cxx
-  Core/TestConstrainedMatching.cxx
-  Core/TestOptimalLayout.cxx
-  Common/BaseComplexChecks.cxx)
+  Core/Mesh/TestQuadMesh.cxx
+  Core/Mesh/TestValidateQuadMesh.cxx
+  Core/BaseComplex/TestBaseComplex.cxx
+  Core/PortGraph/TestPortGraph.cxx
+  Core/PortGraph/TestConflicts.cxx
+  Core/Matching/TestConstrainedMatching.cxx
+  Core/Layout/TestLayout.cxx
+  Core/Layout/TestOptimalLayout.cxx
+  Core/Remesh/TestPatchRemesher.cxx
+  Common/BaseComplexChecks.cxx
+  Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})
-target_include_directories(QuadLayoutCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_include_directories(QuadLayoutCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Core/PortGraph")
 gtest_discover_tests(QuadLayoutCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
-# --- Filters and readers: the VTK side, and the checks on the shared real meshes.
+# The helpers of the VTK-side suites (toPolyData, readMesh, README tables, surface distance).
+add_library(QuadLayoutVtkTestUtilities STATIC
+  Common/FilterTestUtilities.cxx
+  Common/BaseComplexChecks.cxx
+  Common/SurfaceDistance.cxx)
+target_link_libraries(QuadLayoutVtkTestUtilities PUBLIC
+  QuadLayout::Filters QuadLayout::Readers QuadLayoutCore VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel GTest::gtest)
+target_include_directories(QuadLayoutVtkTestUtilities PUBLIC
+  "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_compile_definitions(QuadLayoutVtkTestUtilities PUBLIC ${shared_dir_definition})
+
+# --- Filters: one test file per stage filter (and the source), on generated meshes.
 add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshValidator.cxx
   Filters/TestSingularityExtractor.cxx
-  Filters/TestSharedMeshes.cxx
-  Filters/TestLayoutSharedMeshes.cxx
   Filters/TestPortGraphBuilder.cxx
-  Filters/TestOptimalLayoutSharedMeshes.cxx
   Filters/TestQuadLayoutRemesher.cxx
-  Filters/TestRemeshSharedMeshes.cxx
-  Filters/TestPortGraphSharedMeshes.cxx
-  Filters/FilterTestUtilities.cxx
-  Common/BaseComplexChecks.cxx
-  Common/SurfaceDistance.cxx)
-target_link_libraries(QuadLayoutFiltersTests PRIVATE
-  QuadLayout::Filters QuadLayout::Readers QuadLayoutCore VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonExecutionModel GTest::gtest_main)
-target_include_directories(QuadLayoutFiltersTests PRIVATE
-  "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Common")
-target_compile_definitions(QuadLayoutFiltersTests PRIVATE ${shared_dir_definition})
+  Filters/TestOptimalBaseComplex.cxx)
+target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
+
+# --- Real meshes: the whole pipeline on the team's shared meshes (../shared/data), every
+# stage's invariants and the README tables of the data.
+add_executable(QuadLayoutRealMeshTests
+  RealMeshes/TestBaseComplex.cxx
+  RealMeshes/TestPortGraph.cxx
+  RealMeshes/TestLayoutOfBaseComplex.cxx
+  RealMeshes/TestOptimalLayout.cxx
+  RealMeshes/TestRemesh.cxx)
+target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
+  GTest::gtest_main)
+gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)
 
 # --- Readers and writers: every format, every error path, fuzzed input, the shared meshes.
 add_executable(QuadLayoutReadersTests

@@ -11,8 +11,6 @@ add_executable(quadlayout
   StatsCommand.cxx)
 target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-# vtkQuadLayoutArrays.h: the array names, shared with the filters
-target_include_directories(quadlayout PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
 
 # layout.png needs VTK's OpenGL rendering (offscreen through an X display such as xvfb); the
 # top level asks for those modules as optional components.

@@ -6,32 +6,31 @@ pkg_check_modules(LEMON REQUIRED IMPORTED_TARGET GLOBAL lemon)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET GLOBAL cbc osi-clp)
 
 add_library(QuadLayoutCore STATIC
-  BaseComplex.cxx
-  CbcMipSolver.cxx
-  CliqueCover.cxx
-  Conflicts.cxx
-  ConstrainedMatching.cxx
-  ExactGeometry.cxx
-  Layout.cxx
-  LayoutCheck.cxx
-  LayoutLines.cxx
-  MatchingBranchAndBound.cxx
-  MatchingCheck.cxx
-  MatchingMip.cxx
-  MatchingProblemGenerators.cxx
-  MeshGenerators.cxx
-  MinCostMatching.cxx
-  OptimalLayout.cxx
-  PatchQuality.cxx
-  PatchRemesher.cxx
-  PortGraph.cxx
-  PortGraphAssembly.cxx
-  PortGraphCheck.cxx
-  PortGraphProblem.cxx
-  QuadMesh.cxx
-  RasteriseSeparatrix.cxx
-  TraceSeparatrices.cxx
-  ValidateQuadMesh.cxx)
+  BaseComplex/BaseComplex.cxx
+  BaseComplex/TraceSeparatrices.cxx
+  Layout/Layout.cxx
+  Layout/LayoutCheck.cxx
+  Layout/OptimalLayout.cxx
+  Layout/SelectedLine.cxx
+  Matching/CbcMipSolver.cxx
+  Matching/CliqueCover.cxx
+  Matching/ConstrainedMatching.cxx
+  Matching/MatchingBranchAndBound.cxx
+  Matching/MatchingCheck.cxx
+  Matching/MatchingMip.cxx
+  Matching/MinCostMatching.cxx
+  Mesh/MeshGenerators.cxx
+  Mesh/QuadMesh.cxx
+  Mesh/ValidateQuadMesh.cxx
+  PortGraph/Conflicts.cxx
+  PortGraph/ExactGeometry.cxx
+  PortGraph/PortGraph.cxx
+  PortGraph/PortGraphAssembly.cxx
+  PortGraph/PortGraphCheck.cxx
+  PortGraph/PortGraphProblem.cxx
+  PortGraph/RasteriseSeparatrix.cxx
+  Remesh/PatchQuality.cxx
+  Remesh/PatchRemesher.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(QuadLayoutCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -2,7 +2,7 @@
 // CBC with lazy clique rows, CBC with every pair row up front. Not run by ctest:
 //   QuadLayoutBenchmarks [--benchmark_filter=...]   (QL_BENCHMARK_TIME_LIMIT, default 30 s)
 
-#include "ConstrainedMatching.h"
+#include "Matching/ConstrainedMatching.h"
 #include "MatchingProblemGenerators.h"
 
 #include <benchmark/benchmark.h>

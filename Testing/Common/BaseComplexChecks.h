@@ -1,8 +1,8 @@
 #ifndef QL_TEST_BASE_COMPLEX_CHECKS_H
 #define QL_TEST_BASE_COMPLEX_CHECKS_H
 
-#include "BaseComplex.h"
-#include "QuadMesh.h"
+#include "BaseComplex/BaseComplex.h"
+#include "Mesh/QuadMesh.h"
 
 #include <map>
 #include <string>

@@ -1,7 +1,7 @@
 #ifndef QL_TEST_SURFACE_DISTANCE_H
 #define QL_TEST_SURFACE_DISTANCE_H
 
-#include "PolygonMesh.h"
+#include "Mesh/PolygonMesh.h"
 
 #include <vector>
 

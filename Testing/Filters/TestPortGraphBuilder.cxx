@@ -3,10 +3,10 @@
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "MeshGenerators.h"
-#include "PortGraph.h"
-#include "PortGraphAssembly.h"
-#include "ValidateQuadMesh.h"
+#include "Mesh/MeshGenerators.h"
+#include "PortGraph/PortGraph.h"
+#include "PortGraph/PortGraphAssembly.h"
+#include "Mesh/ValidateQuadMesh.h"
 #include "vtkPortGraphBuilder.h"
 
 #include <vtkCellData.h>

@@ -3,11 +3,10 @@
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "BaseComplex.h"
-#include "MeshGenerators.h"
-#include "ValidateQuadMesh.h"
+#include "BaseComplex/BaseComplex.h"
+#include "Mesh/MeshGenerators.h"
+#include "Mesh/ValidateQuadMesh.h"
 #include "vtkConstrainedMatching.h"
-#include "vtkOptimalBaseComplex.h"
 #include "vtkPortGraphBuilder.h"
 #include "vtkQuadLayoutRemesher.h"
 
@@ -151,45 +150,6 @@ TEST(vtkQuadLayoutRemesher, RejectsASelectionFromAnotherMesh)
   remesher->SetInputData(1, chain.matching->GetOutput());
   const auto outcome = ql::test::updateAndCollectErrors(remesher);
   EXPECT_NE(outcome.filterError.find("does not fit the mesh"), std::string::npos)
-    << outcome.filterError;
-  EXPECT_TRUE(outcome.executiveError);
-}
-
-TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
-{
-  auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
-  Chain chain(input);
-  chain.remesher->Update();
-  vtkNew<vtkOptimalBaseComplex> whole;
-  whole->SetInputData(input);
-  const auto outcome = ql::test::updateAndCollectErrors(whole);
-  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
-  vtkPolyData* out = whole->GetOutput(0);
-  EXPECT_EQ(out->GetNumberOfPolys(), chain.remesher->GetOutput(0)->GetNumberOfPolys());
-  EXPECT_EQ(out->GetNumberOfPoints(), chain.remesher->GetOutput(0)->GetNumberOfPoints());
-  EXPECT_EQ(ql::test::fieldValue(out, arrays::Objective),
-    ql::test::fieldValue(chain.matching->GetOutput(), arrays::Objective));
-  EXPECT_EQ(stringField(out, arrays::Status), "Optimal");
-  EXPECT_GT(ql::test::fieldValue(out, arrays::NumberOfGraphEdges), 0);
-  EXPECT_EQ(whole->GetLayoutOutput()->GetNumberOfLines(),
-    chain.remesher->GetLayoutOutput()->GetNumberOfLines());
-  EXPECT_EQ(whole->GetSelectionOutput()->GetNumberOfLines(),
-    chain.matching->GetOutput()->GetNumberOfLines());
-
-  whole->SetGridResolution(2);
-  whole->Update();
-  EXPECT_EQ(whole->GetOutput(0)->GetNumberOfPolys(),
-    4 * ql::test::fieldValue(whole->GetOutput(0), arrays::NumberOfLayoutPatches));
-}
-
-TEST(vtkOptimalBaseComplex, ReportsAnInnerStageError)
-{
-  ql::PolygonMesh mesh = ql::makeGrid(2, 1);
-  mesh.polygons[1] = { 1, 4, 5 };
-  vtkNew<vtkOptimalBaseComplex> whole;
-  whole->SetInputData(ql::test::toPolyData(mesh));
-  const auto outcome = ql::test::updateAndCollectErrors(whole);
-  EXPECT_NE(outcome.filterError.find("not a valid quad mesh"), std::string::npos)
     << outcome.filterError;
   EXPECT_TRUE(outcome.executiveError);
 }

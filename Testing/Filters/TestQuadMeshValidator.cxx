@@ -1,8 +1,8 @@
 #include "FilterTestUtilities.h"
 #include "vtkQuadLayoutArrays.h"
 
-#include "MeshGenerators.h"
-#include "ValidateQuadMesh.h"
+#include "Mesh/MeshGenerators.h"
+#include "Mesh/ValidateQuadMesh.h"
 #include "vtkQuadMeshValidator.h"
 
 #include <vtkCellArray.h>

@@ -1,7 +1,7 @@
 #include "FilterTestUtilities.h"
 #include "vtkQuadLayoutArrays.h"
 
-#include "MeshGenerators.h"
+#include "Mesh/MeshGenerators.h"
 #include "vtkSingularityExtractor.h"
 
 #include <vtkCellData.h>

@@ -1,0 +1,751 @@
+#include "Layout/Layout.h"
+
+#include "Common/Assert.h"
+#include "Common/UnionFind.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace ql
+{
+
+namespace
+{
+/// The four corners of the unit square, corner i of a face (DESIGN §3).
+const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+/// Side i of the square runs from corner i to corner i + 1.
+const ExactLine squareSide[4] = { { 0, 1, 0 }, { 1, 0, -1 }, { 0, 1, -1 }, { 1, 0, 0 } };
+
+bool onSide(const ExactPoint& p, int side)
+{
+  switch (side)
+  {
+    case 0:
+      return p.y == 0;
+    case 1:
+      return p.x == p.denominator;
+    case 2:
+      return p.y == p.denominator;
+    default:
+      return p.x == 0;
+  }
+}
+
+int cornerIndex(const ExactPoint& p)
+{
+  for (int i = 0; i < 4; ++i)
+    if (p == squareCorner[i])
+      return i;
+  return -1;
+}
+
+int sideIndex(const ExactPoint& p)
+{
+  for (int s = 0; s < 4; ++s)
+    if (onSide(p, s))
+      return s;
+  return -1;
+}
+
+bool insideSquare(const ExactPoint& p)
+{
+  return p.denominator > 0 && p.x >= 0 && p.y >= 0 && p.x <= p.denominator && p.y <= p.denominator;
+}
+
+struct Chord
+{
+  int line;
+  ExactLine support;
+};
+
+struct WorkEdge
+{
+  ExactLine support;
+  int side; ///< square side, -1 on a chord
+  int line; ///< chord's line, -1 on a side
+};
+
+struct WorkPolygon
+{
+  std::vector<ExactPoint> points;
+  std::vector<WorkEdge> edges; ///< edges[i] runs from points[i] to points[i + 1]
+};
+
+/// Cuts `polygon` by the chord's line; appends one or two convex pieces to `out`.
+void splitPolygon(const WorkPolygon& polygon,
+  const Chord& chord,
+  std::vector<WorkPolygon>& out,
+  std::vector<std::pair<int, int>>& overlaps)
+{
+  const int n = static_cast<int>(polygon.points.size());
+  std::vector<int> s(n);
+  bool positive = false, negative = false;
+  for (int i = 0; i < n; ++i)
+  {
+    s[i] = sideOfLine(chord.support, polygon.points[i]);
+    positive = positive || s[i] > 0;
+    negative = negative || s[i] < 0;
+  }
+  if (!positive || !negative)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const WorkEdge& e = polygon.edges[i];
+      if (s[i] == 0 && s[(i + 1) % n] == 0 && e.line >= 0 && e.line != chord.line)
+        overlaps.emplace_back(std::min(e.line, chord.line), std::max(e.line, chord.line));
+    }
+    out.push_back(polygon);
+    return;
+  }
+  const WorkEdge chordEdge{ chord.support, -1, chord.line };
+  for (const int keep : { 1, -1 })
+  {
+    WorkPolygon piece;
+    for (int i = 0; i < n; ++i)
+    {
+      const int j = (i + 1) % n;
+      const int sp = keep * s[i], sq = keep * s[j];
+      const WorkEdge& e = polygon.edges[i];
+      if (sp >= 0)
+      {
+        piece.points.push_back(polygon.points[i]);
+        piece.edges.push_back(sp == 0 && sq < 0 ? chordEdge : e);
+        if (sp > 0 && sq < 0)
+        {
+          piece.points.push_back(intersectLines(chord.support, e.support));
+          piece.edges.push_back(chordEdge);
+        }
+      }
+      else if (sq > 0)
+      {
+        piece.points.push_back(intersectLines(chord.support, e.support));
+        piece.edges.push_back(e);
+      }
+    }
+    QL_ASSERT(piece.points.size() >= 3, "degenerate polygon after a cut");
+    out.push_back(std::move(piece));
+  }
+}
+
+/// Key of an arrangement point that is not a mesh vertex.
+struct PointKey
+{
+  std::int64_t index; ///< 2 × canonical halfedge for edge points, 2 × face + 1 for face points
+  std::int64_t x, y, denominator;
+  bool operator==(const PointKey& o) const
+  {
+    return index == o.index && x == o.x && y == o.y && denominator == o.denominator;
+  }
+};
+
+struct PointKeyHash
+{
+  size_t operator()(const PointKey& k) const
+  {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::int64_t v : { k.index, k.x, k.y, k.denominator })
+      h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+
+/// Assigns arrangement point ids: mesh vertices keep their index, other points are numbered
+/// in order of first appearance.
+class PointTable
+{
+public:
+  PointTable(const QuadMesh& mesh, Layout& layout)
+    : mesh_(mesh)
+    , layout_(layout)
+  {
+    layout_.pointFace.assign(mesh.numberOfVertices(), invalidIndex);
+    layout_.pointPosition.assign(mesh.numberOfVertices(), ExactPoint{});
+  }
+
+  int id(Face f, const ExactPoint& p)
+  {
+    const int corner = cornerIndex(p);
+    if (corner >= 0)
+    {
+      const Vertex v = mesh_.face(f)[corner];
+      if (layout_.pointFace[v] == invalidIndex)
+      {
+        layout_.pointFace[v] = f;
+        layout_.pointPosition[v] = p;
+      }
+      return v;
+    }
+    PointKey key{ 2 * std::int64_t(f) + 1, p.x, p.y, p.denominator };
+    const int side = sideIndex(p);
+    if (side >= 0)
+    {
+      const Halfedge h = QuadMesh::halfedge(f, side);
+      const Halfedge o = mesh_.opposite(h);
+      const std::int64_t d = p.denominator;
+      const std::int64_t t[4] = { p.x, p.y, d - p.x, d - p.y }; // from tail(h), times d
+      const bool flip = o != invalidIndex && o < h;
+      key = { 2 * std::int64_t(flip ? o : h), flip ? d - t[side] : t[side], 0, d };
+    }
+    const auto [it, inserted] = ids_.emplace(key, static_cast<int>(layout_.pointFace.size()));
+    if (inserted)
+    {
+      layout_.pointFace.push_back(f);
+      layout_.pointPosition.push_back(p);
+    }
+    return it->second;
+  }
+
+private:
+  const QuadMesh& mesh_;
+  Layout& layout_;
+  std::unordered_map<PointKey, int, PointKeyHash> ids_;
+};
+
+/// Whether p lies in the closed convex polygon (exact: each edge line against a corner off it).
+bool polygonContains(const Layout& layout, const LayoutPolygon& polygon, const ExactPoint& p)
+{
+  for (int a = 0; a < polygon.numberOfCorners; ++a)
+  {
+    const ExactLine& line = layout.corners[polygon.firstCorner + a].support;
+    const int s = sideOfLine(line, p);
+    if (s == 0)
+      continue;
+    for (int b = 0; b < polygon.numberOfCorners; ++b)
+    {
+      const int r = sideOfLine(line, layout.corners[polygon.firstCorner + b].position);
+      if (r != 0)
+      {
+        if (r != s)
+          return false;
+        break;
+      }
+    }
+  }
+  return true;
+}
+
+/// The arrangement under construction, with the per-corner chains around points.
+class LayoutBuilder
+{
+public:
+  LayoutBuilder(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)
+    : mesh_(mesh)
+    , lines_(lines)
+    , points_(mesh, layout_)
+  {
+    layout_.numberOfLines = static_cast<int>(lines.size());
+  }
+
+  Layout build()
+  {
+    collectPieces();
+    cutFaces();
+    matchEdges();
+    labelPatches();
+    findNodes();
+    buildChains();
+    buildArcs();
+    buildPatchBoundaries();
+    findPatchOfFace();
+    return std::move(layout_);
+  }
+
+private:
+  // -- Phase 1: side pieces mark mesh edges as cut, chords are listed per face.
+  void collectPieces()
+  {
+    cutLine_.assign(mesh_.numberOfHalfedges(), -1);
+    std::vector<std::pair<Face, Chord>> chords;
+    for (int l = 0; l < static_cast<int>(lines_.size()); ++l)
+      for (const LinePiece& piece : lines_[l].pieces)
+      {
+        QL_ASSERT(piece.face >= 0 && piece.face < mesh_.numberOfFaces(),
+          "line " << l << " has a piece in face " << piece.face << ", out of range");
+        QL_ASSERT(insideSquare(piece.from) && insideSquare(piece.to) && piece.from != piece.to,
+          "line " << l << " has a piece outside face " << piece.face << "'s unit square");
+        int side = -1;
+        for (int s = 0; s < 4 && side < 0; ++s)
+          if (onSide(piece.from, s) && onSide(piece.to, s))
+            side = s;
+        if (side >= 0)
+        {
+          const bool whole =
+            (piece.from == squareCorner[side] && piece.to == squareCorner[(side + 1) & 3]) ||
+            (piece.to == squareCorner[side] && piece.from == squareCorner[(side + 1) & 3]);
+          QL_ASSERT(whole,
+            "line " << l << " covers only part of side " << side << " of face " << piece.face);
+          const Halfedge h = QuadMesh::halfedge(piece.face, side);
+          const Halfedge o = mesh_.opposite(h);
+          if (cutLine_[h] < 0)
+            cutLine_[h] = l;
+          if (o != invalidIndex && cutLine_[o] < 0)
+            cutLine_[o] = l;
+          continue;
+        }
+        QL_ASSERT(sideIndex(piece.from) >= 0 && sideIndex(piece.to) >= 0,
+          "line " << l << " has a piece ending inside face " << piece.face);
+        chords.push_back({ piece.face, Chord{ l, lineThrough(piece.from, piece.to) } });
+      }
+    std::stable_sort(
+      chords.begin(), chords.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    chordStart_.assign(mesh_.numberOfFaces() + 1, 0);
+    for (const auto& [f, chord] : chords)
+    {
+      ++chordStart_[f + 1];
+      chords_.push_back(chord);
+    }
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+      chordStart_[f + 1] += chordStart_[f];
+  }
+
+  // -- Phase 2: every face's square cut into convex polygons.
+  void cutFaces()
+  {
+    layout_.polygons.reserve(mesh_.numberOfFaces());
+    layout_.corners.reserve(4 * static_cast<size_t>(mesh_.numberOfFaces()));
+    std::vector<WorkPolygon> current, next;
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+    {
+      if (chordStart_[f] == chordStart_[f + 1])
+      {
+        beginPolygon(f);
+        for (int i = 0; i < 4; ++i)
+          addCorner(f, squareCorner[i], i, squareSide[i], -1);
+        continue;
+      }
+      current.assign(1, WorkPolygon{});
+      for (int i = 0; i < 4; ++i)
+      {
+        current[0].points.push_back(squareCorner[i]);
+        current[0].edges.push_back({ squareSide[i], i, -1 });
+      }
+      for (int k = chordStart_[f]; k < chordStart_[f + 1]; ++k)
+      {
+        next.clear();
+        for (const WorkPolygon& polygon : current)
+          splitPolygon(polygon, chords_[k], next, layout_.overlappingLines);
+        current.swap(next);
+      }
+      for (const WorkPolygon& polygon : current)
+      {
+        beginPolygon(f);
+        for (size_t i = 0; i < polygon.points.size(); ++i)
+          addCorner(f,
+            polygon.points[i],
+            polygon.edges[i].side,
+            polygon.edges[i].support,
+            polygon.edges[i].line);
+      }
+    }
+    std::sort(layout_.overlappingLines.begin(), layout_.overlappingLines.end());
+    layout_.overlappingLines.erase(
+      std::unique(layout_.overlappingLines.begin(), layout_.overlappingLines.end()),
+      layout_.overlappingLines.end());
+  }
+
+  void beginPolygon(Face f)
+  {
+    LayoutPolygon polygon;
+    polygon.face = f;
+    polygon.firstCorner = static_cast<int>(layout_.corners.size());
+    layout_.polygons.push_back(polygon);
+  }
+
+  void addCorner(Face f, const ExactPoint& p, int side, const ExactLine& support, int chordLine)
+  {
+    LayoutCorner corner;
+    corner.point = points_.id(f, p);
+    corner.position = p;
+    corner.side = side;
+    corner.line = side >= 0 ? cutLine_[QuadMesh::halfedge(f, side)] : chordLine;
+    corner.support = support;
+    layout_.corners.push_back(corner);
+    layout_.polygonOfCorner.push_back(static_cast<int>(layout_.polygons.size()) - 1);
+    ++layout_.polygons.back().numberOfCorners;
+  }
+
+  // -- Phase 3: glued edges across uncut mesh edges, across-twins across lines.
+  void matchEdges()
+  {
+    auto& corners = layout_.corners;
+    const int numberOfCorners = static_cast<int>(corners.size());
+    // Edges on mesh halfedges, grouped per halfedge (counting sort).
+    std::vector<int> start(mesh_.numberOfHalfedges() + 1, 0);
+    for (int c = 0; c < numberOfCorners; ++c)
+      if (corners[c].side >= 0)
+        ++start[halfedgeOf(c) + 1];
+    for (Halfedge h = 0; h < mesh_.numberOfHalfedges(); ++h)
+      start[h + 1] += start[h];
+    std::vector<int> onHalfedge(start.back());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int c = 0; c < numberOfCorners; ++c)
+      if (corners[c].side >= 0)
+        onHalfedge[fill[halfedgeOf(c)]++] = c;
+
+    for (Halfedge h = 0; h < mesh_.numberOfHalfedges(); ++h)
+    {
+      const Halfedge o = mesh_.opposite(h);
+      if (o == invalidIndex || o < h)
+        continue;
+      const bool cut = cutLine_[h] >= 0;
+      for (int a = start[h]; a < start[h + 1]; ++a)
+      {
+        const int e = onHalfedge[a];
+        int twin = -1;
+        for (int b = start[o]; b < start[o + 1] && twin < 0; ++b)
+          if (isReverse(e, onHalfedge[b]))
+            twin = onHalfedge[b];
+        QL_ASSERT(twin >= 0,
+          "the cuts of the two faces of edge ("
+            << mesh_.tail(h) << ", " << mesh_.tip(h)
+            << ") do not match: a selected line ends inside the mesh or is discontinuous");
+        (cut ? corners[e].across : corners[e].glued) = twin;
+        (cut ? corners[twin].across : corners[twin].glued) = e;
+      }
+      QL_ASSERT(start[h + 1] - start[h] == start[o + 1] - start[o],
+        "unmatched cut of edge (" << mesh_.tail(h) << ", " << mesh_.tip(h) << ")");
+    }
+    // Chord edges pair up inside their face.
+    for (size_t p = 0; p < layout_.polygons.size();)
+    {
+      size_t q = p;
+      while (q < layout_.polygons.size() && layout_.polygons[q].face == layout_.polygons[p].face)
+        ++q;
+      if (q - p > 1)
+      {
+        const int first = layout_.polygons[p].firstCorner;
+        const int last =
+          layout_.polygons[q - 1].firstCorner + layout_.polygons[q - 1].numberOfCorners;
+        for (int e = first; e < last; ++e)
+        {
+          if (corners[e].side >= 0 || corners[e].across >= 0)
+            continue;
+          for (int g = e + 1; g < last && corners[e].across < 0; ++g)
+            if (corners[g].side < 0 && corners[g].across < 0 && isReverse(e, g))
+            {
+              corners[e].across = g;
+              corners[g].across = e;
+            }
+          QL_ASSERT(corners[e].across >= 0,
+            "chord edge without other side in face " << layout_.polygons[p].face);
+        }
+      }
+      p = q;
+    }
+  }
+
+  Halfedge halfedgeOf(int c) const
+  {
+    return QuadMesh::halfedge(
+      layout_.polygons[layout_.polygonOfCorner[c]].face, layout_.corners[c].side);
+  }
+
+  bool isReverse(int e, int g) const
+  {
+    const auto& corners = layout_.corners;
+    return corners[e].point == corners[layout_.nextCorner(g)].point &&
+      corners[g].point == corners[layout_.nextCorner(e)].point;
+  }
+
+  // -- Phase 4: patches are the components of polygons glued together.
+  void labelPatches()
+  {
+    UnionFind components(static_cast<int>(layout_.polygons.size()));
+    for (size_t c = 0; c < layout_.corners.size(); ++c)
+      if (layout_.corners[c].glued >= 0)
+        components.unite(
+          layout_.polygonOfCorner[c], layout_.polygonOfCorner[layout_.corners[c].glued]);
+    std::vector<int> labels;
+    layout_.patches.resize(components.label(labels));
+    for (size_t p = 0; p < layout_.polygons.size(); ++p)
+    {
+      layout_.polygons[p].patch = labels[p];
+      layout_.patches[labels[p]].polygons.push_back(static_cast<int>(p));
+    }
+  }
+
+  // -- Phase 5: nodes, from the arcs incident to each point.
+  void findNodes()
+  {
+    const int numberOfPoints = static_cast<int>(layout_.pointFace.size());
+    std::vector<int> lineEnds(numberOfPoints, 0);
+    std::vector<char> onBoundary(numberOfPoints, 0);
+    const auto& corners = layout_.corners;
+    for (size_t e = 0; e < corners.size(); ++e)
+    {
+      const LayoutCorner& c = corners[e];
+      if (c.glued >= 0)
+        continue;
+      const int tip = corners[layout_.nextCorner(static_cast<int>(e))].point;
+      if (c.across < 0)
+      {
+        QL_ASSERT(c.side >= 0 && mesh_.isBoundaryHalfedge(halfedgeOf(static_cast<int>(e))),
+          "unmatched polygon edge off the boundary");
+        onBoundary[c.point] = onBoundary[tip] = 1;
+      }
+      if (c.across < 0 || static_cast<int>(e) < c.across)
+      {
+        ++lineEnds[c.point];
+        ++lineEnds[tip];
+      }
+    }
+    layout_.nodeOfPoint.assign(numberOfPoints, -1);
+    for (int p = 0; p < numberOfPoints; ++p)
+    {
+      const bool singular = p < mesh_.numberOfVertices() && mesh_.isSingular(p);
+      if (!singular && (lineEnds[p] == 0 || lineEnds[p] == 2))
+        continue;
+      if (p < mesh_.numberOfVertices() && layout_.pointFace[p] == invalidIndex)
+        continue; // unused vertex
+      LayoutNode node;
+      node.point = p;
+      node.vertex = p < mesh_.numberOfVertices() ? p : invalidIndex;
+      node.singular = singular;
+      node.onBoundary = onBoundary[p];
+      node.lineEnds = lineEnds[p];
+      layout_.nodeOfPoint[p] = static_cast<int>(layout_.nodes.size());
+      layout_.nodes.push_back(node);
+    }
+  }
+
+  // -- Phase 6: chains of corners around each point, glued edge to glued edge (CCW). At a
+  // node a chain is a wedge; a closed chain surrounds its point inside one patch.
+  void buildChains()
+  {
+    const auto& corners = layout_.corners;
+    const int numberOfCorners = static_cast<int>(corners.size());
+    chainOfCorner_.assign(numberOfCorners, -1);
+    const auto successor = [&](int c) { return corners[layout_.previousCorner(c)].glued; };
+    for (int pass = 0; pass < 2; ++pass)
+      for (int c0 = 0; c0 < numberOfCorners; ++c0)
+      {
+        if (chainOfCorner_[c0] >= 0 || (pass == 0 && corners[c0].glued >= 0))
+          continue;
+        const int id = static_cast<int>(chainFirst_.size());
+        int c = c0, last = c0, steps = 0;
+        while (true)
+        {
+          chainOfCorner_[c] = id;
+          last = c;
+          const int s = successor(c);
+          if (s < 0 || s == c0)
+            break;
+          QL_ASSERT(chainOfCorner_[s] < 0 && ++steps <= numberOfCorners, "corner chains overlap");
+          c = s;
+        }
+        chainFirst_.push_back(c0);
+        chainLast_.push_back(last);
+        chainIsCycle_.push_back(pass == 1);
+      }
+    wedgeOfChain_.assign(chainFirst_.size(), -1);
+    for (size_t k = 0; k < chainFirst_.size(); ++k)
+    {
+      const int point = corners[chainFirst_[k]].point;
+      const int node = layout_.nodeOfPoint[point];
+      if (node < 0)
+        continue;
+      const int patch = layout_.polygons[layout_.polygonOfCorner[chainFirst_[k]]].patch;
+      if (chainIsCycle_[k])
+      {
+        layout_.patches[patch].innerSingularNodes.push_back(node);
+        continue;
+      }
+      LayoutWedge wedge;
+      wedge.node = node;
+      wedge.patch = patch;
+      wedge.firstCorner = chainFirst_[k];
+      wedge.lastCorner = chainLast_[k];
+      wedge.lineAtStart = corners[wedge.firstCorner].line;
+      wedge.lineAtEnd = corners[layout_.previousCorner(wedge.lastCorner)].line;
+      wedge.angle = wedgeAngle(wedge.firstCorner, wedge.lastCorner);
+      wedgeOfChain_[k] = static_cast<int>(layout_.wedges.size());
+      layout_.nodes[node].wedges.push_back(wedgeOfChain_[k]);
+      layout_.wedges.push_back(wedge);
+    }
+  }
+
+  /// Develops the wedge's corners into the first corner's face and counts the half turns
+  /// swept from its first to its last direction (each corner sweeps less than 180°).
+  CornerAngle wedgeAngle(int first, int last) const
+  {
+    const auto& corners = layout_.corners;
+    const auto outgoing = [&](int c)
+    {
+      return directionAlong(
+        corners[c].support, corners[c].position, corners[layout_.nextCorner(c)].position);
+    };
+    const auto backwards = [&](int c)
+    {
+      const int p = layout_.previousCorner(c);
+      return directionAlong(corners[p].support, corners[c].position, corners[p].position);
+    };
+    const Direction start = outgoing(first);
+    const auto upper = [&](const Direction& d)
+    {
+      const Int128 x = cross(start, d);
+      return x > 0 || (x == 0 && dot(start, d) > 0);
+    };
+    Direction current = start;
+    int halfTurns = 0, rotation = 0;
+    for (int c = first;;)
+    {
+      const Direction u = rotateQuarterTurns(backwards(c), rotation);
+      if (upper(u) != upper(current))
+        ++halfTurns;
+      current = u;
+      if (c == last)
+        break;
+      const int in = layout_.previousCorner(c);
+      const int s = corners[in].glued;
+      rotation += corners[in].side + 2 - corners[s].side;
+      const Direction w = rotateQuarterTurns(outgoing(s), rotation);
+      QL_ASSERT(cross(w, current) == 0 && dot(w, current) > 0, "wedge development is not rigid");
+      c = s;
+    }
+    if (halfTurns == 0)
+      return CornerAngle::Convex;
+    if (halfTurns == 1 && cross(start, current) == 0)
+      return CornerAngle::Flat;
+    return CornerAngle::Reflex;
+  }
+
+  // -- Phase 7: half-arcs along patch boundaries from node to node, paired into arcs.
+  void buildArcs()
+  {
+    auto& corners = layout_.corners;
+    const int numberOfCorners = static_cast<int>(corners.size());
+    nextBoundary_.assign(numberOfCorners, -1);
+    halfArcOfEdge_.assign(numberOfCorners, -1);
+    for (int e = 0; e < numberOfCorners; ++e)
+      if (corners[e].glued < 0)
+      {
+        const int q = layout_.nextCorner(e);
+        const int chain = chainOfCorner_[q];
+        QL_ASSERT(chainLast_[chain] == q && !chainIsCycle_[chain], "boundary chain broken");
+        nextBoundary_[e] = chainFirst_[chain];
+      }
+    const auto isNodeAt = [&](int c) { return layout_.nodeOfPoint[corners[c].point] >= 0; };
+    for (int pass = 0; pass < 2; ++pass)
+      for (int e0 = 0; e0 < numberOfCorners; ++e0)
+      {
+        if (corners[e0].glued >= 0 || halfArcOfEdge_[e0] >= 0 || (pass == 0 && !isNodeAt(e0)))
+          continue;
+        LayoutHalfArc half;
+        half.patch = layout_.polygons[layout_.polygonOfCorner[e0]].patch;
+        const int id = static_cast<int>(layout_.halfArcs.size());
+        for (int e = e0;;)
+        {
+          QL_ASSERT(halfArcOfEdge_[e] < 0, "half-arcs overlap");
+          halfArcOfEdge_[e] = id;
+          half.edges.push_back(e);
+          if (isNodeAt(layout_.nextCorner(e)))
+            break;
+          e = nextBoundary_[e];
+          if (e == e0)
+            break; // a closed boundary cycle without node
+        }
+        layout_.halfArcs.push_back(std::move(half));
+      }
+    for (int k = 0; k < static_cast<int>(layout_.halfArcs.size()); ++k)
+    {
+      LayoutHalfArc& half = layout_.halfArcs[k];
+      if (half.arc >= 0)
+        continue;
+      LayoutArc arc;
+      const int first = half.edges.front(), last = half.edges.back();
+      arc.fromNode = layout_.nodeOfPoint[corners[first].point];
+      arc.toNode = layout_.nodeOfPoint[corners[layout_.nextCorner(last)].point];
+      arc.line = corners[first].line;
+      arc.leftHalfArc = k;
+      half.arc = static_cast<int>(layout_.arcs.size());
+      half.forward = true;
+      if (corners[first].across >= 0)
+      {
+        const int other = halfArcOfEdge_[corners[first].across];
+        LayoutHalfArc& back = layout_.halfArcs[other];
+        QL_ASSERT(back.arc < 0 && back.edges.back() == corners[first].across &&
+            back.edges.size() == half.edges.size(),
+          "the two sides of an arc do not match");
+        back.arc = half.arc;
+        back.forward = false;
+        arc.rightHalfArc = other;
+      }
+      layout_.arcs.push_back(arc);
+    }
+  }
+
+  // -- Phase 8: boundary cycles and visits of every patch, corner counts.
+  void buildPatchBoundaries()
+  {
+    const auto& corners = layout_.corners;
+    std::vector<char> done(layout_.halfArcs.size(), 0);
+    for (int k0 = 0; k0 < static_cast<int>(layout_.halfArcs.size()); ++k0)
+    {
+      if (done[k0])
+        continue;
+      LayoutPatch& patch = layout_.patches[layout_.halfArcs[k0].patch];
+      std::vector<int> cycle;
+      for (int k = k0; !done[k];)
+      {
+        done[k] = 1;
+        cycle.push_back(k);
+        const int last = layout_.halfArcs[k].edges.back();
+        const int next = nextBoundary_[last];
+        k = halfArcOfEdge_[next];
+        if (layout_.nodeOfPoint[corners[next].point] < 0)
+          patch.hasNodelessBoundary = true;
+      }
+      // Rotate so that the visits list starts at the wedge where cycle[0] starts.
+      const int n = static_cast<int>(cycle.size());
+      for (int i = 0; i < n; ++i)
+      {
+        const int previous = cycle[(i + n - 1) % n];
+        const int last = layout_.halfArcs[previous].edges.back();
+        const int wedge = wedgeOfChain_[chainOfCorner_[layout_.nextCorner(last)]];
+        if (wedge >= 0)
+          patch.visits.push_back(wedge);
+      }
+      patch.boundaryCycles.push_back(std::move(cycle));
+    }
+    for (LayoutPatch& patch : layout_.patches)
+      for (int w : patch.visits)
+      {
+        const CornerAngle a = layout_.wedges[w].angle;
+        patch.convexCorners += a == CornerAngle::Convex;
+        patch.flatVisits += a == CornerAngle::Flat;
+        patch.reflexVisits += a == CornerAngle::Reflex;
+      }
+  }
+
+  // -- Phase 9: the patch of each face's centre.
+  void findPatchOfFace()
+  {
+    layout_.patchOfFace.assign(mesh_.numberOfFaces(), -1);
+    const ExactPoint centre{ 1, 1, 2 };
+    for (const LayoutPolygon& polygon : layout_.polygons)
+      if (layout_.patchOfFace[polygon.face] < 0 && polygonContains(layout_, polygon, centre))
+        layout_.patchOfFace[polygon.face] = polygon.patch;
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+      QL_ASSERT(layout_.patchOfFace[f] >= 0, "no polygon of face " << f << " holds its centre");
+  }
+
+  const QuadMesh& mesh_;
+  const std::vector<SelectedLine>& lines_;
+  Layout layout_;
+  PointTable points_;
+  std::vector<int> cutLine_;    ///< per halfedge: the selected line along it, or -1
+  std::vector<Chord> chords_;   ///< grouped by face
+  std::vector<int> chordStart_; ///< per face + 1
+  std::vector<int> chainOfCorner_, chainFirst_, chainLast_, wedgeOfChain_;
+  std::vector<char> chainIsCycle_;
+  std::vector<int> nextBoundary_, halfArcOfEdge_;
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)
+{
+  return LayoutBuilder(mesh, lines).build();
+}
+
+} // namespace ql

@@ -1,0 +1,147 @@
+#ifndef QL_LAYOUT_H
+#define QL_LAYOUT_H
+
+#include "Layout/SelectedLine.h"
+#include "Mesh/QuadMesh.h"
+#include "PortGraph/ExactGeometry.h"
+
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+
+/// Angle of a patch corner in the integer-grid metric (DESIGN §6).
+enum class CornerAngle
+{
+  Convex, ///< < 180°: a corner
+  Flat,   ///< exactly 180°: a T-junction-like visit (C_flat)
+  Reflex  ///< > 180°
+};
+
+/// A node of the arrangement (DESIGN §6): a singular vertex, or a point where the number of
+/// selected lines through it (a piece through it 1, a piece ending there ½, boundary edges
+/// counting as lines) is neither 0 nor 1.
+struct LayoutNode
+{
+  int point = -1;               ///< index into Layout::pointFace / pointPosition
+  Vertex vertex = invalidIndex; ///< the mesh vertex when the node is one, else invalidIndex
+  bool singular = false;        ///< at a singular vertex of the mesh
+  bool onBoundary = false;      ///< on the mesh boundary
+  int lineEnds = 0;             ///< arcs incident to the node (twice the multiplicity)
+  std::vector<int> wedges;      ///< indices into Layout::wedges, counter-clockwise order not kept
+};
+
+/// A wedge: one visit of a patch to a node, between two consecutive arcs around the node.
+struct LayoutWedge
+{
+  int node = -1;
+  int patch = -1;
+  CornerAngle angle = CornerAngle::Convex;
+  int firstCorner = -1; ///< polygon corner (Layout::corners) where the wedge starts (CCW)
+  int lastCorner = -1;  ///< polygon corner where it ends
+  int lineAtStart = -1; ///< selected line bounding the wedge at its start, -1 for the boundary
+  int lineAtEnd = -1;   ///< selected line bounding it at its end, -1 for the boundary
+};
+
+/// One side of an arc as seen from the patch on its left: polygon edges from node to node.
+struct LayoutHalfArc
+{
+  int arc = -1;
+  bool forward = true; ///< runs from arc.fromNode to arc.toNode
+  int patch = -1;
+  std::vector<int> edges; ///< polygon edges (indices into Layout::corners), in order
+};
+
+/// An arc: a piece of a selected line or of the boundary between two nodes (DESIGN §6).
+struct LayoutArc
+{
+  int fromNode = -1; ///< -1 for a node-free closed loop
+  int toNode = -1;
+  int line = -1;         ///< selected line, -1 for a boundary arc
+  int leftHalfArc = -1;  ///< the side seen from the patch on its left (from → to)
+  int rightHalfArc = -1; ///< the other side (to → from); -1 for a boundary arc
+};
+
+/// A face of the arrangement.
+struct LayoutPatch
+{
+  std::vector<int> polygons; ///< indices into Layout::polygons
+  /// Boundary cycles, counter-clockwise (patch on the left), as half-arc indices. The wedge
+  /// between consecutive half-arcs is at the node where the first ends.
+  std::vector<std::vector<int>> boundaryCycles;
+  std::vector<int> visits;             ///< wedges along the boundary cycles, in order
+  std::vector<int> innerSingularNodes; ///< singular vertices strictly inside the patch
+  int convexCorners = 0, flatVisits = 0, reflexVisits = 0;
+  bool hasNodelessBoundary = false; ///< a boundary cycle without any node
+  /// Valid (DESIGN §6): one boundary cycle with exactly 4 visits, all convex, nothing inside.
+  bool isValid() const
+  {
+    return boundaryCycles.size() == 1 && visits.size() == 4 && convexCorners == 4 &&
+      innerSingularNodes.empty() && !hasNodelessBoundary;
+  }
+};
+
+/// A convex piece of a face's unit square cut by the selected chords.
+struct LayoutPolygon
+{
+  Face face = invalidIndex;
+  int firstCorner = 0;     ///< its corners are Layout::corners[firstCorner .. + numberOfCorners)
+  int numberOfCorners = 0; ///< counter-clockwise
+  int patch = -1;
+};
+
+/// A corner of a polygon, and the polygon edge from it to the next corner.
+struct LayoutCorner
+{
+  int point = -1;      ///< arrangement point id (mesh vertices first: point v is vertex v)
+  ExactPoint position; ///< in the face's unit square
+  int side = -1;       ///< face side (0..3) the outgoing edge lies on, -1 for a chord
+  int line = -1;       ///< selected line the outgoing edge lies on, -1 if none or boundary
+  int glued = -1;      ///< the same edge reversed in the polygon it is glued to, or -1
+  int across = -1;     ///< the edge reversed on the other side of its line, or -1
+  ExactLine support;   ///< the line the outgoing edge lies on
+};
+
+/// The layout arrangement of a set of selected lines (DESIGN §6).
+struct Layout
+{
+  std::vector<LayoutNode> nodes;
+  std::vector<LayoutArc> arcs;
+  std::vector<LayoutHalfArc> halfArcs;
+  std::vector<LayoutWedge> wedges;
+  std::vector<LayoutPatch> patches;
+  std::vector<LayoutPolygon> polygons;
+  std::vector<LayoutCorner> corners;
+  std::vector<int> polygonOfCorner;
+  std::vector<int> patchOfFace; ///< the patch containing each face's centre (lowest polygon)
+  std::vector<Face> pointFace;  ///< per arrangement point: a face containing it
+  std::vector<ExactPoint> pointPosition; ///< per point: its position in pointFace
+  std::vector<int> nodeOfPoint;          ///< per point: node index or -1
+  /// Pairs of selected lines that share a segment (identical or overlapping pieces).
+  std::vector<std::pair<int, int>> overlappingLines;
+  int numberOfLines = 0;
+
+  int nextCorner(int c) const
+  {
+    const LayoutPolygon& p = polygons[polygonOfCorner[c]];
+    return c + 1 == p.firstCorner + p.numberOfCorners ? p.firstCorner : c + 1;
+  }
+  int previousCorner(int c) const
+  {
+    const LayoutPolygon& p = polygons[polygonOfCorner[c]];
+    return c == p.firstCorner ? p.firstCorner + p.numberOfCorners - 1 : c - 1;
+  }
+};
+
+/// Builds the arrangement of `lines` on `mesh` (DESIGN §6): cuts every face's unit square by
+/// its chords into exact convex polygons, glues them across mesh edges that are neither
+/// selected nor boundary, finds nodes, wedges, arcs and patches and classifies each wedge by
+/// its exact angle. Preconditions: pieces are side pieces covering whole sides or chords
+/// between points of the square's boundary; lines are continuous (asserted where it matters).
+/// Cost: O(F + Σ chords² per face); no floating point.
+Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines);
+
+} // namespace ql
+
+#endif

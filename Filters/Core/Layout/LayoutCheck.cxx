@@ -1,0 +1,137 @@
+#include "Layout/LayoutCheck.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace ql
+{
+
+namespace
+{
+const char* angleName(CornerAngle a)
+{
+  switch (a)
+  {
+    case CornerAngle::Convex:
+      return "convex";
+    case CornerAngle::Flat:
+      return "flat";
+    default:
+      return "reflex";
+  }
+}
+
+std::vector<int> linesOfWedge(const LayoutWedge& wedge)
+{
+  std::vector<int> lines;
+  for (int l : { wedge.lineAtStart, wedge.lineAtEnd })
+    if (l >= 0)
+      lines.push_back(l);
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  return lines;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<int> linesBoundingPatch(const Layout& layout, int patch)
+{
+  std::vector<int> lines;
+  for (const auto& cycle : layout.patches[patch].boundaryCycles)
+    for (int h : cycle)
+    {
+      const int line = layout.arcs[layout.halfArcs[h].arc].line;
+      if (line >= 0)
+        lines.push_back(line);
+    }
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  return lines;
+}
+
+//------------------------------------------------------------------------------
+LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
+{
+  LayoutCheck check;
+  const auto add = [&](LayoutProblemKind kind,
+                     int patch,
+                     int node,
+                     std::vector<int> lines,
+                     const std::string& message) {
+    check.problems.push_back({ kind, patch, node, std::move(lines), message });
+  };
+
+  // Per patch: the conditions of a valid patch (DESIGN §6).
+  for (int p = 0; p < static_cast<int>(layout.patches.size()); ++p)
+  {
+    const LayoutPatch& patch = layout.patches[p];
+    if (patch.isValid())
+      continue;
+    check.invalidPatches.push_back(p);
+    const std::vector<int> bounding = linesBoundingPatch(layout, p);
+    const std::string name = "patch " + std::to_string(p);
+    for (int w : patch.visits)
+    {
+      const LayoutWedge& wedge = layout.wedges[w];
+      if (wedge.angle == CornerAngle::Convex)
+        continue;
+      std::ostringstream out;
+      out << name << " has a " << angleName(wedge.angle) << " visit at node " << wedge.node
+          << " (between lines " << wedge.lineAtStart << " and " << wedge.lineAtEnd << ")";
+      add(wedge.angle == CornerAngle::Flat ? LayoutProblemKind::FlatVisit
+                                           : LayoutProblemKind::ReflexVisit,
+        p,
+        wedge.node,
+        wedge.angle == CornerAngle::Flat ? linesOfWedge(wedge) : bounding,
+        out.str());
+    }
+    for (int node : patch.innerSingularNodes)
+      add(LayoutProblemKind::SingularVertexInside,
+        p,
+        node,
+        bounding,
+        name + " holds singular vertex " + std::to_string(layout.nodes[node].vertex) + " inside");
+    if (patch.boundaryCycles.size() != 1 || patch.hasNodelessBoundary)
+      add(LayoutProblemKind::NotADisk,
+        p,
+        -1,
+        bounding,
+        name + " is not a disk bounded by arcs: " + std::to_string(patch.boundaryCycles.size()) +
+          " boundary cycles" + (patch.hasNodelessBoundary ? ", one without node" : ""));
+    if (patch.convexCorners != 4 || patch.visits.size() != 4)
+    {
+      std::ostringstream out;
+      out << name << " has " << patch.convexCorners << " convex corners in " << patch.visits.size()
+          << " visits (" << patch.flatVisits << " flat, " << patch.reflexVisits
+          << " reflex), expected 4 convex corners";
+      add(LayoutProblemKind::WrongCornerCount, p, -1, bounding, out.str());
+    }
+  }
+  for (const auto& [a, b] : layout.overlappingLines)
+    add(LayoutProblemKind::OverlappingLines,
+      -1,
+      -1,
+      { a, b },
+      "lines " + std::to_string(a) + " and " + std::to_string(b) + " share a segment");
+
+  // Euler check: V = nodes, E = (Σ wedges + boundary nodes) / 2, F = patches.
+  int boundaryNodes = 0;
+  for (const LayoutNode& node : layout.nodes)
+    boundaryNodes += node.onBoundary ? 1 : 0;
+  const int twiceEdges = static_cast<int>(layout.wedges.size()) + boundaryNodes;
+  check.vertices = static_cast<int>(layout.nodes.size());
+  check.edges = twiceEdges / 2;
+  check.faces = static_cast<int>(layout.patches.size());
+  check.eulerCharacteristic = check.vertices - check.edges + check.faces;
+  check.expectedEulerCharacteristic = mesh.eulerCharacteristic();
+  if (twiceEdges % 2 != 0 || check.eulerCharacteristic != check.expectedEulerCharacteristic)
+  {
+    std::ostringstream out;
+    out << "Euler check fails: V - E + F = " << check.vertices << " - " << twiceEdges << "/2 + "
+        << check.faces << " != χ(M) = " << check.expectedEulerCharacteristic;
+    add(LayoutProblemKind::EulerCharacteristic, -1, -1, {}, out.str());
+  }
+  return check;
+}
+
+} // namespace ql

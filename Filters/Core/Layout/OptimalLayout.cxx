@@ -1,0 +1,118 @@
+#include "Layout/OptimalLayout.h"
+
+#include "PortGraph/PortGraphProblem.h"
+
+#include <algorithm>
+#include <memory>
+#include <set>
+
+namespace ql
+{
+
+namespace
+{
+/// The edges of B: the first numberOfBaseEdges edges of G.
+std::vector<int> baseEdges(const PortGraph& graph)
+{
+  std::vector<int> edges(graph.numberOfBaseEdges);
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+    edges[e] = e;
+  return edges;
+}
+
+/// Culprit edge sets of the invalid patches that candidates take part in; B-only culprits are
+/// left alone (B has them too, and B must stay feasible).
+std::vector<std::vector<int>> noGoodRows(const PortGraph& graph, const LayoutCheck& check,
+  const std::vector<int>& selectedEdges)
+{
+  std::set<std::vector<int>> rows;
+  for (const LayoutProblem& problem : check.problems)
+  {
+    if (problem.kind == LayoutProblemKind::EulerCharacteristic)
+      continue; // global: the patch problems carry the culprits
+    std::vector<int> edges;
+    for (const int line : problem.lines)
+      edges.push_back(selectedEdges[line]);
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const bool hasCandidate = std::any_of(
+      edges.begin(), edges.end(), [&](int e) { return !graph.edges[e].inBaseComplex; });
+    if (hasCandidate)
+      rows.insert(edges);
+  }
+  return { rows.begin(), rows.end() };
+}
+
+/// Whether every problem of `check` involves B lines only (so B has the same defect).
+bool onlyBaseComplexProblems(const PortGraph& graph, const LayoutCheck& check,
+  const std::vector<int>& selectedEdges)
+{
+  return noGoodRows(graph, check, selectedEdges).empty();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<SelectedLine> linesOfEdges(const PortGraph& graph, const std::vector<int>& edges)
+{
+  std::vector<SelectedLine> lines;
+  lines.reserve(edges.size());
+  for (const int e : edges)
+    lines.push_back(selectedLineOfPieces(graph.edges[e].pieces));
+  return lines;
+}
+
+//------------------------------------------------------------------------------
+OptimalLayoutResult optimiseLayout(
+  const QuadMesh& mesh, const PortGraph& graph, const OptimalLayoutOptions& options)
+{
+  OptimalLayoutResult result;
+  const std::vector<int> base = baseEdges(graph);
+  const auto layoutOf = [&](const std::vector<int>& edges) {
+    result.lines = linesOfEdges(graph, edges);
+    result.layout = buildLayout(mesh, result.lines);
+    result.check = checkLayout(mesh, result.layout);
+  };
+  layoutOf(base);
+  result.baseComplexPatches = static_cast<int>(result.layout.patches.size());
+  if (graph.numberOfPorts() == 0)
+  {
+    result.nothingToOptimise = true;
+    result.matching.status = SolveStatus::Optimal;
+    result.message = "no singular vertex with a port: there is no layout to optimise, the mesh "
+                     "is passed through unchanged";
+    return result;
+  }
+
+  MatchingProblem problem = makeMatchingProblem(mesh, graph, options.alpha);
+  for (int round = 0;; ++round)
+  {
+    result.matching = solveConstrainedMatching(problem, options.matching);
+    if (result.matching.status == SolveStatus::Failed ||
+      result.matching.status == SolveStatus::Infeasible)
+    {
+      result.message = "the matching failed (" + result.matching.message + "); returning B";
+      result.fellBackToBaseComplex = true;
+      layoutOf(base);
+      return result;
+    }
+    layoutOf(result.matching.selectedEdges);
+    if (result.check.isValid() ||
+      onlyBaseComplexProblems(graph, result.check, result.matching.selectedEdges))
+      return result;
+    if (round == options.maximumNoGoodRounds)
+      break;
+    const auto rows = noGoodRows(graph, result.check, result.matching.selectedEdges);
+    problem.noGoods.insert(problem.noGoods.end(), rows.begin(), rows.end());
+    result.noGoodRows += static_cast<int>(rows.size());
+    ++result.noGoodRounds;
+  }
+  result.message = "the layout still had invalid patches after " +
+    std::to_string(result.noGoodRounds) + " no-good rounds; returning B";
+  result.fellBackToBaseComplex = true;
+  result.matching.selectedEdges = base;
+  result.matching.objective = result.matching.baseComplexObjective;
+  layoutOf(base);
+  return result;
+}
+
+} // namespace ql

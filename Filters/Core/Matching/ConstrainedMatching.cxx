@@ -1,0 +1,322 @@
+#include "Matching/ConstrainedMatching.h"
+
+#include "Common/Assert.h"
+#include "Matching/MatchingCheck.h"
+#include "Matching/MatchingEngines.h"
+#include "Common/UnionFind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace ql
+{
+
+//------------------------------------------------------------------------------------------------
+const char* toString(SolveStatus status)
+{
+  switch (status)
+  {
+    case SolveStatus::Optimal:
+      return "Optimal";
+    case SolveStatus::TimeLimit:
+      return "TimeLimit";
+    case SolveStatus::Infeasible:
+      return "Infeasible";
+    case SolveStatus::Failed:
+      return "Failed";
+  }
+  return "Unknown";
+}
+
+//------------------------------------------------------------------------------------------------
+const char* toString(SolverStrategy strategy)
+{
+  switch (strategy)
+  {
+    case SolverStrategy::LemonBranchAndBound:
+      return "LemonBranchAndBound";
+    case SolverStrategy::CbcLazyCliques:
+      return "CbcLazyCliques";
+    case SolverStrategy::CbcAllPairs:
+      return "CbcAllPairs";
+  }
+  return "Unknown";
+}
+
+namespace
+{
+
+/// One connected component of the union of the matching graph and the conflict graph (two
+/// conflicting edges join their nodes; a no-good row joins all its edges' nodes): P1 separates
+/// into one independent program per component, whose optima add up.
+struct Component
+{
+  std::vector<int> edges; ///< global edge ids, increasing: local edge i is edges[i]
+  MatchingProblem problem;
+};
+
+//------------------------------------------------------------------------------------------------
+/// The components with at least one edge, smallest first (ties: by their first edge id), or an
+/// empty list when the problem does not separate. Needs `allConflicts`.
+std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
+{
+  const int numberOfEdges = static_cast<int>(problem.edges.size());
+  const ConflictPairs pairs = problem.allConflicts();
+  UnionFind nodes(problem.numberOfNodes);
+  for (const MatchingEdge& edge : problem.edges)
+  {
+    nodes.unite(edge.u, edge.v);
+  }
+  for (const auto& [e, f] : pairs)
+  {
+    nodes.unite(problem.edges[e].u, problem.edges[f].u);
+  }
+  for (const std::vector<int>& row : problem.noGoods)
+  {
+    for (int e : row)
+    {
+      nodes.unite(problem.edges[row.front()].u, problem.edges[e].u);
+    }
+  }
+  std::vector<int> label;
+  const int numberOfLabels = nodes.label(label);
+  std::vector<int> componentOfLabel(numberOfLabels, -1);
+  std::vector<Component> components;
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    int& c = componentOfLabel[label[problem.edges[e].u]];
+    if (c < 0)
+    {
+      c = static_cast<int>(components.size());
+      components.emplace_back();
+    }
+    components[c].edges.push_back(e);
+  }
+  if (components.size() <= 1)
+  {
+    return {};
+  }
+  // Local ids: edges by position in Component::edges, nodes in order of first appearance.
+  std::vector<int> componentOfEdge(numberOfEdges), localEdge(numberOfEdges);
+  std::vector<int> localNode(problem.numberOfNodes, -1);
+  std::vector<std::shared_ptr<ConflictPairs>> localPairs(components.size());
+  for (int c = 0; c < static_cast<int>(components.size()); ++c)
+  {
+    Component& component = components[c];
+    MatchingProblem& sub = component.problem;
+    localPairs[c] = std::make_shared<ConflictPairs>();
+    for (int i = 0; i < static_cast<int>(component.edges.size()); ++i)
+    {
+      const int e = component.edges[i];
+      componentOfEdge[e] = c;
+      localEdge[e] = i;
+      MatchingEdge edge = problem.edges[e];
+      for (int* end : { &edge.u, &edge.v })
+      {
+        if (localNode[*end] < 0)
+        {
+          localNode[*end] = sub.numberOfNodes++;
+          sub.isVirtualNode.push_back(problem.isVirtualNode[*end]);
+        }
+        *end = localNode[*end];
+      }
+      sub.edges.push_back(edge);
+    }
+  }
+  for (const auto& [e, f] : pairs)
+  {
+    const int a = localEdge[e], b = localEdge[f];
+    localPairs[componentOfEdge[e]]->emplace_back(std::min(a, b), std::max(a, b));
+  }
+  for (const std::vector<int>& row : problem.noGoods)
+  {
+    std::vector<int> local;
+    for (int e : row)
+    {
+      local.push_back(localEdge[e]);
+    }
+    components[componentOfEdge[row.front()]].problem.noGoods.push_back(local);
+  }
+  for (int c = 0; c < static_cast<int>(components.size()); ++c)
+  {
+    MatchingProblem& sub = components[c].problem;
+    // The global oracle on the component's edges, mapped back and forth.
+    auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
+    auto localOf = std::make_shared<const std::vector<int>>(localEdge);
+    const auto& oracle = problem.conflictsAmong;
+    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected) {
+      std::vector<int> global;
+      global.reserve(selected.size());
+      for (int i : selected)
+      {
+        global.push_back((*globalIds)[i]); // increasing, as the oracle wants
+      }
+      ConflictPairs found = oracle(global);
+      for (auto& [e, f] : found)
+      {
+        e = (*localOf)[e];
+        f = (*localOf)[f];
+      }
+      return found;
+    };
+    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
+    sub.allConflicts = [all]() { return *all; };
+  }
+  std::stable_sort(components.begin(), components.end(),
+    [](const Component& a, const Component& b) { return a.edges.size() < b.edges.size(); });
+  return components;
+}
+
+//------------------------------------------------------------------------------------------------
+/// Solves each component with what is left of the time limit and adds the results up.
+MatchingResult solveByComponents(std::vector<Component>& components,
+  const MatchingOptions& options, const detail::Deadline& deadline)
+{
+  MatchingResult result;
+  result.status = SolveStatus::Optimal;
+  int optimal = 0;
+  for (Component& component : components)
+  {
+    MatchingOptions sub = options;
+    sub.timeLimitSeconds = std::max(0.0, deadline.remaining());
+    const MatchingResult part = solveConstrainedMatching(component.problem, sub);
+    for (int i : part.selectedEdges)
+    {
+      result.selectedEdges.push_back(component.edges[i]);
+    }
+    result.objective += part.objective;
+    result.baseComplexObjective += part.baseComplexObjective;
+    result.lowerBound += part.lowerBound;
+    result.conflictRowsUsed += part.conflictRowsUsed;
+    result.conflictPairsFound += part.conflictPairsFound;
+    result.iterations += part.iterations;
+    optimal += part.status == SolveStatus::Optimal ? 1 : 0;
+    if (part.status == SolveStatus::Failed || (part.status == SolveStatus::TimeLimit &&
+                                                 result.status == SolveStatus::Optimal))
+    {
+      result.status = part.status;
+      result.message = part.message;
+    }
+  }
+  std::ostringstream message;
+  message << components.size() << " independent components, " << optimal << " proven optimal";
+  if (!result.message.empty())
+  {
+    message << "; first one not: " << result.message;
+  }
+  result.message = message.str();
+  return result;
+}
+
+//------------------------------------------------------------------------------------------------
+/// The default engine with its CBC fallback (MatchingOptions::cbcFallback).
+MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
+  const MatchingOptions& options, const detail::Deadline& deadline)
+{
+  const bool fallback = options.cbcFallback && problem.allConflicts;
+  if (!fallback)
+  {
+    return detail::solveByBranchAndBound(problem, options, deadline);
+  }
+  const detail::Deadline firstShare(detail::Deadline::Clock::now(),
+    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
+      options.branchAndBoundMaximumSeconds));
+  MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
+  if (first.status != SolveStatus::TimeLimit ||
+    deadline.remaining() < options.fallbackMinimumSeconds ||
+    static_cast<long long>(problem.allConflicts().size()) > options.fallbackMaximumPairs)
+  {
+    return first;
+  }
+  MatchingOptions second = options;
+  second.strategy = SolverStrategy::CbcAllPairs;
+  const MatchingResult mip = detail::solveByMip(problem, second, deadline);
+  if (mip.status == SolveStatus::Failed || mip.selectedEdges.empty())
+  {
+    first.message += "; the CBC fallback failed: " + mip.message;
+    return first;
+  }
+  MatchingResult best = mip.objective < first.objective ? mip : first;
+  best.lowerBound = std::max(first.lowerBound, mip.lowerBound);
+  best.status = mip.status == SolveStatus::Optimal ? SolveStatus::Optimal : SolveStatus::TimeLimit;
+  best.iterations = first.iterations + mip.iterations;
+  best.conflictRowsUsed = std::max(first.conflictRowsUsed, mip.conflictRowsUsed);
+  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) +
+    " (bound " + std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
+  return best;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
+  const MatchingOptions& options)
+{
+  const detail::Deadline deadline(detail::Deadline::Clock::now(), options.timeLimitSeconds);
+  MatchingResult result;
+  // Preconditions: a well-formed problem whose B is feasible (DESIGN §3: B is always a perfect,
+  // conflict-free matching of the port graph).
+  std::string why = checkMatchingProblem(problem);
+  if (why.empty() && options.strategy == SolverStrategy::CbcAllPairs && !problem.allConflicts)
+  {
+    why = "CbcAllPairs needs allConflicts";
+  }
+  const std::vector<int> base = why.empty() ? baseComplexEdges(problem) : std::vector<int>();
+  if (why.empty())
+  {
+    const std::string baseWhy = checkMatching(problem, base);
+    if (!baseWhy.empty())
+    {
+      why = "B is not a feasible solution: " + baseWhy;
+    }
+  }
+  if (!why.empty())
+  {
+    result.status = SolveStatus::Failed;
+    result.message = why;
+    return result;
+  }
+
+  // Separate components are independent programs (not for CbcAllPairs, the one-model
+  // comparison formulation).
+  std::vector<Component> components;
+  if (options.decomposeComponents && problem.allConflicts &&
+    options.strategy != SolverStrategy::CbcAllPairs)
+  {
+    components = splitIntoComponents(problem);
+  }
+  if (!components.empty())
+  {
+    result = solveByComponents(components, options, deadline);
+  }
+  else
+  {
+    result = options.strategy == SolverStrategy::LemonBranchAndBound
+      ? solveByBranchAndBoundThenCbc(problem, options, deadline)
+      : detail::solveByMip(problem, options, deadline);
+  }
+
+  // Certificate of what is returned (DESIGN §5: never worse than B).
+  if (result.status != SolveStatus::Failed || !result.selectedEdges.empty())
+  {
+    std::sort(result.selectedEdges.begin(), result.selectedEdges.end());
+    QL_ASSERT(checkMatching(problem, result.selectedEdges).empty(),
+      "solver returned an infeasible selection: " << checkMatching(problem, result.selectedEdges));
+    QL_ASSERT(result.objective <= result.baseComplexObjective + 1e-9 * std::max(1.0,
+                std::abs(result.baseComplexObjective)),
+      "solver returned " << result.objective << ", worse than B's " << result.baseComplexObjective);
+  }
+  if (result.status == SolveStatus::Failed && result.selectedEdges.empty())
+  {
+    result.selectedEdges = base; // a failed engine still leaves the user B
+    result.objective = matchingWeight(problem, base);
+  }
+  result.lowerBound = std::min(result.lowerBound, result.objective);
+  result.gap = (result.objective - result.lowerBound) / std::max(1.0, std::abs(result.objective));
+  result.solveSeconds = deadline.elapsed();
+  return result;
+}
+
+} // namespace ql

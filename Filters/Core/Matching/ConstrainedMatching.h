@@ -1,0 +1,117 @@
+#ifndef QL_CONSTRAINED_MATCHING_H
+#define QL_CONSTRAINED_MATCHING_H
+
+#include "Matching/MatchingProblem.h"
+
+#include <string>
+#include <vector>
+
+namespace ql
+{
+
+/// Which engine solves P1 (DESIGN §5).
+enum class SolverStrategy
+{
+  /// LEMON's minimum-weight perfect matching as the bound of a best-first branch-and-bound that
+  /// branches on violated conflicts (found lazily through `conflictsAmong`). The default.
+  LemonBranchAndBound,
+  /// CBC with the conflicts found so far aggregated into clique rows, re-solved in an outer
+  /// row-generation loop until the solution has no conflict; MIP start from the
+  /// branch-and-bound heuristic's incumbent (or B).
+  CbcLazyCliques,
+  /// CBC with every conflict pair (`allConflicts`) as a row up front, one solve. For comparison
+  /// only: it is the formulation that fails beyond ~300 000 pairs (paper, Figure 9).
+  CbcAllPairs,
+};
+
+/// How virtual nodes (degree <= 1) are made to fit a perfect-matching oracle (DESIGN §5).
+enum class VirtualNodeGadget
+{
+  /// Clique when it has at most as many slack edges as the graph has edges, else Copy.
+  Automatic,
+  /// Zero-weight slack edges between every two virtual nodes, plus one slack node joined to every
+  /// virtual node when the node count is odd: the virtual nodes left free pair up among
+  /// themselves. O(V²) slack edges.
+  Clique,
+  /// Two copies of the graph, each virtual node joined to its own copy by a zero-weight edge;
+  /// a perfect matching is two matchings with the same free virtual nodes, so half of the
+  /// optimum is the optimum. Doubles the graph, O(V) slack edges.
+  Copy,
+};
+
+/// Options of the matching stage (DESIGN §5). Weights are already in the problem's edges (α is
+/// applied by whoever builds the problem).
+struct MatchingOptions
+{
+  double timeLimitSeconds = 60.0; ///< wall clock, whole solve; past it, return the best found
+  SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
+  int threads = 1;                ///< CBC threads; the branch-and-bound is single-threaded
+  /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
+  /// strikes makes a result depend on the machine.
+  bool deterministic = true;
+  /// Stop when (objective - lowerBound) <= relativeGap · max(1, |objective|); 0 = prove optimum.
+  double relativeGap = 0.0;
+  /// Lagrangian multipliers on the conflicts found so far tighten the branch-and-bound's bounds.
+  bool lagrangianBounds = true;
+  VirtualNodeGadget virtualNodeGadget = VirtualNodeGadget::Automatic;
+  /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
+  /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
+  bool decomposeComponents = true;
+  /// LemonBranchAndBound only: when the branch-and-bound has not proven optimality within
+  /// `branchAndBoundShare` of the time limit, hand the rest of the time to CBC with every
+  /// conflict pair as a row (MIP start from the branch-and-bound's dives) and keep the better
+  /// result and the better bound. Needs `allConflicts`; skipped beyond `fallbackMaximumPairs`.
+  /// Measured: quadriflow_gargoyle at ε = 0.05 is proven optimal this way (CBC ~11 s), where the
+  /// branch-and-bound alone leaves a 9 % gap after 30 s.
+  bool cbcFallback = true;
+  double branchAndBoundShare = 0.25;
+  double branchAndBoundMaximumSeconds = 5.0; ///< and at most this long before the fallback
+  long long fallbackMaximumPairs = 400000;
+  /// No fallback with less time left than this: CBC 2.10.8 overruns short limits (and has
+  /// crashed when one struck during a short solve).
+  double fallbackMinimumSeconds = 2.0;
+};
+
+/// How a solve ended (cf. LEMON's ProblemType).
+enum class SolveStatus
+{
+  Optimal,    ///< proven optimal (within `relativeGap`)
+  TimeLimit,  ///< stopped by the time limit: the best solution found, never worse than B
+  Infeasible, ///< no conflict-free matching exists (cannot happen when B is valid)
+  Failed,     ///< bad input or a solver failure; `message` says why
+};
+
+/// Readable name of a status ("Optimal", "TimeLimit", ...).
+const char* toString(SolveStatus status);
+/// Readable name of a strategy ("LemonBranchAndBound", ...).
+const char* toString(SolverStrategy strategy);
+
+/// The result of P1 (DESIGN §5) with its certificate data.
+struct MatchingResult
+{
+  SolveStatus status = SolveStatus::Failed;
+  std::vector<int> selectedEdges;    ///< sorted edge ids; never worse than B; empty on Failed
+  double objective = 0.0;            ///< Σ w_e over selectedEdges
+  double baseComplexObjective = 0.0; ///< Σ w_e over B
+  double lowerBound = 0.0;           ///< proven lower bound on the optimum (<= objective)
+  double gap = 0.0;                  ///< (objective - lowerBound) / max(1, |objective|)
+  int conflictRowsUsed = 0;          ///< clique rows of the Lagrangian (B&B) or rows in the MIP
+  int conflictPairsFound = 0;        ///< distinct conflicting pairs discovered by the oracle
+  int iterations = 0;                ///< B&B nodes solved, or outer CBC rounds
+  double solveSeconds = 0.0;         ///< wall clock
+  std::string message;               ///< why, when status != Optimal; else a short summary
+};
+
+/// Solves P1 (DESIGN §5): a minimum-weight matching covering every ordinary node exactly once
+/// and every virtual node at most once, with no conflicting pair (queried lazily through
+/// `problem.conflictsAmong`) and every no-good row respected.
+/// Preconditions, checked (status Failed if broken): node ids in range, no self-loop, B is a
+/// conflict-free matching that covers every ordinary node, `conflictsAmong` is set
+/// (`allConflicts` too for CbcAllPairs). Deterministic for a fixed strategy unless the time limit
+/// strikes.
+MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
+  const MatchingOptions& options = MatchingOptions());
+
+} // namespace ql
+
+#endif

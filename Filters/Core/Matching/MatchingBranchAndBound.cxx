@@ -1,0 +1,697 @@
+// Engine 1 of P1 (DESIGN §5): best-first branch-and-bound whose bound is LEMON's minimum-weight
+// perfect matching (MinCostMatching), optionally with Lagrangian multipliers on the conflict
+// pairs found so far; branches on a violated conflict (or no-good row) reported by the oracle.
+
+#include "Common/Assert.h"
+#include "Matching/CliqueCover.h"
+#include "Matching/MatchingCheck.h"
+#include "Matching/MatchingEngines.h"
+#include "Matching/MinCostMatching.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+
+namespace ql
+{
+namespace detail
+{
+namespace
+{
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// x_e = 0 (forbid) or x_e = 1 (force) on the way from the root to a tree node.
+struct Decision
+{
+  int edge;
+  bool forced;
+};
+
+struct TreeNode
+{
+  int parent = -1;
+  std::vector<Decision> decisions; ///< added relative to the parent
+  double bound = -kInfinity;       ///< valid lower bound of the node's region
+  int depth = 0;
+};
+
+struct QueueEntry
+{
+  double bound;
+  int depth;
+  int id;
+};
+
+/// Best-first; among equal bounds the deeper node (closer to a leaf), then the older one.
+struct PopsLater
+{
+  bool operator()(const QueueEntry& a, const QueueEntry& b) const
+  {
+    if (a.bound != b.bound)
+    {
+      return a.bound > b.bound;
+    }
+    if (a.depth != b.depth)
+    {
+      return a.depth < b.depth;
+    }
+    return a.id > b.id;
+  }
+};
+
+class BranchAndBound
+{
+public:
+  BranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
+    const Deadline& deadline, ConflictStore& conflicts)
+    : problem_(problem)
+    , options_(options)
+    , deadline_(deadline)
+    , matcher_(problem, options.virtualNodeGadget)
+    , conflicts_(conflicts)
+    , incident_(problem.numberOfNodes)
+  {
+    const int numberOfEdges = static_cast<int>(problem.edges.size());
+    weight_.resize(numberOfEdges);
+    integral_ = true;
+    for (int e = 0; e < numberOfEdges; ++e)
+    {
+      const MatchingEdge& edge = problem.edges[e];
+      weight_[e] = edge.weight;
+      integral_ = integral_ && std::abs(edge.weight - std::round(edge.weight)) <= 1e-9;
+      incident_[edge.u].push_back(e);
+      incident_[edge.v].push_back(e);
+    }
+    cost_ = weight_;
+    for (const std::vector<int>& row : problem.noGoods)
+    {
+      std::vector<int> sorted = row;
+      std::sort(sorted.begin(), sorted.end());
+      noGoods_.push_back(sorted);
+    }
+    selectedMask_.assign(numberOfEdges, 0);
+  }
+
+  /// Seeds the incumbent (B, or better).
+  void setIncumbent(const Incumbent& incumbent) { best_ = incumbent; }
+  const Incumbent& incumbent() const { return best_; }
+  int solves() const { return solves_; }
+  int numberOfRows() const { return static_cast<int>(rows_.size()); }
+
+  //----------------------------------------------------------------------------------------------
+  /// The root relaxation (λ = 0) and a dive from it. Returns false if the root is infeasible.
+  bool root(double& rootBound)
+  {
+    std::vector<char> allowed(problem_.edges.size(), 1);
+    std::vector<int> x;
+    double value = 0.0;
+    if (!relax(allowed, x, value))
+    {
+      return false;
+    }
+    rootBound = value;
+    rootSelection_ = x;
+    dive(allowed, x);
+    return true;
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// The rows the multipliers live on: clique rows Σ_{e∈K} x_e <= 1 covering the conflict pairs
+  /// (DESIGN §5), all of them when the problem lists them (`allConflicts`, which also become
+  /// known partners for the tree), else those found so far. A clique row is far tighter than its
+  /// pairs: the Lagrangian dual is then the LP over the perfect-matching polytope and the cliques.
+  void buildRows()
+  {
+    if (problem_.allConflicts)
+    {
+      conflicts_.add(problem_.allConflicts());
+      allConflictsKnown_ = true;
+    }
+    rows_ = coverConflictsByCliques(problem_, conflicts_.pairs());
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Subgradient ascent (Polyak steps towards the incumbent) on the Lagrangian dual of the clique
+  /// rows; keeps the best multipliers in cost_ and dives from the Lagrangian solutions now and
+  /// then (their costs steer away from conflicts). Returns the best Lagrangian bound.
+  double subgradient(double startBound, double timeShare, int maximumIterations)
+  {
+    const double stopAt = deadline_.elapsed() + timeShare * std::max(0.0, deadline_.remaining());
+    std::vector<char> allowed(problem_.edges.size(), 1);
+    const int numberOfRows = static_cast<int>(rows_.size());
+    std::vector<double> lambda(numberOfRows, 0.0);
+    std::vector<double> bestLambda = lambda;
+    double bestBound = startBound;
+    double theta = 2.0;
+    int sinceImprovement = 0;
+    std::vector<int> x;
+    std::vector<double> g(numberOfRows, 0.0);
+    for (int iteration = 0; iteration < maximumIterations && theta > 1e-4; ++iteration)
+    {
+      if (deadline_.expired() || deadline_.elapsed() > stopAt || prunable(bestBound))
+      {
+        break;
+      }
+      setCosts(lambda);
+      double value = 0.0;
+      if (!relax(allowed, x, value))
+      {
+        break;
+      }
+      const double bound = value - lambdaSum_;
+      if (bound > bestBound + 1e-9 * std::max(1.0, std::abs(bestBound)))
+      {
+        bestBound = bound;
+        bestLambda = lambda;
+        sinceImprovement = 0;
+      }
+      else if (++sinceImprovement >= 10)
+      {
+        theta *= 0.5;
+        sinceImprovement = 0;
+      }
+      if (iteration % 10 == 9)
+      {
+        dive(allowed, x);
+      }
+      // Subgradient g_K = Σ_{e∈K} x_e - 1.
+      markSelection(x, true);
+      double normSquared = 0.0;
+      for (int r = 0; r < numberOfRows; ++r)
+      {
+        double sum = -1.0;
+        for (int e : rows_[r])
+        {
+          sum += selectedMask_[e];
+        }
+        g[r] = sum;
+        if (sum > 0.0 || lambda[r] > 0.0)
+        {
+          normSquared += sum * sum;
+        }
+      }
+      markSelection(x, false);
+      const double gapToClose = best_.objective - bound;
+      if (normSquared == 0.0 || gapToClose <= 0.0)
+      {
+        break;
+      }
+      const double step = theta * gapToClose / normSquared;
+      for (int r = 0; r < numberOfRows; ++r)
+      {
+        lambda[r] = std::max(0.0, lambda[r] + step * g[r]);
+      }
+    }
+    setCosts(bestLambda);
+    return bestBound;
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// The tree search. Returns true when it finished (optimal), false on the time limit; `bound` is
+  /// the best lower bound proven.
+  bool search(double rootBound, double& bound, int& nodesSolved)
+  {
+    std::vector<TreeNode> tree(1);
+    tree[0].bound = rootBound;
+    std::priority_queue<QueueEntry, std::vector<QueueEntry>, PopsLater> open;
+    open.push({ rootBound, 0, 0 });
+    std::vector<char> allowed;
+    std::vector<int> x;
+    nodesSolved = 0;
+    while (!open.empty())
+    {
+      if (prunable(open.top().bound))
+      {
+        open = decltype(open)(); // best-first: every other open node is at least as bad
+        break;
+      }
+      if (deadline_.expired())
+      {
+        bound = std::min(open.top().bound, best_.objective);
+        return false;
+      }
+      const QueueEntry entry = open.top();
+      open.pop();
+      ++nodesSolved;
+      std::vector<std::vector<int>> violated;
+      double nodeBound = entry.bound;
+      if (!evaluate(tree, entry.id, allowed, x, nodeBound, violated))
+      {
+        continue; // infeasible, pruned, or solved
+      }
+      if (nodesSolved % 64 == 0)
+      {
+        dive(allowed, x);
+        if (prunable(nodeBound))
+        {
+          continue;
+        }
+      }
+      // Branch on the violated set containing the edge in most violated sets: child i forces
+      // the set's first i edges and forbids edge i (a partition of the node's region).
+      std::vector<int> count(problem_.edges.size(), 0);
+      for (const std::vector<int>& set : violated)
+      {
+        for (int e : set)
+        {
+          ++count[e];
+        }
+      }
+      int chosen = 0;
+      int chosenScore = -1;
+      for (int i = 0; i < static_cast<int>(violated.size()); ++i)
+      {
+        int score = 0;
+        for (int e : violated[i])
+        {
+          score = std::max(score, count[e]);
+        }
+        if (score > chosenScore)
+        {
+          chosen = i;
+          chosenScore = score;
+        }
+      }
+      std::vector<int> set = violated[chosen];
+      std::stable_sort(set.begin(), set.end(), [&](int a, int b) {
+        return count[a] != count[b] ? count[a] > count[b] : weight_[a] > weight_[b];
+      });
+      for (std::size_t i = 0; i < set.size(); ++i)
+      {
+        TreeNode child;
+        child.parent = entry.id;
+        child.depth = tree[entry.id].depth + 1;
+        child.bound = nodeBound;
+        for (std::size_t j = 0; j < i; ++j)
+        {
+          child.decisions.push_back({ set[j], true });
+        }
+        child.decisions.push_back({ set[i], false });
+        tree.push_back(std::move(child));
+        open.push({ nodeBound, tree.back().depth, static_cast<int>(tree.size()) - 1 });
+      }
+      tree[entry.id].decisions.shrink_to_fit();
+    }
+    bound = best_.objective;
+    return true;
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Prune test: can a region with this lower bound still hold a strictly better solution (by
+  /// more than the relative gap, or by at least 1 when every weight is an integer)?
+  bool prunable(double bound) const
+  {
+    const double scale = std::max(1.0, std::abs(best_.objective));
+    const double slack = std::max(options_.relativeGap * scale, integral_ ? 1.0 - 1e-6 : 1e-9 * scale);
+    return bound >= best_.objective - slack;
+  }
+
+  bool integral() const { return integral_; }
+  const std::vector<int>& rootSelection() const { return rootSelection_; }
+
+private:
+  //----------------------------------------------------------------------------------------------
+  void setCosts(const std::vector<double>& lambda)
+  {
+    cost_ = weight_;
+    lambdaSum_ = 0.0;
+    for (int r = 0; r < static_cast<int>(lambda.size()); ++r)
+    {
+      if (lambda[r] > 0.0)
+      {
+        for (int e : rows_[r])
+        {
+          cost_[e] += lambda[r];
+        }
+        lambdaSum_ += lambda[r];
+      }
+    }
+  }
+
+  //----------------------------------------------------------------------------------------------
+  bool relax(const std::vector<char>& allowed, std::vector<int>& x, double& value)
+  {
+    ++solves_;
+    return matcher_.solve(cost_, allowed, x, value);
+  }
+
+  //----------------------------------------------------------------------------------------------
+  void markSelection(const std::vector<int>& x, bool on)
+  {
+    for (int e : x)
+    {
+      selectedMask_[e] = on ? 1 : 0;
+    }
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Conflicting pairs (recorded in the store) and fully selected no-good rows of `x`.
+  std::vector<std::vector<int>> violations(const std::vector<int>& x)
+  {
+    std::vector<std::vector<int>> violated;
+    if (allConflictsKnown_)
+    {
+      // Every pair is in the store: read the violated ones off the partner lists (the oracle's
+      // answer, without its geometry).
+      markSelection(x, true);
+      for (int e : x)
+      {
+        for (int f : conflicts_.partners(e))
+        {
+          if (f > e && selectedMask_[f])
+          {
+            violated.push_back({ e, f });
+          }
+        }
+      }
+      markSelection(x, false);
+    }
+    else
+    {
+      const ConflictPairs pairs = problem_.conflictsAmong(x);
+      conflicts_.add(pairs);
+      for (const auto& [e, f] : pairs)
+      {
+        violated.push_back({ std::min(e, f), std::max(e, f) });
+      }
+    }
+    if (!noGoods_.empty())
+    {
+      markSelection(x, true);
+      for (const std::vector<int>& row : noGoods_)
+      {
+        if (std::all_of(row.begin(), row.end(), [&](int e) { return selectedMask_[e] != 0; }))
+        {
+          violated.push_back(row);
+        }
+      }
+      markSelection(x, false);
+    }
+    std::sort(violated.begin(), violated.end());
+    violated.erase(std::unique(violated.begin(), violated.end()), violated.end());
+    return violated;
+  }
+
+  //----------------------------------------------------------------------------------------------
+  void offer(const std::vector<int>& x)
+  {
+    const double objective = matchingWeight(problem_, x);
+    if (objective < best_.objective)
+    {
+      best_.edges = x;
+      best_.objective = objective;
+    }
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Dive: in every violated set forbid its heaviest edge outside B, and re-solve, until
+  /// conflict-free or unable to beat the incumbent. B is conflict-free, so every violated set has
+  /// an edge outside B, B stays allowed, and a dive from the root always ends feasible.
+  void dive(std::vector<char> allowed, std::vector<int> x)
+  {
+    for (int step = 0; step < 1000 && !deadline_.expired(); ++step)
+    {
+      const std::vector<std::vector<int>> violated = violations(x);
+      if (violated.empty())
+      {
+        offer(x);
+        return;
+      }
+      for (const std::vector<int>& set : violated)
+      {
+        if (std::all_of(set.begin(), set.end(), [&](int e) { return allowed[e] != 0; }))
+        {
+          int heaviest = -1;
+          for (int e : set)
+          {
+            const bool better = heaviest < 0 ||
+              (problem_.edges[heaviest].inBaseComplex && !problem_.edges[e].inBaseComplex) ||
+              (problem_.edges[heaviest].inBaseComplex == problem_.edges[e].inBaseComplex &&
+                weight_[e] > weight_[heaviest]);
+            heaviest = better ? e : heaviest;
+          }
+          allowed[heaviest] = 0;
+        }
+      }
+      double value = 0.0;
+      if (!relax(allowed, x, value) || prunable(value - lambdaSum_))
+      {
+        return;
+      }
+    }
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Allowed edges of a tree node: its decisions, plus what a forced edge excludes (other edges
+  /// at its ends, its known conflict partners, the last free edge of a no-good row). Returns
+  /// false when the decisions contradict each other.
+  bool buildAllowed(const std::vector<TreeNode>& tree, int id, std::vector<char>& allowed)
+  {
+    const int numberOfEdges = static_cast<int>(problem_.edges.size());
+    allowed.assign(numberOfEdges, 1);
+    std::vector<int> forced;
+    for (int node = id; node >= 0; node = tree[node].parent)
+    {
+      for (const Decision& decision : tree[node].decisions)
+      {
+        if (decision.forced)
+        {
+          forced.push_back(decision.edge);
+        }
+        else
+        {
+          allowed[decision.edge] = 0;
+        }
+      }
+    }
+    std::vector<char>& isForced = selectedMask_; // borrowed, reset before returning
+    for (int e : forced)
+    {
+      isForced[e] = 1;
+    }
+    bool consistent = true;
+    auto exclude = [&](int f) {
+      if (isForced[f])
+      {
+        consistent = false;
+      }
+      allowed[f] = 0;
+    };
+    for (int e : forced)
+    {
+      if (!allowed[e])
+      {
+        consistent = false;
+      }
+      const MatchingEdge& edge = problem_.edges[e];
+      for (int end : { edge.u, edge.v })
+      {
+        for (int f : incident_[end])
+        {
+          if (f != e)
+          {
+            exclude(f);
+          }
+        }
+      }
+      for (int f : conflicts_.partners(e))
+      {
+        exclude(f);
+      }
+    }
+    if (!forced.empty())
+    {
+      for (const std::vector<int>& row : noGoods_)
+      {
+        int free = -1;
+        int freeCount = 0;
+        for (int e : row)
+        {
+          if (!isForced[e])
+          {
+            free = e;
+            ++freeCount;
+          }
+        }
+        if (freeCount == 0)
+        {
+          consistent = false;
+        }
+        else if (freeCount == 1)
+        {
+          allowed[free] = 0;
+        }
+      }
+    }
+    for (int e : forced)
+    {
+      isForced[e] = 0;
+    }
+    return consistent;
+  }
+
+  //----------------------------------------------------------------------------------------------
+  /// Solves a node. Returns true when it must be branched, with `violated` non-empty, `x` the
+  /// relaxed selection and `bound` its (tightened) lower bound; false when the node is done.
+  bool evaluate(const std::vector<TreeNode>& tree, int id, std::vector<char>& allowed,
+    std::vector<int>& x, double& bound, std::vector<std::vector<int>>& violated)
+  {
+    if (!buildAllowed(tree, id, allowed))
+    {
+      return false;
+    }
+    double value = 0.0;
+    if (!relax(allowed, x, value))
+    {
+      return false;
+    }
+    bound = std::max(bound, value - lambdaSum_);
+    if (prunable(bound))
+    {
+      return false;
+    }
+    violated = violations(x);
+    if (!violated.empty())
+    {
+      return true;
+    }
+    offer(x);
+    if (lambdaSum_ == 0.0 || prunable(bound))
+    {
+      return false; // the relaxation's optimum is feasible (and, with multipliers, tight)
+    }
+    // Feasible but without complementary slackness: fall back to the plain weights.
+    const std::vector<double> lagrangianCost = cost_;
+    const double lagrangianSum = lambdaSum_;
+    cost_ = weight_;
+    lambdaSum_ = 0.0;
+    const bool feasible = relax(allowed, x, value);
+    cost_ = lagrangianCost;
+    lambdaSum_ = lagrangianSum;
+    if (!feasible)
+    {
+      return false;
+    }
+    bound = std::max(bound, value);
+    if (prunable(bound))
+    {
+      return false;
+    }
+    violated = violations(x);
+    if (violated.empty())
+    {
+      offer(x);
+      return false;
+    }
+    return true;
+  }
+
+  const MatchingProblem& problem_;
+  const MatchingOptions& options_;
+  const Deadline& deadline_;
+  MinCostMatching matcher_;
+  ConflictStore& conflicts_;
+  std::vector<std::vector<int>> incident_;
+  std::vector<std::vector<int>> noGoods_;
+  std::vector<double> weight_;
+  std::vector<std::vector<int>> rows_; ///< clique rows carrying the multipliers
+  std::vector<double> cost_;   ///< weight + Lagrangian multipliers of the rows at each edge
+  double lambdaSum_ = 0.0;     ///< Σ multipliers: subtracted from the matching value
+  std::vector<char> selectedMask_;
+  std::vector<int> rootSelection_;
+  bool integral_ = true;
+  bool allConflictsKnown_ = false; ///< the store holds every pair: no oracle calls needed
+  Incumbent best_;
+  int solves_ = 0;
+};
+
+//------------------------------------------------------------------------------------------------
+double roundBound(double bound, bool integral)
+{
+  return integral ? std::ceil(bound - 1e-6) : bound;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+Incumbent diveForIncumbent(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline, const Incumbent& start, ConflictStore& conflicts, double& rootBound)
+{
+  BranchAndBound search(problem, options, deadline, conflicts);
+  search.setIncumbent(start);
+  rootBound = -kInfinity;
+  if (search.root(rootBound))
+  {
+    rootBound = roundBound(rootBound, search.integral());
+  }
+  return search.incumbent();
+}
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline)
+{
+  MatchingResult result;
+  ConflictStore conflicts(static_cast<int>(problem.edges.size()));
+  BranchAndBound search(problem, options, deadline, conflicts);
+  Incumbent base;
+  base.edges = baseComplexEdges(problem);
+  base.objective = matchingWeight(problem, base.edges);
+  search.setIncumbent(base);
+  result.baseComplexObjective = base.objective;
+
+  double bound = -kInfinity;
+  bool finished = false;
+  int nodes = 0;
+  if (!search.root(bound))
+  {
+    // B is a perfect matching, so this is a broken invariant of the matching oracle.
+    QL_ASSERT(false, "the conflict-free relaxation is infeasible although B is a matching");
+  }
+  const double conflictFreeBound = bound;
+  if (options.lagrangianBounds && !search.prunable(bound))
+  {
+    search.buildRows();
+    bound = std::max(bound, search.subgradient(bound, 0.2, 300));
+  }
+  const double lagrangianBound = bound;
+  const double rootSeconds = deadline.elapsed();
+  finished = search.search(bound, bound, nodes);
+
+  const Incumbent& best = search.incumbent();
+  result.selectedEdges = best.edges;
+  result.objective = best.objective;
+  if (finished)
+  {
+    // Pruning allowed `relativeGap`: the bound is then only that close to the objective. A node
+    // pruned when the incumbent was o >= objective had bound >= o - gap·max(1, |o|), which is
+    // >= objective - gap·max(1, |objective|) whatever the signs.
+    const double scale = std::max(1.0, std::abs(best.objective));
+    result.lowerBound = std::max(roundBound(conflictFreeBound, search.integral()),
+      best.objective - options.relativeGap * scale);
+    result.lowerBound = std::min(result.lowerBound, best.objective);
+  }
+  else
+  {
+    result.lowerBound = roundBound(std::min(bound, best.objective), search.integral());
+  }
+  result.status = finished ? SolveStatus::Optimal : SolveStatus::TimeLimit;
+  // The rows that carried multipliers (clique rows), else the pairs the tree branched on.
+  result.conflictRowsUsed = search.numberOfRows() > 0 ? search.numberOfRows() : conflicts.size();
+  result.conflictPairsFound = conflicts.size();
+  result.iterations = nodes;
+  std::ostringstream message;
+  message << (finished ? "optimal" : "time limit") << " after " << nodes << " nodes, "
+          << search.solves() << " matchings, " << conflicts.size()
+          << " conflict pairs found; conflict-free bound " << conflictFreeBound
+          << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
+          << " clique rows after " << rootSeconds << " s";
+  result.message = message.str();
+  return result;
+}
+
+} // namespace detail
+} // namespace ql

@@ -1,0 +1,119 @@
+#ifndef QL_MATCHING_ENGINES_H
+#define QL_MATCHING_ENGINES_H
+
+// The engines behind solveConstrainedMatching (DESIGN §5) and what they share. Internal to the
+// core: include ConstrainedMatching.h instead.
+
+#include "Matching/ConstrainedMatching.h"
+#include "Matching/MatchingProblem.h"
+
+#include <chrono>
+#include <cstdint>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+namespace detail
+{
+
+/// Wall-clock budget of one solve.
+class Deadline
+{
+public:
+  using Clock = std::chrono::steady_clock;
+  Deadline(Clock::time_point start, double seconds)
+    : start_(start)
+    , seconds_(seconds)
+  {
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double remaining() const { return seconds_ - elapsed(); }
+  bool expired() const { return remaining() <= 0.0; }
+
+private:
+  Clock::time_point start_;
+  double seconds_;
+};
+
+/// The conflict pairs found so far by `conflictsAmong` (the lazy rows of DESIGN §5), each once,
+/// in discovery order, with per-edge partner lists.
+class ConflictStore
+{
+public:
+  explicit ConflictStore(int numberOfEdges)
+    : partners_(numberOfEdges)
+  {
+  }
+  /// Adds the pairs not seen before; returns how many were new. Pairs are normalised to e < f.
+  int add(const ConflictPairs& pairs)
+  {
+    int added = 0;
+    for (auto [e, f] : pairs)
+    {
+      if (e == f)
+      {
+        continue;
+      }
+      if (e > f)
+      {
+        std::swap(e, f);
+      }
+      const std::uint64_t key = (static_cast<std::uint64_t>(e) << 32) | static_cast<unsigned>(f);
+      if (seen_.insert(key).second)
+      {
+        pairs_.emplace_back(e, f);
+        partners_[e].push_back(f);
+        partners_[f].push_back(e);
+        ++added;
+      }
+    }
+    return added;
+  }
+  /// Whether the pair (e, f) (either order) has been found.
+  bool contains(int e, int f) const
+  {
+    if (e > f)
+    {
+      std::swap(e, f);
+    }
+    return seen_.count((static_cast<std::uint64_t>(e) << 32) | static_cast<unsigned>(f)) != 0;
+  }
+  const ConflictPairs& pairs() const { return pairs_; }
+  const std::vector<int>& partners(int e) const { return partners_[e]; }
+  int size() const { return static_cast<int>(pairs_.size()); }
+
+private:
+  ConflictPairs pairs_;
+  std::vector<std::vector<int>> partners_;
+  std::unordered_set<std::uint64_t> seen_;
+};
+
+/// A feasible solution of P1 and its objective.
+struct Incumbent
+{
+  std::vector<int> edges; ///< sorted
+  double objective = 0.0;
+};
+
+/// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
+/// checkMatchingProblem and B passed checkMatching.
+MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline);
+
+/// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
+/// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills
+/// `conflicts` with what the oracle reported. Returns the best solution found.
+Incumbent diveForIncumbent(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline, const Incumbent& start, ConflictStore& conflicts, double& rootBound);
+
+/// Engine 2: CBC in an outer row-generation loop (CbcLazyCliques) or with every pair up front
+/// (CbcAllPairs). Same preconditions.
+MatchingResult solveByMip(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline);
+
+} // namespace detail
+} // namespace ql
+
+#endif

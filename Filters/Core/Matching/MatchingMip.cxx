@@ -1,0 +1,194 @@
+// Engine 2 of P1 (DESIGN §5): the binary program in CBC (through MipSolver), with the conflicts
+// found so far as clique rows and an outer row-generation loop (solve, ask the oracle about the
+// solution, add what it violates, solve again), or every pair up front for comparison.
+
+#include "Common/Assert.h"
+#include "Matching/CliqueCover.h"
+#include "Matching/MatchingCheck.h"
+#include "Matching/MatchingEngines.h"
+#include "Matching/MipSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ql
+{
+namespace detail
+{
+namespace
+{
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+//------------------------------------------------------------------------------------------------
+/// Degree rows, conflict rows (each a set with Σ x <= 1) and no-good rows; returns the number of
+/// conflict rows added.
+int buildModel(MipSolver& solver, const MatchingProblem& problem,
+  const std::vector<std::vector<int>>& conflictRows, const std::vector<int>& start)
+{
+  const int numberOfEdges = static_cast<int>(problem.edges.size());
+  std::vector<std::vector<int>> incident(problem.numberOfNodes);
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    solver.addColumn(problem.edges[e].weight, 0.0, 1.0, true);
+    incident[problem.edges[e].u].push_back(e);
+    incident[problem.edges[e].v].push_back(e);
+  }
+  for (int p = 0; p < problem.numberOfNodes; ++p)
+  {
+    const bool isVirtual = problem.isVirtualNode[p] != 0;
+    if (incident[p].empty() && isVirtual)
+    {
+      continue;
+    }
+    solver.addRow(incident[p], std::vector<double>(incident[p].size(), 1.0),
+      isVirtual ? -kInfinity : 1.0, 1.0);
+  }
+  for (const std::vector<int>& row : conflictRows)
+  {
+    solver.addRow(row, std::vector<double>(row.size(), 1.0), -kInfinity, 1.0);
+  }
+  for (const std::vector<int>& row : problem.noGoods)
+  {
+    solver.addRow(row, std::vector<double>(row.size(), 1.0), -kInfinity,
+      static_cast<double>(row.size()) - 1.0);
+  }
+  std::vector<double> values(numberOfEdges, 0.0);
+  for (int e : start)
+  {
+    values[e] = 1.0;
+  }
+  solver.setMipStart(values);
+  return static_cast<int>(conflictRows.size());
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveByMip(const MatchingProblem& problem, const MatchingOptions& options,
+  const Deadline& deadline)
+{
+  MatchingResult result;
+  const int numberOfEdges = static_cast<int>(problem.edges.size());
+  const bool allPairs = options.strategy == SolverStrategy::CbcAllPairs;
+  ConflictStore conflicts(numberOfEdges);
+
+  Incumbent best;
+  best.edges = baseComplexEdges(problem);
+  best.objective = matchingWeight(problem, best.edges);
+  result.baseComplexObjective = best.objective;
+
+  // The MIP start and the conflict-free bound come from engine 1's root and dives; its oracle
+  // answers are the first lazy rows.
+  double lowerBound = -kInfinity;
+  best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
+  if (allPairs)
+  {
+    QL_ASSERT(static_cast<bool>(problem.allConflicts), "CbcAllPairs needs allConflicts");
+    conflicts.add(problem.allConflicts());
+  }
+
+  SolveStatus status = SolveStatus::TimeLimit;
+  std::string why = "time limit before the MIP finished";
+  int rounds = 0;
+  int rowsUsed = 0;
+  if (best.objective <= lowerBound)
+  {
+    // The dive reached the conflict-free bound (always so without edges): nothing for CBC.
+    status = SolveStatus::Optimal;
+    why.clear();
+  }
+  while (status == SolveStatus::TimeLimit && !deadline.expired())
+  {
+    ++rounds;
+    std::vector<std::vector<int>> rows;
+    if (allPairs)
+    {
+      for (const auto& [e, f] : conflicts.pairs())
+      {
+        rows.push_back({ e, f });
+      }
+    }
+    else
+    {
+      rows = coverConflictsByCliques(problem, conflicts.pairs());
+    }
+    std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
+    rowsUsed = buildModel(*solver, problem, rows, best.edges);
+    solver->setTimeLimit(deadline.remaining());
+    solver->setThreads(options.threads, options.deterministic);
+    solver->setRelativeGap(options.relativeGap);
+    const MipStatus mipStatus = solver->solve();
+    if (mipStatus == MipStatus::Failed || mipStatus == MipStatus::Infeasible)
+    {
+      // The start B satisfies every row, so neither should happen.
+      status = SolveStatus::Failed;
+      why = mipStatus == MipStatus::Failed ? "CBC failed" : "CBC reports the relaxation infeasible";
+      break;
+    }
+    // Each round's model is a relaxation of P1: its bound is valid for P1.
+    if (mipStatus == MipStatus::Optimal || std::isfinite(solver->bestBound()))
+    {
+      lowerBound = std::max(lowerBound,
+        mipStatus == MipStatus::Optimal ? std::min(solver->bestBound(), solver->objective())
+                                        : solver->bestBound());
+    }
+    if (mipStatus == MipStatus::NoSolution)
+    {
+      break;
+    }
+    std::vector<int> selected;
+    const std::vector<double> values = solver->solution();
+    for (int e = 0; e < numberOfEdges; ++e)
+    {
+      if (values[e] > 0.5)
+      {
+        selected.push_back(e);
+      }
+    }
+    const ConflictPairs violated = problem.conflictsAmong(selected);
+    if (violated.empty())
+    {
+      QL_ASSERT(checkMatching(problem, selected).empty(),
+        "CBC solution is not a matching: " << checkMatching(problem, selected));
+      const double objective = matchingWeight(problem, selected);
+      if (objective < best.objective)
+      {
+        best.edges = selected;
+        best.objective = objective;
+      }
+      if (mipStatus == MipStatus::Optimal)
+      {
+        status = SolveStatus::Optimal;
+        why.clear();
+      }
+      break;
+    }
+    const int added = conflicts.add(violated);
+    QL_ASSERT(added > 0, "CBC selected a conflicting pair that is already a row");
+  }
+
+  result.status = status;
+  result.selectedEdges = best.edges;
+  result.objective = best.objective;
+  if (status == SolveStatus::Optimal)
+  {
+    const double scale = std::max(1.0, std::abs(best.objective));
+    lowerBound = std::max(lowerBound, best.objective - options.relativeGap * scale);
+  }
+  result.lowerBound = std::min(lowerBound, best.objective);
+  result.conflictRowsUsed = rowsUsed;
+  result.conflictPairsFound = conflicts.size();
+  result.iterations = rounds;
+  std::ostringstream message;
+  message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
+          << (allPairs ? " pair rows" : " clique rows") << " for " << conflicts.size()
+          << " conflict pairs";
+  result.message = message.str();
+  return result;
+}
+
+} // namespace detail
+} // namespace ql

@@ -1,0 +1,50 @@
+#ifndef QL_MESH_GENERATORS_H
+#define QL_MESH_GENERATORS_H
+
+#include "Mesh/PolygonMesh.h"
+
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+
+/// Small quad meshes made in code, for tests, examples and the CLI's default input. All are
+/// counter-clockwise seen from outside (from +z for planar ones).
+
+/// nx × ny grid of unit squares in the plane z = 0.
+PolygonMesh makeGrid(int nx, int ny);
+
+/// The union of unit squares (i, j) given as cells: an L shape or a staircase gives concave
+/// boundary corners (boundary valence 3). Shared corners are merged.
+PolygonMesh makePolyomino(const std::vector<std::pair<int, int>>& cells);
+
+/// The surface of the cube [0, k]^3 as 6 k×k grids: 8 valence-3 corners, 6 base-complex patches.
+PolygonMesh makeSubdividedCube(int k);
+
+/// A torus grid of nu × nv quads (major radius 1, minor 0.35): no singularity, B empty.
+/// `twist` shifts the grid by that many columns when closing the v loop, so that the straight
+/// lines become helices.
+PolygonMesh makeTorusGrid(int nu, int nv, int twist = 0);
+
+/// An n×n grid with the centre (hole×hole) cells removed (n - hole even).
+PolygonMesh makeGridWithSquareHole(int n, int hole);
+
+/// `valence` quad sectors of size×size around one centre vertex: valence 3 and 5 give
+/// the usual singularities, 2 a valence-2 vertex, 8 a high-valence one. Planar embedding
+/// with the sectors fanned around the centre (a cone for valence != 4).
+PolygonMesh makeSectorDisk(int valence, int size);
+
+/// The subdivided cube with one face's grid split differently: the k×k grid on the top face is
+/// replaced by a 4-sector pattern around a valence-4 centre... (see .cxx): produces valence-3
+/// and valence-5 vertices on that face.
+PolygonMesh makeCubeWithSplitFace(int k);
+
+/// The CLI's default input: a bent rectangular shell plate (like an FEM shell part) with
+/// two rows of staggered rectangular holes whose concave corners create near-miss separatrix strips.
+/// `resolution` scales the number of quads per unit length.
+PolygonMesh makeShellPlateWithHoles(int resolution = 2);
+
+} // namespace ql
+
+#endif

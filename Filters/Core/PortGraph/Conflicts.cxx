@@ -1,0 +1,310 @@
+#include "PortGraph/Conflicts.h"
+
+#include "Common/Assert.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <tuple>
+
+namespace ql
+{
+
+namespace
+{
+__extension__ typedef __int128 Wide; // products of two scaled coordinates of two pieces
+
+struct WidePoint
+{
+  Wide x, y;
+};
+
+int sign(Wide v)
+{
+  return (v > 0) - (v < 0);
+}
+
+int orientation(const WidePoint& a, const WidePoint& b, const WidePoint& c)
+{
+  return sign((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+}
+
+WidePoint scaled(const FacePoint& p, std::int64_t factor)
+{
+  return { Wide(p.x) * factor, Wide(p.y) * factor };
+}
+
+bool equal(const WidePoint& a, const WidePoint& b)
+{
+  return a.x == b.x && a.y == b.y;
+}
+
+/// Closed intervals [a0, a1] and [b0, b1] (in any order) share a point.
+bool overlap(Wide a0, Wide a1, Wide b0, Wide b1)
+{
+  return std::max(std::min(a0, a1), std::min(b0, b1)) <=
+    std::min(std::max(a0, a1), std::max(b0, b1));
+}
+
+/// A piece end point in lowest terms, so that equal points of different denominators compare
+/// equal.
+std::tuple<std::int64_t, std::int64_t, std::int64_t> reduced(const FacePoint& p, std::int64_t d)
+{
+  const std::int64_t g = std::gcd(std::gcd(p.x, p.y), d);
+  return { p.x / g, p.y / g, d / g };
+}
+
+void sortUnique(ConflictPairs& pairs)
+{
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+}
+
+std::pair<int, int> ordered(int e, int f)
+{
+  return { std::min(e, f), std::max(e, f) };
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+PieceExemptions pieceExemptions(const QuadMesh& mesh, const PortGraph& graph, int edge, int piece)
+{
+  const PortGraphEdge& e = graph.edges[edge];
+  const SeparatrixPiece& p = e.pieces[piece];
+  const auto exempt = [&](const FacePoint& q)
+  {
+    const int corner = cornerAt(q, p.denominator);
+    if (corner < 0)
+      return invalidIndex;
+    const Vertex v = mesh.face(p.face)[corner];
+    return mesh.isSingular(v) && (v == e.vertexA || v == e.vertexB) ? v : invalidIndex;
+  };
+  return { exempt(p.from), exempt(p.to) };
+}
+
+//------------------------------------------------------------------------------
+bool piecesConflict(const SeparatrixPiece& a,
+  const PieceExemptions& exemptA,
+  const SeparatrixPiece& b,
+  const PieceExemptions& exemptB)
+{
+  if (a.face != b.face || a.family != b.family)
+    return false;
+  // Common denominator a.denominator · b.denominator.
+  const WidePoint pa[2] = { scaled(a.from, b.denominator), scaled(a.to, b.denominator) };
+  const WidePoint pb[2] = { scaled(b.from, a.denominator), scaled(b.to, a.denominator) };
+  const int o1 = orientation(pa[0], pa[1], pb[0]), o2 = orientation(pa[0], pa[1], pb[1]);
+  const int o3 = orientation(pb[0], pb[1], pa[0]), o4 = orientation(pb[0], pb[1], pa[1]);
+  const bool collinear = o1 == 0 && o2 == 0;
+  const bool meet = collinear
+    ? overlap(pa[0].x, pa[1].x, pb[0].x, pb[1].x) && overlap(pa[0].y, pa[1].y, pb[0].y, pb[1].y)
+    : o1 * o2 <= 0 && o3 * o4 <= 0;
+  if (!meet)
+    return false;
+  // Exempt: the only common point is a corner at a singular endpoint of both edges.
+  const Vertex va[2] = { exemptA.from, exemptA.to }, vb[2] = { exemptB.from, exemptB.to };
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+    {
+      if (va[i] == invalidIndex || va[i] != vb[j] || !equal(pa[i], pb[j]))
+        continue;
+      if (!collinear)
+        return false; // two segments that are not collinear meet in one point at most
+      const WidePoint &p = pa[i], &u = pa[1 - i], &w = pb[1 - j];
+      if ((u.x - p.x) * (w.x - p.x) + (u.y - p.y) * (w.y - p.y) <= 0)
+        return false; // collinear, leaving the shared corner in opposite directions
+    }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+ConflictPairs ConflictSets::all() const
+{
+  ConflictPairs result = disjoint;
+  result.insert(result.end(), diagonal.begin(), diagonal.end());
+  result.insert(result.end(), flat.begin(), flat.end());
+  sortUnique(result);
+  return result;
+}
+
+//------------------------------------------------------------------------------
+ConflictPairs diagonalConflicts(const PortGraph& graph)
+{
+  using Segment = std::tuple<Face,
+    std::tuple<std::int64_t, std::int64_t, std::int64_t>,
+    std::tuple<std::int64_t, std::int64_t, std::int64_t>>;
+  std::map<std::vector<Segment>, std::vector<int>> groups;
+  for (int id = graph.numberOfBaseEdges; id < static_cast<int>(graph.edges.size()); ++id)
+  {
+    const PortGraphEdge& e = graph.edges[id];
+    if (!e.isDiagonal)
+      continue;
+    std::vector<Segment> key;
+    for (const SeparatrixPiece& p : e.pieces)
+    {
+      auto a = reduced(p.from, p.denominator), b = reduced(p.to, p.denominator);
+      if (b < a)
+        std::swap(a, b);
+      key.emplace_back(p.face, a, b);
+    }
+    std::sort(key.begin(), key.end());
+    groups[key].push_back(id);
+  }
+  ConflictPairs result;
+  for (const auto& [key, ids] : groups)
+    for (size_t i = 0; i < ids.size(); ++i)
+      for (size_t j = i + 1; j < ids.size(); ++j)
+        result.push_back(ordered(ids[i], ids[j]));
+  sortUnique(result);
+  return result;
+}
+
+//------------------------------------------------------------------------------
+ConflictPairs flatConflicts(const QuadMesh& mesh, const PortGraph& graph)
+{
+  // Per port node: diagonals attached on its left (σ) side and on its right (σ⁻¹) side.
+  std::vector<std::vector<int>> left(graph.numberOfPorts()), right(graph.numberOfPorts());
+  for (int id = graph.numberOfBaseEdges; id < static_cast<int>(graph.edges.size()); ++id)
+  {
+    const PortGraphEdge& e = graph.edges[id];
+    if (!e.isDiagonal)
+      continue;
+    for (const int node : { e.nodeA, e.nodeB })
+      (e.side > 0 ? left : right)[node].push_back(id);
+  }
+  ConflictPairs result;
+  for (int node = 0; node < graph.numberOfPorts(); ++node)
+  {
+    const Halfedge ccw = mesh.nextOutgoingCcw(graph.portOfNode[node]);
+    if (!mesh.isPort(ccw))
+      continue;
+    for (const int e : right[node])
+      for (const int f : left[graph.nodeOfHalfedge[ccw]])
+        if (e != f)
+          result.push_back(ordered(e, f));
+  }
+  sortUnique(result);
+  return result;
+}
+
+//------------------------------------------------------------------------------
+ConflictSets enumerateConflicts(const QuadMesh& mesh, const PortGraph& graph)
+{
+  ConflictSets sets;
+  std::vector<std::vector<std::pair<int, int>>> byFace(mesh.numberOfFaces());
+  for (int id = 0; id < static_cast<int>(graph.edges.size()); ++id)
+    for (int k = 0; k < static_cast<int>(graph.edges[id].pieces.size()); ++k)
+      byFace[graph.edges[id].pieces[k].face].emplace_back(id, k);
+  for (const auto& list : byFace)
+    for (size_t i = 0; i < list.size(); ++i)
+      for (size_t j = i + 1; j < list.size(); ++j)
+      {
+        const auto [e, p] = list[i];
+        const auto [f, q] = list[j];
+        if (e != f &&
+          piecesConflict(graph.edges[e].pieces[p],
+            pieceExemptions(mesh, graph, e, p),
+            graph.edges[f].pieces[q],
+            pieceExemptions(mesh, graph, f, q)))
+          sets.disjoint.push_back(ordered(e, f));
+      }
+  sortUnique(sets.disjoint);
+  sets.diagonal = diagonalConflicts(graph);
+  ConflictPairs disjointOnly;
+  std::set_difference(sets.disjoint.begin(),
+    sets.disjoint.end(),
+    sets.diagonal.begin(),
+    sets.diagonal.end(),
+    std::back_inserter(disjointOnly));
+  sets.disjoint = std::move(disjointOnly);
+  sets.flat = flatConflicts(mesh, graph);
+  return sets;
+}
+
+//------------------------------------------------------------------------------
+ConflictIndex::ConflictIndex(const QuadMesh& mesh, const PortGraph& graph)
+{
+  const int numberOfEdges = static_cast<int>(graph.edges.size());
+  firstPiece_.reserve(numberOfEdges + 1);
+  for (int id = 0; id < numberOfEdges; ++id)
+  {
+    firstPiece_.push_back(static_cast<int>(pieces_.size()));
+    for (int k = 0; k < static_cast<int>(graph.edges[id].pieces.size()); ++k)
+    {
+      pieces_.push_back(graph.edges[id].pieces[k]);
+      exemptions_.push_back(pieceExemptions(mesh, graph, id, k));
+      edgeOfPiece_.push_back(id);
+    }
+  }
+  firstPiece_.push_back(static_cast<int>(pieces_.size()));
+  diagonalAndFlatPartners_.resize(numberOfEdges);
+  for (const ConflictPairs& pairs : { diagonalConflicts(graph), flatConflicts(mesh, graph) })
+    for (const auto& [e, f] : pairs)
+    {
+      diagonalAndFlatPartners_[e].push_back(f);
+      diagonalAndFlatPartners_[f].push_back(e);
+    }
+  for (std::vector<int>& partners : diagonalAndFlatPartners_)
+  {
+    std::sort(partners.begin(), partners.end());
+    partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+  }
+}
+
+//------------------------------------------------------------------------------
+ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelectedEdges) const
+{
+  const std::vector<int>& selected = sortedSelectedEdges;
+  QL_ASSERT(std::is_sorted(selected.begin(), selected.end()) &&
+      std::adjacent_find(selected.begin(), selected.end()) == selected.end(),
+    "conflictsAmong needs sorted, distinct edge ids");
+  // Bucket the selected pieces by (face, family): only pieces in one bucket can meet.
+  struct Item
+  {
+    int face, family, piece;
+  };
+  std::vector<Item> items;
+  for (const int e : selected)
+  {
+    QL_ASSERT(e >= 0 && e < numberOfEdges(), "edge id " << e << " out of range");
+    for (int k = firstPiece_[e]; k < firstPiece_[e + 1]; ++k)
+      items.push_back({ pieces_[k].face, pieces_[k].family, k });
+  }
+  std::sort(items.begin(),
+    items.end(),
+    [](const Item& a, const Item& b)
+    { return std::tie(a.face, a.family, a.piece) < std::tie(b.face, b.family, b.piece); });
+  ConflictPairs result;
+  for (size_t begin = 0; begin < items.size();)
+  {
+    size_t end = begin + 1;
+    while (end < items.size() && items[end].face == items[begin].face &&
+      items[end].family == items[begin].family)
+      ++end;
+    for (size_t i = begin; i < end; ++i)
+      for (size_t j = i + 1; j < end; ++j)
+      {
+        const int p = items[i].piece, q = items[j].piece;
+        if (edgeOfPiece_[p] != edgeOfPiece_[q] &&
+          piecesConflict(pieces_[p], exemptions_[p], pieces_[q], exemptions_[q]))
+          result.push_back(ordered(edgeOfPiece_[p], edgeOfPiece_[q]));
+      }
+    begin = end;
+  }
+  for (const int e : selected)
+    for (const int f : diagonalAndFlatPartners_[e])
+      if (f > e && std::binary_search(selected.begin(), selected.end(), f))
+        result.emplace_back(e, f);
+  sortUnique(result);
+  return result;
+}
+
+//------------------------------------------------------------------------------
+ConflictPairs ConflictIndex::allConflicts() const
+{
+  std::vector<int> all(numberOfEdges());
+  std::iota(all.begin(), all.end(), 0);
+  return conflictsAmong(all);
+}
+
+} // namespace ql

@@ -1,0 +1,85 @@
+#ifndef QL_CONFLICTS_H
+#define QL_CONFLICTS_H
+
+#include "Matching/MatchingProblem.h"
+#include "PortGraph/PortGraph.h"
+#include "Mesh/QuadMesh.h"
+#include "PortGraph/SeparatrixPiece.h"
+
+#include <vector>
+
+namespace ql
+{
+
+/// The corners of a piece that a conflict may share: per end, the vertex there when that end is
+/// a face corner at a singular vertex that ends the piece's edge, else invalidIndex (DESIGN §4).
+struct PieceExemptions
+{
+  Vertex from = invalidIndex, to = invalidIndex;
+};
+
+/// Exemptions of piece `piece` of `graph.edges[edge]`.
+PieceExemptions pieceExemptions(const QuadMesh& mesh, const PortGraph& graph, int edge, int piece);
+
+/// The C_disj test of two pieces of different edges (DESIGN §4): true when they lie in the same
+/// face, have the same family, and meet (cross, touch or overlap) anywhere except when their
+/// only common point is an end that both exempt (a shared singular endpoint at a face corner).
+/// Exact: integer arithmetic on the scaled coordinates (128-bit products).
+bool piecesConflict(const SeparatrixPiece& a,
+  const PieceExemptions& exemptA,
+  const SeparatrixPiece& b,
+  const PieceExemptions& exemptB);
+
+/// The three conflict sets of DESIGN §4, each a sorted list of edge pairs (e < f).
+struct ConflictSets
+{
+  ConflictPairs disjoint; ///< C_disj: same-family pieces that meet in a face, minus C_diag pairs
+  ConflictPairs diagonal; ///< C_diag: two edges with identical realisations (one diagonal)
+  ConflictPairs flat;     ///< C_flat: diagonals leaving a singular vertex 180° apart
+  /// Sorted union of the three (a pair may be in more than one set).
+  ConflictPairs all() const;
+};
+
+/// C_diag: pairs of diagonal candidates whose piece sets are identical (as unordered segments
+/// per face). Cost: O(D log D) for D diagonal pieces.
+ConflictPairs diagonalConflicts(const PortGraph& graph);
+
+/// C_flat (DESIGN §4): at a singular vertex, for each port p whose σ(p) = nextOutgoingCcw(p)
+/// is a port, every diagonal attached to p on its right (σ⁻¹) side paired with every diagonal
+/// attached to σ(p) on its left (σ) side; both ends of every diagonal are indexed.
+ConflictPairs flatConflicts(const QuadMesh& mesh, const PortGraph& graph);
+
+/// Full enumeration of C_disj, C_diag and C_flat, for statistics and tests: every pair of
+/// pieces in every face. Cost: O(Σ_faces k_f²) for k_f pieces in face f.
+ConflictSets enumerateConflicts(const QuadMesh& mesh, const PortGraph& graph);
+
+/// The lazy query the solver needs (DESIGN §4–5). Built once from a graph; keeps its own copy
+/// of what it needs (no reference to the mesh or graph), so it can outlive both.
+class ConflictIndex
+{
+public:
+  /// Cost: O(total pieces + C_diag + C_flat), plus the C_diag and C_flat enumerations.
+  ConflictIndex(const QuadMesh& mesh, const PortGraph& graph);
+
+  int numberOfEdges() const { return static_cast<int>(firstPiece_.size()) - 1; }
+
+  /// Every conflicting pair (C_disj ∪ C_diag ∪ C_flat) among `sortedSelectedEdges` (sorted,
+  /// distinct edge ids), sorted, e < f. The selected pieces are bucketed by face (the spatial
+  /// key) and tested pairwise per face and family, so the cost is O(P log P + overlaps) for P
+  /// selected pieces, independent of |E|.
+  ConflictPairs conflictsAmong(const std::vector<int>& sortedSelectedEdges) const;
+
+  /// Every conflicting pair of the graph: conflictsAmong(all edges).
+  ConflictPairs allConflicts() const;
+
+private:
+  std::vector<SeparatrixPiece> pieces_;
+  std::vector<PieceExemptions> exemptions_;
+  std::vector<int> edgeOfPiece_;
+  std::vector<int> firstPiece_; ///< per edge, into pieces_, plus one past the end
+  std::vector<std::vector<int>> diagonalAndFlatPartners_; ///< per edge, sorted
+};
+
+} // namespace ql
+
+#endif

@@ -1,0 +1,56 @@
+#ifndef QL_FILTER_TEST_UTILITIES_H
+#define QL_FILTER_TEST_UTILITIES_H
+
+#include "Mesh/PolygonMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkPolyData;
+
+namespace ql
+{
+namespace test
+{
+
+/// A core mesh as polydata (point ids kept).
+vtkSmartPointer<vtkPolyData> toPolyData(const PolygonMesh& mesh);
+
+/// Runs `algorithm->Update()` and collects what it reported: the filter's own error
+/// message and whether the executive saw a failure.
+struct UpdateOutcome
+{
+  std::string filterError;  ///< last vtkErrorMacro text of the filter, empty when none
+  bool executiveError = false; ///< "... returned failure for request"
+  std::string warning;
+};
+UpdateOutcome updateAndCollectErrors(vtkAlgorithm* algorithm);
+
+/// Reads a mesh file with vtkQuadMeshReader into a PolygonMesh (point ids kept); a read error
+/// is a test failure (ADD_FAILURE naming the file) and gives an empty mesh.
+PolygonMesh readMesh(const std::string& path);
+
+/// The single value of an integer field-data array, or -1 when absent.
+long long fieldValue(vtkPolyData* data, const char* name);
+
+/// The shared folder of the team (../shared), or empty when absent.
+std::string sharedDirectory();
+
+/// One row of a README table of shared meshes: column name -> cell text.
+using TableRow = std::map<std::string, std::string>;
+/// Parses the markdown table number `occurrence` (0 = first) in `readme` among those with a
+/// column named `keyColumn`.
+std::vector<TableRow> readMarkdownTable(
+  const std::string& readme, const std::string& keyColumn, int occurrence = 0);
+/// Leading integer of a table cell ("61 [40/16/0/5]" -> 61).
+int leadingInteger(const std::string& cell);
+
+} // namespace test
+} // namespace ql
+
+#endif

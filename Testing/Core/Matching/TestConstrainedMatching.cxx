@@ -1,0 +1,550 @@
+// Solvers of P1 (DESIGN §5), checked by certificates and against brute force (STYLE §7).
+
+#include "Matching/CliqueCover.h"
+#include "Matching/ConstrainedMatching.h"
+#include "Matching/MatchingCheck.h"
+#include "MatchingProblemGenerators.h"
+#include "Matching/MinCostMatching.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Exhaustive optimum of P1 (conflicts from allConflicts, no-goods checked at the leaves);
+/// +infinity when infeasible. For ≤ 14 nodes.
+class BruteForce
+{
+public:
+  BruteForce(const ql::MatchingProblem& problem, bool withConflicts = true)
+    : problem_(problem)
+    , incident_(problem.numberOfNodes)
+    , matched_(problem.numberOfNodes, 0)
+  {
+    for (int e = 0; e < static_cast<int>(problem.edges.size()); ++e)
+    {
+      incident_[problem.edges[e].u].push_back(e);
+      incident_[problem.edges[e].v].push_back(e);
+    }
+    if (withConflicts)
+    {
+      for (const auto& [e, f] : problem.allConflicts())
+      {
+        conflicts_.insert({ std::min(e, f), std::max(e, f) });
+      }
+    }
+  }
+
+  double solve()
+  {
+    best_ = kInfinity;
+    recurse(0, 0.0);
+    return best_;
+  }
+
+private:
+  bool compatible(int e) const
+  {
+    for (int f : chosen_)
+    {
+      if (conflicts_.count({ std::min(e, f), std::max(e, f) }))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void recurse(int p, double weight)
+  {
+    while (p < problem_.numberOfNodes && matched_[p])
+    {
+      ++p;
+    }
+    if (p == problem_.numberOfNodes)
+    {
+      std::set<int> chosen(chosen_.begin(), chosen_.end());
+      for (const std::vector<int>& row : problem_.noGoods)
+      {
+        if (std::all_of(row.begin(), row.end(), [&](int e) { return chosen.count(e) != 0; }))
+        {
+          return;
+        }
+      }
+      best_ = std::min(best_, weight);
+      return;
+    }
+    if (problem_.isVirtualNode[p])
+    {
+      matched_[p] = 1; // left free
+      recurse(p + 1, weight);
+      matched_[p] = 0;
+    }
+    for (int e : incident_[p])
+    {
+      const int q = problem_.edges[e].u == p ? problem_.edges[e].v : problem_.edges[e].u;
+      if (matched_[q] || !compatible(e))
+      {
+        continue;
+      }
+      matched_[p] = matched_[q] = 1;
+      chosen_.push_back(e);
+      recurse(p + 1, weight + problem_.edges[e].weight);
+      chosen_.pop_back();
+      matched_[p] = matched_[q] = 0;
+    }
+  }
+
+  const ql::MatchingProblem& problem_;
+  std::vector<std::vector<int>> incident_;
+  std::vector<char> matched_;
+  std::vector<int> chosen_;
+  std::set<std::pair<int, int>> conflicts_;
+  double best_ = kInfinity;
+};
+
+/// Certificate of a result: feasible, objective consistent, never worse than B, bound below.
+void expectCertificate(const ql::MatchingProblem& problem, const ql::MatchingResult& result,
+  const std::string& context, double allowedGap = 0.0)
+{
+  SCOPED_TRACE(context);
+  ASSERT_TRUE(result.status == ql::SolveStatus::Optimal ||
+    result.status == ql::SolveStatus::TimeLimit)
+    << ql::toString(result.status) << ": " << result.message;
+  EXPECT_EQ(ql::checkMatching(problem, result.selectedEdges), "");
+  EXPECT_TRUE(std::is_sorted(result.selectedEdges.begin(), result.selectedEdges.end()));
+  const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
+  EXPECT_NEAR(result.baseComplexObjective, base, 1e-9);
+  EXPECT_NEAR(result.objective, ql::matchingWeight(problem, result.selectedEdges), 1e-9);
+  EXPECT_LE(result.objective, base + 1e-9);
+  EXPECT_LE(result.lowerBound, result.objective + 1e-9);
+  EXPECT_GE(result.gap, 0.0);
+  if (result.status == ql::SolveStatus::Optimal)
+  {
+    EXPECT_LE(result.gap, allowedGap + 1e-9) << result.message;
+  }
+}
+
+std::string describe(std::uint32_t seed, ql::SolverStrategy strategy, const char* what = "")
+{
+  std::ostringstream out;
+  out << "seed " << seed << ", " << ql::toString(strategy) << " " << what;
+  return out.str();
+}
+
+ql::RandomMatchingProblemOptions smallOptions(std::uint32_t seed)
+{
+  ql::RandomMatchingProblemOptions options;
+  options.seed = seed;
+  options.virtualNodes = static_cast<int>(seed % 4);
+  options.ordinaryNodes = 14 - options.virtualNodes - 2 * static_cast<int>(seed % 3);
+  options.extraEdges = 6 + static_cast<int>(seed % 17);
+  options.conflictProbability = seed % 2 ? 0.15 : 0.35;
+  options.integerWeights = seed % 5 != 0;
+  return options;
+}
+
+const ql::SolverStrategy kStrategies[] = { ql::SolverStrategy::LemonBranchAndBound,
+  ql::SolverStrategy::CbcLazyCliques, ql::SolverStrategy::CbcAllPairs };
+
+} // namespace
+
+TEST(ConstrainedMatching, GadgetsMatchBruteForceWithoutConflicts)
+{
+  for (std::uint32_t seed = 1; seed <= 150; ++seed)
+  {
+    ql::RandomMatchingProblemOptions options = smallOptions(seed);
+    options.virtualNodes = static_cast<int>(seed % 5); // odd and even node counts
+    options.ordinaryNodes = 12 - options.virtualNodes + static_cast<int>(seed % 2);
+    if (options.virtualNodes == 0 && options.ordinaryNodes % 2 == 1)
+    {
+      ++options.ordinaryNodes;
+    }
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(options);
+    const double expected = BruteForce(problem, false).solve();
+    std::vector<double> cost;
+    for (const ql::MatchingEdge& edge : problem.edges)
+    {
+      cost.push_back(edge.weight);
+    }
+    const std::vector<char> allowed(problem.edges.size(), 1);
+    for (ql::VirtualNodeGadget gadget : { ql::VirtualNodeGadget::Clique,
+           ql::VirtualNodeGadget::Copy })
+    {
+      ql::MinCostMatching matcher(problem, gadget);
+      std::vector<int> selected;
+      double value = 0.0;
+      ASSERT_TRUE(matcher.solve(cost, allowed, selected, value)) << "seed " << seed;
+      EXPECT_NEAR(value, expected, 1e-9) << "seed " << seed << " copy "
+                                         << (gadget == ql::VirtualNodeGadget::Copy);
+      // Degrees only: conflicts are ignored by the relaxation.
+      std::vector<int> degree(problem.numberOfNodes, 0);
+      for (int e : selected)
+      {
+        ++degree[problem.edges[e].u];
+        ++degree[problem.edges[e].v];
+      }
+      for (int p = 0; p < problem.numberOfNodes; ++p)
+      {
+        EXPECT_TRUE(problem.isVirtualNode[p] ? degree[p] <= 1 : degree[p] == 1)
+          << "seed " << seed << " node " << p;
+      }
+    }
+  }
+}
+
+TEST(ConstrainedMatching, GadgetReportsNoMatching)
+{
+  // 0 - 1   2 (ordinary, isolated): no matching covers node 2.
+  ql::MatchingProblem problem;
+  problem.numberOfNodes = 4;
+  problem.isVirtualNode = { 0, 0, 0, 1 };
+  problem.edges = { { 0, 1, 1.0, true } };
+  for (ql::VirtualNodeGadget gadget : { ql::VirtualNodeGadget::Clique,
+         ql::VirtualNodeGadget::Copy })
+  {
+    std::vector<int> selected;
+    double value = 0.0;
+    EXPECT_FALSE(ql::MinCostMatching(problem, gadget).solve({ 1.0 }, { 1 }, selected, value));
+  }
+}
+
+TEST(ConstrainedMatching, SmallRandomInstancesMatchBruteForce)
+{
+  for (std::uint32_t seed = 1; seed <= 120; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ASSERT_LT(expected, kInfinity) << "seed " << seed; // B is feasible
+    for (ql::SolverStrategy strategy : kStrategies)
+    {
+      ql::MatchingOptions options;
+      options.strategy = strategy;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      expectCertificate(problem, result, describe(seed, strategy));
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, strategy);
+      EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, strategy) << result.message;
+    }
+    ql::MatchingOptions plain;
+    plain.lagrangianBounds = false;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, plain);
+    EXPECT_NEAR(result.objective, expected, 1e-9)
+      << describe(seed, plain.strategy, "without Lagrangian");
+  }
+}
+
+TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
+{
+  int fellBack = 0;
+  for (std::uint32_t seed = 300; seed <= 330; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options; // the default engine, but no time at all for its tree
+    options.branchAndBoundShare = 0.0;
+    options.decomposeComponents = false;
+    options.timeLimitSeconds = 30;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "CBC fallback"));
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, options.strategy, "");
+    EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, options.strategy, "fallback")
+                                                  << result.message;
+    fellBack += result.message.find("then CBC") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_GT(fellBack, 0) << "no instance reached the CBC fallback";
+}
+
+TEST(ConstrainedMatching, CopyGadgetAndNoLagrangianMatchBruteForce)
+{
+  for (std::uint32_t seed = 200; seed <= 260; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options;
+    options.virtualNodeGadget = ql::VirtualNodeGadget::Copy;
+    options.lagrangianBounds = seed % 2 == 0;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "copy gadget"));
+    EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, options.strategy, "copy");
+  }
+}
+
+TEST(ConstrainedMatching, RelativeGapIsHonoured)
+{
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = 14;
+  instance.rows = 14;
+  instance.radius = 5.0;
+  instance.coneSlope = 1.2;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound,
+         ql::SolverStrategy::CbcLazyCliques })
+  {
+    ql::MatchingOptions options;
+    options.strategy = strategy;
+    options.relativeGap = 0.1;
+    options.timeLimitSeconds = 5.0;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, ql::toString(strategy), options.relativeGap);
+  }
+}
+
+TEST(ConstrainedMatching, NoGoodRowsAreRespected)
+{
+  int tested = 0;
+  for (std::uint32_t seed = 1; seed <= 60; ++seed)
+  {
+    ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const ql::MatchingResult first = ql::solveConstrainedMatching(problem);
+    const std::vector<int> base = ql::baseComplexEdges(problem);
+    // Forbid the optimum's non-B part (B must stay feasible), then a B-free pair of it.
+    std::vector<int> row;
+    std::set_difference(first.selectedEdges.begin(), first.selectedEdges.end(), base.begin(),
+      base.end(), std::back_inserter(row));
+    if (row.empty())
+    {
+      continue;
+    }
+    ++tested;
+    std::reverse(row.begin(), row.end()); // any order is allowed
+    problem.noGoods.push_back(row);
+    if (row.size() >= 2)
+    {
+      problem.noGoods.push_back({ row[0], row[1] });
+    }
+    const double expected = BruteForce(problem).solve();
+    for (ql::SolverStrategy strategy : kStrategies)
+    {
+      ql::MatchingOptions options;
+      options.strategy = strategy;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      expectCertificate(problem, result, describe(seed, strategy, "with no-goods"));
+      EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, strategy, "with no-goods");
+      EXPECT_NE(result.selectedEdges, first.selectedEdges) << describe(seed, strategy);
+    }
+  }
+  EXPECT_GT(tested, 20);
+}
+
+TEST(ConstrainedMatching, TinyTimeLimitNeverWorseThanB)
+{
+  ql::CrossingSegmentsOptions instance; // hard: no engine proves it within a minute
+  instance.columns = 20;
+  instance.rows = 20;
+  instance.radius = 5.0;
+  instance.coneSlope = 1.4;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  for (ql::SolverStrategy strategy : kStrategies)
+  {
+    for (double limit : { 0.0, 1e-3, 0.05, 0.5 })
+    {
+      ql::MatchingOptions options;
+      options.strategy = strategy;
+      options.timeLimitSeconds = limit;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      std::ostringstream context;
+      context << ql::toString(strategy) << " limit " << limit << ": " << result.message;
+      expectCertificate(problem, result, context.str());
+      EXPECT_LT(result.solveSeconds, limit + 5.0) << context.str();
+      if (result.status == ql::SolveStatus::TimeLimit)
+      {
+        EXPECT_FALSE(result.message.empty());
+      }
+    }
+  }
+}
+
+TEST(ConstrainedMatching, EnginesAgreeOnCrossingSegmentInstances)
+{
+  for (std::uint32_t seed = 1; seed <= 3; ++seed)
+  {
+    ql::CrossingSegmentsOptions instance;
+    instance.columns = 16 + 4 * static_cast<int>(seed);
+    instance.rows = 20;
+    instance.radius = 4.0 + 0.5 * seed;
+    instance.seed = seed;
+    const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+    ASSERT_GT(problem.numberOfNodes, 200);
+    ASSERT_GT(problem.allConflicts().size(), 1000u) << "seed " << seed;
+    std::vector<double> objectives;
+    for (ql::SolverStrategy strategy : kStrategies)
+    {
+      ql::MatchingOptions options;
+      options.strategy = strategy;
+      options.timeLimitSeconds = 60.0;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      expectCertificate(problem, result, describe(seed, strategy) + result.message);
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, strategy);
+      EXPECT_LT(result.objective, result.baseComplexObjective) << describe(seed, strategy);
+      objectives.push_back(result.objective);
+    }
+    EXPECT_NEAR(objectives[0], objectives[1], 1e-9) << "seed " << seed;
+    EXPECT_NEAR(objectives[0], objectives[2], 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(ConstrainedMatching, IndependentComponentsAddUp)
+{
+  // Two random instances side by side (the second one's ids shifted, its oracle translated, a
+  // no-good row in it): one program with two components, whose optimum is the sum of theirs,
+  // with or without splitting, and with the no-good row kept where it belongs.
+  for (std::uint32_t seed = 1; seed <= 30; ++seed)
+  {
+    const ql::MatchingProblem a = ql::makeRandomMatchingProblem(smallOptions(seed));
+    ql::MatchingProblem b = ql::makeRandomMatchingProblem(smallOptions(seed + 1000));
+    int candidate = static_cast<int>(b.edges.size()) - 1;
+    while (candidate > 0 && b.edges[candidate].inBaseComplex)
+    {
+      --candidate;
+    }
+    ASSERT_FALSE(b.edges[candidate].inBaseComplex);
+    b.noGoods.push_back({ candidate }); // forbids a candidate of the second instance
+    ql::MatchingProblem both = a;
+    const int nodeShift = a.numberOfNodes;
+    const int edgeShift = static_cast<int>(a.edges.size());
+    both.numberOfNodes += b.numberOfNodes;
+    both.isVirtualNode.insert(both.isVirtualNode.end(), b.isVirtualNode.begin(),
+      b.isVirtualNode.end());
+    for (ql::MatchingEdge edge : b.edges)
+    {
+      edge.u += nodeShift;
+      edge.v += nodeShift;
+      both.edges.push_back(edge);
+    }
+    both.noGoods.push_back({ b.noGoods.back().front() + edgeShift });
+    ql::ConflictPairs all = a.allConflicts();
+    for (const auto& [e, f] : b.allConflicts())
+    {
+      all.emplace_back(e + edgeShift, f + edgeShift);
+    }
+    both.allConflicts = [all]() { return all; };
+    both.conflictsAmong = [all](const std::vector<int>& selected) {
+      ql::ConflictPairs found;
+      for (const auto& [e, f] : all)
+      {
+        if (std::binary_search(selected.begin(), selected.end(), e) &&
+          std::binary_search(selected.begin(), selected.end(), f))
+        {
+          found.emplace_back(e, f);
+        }
+      }
+      return found;
+    };
+    const double expected = BruteForce(a).solve() + BruteForce(b).solve();
+    for (bool decompose : { true, false })
+    {
+      ql::MatchingOptions options;
+      options.decomposeComponents = decompose;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(both, options);
+      const std::string what = describe(seed, options.strategy, decompose ? "split" : "whole");
+      expectCertificate(both, result, what);
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what;
+      EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
+      EXPECT_NEAR(result.lowerBound, expected, 1e-9) << what;
+      EXPECT_FALSE(std::binary_search(result.selectedEdges.begin(), result.selectedEdges.end(),
+        both.noGoods.back().front()))
+        << what;
+    }
+  }
+}
+
+TEST(ConstrainedMatching, IsDeterministic)
+{
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = 20;
+  instance.rows = 12;
+  instance.radius = 2.8;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound,
+         ql::SolverStrategy::CbcLazyCliques })
+  {
+    ql::MatchingOptions options;
+    options.strategy = strategy;
+    const ql::MatchingResult a = ql::solveConstrainedMatching(problem, options);
+    const ql::MatchingResult b = ql::solveConstrainedMatching(problem, options);
+    EXPECT_EQ(a.selectedEdges, b.selectedEdges) << ql::toString(strategy);
+    EXPECT_EQ(a.iterations, b.iterations) << ql::toString(strategy);
+    EXPECT_EQ(a.conflictPairsFound, b.conflictPairsFound) << ql::toString(strategy);
+  }
+}
+
+TEST(ConstrainedMatching, BadInputFails)
+{
+  ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(3));
+  ql::MatchingProblem selfLoop = problem;
+  selfLoop.edges.push_back({ 0, 0, 1.0, false });
+  EXPECT_EQ(ql::solveConstrainedMatching(selfLoop).status, ql::SolveStatus::Failed);
+
+  ql::MatchingProblem brokenBase = problem;
+  for (ql::MatchingEdge& edge : brokenBase.edges)
+  {
+    edge.inBaseComplex = false; // B covers nothing now
+  }
+  const ql::MatchingResult result = ql::solveConstrainedMatching(brokenBase);
+  EXPECT_EQ(result.status, ql::SolveStatus::Failed);
+  EXPECT_NE(result.message.find("B is not a feasible solution"), std::string::npos)
+    << result.message;
+
+  ql::MatchingProblem noOracle = problem;
+  noOracle.conflictsAmong = nullptr;
+  EXPECT_EQ(ql::solveConstrainedMatching(noOracle).status, ql::SolveStatus::Failed);
+}
+
+TEST(ConstrainedMatching, EmptyProblemIsOptimal)
+{
+  ql::MatchingProblem problem;
+  problem.conflictsAmong = [](const std::vector<int>&) { return ql::ConflictPairs(); };
+  problem.allConflicts = []() { return ql::ConflictPairs(); };
+  for (ql::SolverStrategy strategy : kStrategies)
+  {
+    ql::MatchingOptions options;
+    options.strategy = strategy;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << ql::toString(strategy);
+    EXPECT_TRUE(result.selectedEdges.empty());
+  }
+}
+
+TEST(CliqueCover, CoversEveryPairWithValidCliques)
+{
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = 20;
+  instance.rows = 10;
+  instance.radius = 3.0;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  const ql::ConflictPairs pairs = problem.allConflicts();
+  std::set<std::pair<int, int>> listed(pairs.begin(), pairs.end());
+  const std::vector<std::vector<int>> cliques = ql::coverConflictsByCliques(problem, pairs);
+  std::set<std::pair<int, int>> covered;
+  for (const std::vector<int>& clique : cliques)
+  {
+    ASSERT_GE(clique.size(), 2u);
+    ASSERT_TRUE(std::is_sorted(clique.begin(), clique.end()));
+    for (std::size_t i = 0; i < clique.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < clique.size(); ++j)
+      {
+        const ql::MatchingEdge& a = problem.edges[clique[i]];
+        const ql::MatchingEdge& b = problem.edges[clique[j]];
+        const bool shareNode = a.u == b.u || a.u == b.v || a.v == b.u || a.v == b.v;
+        const bool conflict = listed.count({ clique[i], clique[j] }) != 0;
+        EXPECT_TRUE(shareNode || conflict) << clique[i] << " " << clique[j];
+        if (conflict)
+        {
+          covered.insert({ clique[i], clique[j] });
+        }
+      }
+    }
+  }
+  EXPECT_EQ(covered.size(), listed.size());
+  EXPECT_LT(cliques.size(), pairs.size()); // aggregation actually merges pairs
+}

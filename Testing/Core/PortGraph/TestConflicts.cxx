@@ -1,0 +1,335 @@
+#include "PortGraph/Conflicts.h"
+#include "PortGraph/PortGraph.h"
+#include "PortGraph/PortGraphProblem.h"
+#include "PortGraphTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+namespace
+{
+using ql::ConflictPairs;
+using ql::Halfedge;
+using ql::QuadMesh;
+using ql::Vertex;
+
+struct Built
+{
+  ql::PolygonMesh polygons;
+  QuadMesh mesh;
+  ql::PortGraph graph;
+};
+
+Built build(const ql::PolygonMesh& polygons)
+{
+  Built b{ polygons, ql::toQuadMesh(polygons), {} };
+  b.graph = ql::buildPortGraph(b.mesh);
+  return b;
+}
+
+/// Planar polyominoes: the plane is a common chart of every edge.
+std::vector<std::pair<std::string, ql::PolygonMesh>> planarMeshes()
+{
+  return { { "twoHoles", ql::test::twoHoles() },
+    { "manyHoles", ql::test::manyHoles() },
+    { "lShape", ql::test::lShape() },
+    { "staircase", ql::test::staircase() },
+    { "gridWithSquareHole", ql::makeGridWithSquareHole(8, 2) } };
+}
+
+struct P
+{
+  long long x, y;
+};
+long long cross(P o, P a, P b)
+{
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+int sgn(long long v)
+{
+  return (v > 0) - (v < 0);
+}
+
+/// Closed segments ab and cd: number of common points (0, 1, or 2 for "more than one"), and the
+/// common point when there is exactly one.
+int commonPoints(P a, P b, P c, P d, P& where)
+{
+  const int o1 = sgn(cross(a, b, c)), o2 = sgn(cross(a, b, d)), o3 = sgn(cross(c, d, a)),
+            o4 = sgn(cross(c, d, b));
+  if (o1 == 0 && o2 == 0)
+  { // collinear: project on the segment direction
+    const auto t = [&](P p) { return (p.x - a.x) * (b.x - a.x) + (p.y - a.y) * (b.y - a.y); };
+    const long long len = t(b), tc = t(c), td = t(d);
+    const long long lo = std::max(0LL, std::min(tc, td)), hi = std::min(len, std::max(tc, td));
+    if (lo > hi)
+      return 0;
+    if (lo < hi)
+      return 2;
+    where = lo == 0 ? a : (lo == len ? b : (tc == lo ? c : d));
+    return 1;
+  }
+  if (o1 * o2 > 0 || o3 * o4 > 0)
+    return 0;
+  if (o1 == 0)
+    where = c;
+  else if (o2 == 0)
+    where = d;
+  else if (o3 == 0)
+    where = a;
+  else if (o4 == 0)
+    where = b;
+  else
+    where = { -1000000, -1000000 }; // a proper crossing: never a lattice point we care about
+  return 1;
+}
+
+/// C_disj, C_diag, C_flat of a planar polyomino, from the straight segments between the edges'
+/// end points in the plane (the common chart) and world directions only.
+struct BruteForce
+{
+  ConflictPairs disjoint, diagonal, flat;
+  ConflictPairs vertexCrossings; ///< disjoint pairs whose only common point is a regular vertex
+};
+
+BruteForce bruteForceConflicts(const Built& b)
+{
+  const auto pos = [&](Vertex v) {
+    return P{ std::llround(b.polygons.points[v].x()), std::llround(b.polygons.points[v].y()) };
+  };
+  const auto direction = [&](Halfedge h)
+  {
+    const P t = pos(b.mesh.tail(h)), s = pos(b.mesh.tip(h));
+    return P{ s.x - t.x, s.y - t.y };
+  };
+  const auto& edges = b.graph.edges;
+  BruteForce result;
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e)
+    for (int f = e + 1; f < static_cast<int>(edges.size()); ++f)
+    {
+      const ql::PortGraphEdge &x = edges[e], &y = edges[f];
+      const P a = pos(x.vertexA), bb = pos(x.vertexB), c = pos(y.vertexA), d = pos(y.vertexB);
+      const bool sameSegment = (a.x == c.x && a.y == c.y && bb.x == d.x && bb.y == d.y) ||
+        (a.x == d.x && a.y == d.y && bb.x == c.x && bb.y == c.y);
+      if (x.isDiagonal && y.isDiagonal && sameSegment)
+      {
+        result.diagonal.emplace_back(e, f);
+        continue;
+      }
+      const int familyX = direction(x.portA).y == 0 ? 0 : 1;
+      const int familyY = direction(y.portA).y == 0 ? 0 : 1;
+      if (familyX != familyY)
+        continue;
+      P where{};
+      const int common = commonPoints(a, bb, c, d, where);
+      if (common == 0)
+        continue;
+      if (common == 1)
+      {
+        Vertex at = -1;
+        for (const Vertex v : { x.vertexA, x.vertexB })
+          if (pos(v).x == where.x && pos(v).y == where.y)
+            at = v;
+        if (at >= 0 && (at == y.vertexA || at == y.vertexB) && b.mesh.isSingular(at))
+          continue;
+        // A regular vertex strictly inside both segments.
+        bool interiorVertex = false;
+        for (Vertex v = 0; v < b.mesh.numberOfVertices(); ++v)
+          interiorVertex = interiorVertex ||
+            (pos(v).x == where.x && pos(v).y == where.y && v != x.vertexA && v != x.vertexB &&
+              v != y.vertexA && v != y.vertexB);
+        if (interiorVertex)
+          result.vertexCrossings.emplace_back(e, f);
+      }
+      result.disjoint.emplace_back(e, f);
+    }
+  // C_flat: at a singular s, diagonal d1 leaving s 45° clockwise of a port p, d2 leaving s 45°
+  // counter-clockwise of the port p' at +90° from p that bounds p's left face with it.
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e)
+    for (int f = 0; f < static_cast<int>(edges.size()); ++f)
+    {
+      const ql::PortGraphEdge &x = edges[e], &y = edges[f];
+      if (e == f || !x.isDiagonal || !y.isDiagonal)
+        continue;
+      bool isFlat = false;
+      for (const auto& [px, vx, ox] : { std::make_tuple(x.portA, x.vertexA, x.vertexB),
+             std::make_tuple(x.portB, x.vertexB, x.vertexA) })
+        for (const auto& [py, vy, oy] : { std::make_tuple(y.portA, y.vertexA, y.vertexB),
+               std::make_tuple(y.portB, y.vertexB, y.vertexA) })
+        {
+          if (vx != vy)
+            continue;
+          const P dp = direction(px), dq = direction(py);
+          const P ux{ pos(ox).x - pos(vx).x, pos(ox).y - pos(vx).y };
+          const P uy{ pos(oy).x - pos(vy).x, pos(oy).y - pos(vy).y };
+          const bool consecutive = dq.x == -dp.y && dq.y == dp.x; // dq = dp turned +90°
+          const bool sharedFace = [&]
+          {
+            for (const Vertex v : b.mesh.face(QuadMesh::faceOf(px)))
+              if (v == b.mesh.tip(py))
+                return true;
+            return false;
+          }();
+          const long long crossX = dp.x * ux.y - dp.y * ux.x, crossY = dq.x * uy.y - dq.y * uy.x;
+          isFlat = isFlat || (consecutive && sharedFace && crossX < 0 && crossY > 0);
+        }
+      if (isFlat)
+        result.flat.emplace_back(std::min(e, f), std::max(e, f));
+    }
+  for (ConflictPairs* s :
+    { &result.disjoint, &result.diagonal, &result.flat, &result.vertexCrossings })
+  {
+    std::sort(s->begin(), s->end());
+    s->erase(std::unique(s->begin(), s->end()), s->end());
+  }
+  return result;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+TEST(Conflicts, AgreeWithSegmentIntersectionInThePlane)
+{
+  int total = 0, diagonals = 0, flats = 0;
+  for (const auto& [name, polygons] : planarMeshes())
+  {
+    SCOPED_TRACE(name);
+    const Built b = build(polygons);
+    const ql::ConflictSets sets = ql::enumerateConflicts(b.mesh, b.graph);
+    const BruteForce brute = bruteForceConflicts(b);
+    // Per DESIGN §4 two pieces conflict when they meet inside one face; two same-family
+    // segments crossing exactly at a regular vertex through opposite quadrants share no face.
+    ConflictPairs expected;
+    std::set_difference(brute.disjoint.begin(),
+      brute.disjoint.end(),
+      brute.vertexCrossings.begin(),
+      brute.vertexCrossings.end(),
+      std::back_inserter(expected));
+    ConflictPairs missedAtVertices;
+    std::set_difference(brute.disjoint.begin(),
+      brute.disjoint.end(),
+      sets.disjoint.begin(),
+      sets.disjoint.end(),
+      std::back_inserter(missedAtVertices));
+    EXPECT_TRUE(std::includes(brute.vertexCrossings.begin(),
+      brute.vertexCrossings.end(),
+      missedAtVertices.begin(),
+      missedAtVertices.end()));
+    EXPECT_TRUE(std::includes(
+      brute.disjoint.begin(), brute.disjoint.end(), sets.disjoint.begin(), sets.disjoint.end()));
+    EXPECT_TRUE(
+      std::includes(sets.disjoint.begin(), sets.disjoint.end(), expected.begin(), expected.end()));
+    EXPECT_EQ(sets.diagonal, brute.diagonal);
+    EXPECT_EQ(sets.flat, brute.flat);
+    total += static_cast<int>(sets.disjoint.size());
+    diagonals += static_cast<int>(sets.diagonal.size());
+    flats += static_cast<int>(sets.flat.size());
+    RecordProperty(name + "_vertexCrossingsMissed", static_cast<int>(missedAtVertices.size()));
+  }
+  EXPECT_GT(total, 30); // the meshes do exercise the test
+  EXPECT_GT(diagonals, 0);
+  EXPECT_GE(flats, 0); // none on these polyominoes: C_flat is compared on the real meshes
+}
+
+//------------------------------------------------------------------------------
+TEST(Conflicts, PieceTestIsExact) // touching, overlapping and exempt corners, in one face
+{
+  const auto piece = [](std::int64_t d,
+                       std::int64_t x0,
+                       std::int64_t y0,
+                       std::int64_t x1,
+                       std::int64_t y1,
+                       int family = 0) {
+    return ql::SeparatrixPiece{ 0, family, d, { x0, y0 }, { x1, y1 } };
+  };
+  const ql::PieceExemptions none, exemptFrom{ 7, -1 };
+  // (0,0)-(1,1/3) and (1/2,0)-(1/2,1) cross; touching at (1, 1/3) = (6/6, 2/6) too.
+  EXPECT_TRUE(ql::piecesConflict(piece(3, 0, 0, 3, 1), none, piece(2, 1, 0, 1, 2), none));
+  EXPECT_TRUE(ql::piecesConflict(piece(3, 0, 0, 3, 1), none, piece(6, 6, 2, 0, 6), none));
+  // Just misses: (0,0)-(1,1/3) and (1, 1/3 + 1/15)-(0, 1).
+  EXPECT_FALSE(ql::piecesConflict(piece(3, 0, 0, 3, 1), none, piece(15, 15, 6, 0, 15), none));
+  // Different families or faces never conflict.
+  EXPECT_FALSE(ql::piecesConflict(piece(3, 0, 0, 3, 1), none, piece(2, 1, 0, 1, 2, 1), none));
+  // Sharing an exempt corner only: no conflict; the same corner not exempt at both: conflict.
+  EXPECT_FALSE(
+    ql::piecesConflict(piece(3, 0, 0, 3, 1), exemptFrom, piece(2, 0, 0, 1, 2), exemptFrom));
+  EXPECT_TRUE(ql::piecesConflict(piece(3, 0, 0, 3, 1), exemptFrom, piece(2, 0, 0, 1, 2), none));
+  // Collinear from the shared exempt corner in one direction: they overlap, so conflict.
+  EXPECT_TRUE(
+    ql::piecesConflict(piece(4, 0, 0, 4, 1), exemptFrom, piece(8, 0, 0, 4, 1), exemptFrom));
+  // Collinear overlap and collinear disjoint.
+  EXPECT_TRUE(ql::piecesConflict(piece(1, 0, 0, 1, 0), none, piece(4, 1, 0, 3, 0), none));
+  EXPECT_FALSE(ql::piecesConflict(piece(4, 0, 0, 1, 0), none, piece(4, 2, 0, 4, 0), none));
+}
+
+//------------------------------------------------------------------------------
+TEST(Conflicts, BaseComplexIsConflictFree)
+{
+  for (const auto& [name, polygons] : ql::test::portGraphTestMeshes())
+  {
+    SCOPED_TRACE(name);
+    const Built b = build(polygons);
+    const ql::ConflictIndex index(b.mesh, b.graph);
+    std::vector<int> base(b.graph.numberOfBaseEdges);
+    std::iota(base.begin(), base.end(), 0);
+    EXPECT_TRUE(index.conflictsAmong(base).empty());
+    for (const auto& [e, f] : ql::enumerateConflicts(b.mesh, b.graph).all())
+      EXPECT_FALSE(e < b.graph.numberOfBaseEdges && f < b.graph.numberOfBaseEdges);
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST(Conflicts, LazyQueryAgreesWithFullEnumeration)
+{
+  std::mt19937 random(20240531);
+  for (const auto& [name, polygons] : ql::test::portGraphTestMeshes())
+  {
+    SCOPED_TRACE(name);
+    const Built b = build(polygons);
+    const ConflictPairs all = ql::enumerateConflicts(b.mesh, b.graph).all();
+    const ql::ConflictIndex index(b.mesh, b.graph);
+    EXPECT_EQ(index.allConflicts(), all);
+    const int numberOfEdges = static_cast<int>(b.graph.edges.size());
+    for (int round = 0; round < 30; ++round)
+    {
+      const unsigned seed = random();
+      std::mt19937 pick(seed);
+      const double keep = std::uniform_real_distribution<double>(0.05, 0.9)(pick);
+      std::vector<int> selected;
+      for (int e = 0; e < numberOfEdges; ++e)
+        if (std::bernoulli_distribution(keep)(pick))
+          selected.push_back(e);
+      const std::set<int> chosen(selected.begin(), selected.end());
+      ConflictPairs expected;
+      for (const auto& pair : all)
+        if (chosen.count(pair.first) && chosen.count(pair.second))
+          expected.push_back(pair);
+      EXPECT_EQ(index.conflictsAmong(selected), expected) << "seed " << seed;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST(Conflicts, MatchingProblemWiring)
+{
+  const Built b = build(ql::test::manyHoles());
+  const ql::MatchingProblem problem = ql::makeMatchingProblem(b.mesh, b.graph, 10.0);
+  ASSERT_EQ(problem.edges.size(), b.graph.edges.size());
+  EXPECT_EQ(problem.numberOfNodes, b.graph.numberOfNodes());
+  for (int node = 0; node < problem.numberOfNodes; ++node)
+    EXPECT_EQ(bool(problem.isVirtualNode[node]), b.graph.isVirtualNode(node));
+  for (size_t e = 0; e < problem.edges.size(); ++e)
+  {
+    EXPECT_EQ(problem.edges[e].u, b.graph.edges[e].nodeA);
+    EXPECT_EQ(problem.edges[e].v, b.graph.edges[e].nodeB);
+    EXPECT_DOUBLE_EQ(problem.edges[e].weight, b.graph.edges[e].weight(10.0));
+    EXPECT_EQ(problem.edges[e].inBaseComplex, b.graph.edges[e].inBaseComplex);
+  }
+  const ConflictPairs all = ql::enumerateConflicts(b.mesh, b.graph).all();
+  EXPECT_FALSE(all.empty());
+  EXPECT_EQ(problem.allConflicts(), all);
+  std::vector<int> every(b.graph.edges.size());
+  std::iota(every.begin(), every.end(), 0);
+  EXPECT_EQ(problem.conflictsAmong(every), all);
+}

@@ -1,0 +1,81 @@
+#include "FilterTestUtilities.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include "Mesh/MeshGenerators.h"
+#include "vtkConstrainedMatching.h"
+#include "vtkOptimalBaseComplex.h"
+#include "vtkPortGraphBuilder.h"
+#include "vtkQuadLayoutRemesher.h"
+
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+namespace arrays = vtkQuadLayoutArrays;
+
+namespace
+{
+/// The explicit chain builder -> matching -> remesher on one input.
+struct Chain
+{
+  vtkNew<vtkPortGraphBuilder> builder;
+  vtkNew<vtkConstrainedMatching> matching;
+  vtkNew<vtkQuadLayoutRemesher> remesher;
+  explicit Chain(vtkPolyData* input)
+  {
+    builder->SetInputData(input);
+    matching->SetInputConnection(0, builder->GetOutputPort(0));
+    matching->SetGraphConnection(builder->GetOutputPort(1));
+    remesher->SetInputConnection(0, builder->GetOutputPort(0));
+    remesher->SetSelectionConnection(matching->GetOutputPort(0));
+  }
+};
+
+std::string stringField(vtkPolyData* data, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+} // namespace
+
+TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
+{
+  auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
+  Chain chain(input);
+  chain.remesher->Update();
+  vtkNew<vtkOptimalBaseComplex> whole;
+  whole->SetInputData(input);
+  const auto outcome = ql::test::updateAndCollectErrors(whole);
+  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+  vtkPolyData* out = whole->GetOutput(0);
+  EXPECT_EQ(out->GetNumberOfPolys(), chain.remesher->GetOutput(0)->GetNumberOfPolys());
+  EXPECT_EQ(out->GetNumberOfPoints(), chain.remesher->GetOutput(0)->GetNumberOfPoints());
+  EXPECT_EQ(ql::test::fieldValue(out, arrays::Objective),
+    ql::test::fieldValue(chain.matching->GetOutput(), arrays::Objective));
+  EXPECT_EQ(stringField(out, arrays::Status), "Optimal");
+  EXPECT_GT(ql::test::fieldValue(out, arrays::NumberOfGraphEdges), 0);
+  EXPECT_EQ(whole->GetLayoutOutput()->GetNumberOfLines(),
+    chain.remesher->GetLayoutOutput()->GetNumberOfLines());
+  EXPECT_EQ(whole->GetSelectionOutput()->GetNumberOfLines(),
+    chain.matching->GetOutput()->GetNumberOfLines());
+
+  whole->SetGridResolution(2);
+  whole->Update();
+  EXPECT_EQ(whole->GetOutput(0)->GetNumberOfPolys(),
+    4 * ql::test::fieldValue(whole->GetOutput(0), arrays::NumberOfLayoutPatches));
+}
+
+TEST(vtkOptimalBaseComplex, ReportsAnInnerStageError)
+{
+  ql::PolygonMesh mesh = ql::makeGrid(2, 1);
+  mesh.polygons[1] = { 1, 4, 5 };
+  vtkNew<vtkOptimalBaseComplex> whole;
+  whole->SetInputData(ql::test::toPolyData(mesh));
+  const auto outcome = ql::test::updateAndCollectErrors(whole);
+  EXPECT_NE(outcome.filterError.find("not a valid quad mesh"), std::string::npos)
+    << outcome.filterError;
+  EXPECT_TRUE(outcome.executiveError);
+}

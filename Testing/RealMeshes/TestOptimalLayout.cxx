@@ -1,0 +1,95 @@
+// The optimised layout on the shared real meshes: certificates everywhere, and the reference
+// prototype's optimum (DESIGN "Reference results", α = 10, ε = 0) where it was computed.
+#include "FilterTestUtilities.h"
+
+#include "Matching/MatchingCheck.h"
+#include "Layout/OptimalLayout.h"
+#include "PortGraph/PortGraphProblem.h"
+#include "Mesh/ValidateQuadMesh.h"
+
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace
+{
+ql::QuadMesh loadMesh(const std::string& path)
+{
+  const ql::PolygonMesh polygons = ql::test::readMesh(path);
+  return ql::toQuadMesh(polygons);
+}
+
+struct Reference
+{
+  double baseObjective, bound, optimum;
+  int basePatches, patches;
+};
+
+/// DESIGN.md "Reference results" (the independent Python prototype + CBC).
+const std::map<std::string, Reference> reference = {
+  { "qex_duck_miq28.obj", { 32, 32, 32, 16, 16 } },
+  { "qex_duck_miq8.obj", { 534, 479, 503, 267, 131 } },
+  { "qex_fandisk.obj", { 1140, 675, 675, 330, 94 } },
+  { "qm_aquadom_quad.obj", { 229, 208, 208, 23, 15 } },
+  { "quadwild_pattern_patch5.obj", { 66, 66, 66, 10, 10 } },
+  { "qex_botijo_quadcover.obj", { 1606, 1418, 1434, 534, 258 } },
+};
+} // namespace
+
+TEST(OptimalLayoutSharedMeshes, MatchesTheReferencePrototype)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const auto& [file, expected] : reference)
+  {
+    SCOPED_TRACE(file);
+    const ql::QuadMesh mesh = loadMesh(shared + "/data/real/" + file);
+    const ql::PortGraph graph = ql::buildPortGraph(mesh);
+    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, {});
+    ASSERT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
+    EXPECT_EQ(result.matching.baseComplexObjective, expected.baseObjective);
+    EXPECT_EQ(result.baseComplexPatches, expected.basePatches);
+    EXPECT_EQ(result.matching.objective, expected.optimum);
+    EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
+    EXPECT_TRUE(result.check.isValid());
+    EXPECT_EQ(static_cast<int>(result.layout.patches.size()), expected.patches);
+    const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
+    EXPECT_EQ(ql::checkMatching(problem, result.matching.selectedEdges), "");
+  }
+}
+
+TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
+  for (const auto& row : rows)
+  {
+    const std::string file = row.at("file");
+    SCOPED_TRACE(file);
+    const ql::QuadMesh mesh = loadMesh(shared + "/data/real/" + file);
+    ql::PortGraphOptions graphOptions;
+    graphOptions.epsilon = 0.05;
+    const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
+    ql::OptimalLayoutOptions options;
+    // Proven optimal within the limit: under 0.4 s each, except quadriflow_gargoyle, whose many
+    // tight conflicts leave the branch-and-bound a ~9 % gap; its CBC fallback proves it in
+    // ~16 s (5 s of branch-and-bound, then CBC with all 16 468 pairs).
+    options.matching.timeLimitSeconds = file == "quadriflow_gargoyle.obj" ? 90 : 10;
+    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
+    if (result.nothingToOptimise)
+      continue;
+    EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
+    EXPECT_LE(result.matching.objective, result.matching.baseComplexObjective + 1e-9);
+    EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
+    EXPECT_LE(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
+    EXPECT_TRUE(result.check.isValid() || result.fellBackToBaseComplex) << result.message;
+    EXPECT_EQ(result.noGoodRounds, 0) << "C_flat should make no-good rounds unnecessary";
+    const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
+    EXPECT_EQ(ql::checkMatching(problem, result.matching.selectedEdges), "");
+  }
+}

@@ -1,0 +1,88 @@
+// The port graph and its conflicts on the shared real meshes (../shared/data/real): invariants
+// on every mesh, and the reference prototype's figures (DESIGN "Reference results") on six.
+// Skips when the shared folder is absent.
+#include "FilterTestUtilities.h"
+
+#include "PortGraph/Conflicts.h"
+#include "PortGraph/PortGraph.h"
+#include "Mesh/ValidateQuadMesh.h"
+
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <numeric>
+
+namespace
+{
+ql::QuadMesh load(const std::string& path)
+{
+  const ql::PolygonMesh polygons = ql::test::readMesh(path);
+  return ql::toQuadMesh(polygons);
+}
+
+struct Figures
+{
+  int singular, edges, baseEdges, disjoint, diagonal, flat;
+};
+
+/// At ε = 0. |S|, |E_G|, |B|, |C_disj|, |C_diag| are the prototype's (reference/run_reference.py)
+/// except botijo's C_disj: 7 of its port pairs have two candidates with the same base (a helix
+/// on each side); the prototype keeps whichever its traversal meets first, we keep the smaller
+/// offset, then the left side, which gives 4439 instead of 4483 (with the prototype's choices
+/// substituted, 4483 exactly). C_flat is ours (the prototype has no C_flat rows).
+const std::map<std::string, Figures> reference = {
+  { "qex_duck_miq28.obj", { 13, 48, 22, 8, 7, 6 } },
+  { "qex_duck_miq8.obj", { 28, 351, 52, 2436, 18, 10 } },
+  { "qex_fandisk.obj", { 28, 292, 52, 2126, 10, 6 } },
+  { "qm_aquadom_quad.obj", { 8, 35, 22, 5, 1, 0 } },
+  { "quadwild_pattern_patch5.obj", { 8, 12, 11, 0, 0, 0 } },
+  { "qex_botijo_quadcover.obj", { 70, 891, 156, 4439, 85, 89 } },
+};
+} // namespace
+
+TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  int checkedReference = 0;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(shared + "/data/real"))
+    if (entry.is_regular_file() && entry.path().extension() == ".obj")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 6u);
+  for (const auto& file : files)
+  {
+    const std::string name = file.filename().string();
+    SCOPED_TRACE(name);
+    const ql::QuadMesh mesh = load(file.string());
+    const ql::PortGraph graph = ql::buildPortGraph(mesh);
+    ASSERT_NO_THROW(ql::checkPortGraph(mesh, graph));
+    const ql::ConflictSets sets = ql::enumerateConflicts(mesh, graph);
+    const ql::ConflictIndex index(mesh, graph);
+    EXPECT_EQ(index.allConflicts(), sets.all());
+    std::vector<int> base(graph.numberOfBaseEdges);
+    std::iota(base.begin(), base.end(), 0);
+    EXPECT_TRUE(index.conflictsAmong(base).empty()) << "B has a conflict";
+    EXPECT_EQ(graph.statistics.droppedOther, 0);
+    const auto it = reference.find(name);
+    if (it == reference.end())
+      continue;
+    ++checkedReference;
+    int singular = 0;
+    for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+      singular += mesh.isSingular(v);
+    const Figures& f = it->second;
+    EXPECT_EQ(singular, f.singular);
+    EXPECT_EQ(static_cast<int>(graph.edges.size()), f.edges);
+    EXPECT_EQ(graph.numberOfBaseEdges, f.baseEdges);
+    EXPECT_EQ(static_cast<int>(sets.disjoint.size()), f.disjoint);
+    EXPECT_EQ(static_cast<int>(sets.diagonal.size()), f.diagonal);
+    EXPECT_EQ(static_cast<int>(sets.flat.size()), f.flat);
+  }
+  EXPECT_EQ(checkedReference, 6);
+}
