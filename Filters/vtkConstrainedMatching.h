@@ -1,6 +1,7 @@
 /**
  * @class   vtkConstrainedMatching
- * @brief   selects the optimal set of separatrices: the minimum-weight conflict-free perfect matching of the port graph
+ * @brief   selects the optimal set of separatrices: the minimum-weight conflict-free perfect
+ * matching of the port graph
  *
  * Fourth stage of QuadLayout (DESIGN §5–6). Solves the binary program P1 on the port graph with
  * weights w(e) = BaseLength + α·OffsetLength, then builds the layout of the solution and, should

@@ -1,6 +1,7 @@
 /**
  * @class   vtkOptimalBaseComplex
- * @brief   the whole QuadLayout chain in one filter: quad mesh in, optimal layout and remeshed mesh out
+ * @brief   the whole QuadLayout chain in one filter: quad mesh in, optimal layout and remeshed mesh
+ * out
  *
  * Runs vtkPortGraphBuilder → vtkConstrainedMatching → vtkQuadLayoutRemesher inside (DESIGN §1),
  * exposing every parameter of the three stages. The stages are kept between executions, so

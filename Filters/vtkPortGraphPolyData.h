@@ -24,13 +24,18 @@ class QUADLAYOUTFILTERS_EXPORT vtkPortGraphPolyData
 {
 public:
   /// Writes `edges` (ids into graph.edges, in the given order) as polylines with all arrays.
-  static void Write(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry,
-    const ql::PortGraph& graph, const std::vector<int>& edges, vtkPolyData* output);
+  static void Write(const ql::QuadMesh& mesh,
+    const ql::PolygonMesh& geometry,
+    const ql::PortGraph& graph,
+    const std::vector<int>& edges,
+    vtkPolyData* output);
 
   /// Reads the records of every polyline of `input`; false with `why` when an array is missing
   /// or has the wrong shape.
-  static bool Read(vtkPolyData* input, std::vector<ql::PortGraphEdgeRecord>& records,
-    std::vector<int>& edgeIds, std::string& why);
+  static bool Read(vtkPolyData* input,
+    std::vector<ql::PortGraphEdgeRecord>& records,
+    std::vector<int>& edgeIds,
+    std::string& why);
 };
 
 #endif

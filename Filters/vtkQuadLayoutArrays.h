@@ -5,25 +5,25 @@
 namespace vtkQuadLayoutArrays
 {
 // vtkQuadMeshValidator
-constexpr const char* QuadValidity = "QuadValidity";       // cell, unsigned int bitfield
-constexpr const char* IsValidQuadMesh = "IsValidQuadMesh"; // field, int 0/1
-constexpr const char* ValidationMessages = "ValidationMessages"; // field, string per problem
+constexpr const char* QuadValidity = "QuadValidity";               // cell, unsigned int bitfield
+constexpr const char* IsValidQuadMesh = "IsValidQuadMesh";         // field, int 0/1
+constexpr const char* ValidationMessages = "ValidationMessages";   // field, string per problem
 constexpr const char* ConnectedComponents = "ConnectedComponents"; // field, int
 constexpr const char* FlippedFaces = "FlippedFaces";               // field, int
 constexpr const char* DroppedPoints = "DroppedPoints";             // field, int
 constexpr const char* OriginalPointId = "OriginalPointId";         // point, id
 
 // vtkSingularityExtractor
-constexpr const char* Valence = "Valence";       // point, int
-constexpr const char* IsBoundary = "IsBoundary"; // point, unsigned char
-constexpr const char* IsSingular = "IsSingular"; // point, unsigned char
+constexpr const char* Valence = "Valence";                       // point, int
+constexpr const char* IsBoundary = "IsBoundary";                 // point, unsigned char
+constexpr const char* IsSingular = "IsSingular";                 // point, unsigned char
 constexpr const char* BaseComplexPatchId = "BaseComplexPatchId"; // cell, int
 constexpr const char* SeparatrixId = "SeparatrixId";             // cell, int
 constexpr const char* PortFrom = "PortFrom";                     // cell, id
 constexpr const char* PortTo = "PortTo";                         // cell, id
-constexpr const char* EndKind = "EndKind";   // cell, int: 0 singular, 1 virtual boundary node
-constexpr const char* Length = "Length";     // cell, int (edges)
-constexpr const char* PointId = "PointId";   // point, id of the vertex in the input mesh
+constexpr const char* EndKind = "EndKind"; // cell, int: 0 singular, 1 virtual boundary node
+constexpr const char* Length = "Length";   // cell, int (edges)
+constexpr const char* PointId = "PointId"; // point, id of the vertex in the input mesh
 constexpr const char* NumberOfSingularities = "NumberOfSingularities";
 constexpr const char* NumberOfInteriorSingularities = "NumberOfInteriorSingularities";
 constexpr const char* NumberOfBoundarySingularities = "NumberOfBoundarySingularities";
@@ -37,10 +37,10 @@ constexpr const char* NumberOfBoundaryLoops = "NumberOfBoundaryLoops";
 constexpr const char* EulerCharacteristic = "EulerCharacteristic";
 
 // vtkPortGraphBuilder
-constexpr const char* EdgeId = "EdgeId";             // cell, int: edge of G
-constexpr const char* BaseLength = "BaseLength";     // cell, int: n
-constexpr const char* OffsetLength = "OffsetLength"; // cell, int: m
-constexpr const char* Side = "Side";                 // cell, int: +1 left, -1 right, 0 B
+constexpr const char* EdgeId = "EdgeId";               // cell, int: edge of G
+constexpr const char* BaseLength = "BaseLength";       // cell, int: n
+constexpr const char* OffsetLength = "OffsetLength";   // cell, int: m
+constexpr const char* Side = "Side";                   // cell, int: +1 left, -1 right, 0 B
 constexpr const char* InBaseComplex = "InBaseComplex"; // cell, unsigned char
 constexpr const char* IsDiagonal = "IsDiagonal";       // cell, unsigned char
 constexpr const char* NumberOfGraphNodes = "NumberOfGraphNodes";
@@ -49,24 +49,24 @@ constexpr const char* NumberOfBaseComplexEdges = "NumberOfBaseComplexEdges";
 constexpr const char* NumberOfDisjointConflicts = "NumberOfDisjointConflicts";
 constexpr const char* NumberOfDiagonalConflicts = "NumberOfDiagonalConflicts";
 constexpr const char* NumberOfFlatConflicts = "NumberOfFlatConflicts";
-constexpr const char* ConflictPairs = "ConflictPairs"; // field, id, 2 components
-constexpr const char* Epsilon = "Epsilon";             // field, double
-constexpr const char* GraphSeconds = "GraphSeconds";   // field, double
+constexpr const char* ConflictPairs = "ConflictPairs";     // field, id, 2 components
+constexpr const char* Epsilon = "Epsilon";                 // field, double
+constexpr const char* GraphSeconds = "GraphSeconds";       // field, double
 constexpr const char* ConflictSeconds = "ConflictSeconds"; // field, double
 
 // vtkConstrainedMatching
-constexpr const char* Weight = "Weight";                             // cell, double
-constexpr const char* Objective = "Objective";                       // field, double
-constexpr const char* BaseComplexObjective = "BaseComplexObjective"; // field, double
-constexpr const char* LowerBound = "LowerBound";                     // field, double
-constexpr const char* Gap = "Gap";                                   // field, double
-constexpr const char* SolveSeconds = "SolveSeconds";                 // field, double
-constexpr const char* Alpha = "Alpha";                               // field, double
-constexpr const char* Status = "Status";                             // field, string
-constexpr const char* Strategy = "Strategy";                         // field, string
-constexpr const char* ConflictRowsUsed = "ConflictRowsUsed";         // field, int
-constexpr const char* Iterations = "Iterations";                     // field, int
-constexpr const char* NoGoodRounds = "NoGoodRounds";                 // field, int
+constexpr const char* Weight = "Weight";                               // cell, double
+constexpr const char* Objective = "Objective";                         // field, double
+constexpr const char* BaseComplexObjective = "BaseComplexObjective";   // field, double
+constexpr const char* LowerBound = "LowerBound";                       // field, double
+constexpr const char* Gap = "Gap";                                     // field, double
+constexpr const char* SolveSeconds = "SolveSeconds";                   // field, double
+constexpr const char* Alpha = "Alpha";                                 // field, double
+constexpr const char* Status = "Status";                               // field, string
+constexpr const char* Strategy = "Strategy";                           // field, string
+constexpr const char* ConflictRowsUsed = "ConflictRowsUsed";           // field, int
+constexpr const char* Iterations = "Iterations";                       // field, int
+constexpr const char* NoGoodRounds = "NoGoodRounds";                   // field, int
 constexpr const char* NumberOfLayoutPatches = "NumberOfLayoutPatches"; // field, int
 
 // vtkQuadLayoutRemesher

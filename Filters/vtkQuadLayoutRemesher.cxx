@@ -7,9 +7,9 @@
 
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/Layout.h"
+#include "PortGraph/PortGraphAssembly.h"
 #include "Remesh/PatchQuality.h"
 #include "Remesh/PatchRemesher.h"
-#include "PortGraph/PortGraphAssembly.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -1,6 +1,7 @@
 /**
  * @class   vtkQuadLayoutRemesher
- * @brief   turns the selected separatrices into a quad layout and remeshes every patch with a K×K grid
+ * @brief   turns the selected separatrices into a quad layout and remeshes every patch with a K×K
+ * grid
  *
  * Last stage of QuadLayout (DESIGN §6). The selected separatrices are straight segments in
  * charts without singularities; their exact arrangement on the surface is the layout (nodes,

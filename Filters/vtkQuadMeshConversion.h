@@ -28,12 +28,16 @@ public:
 
   /// ToPolygonMesh, then ql::toQuadMesh: false with the validator's summary in `why` when the
   /// input is not a valid quad mesh.
-  static bool ToCore(vtkPolyData* input, ql::PolygonMesh& geometry, ql::QuadMesh& mesh,
+  static bool ToCore(vtkPolyData* input,
+    ql::PolygonMesh& geometry,
+    ql::QuadMesh& mesh,
     std::string& why);
 
   /// ToCore for a filter's RequestData: on failure reports the standard error through `self`
   /// ("Input is not a valid quad mesh: <first problems>. Run vtkQuadMeshValidator ...").
-  static bool ToCoreOrError(vtkAlgorithm* self, vtkPolyData* input, ql::PolygonMesh& geometry,
+  static bool ToCoreOrError(vtkAlgorithm* self,
+    vtkPolyData* input,
+    ql::PolygonMesh& geometry,
     ql::QuadMesh& mesh);
 
   /// Points and polygons of `mesh` as new polydata.
@@ -41,8 +45,11 @@ public:
 
   /// The surface point at (x, y) of face f's unit square (corner i at (0,0), (1,0), (1,1),
   /// (0,1)): bilinear in the quad, so points on a shared edge agree between its two faces.
-  static ql::Vec3 SurfacePoint(const ql::QuadMesh& mesh, const ql::PolygonMesh& geometry,
-    ql::Face f, double x, double y);
+  static ql::Vec3 SurfacePoint(const ql::QuadMesh& mesh,
+    const ql::PolygonMesh& geometry,
+    ql::Face f,
+    double x,
+    double y);
 };
 
 #endif

@@ -11,7 +11,9 @@
 inline std::string vtkQuadMeshLowerCaseExtension(const char* fileName)
 {
   std::string extension = std::filesystem::path(fileName).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension;
 }

@@ -70,8 +70,8 @@ bool Run(vtkAlgorithm* algorithm, const char* stage)
 /// tuples or strings each); the stages pass their input's field data through.
 void PrintStage(const char* stage, vtkPolyData* data, vtkPolyData* upstream = nullptr)
 {
-  std::cout << stage << ": " << data->GetNumberOfPoints() << " points, "
-            << data->GetNumberOfCells() << " cells\n";
+  std::cout << stage << ": " << data->GetNumberOfPoints() << " points, " << data->GetNumberOfCells()
+            << " cells\n";
   vtkFieldData* fieldData = data->GetFieldData();
   for (int a = 0; a < fieldData->GetNumberOfArrays(); ++a)
   {
@@ -152,8 +152,8 @@ int main(int argc, char* argv[])
   if (!Run(extractor, "vtkSingularityExtractor"))
     return EXIT_FAILURE;
   PrintStage("vtkSingularityExtractor", extractor->GetOutput(), validator->GetOutput());
-  PrintStage("vtkSingularityExtractor port 1 (singular vertices)",
-    extractor->GetSingularitiesOutput());
+  PrintStage(
+    "vtkSingularityExtractor port 1 (singular vertices)", extractor->GetSingularitiesOutput());
   PrintStage("vtkSingularityExtractor port 2 (separatrices)", extractor->GetSeparatricesOutput());
 
   vtkNew<vtkPortGraphBuilder> builder;

@@ -8,12 +8,14 @@ namespace qlcli
 {
 
 //------------------------------------------------------------------------------
-Arguments::Arguments(int argc, char** argv, int first, const std::vector<std::string>& flags,
+Arguments::Arguments(int argc,
+  char** argv,
+  int first,
+  const std::vector<std::string>& flags,
   const std::vector<std::string>& valued)
 {
-  const auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-    return std::find(names.begin(), names.end(), name) != names.end();
-  };
+  const auto listed = [](const std::vector<std::string>& names, const std::string& name)
+  { return std::find(names.begin(), names.end(), name) != names.end(); };
   for (int i = first; i < argc; ++i)
   {
     std::string word = argv[i];
@@ -48,7 +50,10 @@ std::string Arguments::text(const std::string& name, const std::string& fallback
 }
 
 //------------------------------------------------------------------------------
-double Arguments::number(const std::string& name, double fallback, double lowest, double highest) const
+double Arguments::number(const std::string& name,
+  double fallback,
+  double lowest,
+  double highest) const
 {
   const auto it = options_.find(name);
   if (it == options_.end())

@@ -21,7 +21,10 @@ class Arguments
 {
 public:
   /// Parses argv[first..]; `flags` take no value, `valued` take one. Unknown options throw.
-  Arguments(int argc, char** argv, int first, const std::vector<std::string>& flags,
+  Arguments(int argc,
+    char** argv,
+    int first,
+    const std::vector<std::string>& flags,
     const std::vector<std::string>& valued);
 
   const std::vector<std::string>& positional() const { return positional_; }

@@ -43,12 +43,24 @@ vtkNew<vtkUnsignedCharArray> patchColours(vtkPolyData* remeshed)
     double rgb[3];
     switch (static_cast<int>(hue) % 6)
     {
-      case 0: rgb[0] = v, rgb[1] = t, rgb[2] = p; break;
-      case 1: rgb[0] = q, rgb[1] = v, rgb[2] = p; break;
-      case 2: rgb[0] = p, rgb[1] = v, rgb[2] = t; break;
-      case 3: rgb[0] = p, rgb[1] = q, rgb[2] = v; break;
-      case 4: rgb[0] = t, rgb[1] = p, rgb[2] = v; break;
-      default: rgb[0] = v, rgb[1] = p, rgb[2] = q; break;
+      case 0:
+        rgb[0] = v, rgb[1] = t, rgb[2] = p;
+        break;
+      case 1:
+        rgb[0] = q, rgb[1] = v, rgb[2] = p;
+        break;
+      case 2:
+        rgb[0] = p, rgb[1] = v, rgb[2] = t;
+        break;
+      case 3:
+        rgb[0] = p, rgb[1] = q, rgb[2] = v;
+        break;
+      case 4:
+        rgb[0] = t, rgb[1] = p, rgb[2] = v;
+        break;
+      default:
+        rgb[0] = v, rgb[1] = p, rgb[2] = q;
+        break;
     }
     colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
   }
@@ -107,8 +119,11 @@ vtkNew<vtkTextActor> caption(const std::string& text)
 } // namespace
 
 //------------------------------------------------------------------------------
-bool writeLayoutPicture(const LayoutPictureContent& content, const std::string& pngPath,
-  int width, int height, std::string& why)
+bool writeLayoutPicture(const LayoutPictureContent& content,
+  const std::string& pngPath,
+  int width,
+  int height,
+  std::string& why)
 {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
@@ -125,16 +140,16 @@ bool writeLayoutPicture(const LayoutPictureContent& content, const std::string& 
   left->AddActor(surfaceActor(content.input, false));
   left->AddActor(linesActor(content.baseSeparatrices, 0.8, 0.1, 0.1, 2.0));
   left->AddActor(linesActor(content.singularities, 0.1, 0.2, 0.8, 1.0));
-  left->AddViewProp(caption("base complex B: " + std::to_string(content.baseComplexPatches) +
-    " patches"));
+  left->AddViewProp(
+    caption("base complex B: " + std::to_string(content.baseComplexPatches) + " patches"));
   vtkNew<vtkPolyData> coloured; // the caller's data stays untouched
   coloured->ShallowCopy(content.remeshed);
   coloured->GetCellData()->AddArray(patchColours(content.remeshed));
   right->AddActor(surfaceActor(coloured, true));
   right->AddActor(linesActor(content.layoutArcs, 0.05, 0.05, 0.05, 2.5));
   right->AddActor(linesActor(content.singularities, 0.1, 0.2, 0.8, 1.0));
-  right->AddViewProp(caption("optimised layout: " + std::to_string(content.layoutPatches) +
-    " patches"));
+  right->AddViewProp(
+    caption("optimised layout: " + std::to_string(content.layoutPatches) + " patches"));
 
   // Look along the mesh's thinnest bounding-box axis (a plate is seen face on), tilted a little.
   double bounds[6];

@@ -12,19 +12,22 @@ namespace qlcli
 /// surface coloured by patch with the optimised layout.
 struct LayoutPictureContent
 {
-  vtkPolyData* input = nullptr;          ///< the input mesh
+  vtkPolyData* input = nullptr;            ///< the input mesh
   vtkPolyData* baseSeparatrices = nullptr; ///< vtkSingularityExtractor output 2
-  vtkPolyData* singularities = nullptr;  ///< vtkSingularityExtractor output 1
-  vtkPolyData* remeshed = nullptr;       ///< vtkQuadLayoutRemesher output 0 (PatchId)
-  vtkPolyData* layoutArcs = nullptr;     ///< vtkQuadLayoutRemesher output 1
+  vtkPolyData* singularities = nullptr;    ///< vtkSingularityExtractor output 1
+  vtkPolyData* remeshed = nullptr;         ///< vtkQuadLayoutRemesher output 0 (PatchId)
+  vtkPolyData* layoutArcs = nullptr;       ///< vtkQuadLayoutRemesher output 1
   int baseComplexPatches = 0, layoutPatches = 0;
 };
 
 /// Renders `content` offscreen into a PNG of width × height pixels. Returns false with `why`
 /// when rendering is impossible (no X display: run under xvfb-run; or built without
 /// VTK's rendering modules).
-bool writeLayoutPicture(const LayoutPictureContent& content, const std::string& pngPath,
-  int width, int height, std::string& why);
+bool writeLayoutPicture(const LayoutPictureContent& content,
+  const std::string& pngPath,
+  int width,
+  int height,
+  std::string& why);
 
 } // namespace qlcli
 

@@ -27,8 +27,8 @@ int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher
 //------------------------------------------------------------------------------
 int runMatch(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" },
-    { "alpha", "epsilon", "time-limit", "strategy", "threads" });
+  const Arguments arguments(
+    argc, argv, first, { "json" }, { "alpha", "epsilon", "time-limit", "strategy", "threads" });
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());

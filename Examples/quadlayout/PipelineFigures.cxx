@@ -3,9 +3,9 @@
 #include "StagePipeline.h"
 #include "vtkQuadLayoutArrays.h"
 
-#include <vtkDataArray.h>
 #include <iomanip>
 #include <iostream>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -111,8 +111,11 @@ JsonObject stageTimes(const StagePipeline& pipeline)
 }
 
 //------------------------------------------------------------------------------
-void printFigures(const StagePipeline& pipeline, bool asJson, const JsonObject& json,
-  const std::vector<JsonObject>& table, double epsilon)
+void printFigures(const StagePipeline& pipeline,
+  bool asJson,
+  const JsonObject& json,
+  const std::vector<JsonObject>& table,
+  double epsilon)
 {
   if (asJson)
   {

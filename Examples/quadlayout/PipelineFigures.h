@@ -34,8 +34,11 @@ JsonObject stageTimes(const StagePipeline& pipeline);
 
 /// Prints `json` as one JSON object (with --json) or `table` as aligned lines preceded by the
 /// input's name and followed by the time per stage: the output of graph and match.
-void printFigures(const StagePipeline& pipeline, bool asJson, const JsonObject& json,
-  const std::vector<JsonObject>& table, double epsilon);
+void printFigures(const StagePipeline& pipeline,
+  bool asJson,
+  const JsonObject& json,
+  const std::vector<JsonObject>& table,
+  double epsilon);
 
 } // namespace qlcli
 

@@ -53,7 +53,10 @@ void makeDirectory(const std::string& path)
 int runRun(int argc, char** argv, int first)
 {
   const auto start = std::chrono::steady_clock::now();
-  const Arguments arguments(argc, argv, first, { "no-picture" },
+  const Arguments arguments(argc,
+    argv,
+    first,
+    { "no-picture" },
     { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
@@ -81,12 +84,20 @@ int runRun(int argc, char** argv, int first)
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
   json.add("layout_arcs", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutArcs));
-  if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
-    json.add("patch_aspect_ratio", JsonObject().add("min", a->GetComponent(0, 0))
-      .add("max", a->GetComponent(0, 1)).add("mean", a->GetComponent(0, 2)));
-  if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
-    json.add("patch_corner_angle_degrees", JsonObject().add("min", a->GetComponent(0, 0))
-      .add("max", a->GetComponent(0, 1)).add("mean", a->GetComponent(0, 2)));
+  if (vtkDataArray* a =
+        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
+    json.add("patch_aspect_ratio",
+      JsonObject()
+        .add("min", a->GetComponent(0, 0))
+        .add("max", a->GetComponent(0, 1))
+        .add("mean", a->GetComponent(0, 2)));
+  if (vtkDataArray* a =
+        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
+    json.add("patch_corner_angle_degrees",
+      JsonObject()
+        .add("min", a->GetComponent(0, 0))
+        .add("max", a->GetComponent(0, 1))
+        .add("mean", a->GetComponent(0, 2)));
 
   std::string pictureNote = "written";
   if (!arguments.has("no-picture"))
@@ -109,9 +120,10 @@ int runRun(int argc, char** argv, int first)
       std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;
     }
     else
-      std::cerr << "quadlayout: picture done in "
-                << std::chrono::duration<double>(std::chrono::steady_clock::now() - pictureStart).count()
-                << " s" << std::endl;
+      std::cerr
+        << "quadlayout: picture done in "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - pictureStart).count()
+        << " s" << std::endl;
   }
   else
     pictureNote = "not asked for";

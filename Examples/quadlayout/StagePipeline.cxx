@@ -108,8 +108,8 @@ void StagePipeline::runBaseComplex()
   {
     std::ostringstream out;
     out << inputName_ << " is not a valid quad mesh:";
-    auto* messages = vtkStringArray::SafeDownCast(
-      validator_->GetOutput()->GetFieldData()->GetAbstractArray(
+    auto* messages =
+      vtkStringArray::SafeDownCast(validator_->GetOutput()->GetFieldData()->GetAbstractArray(
         vtkQuadLayoutArrays::ValidationMessages));
     const vtkIdType shown = messages ? std::min<vtkIdType>(messages->GetNumberOfValues(), 10) : 0;
     for (vtkIdType i = 0; i < shown; ++i)

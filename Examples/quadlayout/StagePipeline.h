@@ -1,8 +1,8 @@
 #ifndef QL_CLI_STAGE_PIPELINE_H
 #define QL_CLI_STAGE_PIPELINE_H
 
-#include <vtkPolyDataAlgorithm.h>
 #include <vtkConstrainedMatching.h>
+#include <vtkPolyDataAlgorithm.h>
 #include <vtkPortGraphBuilder.h>
 #include <vtkQuadLayoutRemesher.h>
 #include <vtkQuadMeshValidator.h>
@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
 
 namespace qlcli
 {

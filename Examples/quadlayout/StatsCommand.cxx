@@ -28,9 +28,8 @@ void printTable(StagePipeline& pipeline)
 {
   vtkPolyData* mesh = pipeline.extractor()->GetOutput();
   vtkPolyData* validated = pipeline.validator()->GetOutput();
-  const auto row = [](const char* name, long long value) {
-    std::cout << "  " << std::left << std::setw(28) << name << value << "\n";
-  };
+  const auto row = [](const char* name, long long value)
+  { std::cout << "  " << std::left << std::setw(28) << name << value << "\n"; };
   std::cout << pipeline.inputName() << "\n";
   row("vertices", mesh->GetNumberOfPoints());
   row("faces", mesh->GetNumberOfPolys());
@@ -38,8 +37,10 @@ void printTable(StagePipeline& pipeline)
   row("Euler characteristic", field(mesh, arrays::EulerCharacteristic));
   row("connected components", field(validated, arrays::ConnectedComponents));
   std::cout << "  " << std::left << std::setw(28) << "validity problems"
-            << "none" << (field(validated, "NumberOfUnusedPoints") > 0 ? " (unused points: " +
-                 std::to_string(field(validated, "NumberOfUnusedPoints")) + ")" : std::string())
+            << "none"
+            << (field(validated, "NumberOfUnusedPoints") > 0 ? " (unused points: " +
+                     std::to_string(field(validated, "NumberOfUnusedPoints")) + ")"
+                                                             : std::string())
             << "\n";
   row("singular vertices", field(mesh, arrays::NumberOfSingularities));
   if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
@@ -62,8 +63,8 @@ void printTable(StagePipeline& pipeline)
 std::string meshArgument(const Arguments& arguments)
 {
   if (arguments.positional().size() > 1)
-    throw UsageError("expected at most one mesh file, got " +
-      std::to_string(arguments.positional().size()));
+    throw UsageError(
+      "expected at most one mesh file, got " + std::to_string(arguments.positional().size()));
   return arguments.positional().empty() ? std::string() : arguments.positional()[0];
 }
 
@@ -88,7 +89,10 @@ int runStats(int argc, char** argv, int first)
 //------------------------------------------------------------------------------
 int runBench(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" },
+  const Arguments arguments(argc,
+    argv,
+    first,
+    { "json" },
     { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
@@ -136,7 +140,8 @@ int runBench(int argc, char** argv, int first)
   json.add("total_trace_length",
     field(pipeline.extractor()->GetOutput(), vtkQuadLayoutArrays::TotalTraceLength));
   if (until != "base-complex")
-    json.add("graph_edges", field(pipeline.graphBuilder()->GetOutput(0), arrays::NumberOfGraphEdges));
+    json.add(
+      "graph_edges", field(pipeline.graphBuilder()->GetOutput(0), arrays::NumberOfGraphEdges));
   JsonObject perStage;
   for (size_t s = 0; s < stages.size(); ++s)
   {
@@ -159,8 +164,8 @@ int runBench(int argc, char** argv, int first)
     std::cout << pipeline.inputName() << ", " << repeat << " runs (min / median seconds)\n";
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
-                << std::setprecision(4) << samples[s].front() << " / " << samples[s][samples[s].size() / 2]
-                << "\n";
+                << std::setprecision(4) << samples[s].front() << " / "
+                << samples[s][samples[s].size() / 2] << "\n";
   }
   return 0;
 }

@@ -32,9 +32,9 @@ ql::CrossingSegmentsOptions instanceOptions(int columns, int rows, double radius
 }
 
 const Instance kInstances[] = {
-  { "grid42_r5", instanceOptions(42, 42, 5.0, 1.0) },    // ~4k binaries, ~12k conflicts
-  { "grid30_r10", instanceOptions(30, 30, 10.0, 1.0) },  // ~7k binaries, ~310k conflicts
-  { "grid40_r9.5", instanceOptions(40, 40, 9.5, 1.0) },  // ~11k binaries, ~400k conflicts
+  { "grid42_r5", instanceOptions(42, 42, 5.0, 1.0) },      // ~4k binaries, ~12k conflicts
+  { "grid30_r10", instanceOptions(30, 30, 10.0, 1.0) },    // ~7k binaries, ~310k conflicts
+  { "grid40_r9.5", instanceOptions(40, 40, 9.5, 1.0) },    // ~11k binaries, ~400k conflicts
   { "hard20_cone1.2", instanceOptions(20, 20, 5.0, 1.2) }, // wide cones: many tight conflicts
 };
 
@@ -83,17 +83,19 @@ void solve(benchmark::State& state, int index, ql::SolverStrategy strategy)
     std::to_string(static_cast<long long>(std::llround(result.objective))));
 }
 
-const int kRegistered = [] {
+const int kRegistered = []
+{
   const ql::SolverStrategy strategies[] = { ql::SolverStrategy::LemonBranchAndBound,
-    ql::SolverStrategy::CbcLazyCliques, ql::SolverStrategy::CbcAllPairs };
+    ql::SolverStrategy::CbcLazyCliques,
+    ql::SolverStrategy::CbcAllPairs };
   for (int index = 0; index < static_cast<int>(std::size(kInstances)); ++index)
   {
     for (ql::SolverStrategy strategy : strategies)
     {
       const std::string name =
         std::string("Matching/") + kInstances[index].name + "/" + ql::toString(strategy);
-      benchmark::RegisterBenchmark(name.c_str(),
-        [index, strategy](benchmark::State& state) { solve(state, index, strategy); })
+      benchmark::RegisterBenchmark(
+        name.c_str(), [index, strategy](benchmark::State& state) { solve(state, index, strategy); })
         ->Iterations(1)
         ->Unit(benchmark::kSecond)
         ->UseRealTime();

@@ -64,12 +64,15 @@ std::string checkReverseTraces(const QuadMesh& mesh, const TraceSet& traces)
     {
       const Halfedge expected = mesh.opposite(trace.halfedges[n - 1 - k]);
       if (h != expected)
-        return "trace " + std::to_string(t) + ": step " + std::to_string(k) + " of the reverse is "
-          "halfedge " + std::to_string(h) + ", expected " + std::to_string(expected);
+        return "trace " + std::to_string(t) + ": step " + std::to_string(k) +
+          " of the reverse is "
+          "halfedge " +
+          std::to_string(h) + ", expected " + std::to_string(expected);
       if (k + 1 < n)
       {
         if (!mesh.isRegularInterior(mesh.tip(h)))
-          return "trace " + std::to_string(t) + ": reverse stops early at step " + std::to_string(k);
+          return "trace " + std::to_string(t) + ": reverse stops early at step " +
+            std::to_string(k);
         h = mesh.straightStep(h);
       }
     }

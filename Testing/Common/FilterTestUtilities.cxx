@@ -70,8 +70,7 @@ PolygonMesh readMesh(const std::string& path)
 long long fieldValue(vtkPolyData* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? static_cast<long long>(array->GetTuple1(0))
-                                                 : -1;
+  return array && array->GetNumberOfTuples() > 0 ? static_cast<long long>(array->GetTuple1(0)) : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -83,14 +82,16 @@ std::string sharedDirectory()
 }
 
 //------------------------------------------------------------------------------
-std::vector<TableRow> readMarkdownTable(
-  const std::string& readme, const std::string& keyColumn, int occurrence)
+std::vector<TableRow> readMarkdownTable(const std::string& readme,
+  const std::string& keyColumn,
+  int occurrence)
 {
   std::ifstream in(readme);
   std::vector<TableRow> rows;
   std::vector<std::string> header;
   std::string line;
-  const auto cells = [](const std::string& text) {
+  const auto cells = [](const std::string& text)
+  {
     std::vector<std::string> result;
     std::stringstream stream(text.substr(1));
     std::string cell;

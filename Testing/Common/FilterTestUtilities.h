@@ -25,7 +25,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const PolygonMesh& mesh);
 /// message and whether the executive saw a failure.
 struct UpdateOutcome
 {
-  std::string filterError;  ///< last vtkErrorMacro text of the filter, empty when none
+  std::string filterError;     ///< last vtkErrorMacro text of the filter, empty when none
   bool executiveError = false; ///< "... returned failure for request"
   std::string warning;
 };
@@ -45,8 +45,9 @@ std::string sharedDirectory();
 using TableRow = std::map<std::string, std::string>;
 /// Parses the markdown table number `occurrence` (0 = first) in `readme` among those with a
 /// column named `keyColumn`.
-std::vector<TableRow> readMarkdownTable(
-  const std::string& readme, const std::string& keyColumn, int occurrence = 0);
+std::vector<TableRow> readMarkdownTable(const std::string& readme,
+  const std::string& keyColumn,
+  int occurrence = 0);
 /// Leading integer of a table cell ("61 [40/16/0/5]" -> 61).
 int leadingInteger(const std::string& cell);
 

@@ -42,7 +42,8 @@ void attachConflicts(MatchingProblem& problem, ConflictPairs pairs)
     (*partners)[e].push_back(f); // only the larger id: each pair is reported once
   }
   auto all = std::make_shared<const ConflictPairs>(std::move(pairs));
-  problem.conflictsAmong = [partners](const std::vector<int>& selected) {
+  problem.conflictsAmong = [partners](const std::vector<int>& selected)
+  {
     ConflictPairs found;
     for (int e : selected)
     {
@@ -95,7 +96,8 @@ MatchingProblem makeRandomMatchingProblem(const RandomMatchingProblemOptions& op
   {
     problem.isVirtualNode[p] = 1;
   }
-  auto weight = [&](int low, int high) {
+  auto weight = [&](int low, int high)
+  {
     double w = low + uniform(rng, high - low + 1);
     if (!options.integerWeights)
     {
@@ -145,8 +147,8 @@ MatchingProblem makeRandomMatchingProblem(const RandomMatchingProblemOptions& op
 //------------------------------------------------------------------------------------------------
 MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& options)
 {
-  QL_ASSERT(options.columns % 2 == 0 && options.columns >= 2 && options.rows % 2 == 0 &&
-      options.rows >= 2,
+  QL_ASSERT(
+    options.columns % 2 == 0 && options.columns >= 2 && options.rows % 2 == 0 && options.rows >= 2,
     "columns and rows must be even and positive, got " << options.columns << "×" << options.rows);
   QL_ASSERT(options.jitter >= 0.0 && options.jitter < 0.25, "jitter " << options.jitter);
   std::mt19937 rng(options.seed);
@@ -169,14 +171,19 @@ MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& optio
   // B: a random domino tiling (each 2×2 block two horizontal or two vertical dominoes); a port
   // points along its domino towards its partner.
   std::vector<int> directionX(problem.numberOfNodes, 0), directionY(problem.numberOfNodes, 0);
-  auto addBase = [&](int p, int q) {
+  auto addBase = [&](int p, int q)
+  {
     directionX[p] = (q % columns) - (p % columns);
     directionY[p] = (q / columns) - (p / columns);
     directionX[q] = -directionX[p];
     directionY[q] = -directionY[p];
     const double length = std::hypot(x[p] - x[q], y[p] - y[q]);
-    problem.edges.push_back({ p, q, std::round(10.0 * length *
-      (options.baseWeightLow + (options.baseWeightHigh - options.baseWeightLow) * uniform01(rng))), true });
+    problem.edges.push_back({ p,
+      q,
+      std::round(10.0 * length *
+        (options.baseWeightLow +
+          (options.baseWeightHigh - options.baseWeightLow) * uniform01(rng))),
+      true });
   };
   for (int j = 0; j + 1 < rows; j += 2)
   {
@@ -197,7 +204,8 @@ MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& optio
   }
   // Candidates: q within `radius` inside p's 90° cone and p inside q's; weight base + 2·offset
   // measured along p's direction (integers, ×10).
-  auto inCone = [&](int p, int q) {
+  auto inCone = [&](int p, int q)
+  {
     const double dx = x[q] - x[p], dy = y[q] - y[p];
     const double along = dx * directionX[p] + dy * directionY[p];
     const double across = std::abs(dx * directionY[p] - dy * directionX[p]);
@@ -220,8 +228,7 @@ MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& optio
           const int q = (j + dj) * columns + i + di;
           const bool isBase = directionX[p] == di && directionY[p] == dj;
           if (isBase || problem.isVirtualNode[p] || problem.isVirtualNode[q] ||
-            std::hypot(x[p] - x[q], y[p] - y[q]) > options.radius || !inCone(p, q) ||
-            !inCone(q, p))
+            std::hypot(x[p] - x[q], y[p] - y[q]) > options.radius || !inCone(p, q) || !inCone(q, p))
           {
             continue; // a virtual node has exactly one edge, its B separatrix (DESIGN §2)
           }
@@ -243,11 +250,13 @@ MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& optio
     const MatchingEdge& edge = problem.edges[e];
     family[e] = directionX[edge.u] != 0 ? 0 : 1;
   }
-  auto orientation = [&](int a, int b, int c) {
+  auto orientation = [&](int a, int b, int c)
+  {
     const double value = (x[b] - x[a]) * (y[c] - y[a]) - (y[b] - y[a]) * (x[c] - x[a]);
     return value > 0.0 ? 1 : (value < 0.0 ? -1 : 0);
   };
-  auto intersect = [&](int e, int f) {
+  auto intersect = [&](int e, int f)
+  {
     const MatchingEdge& a = problem.edges[e];
     const MatchingEdge& b = problem.edges[f];
     if (a.u == b.u || a.u == b.v || a.v == b.u || a.v == b.v)
@@ -261,9 +270,8 @@ MatchingProblem makeCrossingSegmentsProblem(const CrossingSegmentsOptions& optio
   // Bucket segments by the grid cells their bounding boxes touch.
   const int cellsX = columns + 1, cellsY = rows + 1;
   std::vector<std::vector<int>> buckets(static_cast<std::size_t>(cellsX) * cellsY);
-  auto cellOf = [](double value, int cells) {
-    return std::clamp(static_cast<int>(std::floor(value + 0.5)), 0, cells - 1);
-  };
+  auto cellOf = [](double value, int cells)
+  { return std::clamp(static_cast<int>(std::floor(value + 0.5)), 0, cells - 1); };
   for (int e = 0; e < numberOfEdges; ++e)
   {
     const MatchingEdge& edge = problem.edges[e];

@@ -16,13 +16,16 @@ namespace
 double distanceToBilinear(const std::array<Vec3, 4>& q, const Vec3& p)
 {
   double best = HUGE_VAL;
-  const double starts[5][2] = { { 0.5, 0.5 }, { 0.1, 0.1 }, { 0.9, 0.1 }, { 0.9, 0.9 }, { 0.1, 0.9 } };
+  const double starts[5][2] = {
+    { 0.5, 0.5 }, { 0.1, 0.1 }, { 0.9, 0.1 }, { 0.9, 0.9 }, { 0.1, 0.9 }
+  };
   for (const auto& start : starts)
   {
     double u = start[0], v = start[1];
     for (int iteration = 0; iteration < 30; ++iteration)
     {
-      const Vec3 b = (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
+      const Vec3 b =
+        (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
       const Vec3 du = (1 - v) * (q[1] - q[0]) + v * (q[2] - q[3]);
       const Vec3 dv = (1 - u) * (q[3] - q[0]) + u * (q[2] - q[1]);
       const Vec3 r = b - p;
@@ -38,7 +41,8 @@ double distanceToBilinear(const std::array<Vec3, 4>& q, const Vec3& p)
       if (std::abs(su) + std::abs(sv) < 1e-15)
         break;
     }
-    const Vec3 b = (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
+    const Vec3 b =
+      (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
     best = std::min(best, (b - p).norm());
   }
   return best;
@@ -56,12 +60,10 @@ double maximumDistanceToBilinearSurface(const PolygonMesh& quads, const std::vec
   }
   const double diagonal = (hi - lo).norm();
   const double cell = diagonal / std::max(1.0, std::cbrt(double(quads.polygons.size())));
-  const auto key = [&](const Vec3& p, int axis) {
-    return static_cast<long long>(std::floor((p[axis] - lo[axis]) / cell));
-  };
-  const auto hash = [](long long x, long long y, long long z) {
-    return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL);
-  };
+  const auto key = [&](const Vec3& p, int axis)
+  { return static_cast<long long>(std::floor((p[axis] - lo[axis]) / cell)); };
+  const auto hash = [](long long x, long long y, long long z)
+  { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); };
   std::unordered_map<long long, std::vector<int>> grid;
   const double slack = 1e-9 * diagonal;
   for (int f = 0; f < static_cast<int>(quads.polygons.size()); ++f)
@@ -88,8 +90,9 @@ double maximumDistanceToBilinearSurface(const PolygonMesh& quads, const std::vec
       for (const int f : it->second)
       {
         const auto& q = quads.polygons[f];
-        best = std::min(best, distanceToBilinear({ quads.points[q[0]], quads.points[q[1]],
-                                                    quads.points[q[2]], quads.points[q[3]] }, p));
+        best = std::min(best,
+          distanceToBilinear(
+            { quads.points[q[0]], quads.points[q[1]], quads.points[q[2]], quads.points[q[3]] }, p));
         if (best < 1e-13 * diagonal)
           break;
       }

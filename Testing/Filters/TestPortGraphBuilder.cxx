@@ -4,9 +4,9 @@
 #include "vtkQuadMeshConversion.h"
 
 #include "Mesh/MeshGenerators.h"
+#include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraph.h"
 #include "PortGraph/PortGraphAssembly.h"
-#include "Mesh/ValidateQuadMesh.h"
 #include "vtkPortGraphBuilder.h"
 
 #include <vtkCellData.h>
@@ -44,19 +44,23 @@ TEST(vtkPortGraphBuilder, OutputsArraysAndCounts)
   const ql::PortGraph graph = ql::buildPortGraph(mesh);
   vtkPolyData* passed = builder->GetOutput(0);
   EXPECT_EQ(passed->GetNumberOfCells(), static_cast<vtkIdType>(polygons.polygons.size()));
-  EXPECT_EQ(ql::test::fieldValue(passed, arrays::NumberOfGraphEdges), static_cast<long long>(graph.edges.size()));
+  EXPECT_EQ(ql::test::fieldValue(passed, arrays::NumberOfGraphEdges),
+    static_cast<long long>(graph.edges.size()));
   EXPECT_EQ(ql::test::fieldValue(passed, arrays::NumberOfGraphNodes), graph.numberOfNodes());
-  EXPECT_EQ(ql::test::fieldValue(passed, arrays::NumberOfBaseComplexEdges), graph.numberOfBaseEdges);
+  EXPECT_EQ(
+    ql::test::fieldValue(passed, arrays::NumberOfBaseComplexEdges), graph.numberOfBaseEdges);
   EXPECT_GT(static_cast<int>(graph.edges.size()), graph.numberOfBaseEdges) << "no candidates";
   EXPECT_GE(ql::test::fieldValue(passed, arrays::NumberOfDisjointConflicts), 0);
-  auto* pairs = vtkIdTypeArray::SafeDownCast(passed->GetFieldData()->GetArray(arrays::ConflictPairs));
+  auto* pairs =
+    vtkIdTypeArray::SafeDownCast(passed->GetFieldData()->GetArray(arrays::ConflictPairs));
   ASSERT_NE(pairs, nullptr);
   EXPECT_EQ(pairs->GetNumberOfComponents(), 2);
 
   vtkPolyData* lines = builder->GetGraphOutput();
   ASSERT_EQ(lines->GetNumberOfLines(), static_cast<vtkIdType>(graph.edges.size()));
   vtkCellData* cd = lines->GetCellData();
-  for (const char* name : { arrays::EdgeId, arrays::BaseLength, arrays::OffsetLength, arrays::Side })
+  for (const char* name :
+    { arrays::EdgeId, arrays::BaseLength, arrays::OffsetLength, arrays::Side })
     EXPECT_NE(vtkIntArray::SafeDownCast(cd->GetArray(name)), nullptr) << name;
   for (const char* name : { arrays::InBaseComplex, arrays::IsDiagonal })
     EXPECT_NE(vtkUnsignedCharArray::SafeDownCast(cd->GetArray(name)), nullptr) << name;

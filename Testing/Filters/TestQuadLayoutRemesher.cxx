@@ -52,9 +52,8 @@ struct ExecutionCounter
   explicit ExecutionCounter(vtkAlgorithm* algorithm)
   {
     callback->SetClientData(this);
-    callback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-      ++static_cast<ExecutionCounter*>(self)->count;
-    });
+    callback->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+      { ++static_cast<ExecutionCounter*>(self)->count; });
     algorithm->AddObserver(vtkCommand::EndEvent, callback);
   }
 };
@@ -79,7 +78,8 @@ TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
   const long long patches = ql::test::fieldValue(out, arrays::NumberOfLayoutPatches);
   EXPECT_EQ(out->GetNumberOfPolys(), patches * 16);
   EXPECT_LT(patches, ql::test::fieldValue(out, arrays::NumberOfBaseComplexPatches));
-  EXPECT_EQ(patches, ql::test::fieldValue(chain.matching->GetOutput(), arrays::NumberOfLayoutPatches));
+  EXPECT_EQ(
+    patches, ql::test::fieldValue(chain.matching->GetOutput(), arrays::NumberOfLayoutPatches));
   auto* patchId = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray(arrays::PatchId));
   ASSERT_NE(patchId, nullptr);
   EXPECT_EQ(patchId->GetRange()[0], 0);

@@ -30,8 +30,8 @@ TEST(vtkQuadMeshValidator, ValidMeshPassesThroughAnnotated)
   EXPECT_EQ(output->GetNumberOfPoints(), input->GetNumberOfPoints());
   EXPECT_EQ(ql::test::fieldValue(output, arrays::IsValidQuadMesh), 1);
   EXPECT_TRUE(validator->GetIsValid());
-  auto* validity = vtkUnsignedIntArray::SafeDownCast(
-    output->GetCellData()->GetArray(arrays::QuadValidity));
+  auto* validity =
+    vtkUnsignedIntArray::SafeDownCast(output->GetCellData()->GetArray(arrays::QuadValidity));
   ASSERT_NE(validity, nullptr);
   EXPECT_EQ(validity->GetNumberOfValues(), 24);
   EXPECT_EQ(validity->GetRange()[1], 0.0);
@@ -42,7 +42,7 @@ TEST(vtkQuadMeshValidator, ValidMeshPassesThroughAnnotated)
 TEST(vtkQuadMeshValidator, AnnotatesEveryBadFaceInsteadOfFailing)
 {
   ql::PolygonMesh mesh = ql::makeGrid(3, 1);
-  mesh.polygons.push_back({ 0, 1, 5 });         // face 3: a triangle (and a third face on 0-1)
+  mesh.polygons.push_back({ 0, 1, 5 }); // face 3: a triangle (and a third face on 0-1)
   std::reverse(mesh.polygons[1].begin(), mesh.polygons[1].end()); // face 1 flipped
   vtkNew<vtkQuadMeshValidator> validator;
   validator->SetInputData(ql::test::toPolyData(mesh));

@@ -27,9 +27,12 @@ TEST(vtkSingularityExtractor, CubeOutputs)
   vtkPolyData* mesh = extractor->GetOutput(0);
   EXPECT_EQ(mesh->GetNumberOfCells(), 54);
   ASSERT_NE(vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray(arrays::Valence)), nullptr);
-  ASSERT_NE(vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray(arrays::IsSingular)), nullptr);
-  ASSERT_NE(vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray(arrays::IsBoundary)), nullptr);
-  auto* patch = vtkIntArray::SafeDownCast(mesh->GetCellData()->GetArray(arrays::BaseComplexPatchId));
+  ASSERT_NE(vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray(arrays::IsSingular)),
+    nullptr);
+  ASSERT_NE(vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray(arrays::IsBoundary)),
+    nullptr);
+  auto* patch =
+    vtkIntArray::SafeDownCast(mesh->GetCellData()->GetArray(arrays::BaseComplexPatchId));
   ASSERT_NE(patch, nullptr);
   EXPECT_EQ(patch->GetRange()[0], 0.0);
   EXPECT_EQ(patch->GetRange()[1], 5.0);
@@ -45,7 +48,8 @@ TEST(vtkSingularityExtractor, CubeOutputs)
   ASSERT_NE(valence, nullptr);
   EXPECT_EQ(valence->GetRange()[0], 3.0);
   EXPECT_EQ(valence->GetRange()[1], 3.0);
-  EXPECT_NE(vtkIdTypeArray::SafeDownCast(singular->GetPointData()->GetArray(arrays::PointId)), nullptr);
+  EXPECT_NE(
+    vtkIdTypeArray::SafeDownCast(singular->GetPointData()->GetArray(arrays::PointId)), nullptr);
 
   vtkPolyData* lines = extractor->GetSeparatricesOutput();
   EXPECT_EQ(lines->GetNumberOfLines(), 12);

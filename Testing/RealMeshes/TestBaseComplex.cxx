@@ -29,8 +29,13 @@ Loaded load(const std::string& path)
 }
 
 /// Checks one README row: V, F, loops, χ, singular vertices, B patches, and the cross-checks.
-void checkAgainstTable(const std::string& path, int vertices, int faces, int loops, int chi,
-  int singular, int patches)
+void checkAgainstTable(const std::string& path,
+  int vertices,
+  int faces,
+  int loops,
+  int chi,
+  int singular,
+  int patches)
 {
   SCOPED_TRACE(path);
   const Loaded loaded = load(path);
@@ -62,13 +67,15 @@ TEST(SharedMeshes, RealMeshesMatchTheirTable)
   const std::string shared = sharedOrSkipMessage();
   if (shared.empty())
     GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows =
-    ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
+  const auto rows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
   ASSERT_GE(rows.size(), 10u);
   for (const auto& row : rows)
-    checkAgainstTable(shared + "/data/real/" + row.at("file"), ql::test::leadingInteger(row.at("V")),
-      ql::test::leadingInteger(row.at("F")), ql::test::leadingInteger(row.at("loops")),
-      ql::test::leadingInteger(row.at("χ")), ql::test::leadingInteger(row.at("singular")),
+    checkAgainstTable(shared + "/data/real/" + row.at("file"),
+      ql::test::leadingInteger(row.at("V")),
+      ql::test::leadingInteger(row.at("F")),
+      ql::test::leadingInteger(row.at("loops")),
+      ql::test::leadingInteger(row.at("χ")),
+      ql::test::leadingInteger(row.at("singular")),
       ql::test::leadingInteger(row.at("B patches")));
 }
 
@@ -82,8 +89,10 @@ TEST(SharedMeshes, QuadriflowMeshesMatchTheirTable)
     GTEST_SKIP() << "no quadriflow table";
   for (const auto& row : rows)
     checkAgainstTable(shared + "/data/quadriflow/" + row.at("file"),
-      ql::test::leadingInteger(row.at("V")), ql::test::leadingInteger(row.at("F")),
-      ql::test::leadingInteger(row.at("bl")), ql::test::leadingInteger(row.at("chi")),
+      ql::test::leadingInteger(row.at("V")),
+      ql::test::leadingInteger(row.at("F")),
+      ql::test::leadingInteger(row.at("bl")),
+      ql::test::leadingInteger(row.at("chi")),
       ql::test::leadingInteger(row.at("sing [i3/i5/i6+/bnd]")),
       ql::test::leadingInteger(row.at("patches")));
 }
@@ -112,9 +121,9 @@ TEST(SharedMeshes, BadMeshesAreRejectedWithTheirProblems)
     EXPECT_THROW(ql::toQuadMesh(nonManifold.polygons), ql::InvalidMeshError);
   }
   // 31 components of valid quads: accepted, each component processed on its own.
-  const auto badRows =
-    ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches", 1);
-  const auto carRow = std::find_if(badRows.begin(), badRows.end(),
+  const auto badRows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches", 1);
+  const auto carRow = std::find_if(badRows.begin(),
+    badRows.end(),
     [](const ql::test::TableRow& row) { return row.at("file") == "bad/osd_catmark_car.obj"; });
   ASSERT_NE(carRow, badRows.end());
   const Loaded car = load(bad + "osd_catmark_car.obj");

@@ -6,9 +6,9 @@
 
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/LayoutCheck.h"
-#include "Remesh/PatchRemesher.h"
-#include "PortGraph/PortGraph.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraph.h"
+#include "Remesh/PatchRemesher.h"
 
 #include <vtkPolyData.h>
 

@@ -2,10 +2,10 @@
 // prototype's optimum (DESIGN "Reference results", α = 10, ε = 0) where it was computed.
 #include "FilterTestUtilities.h"
 
-#include "Matching/MatchingCheck.h"
 #include "Layout/OptimalLayout.h"
-#include "PortGraph/PortGraphProblem.h"
+#include "Matching/MatchingCheck.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
 
 #include <vtkPolyData.h>
 

@@ -3,9 +3,9 @@
 // Skips when the shared folder is absent.
 #include "FilterTestUtilities.h"
 
+#include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
-#include "Mesh/ValidateQuadMesh.h"
 
 #include <vtkPolyData.h>
 

@@ -6,10 +6,10 @@
 #include "SurfaceDistance.h"
 
 #include "BaseComplex/BaseComplex.h"
-#include "Mesh/MeshGenerators.h"
 #include "Layout/OptimalLayout.h"
-#include "Remesh/PatchRemesher.h"
+#include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "Remesh/PatchRemesher.h"
 
 #include <vtkPolyData.h>
 
@@ -43,7 +43,8 @@ void checkWholeChain(const std::string& path)
   const int k = 3;
   ql::RemeshOptions remeshOptions;
   remeshOptions.resolution = k;
-  const ql::RemeshResult remeshed = ql::remeshLayout(mesh, input.points, result.layout, remeshOptions);
+  const ql::RemeshResult remeshed =
+    ql::remeshLayout(mesh, input.points, result.layout, remeshOptions);
   ASSERT_EQ(remeshed.status, ql::RemeshStatus::Remeshed) << remeshed.message;
   EXPECT_EQ(static_cast<int>(remeshed.mesh.polygons.size()), patches * k * k);
   const ql::ValidationReport report = ql::validateQuadMesh(remeshed.mesh);
@@ -62,7 +63,8 @@ void checkWholeChain(const std::string& path)
     hi = hi.cwiseMax(p);
   }
   const double diagonal = (hi - lo).norm();
-  EXPECT_LE(ql::test::maximumDistanceToBilinearSurface(input, remeshed.mesh.points), 1e-9 * diagonal);
+  EXPECT_LE(
+    ql::test::maximumDistanceToBilinearSurface(input, remeshed.mesh.points), 1e-9 * diagonal);
 }
 } // namespace
 
@@ -80,7 +82,8 @@ TEST(RemeshSharedMeshes, QuadriflowMeshes)
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
     GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const auto& row : ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches"))
+  for (const auto& row :
+    ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches"))
     checkWholeChain(shared + "/data/quadriflow/" + row.at("file"));
 }
 

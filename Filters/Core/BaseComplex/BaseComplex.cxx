@@ -25,8 +25,10 @@ Halfedge aboveOf(const QuadMesh& mesh, const std::vector<char>& cut, Halfedge b)
 } // namespace
 
 //------------------------------------------------------------------------------
-std::pair<int, int> measureGridPatch(const QuadMesh& mesh, const std::vector<char>& edgeInB,
-  const std::vector<int>& patchOfFace, const std::vector<Face>& patch)
+std::pair<int, int> measureGridPatch(const QuadMesh& mesh,
+  const std::vector<char>& edgeInB,
+  const std::vector<int>& patchOfFace,
+  const std::vector<Face>& patch)
 {
   const std::pair<int, int> notAGrid{ 0, 0 };
   // A grid corner: a face whose sides i-1 and i are both on B.
@@ -46,7 +48,8 @@ std::pair<int, int> measureGridPatch(const QuadMesh& mesh, const std::vector<cha
     return notAGrid;
 
   std::vector<Halfedge> bottomRow{ origin };
-  for (Halfedge b = rightOf(mesh, edgeInB, origin); b != invalidIndex; b = rightOf(mesh, edgeInB, b))
+  for (Halfedge b = rightOf(mesh, edgeInB, origin); b != invalidIndex;
+       b = rightOf(mesh, edgeInB, b))
   {
     if (static_cast<int>(bottomRow.size()) >= static_cast<int>(patch.size()))
       return notAGrid; // wrapped around: an annulus, not a grid
@@ -101,7 +104,7 @@ BaseComplex extractBaseComplex(const QuadMesh& mesh)
     {
       ++bc.numberOfSingularities;
       auto& histogram = mesh.isBoundaryVertex(v) ? bc.boundarySingularitiesByValence
-                                                  : bc.interiorSingularitiesByValence;
+                                                 : bc.interiorSingularitiesByValence;
       ++histogram[mesh.valence(v)];
     }
 

@@ -1,8 +1,8 @@
 #ifndef QL_BASE_COMPLEX_H
 #define QL_BASE_COMPLEX_H
 
-#include "Mesh/QuadMesh.h"
 #include "BaseComplex/TraceSeparatrices.h"
+#include "Mesh/QuadMesh.h"
 
 #include <map>
 #include <vector>
@@ -24,10 +24,10 @@ struct BaseComplexPatch
 struct BaseComplex
 {
   TraceSet traces;
-  std::vector<char> edgeInB;            ///< per halfedge, see baseComplexEdges
-  std::vector<int> patchOfFace;         ///< per face: index into patches
+  std::vector<char> edgeInB;    ///< per halfedge, see baseComplexEdges
+  std::vector<int> patchOfFace; ///< per face: index into patches
   std::vector<BaseComplexPatch> patches;
-  std::vector<int> separatrices;        ///< trace ids, each separatrix once
+  std::vector<int> separatrices;                     ///< trace ids, each separatrix once
   std::map<int, int> interiorSingularitiesByValence; ///< valence -> count
   std::map<int, int> boundarySingularitiesByValence; ///< valence -> count
   int numberOfSingularities = 0;
@@ -43,8 +43,10 @@ BaseComplex extractBaseComplex(const QuadMesh& mesh);
 /// sides are cut by `edgeInB`: starting from a face at a patch corner, walks one row and one
 /// column and checks that every face is reached exactly once as a regular grid. Returns
 /// {rows, columns} or {0, 0}.
-std::pair<int, int> measureGridPatch(const QuadMesh& mesh, const std::vector<char>& edgeInB,
-  const std::vector<int>& patchOfFace, const std::vector<Face>& patch);
+std::pair<int, int> measureGridPatch(const QuadMesh& mesh,
+  const std::vector<char>& edgeInB,
+  const std::vector<int>& patchOfFace,
+  const std::vector<Face>& patch);
 
 } // namespace ql
 

@@ -56,8 +56,8 @@ TraceSet traceSeparatrices(const QuadMesh& mesh)
     if (trace.end == SeparatrixEnd::Singular)
     {
       trace.reverseTrace = result.traceOfPort[trace.arrivalPort];
-      QL_ASSERT(trace.reverseTrace >= 0, "arrival halfedge " << trace.arrivalPort
-                                                             << " of a trace is not a port");
+      QL_ASSERT(trace.reverseTrace >= 0,
+        "arrival halfedge " << trace.arrivalPort << " of a trace is not a port");
     }
   return result;
 }

@@ -9,8 +9,10 @@ namespace ql
 {
 namespace detail
 {
-[[noreturn]] inline void assertionFailed(const char* condition, const std::string& message,
-  const char* file, int line)
+[[noreturn]] inline void assertionFailed(const char* condition,
+  const std::string& message,
+  const char* file,
+  int line)
 {
   std::ostringstream out;
   out << file << ":" << line << ": invariant '" << condition << "' broken: " << message;

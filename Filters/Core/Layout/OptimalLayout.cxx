@@ -22,7 +22,8 @@ std::vector<int> baseEdges(const PortGraph& graph)
 
 /// Culprit edge sets of the invalid patches that candidates take part in; B-only culprits are
 /// left alone (B has them too, and B must stay feasible).
-std::vector<std::vector<int>> noGoodRows(const PortGraph& graph, const LayoutCheck& check,
+std::vector<std::vector<int>> noGoodRows(const PortGraph& graph,
+  const LayoutCheck& check,
   const std::vector<int>& selectedEdges)
 {
   std::set<std::vector<int>> rows;
@@ -35,8 +36,8 @@ std::vector<std::vector<int>> noGoodRows(const PortGraph& graph, const LayoutChe
       edges.push_back(selectedEdges[line]);
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    const bool hasCandidate = std::any_of(
-      edges.begin(), edges.end(), [&](int e) { return !graph.edges[e].inBaseComplex; });
+    const bool hasCandidate =
+      std::any_of(edges.begin(), edges.end(), [&](int e) { return !graph.edges[e].inBaseComplex; });
     if (hasCandidate)
       rows.insert(edges);
   }
@@ -44,7 +45,8 @@ std::vector<std::vector<int>> noGoodRows(const PortGraph& graph, const LayoutChe
 }
 
 /// Whether every problem of `check` involves B lines only (so B has the same defect).
-bool onlyBaseComplexProblems(const PortGraph& graph, const LayoutCheck& check,
+bool onlyBaseComplexProblems(const PortGraph& graph,
+  const LayoutCheck& check,
   const std::vector<int>& selectedEdges)
 {
   return noGoodRows(graph, check, selectedEdges).empty();
@@ -62,12 +64,14 @@ std::vector<SelectedLine> linesOfEdges(const PortGraph& graph, const std::vector
 }
 
 //------------------------------------------------------------------------------
-OptimalLayoutResult optimiseLayout(
-  const QuadMesh& mesh, const PortGraph& graph, const OptimalLayoutOptions& options)
+OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options)
 {
   OptimalLayoutResult result;
   const std::vector<int> base = baseEdges(graph);
-  const auto layoutOf = [&](const std::vector<int>& edges) {
+  const auto layoutOf = [&](const std::vector<int>& edges)
+  {
     result.lines = linesOfEdges(graph, edges);
     result.layout = buildLayout(mesh, result.lines);
     result.check = checkLayout(mesh, result.layout);

@@ -1,8 +1,8 @@
 #ifndef QL_OPTIMAL_LAYOUT_H
 #define QL_OPTIMAL_LAYOUT_H
 
-#include "Matching/ConstrainedMatching.h"
 #include "Layout/LayoutCheck.h"
+#include "Matching/ConstrainedMatching.h"
 #include "PortGraph/PortGraph.h"
 
 #include <functional>
@@ -24,16 +24,16 @@ struct OptimalLayoutOptions
 /// The optimised layout and how it was found.
 struct OptimalLayoutResult
 {
-  MatchingResult matching;          ///< the last solve (edges index PortGraph::edges)
-  std::vector<SelectedLine> lines;  ///< the selected edges' lines, in matching.selectedEdges order
-  Layout layout;                    ///< their arrangement
-  LayoutCheck check;                ///< its check (valid unless `fellBackToBaseComplex` says why)
-  int baseComplexPatches = 0;       ///< patches of the layout of B
-  int noGoodRounds = 0;             ///< re-solves forced by invalid patches (DESIGN §6)
-  int noGoodRows = 0;               ///< rows added in all
-  bool nothingToOptimise = false;   ///< no port: the mesh is passed through (torus, cylinder)
+  MatchingResult matching;         ///< the last solve (edges index PortGraph::edges)
+  std::vector<SelectedLine> lines; ///< the selected edges' lines, in matching.selectedEdges order
+  Layout layout;                   ///< their arrangement
+  LayoutCheck check;               ///< its check (valid unless `fellBackToBaseComplex` says why)
+  int baseComplexPatches = 0;      ///< patches of the layout of B
+  int noGoodRounds = 0;            ///< re-solves forced by invalid patches (DESIGN §6)
+  int noGoodRows = 0;              ///< rows added in all
+  bool nothingToOptimise = false;  ///< no port: the mesh is passed through (torus, cylinder)
   bool fellBackToBaseComplex = false; ///< the safety net gave up: the result is B
-  std::string message;              ///< what happened beyond the matching's own message
+  std::string message;                ///< what happened beyond the matching's own message
 };
 
 /// The lines of the given graph edges, for buildLayout.
@@ -44,8 +44,9 @@ std::vector<SelectedLine> linesOfEdges(const PortGraph& graph, const std::vector
 /// (the pair at a flat wedge, else the patch's bounding edges: Σ x <= k - 1) and re-solves
 /// (DESIGN §6). Never returns an invalid layout that B does not already have, never worse than
 /// B. A mesh without ports has nothing to optimise. Deterministic.
-OptimalLayoutResult optimiseLayout(
-  const QuadMesh& mesh, const PortGraph& graph, const OptimalLayoutOptions& options);
+OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options);
 
 } // namespace ql
 

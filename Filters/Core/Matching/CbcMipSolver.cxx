@@ -43,11 +43,13 @@ public:
   }
 
   //----------------------------------------------------------------------------------------------
-  void addRow(const std::vector<int>& columns, const std::vector<double>& coefficients,
-    double lower, double upper) override
+  void addRow(const std::vector<int>& columns,
+    const std::vector<double>& coefficients,
+    double lower,
+    double upper) override
   {
-    QL_ASSERT(columns.size() == coefficients.size(), "row with " << columns.size()
-                << " columns and " << coefficients.size() << " coefficients");
+    QL_ASSERT(columns.size() == coefficients.size(),
+      "row with " << columns.size() << " columns and " << coefficients.size() << " coefficients");
     if (std::isinf(lower) && std::isinf(upper))
     {
       return;
@@ -66,8 +68,8 @@ public:
 
   void setMipStart(const std::vector<double>& values) override
   {
-    QL_ASSERT(values.size() == cost_.size(), "MIP start has " << values.size()
-                << " values for " << cost_.size() << " columns");
+    QL_ASSERT(values.size() == cost_.size(),
+      "MIP start has " << values.size() << " values for " << cost_.size() << " columns");
     mipStart_ = values;
   }
   void setTimeLimit(double seconds) override { timeLimit_ = std::max(0.01, seconds); }
@@ -149,11 +151,19 @@ private:
     if (threads_ > 1)
     {
       // CBC's "threads" parameter: 100 + n is n threads with a repeatable search.
-      Cbc_setParameter(model_, "threads",
-        std::to_string(threads_ + (deterministic_ ? 100 : 0)).c_str());
+      Cbc_setParameter(
+        model_, "threads", std::to_string(threads_ + (deterministic_ ? 100 : 0)).c_str());
     }
-    Cbc_loadProblem(model_, numberOfColumns, numberOfRows, start.data(), index.data(),
-      value.data(), columnLower_.data(), columnUpper_.data(), cost_.data(), rowLower_.data(),
+    Cbc_loadProblem(model_,
+      numberOfColumns,
+      numberOfRows,
+      start.data(),
+      index.data(),
+      value.data(),
+      columnLower_.data(),
+      columnUpper_.data(),
+      cost_.data(),
+      rowLower_.data(),
       rowUpper_.data());
     for (int c = 0; c < numberOfColumns; ++c)
     {

@@ -42,12 +42,14 @@ std::vector<std::vector<int>> coverConflictsByCliques(const MatchingProblem& pro
     incident[problem.edges[e].u].push_back(e);
     incident[problem.edges[e].v].push_back(e);
   }
-  auto shareNode = [&](int e, int f) {
+  auto shareNode = [&](int e, int f)
+  {
     const MatchingEdge& a = problem.edges[e];
     const MatchingEdge& b = problem.edges[f];
     return a.u == b.u || a.u == b.v || a.v == b.u || a.v == b.v;
   };
-  auto compatible = [&](int e, int f) { return listed.count(pairKey(e, f)) != 0 || shareNode(e, f); };
+  auto compatible = [&](int e, int f)
+  { return listed.count(pairKey(e, f)) != 0 || shareNode(e, f); };
 
   std::unordered_set<std::uint64_t> covered;
   std::vector<std::vector<int>> cliques;
@@ -65,10 +67,13 @@ std::vector<std::vector<int>> coverConflictsByCliques(const MatchingProblem& pro
     const int other = seed == first ? second : first;
     clique.assign({ seed, other });
     candidates = partners[seed];
-    std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) {
-      return partners[a].size() != partners[b].size() ? partners[a].size() > partners[b].size()
-                                                      : a < b;
-    });
+    std::stable_sort(candidates.begin(),
+      candidates.end(),
+      [&](int a, int b)
+      {
+        return partners[a].size() != partners[b].size() ? partners[a].size() > partners[b].size()
+                                                        : a < b;
+      });
     // Then the edges sharing a node with the seed (compatible with it through its degree row)
     // that conflict with the other endpoint.
     for (int end : { problem.edges[seed].u, problem.edges[seed].v })

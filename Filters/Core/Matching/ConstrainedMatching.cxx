@@ -1,9 +1,9 @@
 #include "Matching/ConstrainedMatching.h"
 
 #include "Common/Assert.h"
+#include "Common/UnionFind.h"
 #include "Matching/MatchingCheck.h"
 #include "Matching/MatchingEngines.h"
-#include "Common/UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -146,7 +146,8 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
     auto localOf = std::make_shared<const std::vector<int>>(localEdge);
     const auto& oracle = problem.conflictsAmong;
-    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected) {
+    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected)
+    {
       std::vector<int> global;
       global.reserve(selected.size());
       for (int i : selected)
@@ -164,7 +165,8 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     const std::shared_ptr<const ConflictPairs> all = localPairs[c];
     sub.allConflicts = [all]() { return *all; };
   }
-  std::stable_sort(components.begin(), components.end(),
+  std::stable_sort(components.begin(),
+    components.end(),
     [](const Component& a, const Component& b) { return a.edges.size() < b.edges.size(); });
   return components;
 }
@@ -172,7 +174,8 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
 //------------------------------------------------------------------------------------------------
 /// Solves each component with what is left of the time limit and adds the results up.
 MatchingResult solveByComponents(std::vector<Component>& components,
-  const MatchingOptions& options, const detail::Deadline& deadline)
+  const MatchingOptions& options,
+  const detail::Deadline& deadline)
 {
   MatchingResult result;
   result.status = SolveStatus::Optimal;
@@ -193,8 +196,8 @@ MatchingResult solveByComponents(std::vector<Component>& components,
     result.conflictPairsFound += part.conflictPairsFound;
     result.iterations += part.iterations;
     optimal += part.status == SolveStatus::Optimal ? 1 : 0;
-    if (part.status == SolveStatus::Failed || (part.status == SolveStatus::TimeLimit &&
-                                                 result.status == SolveStatus::Optimal))
+    if (part.status == SolveStatus::Failed ||
+      (part.status == SolveStatus::TimeLimit && result.status == SolveStatus::Optimal))
     {
       result.status = part.status;
       result.message = part.message;
@@ -213,7 +216,8 @@ MatchingResult solveByComponents(std::vector<Component>& components,
 //------------------------------------------------------------------------------------------------
 /// The default engine with its CBC fallback (MatchingOptions::cbcFallback).
 MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
-  const MatchingOptions& options, const detail::Deadline& deadline)
+  const MatchingOptions& options,
+  const detail::Deadline& deadline)
 {
   const bool fallback = options.cbcFallback && problem.allConflicts;
   if (!fallback)
@@ -243,8 +247,8 @@ MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
   best.status = mip.status == SolveStatus::Optimal ? SolveStatus::Optimal : SolveStatus::TimeLimit;
   best.iterations = first.iterations + mip.iterations;
   best.conflictRowsUsed = std::max(first.conflictRowsUsed, mip.conflictRowsUsed);
-  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) +
-    " (bound " + std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
+  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) + " (bound " +
+    std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
   return best;
 }
 
@@ -304,8 +308,8 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
     std::sort(result.selectedEdges.begin(), result.selectedEdges.end());
     QL_ASSERT(checkMatching(problem, result.selectedEdges).empty(),
       "solver returned an infeasible selection: " << checkMatching(problem, result.selectedEdges));
-    QL_ASSERT(result.objective <= result.baseComplexObjective + 1e-9 * std::max(1.0,
-                std::abs(result.baseComplexObjective)),
+    QL_ASSERT(result.objective <=
+        result.baseComplexObjective + 1e-9 * std::max(1.0, std::abs(result.baseComplexObjective)),
       "solver returned " << result.objective << ", worse than B's " << result.baseComplexObjective);
   }
   if (result.status == SolveStatus::Failed && result.selectedEdges.empty())

@@ -45,7 +45,7 @@ struct MatchingOptions
 {
   double timeLimitSeconds = 60.0; ///< wall clock, whole solve; past it, return the best found
   SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
-  int threads = 1;                ///< CBC threads; the branch-and-bound is single-threaded
+  int threads = 1; ///< CBC threads; the branch-and-bound is single-threaded
   /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
   /// strikes makes a result depend on the machine.
   bool deterministic = true;

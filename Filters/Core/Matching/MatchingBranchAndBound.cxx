@@ -65,8 +65,10 @@ struct PopsLater
 class BranchAndBound
 {
 public:
-  BranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
-    const Deadline& deadline, ConflictStore& conflicts)
+  BranchAndBound(const MatchingProblem& problem,
+    const MatchingOptions& options,
+    const Deadline& deadline,
+    ConflictStore& conflicts)
     : problem_(problem)
     , options_(options)
     , deadline_(deadline)
@@ -276,9 +278,10 @@ public:
         }
       }
       std::vector<int> set = violated[chosen];
-      std::stable_sort(set.begin(), set.end(), [&](int a, int b) {
-        return count[a] != count[b] ? count[a] > count[b] : weight_[a] > weight_[b];
-      });
+      std::stable_sort(set.begin(),
+        set.end(),
+        [&](int a, int b)
+        { return count[a] != count[b] ? count[a] > count[b] : weight_[a] > weight_[b]; });
       for (std::size_t i = 0; i < set.size(); ++i)
       {
         TreeNode child;
@@ -305,7 +308,8 @@ public:
   bool prunable(double bound) const
   {
     const double scale = std::max(1.0, std::abs(best_.objective));
-    const double slack = std::max(options_.relativeGap * scale, integral_ ? 1.0 - 1e-6 : 1e-9 * scale);
+    const double slack =
+      std::max(options_.relativeGap * scale, integral_ ? 1.0 - 1e-6 : 1e-9 * scale);
     return bound >= best_.objective - slack;
   }
 
@@ -473,7 +477,8 @@ private:
       isForced[e] = 1;
     }
     bool consistent = true;
-    auto exclude = [&](int f) {
+    auto exclude = [&](int f)
+    {
       if (isForced[f])
       {
         consistent = false;
@@ -536,8 +541,12 @@ private:
   //----------------------------------------------------------------------------------------------
   /// Solves a node. Returns true when it must be branched, with `violated` non-empty, `x` the
   /// relaxed selection and `bound` its (tightened) lower bound; false when the node is done.
-  bool evaluate(const std::vector<TreeNode>& tree, int id, std::vector<char>& allowed,
-    std::vector<int>& x, double& bound, std::vector<std::vector<int>>& violated)
+  bool evaluate(const std::vector<TreeNode>& tree,
+    int id,
+    std::vector<char>& allowed,
+    std::vector<int>& x,
+    double& bound,
+    std::vector<std::vector<int>>& violated)
   {
     if (!buildAllowed(tree, id, allowed))
     {
@@ -598,8 +607,8 @@ private:
   std::vector<std::vector<int>> noGoods_;
   std::vector<double> weight_;
   std::vector<std::vector<int>> rows_; ///< clique rows carrying the multipliers
-  std::vector<double> cost_;   ///< weight + Lagrangian multipliers of the rows at each edge
-  double lambdaSum_ = 0.0;     ///< Σ multipliers: subtracted from the matching value
+  std::vector<double> cost_;           ///< weight + Lagrangian multipliers of the rows at each edge
+  double lambdaSum_ = 0.0;             ///< Σ multipliers: subtracted from the matching value
   std::vector<char> selectedMask_;
   std::vector<int> rootSelection_;
   bool integral_ = true;
@@ -617,8 +626,12 @@ double roundBound(double bound, bool integral)
 } // namespace
 
 //------------------------------------------------------------------------------------------------
-Incumbent diveForIncumbent(const MatchingProblem& problem, const MatchingOptions& options,
-  const Deadline& deadline, const Incumbent& start, ConflictStore& conflicts, double& rootBound)
+Incumbent diveForIncumbent(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  const Incumbent& start,
+  ConflictStore& conflicts,
+  double& rootBound)
 {
   BranchAndBound search(problem, options, deadline, conflicts);
   search.setIncumbent(start);
@@ -631,7 +644,8 @@ Incumbent diveForIncumbent(const MatchingProblem& problem, const MatchingOptions
 }
 
 //------------------------------------------------------------------------------------------------
-MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
+MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
+  const MatchingOptions& options,
   const Deadline& deadline)
 {
   MatchingResult result;

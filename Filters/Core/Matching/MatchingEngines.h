@@ -99,18 +99,24 @@ struct Incumbent
 
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
 /// checkMatchingProblem and B passed checkMatching.
-MatchingResult solveByBranchAndBound(const MatchingProblem& problem, const MatchingOptions& options,
+MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
+  const MatchingOptions& options,
   const Deadline& deadline);
 
 /// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
 /// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills
 /// `conflicts` with what the oracle reported. Returns the best solution found.
-Incumbent diveForIncumbent(const MatchingProblem& problem, const MatchingOptions& options,
-  const Deadline& deadline, const Incumbent& start, ConflictStore& conflicts, double& rootBound);
+Incumbent diveForIncumbent(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  const Incumbent& start,
+  ConflictStore& conflicts,
+  double& rootBound);
 
 /// Engine 2: CBC in an outer row-generation loop (CbcLazyCliques) or with every pair up front
 /// (CbcAllPairs). Same preconditions.
-MatchingResult solveByMip(const MatchingProblem& problem, const MatchingOptions& options,
+MatchingResult solveByMip(const MatchingProblem& problem,
+  const MatchingOptions& options,
   const Deadline& deadline);
 
 } // namespace detail

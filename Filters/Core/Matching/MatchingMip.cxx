@@ -25,8 +25,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 //------------------------------------------------------------------------------------------------
 /// Degree rows, conflict rows (each a set with Σ x <= 1) and no-good rows; returns the number of
 /// conflict rows added.
-int buildModel(MipSolver& solver, const MatchingProblem& problem,
-  const std::vector<std::vector<int>>& conflictRows, const std::vector<int>& start)
+int buildModel(MipSolver& solver,
+  const MatchingProblem& problem,
+  const std::vector<std::vector<int>>& conflictRows,
+  const std::vector<int>& start)
 {
   const int numberOfEdges = static_cast<int>(problem.edges.size());
   std::vector<std::vector<int>> incident(problem.numberOfNodes);
@@ -43,8 +45,8 @@ int buildModel(MipSolver& solver, const MatchingProblem& problem,
     {
       continue;
     }
-    solver.addRow(incident[p], std::vector<double>(incident[p].size(), 1.0),
-      isVirtual ? -kInfinity : 1.0, 1.0);
+    solver.addRow(
+      incident[p], std::vector<double>(incident[p].size(), 1.0), isVirtual ? -kInfinity : 1.0, 1.0);
   }
   for (const std::vector<int>& row : conflictRows)
   {
@@ -52,8 +54,8 @@ int buildModel(MipSolver& solver, const MatchingProblem& problem,
   }
   for (const std::vector<int>& row : problem.noGoods)
   {
-    solver.addRow(row, std::vector<double>(row.size(), 1.0), -kInfinity,
-      static_cast<double>(row.size()) - 1.0);
+    solver.addRow(
+      row, std::vector<double>(row.size(), 1.0), -kInfinity, static_cast<double>(row.size()) - 1.0);
   }
   std::vector<double> values(numberOfEdges, 0.0);
   for (int e : start)
@@ -67,7 +69,8 @@ int buildModel(MipSolver& solver, const MatchingProblem& problem,
 } // namespace
 
 //------------------------------------------------------------------------------------------------
-MatchingResult solveByMip(const MatchingProblem& problem, const MatchingOptions& options,
+MatchingResult solveByMip(const MatchingProblem& problem,
+  const MatchingOptions& options,
   const Deadline& deadline)
 {
   MatchingResult result;

@@ -31,8 +31,10 @@ MinCostMatching::MinCostMatching(const MatchingProblem& problem, VirtualNodeGadg
 }
 
 //------------------------------------------------------------------------------------------------
-bool MinCostMatching::solve(const std::vector<double>& cost, const std::vector<char>& allowed,
-  std::vector<int>& selected, double& value) const
+bool MinCostMatching::solve(const std::vector<double>& cost,
+  const std::vector<char>& allowed,
+  std::vector<int>& selected,
+  double& value) const
 {
   using Graph = lemon::SmartGraph;
   const int n = problem_.numberOfNodes;
@@ -63,9 +65,9 @@ bool MinCostMatching::solve(const std::vector<double>& cost, const std::vector<c
   {
     allowedCount += allowed[e] ? 1 : 0;
   }
-  const int slackCount = copy ? numberOfVirtual
-                              : numberOfVirtual * (numberOfVirtual - 1) / 2 +
-      (paritySlack ? numberOfVirtual : 0);
+  const int slackCount = copy
+    ? numberOfVirtual
+    : numberOfVirtual * (numberOfVirtual - 1) / 2 + (paritySlack ? numberOfVirtual : 0);
   graph.reserveEdge(copies * allowedCount + slackCount);
   Graph::EdgeMap<double> weight(graph);
   std::vector<int> realEdge; // LEMON edge id (first copy) -> problem edge id

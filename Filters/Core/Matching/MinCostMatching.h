@@ -26,8 +26,10 @@ public:
   /// `cost` and `allowed` have one entry per edge (allowed[e] == 0: edge e may not be used).
   /// Returns false when no matching covers every ordinary node. Else `selected` holds the chosen
   /// edge ids, sorted, and `value` = Σ cost over them.
-  bool solve(const std::vector<double>& cost, const std::vector<char>& allowed,
-    std::vector<int>& selected, double& value) const;
+  bool solve(const std::vector<double>& cost,
+    const std::vector<char>& allowed,
+    std::vector<int>& selected,
+    double& value) const;
 
   /// The gadget actually used.
   VirtualNodeGadget gadget() const { return gadget_; }

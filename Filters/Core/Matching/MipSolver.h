@@ -27,8 +27,10 @@ public:
   /// Adds a column with its objective coefficient and bounds; returns its index (0, 1, ...).
   virtual int addColumn(double cost, double lower, double upper, bool integer) = 0;
   /// Adds lower <= Σ coefficients[i]·x[columns[i]] <= upper; ±infinity for a one-sided row.
-  virtual void addRow(const std::vector<int>& columns, const std::vector<double>& coefficients,
-    double lower, double upper) = 0;
+  virtual void addRow(const std::vector<int>& columns,
+    const std::vector<double>& coefficients,
+    double lower,
+    double upper) = 0;
   /// A feasible solution to start from (one value per column).
   virtual void setMipStart(const std::vector<double>& values) = 0;
   virtual void setTimeLimit(double seconds) = 0;

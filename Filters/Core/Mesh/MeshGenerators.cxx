@@ -28,7 +28,10 @@ public:
   }
   /// Corners are given as ids already made, in order: ids must not depend on the unspecified
   /// evaluation order of function arguments.
-  void quad(const std::array<int, 4>& ids) { mesh_.polygons.push_back({ ids[0], ids[1], ids[2], ids[3] }); }
+  void quad(const std::array<int, 4>& ids)
+  {
+    mesh_.polygons.push_back({ ids[0], ids[1], ids[2], ids[3] });
+  }
   PolygonMesh take() { return std::move(mesh_); }
 
 private:
@@ -42,9 +45,7 @@ PolygonMesh makePolyomino(const std::vector<std::pair<int, int>>& cells)
 {
   const std::set<std::pair<int, int>> unique(cells.begin(), cells.end());
   KeyedQuadBuilder builder;
-  const auto corner = [&](int x, int y) {
-    return builder.point({ x, y, 0, 0 }, Vec3(x, y, 0.0));
-  };
+  const auto corner = [&](int x, int y) { return builder.point({ x, y, 0, 0 }, Vec3(x, y, 0.0)); };
   for (const auto& [i, j] : unique)
   {
     std::array<int, 4> ids;
@@ -89,12 +90,12 @@ PolygonMesh makeSubdividedCube(int k)
   // Each side: origin and two axes whose cross product points outwards.
   const Eigen::Vector3i X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1), O(0, 0, 0);
   const std::tuple<Eigen::Vector3i, Eigen::Vector3i, Eigen::Vector3i> sides[6] = {
-    { O, Y, X },         // z = 0, normal -z
-    { k * Z, X, Y },     // z = k, normal +z
-    { O, X, Z },         // y = 0, normal -y
-    { k * Y, Z, X },     // y = k, normal +y
-    { O, Z, Y },         // x = 0, normal -x
-    { k * X, Y, Z },     // x = k, normal +x
+    { O, Y, X },     // z = 0, normal -z
+    { k * Z, X, Y }, // z = k, normal +z
+    { O, X, Z },     // y = 0, normal -y
+    { k * Y, Z, X }, // y = k, normal +y
+    { O, Z, Y },     // x = 0, normal -x
+    { k * X, Y, Z }, // x = k, normal +x
   };
   for (const auto& [origin, u, v] : sides)
     for (int a = 0; a < k; ++a)
@@ -121,9 +122,10 @@ PolygonMesh makeCubeWithSplitFace(int k)
   PolygonMesh result;
   result.points = cube.points;
   std::map<std::tuple<long, long, long>, int> idOf;
-  const auto key = [](const Vec3& p) {
-    return std::make_tuple(std::lround(p.x() * 1e6), std::lround(p.y() * 1e6),
-      std::lround(p.z() * 1e6));
+  const auto key = [](const Vec3& p)
+  {
+    return std::make_tuple(
+      std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6));
   };
   for (int i = 0; i < static_cast<int>(cube.points.size()); ++i)
     idOf[key(cube.points[i])] = i;
@@ -135,29 +137,31 @@ PolygonMesh makeCubeWithSplitFace(int k)
     if (!top)
       result.polygons.push_back(q);
   }
-  const auto point = [&](const Vec3& p) {
+  const auto point = [&](const Vec3& p)
+  {
     const auto [it, inserted] = idOf.emplace(key(p), static_cast<int>(result.points.size()));
     if (inserted)
       result.points.push_back(p);
     return it->second;
   };
   const double c = 0.5 * k, inner = 0.25 * k; // inner square [c-inner, c+inner]^2
-  const Vec3 outer[4] = { { 0, 0, double(k) }, { double(k), 0, double(k) },
-    { double(k), double(k), double(k) }, { 0, double(k), double(k) } };
+  const Vec3 outer[4] = { { 0, 0, double(k) },
+    { double(k), 0, double(k) },
+    { double(k), double(k), double(k) },
+    { 0, double(k), double(k) } };
   Vec3 in[4];
   for (int i = 0; i < 4; ++i)
     in[i] = Vec3(c + (outer[i].x() - c) * inner / c, c + (outer[i].y() - c) * inner / c, k);
-  const auto bilinear = [](const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01,
-                          double s, double t) {
-    return ((1 - s) * (1 - t)) * p00 + (s * (1 - t)) * p10 + (s * t) * p11 + ((1 - s) * t) * p01;
-  };
-  const auto gridQuad = [&](const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01) {
+  const auto bilinear =
+    [](const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01, double s, double t)
+  { return ((1 - s) * (1 - t)) * p00 + (s * (1 - t)) * p10 + (s * t) * p11 + ((1 - s) * t) * p01; };
+  const auto gridQuad = [&](const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01)
+  {
     for (int a = 0; a < k; ++a)
       for (int b = 0; b < k; ++b)
       {
-        const auto at = [&](int i, int j) {
-          return point(bilinear(p00, p10, p11, p01, double(i) / k, double(j) / k));
-        };
+        const auto at = [&](int i, int j)
+        { return point(bilinear(p00, p10, p11, p01, double(i) / k, double(j) / k)); };
         std::vector<int> ids(4);
         ids[0] = at(a, b);
         ids[1] = at(a + 1, b);
@@ -180,11 +184,12 @@ PolygonMesh makeTorusGrid(int nu, int nv, int twist)
     for (int i = 0; i < nu; ++i)
     {
       const double u = 2 * pi * (i + double(twist) * j / nv) / nu, v = 2 * pi * j / nv;
-      mesh.points.emplace_back(
-        (1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u),
+      mesh.points.emplace_back((1 + 0.35 * std::cos(v)) * std::cos(u),
+        (1 + 0.35 * std::cos(v)) * std::sin(u),
         0.35 * std::sin(v));
     }
-  const auto id = [&](int i, int j) {
+  const auto id = [&](int i, int j)
+  {
     if (j == nv)
     {
       j = 0;
@@ -204,7 +209,8 @@ PolygonMesh makeSectorDisk(int valence, int size)
   KeyedQuadBuilder builder;
   // Sector s spans spokes s and s+1; a point (a, b) of its grid is named by the spoke it lies on
   // when a or b is 0, so that neighbouring sectors share their spokes.
-  const auto position = [&](int s, int a, int b) {
+  const auto position = [&](int s, int a, int b)
+  {
     if (valence <= 2)
     { // two sheets over the same quarter plane, bent up and down: no zero-area face
       const double x = (s == 0) ? a : b, y = (s == 0) ? b : a;
@@ -212,9 +218,11 @@ PolygonMesh makeSectorDisk(int valence, int size)
     }
     const double angle0 = 2 * pi * s / valence, angle1 = 2 * pi * (s + 1) / valence;
     return Vec3(a * std::cos(angle0) + b * std::cos(angle1),
-      a * std::sin(angle0) + b * std::sin(angle1), 0.0);
+      a * std::sin(angle0) + b * std::sin(angle1),
+      0.0);
   };
-  const auto point = [&](int s, int a, int b) {
+  const auto point = [&](int s, int a, int b)
+  {
     if (a == 0 && b == 0)
       return builder.point({ 0, 0, 0, 0 }, Vec3::Zero());
     if (b == 0)
@@ -240,16 +248,20 @@ PolygonMesh makeSectorDisk(int valence, int size)
 //------------------------------------------------------------------------------
 PolygonMesh makeShellPlateWithHoles(int resolution)
 {
-  // Plate of 24 × 12 units with two rows of three rectangular holes staggered by half a unit: the holes'
-  // concave corners are boundary vertices of valence 3 whose separatrices run past each other
-  // one or two cells apart, the near-miss strips that an optimal layout merges.
+  // Plate of 24 × 12 units with two rows of three rectangular holes staggered by half a unit: the
+  // holes' concave corners are boundary vertices of valence 3 whose separatrices run past each
+  // other one or two cells apart, the near-miss strips that an optimal layout merges.
   const int r = std::max(resolution, 1);
   struct Hole
   {
     double x0, y0, x1, y1; // in units
   };
-  const Hole holes[] = { { 3, 3, 7, 7 }, { 10, 3.5, 14, 7.5 }, { 17, 2.5, 21, 6.5 },
-    { 3.5, 8.5, 6.5, 10.5 }, { 10.5, 9, 13.5, 10.5 }, { 16.5, 8, 20.5, 10 } };
+  const Hole holes[] = { { 3, 3, 7, 7 },
+    { 10, 3.5, 14, 7.5 },
+    { 17, 2.5, 21, 6.5 },
+    { 3.5, 8.5, 6.5, 10.5 },
+    { 10.5, 9, 13.5, 10.5 },
+    { 16.5, 8, 20.5, 10 } };
   const auto cell = [&](double units) { return static_cast<int>(std::floor(units * r)); };
   std::vector<std::pair<int, int>> cells;
   for (int j = 0; j < 12 * r; ++j)
@@ -257,8 +269,7 @@ PolygonMesh makeShellPlateWithHoles(int resolution)
     {
       bool inHole = false;
       for (const Hole& h : holes)
-        inHole = inHole ||
-          (i >= cell(h.x0) && i < cell(h.x1) && j >= cell(h.y0) && j < cell(h.y1));
+        inHole = inHole || (i >= cell(h.x0) && i < cell(h.x1) && j >= cell(h.y0) && j < cell(h.y1));
       if (!inHole)
         cells.emplace_back(i, j);
     }

@@ -41,8 +41,8 @@ PolygonMesh makeSectorDisk(int valence, int size);
 PolygonMesh makeCubeWithSplitFace(int k);
 
 /// The CLI's default input: a bent rectangular shell plate (like an FEM shell part) with
-/// two rows of staggered rectangular holes whose concave corners create near-miss separatrix strips.
-/// `resolution` scales the number of quads per unit length.
+/// two rows of staggered rectangular holes whose concave corners create near-miss separatrix
+/// strips. `resolution` scales the number of quads per unit length.
 PolygonMesh makeShellPlateWithHoles(int resolution = 2);
 
 } // namespace ql

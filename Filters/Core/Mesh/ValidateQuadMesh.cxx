@@ -158,7 +158,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
 
   if (numberOfPoints == 0 || numberOfFaces == 0)
   {
-    problems.add(ProblemKind::EmptyMesh, ElementKind::Mesh, -1, -1,
+    problems.add(ProblemKind::EmptyMesh,
+      ElementKind::Mesh,
+      -1,
+      -1,
       "the mesh is empty (" + std::to_string(numberOfPoints) + " points, " +
         std::to_string(numberOfFaces) + " faces)");
     return report;
@@ -189,7 +192,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
     if (size != 4)
     {
       report.faceValidity[f] |= FaceIsNotQuad;
-      problems.add(ProblemKind::NonQuadFace, ElementKind::Face, f, size,
+      problems.add(ProblemKind::NonQuadFace,
+        ElementKind::Face,
+        f,
+        size,
         face + " has " + std::to_string(size) + " corners, expected 4");
     }
     bool idsInRange = size >= 3;
@@ -198,7 +204,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
       {
         idsInRange = false;
         report.faceValidity[f] |= FaceHasPointOutOfRange;
-        problems.add(ProblemKind::PointIdOutOfRange, ElementKind::Face, f, id,
+        problems.add(ProblemKind::PointIdOutOfRange,
+          ElementKind::Face,
+          f,
+          id,
           face + " uses point id " + std::to_string(id) + ", but there are " +
             std::to_string(numberOfPoints) + " points");
       }
@@ -216,7 +225,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
     {
       usable[f] = 0;
       report.faceValidity[f] |= FaceRepeatsVertex | FaceIsDegenerate;
-      problems.add(ProblemKind::RepeatedVertex, ElementKind::Face, f, *repeat,
+      problems.add(ProblemKind::RepeatedVertex,
+        ElementKind::Face,
+        f,
+        *repeat,
         face + " lists point " + std::to_string(*repeat) + " twice");
       continue;
     }
@@ -233,13 +245,19 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
     else if (0.5 * vectorArea.norm() <= areaTolerance)
     {
       report.faceValidity[f] |= FaceIsDegenerate;
-      problems.add(ProblemKind::DegenerateFace, ElementKind::Face, f, -1,
+      problems.add(ProblemKind::DegenerateFace,
+        ElementKind::Face,
+        f,
+        -1,
         face + " has zero area (degenerate)");
     }
   }
   for (int p = 0; p < numberOfPoints; ++p)
     if (uses[p] == 0)
-      problems.add(ProblemKind::UnusedPoint, ElementKind::Point, p, -1,
+      problems.add(ProblemKind::UnusedPoint,
+        ElementKind::Point,
+        p,
+        -1,
         "point " + std::to_string(p) + " is used by no face");
 
   // --- Edges: manifoldness and orientation.
@@ -265,7 +283,8 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
       for (int id : mesh.polygons[f])
         cornerKeys.emplace_back(id, f);
   std::sort(cornerKeys.begin(), cornerKeys.end());
-  const auto cornerIndex = [&](int point, int face) {
+  const auto cornerIndex = [&](int point, int face)
+  {
     return static_cast<int>(
       std::lower_bound(cornerKeys.begin(), cornerKeys.end(), std::make_pair(point, face)) -
       cornerKeys.begin());
@@ -289,7 +308,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
         report.faceValidity[sides[j].face] |= FaceHasNonManifoldEdge;
         faces += (j == k ? "" : ", ") + std::to_string(sides[j].face);
       }
-      problems.add(ProblemKind::NonManifoldEdge, ElementKind::Edge, a, b,
+      problems.add(ProblemKind::NonManifoldEdge,
+        ElementKind::Edge,
+        a,
+        b,
         edgeName(a, b) + " is shared by " + std::to_string(count) + " faces (" + faces + ")");
     }
     else if (count == 2)
@@ -305,7 +327,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
       {
         report.faceValidity[s.face] |= FaceIsInconsistentlyOriented;
         report.faceValidity[t.face] |= FaceIsInconsistentlyOriented;
-        problems.add(ProblemKind::InconsistentOrientation, ElementKind::Edge, a, b,
+        problems.add(ProblemKind::InconsistentOrientation,
+          ElementKind::Edge,
+          a,
+          b,
           edgeName(a, b) + ": faces " + std::to_string(s.face) + " and " + std::to_string(t.face) +
             " traverse it in the same direction (inconsistent orientation)");
       }
@@ -335,7 +360,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
       const int p = cornerKeys[c].first;
       for (size_t j = c; j < end; ++j)
         report.faceValidity[cornerKeys[j].second] |= FaceHasNonManifoldVertex;
-      problems.add(ProblemKind::NonManifoldVertex, ElementKind::Point, p, fanCount,
+      problems.add(ProblemKind::NonManifoldVertex,
+        ElementKind::Point,
+        p,
+        fanCount,
         "point " + std::to_string(p) + " is non-manifold: its faces form " +
           std::to_string(fanCount) + " separate fans");
     }
@@ -369,7 +397,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
       }
     }
     if (!orientable)
-      problems.add(ProblemKind::NonOrientable, ElementKind::Face, seed, -1,
+      problems.add(ProblemKind::NonOrientable,
+        ElementKind::Face,
+        seed,
+        -1,
         "the component containing face " + std::to_string(seed) +
           " is not orientable (Möbius-like): no consistent orientation exists");
   }
@@ -403,8 +434,10 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
     report.droppedPoints = numberOfPoints - static_cast<int>(report.repaired.points.size());
   }
   // Harmless findings last, so that the first lines of a summary say why a mesh is invalid.
-  std::stable_partition(report.problems.begin(), report.problems.end(),
-    [&](const ValidationProblem& p) {
+  std::stable_partition(report.problems.begin(),
+    report.problems.end(),
+    [&](const ValidationProblem& p)
+    {
       return p.kind != ProblemKind::UnusedPoint &&
         (p.kind != ProblemKind::DegenerateFace || options.degenerateFacesAreErrors);
     });

@@ -2,8 +2,8 @@
 #define QL_CONFLICTS_H
 
 #include "Matching/MatchingProblem.h"
-#include "PortGraph/PortGraph.h"
 #include "Mesh/QuadMesh.h"
+#include "PortGraph/PortGraph.h"
 #include "PortGraph/SeparatrixPiece.h"
 
 #include <vector>

@@ -1,9 +1,9 @@
 #ifndef QL_PORT_GRAPH_H
 #define QL_PORT_GRAPH_H
 
+#include "BaseComplex/TraceSeparatrices.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/SeparatrixPiece.h"
-#include "BaseComplex/TraceSeparatrices.h"
 
 #include <vector>
 

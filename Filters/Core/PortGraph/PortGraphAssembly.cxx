@@ -38,8 +38,11 @@ Halfedge startPort(const QuadMesh& mesh, size_t k, const PortGraphEdgeRecord& r)
 }
 
 /// The straight segment of candidate record `k` from `portA`, or PortGraphRecordError.
-std::vector<SeparatrixPiece> rasteriseRecord(const QuadMesh& mesh, size_t k,
-  const PortGraphEdgeRecord& r, Halfedge portA, RasterScratch& scratch)
+std::vector<SeparatrixPiece> rasteriseRecord(const QuadMesh& mesh,
+  size_t k,
+  const PortGraphEdgeRecord& r,
+  Halfedge portA,
+  RasterScratch& scratch)
 {
   if ((r.side != 1 && r.side != -1) || r.offset < 1 || r.offset > r.base)
     throw PortGraphRecordError(recordName(k, r) + ": needs side ±1 and 1 <= offset <= base");
@@ -77,8 +80,10 @@ std::vector<PortGraphEdgeRecord> portGraphRecords(const QuadMesh& mesh, const Po
 }
 
 //------------------------------------------------------------------------------
-PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
-  const std::vector<PortGraphEdgeRecord>& records, double epsilon)
+PortGraph assemblePortGraph(const QuadMesh& mesh,
+  const TraceSet& traces,
+  const std::vector<PortGraphEdgeRecord>& records,
+  double epsilon)
 {
   // B is determined by the mesh: build it as buildPortGraph does, then check that the records
   // list the same separatrices.
@@ -129,7 +134,8 @@ PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
 
 //------------------------------------------------------------------------------
 std::vector<std::vector<SeparatrixPiece>> realiseRecords(const QuadMesh& mesh,
-  const TraceSet& traces, const std::vector<PortGraphEdgeRecord>& records)
+  const TraceSet& traces,
+  const std::vector<PortGraphEdgeRecord>& records)
 {
   std::vector<std::vector<SeparatrixPiece>> realisations;
   realisations.reserve(records.size());

@@ -40,15 +40,18 @@ std::vector<PortGraphEdgeRecord> portGraphRecords(const QuadMesh& mesh, const Po
 /// downstream filter can rebuild what an upstream one computed. Throws PortGraphRecordError
 /// naming the record when a port is not a port of the mesh or a segment cannot be realised.
 /// Cost: O(total realisation length).
-PortGraph assemblePortGraph(const QuadMesh& mesh, const TraceSet& traces,
-  const std::vector<PortGraphEdgeRecord>& records, double epsilon);
+PortGraph assemblePortGraph(const QuadMesh& mesh,
+  const TraceSet& traces,
+  const std::vector<PortGraphEdgeRecord>& records,
+  double epsilon);
 
 /// The realisation of each record on its own (B records from their traces, candidates
 /// re-rasterised), without requiring the records to form a whole graph: for a selection of
 /// edges, such as the matching's output. Throws PortGraphRecordError naming the record.
 /// Cost: O(total realisation length).
 std::vector<std::vector<SeparatrixPiece>> realiseRecords(const QuadMesh& mesh,
-  const TraceSet& traces, const std::vector<PortGraphEdgeRecord>& records);
+  const TraceSet& traces,
+  const std::vector<PortGraphEdgeRecord>& records);
 
 } // namespace ql
 

@@ -1,8 +1,8 @@
 #ifndef QL_PORT_GRAPH_PROBLEM_H
 #define QL_PORT_GRAPH_PROBLEM_H
 
-#include "PortGraph/Conflicts.h"
 #include "Matching/MatchingProblem.h"
+#include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
 
 #include <memory>

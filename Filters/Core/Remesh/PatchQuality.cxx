@@ -24,8 +24,9 @@ struct PatchBoundary
 } // namespace
 
 //------------------------------------------------------------------------------
-std::vector<PatchQuality> measurePatches(
-  const PolygonMesh& mesh, const std::vector<int>& patchOfFace, int numberOfPatches)
+std::vector<PatchQuality> measurePatches(const PolygonMesh& mesh,
+  const std::vector<int>& patchOfFace,
+  int numberOfPatches)
 {
   std::vector<PatchBoundary> boundaries(numberOfPatches);
   std::vector<std::map<std::pair<int, int>, int>> directed(numberOfPatches);
@@ -57,7 +58,8 @@ std::vector<PatchQuality> measurePatches(
     PatchQuality& quality = result[p];
     const auto& next = boundaries[p].nextOnBoundary;
     const auto isCorner = [&](int v) { return boundaries[p].facesAtVertex.at(v) == 1; };
-    const auto previousOf = [&](int v) {
+    const auto previousOf = [&](int v)
+    {
       for (const auto& [tail, tip] : next)
         if (tip == v)
           return tail;
@@ -81,7 +83,8 @@ std::vector<PatchQuality> measurePatches(
         const int before = previousOf(v), after = next.at(v);
         if (before < 0)
           break;
-        const Vec3 a = mesh.points[before] - mesh.points[v], b = mesh.points[after] - mesh.points[v];
+        const Vec3 a = mesh.points[before] - mesh.points[v],
+                   b = mesh.points[after] - mesh.points[v];
         const double angle = std::atan2(a.cross(b).norm(), a.dot(b)) * degreesPerRadian;
         quality.minimumCornerAngle = std::min(quality.minimumCornerAngle, angle);
         quality.maximumCornerAngle = std::max(quality.maximumCornerAngle, angle);
@@ -105,7 +108,8 @@ std::vector<PatchQuality> measurePatches(
 }
 
 //------------------------------------------------------------------------------
-void summarisePatches(const std::vector<PatchQuality>& patches, QualitySummary& aspectRatio,
+void summarisePatches(const std::vector<PatchQuality>& patches,
+  QualitySummary& aspectRatio,
   QualitySummary& cornerAngle)
 {
   aspectRatio = cornerAngle = QualitySummary();

@@ -12,9 +12,9 @@ namespace ql
 struct PatchQuality
 {
   double sideLengths[4] = { 0, 0, 0, 0 }; ///< along the patch boundary, corner to corner
-  double aspectRatio = 0;     ///< longer pair of opposite sides over the shorter pair, >= 1
+  double aspectRatio = 0; ///< longer pair of opposite sides over the shorter pair, >= 1
   double minimumCornerAngle = 0, maximumCornerAngle = 0, meanCornerAngle = 0; ///< degrees
-  bool measured = false;      ///< false when the patch is not a disk with 4 corners
+  bool measured = false; ///< false when the patch is not a disk with 4 corners
 };
 
 /// Minimum, maximum and mean of a quantity over the measured patches.
@@ -27,11 +27,13 @@ struct QualitySummary
 /// 0..numberOfPatches-1, -1 for faces to ignore): corners are the patch's vertices used by one
 /// face of the patch, sides are the boundary paths between them, corner angles are the angles
 /// between the two boundary edges at each corner. Cost: O(faces).
-std::vector<PatchQuality> measurePatches(
-  const PolygonMesh& mesh, const std::vector<int>& patchOfFace, int numberOfPatches);
+std::vector<PatchQuality> measurePatches(const PolygonMesh& mesh,
+  const std::vector<int>& patchOfFace,
+  int numberOfPatches);
 
 /// Summaries of aspect ratio and of corner angles (all corners) over measured patches.
-void summarisePatches(const std::vector<PatchQuality>& patches, QualitySummary& aspectRatio,
+void summarisePatches(const std::vector<PatchQuality>& patches,
+  QualitySummary& aspectRatio,
   QualitySummary& cornerAngle);
 
 } // namespace ql

@@ -30,8 +30,8 @@ void expectConsistent(const Extracted& e)
   EXPECT_EQ(faces, e.mesh.numberOfFaces());
   if (e.bc.gridPatches == static_cast<int>(e.bc.patches.size()))
   {
-    EXPECT_EQ(ql::test::eulerCharacteristicOfBaseComplexGraph(e.mesh, e.bc),
-      e.mesh.eulerCharacteristic());
+    EXPECT_EQ(
+      ql::test::eulerCharacteristicOfBaseComplexGraph(e.mesh, e.bc), e.mesh.eulerCharacteristic());
     for (const auto& patch : e.bc.patches)
       EXPECT_EQ(patch.rows * patch.columns, static_cast<int>(patch.faces.size()));
   }
@@ -172,7 +172,7 @@ TEST(BaseComplex, ShellPlateDefaultInput)
 {
   const Extracted e = extract(ql::makeShellPlateWithHoles(2));
   EXPECT_EQ(e.bc.boundarySingularitiesByValence.at(3), 24); // 4 concave corners per hole
-  EXPECT_EQ(e.mesh.boundaryLoops().size(), 7u);               // the rim and six holes
+  EXPECT_EQ(e.mesh.boundaryLoops().size(), 7u);             // the rim and six holes
   EXPECT_EQ(e.bc.gridPatches, static_cast<int>(e.bc.patches.size()));
   EXPECT_GT(e.bc.patches.size(), 20u);
   expectConsistent(e);

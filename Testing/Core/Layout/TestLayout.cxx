@@ -3,8 +3,8 @@
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/LayoutCheck.h"
 #include "Mesh/MeshGenerators.h"
-#include "PortGraph/PortGraph.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraph.h"
 
 #include <gtest/gtest.h>
 

@@ -1,23 +1,26 @@
+#include "Layout/OptimalLayout.h"
 #include "Matching/MatchingCheck.h"
 #include "Mesh/MeshGenerators.h"
-#include "Layout/OptimalLayout.h"
-#include "PortGraph/PortGraphProblem.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
 
 #include <gtest/gtest.h>
 
 namespace
 {
 /// The certificates of an optimised layout (DESIGN §5–6).
-void expectCertified(const ql::QuadMesh& mesh, const ql::PortGraph& graph,
-  const ql::OptimalLayoutResult& result, double alpha)
+void expectCertified(const ql::QuadMesh& mesh,
+  const ql::PortGraph& graph,
+  const ql::OptimalLayoutResult& result,
+  double alpha)
 {
   EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
   const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, alpha);
   EXPECT_EQ(ql::checkMatching(problem, result.matching.selectedEdges), "");
   EXPECT_LE(result.matching.objective, result.matching.baseComplexObjective + 1e-9);
   EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
-  EXPECT_TRUE(result.check.isValid()) << (result.check.problems.empty() ? "" : result.check.problems[0].message);
+  EXPECT_TRUE(result.check.isValid())
+    << (result.check.problems.empty() ? "" : result.check.problems[0].message);
   EXPECT_EQ(result.check.eulerCharacteristic, mesh.eulerCharacteristic());
   EXPECT_LE(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
   for (const auto& patch : result.layout.patches)

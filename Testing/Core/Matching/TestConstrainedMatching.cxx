@@ -3,8 +3,8 @@
 #include "Matching/CliqueCover.h"
 #include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingCheck.h"
-#include "MatchingProblemGenerators.h"
 #include "Matching/MinCostMatching.h"
+#include "MatchingProblemGenerators.h"
 
 #include <gtest/gtest.h>
 
@@ -113,12 +113,14 @@ private:
 };
 
 /// Certificate of a result: feasible, objective consistent, never worse than B, bound below.
-void expectCertificate(const ql::MatchingProblem& problem, const ql::MatchingResult& result,
-  const std::string& context, double allowedGap = 0.0)
+void expectCertificate(const ql::MatchingProblem& problem,
+  const ql::MatchingResult& result,
+  const std::string& context,
+  double allowedGap = 0.0)
 {
   SCOPED_TRACE(context);
-  ASSERT_TRUE(result.status == ql::SolveStatus::Optimal ||
-    result.status == ql::SolveStatus::TimeLimit)
+  ASSERT_TRUE(
+    result.status == ql::SolveStatus::Optimal || result.status == ql::SolveStatus::TimeLimit)
     << ql::toString(result.status) << ": " << result.message;
   EXPECT_EQ(ql::checkMatching(problem, result.selectedEdges), "");
   EXPECT_TRUE(std::is_sorted(result.selectedEdges.begin(), result.selectedEdges.end()));
@@ -154,7 +156,8 @@ ql::RandomMatchingProblemOptions smallOptions(std::uint32_t seed)
 }
 
 const ql::SolverStrategy kStrategies[] = { ql::SolverStrategy::LemonBranchAndBound,
-  ql::SolverStrategy::CbcLazyCliques, ql::SolverStrategy::CbcAllPairs };
+  ql::SolverStrategy::CbcLazyCliques,
+  ql::SolverStrategy::CbcAllPairs };
 
 } // namespace
 
@@ -177,15 +180,15 @@ TEST(ConstrainedMatching, GadgetsMatchBruteForceWithoutConflicts)
       cost.push_back(edge.weight);
     }
     const std::vector<char> allowed(problem.edges.size(), 1);
-    for (ql::VirtualNodeGadget gadget : { ql::VirtualNodeGadget::Clique,
-           ql::VirtualNodeGadget::Copy })
+    for (ql::VirtualNodeGadget gadget :
+      { ql::VirtualNodeGadget::Clique, ql::VirtualNodeGadget::Copy })
     {
       ql::MinCostMatching matcher(problem, gadget);
       std::vector<int> selected;
       double value = 0.0;
       ASSERT_TRUE(matcher.solve(cost, allowed, selected, value)) << "seed " << seed;
-      EXPECT_NEAR(value, expected, 1e-9) << "seed " << seed << " copy "
-                                         << (gadget == ql::VirtualNodeGadget::Copy);
+      EXPECT_NEAR(value, expected, 1e-9)
+        << "seed " << seed << " copy " << (gadget == ql::VirtualNodeGadget::Copy);
       // Degrees only: conflicts are ignored by the relaxation.
       std::vector<int> degree(problem.numberOfNodes, 0);
       for (int e : selected)
@@ -209,8 +212,8 @@ TEST(ConstrainedMatching, GadgetReportsNoMatching)
   problem.numberOfNodes = 4;
   problem.isVirtualNode = { 0, 0, 0, 1 };
   problem.edges = { { 0, 1, 1.0, true } };
-  for (ql::VirtualNodeGadget gadget : { ql::VirtualNodeGadget::Clique,
-         ql::VirtualNodeGadget::Copy })
+  for (ql::VirtualNodeGadget gadget :
+    { ql::VirtualNodeGadget::Clique, ql::VirtualNodeGadget::Copy })
   {
     std::vector<int> selected;
     double value = 0.0;
@@ -256,8 +259,8 @@ TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
     expectCertificate(problem, result, describe(seed, options.strategy, "CBC fallback"));
     EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, options.strategy, "");
-    EXPECT_NEAR(result.objective, expected, 1e-9) << describe(seed, options.strategy, "fallback")
-                                                  << result.message;
+    EXPECT_NEAR(result.objective, expected, 1e-9)
+      << describe(seed, options.strategy, "fallback") << result.message;
     fellBack += result.message.find("then CBC") != std::string::npos ? 1 : 0;
   }
   EXPECT_GT(fellBack, 0) << "no instance reached the CBC fallback";
@@ -286,8 +289,8 @@ TEST(ConstrainedMatching, RelativeGapIsHonoured)
   instance.radius = 5.0;
   instance.coneSlope = 1.2;
   const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
-  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound,
-         ql::SolverStrategy::CbcLazyCliques })
+  for (ql::SolverStrategy strategy :
+    { ql::SolverStrategy::LemonBranchAndBound, ql::SolverStrategy::CbcLazyCliques })
   {
     ql::MatchingOptions options;
     options.strategy = strategy;
@@ -308,8 +311,11 @@ TEST(ConstrainedMatching, NoGoodRowsAreRespected)
     const std::vector<int> base = ql::baseComplexEdges(problem);
     // Forbid the optimum's non-B part (B must stay feasible), then a B-free pair of it.
     std::vector<int> row;
-    std::set_difference(first.selectedEdges.begin(), first.selectedEdges.end(), base.begin(),
-      base.end(), std::back_inserter(row));
+    std::set_difference(first.selectedEdges.begin(),
+      first.selectedEdges.end(),
+      base.begin(),
+      base.end(),
+      std::back_inserter(row));
     if (row.empty())
     {
       continue;
@@ -412,8 +418,8 @@ TEST(ConstrainedMatching, IndependentComponentsAddUp)
     const int nodeShift = a.numberOfNodes;
     const int edgeShift = static_cast<int>(a.edges.size());
     both.numberOfNodes += b.numberOfNodes;
-    both.isVirtualNode.insert(both.isVirtualNode.end(), b.isVirtualNode.begin(),
-      b.isVirtualNode.end());
+    both.isVirtualNode.insert(
+      both.isVirtualNode.end(), b.isVirtualNode.begin(), b.isVirtualNode.end());
     for (ql::MatchingEdge edge : b.edges)
     {
       edge.u += nodeShift;
@@ -427,7 +433,8 @@ TEST(ConstrainedMatching, IndependentComponentsAddUp)
       all.emplace_back(e + edgeShift, f + edgeShift);
     }
     both.allConflicts = [all]() { return all; };
-    both.conflictsAmong = [all](const std::vector<int>& selected) {
+    both.conflictsAmong = [all](const std::vector<int>& selected)
+    {
       ql::ConflictPairs found;
       for (const auto& [e, f] : all)
       {
@@ -450,8 +457,8 @@ TEST(ConstrainedMatching, IndependentComponentsAddUp)
       EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what;
       EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
       EXPECT_NEAR(result.lowerBound, expected, 1e-9) << what;
-      EXPECT_FALSE(std::binary_search(result.selectedEdges.begin(), result.selectedEdges.end(),
-        both.noGoods.back().front()))
+      EXPECT_FALSE(std::binary_search(
+        result.selectedEdges.begin(), result.selectedEdges.end(), both.noGoods.back().front()))
         << what;
     }
   }
@@ -464,8 +471,8 @@ TEST(ConstrainedMatching, IsDeterministic)
   instance.rows = 12;
   instance.radius = 2.8;
   const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
-  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound,
-         ql::SolverStrategy::CbcLazyCliques })
+  for (ql::SolverStrategy strategy :
+    { ql::SolverStrategy::LemonBranchAndBound, ql::SolverStrategy::CbcLazyCliques })
   {
     ql::MatchingOptions options;
     options.strategy = strategy;

@@ -20,10 +20,15 @@ bool mentions(const ql::ValidationReport& report, ql::ProblemKind kind, const st
 
 TEST(ValidateQuadMesh, GeneratedMeshesAreValid)
 {
-  for (const ql::PolygonMesh& mesh :
-    { ql::makeGrid(4, 3), ql::makeSubdividedCube(3), ql::makeTorusGrid(6, 4, 1),
-      ql::makeGridWithSquareHole(8, 2), ql::makeSectorDisk(2, 2), ql::makeSectorDisk(3, 2),
-      ql::makeSectorDisk(8, 2), ql::makeCubeWithSplitFace(4), ql::makeShellPlateWithHoles(1) })
+  for (const ql::PolygonMesh& mesh : { ql::makeGrid(4, 3),
+         ql::makeSubdividedCube(3),
+         ql::makeTorusGrid(6, 4, 1),
+         ql::makeGridWithSquareHole(8, 2),
+         ql::makeSectorDisk(2, 2),
+         ql::makeSectorDisk(3, 2),
+         ql::makeSectorDisk(8, 2),
+         ql::makeCubeWithSplitFace(4),
+         ql::makeShellPlateWithHoles(1) })
   {
     const ql::ValidationReport report = ql::validateQuadMesh(mesh);
     EXPECT_TRUE(report.isValid()) << report.summary();
@@ -73,8 +78,9 @@ TEST(ValidateQuadMesh, ReportsNonManifoldEdgeAndVertex)
   ql::PolygonMesh mesh;
   for (int i = 0; i < 14; ++i)
     mesh.points.emplace_back(i, i * i % 7, i % 3);
-  mesh.polygons = { { 0, 1, 2, 3 }, { 1, 0, 4, 5 }, { 1, 0, 6, 7 }, { 8, 9, 10, 11 },
-    { 9, 12, 13, 2 } };
+  mesh.polygons = {
+    { 0, 1, 2, 3 }, { 1, 0, 4, 5 }, { 1, 0, 6, 7 }, { 8, 9, 10, 11 }, { 9, 12, 13, 2 }
+  };
   const auto report = ql::validateQuadMesh(mesh);
   EXPECT_EQ(report.count(ql::ProblemKind::NonManifoldEdge), 1);
   EXPECT_TRUE(mentions(report, ql::ProblemKind::NonManifoldEdge, "edge (0, 1) is shared by 3"));
@@ -138,7 +144,8 @@ TEST(ValidateQuadMesh, NonFiniteCoordinatesAndUnusedPoints)
   mesh.points.emplace_back(std::numeric_limits<double>::infinity(), 0, 0);
   const auto report = ql::validateQuadMesh(mesh);
   EXPECT_EQ(report.count(ql::ProblemKind::NonFiniteCoordinate), 2);
-  EXPECT_TRUE(mentions(report, ql::ProblemKind::NonFiniteCoordinate,
+  EXPECT_TRUE(mentions(report,
+    ql::ProblemKind::NonFiniteCoordinate,
     "point " + std::to_string(centreId) + " has a non-finite"));
   EXPECT_EQ(report.count(ql::ProblemKind::UnusedPoint), 2);
   EXPECT_TRUE(mentions(report, ql::ProblemKind::UnusedPoint, "point 9"));

@@ -1,6 +1,6 @@
+#include "BaseComplex/TraceSeparatrices.h"
 #include "PortGraph/PortGraph.h"
 #include "PortGraphTestMeshes.h"
-#include "BaseComplex/TraceSeparatrices.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/LayoutCheck.h"
 #include "Mesh/MeshGenerators.h"
-#include "Remesh/PatchRemesher.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "Remesh/PatchRemesher.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
