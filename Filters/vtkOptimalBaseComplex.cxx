@@ -14,27 +14,38 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <map>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkOptimalBaseComplex);
 
 namespace
 {
-/// Keeps the first error message of the inner stages.
+/// Keeps the first error of the inner stages, named by the stage's label in ParaView.
+/// vtkErrorMacro hands its observers "ERROR: In <file>, line <n>\n<class> (<address>): <message>
+/// \n\n"; the observer rebuilds that prefix from the caller, so that only the message is kept.
 class StageErrors : public vtkCommand
 {
 public:
   static StageErrors* New() { return new StageErrors; }
   void Execute(vtkObject* caller, unsigned long, void* callData) override
   {
-    if (message.empty() && callData)
-    {
-      const std::string text = static_cast<const char*>(callData);
-      const size_t colon = text.find("): ");
-      message = std::string(caller->GetClassName()) + ": " +
-        (colon == std::string::npos ? text : text.substr(colon + 3));
-    }
+    if (!message.empty() || !callData)
+      return;
+    std::string text = static_cast<const char*>(callData);
+    std::ostringstream prefix;
+    prefix << caller->GetClassName() << " (" << static_cast<void*>(caller) << "): ";
+    const size_t at = text.find(prefix.str());
+    if (at != std::string::npos)
+      text.erase(0, at + prefix.str().size());
+    while (!text.empty() && text.back() == '\n')
+      text.pop_back();
+    const auto label = labels.find(caller);
+    message =
+      (label == labels.end() ? std::string(caller->GetClassName()) : label->second) + ": " + text;
   }
+  std::map<vtkObject*, std::string> labels; ///< stage -> its name in ParaView's menu
   std::string message;
 };
 
@@ -117,6 +128,9 @@ int vtkOptimalBaseComplex::RequestData(vtkInformation* vtkNotUsed(request),
   this->Remesher->SetGridResolution(this->GridResolution);
 
   vtkNew<StageErrors> errors;
+  errors->labels = { { this->Builder, "Port Graph Builder" },
+    { this->Matching, "Constrained Matching" },
+    { this->Remesher, "Quad Layout Remesher" } };
   vtkAlgorithm* stages[] = { this->Builder, this->Matching, this->Remesher };
   unsigned long tags[3];
   for (int i = 0; i < 3; ++i)

@@ -23,11 +23,11 @@
 #ifndef vtkOptimalBaseComplex_h
 #define vtkOptimalBaseComplex_h
 
+#include "vtkConstrainedMatching.h" // for Strategies
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
 #include "vtkSmartPointer.h" // for the stage members
 
-class vtkConstrainedMatching;
 class vtkPortGraphBuilder;
 class vtkQuadLayoutRemesher;
 
@@ -57,8 +57,12 @@ public:
   ///@}
 
   ///@{
-  /// Solver engine: 0 LEMON branch-and-bound, 1 CBC lazy cliques, 2 CBC all pairs. Default 0.
-  vtkSetClampMacro(Strategy, int, 0, 2);
+  /// Solver engine (vtkConstrainedMatching::Strategies): 0 LEMON branch-and-bound, 1 CBC lazy
+  /// cliques, 2 CBC all pairs. Default LemonBranchAndBound.
+  vtkSetClampMacro(Strategy,
+    int,
+    vtkConstrainedMatching::LemonBranchAndBound,
+    vtkConstrainedMatching::CbcAllPairs);
   vtkGetMacro(Strategy, int);
   ///@}
 
@@ -94,7 +98,7 @@ protected:
   double Epsilon = 0.0;
   double Alpha = 10.0;
   double TimeLimit = 60.0;
-  int Strategy = 0;
+  int Strategy = vtkConstrainedMatching::LemonBranchAndBound;
   int Threads = 1;
   double RelativeGap = 0.0;
   int GridResolution = 9;

@@ -59,17 +59,32 @@ bool vtkQuadMeshConversion::ToCore(vtkPolyData* input,
   std::string& why)
 {
   if (!ToPolygonMesh(input, geometry, why))
+  {
+    why = "  " + why;
     return false;
+  }
   try
   {
     mesh = ql::toQuadMesh(geometry);
   }
+  catch (const ql::InvalidMeshError& e)
+  {
+    why = e.problems();
+    return false;
+  }
   catch (const std::exception& e)
   {
-    why = e.what();
+    why = std::string("  ") + e.what();
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkQuadMeshConversion::InvalidInputMessage(const std::string& problems)
+{
+  return "Input is not a valid quad mesh (the Quad Mesh Validator marks every problem):\n" +
+    problems;
 }
 
 //------------------------------------------------------------------------------
@@ -81,9 +96,7 @@ bool vtkQuadMeshConversion::ToCoreOrError(vtkAlgorithm* self,
   std::string why;
   if (ToCore(input, geometry, mesh, why))
     return true;
-  vtkErrorWithObjectMacro(self,
-    << "Input is not a valid quad mesh: " << why
-    << ". Run vtkQuadMeshValidator to list every problem.");
+  vtkErrorWithObjectMacro(self, << InvalidInputMessage(why));
   return false;
 }
 

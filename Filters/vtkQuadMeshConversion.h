@@ -26,15 +26,18 @@ public:
   /// Copies points and polygons. Returns false (with `why`) when the input has triangle strips.
   static bool ToPolygonMesh(vtkPolyData* input, ql::PolygonMesh& mesh, std::string& why);
 
-  /// ToPolygonMesh, then ql::toQuadMesh: false with the validator's summary in `why` when the
-  /// input is not a valid quad mesh.
+  /// ToPolygonMesh, then ql::toQuadMesh: false when the input is not a valid quad mesh, with
+  /// one indented line per problem in `why` (ql::ValidationReport::summary).
   static bool ToCore(vtkPolyData* input,
     ql::PolygonMesh& geometry,
     ql::QuadMesh& mesh,
     std::string& why);
 
-  /// ToCore for a filter's RequestData: on failure reports the standard error through `self`
-  /// ("Input is not a valid quad mesh: <first problems>. Run vtkQuadMeshValidator ...").
+  /// The error every filter reports for an invalid input: a first line that names the
+  /// ParaView filter to apply, then `problems` (one indented line each, as ToCore gives them).
+  static std::string InvalidInputMessage(const std::string& problems);
+
+  /// ToCore for a filter's RequestData: on failure reports InvalidInputMessage through `self`.
   static bool ToCoreOrError(vtkAlgorithm* self,
     vtkPolyData* input,
     ql::PolygonMesh& geometry,

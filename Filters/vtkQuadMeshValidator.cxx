@@ -58,6 +58,73 @@ const char* countArrayName(ql::ProblemKind kind)
   return "NumberOfUnknownProblems";
 }
 
+/// Applies the report's flips and dropped points to `result` (a copy of `input`).
+void applyRepairs(vtkAlgorithm* self,
+  vtkPolyData* input,
+  const ql::ValidationReport& report,
+  vtkPolyData* result)
+{
+  // Rebuild points and polygons; cell order is kept so that cell data stays aligned.
+  vtkNew<vtkPolyData> repaired;
+  vtkQuadMeshConversion::ToPolyData(report.repaired, repaired);
+  result->SetPolys(repaired->GetPolys());
+  if (report.droppedPoints == 0)
+    return;
+  result->SetPoints(repaired->GetPoints());
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << "DropUnusedPoints removes the input's vertex and line cells.");
+    result->SetVerts(nullptr);
+    result->SetLines(nullptr);
+    result->GetCellData()->Initialize();
+  }
+  vtkNew<vtkPointData> pointData;
+  pointData->CopyAllocate(input->GetPointData(), repaired->GetNumberOfPoints());
+  vtkNew<vtkIdTypeArray> original;
+  original->SetName(vtkQuadLayoutArrays::OriginalPointId);
+  for (size_t i = 0; i < report.repairedToInputPoint.size(); ++i)
+  {
+    pointData->CopyData(
+      input->GetPointData(), report.repairedToInputPoint[i], static_cast<vtkIdType>(i));
+    original->InsertNextValue(report.repairedToInputPoint[i]);
+  }
+  result->GetPointData()->ShallowCopy(pointData);
+  result->GetPointData()->AddArray(original);
+}
+
+/// The cell array QuadValidity: the report's bits per polygon, 0 for vertex and line cells.
+void addValidity(const ql::ValidationReport& report, vtkPolyData* result)
+{
+  vtkNew<vtkUnsignedIntArray> validity;
+  validity->SetName(vtkQuadLayoutArrays::QuadValidity);
+  validity->SetNumberOfValues(result->GetNumberOfCells());
+  validity->Fill(0);
+  // Polygons follow verts and lines in VTK's cell numbering.
+  const vtkIdType firstPolygon = result->GetNumberOfVerts() + result->GetNumberOfLines();
+  for (size_t f = 0; f < report.faceValidity.size(); ++f)
+    validity->SetValue(firstPolygon + static_cast<vtkIdType>(f), report.faceValidity[f]);
+  result->GetCellData()->AddArray(validity);
+}
+
+/// The field arrays: validity, a count per problem kind, the repairs and the messages.
+void addReportFields(const ql::ValidationReport& report, bool isValid, vtkFieldData* fields)
+{
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::IsValidQuadMesh, isValid ? 1 : 0);
+  for (size_t k = 0; k < report.problemCounts.size(); ++k)
+    vtkQuadLayoutFieldData::AddInt(
+      fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, vtkQuadLayoutArrays::ConnectedComponents, report.connectedComponents);
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::FlippedFaces, report.flippedFaces);
+  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::DroppedPoints, report.droppedPoints);
+  vtkNew<vtkStringArray> messages;
+  messages->SetName(vtkQuadLayoutArrays::ValidationMessages);
+  for (const ql::ValidationProblem& problem : report.problems)
+    messages->InsertNextValue(problem.message);
+  fields->AddArray(messages);
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -82,6 +149,7 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->IsValid = false;
+  this->ProblemSummary.clear();
   if (!input || input->GetNumberOfPoints() == 0)
   {
     output->Initialize();
@@ -109,67 +177,16 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkPolyData> result;
   result->ShallowCopy(input);
   if (report.flippedFaces > 0 || report.droppedPoints > 0)
-  {
-    // Rebuild points and polygons; cell order is kept so that cell data stays aligned.
-    vtkNew<vtkPolyData> repaired;
-    vtkQuadMeshConversion::ToPolyData(report.repaired, repaired);
-    result->SetPolys(repaired->GetPolys());
-    if (report.droppedPoints > 0)
-    {
-      result->SetPoints(repaired->GetPoints());
-      if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
-      {
-        vtkWarningMacro(<< "DropUnusedPoints removes the input's vertex and line cells.");
-        result->SetVerts(nullptr);
-        result->SetLines(nullptr);
-        result->GetCellData()->Initialize();
-      }
-      vtkNew<vtkPointData> pointData;
-      pointData->CopyAllocate(input->GetPointData(), repaired->GetNumberOfPoints());
-      vtkNew<vtkIdTypeArray> original;
-      original->SetName(vtkQuadLayoutArrays::OriginalPointId);
-      for (size_t i = 0; i < report.repairedToInputPoint.size(); ++i)
-      {
-        pointData->CopyData(
-          input->GetPointData(), report.repairedToInputPoint[i], static_cast<vtkIdType>(i));
-        original->InsertNextValue(report.repairedToInputPoint[i]);
-      }
-      result->GetPointData()->ShallowCopy(pointData);
-      result->GetPointData()->AddArray(original);
-    }
-  }
-
-  vtkNew<vtkUnsignedIntArray> validity;
-  validity->SetName(vtkQuadLayoutArrays::QuadValidity);
-  validity->SetNumberOfValues(result->GetNumberOfCells());
-  validity->Fill(0);
-  // Polygons follow verts and lines in VTK's cell numbering.
-  const vtkIdType firstPolygon = result->GetNumberOfVerts() + result->GetNumberOfLines();
-  for (size_t f = 0; f < report.faceValidity.size(); ++f)
-    validity->SetValue(firstPolygon + static_cast<vtkIdType>(f), report.faceValidity[f]);
-  result->GetCellData()->AddArray(validity);
-
-  vtkFieldData* fields = result->GetFieldData();
+    applyRepairs(this, input, report, result);
+  addValidity(report, result);
   this->IsValid = report.isValid();
+  if (!this->IsValid)
+    this->ProblemSummary = report.summary();
   if (this->IsValid && report.count(ql::ProblemKind::DegenerateFace) > 0)
     vtkWarningMacro(<< report.count(ql::ProblemKind::DegenerateFace)
                     << " faces have zero area (coincident points); they are kept, and the "
                        "remeshed surface interpolates them as they are.");
-  vtkQuadLayoutFieldData::AddInt(
-    fields, vtkQuadLayoutArrays::IsValidQuadMesh, this->IsValid ? 1 : 0);
-  for (size_t k = 0; k < report.problemCounts.size(); ++k)
-    vtkQuadLayoutFieldData::AddInt(
-      fields, countArrayName(static_cast<ql::ProblemKind>(k)), report.problemCounts[k]);
-  vtkQuadLayoutFieldData::AddInt(
-    fields, vtkQuadLayoutArrays::ConnectedComponents, report.connectedComponents);
-  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::FlippedFaces, report.flippedFaces);
-  vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::DroppedPoints, report.droppedPoints);
-  vtkNew<vtkStringArray> messages;
-  messages->SetName(vtkQuadLayoutArrays::ValidationMessages);
-  for (const ql::ValidationProblem& problem : report.problems)
-    messages->InsertNextValue(problem.message);
-  fields->AddArray(messages);
-
+  addReportFields(report, this->IsValid, result->GetFieldData());
   output->ShallowCopy(result);
   return 1;
 }

@@ -27,6 +27,8 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
 
+#include <string> // for ProblemSummary
+
 class QUADLAYOUTFILTERS_EXPORT vtkQuadMeshValidator : public vtkPolyDataAlgorithm
 {
 public:
@@ -75,6 +77,14 @@ public:
   /// Whether the last execution found a valid quad mesh (after repairs).
   vtkGetMacro(IsValid, bool);
 
+  /**
+   * When the last execution found the input invalid: one line per problem, indented by two
+   * spaces, the ones that make the mesh invalid first, at most 10, then "  ... (N more)"; empty
+   * otherwise. The other stages' errors on an invalid input and the quadlayout CLI show the
+   * same lines.
+   */
+  const char* GetProblemSummary() const { return this->ProblemSummary.c_str(); }
+
 protected:
   vtkQuadMeshValidator();
   ~vtkQuadMeshValidator() override = default;
@@ -86,6 +96,7 @@ protected:
   bool RejectDegenerateFaces = false;
   int MaximumMessagesPerKind = 100;
   bool IsValid = false;
+  std::string ProblemSummary;
 
 private:
   vtkQuadMeshValidator(const vtkQuadMeshValidator&) = delete;

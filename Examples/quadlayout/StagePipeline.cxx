@@ -1,20 +1,15 @@
 #include "StagePipeline.h"
 
-#include "vtkQuadLayoutArrays.h"
-
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
-#include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkQuadMeshReader.h>
 #include <vtkQuadMeshSource.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
-#include <vtkStringArray.h>
 
 #include <chrono>
 #include <iostream>
-#include <sstream>
 
 namespace qlcli
 {
@@ -105,19 +100,7 @@ void StagePipeline::runBaseComplex()
     throw InputError(inputName_ + " holds no faces (empty mesh)");
   timedUpdate(validator_, "validate");
   if (!validator_->GetIsValid())
-  {
-    std::ostringstream out;
-    out << inputName_ << " is not a valid quad mesh:";
-    auto* messages =
-      vtkStringArray::SafeDownCast(validator_->GetOutput()->GetFieldData()->GetAbstractArray(
-        vtkQuadLayoutArrays::ValidationMessages));
-    const vtkIdType shown = messages ? std::min<vtkIdType>(messages->GetNumberOfValues(), 10) : 0;
-    for (vtkIdType i = 0; i < shown; ++i)
-      out << "\n  " << messages->GetValue(i);
-    if (messages && messages->GetNumberOfValues() > shown)
-      out << "\n  ... (" << messages->GetNumberOfValues() - shown << " more)";
-    throw InputError(out.str());
-  }
+    throw InputError(inputName_ + " is not a valid quad mesh:\n" + validator_->GetProblemSummary());
   timedUpdate(extractor_, "base complex");
 }
 

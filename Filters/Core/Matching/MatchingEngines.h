@@ -71,15 +71,6 @@ public:
     }
     return added;
   }
-  /// Whether the pair (e, f) (either order) has been found.
-  bool contains(int e, int f) const
-  {
-    if (e > f)
-    {
-      std::swap(e, f);
-    }
-    return seen_.count((static_cast<std::uint64_t>(e) << 32) | static_cast<unsigned>(f)) != 0;
-  }
   const ConflictPairs& pairs() const { return pairs_; }
   const std::vector<int>& partners(int e) const { return partners_[e]; }
   int size() const { return static_cast<int>(pairs_.size()); }

@@ -11,7 +11,7 @@ namespace
 {
 [[noreturn]] void fail(const std::string& what)
 {
-  throw InvalidMeshError(what);
+  throw InvalidMeshError("  " + what);
 }
 } // namespace
 

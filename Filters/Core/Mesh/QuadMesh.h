@@ -16,12 +16,22 @@ using Halfedge = int;
 using Face = int;
 constexpr int invalidIndex = -1;
 
-/// Thrown by QuadMesh's constructor when the faces are not a valid quad mesh. Run
-/// validateQuadMesh first to get every problem; this names the first one met.
+/// Thrown by toQuadMesh (with the first problems of validateQuadMesh) and by QuadMesh's
+/// constructor (with the first problem it meets) when the faces are not a valid quad mesh.
 class InvalidMeshError : public std::runtime_error
 {
 public:
-  using std::runtime_error::runtime_error;
+  /// `problems`: one line per problem, each indented by two spaces (ValidationReport::summary).
+  explicit InvalidMeshError(const std::string& problems)
+    : std::runtime_error("not a valid quad mesh:\n" + problems)
+    , problems_(problems)
+  {
+  }
+  /// The problem lines alone, for a message with its own first line.
+  const std::string& problems() const { return problems_; }
+
+private:
+  std::string problems_;
 };
 
 /// Connectivity of a pure-quad, edge- and vertex-manifold, consistently oriented surface,

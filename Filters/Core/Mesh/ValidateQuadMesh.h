@@ -93,7 +93,9 @@ struct ValidationReport
   /// degenerate faces are reported but harmless: they do not make a mesh invalid.
   bool isValid() const;
   int count(ProblemKind kind) const { return problemCounts[static_cast<int>(kind)]; }
-  /// One line per problem, then the totals: for error messages.
+  /// The text of every invalid-mesh message (filters, CLI, Python): one line per problem,
+  /// indented by two spaces, those that make the mesh invalid first; at most maximumLines,
+  /// then "  ... (N more)" with the exact number of problems left out.
   std::string summary(int maximumLines = 10) const;
 };
 
@@ -106,7 +108,7 @@ const char* problemKindName(ProblemKind kind);
 ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptions& options = {});
 
 /// Builds the QuadMesh of a mesh that validateQuadMesh accepts. Throws InvalidMeshError with
-/// the report's summary otherwise.
+/// the report's summary() otherwise.
 QuadMesh toQuadMesh(const PolygonMesh& mesh);
 
 } // namespace ql

@@ -1,6 +1,7 @@
 #include "PortGraph/Conflicts.h"
 
 #include "Common/Assert.h"
+#include "PortGraph/ExactGeometry.h"
 
 #include <algorithm>
 #include <map>
@@ -12,26 +13,9 @@ namespace ql
 
 namespace
 {
-__extension__ typedef __int128 Wide; // products of two scaled coordinates of two pieces
-
-struct WidePoint
-{
-  Wide x, y;
-};
-
-int sign(Wide v)
-{
-  return (v > 0) - (v < 0);
-}
-
-int orientation(const WidePoint& a, const WidePoint& b, const WidePoint& c)
-{
-  return sign((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-}
-
 WidePoint scaled(const FacePoint& p, std::int64_t factor)
 {
-  return { Wide(p.x) * factor, Wide(p.y) * factor };
+  return { Int128(p.x) * factor, Int128(p.y) * factor };
 }
 
 bool equal(const WidePoint& a, const WidePoint& b)
@@ -40,7 +24,7 @@ bool equal(const WidePoint& a, const WidePoint& b)
 }
 
 /// Closed intervals [a0, a1] and [b0, b1] (in any order) share a point.
-bool overlap(Wide a0, Wide a1, Wide b0, Wide b1)
+bool overlap(Int128 a0, Int128 a1, Int128 b0, Int128 b1)
 {
   return std::max(std::min(a0, a1), std::min(b0, b1)) <=
     std::min(std::max(a0, a1), std::max(b0, b1));

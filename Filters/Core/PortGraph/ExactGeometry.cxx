@@ -86,17 +86,15 @@ ExactPoint intersectLines(const ExactLine& l, const ExactLine& m)
 }
 
 //------------------------------------------------------------------------------
-bool sameLine(const ExactLine& l, const ExactLine& m)
-{
-  const auto c = [](std::int64_t p, std::int64_t q, std::int64_t r, std::int64_t s)
-  { return static_cast<Int128>(p) * s == static_cast<Int128>(q) * r; };
-  return c(l.a, l.b, m.a, m.b) && c(l.a, l.c, m.a, m.c) && c(l.b, l.c, m.b, m.c);
-}
-
-//------------------------------------------------------------------------------
 int compareFractions(std::int64_t x1, std::int64_t d1, std::int64_t x2, std::int64_t d2)
 {
   return sign(static_cast<Int128>(x1) * d2 - static_cast<Int128>(x2) * d1);
+}
+
+//------------------------------------------------------------------------------
+int orientation(const WidePoint& a, const WidePoint& b, const WidePoint& c)
+{
+  return sign((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
 }
 
 //------------------------------------------------------------------------------

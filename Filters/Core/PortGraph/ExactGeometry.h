@@ -51,8 +51,17 @@ int sideOfLine(const ExactLine& line, const ExactPoint& p);
 /// The intersection of two non-parallel lines (asserted).
 ExactPoint intersectLines(const ExactLine& l, const ExactLine& m);
 
-/// Whether two lines are the same line (coefficients proportional).
-bool sameLine(const ExactLine& l, const ExactLine& m);
+/// A point with 128-bit integer coordinates: the end points of two separatrix pieces brought to
+/// their common denominator (the product of theirs).
+struct WidePoint
+{
+  Int128 x = 0;
+  Int128 y = 0;
+};
+
+/// Sign (-1, 0, +1) of the turn a -> b -> c, +1 when counter-clockwise. Exact while every
+/// coordinate is below 2^62 in magnitude.
+int orientation(const WidePoint& a, const WidePoint& b, const WidePoint& c);
 
 /// Sign of x1/d1 - x2/d2 for positive denominators.
 int compareFractions(std::int64_t x1, std::int64_t d1, std::int64_t x2, std::int64_t d2);
