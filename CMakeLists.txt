@@ -53,7 +53,22 @@ vtk_module_scan(
   PROVIDES_MODULES quadlayout_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(MODULES ${quadlayout_modules} INSTALL_EXPORT QuadLayout
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/QuadLayout")
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/QuadLayout"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/QuadLayout")
+
+# The installed package, found by find_package(QuadLayout) (Testing/Install builds the CLI
+# against it). The build tree holds the same files, so QuadLayout_DIR may point there too.
+include(CMakePackageConfigHelpers)
+set(quadlayout_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/QuadLayout")
+configure_package_config_file(cmake/QuadLayoutConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${quadlayout_cmake_dir}/QuadLayoutConfig.cmake"
+  INSTALL_DESTINATION "${quadlayout_cmake_dir}")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${quadlayout_cmake_dir}/QuadLayoutConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/${quadlayout_cmake_dir}/QuadLayoutConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${quadlayout_cmake_dir}/QuadLayoutConfigVersion.cmake"
+  DESTINATION "${quadlayout_cmake_dir}")
 
 if (QUADLAYOUT_WRAP_PYTHON) # the package layout of VTK's Examples/Modules/Wrapping
   vtk_module_python_default_destination(QUADLAYOUT_PYTHON_DESTINATION)

@@ -40,6 +40,34 @@ ql::SolverStrategy toStrategy(int strategy)
       return ql::SolverStrategy::LemonBranchAndBound;
   }
 }
+
+/// The matching's figures as field data of the selection (the documented output arrays).
+void addResultFields(const ql::OptimalLayoutResult& result,
+  double alpha,
+  double epsilon,
+  ql::SolverStrategy strategy,
+  vtkFieldData* fields)
+{
+  const ql::MatchingResult& m = result.matching;
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Objective, m.objective);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::LowerBound, m.lowerBound);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Gap, m.gap);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::SolveSeconds, m.solveSeconds);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Alpha, alpha);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, epsilon);
+  vtkQuadLayoutFieldData::AddString(fields,
+    arrays::Status,
+    result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
+  vtkQuadLayoutFieldData::AddString(fields, arrays::Strategy, ql::toString(strategy));
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -133,26 +161,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       weight->InsertNextValue(graph.edges[e].weight(this->Alpha));
     selected->GetCellData()->AddArray(weight);
 
-    vtkFieldData* fields = selected->GetFieldData();
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Objective, m.objective);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::LowerBound, m.lowerBound);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Gap, m.gap);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::SolveSeconds, m.solveSeconds);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Alpha, this->Alpha);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, epsilon);
-    vtkQuadLayoutFieldData::AddString(fields,
-      arrays::Status,
-      result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
-    vtkQuadLayoutFieldData::AddString(
-      fields, arrays::Strategy, ql::toString(options.matching.strategy));
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+    addResultFields(
+      result, this->Alpha, epsilon, options.matching.strategy, selected->GetFieldData());
     output->ShallowCopy(selected);
   }
   catch (const ql::PortGraphRecordError& e)

@@ -58,6 +58,65 @@ vtkSmartPointer<vtkAlgorithm> MakeReaderFor(const std::string& extension, const 
   }
   return nullptr;
 }
+
+/// Why a file cannot be read, with the vtkErrorCode that says so (no message: it can).
+struct Failure
+{
+  std::string message;
+  unsigned long code = vtkErrorCode::NoError;
+};
+
+/// The file exists, is no directory, and its extension names a format with a reader.
+Failure checkFile(const char* fileName, const std::string& extension)
+{
+  const std::string name(fileName);
+  const std::string supported = vtkQuadMeshReader::GetSupportedExtensions();
+  std::error_code ignored;
+  const std::filesystem::path path(fileName);
+  if (!std::filesystem::exists(path, ignored))
+    return { name + ": no such file.", vtkErrorCode::FileNotFoundError };
+  if (std::filesystem::is_directory(path, ignored))
+    return { name + ": is a directory, not a mesh file.", vtkErrorCode::CannotOpenFileError };
+  if (extension == ".stl")
+    return { name + " is an STL file: STL stores triangles only; QuadLayout needs a quad mesh" +
+        " (supported: " + supported + ").",
+      vtkErrorCode::FileFormatError };
+  if (!MakeReaderFor(extension, fileName))
+    return { name + ": unsupported extension '" + extension + "'; supported: " + supported + ".",
+      vtkErrorCode::FileFormatError };
+  return {};
+}
+
+/// What went wrong in the format's reader (empty when nothing did). Some VTK readers fail with
+/// a warning only (vtkPLYReader), or with nothing at all, or read nothing without a word.
+std::string readFailure(vtkAlgorithm* reader,
+  vtkQuadMeshErrorCapture* capture,
+  vtkPolyData* result,
+  bool ownReader,
+  const char* fileName)
+{
+  if (capture->Failed || reader->GetErrorCode() != vtkErrorCode::NoError || !result)
+  {
+    std::string failure = !capture->Errors.empty() ? capture->Errors : capture->Warnings;
+    if (failure.empty())
+    {
+      failure = std::string(reader->GetClassName()) + " could not read it";
+      if (reader->GetErrorCode() != vtkErrorCode::NoError)
+      {
+        failure +=
+          std::string(" (") + vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode()) + ")";
+      }
+    }
+    return failure;
+  }
+  std::error_code ignored;
+  if (!ownReader && result->GetNumberOfPoints() == 0 &&
+    std::filesystem::file_size(std::filesystem::path(fileName), ignored) > 0)
+  {
+    return std::string(reader->GetClassName()) + " read no points from a non-empty file";
+  }
+  return {};
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -100,36 +159,14 @@ int vtkQuadMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
 
   // Phase 1: the file exists and its extension names a format we read.
   const std::string extension = vtkQuadMeshLowerCaseExtension(this->FileName);
-  std::error_code ignored;
-  const std::filesystem::path path(this->FileName);
-  if (!std::filesystem::exists(path, ignored))
+  const Failure unreadable = checkFile(this->FileName, extension);
+  if (!unreadable.message.empty())
   {
-    vtkErrorMacro(<< this->FileName << ": no such file.");
-    this->SetErrorCode(vtkErrorCode::FileNotFoundError);
+    vtkErrorMacro(<< unreadable.message);
+    this->SetErrorCode(unreadable.code);
     return 0;
   }
-  if (std::filesystem::is_directory(path, ignored))
-  {
-    vtkErrorMacro(<< this->FileName << ": is a directory, not a mesh file.");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return 0;
-  }
-  if (extension == ".stl")
-  {
-    vtkErrorMacro(<< this->FileName
-                  << " is an STL file: STL stores triangles only; QuadLayout needs a quad mesh"
-                  << " (supported: " << GetSupportedExtensions() << ").");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return 0;
-  }
-  vtkSmartPointer<vtkAlgorithm> reader = MakeReaderFor(extension, this->FileName);
-  if (!reader)
-  {
-    vtkErrorMacro(<< this->FileName << ": unsupported extension '" << extension
-                  << "'; supported: " << GetSupportedExtensions() << ".");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return 0;
-  }
+  vtkSmartPointer<vtkAlgorithm> reader = MakeReaderFor(extension, this->FileName); // not null
 
   // Phase 2: run the format's reader with its messages captured, so that they are reported once.
   vtkNew<vtkQuadMeshErrorCapture> capture;
@@ -151,28 +188,10 @@ int vtkQuadMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   }
   reader->Update();
 
+  // Phase 3: what went wrong, if anything, in one message.
   vtkPolyData* result = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   const bool ownReader = extension == ".obj" || extension == ".off";
-  const auto fileSize = std::filesystem::file_size(path, ignored);
-  std::string failure;
-  if (capture->Failed || reader->GetErrorCode() != vtkErrorCode::NoError || !result)
-  {
-    // Some VTK readers fail with a warning only (vtkPLYReader), or with nothing at all.
-    failure = !capture->Errors.empty() ? capture->Errors : capture->Warnings;
-    if (failure.empty())
-    {
-      failure = std::string(reader->GetClassName()) + " could not read it";
-      if (reader->GetErrorCode() != vtkErrorCode::NoError)
-      {
-        failure +=
-          std::string(" (") + vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode()) + ")";
-      }
-    }
-  }
-  else if (!ownReader && result->GetNumberOfPoints() == 0 && fileSize > 0)
-  {
-    failure = std::string(reader->GetClassName()) + " read no points from a non-empty file";
-  }
+  const std::string failure = readFailure(reader, capture, result, ownReader, this->FileName);
   if (!failure.empty())
   {
     // Our readers already name the file and line; VTK's do not always.

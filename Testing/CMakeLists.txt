@@ -102,3 +102,20 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
       "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj"
       "${CMAKE_CURRENT_BINARY_DIR}")
 endif ()
+
+# --- Installation: `cmake --install` into a prefix in the build tree, then the CLI
+# (Examples/quadlayout) built as a separate project that finds the installed package.
+set(consumer_args "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" "-DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}"
+  "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DVTK_DIR=${VTK_DIR}")
+if (CMAKE_CXX_COMPILER_LAUNCHER)
+  list(APPEND consumer_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif ()
+string(REPLACE ";" "|" consumer_args "${consumer_args}")
+string(REPLACE ";" "|" consumer_prefix_path "${CMAKE_PREFIX_PATH}")
+add_test(NAME Install.ConsumerBuildsTheCLI COMMAND "${CMAKE_COMMAND}"
+  "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test" "-DGENERATOR=${CMAKE_GENERATOR}"
+  "-DCONFIGURE_ARGS=${consumer_args}" "-DPREFIX_PATH=${consumer_prefix_path}"
+  "-DIN_TREE_CLI=$<TARGET_FILE:quadlayout>"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/ConsumerBuildsTheCLI.cmake")
+set_tests_properties(Install.ConsumerBuildsTheCLI PROPERTIES TIMEOUT 900)

@@ -1,4 +1,19 @@
 # The quadlayout command-line program: each subcommand is a VTK pipeline of the stage filters.
+# Built from the top level, or on its own against an installed QuadLayout:
+#   cmake -S Examples/quadlayout -B build-cli -DCMAKE_PREFIX_PATH=<QuadLayout's prefix>
+if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
+  project(quadlayout LANGUAGES C CXX) # C: VTK's rendering modules look for MPI_C
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  include(GNUInstallDirs)
+  find_package(QuadLayout REQUIRED)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+    OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
+    IOImage)
+endif ()
+
 add_executable(quadlayout
   quadlayout.cxx
   CommandLine.cxx

@@ -32,12 +32,12 @@ add_library(QuadLayoutCore STATIC
   Remesh/PatchQuality.cxx
   Remesh/PatchRemesher.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(QuadLayoutCore PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/QuadLayout/Core>)
+target_include_directories(QuadLayoutCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(QuadLayoutCore PUBLIC Eigen3::Eigen PRIVATE PkgConfig::LEMON PkgConfig::CBC)
 target_compile_options(QuadLayoutCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
-install(TARGETS QuadLayoutCore EXPORT QuadLayout
-  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+# The filters link the core privately and no public header names a core type: shared modules
+# carry it inside, static ones need the archive (not its headers) next to them.
+if (NOT BUILD_SHARED_LIBS)
+  install(TARGETS QuadLayoutCore EXPORT QuadLayout ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+endif ()

@@ -58,12 +58,12 @@ struct Component
 };
 
 //------------------------------------------------------------------------------------------------
-/// The components with at least one edge, smallest first (ties: by their first edge id), or an
-/// empty list when the problem does not separate. Needs `allConflicts`.
-std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
+/// The edges of each component (joined by shared nodes, conflicts and no-good rows), in order of
+/// their first edge; the components' problems are still empty.
+std::vector<Component> groupEdgesByComponent(const MatchingProblem& problem,
+  const ConflictPairs& pairs)
 {
   const int numberOfEdges = static_cast<int>(problem.edges.size());
-  const ConflictPairs pairs = problem.allConflicts();
   UnionFind nodes(problem.numberOfNodes);
   for (const MatchingEdge& edge : problem.edges)
   {
@@ -94,6 +94,51 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     }
     components[c].edges.push_back(e);
   }
+  return components;
+}
+
+//------------------------------------------------------------------------------------------------
+/// Gives each component the global oracles on its edges, mapped to local ids and back.
+void attachOracles(const MatchingProblem& problem,
+  const std::vector<int>& localEdge,
+  const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
+  std::vector<Component>& components)
+{
+  for (int c = 0; c < static_cast<int>(components.size()); ++c)
+  {
+    MatchingProblem& sub = components[c].problem;
+    auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
+    auto localOf = std::make_shared<const std::vector<int>>(localEdge);
+    const auto& oracle = problem.conflictsAmong;
+    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected)
+    {
+      std::vector<int> global;
+      global.reserve(selected.size());
+      for (int i : selected)
+      {
+        global.push_back((*globalIds)[i]); // increasing, as the oracle wants
+      }
+      ConflictPairs found = oracle(global);
+      for (auto& [e, f] : found)
+      {
+        e = (*localOf)[e];
+        f = (*localOf)[f];
+      }
+      return found;
+    };
+    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
+    sub.allConflicts = [all]() { return *all; };
+  }
+}
+
+//------------------------------------------------------------------------------------------------
+/// The components with at least one edge, smallest first (ties: by their first edge id), or an
+/// empty list when the problem does not separate. Needs `allConflicts`.
+std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
+{
+  const int numberOfEdges = static_cast<int>(problem.edges.size());
+  const ConflictPairs pairs = problem.allConflicts();
+  std::vector<Component> components = groupEdgesByComponent(problem, pairs);
   if (components.size() <= 1)
   {
     return {};
@@ -139,32 +184,7 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     }
     components[componentOfEdge[row.front()]].problem.noGoods.push_back(local);
   }
-  for (int c = 0; c < static_cast<int>(components.size()); ++c)
-  {
-    MatchingProblem& sub = components[c].problem;
-    // The global oracle on the component's edges, mapped back and forth.
-    auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
-    auto localOf = std::make_shared<const std::vector<int>>(localEdge);
-    const auto& oracle = problem.conflictsAmong;
-    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected)
-    {
-      std::vector<int> global;
-      global.reserve(selected.size());
-      for (int i : selected)
-      {
-        global.push_back((*globalIds)[i]); // increasing, as the oracle wants
-      }
-      ConflictPairs found = oracle(global);
-      for (auto& [e, f] : found)
-      {
-        e = (*localOf)[e];
-        f = (*localOf)[f];
-      }
-      return found;
-    };
-    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
-    sub.allConflicts = [all]() { return *all; };
-  }
+  attachOracles(problem, localEdge, localPairs, components);
   std::stable_sort(components.begin(),
     components.end(),
     [](const Component& a, const Component& b) { return a.edges.size() < b.edges.size(); });

@@ -66,6 +66,49 @@ int buildModel(MipSolver& solver,
   return static_cast<int>(conflictRows.size());
 }
 
+//------------------------------------------------------------------------------------------------
+/// This round's conflict rows: every pair found so far, or a clique cover of them.
+std::vector<std::vector<int>> conflictRows(const MatchingProblem& problem,
+  const ConflictStore& conflicts,
+  bool allPairs)
+{
+  if (!allPairs)
+  {
+    return coverConflictsByCliques(problem, conflicts.pairs());
+  }
+  std::vector<std::vector<int>> rows;
+  for (const auto& [e, f] : conflicts.pairs())
+  {
+    rows.push_back({ e, f });
+  }
+  return rows;
+}
+
+/// The lower bound on P1 that a round proves: each round's model is a relaxation of P1, so its
+/// bound is valid for P1 (-infinity when the round proved none).
+double roundBound(const MipSolver& solver, MipStatus status)
+{
+  if (status == MipStatus::Optimal)
+  {
+    return std::min(solver.bestBound(), solver.objective());
+  }
+  return std::isfinite(solver.bestBound()) ? solver.bestBound() : -kInfinity;
+}
+
+/// The edges a MIP solution selects (binary columns, read with a tolerance).
+std::vector<int> edgesAtOne(const std::vector<double>& values, int numberOfEdges)
+{
+  std::vector<int> selected;
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    if (values[e] > 0.5)
+    {
+      selected.push_back(e);
+    }
+  }
+  return selected;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -106,20 +149,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   while (status == SolveStatus::TimeLimit && !deadline.expired())
   {
     ++rounds;
-    std::vector<std::vector<int>> rows;
-    if (allPairs)
-    {
-      for (const auto& [e, f] : conflicts.pairs())
-      {
-        rows.push_back({ e, f });
-      }
-    }
-    else
-    {
-      rows = coverConflictsByCliques(problem, conflicts.pairs());
-    }
     std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
-    rowsUsed = buildModel(*solver, problem, rows, best.edges);
+    rowsUsed = buildModel(*solver, problem, conflictRows(problem, conflicts, allPairs), best.edges);
     solver->setTimeLimit(deadline.remaining());
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
@@ -131,26 +162,12 @@ MatchingResult solveByMip(const MatchingProblem& problem,
       why = mipStatus == MipStatus::Failed ? "CBC failed" : "CBC reports the relaxation infeasible";
       break;
     }
-    // Each round's model is a relaxation of P1: its bound is valid for P1.
-    if (mipStatus == MipStatus::Optimal || std::isfinite(solver->bestBound()))
-    {
-      lowerBound = std::max(lowerBound,
-        mipStatus == MipStatus::Optimal ? std::min(solver->bestBound(), solver->objective())
-                                        : solver->bestBound());
-    }
+    lowerBound = std::max(lowerBound, roundBound(*solver, mipStatus));
     if (mipStatus == MipStatus::NoSolution)
     {
       break;
     }
-    std::vector<int> selected;
-    const std::vector<double> values = solver->solution();
-    for (int e = 0; e < numberOfEdges; ++e)
-    {
-      if (values[e] > 0.5)
-      {
-        selected.push_back(e);
-      }
-    }
+    const std::vector<int> selected = edgesAtOne(solver->solution(), numberOfEdges);
     const ConflictPairs violated = problem.conflictsAmong(selected);
     if (violated.empty())
     {

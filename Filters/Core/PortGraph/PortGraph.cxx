@@ -180,6 +180,94 @@ std::vector<char> epsilonDrops(const std::vector<PortGraphEdge>& candidates,
   }
   return drop;
 }
+
+/// The candidate edge of a discovery, its pieces not yet realised.
+PortGraphEdge candidateOf(const QuadMesh& mesh, const PortGraph& graph, const Discovery& d)
+{
+  PortGraphEdge e;
+  e.nodeA = d.fromNode;
+  e.nodeB = d.toNode;
+  e.portA = graph.portOfNode[e.nodeA];
+  e.portB = graph.portOfNode[e.nodeB];
+  e.vertexA = mesh.tail(e.portA);
+  e.vertexB = mesh.tail(e.portB);
+  e.side = d.side;
+  e.base = d.base;
+  e.offset = d.offset;
+  e.isDiagonal = d.base == d.offset;
+  return e;
+}
+
+/// Realises each distinct candidate of `found` (sorted by key) once, from its smaller
+/// discovering end; the segment is the same from the other end, so the raster drop applies to
+/// both discoveries.
+std::vector<PortGraphEdge> realiseCandidates(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const std::vector<Discovery>& found,
+  PortGraphStatistics& stats)
+{
+  RasterScratch scratch;
+  std::vector<PortGraphEdge> realised;
+  for (size_t k = 0; k < found.size();)
+  {
+    size_t end = k + 1;
+    while (end < found.size() && found[end].key() == found[k].key())
+      ++end;
+    PortGraphEdge e = candidateOf(mesh, graph, found[k]);
+    for (size_t g = k; g < end; ++g)
+      (found[g].fromNode == e.nodeA ? e.foundFromA : e.foundFromB) = true;
+    const int discoveries = static_cast<int>(end - k);
+    k = end;
+
+    RasterResult raster =
+      rasteriseCandidate(mesh, e.portA, e.side, e.base, e.offset, e.vertexB, scratch);
+    if (raster.outcome == RasterOutcome::FaceTwice)
+    {
+      stats.droppedFaceTwice += discoveries;
+      continue;
+    }
+    if (raster.outcome != RasterOutcome::Realised)
+    {
+      stats.droppedOther += discoveries;
+      continue;
+    }
+    // DESIGN §3.2: the last face at s' lies between its two ports on the candidate's side. The
+    // trace from s' arriving beside portA's trace is the one perpendicular to portB.
+    const Halfedge q = e.side > 0 ? mesh.nextOutgoingCcw(e.portB) : mesh.nextOutgoingCw(e.portB);
+    QL_ASSERT(q != invalidIndex &&
+        raster.lastFace == (e.side > 0 ? QuadMesh::faceOf(mesh.opposite(q)) : QuadMesh::faceOf(q)),
+      "candidate from port " << e.portA << " ends in face " << raster.lastFace
+                             << ", not beside port " << q << " (σ convention)");
+    e.pieces = std::move(raster.pieces);
+    realised.push_back(std::move(e));
+  }
+  stats.uniqueCandidates = static_cast<int>(realised.size());
+  return realised;
+}
+
+/// Helix rule (§3.6): per unordered port pair keep the shortest base, then the smallest offset
+/// (the lighter one), then the left one. `realised` is sorted that way, so the first of each
+/// pair is the one to keep.
+std::vector<PortGraphEdge> applyHelixRule(std::vector<PortGraphEdge> realised,
+  PortGraphStatistics& stats)
+{
+  std::vector<PortGraphEdge> candidates;
+  for (size_t k = 0; k < realised.size(); ++k)
+  {
+    const auto pair = [&](size_t i) { return std::minmax(realised[i].nodeA, realised[i].nodeB); };
+    if (k > 0 && pair(k) == pair(k - 1))
+    {
+      const PortGraphEdge& kept = candidates.back();
+      if (kept.base == realised[k].base && kept.offset == realised[k].offset)
+        ++stats.twinSegments;
+      else
+        ++stats.helixDrops;
+      continue;
+    }
+    candidates.push_back(std::move(realised[k]));
+  }
+  return candidates;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -209,75 +297,8 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
     [](const Discovery& a, const Discovery& b)
     { return std::make_tuple(a.key(), a.fromNode) < std::make_tuple(b.key(), b.fromNode); });
 
-  // Realise each distinct candidate once, from its smaller discovering end; the segment is the
-  // same from the other end, so the raster drop applies to both discoveries.
-  RasterScratch scratch;
-  std::vector<PortGraphEdge> realised;
-  for (size_t k = 0; k < found.size();)
-  {
-    size_t end = k + 1;
-    while (end < found.size() && found[end].key() == found[k].key())
-      ++end;
-    const Discovery& d = found[k];
-    PortGraphEdge e;
-    e.nodeA = d.fromNode;
-    e.nodeB = d.toNode;
-    e.portA = graph.portOfNode[e.nodeA];
-    e.portB = graph.portOfNode[e.nodeB];
-    e.vertexA = mesh.tail(e.portA);
-    e.vertexB = mesh.tail(e.portB);
-    e.side = d.side;
-    e.base = d.base;
-    e.offset = d.offset;
-    e.isDiagonal = d.base == d.offset;
-    for (size_t g = k; g < end; ++g)
-      (found[g].fromNode == e.nodeA ? e.foundFromA : e.foundFromB) = true;
-    const int discoveries = static_cast<int>(end - k);
-    k = end;
-
-    RasterResult raster =
-      rasteriseCandidate(mesh, e.portA, e.side, e.base, e.offset, e.vertexB, scratch);
-    if (raster.outcome == RasterOutcome::FaceTwice)
-    {
-      stats.droppedFaceTwice += discoveries;
-      continue;
-    }
-    if (raster.outcome != RasterOutcome::Realised)
-    {
-      stats.droppedOther += discoveries;
-      continue;
-    }
-    // DESIGN §3.2: the last face at s' lies between its two ports on the candidate's side. The
-    // trace from s' arriving beside portA's trace is the one perpendicular to portB.
-    const Halfedge q = e.side > 0 ? mesh.nextOutgoingCcw(e.portB) : mesh.nextOutgoingCw(e.portB);
-    QL_ASSERT(q != invalidIndex &&
-        raster.lastFace == (e.side > 0 ? QuadMesh::faceOf(mesh.opposite(q)) : QuadMesh::faceOf(q)),
-      "candidate from port " << e.portA << " ends in face " << raster.lastFace
-                             << ", not beside port " << q << " (σ convention)");
-    e.pieces = std::move(raster.pieces);
-    realised.push_back(std::move(e));
-  }
-  stats.uniqueCandidates = static_cast<int>(realised.size());
-
-  // Helix rule (§3.6): per unordered port pair keep the shortest base, then the smallest offset
-  // (the lighter one), then the left one. `realised` is sorted that way, so the first of each
-  // pair is the one to keep.
-  std::vector<PortGraphEdge> candidates;
-  for (size_t k = 0; k < realised.size(); ++k)
-  {
-    const auto pair = [&](size_t i) { return std::minmax(realised[i].nodeA, realised[i].nodeB); };
-    if (k > 0 && pair(k) == pair(k - 1))
-    {
-      const PortGraphEdge& kept = candidates.back();
-      if (kept.base == realised[k].base && kept.offset == realised[k].offset)
-        ++stats.twinSegments;
-      else
-        ++stats.helixDrops;
-      continue;
-    }
-    candidates.push_back(std::move(realised[k]));
-  }
-
+  std::vector<PortGraphEdge> candidates =
+    applyHelixRule(realiseCandidates(mesh, graph, found, stats), stats);
   const std::vector<char> drop = epsilonDrops(candidates, graph.numberOfPorts(), options.epsilon);
   for (size_t c = 0; c < candidates.size(); ++c)
   {

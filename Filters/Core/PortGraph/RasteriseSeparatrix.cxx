@@ -36,6 +36,43 @@ Halfedge below(const QuadMesh& mesh, Halfedge b)
   const Halfedge o = mesh.opposite(b);
   return o == invalidIndex ? invalidIndex : QuadMesh::next(QuadMesh::next(o));
 }
+
+/// Where the segment y' = m x / n leaves chart square (i, j): through its right side, its top
+/// side (in y') or its top-right corner, with the exit point scaled by d = n·m.
+struct SquareExit
+{
+  enum Side
+  {
+    Right,
+    Top,
+    Corner
+  };
+  std::int64_t x, y;
+  Side through;
+};
+
+SquareExit exitOfSquare(std::int64_t n, std::int64_t m, std::int64_t i, std::int64_t j)
+{
+  const std::int64_t d = n * m, lhs = m * (i + 1), rhs = n * (j + 1);
+  if (lhs < rhs)
+    return { (i + 1) * d, m * m * (i + 1), SquareExit::Right };
+  if (lhs > rhs)
+    return { n * n * (j + 1), (j + 1) * d, SquareExit::Top };
+  return { (i + 1) * d, (j + 1) * d, SquareExit::Corner };
+}
+
+/// The square the walk enters after leaving square `b` through `through` (for side -1 the
+/// chart's "up" is the mesh's "below"), or invalidIndex at the boundary.
+Halfedge nextSquare(const QuadMesh& mesh, Halfedge b, int side, SquareExit::Side through)
+{
+  const auto up = [&](Halfedge h) { return side > 0 ? above(mesh, h) : below(mesh, h); };
+  if (through == SquareExit::Top)
+    return up(b);
+  b = rightOf(mesh, b);
+  if (through == SquareExit::Right || b == invalidIndex)
+    return b;
+  return up(b);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -75,36 +112,19 @@ RasterResult rasteriseCandidate(const QuadMesh& mesh,
     }
     scratch.lastVisit[f] = walk;
 
-    // Exit of y' = m x / n from square (i, j): right side, top side (in y'), or the corner.
-    const std::int64_t lhs = m * (i + 1), rhs = n * (j + 1);
-    std::int64_t exitX, exitY;
-    if (lhs < rhs)
-    {
-      exitX = (i + 1) * d;
-      exitY = m * m * (i + 1);
-    }
-    else if (lhs > rhs)
-    {
-      exitX = n * n * (j + 1);
-      exitY = (j + 1) * d;
-    }
-    else
-    {
-      exitX = (i + 1) * d;
-      exitY = (j + 1) * d;
-    }
+    const SquareExit exit = exitOfSquare(n, m, i, j);
     const auto local = [&](std::int64_t x, std::int64_t y)
     {
       const std::int64_t a = x - i * d, c = y - j * d;
       return toFace(QuadMesh::cornerOf(b), a, side > 0 ? c : d - c, d);
     };
     result.pieces.push_back(
-      { f, QuadMesh::cornerOf(b) & 1, d, local(entryX, entryY), local(exitX, exitY) });
+      { f, QuadMesh::cornerOf(b) & 1, d, local(entryX, entryY), local(exit.x, exit.y) });
     result.lastFace = f;
-    entryX = exitX;
-    entryY = exitY;
+    entryX = exit.x;
+    entryY = exit.y;
 
-    if (lhs == rhs)
+    if (exit.through == SquareExit::Corner)
     {
       // Through a grid vertex: the chart corner (i+1, j'+1).
       const Vertex v = side > 0 ? mesh.tip(QuadMesh::next(b)) : mesh.tip(b);
@@ -119,22 +139,12 @@ RasterResult rasteriseCandidate(const QuadMesh& mesh,
         result.outcome = RasterOutcome::SingularOnSegment;
         return result;
       }
-      b = rightOf(mesh, b);
-      if (b != invalidIndex)
-        b = side > 0 ? above(mesh, b) : below(mesh, b);
+    }
+    b = nextSquare(mesh, b, side, exit.through);
+    if (exit.through != SquareExit::Top)
       ++i;
+    if (exit.through != SquareExit::Right)
       ++j;
-    }
-    else if (lhs < rhs)
-    {
-      b = rightOf(mesh, b);
-      ++i;
-    }
-    else
-    {
-      b = side > 0 ? above(mesh, b) : below(mesh, b);
-      ++j;
-    }
     if (b == invalidIndex)
     {
       result.outcome = RasterOutcome::Boundary;
