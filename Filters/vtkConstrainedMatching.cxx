@@ -80,7 +80,8 @@ vtkConstrainedMatching::vtkConstrainedMatching()
 int vtkConstrainedMatching::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  (void)port;
+  if (port == 1) // optional for the executive, so that RequestData says what is missing
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
 
@@ -107,8 +108,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // empty in, empty out
   if (!graphInput)
   {
-    vtkErrorMacro(
-      << "No port graph on input port 1: connect output port 1 of vtkPortGraphBuilder.");
+    vtkErrorMacro(<< "No port graph on input port 1: connect the Port Graph output (port 1) of "
+                     "the Port Graph Builder (SetGraphConnection).");
     return 0;
   }
 

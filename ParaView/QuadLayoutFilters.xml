@@ -6,9 +6,9 @@
       <Documentation
         long_help="Makes the small quad meshes QuadLayout uses as examples and default input."
         short_help="Example quad meshes.">
-        A generated quad mesh with double points: ShellPlate (default; a bent 24 x 12 shell
-        plate with three staggered rectangular holes, the quadlayout default input; Resolution
-        = quads per unit length), Cube (Resolution x Resolution quads per side), Torus
+        A generated quad mesh with double-precision points: ShellPlate (default; a bent 24 x 12
+        shell plate with six staggered rectangular holes in two rows, the quadlayout default
+        input; Resolution = quads per unit length), Cube (Resolution x Resolution quads per side), Torus
         (4 Resolution x 2 Resolution quads, no singularity), Grid (Resolution x Resolution) or
         GridWithHole (3 Resolution grid with a Resolution x Resolution hole).
       </Documentation>

@@ -40,7 +40,9 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestSingularityExtractor.cxx
   Filters/TestPortGraphBuilder.cxx
   Filters/TestQuadLayoutRemesher.cxx
-  Filters/TestOptimalBaseComplex.cxx)
+  Filters/TestOptimalBaseComplex.cxx
+  Filters/TestConstrainedMatching.cxx
+  Filters/TestQuadMeshSource.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 

@@ -78,4 +78,21 @@ TEST(vtkOptimalBaseComplex, ReportsAnInnerStageError)
   EXPECT_NE(outcome.filterError.find("not a valid quad mesh"), std::string::npos)
     << outcome.filterError;
   EXPECT_TRUE(outcome.executiveError);
+  // The inner stage's message, named by its ParaView label, without VTK's prefix of it.
+  EXPECT_NE(outcome.filterError.find("Port Graph Builder: Input is not a valid quad mesh"),
+    std::string::npos)
+    << outcome.filterError;
+  EXPECT_EQ(outcome.filterError.find("vtkPortGraphBuilder ("), std::string::npos)
+    << outcome.filterError;
+  EXPECT_NE(outcome.filterError.find("face 1 has 3 corners, expected 4"), std::string::npos)
+    << outcome.filterError;
+}
+
+TEST(vtkOptimalBaseComplex, StrategyIsClampedToTheEngines)
+{
+  vtkNew<vtkOptimalBaseComplex> whole;
+  whole->SetStrategy(-1);
+  EXPECT_EQ(whole->GetStrategy(), vtkConstrainedMatching::LemonBranchAndBound);
+  whole->SetStrategy(7);
+  EXPECT_EQ(whole->GetStrategy(), vtkConstrainedMatching::CbcAllPairs);
 }

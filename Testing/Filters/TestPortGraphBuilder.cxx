@@ -142,6 +142,12 @@ TEST(vtkPortGraphBuilder, RejectsTriangles)
   const auto outcome = ql::test::updateAndCollectErrors(builder);
   EXPECT_NE(outcome.filterError.find("not a valid quad mesh"), std::string::npos);
   EXPECT_TRUE(outcome.executiveError);
+  // One headline naming the filter as ParaView's menu does, then one line per problem.
+  const std::string& error = outcome.filterError;
+  EXPECT_EQ(error.find("not a valid quad mesh"), error.rfind("not a valid quad mesh")) << error;
+  EXPECT_NE(error.find("the Quad Mesh Validator"), std::string::npos) << error;
+  EXPECT_EQ(error.find("vtkQuadMeshValidator"), std::string::npos) << error;
+  EXPECT_NE(error.find(":\n  face 1 has 3 corners, expected 4"), std::string::npos) << error;
   EXPECT_EQ(builder->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(builder->GetGraphOutput()->GetNumberOfCells(), 0);
 }
