@@ -10,34 +10,34 @@
 
 #include <chrono>
 #include <iostream>
+#include <sstream>
 
 namespace qlcli
 {
 
 namespace
 {
-/// Collects the error messages of one algorithm, so that the CLI can print them as one line.
+/// Keeps the first error message of one algorithm without the prefix vtkErrorMacro writes
+/// before it ("ERROR: In <file>, line <n>\n<class> (<address>): "), rebuilt from the caller.
 class ErrorCollector : public vtkCommand
 {
 public:
   static ErrorCollector* New() { return new ErrorCollector; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
+  void Execute(vtkObject* caller, unsigned long, void* callData) override
   {
-    if (callData && message.empty())
-      message = static_cast<const char*>(callData);
+    if (!callData || !message.empty())
+      return;
+    message = static_cast<const char*>(callData);
+    std::ostringstream prefix;
+    prefix << caller->GetClassName() << " (" << static_cast<void*>(caller) << "): ";
+    const size_t at = message.find(prefix.str());
+    if (at != std::string::npos)
+      message.erase(0, at + prefix.str().size());
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+      message.pop_back();
   }
   std::string message;
 };
-
-/// VTK's error text starts with "ERROR: In file, line N\nvtkClass (0x...): "; keep the tail.
-std::string withoutVtkPrefix(const std::string& message)
-{
-  const size_t colon = message.find("): ");
-  std::string tail = colon == std::string::npos ? message : message.substr(colon + 3);
-  while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' '))
-    tail.pop_back();
-  return tail;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -87,8 +87,8 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
     std::cerr << "quadlayout: " << stage << (ok && errors->message.empty() ? " done" : " FAILED")
               << " in " << seconds << " s" << std::endl;
   if (!ok || !errors->message.empty())
-    throw InputError(stage + " failed: " +
-      (errors->message.empty() ? std::string("no details") : withoutVtkPrefix(errors->message)));
+    throw InputError(stage +
+      " failed: " + (errors->message.empty() ? std::string("no details") : errors->message));
 }
 
 //------------------------------------------------------------------------------
