@@ -14,6 +14,7 @@
 #include <vtkExecutive.h>
 #include <vtkObject.h>
 
+#include <sstream>
 #include <string>
 
 class vtkQuadMeshErrorCapture : public vtkCommand
@@ -39,7 +40,7 @@ public:
 
   void Execute(vtkObject* caller, unsigned long event, void* callData) override
   {
-    const std::string text = Strip(callData ? static_cast<const char*>(callData) : "");
+    const std::string text = Strip(callData ? static_cast<const char*>(callData) : "", caller);
     if (event == vtkCommand::ErrorEvent)
     {
       this->Failed = true;
@@ -61,18 +62,22 @@ public:
 private:
   vtkQuadMeshErrorCapture() = default;
 
-  /// The message of vtkErrorMacro/vtkWarningMacro text without its source location and sender.
-  static std::string Strip(std::string text)
+  /// The message of vtkErrorMacro/vtkWarningMacro text without its source location and sender
+  /// ("ERROR: In <file>, line <n>\n<class> (<address>): "), the sender's part rebuilt from the
+  /// caller as those macros write it.
+  static std::string Strip(std::string text, vtkObject* caller)
   {
-    if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+    std::ostringstream sender;
+    sender << caller->GetClassName() << " (" << static_cast<void*>(caller) << "): ";
+    const std::size_t at = text.find(sender.str());
+    if (at != std::string::npos)
+    {
+      text.erase(0, at + sender.str().size());
+    }
+    else if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
     {
       const std::size_t newline = text.find('\n');
       text = newline == std::string::npos ? std::string() : text.substr(newline + 1);
-    }
-    const std::size_t sender = text.find("): ");
-    if (sender != std::string::npos && text.find(" (") < sender)
-    {
-      text = text.substr(sender + 3);
     }
     while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
     {

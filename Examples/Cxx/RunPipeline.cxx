@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -53,11 +54,13 @@ bool Run(vtkAlgorithm* algorithm, const char* stage)
   const bool ok = algorithm->GetExecutive()->Update() == 1 && errors->Message.empty();
   if (!ok)
   {
-    // VTK's text starts with "ERROR: In file, line N\nvtkClass (0x...): "; keep the tail.
+    // VTK's text starts with "ERROR: In file, line N\n<class> (<address>): "; keep the tail.
     std::string why = errors->Message.empty() ? "no details" : errors->Message;
-    const size_t prefixEnd = why.find("): ");
-    if (prefixEnd != std::string::npos)
-      why = why.substr(prefixEnd + 3);
+    std::ostringstream sender;
+    sender << algorithm->GetClassName() << " (" << static_cast<void*>(algorithm) << "): ";
+    const size_t at = why.find(sender.str());
+    if (at != std::string::npos)
+      why.erase(0, at + sender.str().size());
     while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
       why.pop_back();
     std::cerr << "RunPipeline: " << stage << " failed: " << why << "\n";
