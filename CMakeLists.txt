@@ -34,6 +34,7 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   # modules only: ask it for what the filters, readers, tests and the CLI's picture link.
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
     IOGeometry IOLegacy IOPLY IOXML
+    IOExodus exodusII # the Exodus II export and its round-trip test (vtkExodusIIReader)
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType IOImage)
 else ()
   set(quadlayout_vtk_python_components)
@@ -42,6 +43,7 @@ else ()
   endif ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
     IOCore IOGeometry IOLegacy IOPLY IOXML ${quadlayout_vtk_python_components}
+    IOExodus exodusII # the Exodus II export and its round-trip test (vtkExodusIIReader)
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
     IOImage) # for the CLI's layout.png
 endif ()

@@ -1,6 +1,7 @@
 #include "vtkQuadMeshWriter.h"
 
 #include "vtkQuadMeshErrorCapture.h"
+#include "vtkQuadMeshFEMWriter.h"
 #include "vtkQuadMeshFileNames.h"
 #include "vtkQuadMeshOFFWriter.h"
 
@@ -48,7 +49,7 @@ vtkQuadMeshWriter::~vtkQuadMeshWriter()
 //------------------------------------------------------------------------------
 const char* vtkQuadMeshWriter::GetSupportedExtensions()
 {
-  return ".obj .off .vtk .vtp";
+  return ".obj .off .vtk .vtp, and for finite-element solvers .bdf .e .exo .inp .msh .nas";
 }
 
 //------------------------------------------------------------------------------
@@ -104,6 +105,12 @@ void vtkQuadMeshWriter::WriteData()
   else if (extension == ".off")
   {
     vtkNew<vtkQuadMeshOFFWriter> writer;
+    written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
+  }
+  else if (vtkQuadMeshFEMWriter::FormatOfExtension(extension.c_str()) !=
+    vtkQuadMeshFEMWriter::FromExtension)
+  {
+    vtkNew<vtkQuadMeshFEMWriter> writer; // no shell section: set one on vtkQuadMeshFEMWriter
     written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
   }
   else

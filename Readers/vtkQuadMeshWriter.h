@@ -6,7 +6,9 @@
  * `.vtk` vtkPolyDataWriter (legacy, binary, so that coordinates survive exactly), `.obj`
  * vtkOBJWriter (polygons of any size, shortest round-trip coordinates), `.off`
  * vtkQuadMeshOFFWriter. Written with vtkQuadMeshReader in mind: reading the file back gives the
- * same points (bit for bit) and polygons in the same order.
+ * same points (bit for bit) and polygons in the same order. The finite-element formats `.exo`
+ * `.e` (Exodus II), `.inp` (Abaqus), `.bdf` `.nas` (Nastran), `.msh` (Gmsh) go to
+ * vtkQuadMeshFEMWriter with its defaults (sets from `PatchId`, no shell section).
  *
  * Input (port 0): vtkPolyData.
  *
@@ -19,7 +21,7 @@
  *
  * The last box of DESIGN §1 ("... ─▶ writer / ParaView").
  *
- * @sa vtkQuadMeshReader vtkQuadMeshOFFWriter
+ * @sa vtkQuadMeshReader vtkQuadMeshOFFWriter vtkQuadMeshFEMWriter
  */
 #ifndef vtkQuadMeshWriter_h
 #define vtkQuadMeshWriter_h
@@ -50,7 +52,8 @@ public:
   vtkPolyData* GetInput();
 
   /**
-   * The extensions this writer accepts, as ".obj .off .vtk .vtp".
+   * The extensions this writer accepts, as ".obj .off .vtk .vtp, and for finite-element
+   * solvers .bdf .e .exo .inp .msh .nas".
    */
   static const char* GetSupportedExtensions();
 

@@ -2,6 +2,7 @@
 add_executable(quadlayout
   quadlayout.cxx
   CommandLine.cxx
+  ExportCommand.cxx
   GraphCommand.cxx
   JsonWriter.cxx
   MatchCommand.cxx

@@ -1,4 +1,5 @@
 #include "CommandLine.h"
+#include "ExportCommand.h"
 #include "LayoutPicture.h"
 #include "PipelineFigures.h"
 #include "StagePipeline.h"
@@ -57,11 +58,26 @@ int runRun(int argc, char** argv, int first)
     argv,
     first,
     { "no-picture" },
-    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads" });
+    { "output",
+      "alpha",
+      "epsilon",
+      "grid",
+      "time-limit",
+      "strategy",
+      "threads",
+      "export",
+      "shell-thickness" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
+  // --export is checked before anything runs: an unknown format writes nothing.
+  const std::vector<std::string> exportFormats = arguments.has("export")
+    ? parseExportFormats(arguments.text("export", ""))
+    : std::vector<std::string>();
+  const double shellThickness = arguments.number("shell-thickness", 0.0, 0.0, 1e300);
+  if (arguments.has("shell-thickness") && (exportFormats.empty() || !(shellThickness > 0.0)))
+    throw UsageError("--shell-thickness needs --export and a thickness > 0");
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
@@ -75,6 +91,7 @@ int runRun(int argc, char** argv, int first)
   writeMesh(arcs, directory + "/layout.vtp");
   writeMesh(remeshed, directory + "/remeshed.vtp");
   writeMesh(remeshed, directory + "/remeshed.obj");
+  exportRemeshed(remeshed, directory, exportFormats, shellThickness);
 
   JsonObject json = baseComplexFigures(pipeline);
   json.append(portGraphFigures(pipeline));

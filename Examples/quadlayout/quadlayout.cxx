@@ -22,12 +22,17 @@ is used: a bent shell plate with six staggered rectangular holes (generated in c
 commands:
   run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
       [--strategy lemon|cbc|cbc-all-pairs] [--threads N] [--no-picture]
+      [--export exo,inp,bdf,msh] [--shell-thickness T]
       The whole chain: validation, base complex, port graph, optimal matching, layout and a
       K×K remesh of every patch (K default 9). Writes into DIR: layout.vtp (the layout arcs),
       remeshed.vtp and remeshed.obj (the remeshed quad mesh with PatchId), stats.json (every
       stage's figures and times: the keys of match plus layout_patches, grid, total_seconds)
       and layout.png (B beside the optimised layout; needs an X display: run it under
       xvfb-run). A progress line per stage goes to stderr.
+      --export writes remeshed.<format> for finite-element solvers: exo (Exodus II), inp
+      (Abaqus), bdf (Nastran), msh (Gmsh 4.1): 4-node shells, element sets PATCH_<id> and
+      ALL_ELEMENTS, node sets BOUNDARY_<l>; --shell-thickness T (input's length unit) adds the
+      shell section with a placeholder material. An unknown format is an error (exit 1).
   stats [MESH] [--json]
       Validate the mesh and extract its base complex. Prints vertices, faces, boundary loops,
       Euler characteristic, validity problems, singular vertices by valence, separatrices and

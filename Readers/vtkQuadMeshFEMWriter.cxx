@@ -1,0 +1,188 @@
+#include "vtkQuadMeshFEMWriter.h"
+
+#include "vtkQuadMeshFEMExport.h"
+#include "vtkQuadMeshFEMModel.h"
+#include "vtkQuadMeshFileNames.h"
+
+#include <vtkErrorCode.h>
+#include <vtkInformation.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <unistd.h>
+
+vtkStandardNewMacro(vtkQuadMeshFEMWriter);
+
+namespace
+{
+const char* FormatName(int format)
+{
+  switch (format)
+  {
+    case vtkQuadMeshFEMWriter::Exodus:
+      return "Exodus II";
+    case vtkQuadMeshFEMWriter::Abaqus:
+      return "Abaqus";
+    case vtkQuadMeshFEMWriter::Nastran:
+      return "Nastran";
+    case vtkQuadMeshFEMWriter::Gmsh:
+      return "Gmsh";
+    default:
+      return "from the extension";
+  }
+}
+
+/// The temporary file beside `fileName`: hidden, unique per process, same extension (Gmsh picks
+/// its format by the extension).
+std::string TemporaryName(const std::string& fileName)
+{
+  const std::filesystem::path path(fileName);
+  const std::string name = "." + path.stem().string() + "." + std::to_string(getpid()) +
+    ".partial" + path.extension().string();
+  return (path.parent_path() / name).string();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkQuadMeshFEMWriter::vtkQuadMeshFEMWriter()
+{
+  this->SetPatchIdArrayName("PatchId");
+}
+
+//------------------------------------------------------------------------------
+vtkQuadMeshFEMWriter::~vtkQuadMeshFEMWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetPatchIdArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkQuadMeshFEMWriter::GetSupportedExtensions()
+{
+  return ".bdf .e .exo .inp .msh .nas";
+}
+
+//------------------------------------------------------------------------------
+int vtkQuadMeshFEMWriter::FormatOfExtension(const char* extension)
+{
+  const std::string e = extension ? extension : "";
+  if (e == ".exo" || e == ".e")
+    return Exodus;
+  if (e == ".inp")
+    return Abaqus;
+  if (e == ".bdf" || e == ".nas")
+    return Nastran;
+  if (e == ".msh")
+    return Gmsh;
+  return FromExtension;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkQuadMeshFEMWriter::GetInput()
+{
+  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
+}
+
+//------------------------------------------------------------------------------
+int vtkQuadMeshFEMWriter::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshFEMWriter::WriteData()
+{
+  vtkPolyData* input = this->GetInput();
+  if (!input)
+  {
+    vtkErrorMacro(<< "No polydata to write.");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No FileName set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  const std::string fileName = this->FileName;
+  int format = this->Format;
+  if (format == FromExtension)
+    format = FormatOfExtension(vtkQuadMeshLowerCaseExtension(this->FileName).c_str());
+  if (format == FromExtension)
+  {
+    vtkErrorMacro(<< fileName << ": unknown finite-element format extension '"
+                  << vtkQuadMeshLowerCaseExtension(this->FileName)
+                  << "'; supported: " << GetSupportedExtensions() << ".");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return;
+  }
+
+  vtkQuadMeshFEMModel model;
+  std::string error;
+  if (!vtkQuadMeshFEMModel::Build(input, this->PatchIdArrayName, model, error))
+  {
+    vtkErrorMacro(<< fileName << ": cannot export: " << error << ".");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  if (model.PatchIdsMissing)
+    vtkWarningMacro(<< fileName << ": no cell array '"
+                    << (this->PatchIdArrayName ? this->PatchIdArrayName : "")
+                    << "': every element goes to PATCH_0.");
+
+  // Create the temporary file first: an unwritable directory is then reported with the
+  // system's reason, the same way for every format.
+  const std::string temporary = TemporaryName(fileName);
+  if (!std::ofstream(temporary))
+  {
+    vtkErrorMacro(<< fileName << ": cannot create a file there (" << std::strerror(errno) << ").");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+  bool written = false;
+  switch (format)
+  {
+    case Exodus:
+      written = vtkQuadMeshWriteExodus(model, this->ShellThickness, temporary, error);
+      break;
+    case Abaqus:
+      written = vtkQuadMeshWriteAbaqus(model, this->ShellThickness, temporary, error);
+      break;
+    case Nastran:
+      written = vtkQuadMeshWriteNastran(model, this->ShellThickness, temporary, error);
+      break;
+    default:
+      written = vtkQuadMeshWriteGmsh(model, this->ShellThickness, temporary, error);
+      break;
+  }
+  std::error_code code;
+  if (written)
+    std::filesystem::rename(temporary, fileName, code);
+  if (!written || code)
+  {
+    std::filesystem::remove(temporary, code);
+    vtkErrorMacro(<< fileName << ": writing " << FormatName(format)
+                  << " failed: " << (written ? "cannot rename the temporary file" : error) << ".");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshFEMWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Format: " << FormatName(this->Format) << "\n";
+  os << indent << "ShellThickness: " << this->ShellThickness << "\n";
+  os << indent
+     << "PatchIdArrayName: " << (this->PatchIdArrayName ? this->PatchIdArrayName : "(none)")
+     << "\n";
+}
