@@ -74,3 +74,55 @@ if (QUADLAYOUT_CHECKER_PYTHON AND EXISTS "${quadcheck}")
     set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
   endforeach ()
 endif ()
+
+# Export to finite-element solvers (`run --export`): every file read back by an independent
+# reader Debian ships: .exo by VTK's vtkExodusIIReader (QuadLayoutExodusRoundTrip), .msh and
+# .bdf by Gmsh's Python API, .inp by meshio (fem_roundtrip.py; python3-gmsh, python3-meshio).
+# On qex_fandisk (closed, 94 patches) with a shell thickness and on the default input (a plate
+# with 7 boundary loops) without one.
+add_executable(QuadLayoutExodusRoundTrip ExodusRoundTrip.cxx)
+target_link_libraries(QuadLayoutExodusRoundTrip PRIVATE VTK::IOExodus VTK::exodusII VTK::IOXML
+  VTK::CommonDataModel VTK::CommonExecutionModel)
+set(export_cases "default::0")
+if (EXISTS "${shared_real}/qex_fandisk.obj")
+  list(APPEND export_cases "qex_fandisk:${shared_real}/qex_fandisk.obj:0.5")
+endif ()
+foreach (case IN LISTS export_cases)
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 mesh)
+  list(GET parts 2 thickness)
+  set(dir "${out}-export-${name}")
+  set(thickness_option)
+  if (NOT thickness STREQUAL "0")
+    set(thickness_option --shell-thickness ${thickness})
+  endif ()
+  quadlayout_cli_test(Export.${name} EXIT 0 CLEAN "${dir}"
+    COMMAND ${cli} run ${mesh} -o "${dir}" --no-picture --export exo,inp,bdf,msh
+      ${thickness_option}
+    REGEX "exported .*remeshed.msh"
+    FILES "${dir}/remeshed.exo" "${dir}/remeshed.inp" "${dir}/remeshed.bdf"
+      "${dir}/remeshed.msh")
+  set_tests_properties(CLI.Export.${name} PROPERTIES FIXTURES_SETUP export-${name})
+  quadlayout_cli_test(ExportExodusRoundTrip.${name} EXIT 0
+    COMMAND $<TARGET_FILE:QuadLayoutExodusRoundTrip> "${dir}" ${thickness} REGEX "PASSED")
+  set_tests_properties(CLI.ExportExodusRoundTrip.${name} PROPERTIES
+    FIXTURES_REQUIRED export-${name})
+  if (QUADLAYOUT_CHECKER_PYTHON)
+    quadlayout_cli_test(ExportGmshMeshioRoundTrip.${name} EXIT 0
+      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/fem_roundtrip.py"
+        "${dir}" --thickness ${thickness}
+      REGEX "PASSED")
+    set_tests_properties(CLI.ExportGmshMeshioRoundTrip.${name} PROPERTIES
+      FIXTURES_REQUIRED export-${name})
+  endif ()
+endforeach ()
+
+# Bad input: an unknown format stops `run` before it computes or writes anything (exit 1); a mesh
+# that cannot be processed writes no export file.
+quadlayout_cli_test(ExportUnknownFormat EXIT 1 CLEAN "${out}-export-unknown"
+  COMMAND ${cli} run -o "${out}-export-unknown" --export exo,stl
+  REGEX "unknown format 'stl'")
+quadlayout_cli_test(ExportThicknessNeedsExport EXIT 2
+  COMMAND ${cli} run -o "${out}-export-unknown" --shell-thickness 1
+  REGEX "--shell-thickness needs --export")
