@@ -18,6 +18,8 @@ using File = std::unique_ptr<FILE, int (*)(FILE*)>;
 /// The shortest text that reads back as exactly `value` (so coordinates survive bit for bit).
 std::string ShortestReal(double value)
 {
+  if (value == 0.0)
+    return "0."; // -0 too
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
   std::string text(buffer, end);

@@ -38,13 +38,13 @@ const char* FormatName(int format)
   }
 }
 
-/// The temporary file beside `fileName`: hidden, unique per process, same extension (Gmsh picks
-/// its format by the extension).
+/// The temporary file beside `fileName`: hidden, unique per process, same extension in lower
+/// case (Gmsh picks its format by the extension, case-sensitively).
 std::string TemporaryName(const std::string& fileName)
 {
   const std::filesystem::path path(fileName);
   const std::string name = "." + path.stem().string() + "." + std::to_string(getpid()) +
-    ".partial" + path.extension().string();
+    ".partial" + vtkQuadMeshLowerCaseExtension(fileName.c_str());
   return (path.parent_path() / name).string();
 }
 } // namespace

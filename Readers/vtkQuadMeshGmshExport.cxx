@@ -3,9 +3,9 @@
 //
 // Gmsh's API is one global state per process and not thread-safe. GmshSession serialises the
 // writes of this library with a mutex, initialises Gmsh for the write and finalises it after,
-// unless the application had initialised it already (Gmsh 4.8 has no isInitialized(): an
-// initialised Gmsh lists at least one model); then only the model added here is removed and
-// the application's current model is restored.
+// unless the application had initialised it already; then only the model added here is
+// removed and the application's current model and options are restored. (An application that
+// initialised Gmsh and then removed all its models looks uninitialised: Gmsh is finalised.)
 #include "vtkQuadMeshFEMExport.h"
 #include "vtkQuadMeshFEMModel.h"
 
@@ -26,8 +26,17 @@ public:
   GmshSession()
     : Lock(Mutex())
   {
+    // Gmsh 4.8 has no isInitialized(): an initialised Gmsh lists at least one model; before
+    // the first initialize() the list is empty, after a finalize() the call throws.
     std::vector<std::string> models;
-    gmsh::model::list(models);
+    try
+    {
+      gmsh::model::list(models);
+    }
+    catch (...)
+    {
+      models.clear();
+    }
     this->Owned = models.empty();
     if (this->Owned)
       gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);

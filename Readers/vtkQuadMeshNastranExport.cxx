@@ -16,6 +16,15 @@ namespace
 {
 using File = std::unique_ptr<FILE, int (*)(FILE*)>;
 
+/// "1.2500" -> "1.25", "3.000" -> "3.": the zeros after the last significant decimal.
+std::string TrimZeros(std::string text)
+{
+  if (text.find('.') != std::string::npos)
+    while (text.back() == '0')
+      text.pop_back();
+  return text;
+}
+
 /// Nastran's reading of a real field: "1.5-3" means 1.5E-3.
 double ParseNastranReal(const std::string& field)
 {
@@ -47,7 +56,7 @@ std::string NastranReal(double value, int width)
     else if (text.rfind("-0.", 0) == 0)
       text.erase(1, 1);
     if (static_cast<int>(text.size()) <= width)
-      fixed = text;
+      fixed = TrimZeros(text);
   }
   std::string exponential;
   for (int digits = width; digits >= 1 && exponential.empty(); --digits)
@@ -59,6 +68,7 @@ std::string NastranReal(double value, int width)
     std::string mantissa = text.substr(0, e);
     if (mantissa.find('.') == std::string::npos)
       mantissa += ".";
+    mantissa = TrimZeros(mantissa);
     const std::string candidate =
       mantissa + (exponent < 0 ? "-" : "+") + std::to_string(std::abs(exponent));
     if (static_cast<int>(candidate.size()) <= width)

@@ -63,11 +63,12 @@ add_executable(QuadLayoutReadersTests
   Readers/TestQuadMeshOFFReader.cxx
   Readers/TestQuadMeshReader.cxx
   Readers/TestQuadMeshWriters.cxx
+  Readers/TestQuadMeshFEMWriter.cxx
   Readers/TestReaderFuzz.cxx
   Readers/TestSharedMeshFiles.cxx)
 target_link_libraries(QuadLayoutReadersTests PRIVATE
   QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  GTest::gtest_main)
+  VTK::IOExodus "${QUADLAYOUT_GMSH_LIBRARY}" GTest::gtest_main) # Exodus read-back, Gmsh state
 target_compile_definitions(QuadLayoutReadersTests PRIVATE
   "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
 gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIMEOUT 60)
