@@ -63,5 +63,39 @@
         <WriterFactory extensions="off" file_description="OFF quad mesh (QuadLayout)" />
       </Hints>
     </WriterProxy>
+    <WriterProxy name="QuadMeshFEMWriter" class="vtkQuadMeshFEMWriter"
+      label="Quad Mesh FEM Shell Writer">
+      <Documentation short_help="Write a remeshed quad surface for finite-element solvers.">
+        Writes 4-node shells by the extension: .exo/.e Exodus II (SHELL4 blocks), .inp Abaqus
+        (S4R), .bdf/.nas Nastran (CQUAD4), .msh Gmsh 4.1; one element set per PatchId value
+        (PATCH_id), ALL_ELEMENTS, one node set per boundary loop (BOUNDARY_l). Coordinates are
+        in the input's units.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write; its extension selects the format.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="ShellThickness" command="SetShellThickness"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Shell thickness in the input's length unit; above 0 the shell section
+          (Abaqus, Nastran) or the THICKNESS attribute (Exodus) is written, with a material
+          named PLACEHOLDER_MATERIAL to be replaced.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="PatchIdArrayName" command="SetPatchIdArrayName"
+        number_of_elements="1" default_values="PatchId">
+        <Documentation>The integer cell array that numbers the patches.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <Property name="FileName" show="0" />
+        <WriterFactory extensions="exo e inp bdf nas msh"
+          file_description="FEM quad shells: Exodus II, Abaqus, Nastran, Gmsh (QuadLayout)" />
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -15,7 +15,7 @@
  *   significant digits), CQUAD4 with property id PID = patch + 1 (the patch's element set; the
  *   names are in comments, bulk data has none), SET1 BOUNDARY_<l> (id l + 1) and SET1
  *   ALL_ELEMENTS (id loops + 1); with a thickness, PSHELL per patch and MAT1.
- * - `.msh`: Gmsh MSH 4.1 (Gmsh, FEniCS/dolfinx, Elmer, MFEM...). One discrete surface per
+ * - `.msh`: Gmsh MSH 4.1 (Gmsh, FEniCS/dolfinx, GetDP). One discrete surface per
  *   patch; physical surfaces PATCH_<id> (tag patch + 1) and ALL_ELEMENTS; per boundary loop a
  *   curve of 2-node line elements, physical curve BOUNDARY_<l> (tag l + 1): its nodes are the
  *   node set. MSH has no section, so the thickness is not written there.

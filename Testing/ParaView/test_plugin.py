@@ -136,6 +136,14 @@ def main(argv):
         arcs.GetNumberOfCells(), "Layout Arcs")
     require(fetch(remesher, 2).GetCellData(), ["LayoutPatchId"], faces, "Labelled Input")
 
+    # The finite-element writer through its WriterFactory hint (.inp: only QuadLayout's).
+    inp_path = os.path.join(workdir, "remeshed.inp")
+    SaveData(inp_path, proxy=remesher, ShellThickness=0.5)
+    with open(inp_path) as inp:
+        inp_text = inp.read()
+    check("TYPE=S4R" in inp_text and "*SHELL SECTION" in inp_text
+        and inp_text.count("*ELSET, ELSET=PATCH_") == layout_patches, "the FEM writer's .inp")
+
     # The whole chain in one filter agrees with the stages.
     whole = OptimalBaseComplex(Input=validator, GridResolution=3)
     check(whole.Alpha == 10 and whole.Strategy == "LEMON branch-and-bound", "chain defaults")
