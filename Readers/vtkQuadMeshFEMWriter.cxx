@@ -163,14 +163,15 @@ void vtkQuadMeshFEMWriter::WriteData()
       written = vtkQuadMeshWriteGmsh(model, this->ShellThickness, temporary, error);
       break;
   }
-  std::error_code code;
+  std::error_code renamed, removed;
   if (written)
-    std::filesystem::rename(temporary, fileName, code);
-  if (!written || code)
+    std::filesystem::rename(temporary, fileName, renamed);
+  if (!written || renamed)
   {
-    std::filesystem::remove(temporary, code);
-    vtkErrorMacro(<< fileName << ": writing " << FormatName(format)
-                  << " failed: " << (written ? "cannot rename the temporary file" : error) << ".");
+    std::filesystem::remove(temporary, removed);
+    const std::string why =
+      written ? "cannot rename the temporary file (" + renamed.message() + ")" : error;
+    vtkErrorMacro(<< fileName << ": writing " << FormatName(format) << " failed: " << why << ".");
     this->SetErrorCode(vtkErrorCode::UnknownError);
   }
 }

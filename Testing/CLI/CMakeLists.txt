@@ -123,6 +123,10 @@ endforeach ()
 quadlayout_cli_test(ExportUnknownFormat EXIT 1 CLEAN "${out}-export-unknown"
   COMMAND ${cli} run -o "${out}-export-unknown" --export exo,stl
   REGEX "unknown format 'stl'")
+file(MAKE_DIRECTORY "${out}-export-blocked/remeshed.exo") # a directory in the file's way
+quadlayout_cli_test(ExportCannotWriteTheFile EXIT 1
+  COMMAND ${cli} run -o "${out}-export-blocked" --no-picture --export exo
+  REGEX "remeshed.exo: writing Exodus II failed: cannot rename the temporary file")
 quadlayout_cli_test(ExportThicknessNeedsExport EXIT 2
   COMMAND ${cli} run -o "${out}-export-unknown" --shell-thickness 1
   REGEX "--shell-thickness needs --export")
