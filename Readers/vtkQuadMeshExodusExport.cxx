@@ -132,7 +132,7 @@ bool vtkQuadMeshWriteExodus(const vtkQuadMeshFEMModel& model,
     error = "the mesh is too large for 32-bit Exodus ids";
     return false;
   }
-  ex_opts(0); // the library's messages come back through ex_get_err, not on stderr
+  // Errors come back through ex_get_err (ex_opts is process-wide: left as the application set it).
   int computeWordSize = sizeof(double);
   int storageWordSize = sizeof(double); // coordinates read back bit for bit
   ExodusFile file;

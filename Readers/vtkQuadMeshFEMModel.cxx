@@ -47,7 +47,7 @@ bool ReadQuads(vtkPolyData* input,
     if (why.str().empty() && patchIds)
     {
       patch = patchIds->GetComponent(cell, 0);
-      if (!(patch >= 0.0 && patch <= INT_MAX && patch == std::floor(patch)))
+      if (!(patch >= 0.0 && patch <= INT_MAX - 2 && patch == std::floor(patch))) // id + 2 fits
         why << "cell " << cell << " has " << patchIds->GetName() << " " << patch
             << "; set names need a non-negative integer";
     }
@@ -180,6 +180,13 @@ bool vtkQuadMeshFEMModel::Build(vtkPolyData* input,
   {
     error = std::string("the cell array ") + patchIdArrayName + " has " +
       std::to_string(patchIds->GetNumberOfComponents()) + " components, expected 1";
+    return false;
+  }
+  if (patchIds && patchIds->GetNumberOfTuples() != input->GetNumberOfCells())
+  {
+    error = std::string("the cell array ") + patchIdArrayName + " has " +
+      std::to_string(patchIds->GetNumberOfTuples()) + " values for " +
+      std::to_string(input->GetNumberOfCells()) + " cells";
     return false;
   }
   model.PatchIdsMissing = patchIds == nullptr;
