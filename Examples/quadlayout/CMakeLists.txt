@@ -17,6 +17,7 @@ endif ()
 add_executable(quadlayout
   quadlayout.cxx
   CommandLine.cxx
+  ExportCommand.cxx
   GraphCommand.cxx
   JsonWriter.cxx
   MatchCommand.cxx
