@@ -16,6 +16,12 @@ option(QUADLAYOUT_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" OFF)
 option(QUADLAYOUT_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
 set(QUADLAYOUT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
   "The team's shared folder (real meshes, reference implementation); tests skip without it")
+option(QUADLAYOUT_REQUIRE_SHARED_DATA
+  "Fail (configure and tests) instead of skipping when the shared folder or a mesh is missing" OFF)
+if (QUADLAYOUT_REQUIRE_SHARED_DATA)
+  include(cmake/QuadLayoutSharedData.cmake)
+  quadlayout_require_shared_data("${QUADLAYOUT_SHARED_DIR}")
+endif ()
 
 if (QUADLAYOUT_ENABLE_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

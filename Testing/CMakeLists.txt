@@ -2,6 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(shared_dir_definition "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
+if (QUADLAYOUT_REQUIRE_SHARED_DATA) # missing shared data fails the tests (Common/SharedData.h)
+  add_compile_definitions(QL_REQUIRE_SHARED_DATA=1)
+endif ()
 
 # --- Core: VTK-free algorithms, one folder per stage as in Filters/Core.
 add_executable(QuadLayoutCoreTests
@@ -70,6 +73,7 @@ target_link_libraries(QuadLayoutReadersTests PRIVATE
   GTest::gtest_main)
 target_compile_definitions(QuadLayoutReadersTests PRIVATE
   "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
+target_include_directories(QuadLayoutReadersTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIMEOUT 60)
 
 # --- Benchmarks (Google Benchmark), not run by ctest.
@@ -77,6 +81,12 @@ add_subdirectory(Benchmarks)
 
 # --- The command-line program, as users run it.
 add_subdirectory(CLI)
+
+# Scripts given a shared mesh skip without it, or fail when the shared data is required.
+set(require_mesh_flag)
+if (QUADLAYOUT_REQUIRE_SHARED_DATA)
+  set(require_mesh_flag --require-mesh)
+endif ()
 
 # --- Python: the wrapped modules through the interpreter VTK was built for.
 if (QUADLAYOUT_WRAP_PYTHON)
@@ -86,7 +96,7 @@ if (QUADLAYOUT_WRAP_PYTHON)
   quadlayout_add_smoke_test(NAME Python.PipelineSharedMesh EXPECT "PASSED"
     ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
     COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipeline.py"
-      "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj")
+      "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj" ${require_mesh_flag})
   quadlayout_add_smoke_test(NAME Python.ParaViewProxiesMatchCxx EXPECT "PASSED"
     ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
     COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewXml.py"
@@ -99,6 +109,7 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   find_program(QUADLAYOUT_PVPYTHON pvpython DOC "ParaView's pvpython, for the plugin test")
   quadlayout_add_smoke_test(NAME ParaView.Plugin EXPECT "PASSED"
     COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
+      ${require_mesh_flag}
       "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj"
       "${CMAKE_CURRENT_BINARY_DIR}")
 endif ()

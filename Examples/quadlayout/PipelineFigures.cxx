@@ -88,6 +88,8 @@ JsonObject matchingFigures(StagePipeline& pipeline)
   json.add("alpha", pipeline.matcher()->GetAlpha());
   json.add("status", status && status->GetNumberOfValues() ? status->GetValue(0) : "Unknown");
   json.add("strategy", strategy && strategy->GetNumberOfValues() ? strategy->GetValue(0) : "");
+  json.add("threads", static_cast<long long>(pipeline.matcher()->GetThreads()));
+  json.add("time_limit_seconds", pipeline.matcher()->GetTimeLimit());
   json.add("objective", realField(selected, arrays::Objective));
   json.add("base_complex_objective", realField(selected, arrays::BaseComplexObjective));
   json.add("lower_bound", realField(selected, arrays::LowerBound));

@@ -48,8 +48,8 @@ commands:
       status TimeLimit and its gap). lemon (default) is LEMON's matching inside a
       branch-and-bound; cbc is COIN-OR CBC with lazily generated clique rows; cbc-all-pairs
       puts every conflict pair in the model up front (for comparison). --json adds status,
-      objective, base_complex_objective, lower_bound, solve_seconds, layout_patches to the keys
-      of graph.
+      objective, base_complex_objective, lower_bound, gap, threads, time_limit_seconds,
+      solve_seconds, layout_patches to the keys of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
         [--grid K] [--time-limit S] [--strategy ...] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh, no

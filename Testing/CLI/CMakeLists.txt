@@ -4,15 +4,23 @@ set(cli "$<TARGET_FILE:quadlayout>")
 set(shared_real "${QUADLAYOUT_SHARED_DIR}/data/real")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/run-output")
 
+# NEEDS: input files from the shared folder (absent: the test skips, or fails when
+# QUADLAYOUT_REQUIRE_SHARED_DATA is on); REJECT: patterns the output must not match; COMPARE: a
+# second command line whose output must give the same group 1 of COMPARE_REGEX.
 function(quadlayout_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT" "COMMAND;REGEX;FILES;CLEAN")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;COMPARE_REGEX"
+    "COMMAND;REGEX;FILES;CLEAN;NEEDS;REJECT;COMPARE")
   # Lists travel to the script joined by "|" (a ";" would split the -D argument).
-  string(REPLACE ";" "|" command "${arg_COMMAND}")
-  string(REPLACE ";" "|" regex "${arg_REGEX}")
-  string(REPLACE ";" "|" files "${arg_FILES}")
-  add_test(NAME "CLI.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${command}"
-    "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_REGEX=${regex}" "-DEXPECT_FILES=${files}"
-    "-DCLEAN_DIR=${arg_CLEAN}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+  foreach (list COMMAND REGEX FILES NEEDS REJECT COMPARE)
+    string(REPLACE ";" "|" ${list} "${arg_${list}}")
+  endforeach ()
+  add_test(NAME "CLI.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${COMMAND}"
+    "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_REGEX=${REGEX}" "-DEXPECT_FILES=${FILES}"
+    "-DCLEAN_DIR=${arg_CLEAN}" "-DNEEDS_FILES=${NEEDS}"
+    "-DREQUIRE_NEEDED=${QUADLAYOUT_REQUIRE_SHARED_DATA}" "-DREJECT_REGEX=${REJECT}"
+    "-DCOMPARE_COMMAND=${COMPARE}" "-DCOMPARE_REGEX=${arg_COMPARE_REGEX}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+  set_tests_properties("CLI.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
 
 quadlayout_cli_test(Help EXIT 0 COMMAND ${cli} --help REGEX "stats" "graph" "match" "run")
@@ -37,15 +45,15 @@ quadlayout_cli_test(MissingFile EXIT 1 COMMAND ${cli} stats /nonexistent/mesh.ob
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/part.stl" "solid part\nendsolid part\n")
 quadlayout_cli_test(StlIsRefused EXIT 1 COMMAND ${cli} stats "${CMAKE_CURRENT_BINARY_DIR}/part.stl"
   REGEX "STL stores triangles only")
-if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
-  quadlayout_cli_test(InvalidMeshNamesTheFace EXIT 1
-    COMMAND ${cli} stats "${shared_real}/bad/crane_spot_control.obj"
-    REGEX "not a valid quad mesh" "face [0-9]+ has [35] corners, expected 4")
-  quadlayout_cli_test(RealMeshRun EXIT 0 CLEAN "${out}-fandisk"
-    COMMAND ${cli} run "${shared_real}/qex_fandisk.obj" -o "${out}-fandisk" --no-picture
-    REGEX "\"?layout patches\"? +94"
-    FILES "${out}-fandisk/stats.json" "${out}-fandisk/remeshed.obj")
-endif ()
+# Registered whether or not the shared folder is there: without it they skip (or fail, with
+# QUADLAYOUT_REQUIRE_SHARED_DATA), they never vanish.
+quadlayout_cli_test(InvalidMeshNamesTheFace EXIT 1 NEEDS "${shared_real}/bad/crane_spot_control.obj"
+  COMMAND ${cli} stats "${shared_real}/bad/crane_spot_control.obj"
+  REGEX "not a valid quad mesh" "face [0-9]+ has [35] corners, expected 4")
+quadlayout_cli_test(RealMeshRun EXIT 0 CLEAN "${out}-fandisk" NEEDS "${shared_real}/qex_fandisk.obj"
+  COMMAND ${cli} run "${shared_real}/qex_fandisk.obj" -o "${out}-fandisk" --no-picture
+  REGEX "\"?layout patches\"? +94"
+  FILES "${out}-fandisk/stats.json" "${out}-fandisk/remeshed.obj")
 
 # The independent checker of the team (../shared/reference/quadcheck.py, stdlib Python) as an
 # oracle on the remeshed output: pure quad, manifold, oriented, the input's χ, boundary loops and
@@ -56,21 +64,60 @@ endif ()
 find_program(QUADLAYOUT_CHECKER_PYTHON NAMES python3 HINTS /usr/bin
   DOC "Python 3 for the team's quadcheck.py (standard library only)")
 set(quadcheck "${QUADLAYOUT_SHARED_DIR}/reference/quadcheck.py")
-if (QUADLAYOUT_CHECKER_PYTHON AND EXISTS "${quadcheck}")
-  foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq8:131"
-      "qm_aquadom_quad:15")
-    string(REPLACE ":" ";" parts "${case}")
-    list(GET parts 0 mesh)
-    list(GET parts 1 patches)
-    set(dir "${out}-${mesh}-k9")
-    quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}"
-      COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
-      FILES "${dir}/remeshed.obj")
-    set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
-    quadlayout_cli_test(Quadcheck.${mesh} EXIT 0
-      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
-        "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
-      REGEX "RESULT: PASS")
-    set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
-  endforeach ()
+if (NOT QUADLAYOUT_CHECKER_PYTHON)
+  message(WARNING "No python3 for quadcheck.py: the CLI.Quadcheck tests will fail")
 endif ()
+foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq8:131"
+    "qm_aquadom_quad:15")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 mesh)
+  list(GET parts 1 patches)
+  set(dir "${out}-${mesh}-k9")
+  quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${shared_real}/${mesh}.obj"
+    COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
+    FILES "${dir}/remeshed.obj")
+  set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
+  quadlayout_cli_test(Quadcheck.${mesh} EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+      "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
+endforeach ()
+
+# The matching options and the benchmark command (issue 18): each run must show the option's
+# effect, so that an option that were ignored or mis-wired fails.
+quadlayout_cli_test(BenchStagesUntilMatch EXIT 0 COMMAND ${cli} bench --json --repeat 3 --until match
+  REGEX "\"repeat\": 3" "\"graph_edges\": [1-9]" "\"read\": {" "\"validate\": {"
+    "\"base complex\": {" "\"port graph\": {" "\"matching\": {" "\"total\": {"
+    "\"min_seconds\": [0-9.e-]+,[^}]*\"median_seconds\": [0-9.e-]+,[^}]*\"max_seconds\""
+  REJECT "layout and remesh")
+quadlayout_cli_test(BenchBaseComplexOnly EXIT 0 COMMAND ${cli} bench --repeat 2 --until base-complex
+  REGEX "2 runs \\(min / median seconds\\)" "base complex +[0-9.]+ / [0-9.]+"
+  REJECT "port graph" "matching")
+quadlayout_cli_test(BenchBadUntil EXIT 2 COMMAND ${cli} bench --until remesh REGEX "--until expects")
+quadlayout_cli_test(BenchBadRepeat EXIT 2 COMMAND ${cli} bench --repeat 0 REGEX "--repeat expects")
+foreach (case IN ITEMS "cbc:CbcLazyCliques" "cbc-all-pairs:CbcAllPairs" "lemon:LemonBranchAndBound")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 option)
+  list(GET parts 1 name)
+  # Every engine proves the same optimum as the default one.
+  quadlayout_cli_test(Strategy.${option} EXIT 0 COMMAND ${cli} match --json --strategy ${option}
+    REGEX "\"strategy\": \"${name}\"" "\"status\": \"Optimal\"" "\"gap\": 0,"
+    COMPARE ${cli} match --json COMPARE_REGEX "\"objective\": ([0-9.]+)")
+endforeach ()
+quadlayout_cli_test(StrategyUnknown EXIT 2 COMMAND ${cli} match --strategy glpk
+  REGEX "--strategy expects lemon, cbc or cbc-all-pairs, got 'glpk'")
+quadlayout_cli_test(ThreadsReachTheSolver EXIT 0 COMMAND ${cli} match --json --strategy cbc --threads 2
+  REGEX "\"threads\": 2" "\"status\": \"Optimal\""
+  COMPARE ${cli} match --json --strategy cbc --threads 1 COMPARE_REGEX "\"objective\": ([0-9.]+)")
+quadlayout_cli_test(ThreadsOutOfRange EXIT 2 COMMAND ${cli} match --threads 0 REGEX "--threads expects")
+quadlayout_cli_test(TimeLimitReachesTheSolver EXIT 0 COMMAND ${cli} match --json --time-limit 7.5
+  REGEX "\"time_limit_seconds\": 7.5" "\"status\": \"Optimal\"")
+quadlayout_cli_test(TimeLimitOutOfRange EXIT 2 COMMAND ${cli} match --time-limit 0
+  REGEX "--time-limit expects")
+# 1 ms on the gargoyle (whose optimum takes the branch-and-bound seconds, DESIGN "Reference
+# results"): the best layout found, status TimeLimit with a positive gap, never worse than B.
+quadlayout_cli_test(TimeLimitStrikes EXIT 0 NEEDS "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND ${cli} match "${shared_real}/quadriflow_gargoyle.obj" --json --time-limit 0.001
+  REGEX "\"time_limit_seconds\": 0.001" "\"status\": \"TimeLimit\"" "\"gap\": 0\\.[0-9]*[1-9]"
+    "\"layout_patches\": [1-9]")

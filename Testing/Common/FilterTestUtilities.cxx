@@ -12,6 +12,8 @@
 #include <vtkTestErrorObserver.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -133,7 +135,54 @@ std::vector<TableRow> readMarkdownTable(const std::string& readme,
 //------------------------------------------------------------------------------
 int leadingInteger(const std::string& cell)
 {
-  return std::stoi(cell);
+  const char* begin = cell.c_str();
+  char* end = nullptr;
+  const long value = std::strtol(begin, &end, 10);
+  if (end == begin)
+  {
+    ADD_FAILURE() << "table cell '" << cell << "' does not start with an integer";
+    return -1;
+  }
+  return static_cast<int>(value);
+}
+
+//------------------------------------------------------------------------------
+std::vector<TableRow> meshTable(const std::string& folder,
+  const std::string& keyColumn,
+  int occurrence,
+  const std::string& subfolder)
+{
+  const std::string readme = folder + "/README.md";
+  const std::vector<TableRow> rows = readMarkdownTable(readme, keyColumn, occurrence);
+  if (rows.empty())
+  {
+    ADD_FAILURE() << "no table number " << occurrence << " with a column '" << keyColumn
+                  << "' in " << readme;
+    return rows;
+  }
+  size_t columns = 0;
+  for (const TableRow& row : rows)
+    columns = std::max(columns, row.size());
+  for (size_t i = 0; i < rows.size(); ++i)
+  {
+    const auto file = rows[i].find("file");
+    if (file == rows[i].end() || file->second.empty() || rows[i].size() != columns)
+    {
+      ADD_FAILURE() << readme << ": table row " << i + 1 << " has no file or fewer columns ("
+                    << rows[i].size() << ") than the header (" << columns << ")";
+      return {};
+    }
+    if (!std::filesystem::is_regular_file(folder + "/" + file->second))
+      ADD_FAILURE() << readme << " lists " << file->second << ", which is absent";
+  }
+  size_t meshes = 0;
+  const std::filesystem::path where = std::filesystem::path(folder) / subfolder;
+  for (const auto& entry : std::filesystem::directory_iterator(where))
+    meshes += entry.is_regular_file() && entry.path().extension() == ".obj";
+  if (rows.size() != meshes)
+    ADD_FAILURE() << readme << " table " << occurrence << " has " << rows.size() << " rows for "
+                  << meshes << " .obj files in " << where.string();
+  return rows;
 }
 
 } // namespace test

@@ -2,6 +2,7 @@
 #define QL_FILTER_TEST_UTILITIES_H
 
 #include "Mesh/PolygonMesh.h"
+#include "SharedData.h"
 
 #include <vtkSmartPointer.h>
 
@@ -48,8 +49,19 @@ using TableRow = std::map<std::string, std::string>;
 std::vector<TableRow> readMarkdownTable(const std::string& readme,
   const std::string& keyColumn,
   int occurrence = 0);
-/// Leading integer of a table cell ("61 [40/16/0/5]" -> 61).
+/// Leading integer of a table cell ("61 [40/16/0/5]" -> 61); a cell that does not start with
+/// one is a test failure naming it (and gives -1).
 int leadingInteger(const std::string& cell);
+
+/// The mesh table of `folder`/README.md (table `occurrence` among those with `keyColumn`),
+/// checked before any test loops over it: a table that is absent or does not parse, a row
+/// without a `file` or without a column of the header, a listed mesh that is absent, or a row
+/// count different from the number of .obj files in `folder`/`subfolder` (every mesh of the
+/// folder is listed, once) is a test failure (ADD_FAILURE naming the problem).
+std::vector<TableRow> meshTable(const std::string& folder,
+  const std::string& keyColumn,
+  int occurrence = 0,
+  const std::string& subfolder = "");
 
 } // namespace test
 } // namespace ql

@@ -1,10 +1,11 @@
 """The QuadLayout ParaView plugin: every proxy runs in pvpython and yields the C++ filters' arrays.
 
-usage: pvpython test_plugin.py PLUGIN MESH [WORKDIR]
+usage: pvpython test_plugin.py [--require-mesh] PLUGIN MESH [WORKDIR]
 
 PLUGIN is the plugin library (QuadLayout.so), MESH a valid quad mesh (.obj) from the shared
 folder, WORKDIR where the .off round trip is written (default: a temporary directory). Prints
-"SKIPPED" when MESH is absent and "PASSED" at the end.
+"SKIPPED" when MESH is absent, or "FAILED" (exit 1) with --require-mesh (the build option
+QUADLAYOUT_REQUIRE_SHARED_DATA), and "PASSED" at the end.
 """
 import os
 import sys
@@ -42,9 +43,14 @@ def require(attributes, names, count, where):
 
 
 def main(argv):
+    require_mesh = "--require-mesh" in argv
+    argv = [a for a in argv if a != "--require-mesh"]
     plugin, mesh_path = argv[1], argv[2]
     workdir = argv[3] if len(argv) > 3 else tempfile.mkdtemp(prefix="quadlayout-pv-")
     if not os.path.isfile(mesh_path):
+        if require_mesh:
+            print("FAILED: %s is absent and the shared data is required" % mesh_path)
+            return 1
         print("SKIPPED: %s is absent (no shared folder)" % mesh_path)
         return 0
     LoadPlugin(plugin, remote=False, ns=globals())

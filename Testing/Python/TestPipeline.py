@@ -141,9 +141,14 @@ def run_chain(source, label):
 
 
 def main(argv):
+    require_mesh = "--require-mesh" in argv  # QUADLAYOUT_REQUIRE_SHARED_DATA: absent = failure
+    argv = [a for a in argv if a != "--require-mesh"]
     if len(argv) > 1:
         path = argv[1]
         if not os.path.isfile(path):
+            if require_mesh:
+                print("FAILED: %s is absent and the shared data is required" % path)
+                return 1
             print("SKIPPED: %s is absent (no shared folder)" % path)
             return SKIP
         reader = quadlayout.vtkQuadMeshReader()

@@ -1,7 +1,9 @@
 // The team's real meshes (../shared/data/real and ../shared/data/quadriflow): every file in
 // their READMEs' tables, the bad/ ones included (they are bad quad meshes, not bad files), reads
-// with vtkQuadMeshReader to the table's V and F. Skips when the shared folder is absent.
+// with vtkQuadMeshReader to the table's V and F. Skips when the shared folder is absent
+// (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "ReaderTestUtilities.h"
+#include "SharedData.h"
 
 #include "vtkQuadMeshReader.h"
 
@@ -105,7 +107,7 @@ TEST(SharedMeshFiles, RealMeshesMatchTheirTable)
   const std::string shared = ql::readertest::sharedDirectory();
   if (shared.empty())
   {
-    GTEST_SKIP() << "shared folder " << QL_SHARED_DIR << " (with data/) not found";
+    QL_SHARED_DATA_MISSING() << "shared folder " << QL_SHARED_DIR << " (with data/) not found";
   }
   checkFolder(shared + "/data/real", 20); // 17 good meshes and 3 in bad/
 }
@@ -115,7 +117,7 @@ TEST(SharedMeshFiles, QuadriFlowMeshesMatchTheirTable)
   const std::string shared = ql::readertest::sharedDirectory();
   if (shared.empty())
   {
-    GTEST_SKIP() << "shared folder " << QL_SHARED_DIR << " (with data/) not found";
+    QL_SHARED_DATA_MISSING() << "shared folder " << QL_SHARED_DIR << " (with data/) not found";
   }
   checkFolder(shared + "/data/quadriflow", 11);
 }

@@ -1,5 +1,6 @@
 // The shared real meshes (../shared/data): counts against their READMEs' tables, and the
-// independent base complex cross-checks. Skips when the shared folder is absent.
+// independent base complex cross-checks. Skips when the shared folder is absent (fails when
+// QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
 
@@ -66,8 +67,8 @@ TEST(SharedMeshes, RealMeshesMatchTheirTable)
 {
   const std::string shared = sharedOrSkipMessage();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::meshTable(shared + "/data/real", "B patches");
   ASSERT_GE(rows.size(), 10u);
   for (const auto& row : rows)
     checkAgainstTable(shared + "/data/real/" + row.at("file"),
@@ -83,10 +84,9 @@ TEST(SharedMeshes, QuadriflowMeshesMatchTheirTable)
 {
   const std::string shared = sharedOrSkipMessage();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows = ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches");
-  if (rows.empty())
-    GTEST_SKIP() << "no quadriflow table";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::meshTable(shared + "/data/quadriflow", "patches");
+  ASSERT_FALSE(rows.empty());
   for (const auto& row : rows)
     checkAgainstTable(shared + "/data/quadriflow/" + row.at("file"),
       ql::test::leadingInteger(row.at("V")),
@@ -101,7 +101,7 @@ TEST(SharedMeshes, BadMeshesAreRejectedWithTheirProblems)
 {
   const std::string shared = sharedOrSkipMessage();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
   const std::string bad = shared + "/data/real/bad/";
   {
     const Loaded control = load(bad + "crane_spot_control.obj"); // triangles, quads, pentagons
@@ -121,7 +121,7 @@ TEST(SharedMeshes, BadMeshesAreRejectedWithTheirProblems)
     EXPECT_THROW(ql::toQuadMesh(nonManifold.polygons), ql::InvalidMeshError);
   }
   // 31 components of valid quads: accepted, each component processed on its own.
-  const auto badRows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches", 1);
+  const auto badRows = ql::test::meshTable(shared + "/data/real", "B patches", 1, "bad");
   const auto carRow = std::find_if(badRows.begin(),
     badRows.end(),
     [](const ql::test::TableRow& row) { return row.at("file") == "bad/osd_catmark_car.obj"; });

@@ -1,7 +1,7 @@
 // The layout of B and its remesh on the shared meshes (../shared/data/real and quadriflow):
 // the layout's patches are B's patches (same face partition), the layout is valid, and the
 // K = 3 remesh keeps χ, the boundary loops and the singular valences. Skips when the shared
-// folder is absent.
+// folder is absent (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "FilterTestUtilities.h"
 
 #include "BaseComplex/BaseComplex.h"
@@ -138,8 +138,8 @@ TEST(LayoutSharedMeshes, RealMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::meshTable(shared + "/data/real", "B patches");
   ASSERT_GE(rows.size(), 10u);
   for (const auto& row : rows)
     checkLayoutAndRemesh(shared + "/data/real/" + row.at("file"));
@@ -149,10 +149,9 @@ TEST(LayoutSharedMeshes, QuadriflowMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows = ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches");
-  if (rows.empty())
-    GTEST_SKIP() << "no quadriflow table";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::meshTable(shared + "/data/quadriflow", "patches");
+  ASSERT_FALSE(rows.empty());
   for (const auto& row : rows)
     checkLayoutAndRemesh(shared + "/data/quadriflow/" + row.at("file"));
 }

@@ -42,7 +42,7 @@ TEST(OptimalLayoutSharedMeshes, MatchesTheReferencePrototype)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
   for (const auto& [file, expected] : reference)
   {
     SCOPED_TRACE(file);
@@ -65,8 +65,8 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  const auto rows = ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches");
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const auto rows = ql::test::meshTable(shared + "/data/real", "B patches");
   for (const auto& row : rows)
   {
     const std::string file = row.at("file");

@@ -1,6 +1,7 @@
 // The port graph and its conflicts on the shared real meshes (../shared/data/real): invariants
 // on every mesh, and the reference prototype's figures (DESIGN "Reference results") on six.
-// Skips when the shared folder is absent.
+// Skips when the shared folder is absent
+// (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "FilterTestUtilities.h"
 
 #include "Mesh/ValidateQuadMesh.h"
@@ -47,7 +48,7 @@ TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
   int checkedReference = 0;
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(shared + "/data/real"))

@@ -72,8 +72,8 @@ TEST(RemeshSharedMeshes, RealMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const auto& row : ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches"))
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const auto& row : ql::test::meshTable(shared + "/data/real", "B patches"))
     checkWholeChain(shared + "/data/real/" + row.at("file"));
 }
 
@@ -81,9 +81,8 @@ TEST(RemeshSharedMeshes, QuadriflowMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const auto& row :
-    ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches"))
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const auto& row : ql::test::meshTable(shared + "/data/quadriflow", "patches"))
     checkWholeChain(shared + "/data/quadriflow/" + row.at("file"));
 }
 

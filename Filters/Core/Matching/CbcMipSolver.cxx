@@ -73,6 +73,7 @@ public:
     mipStart_ = values;
   }
   void setTimeLimit(double seconds) override { timeLimit_ = std::max(0.01, seconds); }
+  void setNodeLimit(long long nodes) override { nodeLimit_ = nodes; }
   void setRelativeGap(double gap) override { gap_ = gap; }
   void setThreads(int threads, bool deterministic) override
   {
@@ -144,6 +145,11 @@ private:
     Cbc_setLogLevel(model_, 0);
     Cbc_setParameter(model_, "timeMode", "elapsed"); // the limit is wall clock, as ours
     Cbc_setMaximumSeconds(model_, timeLimit_);
+    if (nodeLimit_ > 0)
+    {
+      Cbc_setMaximumNodes(model_,
+        static_cast<int>(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max())));
+    }
     // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
     // preprocessed search (seen with loaded clique models); our rows need no preprocessing.
     Cbc_setParameter(model_, "preprocess", "off");
@@ -190,6 +196,7 @@ private:
   std::vector<double> rowValues_, rowLower_, rowUpper_;
   std::vector<double> mipStart_;
   double timeLimit_ = 1e9;
+  long long nodeLimit_ = 0;
   double gap_ = 0.0;
   int threads_ = 1;
   bool deterministic_ = true;

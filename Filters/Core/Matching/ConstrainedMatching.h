@@ -44,6 +44,10 @@ enum class VirtualNodeGadget
 struct MatchingOptions
 {
   double timeLimitSeconds = 60.0; ///< wall clock, whole solve; past it, return the best found
+  /// Work budget, 0 = none: at most this many nodes per branch-and-bound tree (its dives not
+  /// counted) and per CBC solve. Past it, return the best found with status TimeLimit, as for the
+  /// clock; unlike the clock, a budget stops at the same place on every machine (tests use it).
+  long long maxNodes = 0;
   SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
   int threads = 1; ///< CBC threads; the branch-and-bound is single-threaded
   /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
@@ -76,7 +80,7 @@ struct MatchingOptions
 enum class SolveStatus
 {
   Optimal,    ///< proven optimal (within `relativeGap`)
-  TimeLimit,  ///< stopped by the time limit: the best solution found, never worse than B
+  TimeLimit,  ///< stopped by the time limit (or maxNodes): the best found, never worse than B
   Infeasible, ///< no conflict-free matching exists (cannot happen when B is valid)
   Failed,     ///< bad input or a solver failure; `message` says why
 };

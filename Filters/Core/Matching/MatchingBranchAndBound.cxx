@@ -230,7 +230,7 @@ public:
         open = decltype(open)(); // best-first: every other open node is at least as bad
         break;
       }
-      if (deadline_.expired())
+      if (deadline_.expired() || (options_.maxNodes > 0 && nodesSolved >= options_.maxNodes))
       {
         bound = std::min(open.top().bound, best_.objective);
         return false;
@@ -698,7 +698,9 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
   std::ostringstream message;
-  message << (finished ? "optimal" : "time limit") << " after " << nodes << " nodes, "
+  const bool budgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
+  message << (finished ? "optimal" : budgetSpent ? "node limit" : "time limit") << " after "
+          << nodes << " nodes, "
           << search.solves() << " matchings, " << conflicts.size()
           << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()

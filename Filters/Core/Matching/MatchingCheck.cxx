@@ -1,6 +1,7 @@
 #include "Matching/MatchingCheck.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace ql
@@ -125,6 +126,44 @@ std::string checkMatching(const MatchingProblem& problem, const std::vector<int>
     }
   }
   return "";
+}
+
+//------------------------------------------------------------------------------------------------
+std::string checkMatchingResult(const MatchingProblem& problem, const MatchingResult& result)
+{
+  const std::string selection = checkMatching(problem, result.selectedEdges);
+  if (!selection.empty())
+  {
+    return "the selection is not a solution: " + selection;
+  }
+  const double base = matchingWeight(problem, baseComplexEdges(problem));
+  const double weight = matchingWeight(problem, result.selectedEdges);
+  const double tolerance = 1e-9 * std::max({ 1.0, std::abs(base), std::abs(weight) });
+  std::ostringstream why;
+  if (std::abs(result.objective - weight) > tolerance)
+  {
+    why << "objective " << result.objective << " is not the selection's weight " << weight;
+  }
+  else if (std::abs(result.baseComplexObjective - base) > tolerance)
+  {
+    why << "baseComplexObjective " << result.baseComplexObjective << " is not B's weight " << base;
+  }
+  else if (result.objective > base + tolerance)
+  {
+    why << "objective " << result.objective << " is above B's " << base;
+  }
+  else if (!(result.lowerBound <= result.objective + tolerance))
+  {
+    why << "lower bound " << result.lowerBound << " is above the objective " << result.objective;
+  }
+  else if (!(std::abs(result.gap -
+                 (result.objective - result.lowerBound) / std::max(1.0, std::abs(result.objective))) <=
+             1e-9))
+  {
+    why << "gap " << result.gap << " does not follow from objective " << result.objective
+        << " and lower bound " << result.lowerBound;
+  }
+  return why.str();
 }
 
 } // namespace ql

@@ -1,6 +1,7 @@
 #ifndef QL_MATCHING_CHECK_H
 #define QL_MATCHING_CHECK_H
 
+#include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingProblem.h"
 
 #include <string>
@@ -24,6 +25,13 @@ std::string checkMatchingProblem(const MatchingProblem& problem);
 /// degree 1, every virtual node of degree <= 1, `conflictsAmong` returns nothing, no no-good
 /// row fully selected. Returns "" when all hold, else the first violation found.
 std::string checkMatching(const MatchingProblem& problem, const std::vector<int>& edges);
+
+/// Certificate of a whole result (DESIGN §5): checkMatching of its selection, then `objective` is
+/// the selection's weight and `baseComplexObjective` B's, objective <= B's, lowerBound <=
+/// objective and gap = (objective - lowerBound) / max(1, |objective|), each within 1e-9
+/// (relative). For a result that is not Failed. Returns "" when all hold, else the first
+/// violation found.
+std::string checkMatchingResult(const MatchingProblem& problem, const MatchingResult& result);
 
 } // namespace ql
 

@@ -94,7 +94,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   }
 
   SolveStatus status = SolveStatus::TimeLimit;
-  std::string why = "time limit before the MIP finished";
+  std::string why = "time or node limit before the MIP finished";
   int rounds = 0;
   int rowsUsed = 0;
   if (best.objective <= lowerBound)
@@ -121,6 +121,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
     rowsUsed = buildModel(*solver, problem, rows, best.edges);
     solver->setTimeLimit(deadline.remaining());
+    solver->setNodeLimit(options.maxNodes);
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
     const MipStatus mipStatus = solver->solve();

@@ -11,8 +11,8 @@ namespace ql
 enum class MipStatus
 {
   Optimal,    ///< proven optimal (within the allowed gap)
-  Feasible,   ///< stopped (time limit) with a solution
-  NoSolution, ///< stopped (time limit) without a solution
+  Feasible,   ///< stopped (time or node limit) with a solution
+  NoSolution, ///< stopped (time or node limit) without a solution
   Infeasible, ///< proven infeasible
   Failed,     ///< numerical trouble or a solver error
 };
@@ -34,6 +34,8 @@ public:
   /// A feasible solution to start from (one value per column).
   virtual void setMipStart(const std::vector<double>& values) = 0;
   virtual void setTimeLimit(double seconds) = 0;
+  /// At most this many branch-and-bound nodes (0 = no limit); stopping there is Feasible.
+  virtual void setNodeLimit(long long nodes) = 0;
   /// Stop when (objective - bound) <= gap · |objective|.
   virtual void setRelativeGap(double gap) = 0;
   virtual void setThreads(int threads, bool deterministic) = 0;

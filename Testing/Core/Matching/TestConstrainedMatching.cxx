@@ -112,7 +112,9 @@ private:
   double best_ = kInfinity;
 };
 
-/// Certificate of a result: feasible, objective consistent, never worse than B, bound below.
+/// Certificate of a result, TimeLimit ones included: feasible, objective consistent, never worse
+/// than B, bound below, gap consistent with both (checkMatchingResult, whose rejections are tested
+/// below); an Optimal one within the allowed gap.
 void expectCertificate(const ql::MatchingProblem& problem,
   const ql::MatchingResult& result,
   const std::string& context,
@@ -122,18 +124,28 @@ void expectCertificate(const ql::MatchingProblem& problem,
   ASSERT_TRUE(
     result.status == ql::SolveStatus::Optimal || result.status == ql::SolveStatus::TimeLimit)
     << ql::toString(result.status) << ": " << result.message;
-  EXPECT_EQ(ql::checkMatching(problem, result.selectedEdges), "");
+  EXPECT_EQ(ql::checkMatchingResult(problem, result), "") << result.message;
   EXPECT_TRUE(std::is_sorted(result.selectedEdges.begin(), result.selectedEdges.end()));
-  const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
-  EXPECT_NEAR(result.baseComplexObjective, base, 1e-9);
-  EXPECT_NEAR(result.objective, ql::matchingWeight(problem, result.selectedEdges), 1e-9);
-  EXPECT_LE(result.objective, base + 1e-9);
-  EXPECT_LE(result.lowerBound, result.objective + 1e-9);
   EXPECT_GE(result.gap, 0.0);
   if (result.status == ql::SolveStatus::Optimal)
   {
     EXPECT_LE(result.gap, allowedGap + 1e-9) << result.message;
   }
+  else
+  {
+    EXPECT_FALSE(result.message.empty());
+  }
+}
+
+/// Options that stop on work, not on the clock (no wall-clock assumption in a unit test): no
+/// time limit to speak of, at most `maxNodes` nodes per tree or CBC solve.
+ql::MatchingOptions budgeted(ql::SolverStrategy strategy, long long maxNodes = 200000)
+{
+  ql::MatchingOptions options;
+  options.strategy = strategy;
+  options.timeLimitSeconds = 1e9;
+  options.maxNodes = maxNodes;
+  return options;
 }
 
 std::string describe(std::uint32_t seed, ql::SolverStrategy strategy, const char* what = "")
@@ -252,10 +264,11 @@ TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
   {
     const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
     const double expected = BruteForce(problem).solve();
-    ql::MatchingOptions options; // the default engine, but no time at all for its tree
+    // The default engine, but no time at all for its tree (a zero share expires at once, on any
+    // machine); CBC then has a node budget, not a clock.
+    ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
     options.branchAndBoundShare = 0.0;
     options.decomposeComponents = false;
-    options.timeLimitSeconds = 30;
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
     expectCertificate(problem, result, describe(seed, options.strategy, "CBC fallback"));
     EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, options.strategy, "");
@@ -292,12 +305,12 @@ TEST(ConstrainedMatching, RelativeGapIsHonoured)
   for (ql::SolverStrategy strategy :
     { ql::SolverStrategy::LemonBranchAndBound, ql::SolverStrategy::CbcLazyCliques })
   {
-    ql::MatchingOptions options;
-    options.strategy = strategy;
+    ql::MatchingOptions options = budgeted(strategy);
     options.relativeGap = 0.1;
-    options.timeLimitSeconds = 5.0;
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
     expectCertificate(problem, result, ql::toString(strategy), options.relativeGap);
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << ql::toString(strategy) << result.message;
+    EXPECT_LE(result.gap, options.relativeGap + 1e-9);
   }
 }
 
@@ -359,12 +372,40 @@ TEST(ConstrainedMatching, TinyTimeLimitNeverWorseThanB)
       const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
       std::ostringstream context;
       context << ql::toString(strategy) << " limit " << limit << ": " << result.message;
+      expectCertificate(problem, result, context.str()); // TimeLimit results too: their gap
+    }
+  }
+}
+
+TEST(ConstrainedMatching, NodeBudgetStopsEveryEngineWithACertificate)
+{
+  ql::CrossingSegmentsOptions instance; // as above: far more than 100 nodes for every engine
+  instance.columns = 20;
+  instance.rows = 20;
+  instance.radius = 5.0;
+  instance.coneSlope = 1.4;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  for (ql::SolverStrategy strategy : kStrategies)
+  {
+    for (long long budget : { 1, 100 })
+    {
+      ql::MatchingOptions options = budgeted(strategy, budget);
+      options.cbcFallback = false; // the budget of the tree alone, in one tree
+      options.decomposeComponents = false;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      std::ostringstream context;
+      context << ql::toString(strategy) << " budget " << budget << ": " << result.message;
+      EXPECT_EQ(result.status, ql::SolveStatus::TimeLimit) << context.str();
       expectCertificate(problem, result, context.str());
-      EXPECT_LT(result.solveSeconds, limit + 5.0) << context.str();
-      if (result.status == ql::SolveStatus::TimeLimit)
+      EXPECT_GT(result.gap, 0.0) << context.str();
+      if (strategy == ql::SolverStrategy::LemonBranchAndBound)
       {
-        EXPECT_FALSE(result.message.empty());
+        EXPECT_LE(result.iterations, budget) << context.str();
+        EXPECT_NE(result.message.find("node limit"), std::string::npos) << context.str();
       }
+      // The same budget stops at the same place: no clock involved.
+      EXPECT_EQ(ql::solveConstrainedMatching(problem, options).selectedEdges, result.selectedEdges)
+        << context.str();
     }
   }
 }
@@ -384,10 +425,8 @@ TEST(ConstrainedMatching, EnginesAgreeOnCrossingSegmentInstances)
     std::vector<double> objectives;
     for (ql::SolverStrategy strategy : kStrategies)
     {
-      ql::MatchingOptions options;
-      options.strategy = strategy;
-      options.timeLimitSeconds = 60.0;
-      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      const ql::MatchingResult result =
+        ql::solveConstrainedMatching(problem, budgeted(strategy));
       expectCertificate(problem, result, describe(seed, strategy) + result.message);
       EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, strategy);
       EXPECT_LT(result.objective, result.baseComplexObjective) << describe(seed, strategy);
@@ -554,4 +593,140 @@ TEST(CliqueCover, CoversEveryPairWithValidCliques)
   }
   EXPECT_EQ(covered.size(), listed.size());
   EXPECT_LT(cliques.size(), pairs.size()); // aggregation actually merges pairs
+}
+
+namespace
+{
+/// A square 0-1-2-3 and a virtual node 4: B = {0-1, 2-3} (weight 2 each), the candidates 0-3 and
+/// 1-2 (weight 1 each, a conflicting pair), 0-2 and 1-3 (weight 0.5, free of conflicts but
+/// forbidden together by a no-good row), and 3-4 to the virtual node.
+ql::MatchingProblem checkerProblem()
+{
+  ql::MatchingProblem problem;
+  problem.numberOfNodes = 5;
+  problem.isVirtualNode = { 0, 0, 0, 0, 1 };
+  problem.edges = { { 0, 1, 2.0, true },
+    { 2, 3, 2.0, true },
+    { 0, 3, 1.0, false },
+    { 1, 2, 1.0, false },
+    { 0, 2, 0.5, false },
+    { 1, 3, 0.5, false },
+    { 3, 4, 0.0, false } };
+  const ql::ConflictPairs pairs = { { 2, 3 } };
+  problem.allConflicts = [pairs]() { return pairs; };
+  problem.conflictsAmong = [pairs](const std::vector<int>& selected)
+  {
+    ql::ConflictPairs found;
+    for (const auto& [e, f] : pairs)
+    {
+      if (std::binary_search(selected.begin(), selected.end(), e) &&
+        std::binary_search(selected.begin(), selected.end(), f))
+      {
+        found.emplace_back(e, f);
+      }
+    }
+    return found;
+  };
+  problem.noGoods = { { 5, 4 } };
+  return problem;
+}
+
+/// `why` is rejected (non-empty) and names `reason`.
+void expectRejected(const std::string& why, const std::string& reason)
+{
+  EXPECT_NE(why.find(reason), std::string::npos) << "'" << why << "' should say '" << reason << "'";
+}
+} // namespace
+
+TEST(MatchingCheck, AcceptsTheSolutionsOfTheProblem)
+{
+  const ql::MatchingProblem problem = checkerProblem();
+  EXPECT_EQ(ql::checkMatchingProblem(problem), "");
+  EXPECT_EQ(ql::checkMatching(problem, { 0, 1 }), "");    // B
+  EXPECT_EQ(ql::checkMatching(problem, { 1, 0 }), ""); // any order
+  EXPECT_EQ(ql::baseComplexEdges(problem), (std::vector<int>{ 0, 1 }));
+  EXPECT_DOUBLE_EQ(ql::matchingWeight(problem, { 2, 3 }), 2.0);
+}
+
+TEST(MatchingCheck, RejectsSelectionsThatAreNoSolution)
+{
+  const ql::MatchingProblem problem = checkerProblem();
+  expectRejected(ql::checkMatching(problem, { 0 }), "ordinary node 2 has degree 0"); // not perfect
+  expectRejected(ql::checkMatching(problem, { 0, 4, 1 }), "ordinary node 0 has degree 2");
+  expectRejected(ql::checkMatching(problem, { 0, 1, 6 }), "ordinary node 3 has degree 2");
+  expectRejected(ql::checkMatching(problem, { 2, 3 }), "conflicting pairs selected, e.g. (2, 3)");
+  expectRejected(ql::checkMatching(problem, { 4, 5 }), "no-good row 0 is fully selected");
+  expectRejected(ql::checkMatching(problem, { 0, 0, 1 }), "selected twice");
+  expectRejected(ql::checkMatching(problem, { 0, 1, 7 }), "out of range");
+  expectRejected(ql::checkMatching(problem, { -1, 0, 1 }), "out of range");
+  // A virtual node may stay free but not be used twice.
+  ql::MatchingProblem twoToVirtual = problem;
+  twoToVirtual.edges.push_back({ 2, 4, 0.0, false });
+  expectRejected(ql::checkMatching(twoToVirtual, { 0, 6, 7 }), "virtual node 4 has degree 2");
+}
+
+TEST(MatchingCheck, RejectsMalformedProblems)
+{
+  const ql::MatchingProblem good = checkerProblem();
+  ql::MatchingProblem bad = good;
+  bad.isVirtualNode.pop_back();
+  expectRejected(ql::checkMatchingProblem(bad), "isVirtualNode has 4 entries for 5 nodes");
+  bad = good;
+  bad.edges.push_back({ 3, 3, 1.0, false });
+  expectRejected(ql::checkMatchingProblem(bad), "edge 7 (3, 3) is a self-loop");
+  bad = good;
+  bad.edges.push_back({ 3, 5, 1.0, false });
+  expectRejected(ql::checkMatchingProblem(bad), "outside [0, 5)");
+  for (const std::vector<int>& row : { std::vector<int>{}, { 1, 1 }, { 0, 7 } })
+  {
+    bad = good;
+    bad.noGoods.push_back(row);
+    expectRejected(ql::checkMatchingProblem(bad), "no-good row 1 is empty, has an id out of range");
+  }
+  bad = good;
+  bad.conflictsAmong = nullptr;
+  expectRejected(ql::checkMatchingProblem(bad), "conflictsAmong is not set");
+}
+
+TEST(MatchingCheck, RejectsResultsWithWrongFigures)
+{
+  const ql::MatchingProblem problem = checkerProblem();
+  ql::MatchingResult good;
+  good.status = ql::SolveStatus::TimeLimit;
+  good.selectedEdges = { 0, 1 };
+  good.objective = 4.0;
+  good.baseComplexObjective = 4.0;
+  good.lowerBound = 1.0;
+  good.gap = 0.75;
+  EXPECT_EQ(ql::checkMatchingResult(problem, good), "");
+
+  // Above B's: a feasible selection heavier than B (B made light, the no-good row dropped).
+  ql::MatchingProblem cheapB = problem;
+  cheapB.edges[0].weight = cheapB.edges[1].weight = 0.1;
+  cheapB.noGoods.clear();
+  ql::MatchingResult worse = good;
+  worse.selectedEdges = { 4, 5 };
+  worse.objective = 1.0;
+  worse.baseComplexObjective = 0.2;
+  worse.lowerBound = 0.2;
+  worse.gap = 0.8;
+  expectRejected(ql::checkMatchingResult(cheapB, worse), "objective 1 is above B's 0.2");
+
+  ql::MatchingResult wrong = good;
+  wrong.objective = 3.0;
+  expectRejected(ql::checkMatchingResult(problem, wrong), "is not the selection's weight 4");
+  wrong = good;
+  wrong.baseComplexObjective = 5.0;
+  expectRejected(ql::checkMatchingResult(problem, wrong), "is not B's weight 4");
+  wrong = good;
+  wrong.lowerBound = 4.5;
+  wrong.gap = -0.125;
+  expectRejected(ql::checkMatchingResult(problem, wrong), "lower bound 4.5 is above");
+  wrong = good;
+  wrong.gap = 0.5;
+  expectRejected(ql::checkMatchingResult(problem, wrong), "gap 0.5 does not follow");
+  wrong = good;
+  wrong.selectedEdges = { 2, 3 };
+  wrong.objective = 2.0;
+  expectRejected(ql::checkMatchingResult(problem, wrong), "the selection is not a solution");
 }
