@@ -27,6 +27,16 @@ struct Reference
   int basePatches, patches;
 };
 
+/// Stops on work, not on the clock (no wall-clock assumption): a budget far above what any of
+/// these meshes needs, so that a regression shows as a TimeLimit status, not as a hang.
+ql::OptimalLayoutOptions budgeted()
+{
+  ql::OptimalLayoutOptions options;
+  options.matching.timeLimitSeconds = 1e9;
+  options.matching.maxNodes = 200000;
+  return options;
+}
+
 /// DESIGN.md "Reference results" (the independent Python prototype + CBC).
 const std::map<std::string, Reference> reference = {
   { "qex_duck_miq28.obj", { 32, 32, 32, 16, 16 } },
@@ -48,7 +58,7 @@ TEST(OptimalLayoutSharedMeshes, MatchesTheReferencePrototype)
     SCOPED_TRACE(file);
     const ql::QuadMesh mesh = loadMesh(shared + "/data/real/" + file);
     const ql::PortGraph graph = ql::buildPortGraph(mesh);
-    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, {});
+    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, budgeted());
     ASSERT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
     EXPECT_EQ(result.matching.baseComplexObjective, expected.baseObjective);
     EXPECT_EQ(result.baseComplexPatches, expected.basePatches);
@@ -57,7 +67,7 @@ TEST(OptimalLayoutSharedMeshes, MatchesTheReferencePrototype)
     EXPECT_TRUE(result.check.isValid());
     EXPECT_EQ(static_cast<int>(result.layout.patches.size()), expected.patches);
     const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
-    EXPECT_EQ(ql::checkMatching(problem, result.matching.selectedEdges), "");
+    EXPECT_EQ(ql::checkMatchingResult(problem, result.matching), "");
   }
 }
 
@@ -75,12 +85,10 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     ql::PortGraphOptions graphOptions;
     graphOptions.epsilon = 0.05;
     const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
-    ql::OptimalLayoutOptions options;
-    // Proven optimal within the limit: under 0.4 s each, except quadriflow_gargoyle, whose many
-    // tight conflicts leave the branch-and-bound a ~9 % gap; its CBC fallback proves it in
-    // ~16 s (5 s of branch-and-bound, then CBC with all 16 468 pairs).
-    options.matching.timeLimitSeconds = file == "quadriflow_gargoyle.obj" ? 90 : 10;
-    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
+    // Proven optimal: under 0.4 s each, except quadriflow_gargoyle, whose many tight conflicts
+    // leave the branch-and-bound a ~9 % gap; its CBC fallback proves it in ~16 s (5 s of
+    // branch-and-bound, then CBC with all 16 468 pairs).
+    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, budgeted());
     if (result.nothingToOptimise)
       continue;
     EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
@@ -90,6 +98,6 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     EXPECT_TRUE(result.check.isValid() || result.fellBackToBaseComplex) << result.message;
     EXPECT_EQ(result.noGoodRounds, 0) << "C_flat should make no-good rounds unnecessary";
     const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
-    EXPECT_EQ(ql::checkMatching(problem, result.matching.selectedEdges), "");
+    EXPECT_EQ(ql::checkMatchingResult(problem, result.matching), "");
   }
 }

@@ -7,8 +7,10 @@
 
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/OptimalLayout.h"
+#include "Matching/MatchingCheck.h"
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
 #include "Remesh/PatchRemesher.h"
 
 #include <vtkPolyData.h>
@@ -32,6 +34,9 @@ void checkWholeChain(const std::string& path)
   options.matching.timeLimitSeconds = 3; // a TimeLimit layout must be just as valid
   const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
   ASSERT_NE(result.matching.status, ql::SolveStatus::Failed) << result.matching.message;
+  // A TimeLimit result too: never worse than B, its bound and gap consistent.
+  EXPECT_EQ(
+    ql::checkMatchingResult(ql::makeMatchingProblem(mesh, graph, 10.0), result.matching), "");
   if (result.nothingToOptimise)
     return;
   EXPECT_TRUE(result.check.isValid());

@@ -172,6 +172,10 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     }
     const int added = conflicts.add(violated);
     QL_ASSERT(added > 0, "CBC selected a conflicting pair that is already a row");
+    if (mipStatus != MipStatus::Optimal && options.maxNodes > 0)
+    {
+      break; // the node budget struck: no further round (as when the clock has run out)
+    }
   }
 
   result.status = status;

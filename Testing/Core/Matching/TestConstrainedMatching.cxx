@@ -377,32 +377,32 @@ TEST(ConstrainedMatching, TinyTimeLimitNeverWorseThanB)
   }
 }
 
-TEST(ConstrainedMatching, NodeBudgetStopsEveryEngineWithACertificate)
+TEST(ConstrainedMatching, NodeBudgetStopsTheBranchAndBoundWithACertificate)
 {
-  ql::CrossingSegmentsOptions instance; // as above: far more than 100 nodes for every engine
+  // As above: the tree needs far more than 100 nodes. (CBC takes the budget too, but its root
+  // cut loop is not counted in nodes, so a budget does not bound its work: not asserted.)
+  ql::CrossingSegmentsOptions instance;
   instance.columns = 20;
   instance.rows = 20;
   instance.radius = 5.0;
   instance.coneSlope = 1.4;
   const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
-  for (ql::SolverStrategy strategy : kStrategies)
+  for (ql::SolverStrategy strategy : { ql::SolverStrategy::LemonBranchAndBound })
   {
-    for (long long budget : { 1, 100 })
+    for (long long budget : { 1, 10, 100 })
     {
       ql::MatchingOptions options = budgeted(strategy, budget);
       options.cbcFallback = false; // the budget of the tree alone, in one tree
       options.decomposeComponents = false;
+      options.lagrangianBounds = false; // a plain tree: one matching per node
       const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
       std::ostringstream context;
       context << ql::toString(strategy) << " budget " << budget << ": " << result.message;
       EXPECT_EQ(result.status, ql::SolveStatus::TimeLimit) << context.str();
       expectCertificate(problem, result, context.str());
       EXPECT_GT(result.gap, 0.0) << context.str();
-      if (strategy == ql::SolverStrategy::LemonBranchAndBound)
-      {
-        EXPECT_LE(result.iterations, budget) << context.str();
-        EXPECT_NE(result.message.find("node limit"), std::string::npos) << context.str();
-      }
+      EXPECT_EQ(result.iterations, budget) << context.str();
+      EXPECT_NE(result.message.find("node limit"), std::string::npos) << context.str();
       // The same budget stops at the same place: no clock involved.
       EXPECT_EQ(ql::solveConstrainedMatching(problem, options).selectedEdges, result.selectedEdges)
         << context.str();
