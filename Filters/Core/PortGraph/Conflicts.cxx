@@ -118,6 +118,56 @@ bool piecesConflict(const SeparatrixPiece& a,
 }
 
 //------------------------------------------------------------------------------
+std::vector<VertexPassage> vertexPassages(const QuadMesh& mesh, const PortGraph& graph, int edge)
+{
+  std::vector<VertexPassage> result;
+  if (edge < graph.numberOfBaseEdges)
+    return result; // B runs along edges: its crossings with candidates share a face
+  for (const SeparatrixPiece& p : graph.edges[edge].pieces)
+    for (const FacePoint& q : { p.from, p.to })
+    {
+      const int corner = cornerAt(q, p.denominator);
+      const Vertex v = corner < 0 ? invalidIndex : mesh.face(p.face)[corner];
+      if (v == invalidIndex || !mesh.isRegularInterior(v))
+        continue;
+      // The face side along the piece's family at this corner, as an outgoing halfedge of v:
+      // side `corner` leaves v, side `corner - 1` arrives (its twin leaves v, one step CCW).
+      const Halfedge side = QuadMesh::halfedge(p.face, corner);
+      Halfedge h = p.family == corner % 2 ? side : mesh.nextOutgoingCcw(side);
+      // Its parity around v, counted from v's smallest outgoing halfedge (valence 4).
+      Halfedge smallest = h;
+      for (Halfedge g = mesh.nextOutgoingCcw(h); g != h; g = mesh.nextOutgoingCcw(g))
+        smallest = std::min(smallest, g);
+      int steps = 0;
+      for (; h != smallest; h = mesh.nextOutgoingCcw(h))
+        ++steps;
+      result.push_back({ v, steps % 2 });
+    }
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
+namespace
+{
+/// Pairs of different edges with the same passage (vertex and axis) among `items` (passage,
+/// edge), which it sorts.
+void addVertexCrossings(std::vector<std::pair<VertexPassage, int>>& items, ConflictPairs& result)
+{
+  std::sort(items.begin(), items.end());
+  for (size_t begin = 0, end = 0; begin < items.size(); begin = end)
+  {
+    while (end < items.size() && items[end].first == items[begin].first)
+      ++end;
+    for (size_t i = begin; i < end; ++i)
+      for (size_t j = i + 1; j < end; ++j)
+        if (items[i].second != items[j].second)
+          result.push_back(ordered(items[i].second, items[j].second));
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 ConflictPairs ConflictSets::all() const
 {
   ConflictPairs result = disjoint;
@@ -208,6 +258,11 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh, const PortGraph& graph)
             pieceExemptions(mesh, graph, f, q)))
           sets.disjoint.push_back(ordered(e, f));
       }
+  std::vector<std::pair<VertexPassage, int>> passages;
+  for (int id = graph.numberOfBaseEdges; id < static_cast<int>(graph.edges.size()); ++id)
+    for (const VertexPassage& passage : vertexPassages(mesh, graph, id))
+      passages.emplace_back(passage, id);
+  addVertexCrossings(passages, sets.disjoint);
   sortUnique(sets.disjoint);
   sets.diagonal = diagonalConflicts(graph);
   ConflictPairs disjointOnly;
@@ -237,6 +292,9 @@ ConflictIndex::ConflictIndex(const QuadMesh& mesh, const PortGraph& graph)
     }
   }
   firstPiece_.push_back(static_cast<int>(pieces_.size()));
+  passages_.resize(numberOfEdges);
+  for (int id = 0; id < numberOfEdges; ++id)
+    passages_[id] = vertexPassages(mesh, graph, id);
   diagonalAndFlatPartners_.resize(numberOfEdges);
   for (const ConflictPairs& pairs : { diagonalConflicts(graph), flatConflicts(mesh, graph) })
     for (const auto& [e, f] : pairs)
@@ -291,6 +349,11 @@ ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelect
       }
     begin = end;
   }
+  std::vector<std::pair<VertexPassage, int>> passages; // crossings at regular vertices
+  for (const int e : selected)
+    for (const VertexPassage& passage : passages_[e])
+      passages.emplace_back(passage, e);
+  addVertexCrossings(passages, result);
   for (const int e : selected)
     for (const int f : diagonalAndFlatPartners_[e])
       if (f > e && std::binary_search(selected.begin(), selected.end(), f))

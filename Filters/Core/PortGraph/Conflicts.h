@@ -30,10 +30,30 @@ bool piecesConflict(const SeparatrixPiece& a,
   const SeparatrixPiece& b,
   const PieceExemptions& exemptB);
 
+/// A candidate passing straight through a regular vertex at a corner of its pieces' faces: the
+/// vertex and the candidate's axis there (0 or 1: the parity, around the vertex, of the edge it
+/// runs within 45° of, i.e. its family transported to the vertex).
+struct VertexPassage
+{
+  Vertex vertex = invalidIndex;
+  int axis = 0;
+  bool operator<(const VertexPassage& o) const
+  {
+    return vertex != o.vertex ? vertex < o.vertex : axis < o.axis;
+  }
+  bool operator==(const VertexPassage& o) const { return vertex == o.vertex && axis == o.axis; }
+};
+
+/// The passages of candidate `edge` (none for a B separatrix), sorted, each once.
+std::vector<VertexPassage> vertexPassages(const QuadMesh& mesh, const PortGraph& graph, int edge);
+
 /// The three conflict sets of DESIGN §4, each a sorted list of edge pairs (e < f).
 struct ConflictSets
 {
-  ConflictPairs disjoint; ///< C_disj: same-family pieces that meet in a face, minus C_diag pairs
+  /// C_disj: same-family pieces that meet in a face, minus C_diag pairs; and same-family
+  /// candidates crossing exactly at a regular vertex (through opposite quadrants they share no
+  /// face, yet they cross as if inside one: the same 4-valent node, the same invalid patches).
+  ConflictPairs disjoint;
   ConflictPairs diagonal; ///< C_diag: two edges with identical realisations (one diagonal)
   ConflictPairs flat;     ///< C_flat: diagonals leaving a singular vertex 180° apart
   /// Sorted union of the three (a pair may be in more than one set).
@@ -78,6 +98,7 @@ private:
   std::vector<int> edgeOfPiece_;
   std::vector<int> firstPiece_; ///< per edge, into pieces_, plus one past the end
   std::vector<std::vector<int>> diagonalAndFlatPartners_; ///< per edge, sorted
+  std::vector<std::vector<VertexPassage>> passages_;      ///< per edge (vertexPassages)
 };
 
 } // namespace ql

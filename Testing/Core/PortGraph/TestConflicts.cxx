@@ -1,3 +1,4 @@
+#include "Layout/LayoutCheck.h"
 #include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
 #include "PortGraph/PortGraphProblem.h"
@@ -6,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <iostream>
 #include <random>
 #include <set>
 
@@ -30,14 +33,68 @@ Built build(const ql::PolygonMesh& polygons)
   return b;
 }
 
+/// The cells of the rectangles `boxes` minus those of `holes`, each [x0, x1) × [y0, y1).
+ql::PolygonMesh rectangles(const std::vector<std::array<int, 4>>& boxes,
+  const std::vector<std::array<int, 4>>& holes)
+{
+  std::set<std::pair<int, int>> cells;
+  for (const auto& [x0, y0, x1, y1] : boxes)
+    for (int i = x0; i < x1; ++i)
+      for (int j = y0; j < y1; ++j)
+        cells.emplace(i, j);
+  for (const auto& [x0, y0, x1, y1] : holes)
+    for (int i = x0; i < x1; ++i)
+      for (int j = y0; j < y1; ++j)
+        cells.erase({ i, j });
+  return ql::makePolyomino({ cells.begin(), cells.end() });
+}
+
+/// Hand-made C_flat cases (DESIGN §4): s = (0, 0) a concave corner (the quadrant x < 0 < y cut
+/// away) whose ports S and E are consecutive (σ(S) = E); t = (-n, -n), u = (n, n) and
+/// v = (n, -n) concave corners cut so that the diagonals s-t (right of S), s-u (left of E) and
+/// s-v (right of E) are candidates. s-t with s-u leave s 180° apart (a C_flat pair); s-t with
+/// s-v 90° apart.
+std::vector<std::pair<std::string, ql::PolygonMesh>> flatWedgeMeshes()
+{
+  std::vector<std::pair<std::string, ql::PolygonMesh>> meshes;
+  for (int n : { 2, 3 })
+  {
+    const int w = 2 * n;
+    const std::array<int, 4> cutAtS{ -w, 0, 0, w }, belowLeft{ -w, -w, -n, -n },
+      aboveRight{ n, n, w, w }, belowRight{ n, -w, w, -n };
+    const std::string size = std::to_string(n);
+    meshes.push_back(
+      { "flatPair" + size, rectangles({ { -w, -w, w, w } }, { cutAtS, belowLeft, aboveRight }) });
+    meshes.push_back(
+      { "bentPair" + size, rectangles({ { -w, -w, w, w } }, { cutAtS, belowLeft, belowRight }) });
+    meshes.push_back({ "threeDiagonals" + size,
+      rectangles({ { -w, -w, w, w } }, { cutAtS, belowLeft, aboveRight, belowRight }) });
+  }
+  return meshes;
+}
+
+/// Two same-family candidates crossing exactly at the regular vertex (0, 0) through opposite
+/// quadrants: a1 = (-4, -3) to a2 = (4, 3) (slope 3/4, found from a1's E port) and
+/// b1 = (-8, 2) to b2 = (8, -2) (slope -1/4, from b1's E port), four concave corners of a
+/// 20×20 square (each with the quadrant cut away that gives it the ports the candidates need).
+ql::PolygonMesh crossingAtAVertex()
+{
+  return rectangles({ { -10, -10, 10, 10 } },
+    { { -10, -10, -4, -3 }, { 4, 3, 10, 10 }, { -10, 2, -8, 10 }, { 8, -10, 10, -2 } });
+}
+
 /// Planar polyominoes: the plane is a common chart of every edge.
 std::vector<std::pair<std::string, ql::PolygonMesh>> planarMeshes()
 {
-  return { { "twoHoles", ql::test::twoHoles() },
+  std::vector<std::pair<std::string, ql::PolygonMesh>> meshes{ { "twoHoles", ql::test::twoHoles() },
     { "manyHoles", ql::test::manyHoles() },
     { "lShape", ql::test::lShape() },
     { "staircase", ql::test::staircase() },
-    { "gridWithSquareHole", ql::makeGridWithSquareHole(8, 2) } };
+    { "gridWithSquareHole", ql::makeGridWithSquareHole(8, 2) },
+    { "crossingAtAVertex", crossingAtAVertex() } };
+  for (auto& mesh : flatWedgeMeshes())
+    meshes.push_back(std::move(mesh));
+  return meshes;
 }
 
 struct P
@@ -198,38 +255,18 @@ TEST(Conflicts, AgreeWithSegmentIntersectionInThePlane)
     const Built b = build(polygons);
     const ql::ConflictSets sets = ql::enumerateConflicts(b.mesh, b.graph);
     const BruteForce brute = bruteForceConflicts(b);
-    // Per DESIGN §4 two pieces conflict when they meet inside one face; two same-family
-    // segments crossing exactly at a regular vertex through opposite quadrants share no face.
-    ConflictPairs expected;
-    std::set_difference(brute.disjoint.begin(),
-      brute.disjoint.end(),
-      brute.vertexCrossings.begin(),
-      brute.vertexCrossings.end(),
-      std::back_inserter(expected));
-    ConflictPairs missedAtVertices;
-    std::set_difference(brute.disjoint.begin(),
-      brute.disjoint.end(),
-      sets.disjoint.begin(),
-      sets.disjoint.end(),
-      std::back_inserter(missedAtVertices));
-    EXPECT_TRUE(std::includes(brute.vertexCrossings.begin(),
-      brute.vertexCrossings.end(),
-      missedAtVertices.begin(),
-      missedAtVertices.end()));
-    EXPECT_TRUE(std::includes(
-      brute.disjoint.begin(), brute.disjoint.end(), sets.disjoint.begin(), sets.disjoint.end()));
-    EXPECT_TRUE(
-      std::includes(sets.disjoint.begin(), sets.disjoint.end(), expected.begin(), expected.end()));
+    // Same-family segments that meet conflict, also when they cross exactly at a regular vertex
+    // through opposite quadrants (no common face: the rule of vertexPassages).
+    EXPECT_EQ(sets.disjoint, brute.disjoint);
     EXPECT_EQ(sets.diagonal, brute.diagonal);
     EXPECT_EQ(sets.flat, brute.flat);
     total += static_cast<int>(sets.disjoint.size());
     diagonals += static_cast<int>(sets.diagonal.size());
     flats += static_cast<int>(sets.flat.size());
-    RecordProperty(name + "_vertexCrossingsMissed", static_cast<int>(missedAtVertices.size()));
   }
   EXPECT_GT(total, 30); // the meshes do exercise the test
   EXPECT_GT(diagonals, 0);
-  EXPECT_GE(flats, 0); // none on these polyominoes: C_flat is compared on the real meshes
+  EXPECT_GE(flats, 4);           // flatWedgeMeshes
 }
 
 //------------------------------------------------------------------------------
@@ -283,7 +320,9 @@ TEST(Conflicts, BaseComplexIsConflictFree)
 TEST(Conflicts, LazyQueryAgreesWithFullEnumeration)
 {
   std::mt19937 random(20240531);
-  for (const auto& [name, polygons] : ql::test::portGraphTestMeshes())
+  auto meshes = ql::test::portGraphTestMeshes();
+  meshes.emplace_back("crossingAtAVertex", crossingAtAVertex());
+  for (const auto& [name, polygons] : meshes)
   {
     SCOPED_TRACE(name);
     const Built b = build(polygons);
@@ -332,4 +371,163 @@ TEST(Conflicts, MatchingProblemWiring)
   std::vector<int> every(b.graph.edges.size());
   std::iota(every.begin(), every.end(), 0);
   EXPECT_EQ(problem.conflictsAmong(every), all);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The layout check as the oracle of a pair of candidates (DESIGN §6): e and f selected with the
+/// B separatrices at every other port; the kinds of problem the check reports, and whether one is
+/// a flat visit (or an overlap) whose culprits are exactly e and f.
+struct PairVerdict
+{
+  bool flatVisitOfThePair = false;
+  bool overlapOfThePair = false;
+  bool valid = false;
+};
+
+PairVerdict layoutOfPair(const Built& b, int e, int f, ql::Layout* out = nullptr)
+{
+  const ql::PortGraphEdge &x = b.graph.edges[e], &y = b.graph.edges[f];
+  std::vector<ql::SelectedLine> lines{ ql::selectedLineOfPieces(x.pieces),
+    ql::selectedLineOfPieces(y.pieces) };
+  for (int k = 0; k < b.graph.numberOfBaseEdges; ++k)
+  {
+    const ql::PortGraphEdge& base = b.graph.edges[k];
+    bool touches = false;
+    for (const int node : { base.nodeA, base.nodeB })
+      touches = touches || node == x.nodeA || node == x.nodeB || node == y.nodeA || node == y.nodeB;
+    if (!touches)
+      lines.push_back(ql::selectedLineOfPieces(base.pieces));
+  }
+  const ql::Layout layout = ql::buildLayout(b.mesh, lines);
+  const ql::LayoutCheck check = ql::checkLayout(b.mesh, layout);
+  PairVerdict verdict;
+  verdict.valid = check.isValid();
+  for (const ql::LayoutProblem& problem : check.problems)
+    if (problem.kind == ql::LayoutProblemKind::FlatVisit && problem.lines == std::vector<int>{ 0, 1 })
+      verdict.flatVisitOfThePair = true;
+  for (const auto& [l, m] : layout.overlappingLines)
+    verdict.overlapOfThePair = verdict.overlapOfThePair || (std::min(l, m) == 0 && std::max(l, m) == 1);
+  if (out)
+    *out = layout;
+  return verdict;
+}
+
+/// B's edges with those at the ports of `candidate` replaced by it.
+std::vector<int> swapIn(const ql::PortGraph& graph, int candidate)
+{
+  const ql::PortGraphEdge& c = graph.edges[candidate];
+  std::vector<int> selected{ candidate };
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+  {
+    const ql::PortGraphEdge& base = graph.edges[e];
+    if (base.nodeA != c.nodeA && base.nodeA != c.nodeB && base.nodeB != c.nodeA &&
+      base.nodeB != c.nodeB)
+      selected.push_back(e);
+  }
+  return selected;
+}
+
+/// Two candidates that can be selected together: four distinct nodes.
+bool formAMatching(const ql::PortGraphEdge& x, const ql::PortGraphEdge& y)
+{
+  return x.nodeA != y.nodeA && x.nodeA != y.nodeB && x.nodeB != y.nodeA && x.nodeB != y.nodeB;
+}
+} // namespace
+
+
+TEST(Conflicts, FlatPairsAreExactlyThePairsWithAFlatVisit)
+{
+  std::vector<std::pair<std::string, ql::PolygonMesh>> meshes = ql::test::portGraphTestMeshes();
+  for (auto& mesh : flatWedgeMeshes())
+    meshes.push_back(std::move(mesh));
+  int flats = 0, pairsChecked = 0;
+  for (const auto& [name, polygons] : meshes)
+  {
+    SCOPED_TRACE(name);
+    const Built b = build(polygons);
+    const ConflictPairs flat = ql::flatConflicts(b.mesh, b.graph);
+    const auto& edges = b.graph.edges;
+    int here = 0;
+    for (int e = b.graph.numberOfBaseEdges; e < static_cast<int>(edges.size()); ++e)
+      for (int f = e + 1; f < static_cast<int>(edges.size()); ++f)
+      {
+        const ql::PortGraphEdge &x = edges[e], &y = edges[f];
+        const bool shareVertex = x.vertexA == y.vertexA || x.vertexA == y.vertexB ||
+          x.vertexB == y.vertexA || x.vertexB == y.vertexB;
+        if (!shareVertex || !formAMatching(x, y))
+          continue;
+        const bool inFlat = std::binary_search(flat.begin(), flat.end(), std::make_pair(e, f));
+        const PairVerdict verdict = layoutOfPair(b, e, f);
+        ++pairsChecked;
+        here += inFlat;
+        EXPECT_EQ(verdict.flatVisitOfThePair, inFlat) << "candidates " << e << " and " << f;
+      }
+    EXPECT_EQ(here, static_cast<int>(flat.size())) << "a C_flat pair is no matching";
+    flats += here;
+  }
+  EXPECT_GE(flats, 4); // flatPair and threeDiagonals, both sizes
+  EXPECT_GT(pairsChecked - flats, 4);
+}
+
+//------------------------------------------------------------------------------
+/// The rule for two candidates crossing exactly at a regular vertex through opposite quadrants
+/// (DESIGN §4), settled with the layout check as the oracle: selected together (B at every other
+/// port), the arrangement has at the vertex exactly the node of a same-family crossing inside a
+/// face (4-valent, 4 convex wedges) and invalid patches (3 and 5 corners), so the vertex is no
+/// reason to treat them differently: they conflict (C_disj), although they share no face.
+TEST(Conflicts, SameFamilyCrossingAtARegularVertexConflicts)
+{
+  const ql::PolygonMesh polygons = crossingAtAVertex();
+  const Built b = build(polygons);
+  const auto at = [&](ql::Vertex v, int x, int y)
+  { return b.polygons.points[v].x() == x && b.polygons.points[v].y() == y; };
+  int a = -1, c = -1;
+  for (int e = b.graph.numberOfBaseEdges; e < static_cast<int>(b.graph.edges.size()); ++e)
+  {
+    const ql::PortGraphEdge& x = b.graph.edges[e];
+    if ((at(x.vertexA, -4, -3) && at(x.vertexB, 4, 3)) || (at(x.vertexA, 4, 3) && at(x.vertexB, -4, -3)))
+      a = e;
+    if ((at(x.vertexA, -8, 2) && at(x.vertexB, 8, -2)) || (at(x.vertexA, 8, -2) && at(x.vertexB, -8, 2)))
+      c = e;
+  }
+  ASSERT_GE(a, 0) << "the candidate a1-a2 is missing";
+  ASSERT_GE(c, 0) << "the candidate b1-b2 is missing";
+  ASSERT_TRUE(formAMatching(b.graph.edges[a], b.graph.edges[c]));
+  // No common face: the per-face test alone does not see them.
+  for (const auto& p : b.graph.edges[a].pieces)
+    for (const auto& q : b.graph.edges[c].pieces)
+      ASSERT_NE(p.face, q.face);
+  const std::pair<int, int> pair{ std::min(a, c), std::max(a, c) };
+
+  // The oracle: the layout of the pair has the node a crossing inside a face has (4-valent, 4
+  // convex wedges, cf. Layout.CrossingInsideAFaceIsAFourValentNode), and it is invalid.
+  ql::Layout layout;
+  const PairVerdict together = layoutOfPair(b, a, c, &layout);
+  EXPECT_FALSE(together.valid);
+  int crossingNodes = 0;
+  for (const ql::LayoutNode& node : layout.nodes)
+    if (node.vertex >= 0 && at(node.vertex, 0, 0))
+    {
+      ++crossingNodes;
+      EXPECT_EQ(node.wedges.size(), 4u);
+      for (int w : node.wedges)
+        EXPECT_EQ(layout.wedges[w].angle, ql::CornerAngle::Convex);
+    }
+  EXPECT_EQ(crossingNodes, 1) << "the crossing at (0, 0) is a 4-valent node";
+  // The rule: a conflict in the full enumeration and in the lazy query.
+  const ql::ConflictSets sets = ql::enumerateConflicts(b.mesh, b.graph);
+  EXPECT_TRUE(std::binary_search(sets.disjoint.begin(), sets.disjoint.end(), pair));
+  const ql::ConflictIndex index(b.mesh, b.graph);
+  EXPECT_EQ(index.conflictsAmong({ pair.first, pair.second }), ConflictPairs{ pair });
+  const auto passagesA = ql::vertexPassages(b.mesh, b.graph, a);
+  const auto passagesC = ql::vertexPassages(b.mesh, b.graph, c);
+  ASSERT_EQ(passagesA.size(), 1u); // (0, 0) is the only lattice point inside a1-a2
+  EXPECT_TRUE(at(passagesA[0].vertex, 0, 0));
+  EXPECT_EQ(passagesC.size(), 3u); // (-4, 1), (0, 0), (4, -1)
+  EXPECT_TRUE(std::binary_search(passagesC.begin(), passagesC.end(), passagesA[0]));
+  EXPECT_TRUE(ql::vertexPassages(b.mesh, b.graph, 0).empty()) << "B has no passages";
+  const ConflictPairs solverPairs = ql::makeMatchingProblem(b.mesh, b.graph, 10.0).allConflicts();
+  EXPECT_TRUE(std::binary_search(solverPairs.begin(), solverPairs.end(), pair));
 }
