@@ -13,10 +13,13 @@ add_executable(QuadLayoutCoreTests
   Core/BaseComplex/TestBaseComplex.cxx
   Core/PortGraph/TestPortGraph.cxx
   Core/PortGraph/TestConflicts.cxx
+  Core/PortGraph/TestExactGeometry.cxx
   Core/Matching/TestConstrainedMatching.cxx
   Core/Layout/TestLayout.cxx
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx
+  Core/Remesh/TestPatchQuality.cxx
+  Core/Common/TestUnionFind.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
@@ -43,7 +46,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestSingularityExtractor.cxx
   Filters/TestPortGraphBuilder.cxx
   Filters/TestQuadLayoutRemesher.cxx
-  Filters/TestOptimalBaseComplex.cxx)
+  Filters/TestOptimalBaseComplex.cxx
+  Filters/TestConstrainedMatching.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
