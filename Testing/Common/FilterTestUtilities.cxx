@@ -156,8 +156,8 @@ std::vector<TableRow> meshTable(const std::string& folder,
   const std::vector<TableRow> rows = readMarkdownTable(readme, keyColumn, occurrence);
   if (rows.empty())
   {
-    ADD_FAILURE() << "no table number " << occurrence << " with a column '" << keyColumn
-                  << "' in " << readme;
+    ADD_FAILURE() << "no table number " << occurrence << " with a column '" << keyColumn << "' in "
+                  << readme;
     return rows;
   }
   size_t columns = 0;

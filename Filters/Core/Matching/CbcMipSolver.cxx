@@ -147,8 +147,8 @@ private:
     Cbc_setMaximumSeconds(model_, timeLimit_);
     if (nodeLimit_ > 0)
     {
-      Cbc_setMaximumNodes(model_,
-        static_cast<int>(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max())));
+      Cbc_setMaximumNodes(
+        model_, static_cast<int>(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max())));
     }
     // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
     // preprocessed search (seen with loaded clique models); our rows need no preprocessing.

@@ -699,10 +699,11 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   result.iterations = nodes;
   std::ostringstream message;
   const bool budgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
-  message << (finished ? "optimal" : budgetSpent ? "node limit" : "time limit") << " after "
-          << nodes << " nodes, "
-          << search.solves() << " matchings, " << conflicts.size()
-          << " conflict pairs found; conflict-free bound " << conflictFreeBound
+  message << (finished         ? "optimal"
+                 : budgetSpent ? "node limit"
+                               : "time limit")
+          << " after " << nodes << " nodes, " << search.solves() << " matchings, "
+          << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
           << " clique rows after " << rootSeconds << " s";
   result.message = message.str();

@@ -157,8 +157,8 @@ std::string checkMatchingResult(const MatchingProblem& problem, const MatchingRe
     why << "lower bound " << result.lowerBound << " is above the objective " << result.objective;
   }
   else if (!(std::abs(result.gap -
-                 (result.objective - result.lowerBound) / std::max(1.0, std::abs(result.objective))) <=
-             1e-9))
+               (result.objective - result.lowerBound) /
+                 std::max(1.0, std::abs(result.objective))) <= 1e-9))
   {
     why << "gap " << result.gap << " does not follow from objective " << result.objective
         << " and lower bound " << result.lowerBound;

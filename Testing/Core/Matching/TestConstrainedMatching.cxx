@@ -425,8 +425,7 @@ TEST(ConstrainedMatching, EnginesAgreeOnCrossingSegmentInstances)
     std::vector<double> objectives;
     for (ql::SolverStrategy strategy : kStrategies)
     {
-      const ql::MatchingResult result =
-        ql::solveConstrainedMatching(problem, budgeted(strategy));
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, budgeted(strategy));
       expectCertificate(problem, result, describe(seed, strategy) + result.message);
       EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, strategy);
       EXPECT_LT(result.objective, result.baseComplexObjective) << describe(seed, strategy);
@@ -642,7 +641,7 @@ TEST(MatchingCheck, AcceptsTheSolutionsOfTheProblem)
 {
   const ql::MatchingProblem problem = checkerProblem();
   EXPECT_EQ(ql::checkMatchingProblem(problem), "");
-  EXPECT_EQ(ql::checkMatching(problem, { 0, 1 }), "");    // B
+  EXPECT_EQ(ql::checkMatching(problem, { 0, 1 }), ""); // B
   EXPECT_EQ(ql::checkMatching(problem, { 1, 0 }), ""); // any order
   EXPECT_EQ(ql::baseComplexEdges(problem), (std::vector<int>{ 0, 1 }));
   EXPECT_DOUBLE_EQ(ql::matchingWeight(problem, { 2, 3 }), 2.0);

@@ -266,7 +266,7 @@ TEST(Conflicts, AgreeWithSegmentIntersectionInThePlane)
   }
   EXPECT_GT(total, 30); // the meshes do exercise the test
   EXPECT_GT(diagonals, 0);
-  EXPECT_GE(flats, 4);           // flatWedgeMeshes
+  EXPECT_GE(flats, 4); // flatWedgeMeshes
 }
 
 //------------------------------------------------------------------------------
@@ -405,10 +405,12 @@ PairVerdict layoutOfPair(const Built& b, int e, int f, ql::Layout* out = nullptr
   PairVerdict verdict;
   verdict.valid = check.isValid();
   for (const ql::LayoutProblem& problem : check.problems)
-    if (problem.kind == ql::LayoutProblemKind::FlatVisit && problem.lines == std::vector<int>{ 0, 1 })
+    if (problem.kind == ql::LayoutProblemKind::FlatVisit &&
+      problem.lines == std::vector<int>{ 0, 1 })
       verdict.flatVisitOfThePair = true;
   for (const auto& [l, m] : layout.overlappingLines)
-    verdict.overlapOfThePair = verdict.overlapOfThePair || (std::min(l, m) == 0 && std::max(l, m) == 1);
+    verdict.overlapOfThePair =
+      verdict.overlapOfThePair || (std::min(l, m) == 0 && std::max(l, m) == 1);
   if (out)
     *out = layout;
   return verdict;
@@ -435,7 +437,6 @@ bool formAMatching(const ql::PortGraphEdge& x, const ql::PortGraphEdge& y)
   return x.nodeA != y.nodeA && x.nodeA != y.nodeB && x.nodeB != y.nodeA && x.nodeB != y.nodeB;
 }
 } // namespace
-
 
 TEST(Conflicts, FlatPairsAreExactlyThePairsWithAFlatVisit)
 {
@@ -487,9 +488,11 @@ TEST(Conflicts, SameFamilyCrossingAtARegularVertexConflicts)
   for (int e = b.graph.numberOfBaseEdges; e < static_cast<int>(b.graph.edges.size()); ++e)
   {
     const ql::PortGraphEdge& x = b.graph.edges[e];
-    if ((at(x.vertexA, -4, -3) && at(x.vertexB, 4, 3)) || (at(x.vertexA, 4, 3) && at(x.vertexB, -4, -3)))
+    if ((at(x.vertexA, -4, -3) && at(x.vertexB, 4, 3)) ||
+      (at(x.vertexA, 4, 3) && at(x.vertexB, -4, -3)))
       a = e;
-    if ((at(x.vertexA, -8, 2) && at(x.vertexB, 8, -2)) || (at(x.vertexA, 8, -2) && at(x.vertexB, -8, 2)))
+    if ((at(x.vertexA, -8, 2) && at(x.vertexB, 8, -2)) ||
+      (at(x.vertexA, 8, -2) && at(x.vertexB, -8, 2)))
       c = e;
   }
   ASSERT_GE(a, 0) << "the candidate a1-a2 is missing";
