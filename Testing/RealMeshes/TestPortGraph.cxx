@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <numeric>
 
@@ -29,7 +31,8 @@ struct Figures
   int singular, edges, baseEdges, disjoint, diagonal, flat;
 };
 
-/// At ε = 0. |S|, |E_G|, |B|, |C_disj|, |C_diag| are the prototype's (reference/run_reference.py)
+/// At ε = 0. |S|, |E_G|, |B|, |C_disj|, |C_diag| are the prototype's (reference/run_reference.py;
+/// its C_disj is per face: our crossings exactly at a regular vertex are left out to compare)
 /// except botijo's C_disj: 7 of its port pairs have two candidates with the same base (a helix
 /// on each side); the prototype keeps whichever its traversal meets first, we keep the smaller
 /// offset, then the left side, which gives 4439 instead of 4483 (with the prototype's choices
@@ -81,7 +84,28 @@ TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
     EXPECT_EQ(singular, f.singular);
     EXPECT_EQ(static_cast<int>(graph.edges.size()), f.edges);
     EXPECT_EQ(graph.numberOfBaseEdges, f.baseEdges);
-    EXPECT_EQ(static_cast<int>(sets.disjoint.size()), f.disjoint);
+    // The prototype tests pieces per face only; our C_disj also has the same-family candidates
+    // that cross exactly at a regular vertex (no common face, Conflicts.h): compare without them.
+    std::vector<std::vector<ql::Face>> faces(graph.edges.size());
+    for (size_t e = 0; e < graph.edges.size(); ++e)
+    {
+      for (const ql::SeparatrixPiece& piece : graph.edges[e].pieces)
+        faces[e].push_back(piece.face);
+      std::sort(faces[e].begin(), faces[e].end());
+    }
+    int atVerticesOnly = 0;
+    for (const auto& [e, g] : sets.disjoint)
+    {
+      std::vector<ql::Face> common;
+      std::set_intersection(faces[e].begin(),
+        faces[e].end(),
+        faces[g].begin(),
+        faces[g].end(),
+        std::back_inserter(common));
+      atVerticesOnly += common.empty();
+    }
+    EXPECT_EQ(static_cast<int>(sets.disjoint.size()) - atVerticesOnly, f.disjoint);
+    RecordProperty(name + "_crossingsAtVertices", atVerticesOnly);
     EXPECT_EQ(static_cast<int>(sets.diagonal.size()), f.diagonal);
     EXPECT_EQ(static_cast<int>(sets.flat.size()), f.flat);
   }
