@@ -4,9 +4,12 @@
 // (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "FilterTestUtilities.h"
 
+#include "Layout/LayoutCheck.h"
+#include "Matching/ConstrainedMatching.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
+#include "PortGraph/PortGraphProblem.h"
 
 #include <vtkPolyData.h>
 
@@ -110,4 +113,91 @@ TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
     EXPECT_EQ(static_cast<int>(sets.flat.size()), f.flat);
   }
   EXPECT_EQ(checkedReference, 6);
+}
+
+/// The rule for same-family candidates crossing exactly at a regular vertex (Conflicts.h), with
+/// the layout check as the oracle on a real mesh: the best matching that contains both of such
+/// a pair (their weights lowered by far more than any layout weighs) and respects every per-face,
+/// diagonal and flat conflict either cannot hold both (other conflicts forbid it), or holds both
+/// and gives an invalid layout whose invalid patches are bounded by both lines. Measured on
+/// duck_miq8 / botijo: 2 / 15 such pairs can be selected together, every one gives an invalid
+/// layout; so they must conflict, or the safety net would need no-good rounds for them.
+TEST(PortGraphSharedMeshes, CrossingsAtAVertexMakeInvalidLayouts)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const ql::QuadMesh mesh = load(shared + "/data/real/qex_duck_miq8.obj");
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  const ql::ConflictSets sets = ql::enumerateConflicts(mesh, graph);
+  std::vector<std::vector<ql::Face>> faces(graph.edges.size());
+  for (size_t e = 0; e < graph.edges.size(); ++e)
+  {
+    for (const ql::SeparatrixPiece& piece : graph.edges[e].pieces)
+      faces[e].push_back(piece.face);
+    std::sort(faces[e].begin(), faces[e].end());
+  }
+  const auto shareAFace = [&](int e, int f)
+  {
+    std::vector<ql::Face> common;
+    std::set_intersection(faces[e].begin(),
+      faces[e].end(),
+      faces[f].begin(),
+      faces[f].end(),
+      std::back_inserter(common));
+    return !common.empty();
+  };
+  ql::ConflictPairs withoutVertexRule, atVertices;
+  for (const auto& pair : sets.all())
+  {
+    const bool other = std::binary_search(sets.diagonal.begin(), sets.diagonal.end(), pair) ||
+      std::binary_search(sets.flat.begin(), sets.flat.end(), pair);
+    (other || shareAFace(pair.first, pair.second) ? withoutVertexRule : atVertices).push_back(pair);
+  }
+  ASSERT_FALSE(atVertices.empty());
+  int selectedTogether = 0;
+  for (const auto& [e, f] : atVertices)
+  {
+    SCOPED_TRACE(std::to_string(e) + ", " + std::to_string(f));
+    ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
+    problem.allConflicts = [withoutVertexRule]() { return withoutVertexRule; };
+    problem.conflictsAmong = [withoutVertexRule](const std::vector<int>& selected)
+    {
+      ql::ConflictPairs found;
+      for (const auto& [a, b] : withoutVertexRule)
+        if (std::binary_search(selected.begin(), selected.end(), a) &&
+          std::binary_search(selected.begin(), selected.end(), b))
+          found.emplace_back(a, b);
+      return found;
+    };
+    problem.edges[e].weight -= 1e5;
+    problem.edges[f].weight -= 1e5;
+    ql::MatchingOptions options;
+    options.timeLimitSeconds = 1e9; // stops on work, not on the clock
+    options.maxNodes = 100000;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    ASSERT_EQ(result.status, ql::SolveStatus::Optimal) << result.message;
+    const auto& chosen = result.selectedEdges;
+    const auto at = [&](int edge)
+    { return std::lower_bound(chosen.begin(), chosen.end(), edge) - chosen.begin(); };
+    if (!std::binary_search(chosen.begin(), chosen.end(), e) ||
+      !std::binary_search(chosen.begin(), chosen.end(), f))
+      continue; // other conflicts keep them apart
+    ++selectedTogether;
+    std::vector<ql::SelectedLine> lines;
+    for (const int k : chosen)
+      lines.push_back(ql::selectedLineOfPieces(graph.edges[k].pieces));
+    const ql::Layout layout = ql::buildLayout(mesh, lines);
+    const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
+    EXPECT_FALSE(check.isValid());
+    int boundedByBoth = 0;
+    for (const int patch : check.invalidPatches)
+    {
+      const std::vector<int> bounding = ql::linesBoundingPatch(layout, patch);
+      boundedByBoth += std::binary_search(bounding.begin(), bounding.end(), at(e)) &&
+        std::binary_search(bounding.begin(), bounding.end(), at(f));
+    }
+    EXPECT_GT(boundedByBoth, 0);
+  }
+  EXPECT_GT(selectedTogether, 0);
 }
