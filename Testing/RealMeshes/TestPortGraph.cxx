@@ -1,17 +1,23 @@
 // The port graph and its conflicts on the shared real meshes (../shared/data/real): invariants
 // on every mesh, and the reference prototype's figures (DESIGN "Reference results") on six.
-// Skips when the shared folder is absent.
+// Skips when the shared folder is absent
+// (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
 #include "FilterTestUtilities.h"
 
+#include "Layout/LayoutCheck.h"
+#include "Matching/ConstrainedMatching.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
+#include "PortGraph/PortGraphProblem.h"
 
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <numeric>
 
@@ -28,7 +34,8 @@ struct Figures
   int singular, edges, baseEdges, disjoint, diagonal, flat;
 };
 
-/// At ε = 0. |S|, |E_G|, |B|, |C_disj|, |C_diag| are the prototype's (reference/run_reference.py)
+/// At ε = 0. |S|, |E_G|, |B|, |C_disj|, |C_diag| are the prototype's (reference/run_reference.py;
+/// its C_disj is per face: our crossings exactly at a regular vertex are left out to compare)
 /// except botijo's C_disj: 7 of its port pairs have two candidates with the same base (a helix
 /// on each side); the prototype keeps whichever its traversal meets first, we keep the smaller
 /// offset, then the left side, which gives 4439 instead of 4483 (with the prototype's choices
@@ -47,7 +54,7 @@ TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
   int checkedReference = 0;
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(shared + "/data/real"))
@@ -80,9 +87,117 @@ TEST(PortGraphSharedMeshes, InvariantsAndReferenceFigures)
     EXPECT_EQ(singular, f.singular);
     EXPECT_EQ(static_cast<int>(graph.edges.size()), f.edges);
     EXPECT_EQ(graph.numberOfBaseEdges, f.baseEdges);
-    EXPECT_EQ(static_cast<int>(sets.disjoint.size()), f.disjoint);
+    // The prototype tests pieces per face only; our C_disj also has the same-family candidates
+    // that cross exactly at a regular vertex (no common face, Conflicts.h): compare without them.
+    std::vector<std::vector<ql::Face>> faces(graph.edges.size());
+    for (size_t e = 0; e < graph.edges.size(); ++e)
+    {
+      for (const ql::SeparatrixPiece& piece : graph.edges[e].pieces)
+        faces[e].push_back(piece.face);
+      std::sort(faces[e].begin(), faces[e].end());
+    }
+    int atVerticesOnly = 0;
+    for (const auto& [e, g] : sets.disjoint)
+    {
+      std::vector<ql::Face> common;
+      std::set_intersection(faces[e].begin(),
+        faces[e].end(),
+        faces[g].begin(),
+        faces[g].end(),
+        std::back_inserter(common));
+      atVerticesOnly += common.empty();
+    }
+    EXPECT_EQ(static_cast<int>(sets.disjoint.size()) - atVerticesOnly, f.disjoint);
+    RecordProperty(name + "_crossingsAtVertices", atVerticesOnly);
     EXPECT_EQ(static_cast<int>(sets.diagonal.size()), f.diagonal);
     EXPECT_EQ(static_cast<int>(sets.flat.size()), f.flat);
   }
   EXPECT_EQ(checkedReference, 6);
+}
+
+/// The rule for same-family candidates crossing exactly at a regular vertex (Conflicts.h), with
+/// the layout check as the oracle on a real mesh: the best matching that contains both of such
+/// a pair (their weights lowered by far more than any layout weighs) and respects every per-face,
+/// diagonal and flat conflict either cannot hold both (other conflicts forbid it), or holds both
+/// and gives an invalid layout whose invalid patches are bounded by both lines. Measured on
+/// duck_miq8 / botijo: 2 / 15 such pairs can be selected together, every one gives an invalid
+/// layout; so they must conflict, or the safety net would need no-good rounds for them.
+TEST(PortGraphSharedMeshes, CrossingsAtAVertexMakeInvalidLayouts)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const ql::QuadMesh mesh = load(shared + "/data/real/qex_duck_miq8.obj");
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  const ql::ConflictSets sets = ql::enumerateConflicts(mesh, graph);
+  std::vector<std::vector<ql::Face>> faces(graph.edges.size());
+  for (size_t e = 0; e < graph.edges.size(); ++e)
+  {
+    for (const ql::SeparatrixPiece& piece : graph.edges[e].pieces)
+      faces[e].push_back(piece.face);
+    std::sort(faces[e].begin(), faces[e].end());
+  }
+  const auto shareAFace = [&](int e, int f)
+  {
+    std::vector<ql::Face> common;
+    std::set_intersection(faces[e].begin(),
+      faces[e].end(),
+      faces[f].begin(),
+      faces[f].end(),
+      std::back_inserter(common));
+    return !common.empty();
+  };
+  ql::ConflictPairs withoutVertexRule, atVertices;
+  for (const auto& pair : sets.all())
+  {
+    const bool other = std::binary_search(sets.diagonal.begin(), sets.diagonal.end(), pair) ||
+      std::binary_search(sets.flat.begin(), sets.flat.end(), pair);
+    (other || shareAFace(pair.first, pair.second) ? withoutVertexRule : atVertices).push_back(pair);
+  }
+  ASSERT_FALSE(atVertices.empty());
+  int selectedTogether = 0;
+  for (const auto& [e, f] : atVertices)
+  {
+    SCOPED_TRACE(std::to_string(e) + ", " + std::to_string(f));
+    ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
+    problem.allConflicts = [withoutVertexRule]() { return withoutVertexRule; };
+    problem.conflictsAmong = [withoutVertexRule](const std::vector<int>& selected)
+    {
+      ql::ConflictPairs found;
+      for (const auto& [a, b] : withoutVertexRule)
+        if (std::binary_search(selected.begin(), selected.end(), a) &&
+          std::binary_search(selected.begin(), selected.end(), b))
+          found.emplace_back(a, b);
+      return found;
+    };
+    problem.edges[e].weight -= 1e5;
+    problem.edges[f].weight -= 1e5;
+    ql::MatchingOptions options;
+    options.timeLimitSeconds = 1e9; // stops on work, not on the clock
+    options.maxNodes = 100000;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    ASSERT_EQ(result.status, ql::SolveStatus::Optimal) << result.message;
+    const auto& chosen = result.selectedEdges;
+    const auto at = [&](int edge)
+    { return std::lower_bound(chosen.begin(), chosen.end(), edge) - chosen.begin(); };
+    if (!std::binary_search(chosen.begin(), chosen.end(), e) ||
+      !std::binary_search(chosen.begin(), chosen.end(), f))
+      continue; // other conflicts keep them apart
+    ++selectedTogether;
+    std::vector<ql::SelectedLine> lines;
+    for (const int k : chosen)
+      lines.push_back(ql::selectedLineOfPieces(graph.edges[k].pieces));
+    const ql::Layout layout = ql::buildLayout(mesh, lines);
+    const ql::LayoutCheck check = ql::checkLayout(mesh, layout);
+    EXPECT_FALSE(check.isValid());
+    int boundedByBoth = 0;
+    for (const int patch : check.invalidPatches)
+    {
+      const std::vector<int> bounding = ql::linesBoundingPatch(layout, patch);
+      boundedByBoth += std::binary_search(bounding.begin(), bounding.end(), at(e)) &&
+        std::binary_search(bounding.begin(), bounding.end(), at(f));
+    }
+    EXPECT_GT(boundedByBoth, 0);
+  }
+  EXPECT_GT(selectedTogether, 0);
 }

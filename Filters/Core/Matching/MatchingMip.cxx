@@ -137,7 +137,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   }
 
   SolveStatus status = SolveStatus::TimeLimit;
-  std::string why = "time limit before the MIP finished";
+  std::string why = "time or node limit before the MIP finished";
   int rounds = 0;
   int rowsUsed = 0;
   if (best.objective <= lowerBound)
@@ -152,6 +152,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
     rowsUsed = buildModel(*solver, problem, conflictRows(problem, conflicts, allPairs), best.edges);
     solver->setTimeLimit(deadline.remaining());
+    solver->setNodeLimit(options.maxNodes);
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
     const MipStatus mipStatus = solver->solve();
@@ -188,6 +189,10 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     }
     const int added = conflicts.add(violated);
     QL_ASSERT(added > 0, "CBC selected a conflicting pair that is already a row");
+    if (mipStatus != MipStatus::Optimal && options.maxNodes > 0)
+    {
+      break; // the node budget struck: no further round (as when the clock has run out)
+    }
   }
 
   result.status = status;
