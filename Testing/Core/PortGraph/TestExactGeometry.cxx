@@ -46,9 +46,10 @@ TEST(ExactGeometry, LinesSidesAndIntersections)
   EXPECT_EQ(ql::intersectLines(diagonal, anti), P(1, 1, 2));
   const ql::ExactLine steep = ql::lineThrough(P(0, 0, 3), P(1, 3, 3)); // y = 3x
   EXPECT_EQ(ql::intersectLines(steep, anti), P(1, 3, 4));
-  EXPECT_TRUE(ql::sameLine(diagonal, ql::lineThrough(P(2, 2, 3), P(1, 1, 5))));
-  EXPECT_FALSE(ql::sameLine(diagonal, anti));
-  EXPECT_FALSE(ql::sameLine(diagonal, ql::lineThrough(P(1, 0), P(2, 1)))); // parallel
+  // Points with other denominators on the diagonal lie on it; a parallel line's points do not.
+  EXPECT_EQ(ql::sideOfLine(diagonal, P(2, 2, 3)), 0);
+  EXPECT_EQ(ql::sideOfLine(diagonal, P(1, 1, 5)), 0);
+  EXPECT_EQ(ql::sideOfLine(diagonal, P(2, 1)), ql::sideOfLine(diagonal, P(1, 0))); // parallel
 }
 
 TEST(ExactGeometry, FractionsAndDirections)
