@@ -33,7 +33,7 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   # ParaView's VTK (9.2) imports every VTK target but finds the dependencies of the requested
   # modules only: ask it for what the filters, readers, tests and the CLI's picture link.
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
-    IOGeometry IOLegacy IOPLY IOXML
+    IOGeometry IOLegacy IOPLY IOXML FiltersVerdict
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType IOImage)
 else ()
   set(quadlayout_vtk_python_components)
@@ -41,7 +41,7 @@ else ()
     set(quadlayout_vtk_python_components Python)
   endif ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-    IOCore IOGeometry IOLegacy IOPLY IOXML ${quadlayout_vtk_python_components}
+    IOCore IOGeometry IOLegacy IOPLY IOXML FiltersVerdict ${quadlayout_vtk_python_components}
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
     IOImage) # for the CLI's layout.png
 endif ()

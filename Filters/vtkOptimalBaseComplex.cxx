@@ -91,6 +91,9 @@ void vtkOptimalBaseComplex::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "RelativeGap: " << this->RelativeGap << "\n";
   os << indent << "GridResolution: " << this->GridResolution << "\n";
+  os << indent << "SizingMode: " << this->SizingMode << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TargetFaces: " << this->TargetFaces << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -115,6 +118,9 @@ int vtkOptimalBaseComplex::RequestData(vtkInformation* vtkNotUsed(request),
   this->Matching->SetThreads(this->Threads);
   this->Matching->SetRelativeGap(this->RelativeGap);
   this->Remesher->SetGridResolution(this->GridResolution);
+  this->Remesher->SetSizingMode(this->SizingMode);
+  this->Remesher->SetTargetEdgeLength(this->TargetEdgeLength);
+  this->Remesher->SetTargetFaces(this->TargetFaces);
 
   vtkNew<StageErrors> errors;
   vtkAlgorithm* stages[] = { this->Builder, this->Matching, this->Remesher };

@@ -16,7 +16,9 @@
  * Output port 2: the selected separatrices (vtkConstrainedMatching's output).
  *
  * Parameters (defaults): Epsilon 0, Alpha 10, TimeLimit 60 s, Strategy 0 (LEMON), Threads 1,
- * RelativeGap 0, GridResolution 9, as documented on the stages.
+ * RelativeGap 0, SizingMode 1 (TargetEdgeLength), TargetEdgeLength 0 (the input's mean edge
+ * length), TargetFaces 10000, GridResolution 9 (SizingMode 0, UniformGrid), as documented on the
+ * stages.
  *
  * @sa vtkPortGraphBuilder vtkConstrainedMatching vtkQuadLayoutRemesher
  */
@@ -75,9 +77,21 @@ public:
   ///@}
 
   ///@{
-  /// Quads per patch side K of the remesh. Default 9.
+  /// Quads per patch side K of the remesh's UniformGrid mode. Default 9.
   vtkSetClampMacro(GridResolution, int, 1, 256);
   vtkGetMacro(GridResolution, int);
+  ///@}
+
+  ///@{
+  /// Remesh sizing (vtkQuadLayoutRemesher::SizingModes): 0 UniformGrid, 1 TargetEdgeLength
+  /// (default), 2 TargetFaces; its element size h (0 = the input's mean edge length) and face
+  /// count N (default 10000).
+  vtkSetClampMacro(SizingMode, int, 0, 2);
+  vtkGetMacro(SizingMode, int);
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  vtkSetClampMacro(TargetFaces, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TargetFaces, int);
   ///@}
 
   /// The layout arcs (output port 1).
@@ -98,6 +112,9 @@ protected:
   int Threads = 1;
   double RelativeGap = 0.0;
   int GridResolution = 9;
+  int SizingMode = 1;
+  double TargetEdgeLength = 0.0;
+  int TargetFaces = 10000;
 
 private:
   vtkOptimalBaseComplex(const vtkOptimalBaseComplex&) = delete;

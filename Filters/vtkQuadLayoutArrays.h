@@ -86,6 +86,26 @@ constexpr const char* PatchMaximumCornerAngle = "PatchMaximumCornerAngle"; // fi
 constexpr const char* PatchMeanCornerAngle = "PatchMeanCornerAngle";       // field, per patch
 constexpr const char* AspectRatioStatistics = "AspectRatioStatistics";     // field, 3 comp
 constexpr const char* CornerAngleStatistics = "CornerAngleStatistics";     // field, 3 comp
+constexpr const char* SizingMode = "SizingMode";             // field, string
+constexpr const char* TargetEdgeLength = "TargetEdgeLength"; // field, double: h used
+constexpr const char* TargetFaces = "TargetFaces";           // field, double: faces asked for
+constexpr const char* NumberOfChords = "NumberOfChords";     // field, int
+constexpr const char* SmoothingSweeps = "SmoothingSweeps";   // field, int
+constexpr const char* PatchGrid = "PatchGrid";               // field, int, 2 comp per patch
+constexpr const char* RemeshSeconds = "RemeshSeconds";       // field, double: meshing
+constexpr const char* SmoothingSeconds = "SmoothingSeconds"; // field, double: smoothing
+// Element quality (Verdict through vtkMeshQuality): cell arrays of the remeshed mesh and of the
+// labelled input; field arrays `<measure>Statistics` (5 components: Minimum, P1, Median, P99,
+// Maximum) for the output and `Input<measure>Statistics` for the input, and the counts below.
+constexpr const char* ScaledJacobian = "ScaledJacobian"; // cell, double
+constexpr const char* AspectRatio = "AspectRatio";       // cell, double
+constexpr const char* Skew = "Skew";                     // cell, double
+constexpr const char* Warpage = "Warpage";               // cell, double
+constexpr const char* MinimumAngle = "MinimumAngle";     // cell, double, degrees
+constexpr const char* Area = "Area";                     // cell, double
+constexpr const char* NumberOfInvertedElements = "NumberOfInvertedElements"; // field: SJ <= 0
+constexpr const char* NumberOfPoorElements = "NumberOfPoorElements";         // field: SJ < 0.2
+constexpr const char* InputPrefix = "Input"; // prefix of the input's statistics and counts
 }
 
 #endif

@@ -1,11 +1,12 @@
 #include "vtkQuadLayoutRemesher.h"
 
 #include "vtkPortGraphPolyData.h"
+#include "vtkQuadElementQuality.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
-#include "BaseComplex/BaseComplex.h"
+#include "BaseComplex/TraceSeparatrices.h"
 #include "Layout/Layout.h"
 #include "PortGraph/PortGraphAssembly.h"
 #include "Remesh/PatchQuality.h"
@@ -24,8 +25,10 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <array>
 #include <exception>
 
 vtkStandardNewMacro(vtkQuadLayoutRemesher);
@@ -110,6 +113,139 @@ void writeArcs(const ql::QuadMesh& mesh,
     output->GetCellData()->AddArray(array);
   output->GetCellData()->AddArray(isBoundary);
 }
+/// The layout of the selected separatrices (DESIGN §6); `nothingToOptimise` when the mesh has
+/// no separatrix at all.
+ql::Layout layoutOfSelection(const ql::QuadMesh& mesh,
+  const std::vector<ql::PortGraphEdgeRecord>& records,
+  bool& nothingToOptimise)
+{
+  const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+  std::vector<ql::SelectedLine> lines;
+  for (const auto& pieces : ql::realiseRecords(mesh, traces, records))
+    lines.push_back(ql::selectedLineOfPieces(pieces));
+  nothingToOptimise = traces.traces.empty();
+  return ql::buildLayout(mesh, lines);
+}
+
+const char* sizingName(int mode)
+{
+  switch (mode)
+  {
+    case vtkQuadLayoutRemesher::SizingUniformGrid:
+      return "UniformGrid";
+    case vtkQuadLayoutRemesher::SizingTargetFaces:
+      return "TargetFaces";
+    default:
+      return "TargetEdgeLength";
+  }
+}
+
+/// The core's options from the filter's parameters.
+ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
+{
+  ql::RemeshOptions options;
+  const int mode = filter->GetSizingMode();
+  options.sizing = mode == vtkQuadLayoutRemesher::SizingUniformGrid
+    ? ql::RemeshSizing::UniformGrid
+    : mode == vtkQuadLayoutRemesher::SizingTargetFaces ? ql::RemeshSizing::TargetFaceCount
+                                                       : ql::RemeshSizing::TargetEdgeLength;
+  options.resolution = filter->GetGridResolution();
+  options.targetEdgeLength = filter->GetTargetEdgeLength();
+  options.targetFaces = filter->GetTargetFaces();
+  options.smoothing.sweeps = filter->GetSmoothingSweeps();
+  return options;
+}
+
+/// Output 0 without field data: the remeshed quads with `PatchId` and `PatchUV`.
+void writeRemeshed(const ql::RemeshResult& remeshed, vtkPolyData* result)
+{
+  vtkQuadMeshConversion::ToPolyData(remeshed.mesh, result);
+  vtkNew<vtkIntArray> patchId;
+  patchId->SetName(arrays::PatchId);
+  for (const int p : remeshed.patchOfFace)
+    patchId->InsertNextValue(p);
+  result->GetCellData()->AddArray(patchId);
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName(arrays::PatchUV);
+  uv->SetNumberOfComponents(2);
+  for (const Eigen::Vector2d& t : remeshed.patchUv)
+    uv->InsertNextTuple2(t.x(), t.y());
+  result->GetPointData()->AddArray(uv);
+}
+
+/// The shape of every patch on the surface (PatchQuality.h): per patch and summarised.
+void addPatchShapes(vtkFieldData* fields, const ql::RemeshResult& remeshed, int patches)
+{
+  const std::vector<ql::PatchQuality> quality =
+    ql::measurePatches(remeshed.mesh, remeshed.patchOfFace, patches);
+  fields->AddArray(perPatchArray(
+    arrays::PatchAspectRatio, quality, [](const ql::PatchQuality& q) { return q.aspectRatio; }));
+  fields->AddArray(perPatchArray(arrays::PatchMinimumCornerAngle,
+    quality,
+    [](const ql::PatchQuality& q) { return q.minimumCornerAngle; }));
+  fields->AddArray(perPatchArray(arrays::PatchMaximumCornerAngle,
+    quality,
+    [](const ql::PatchQuality& q) { return q.maximumCornerAngle; }));
+  fields->AddArray(perPatchArray(
+    arrays::PatchMeanCornerAngle, quality, [](const ql::PatchQuality& q) { return q.meanCornerAngle; }));
+  ql::QualitySummary aspect, angle;
+  ql::summarisePatches(quality, aspect, angle);
+  addSummary(fields, arrays::AspectRatioStatistics, aspect);
+  addSummary(fields, arrays::CornerAngleStatistics, angle);
+}
+
+/// The figures of the layout and of its sizing.
+void addLayoutFigures(vtkFieldData* fields,
+  const ql::Layout& layout,
+  const ql::RemeshResult& remeshed,
+  bool nothingToOptimise,
+  vtkPolyData* selection)
+{
+  const int patches = static_cast<int>(layout.patches.size());
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfLayoutPatches, nothingToOptimise ? 0 : patches);
+  // B's patch count travels with the selection (vtkConstrainedMatching counted it).
+  if (vtkAbstractArray* b =
+        selection->GetFieldData()->GetAbstractArray(arrays::NumberOfBaseComplexPatches))
+    fields->AddArray(b);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfLayoutNodes, static_cast<int>(layout.nodes.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfLayoutArcs, static_cast<int>(layout.arcs.size()));
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfChords, remeshed.numberOfChords);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::TargetEdgeLength, remeshed.edgeLength);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::TargetFaces, remeshed.targetFaces);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::SmoothingSweeps, remeshed.smoothing.sweeps);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::RemeshSeconds, remeshed.remeshSeconds);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::SmoothingSeconds, remeshed.smoothingSeconds);
+  auto grid = vtkQuadLayoutFieldData::Named<vtkIntArray>(
+    arrays::PatchGrid, 2, static_cast<vtkIdType>(remeshed.patchGrid.size()));
+  for (size_t p = 0; p < remeshed.patchGrid.size(); ++p)
+    grid->SetTypedTuple(static_cast<vtkIdType>(p),
+      std::array<int, 2>{ remeshed.patchGrid[p].first, remeshed.patchGrid[p].second }.data());
+  fields->AddArray(grid);
+}
+
+/// Output 2: the input labelled by layout patch.
+void writeLabelledInput(vtkPolyData* input,
+  const ql::QuadMesh& mesh,
+  const ql::Layout& layout,
+  vtkPolyData* labelled)
+{
+  labelled->ShallowCopy(input);
+  vtkNew<vtkIntArray> layoutPatch;
+  layoutPatch->SetName(arrays::LayoutPatchId);
+  layoutPatch->SetNumberOfValues(input->GetNumberOfCells());
+  layoutPatch->Fill(-1);
+  const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (int f = 0; f < mesh.numberOfFaces(); ++f)
+    layoutPatch->SetValue(firstPolygon + f, layout.patchOfFace[f]);
+  // A copy of the cell data, so that the arrays added here do not reach the upstream mesh.
+  vtkNew<vtkCellData> cells;
+  cells->ShallowCopy(input->GetCellData());
+  labelled->GetCellData()->ShallowCopy(cells);
+  labelled->GetCellData()->AddArray(layoutPatch);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -142,7 +278,11 @@ vtkPolyData* vtkQuadLayoutRemesher::GetLabelledInputOutput()
 void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "SizingMode: " << sizingName(this->SizingMode) << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TargetFaces: " << this->TargetFaces << "\n";
   os << indent << "GridResolution: " << this->GridResolution << "\n";
+  os << indent << "SmoothingSweeps: " << this->SmoothingSweeps << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -152,9 +292,6 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* selection = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* arcsOutput = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* labelledOutput = vtkPolyData::GetData(outputVector, 2);
   if (!input || input->GetNumberOfCells() == 0)
     return 1; // empty in, empty out
   if (!selection)
@@ -162,7 +299,6 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< "No selection on input port 1: connect the output of vtkConstrainedMatching.");
     return 0;
   }
-
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
   if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
@@ -178,20 +314,13 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   }
   try
   {
-    // Phase 1: the layout of the selection, checked (DESIGN §6).
-    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
-    std::vector<ql::SelectedLine> lines;
-    for (const auto& pieces : ql::realiseRecords(mesh, traces, records))
-      lines.push_back(ql::selectedLineOfPieces(pieces));
-    const ql::Layout layout = ql::buildLayout(mesh, lines);
-    const bool nothingToOptimise = traces.traces.empty();
-    this->UpdateProgress(0.4);
-
-    // Phase 2: a K×K grid per patch; remeshLayout refuses a layout with an invalid patch
-    // (naming it) and passes through components without singular vertex.
-    ql::RemeshOptions options;
-    options.resolution = this->GridResolution;
-    const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
+    bool nothingToOptimise = false;
+    const ql::Layout layout = layoutOfSelection(mesh, records, nothingToOptimise);
+    this->UpdateProgress(0.3);
+    // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
+    // components without singular vertex.
+    const ql::RemeshResult remeshed =
+      ql::remeshLayout(mesh, geometry.points, layout, remeshOptions(this));
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)
     {
       vtkErrorMacro(<< "Remeshing failed: " << remeshed.message);
@@ -200,68 +329,22 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     if (remeshed.status == ql::RemeshStatus::PassedThrough)
       vtkWarningMacro(<< remeshed.message);
     this->UpdateProgress(0.8);
-
-    vtkNew<vtkPolyData> result;
-    vtkQuadMeshConversion::ToPolyData(remeshed.mesh, result);
-    vtkNew<vtkIntArray> patchId;
-    patchId->SetName(arrays::PatchId);
-    for (const int p : remeshed.patchOfFace)
-      patchId->InsertNextValue(p);
-    result->GetCellData()->AddArray(patchId);
-    vtkNew<vtkDoubleArray> uv;
-    uv->SetName(arrays::PatchUV);
-    uv->SetNumberOfComponents(2);
-    for (const Eigen::Vector2d& t : remeshed.patchUv)
-      uv->InsertNextTuple2(t.x(), t.y());
-    result->GetPointData()->AddArray(uv);
-
-    const int patches = static_cast<int>(layout.patches.size());
+    vtkNew<vtkPolyData> result, arcs, labelled;
+    writeRemeshed(remeshed, result);
     vtkFieldData* fields = result->GetFieldData();
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfLayoutPatches, nothingToOptimise ? 0 : patches);
-    vtkQuadLayoutFieldData::AddInt(fields,
-      arrays::NumberOfBaseComplexPatches,
-      static_cast<int>(ql::extractBaseComplex(mesh).patches.size()));
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfLayoutNodes, static_cast<int>(layout.nodes.size()));
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfLayoutArcs, static_cast<int>(layout.arcs.size()));
+    addLayoutFigures(fields, layout, remeshed, nothingToOptimise, selection);
+    vtkQuadLayoutFieldData::AddString(fields, arrays::SizingMode, sizingName(this->SizingMode));
     vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, this->GridResolution);
-    const std::vector<ql::PatchQuality> quality =
-      ql::measurePatches(remeshed.mesh, remeshed.patchOfFace, patches);
-    fields->AddArray(perPatchArray(
-      arrays::PatchAspectRatio, quality, [](const ql::PatchQuality& q) { return q.aspectRatio; }));
-    fields->AddArray(perPatchArray(arrays::PatchMinimumCornerAngle,
-      quality,
-      [](const ql::PatchQuality& q) { return q.minimumCornerAngle; }));
-    fields->AddArray(perPatchArray(arrays::PatchMaximumCornerAngle,
-      quality,
-      [](const ql::PatchQuality& q) { return q.maximumCornerAngle; }));
-    fields->AddArray(perPatchArray(arrays::PatchMeanCornerAngle,
-      quality,
-      [](const ql::PatchQuality& q) { return q.meanCornerAngle; }));
-    ql::QualitySummary aspect, angle;
-    ql::summarisePatches(quality, aspect, angle);
-    addSummary(fields, arrays::AspectRatioStatistics, aspect);
-    addSummary(fields, arrays::CornerAngleStatistics, angle);
-
-    vtkNew<vtkPolyData> arcs;
+    addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
+    writeLabelledInput(input, mesh, layout, labelled);
+    // Element quality of both, side by side (Verdict through vtkMeshQuality).
+    vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
+    vtkQuadElementQuality::AddToFieldData(
+      fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
     writeArcs(mesh, geometry, layout, arcs);
-
-    vtkNew<vtkPolyData> labelled;
-    labelled->ShallowCopy(input);
-    vtkNew<vtkIntArray> layoutPatch;
-    layoutPatch->SetName(arrays::LayoutPatchId);
-    layoutPatch->SetNumberOfValues(input->GetNumberOfCells());
-    layoutPatch->Fill(-1);
-    const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
-    for (int f = 0; f < mesh.numberOfFaces(); ++f)
-      layoutPatch->SetValue(firstPolygon + f, layout.patchOfFace[f]);
-    labelled->GetCellData()->AddArray(layoutPatch);
-
-    output->ShallowCopy(result);
-    arcsOutput->ShallowCopy(arcs);
-    labelledOutput->ShallowCopy(labelled);
+    vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
+    vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
+    vtkPolyData::GetData(outputVector, 2)->ShallowCopy(labelled);
   }
   catch (const ql::PortGraphRecordError& e)
   {
@@ -276,3 +359,4 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   }
   return 1;
 }
+

@@ -1,15 +1,25 @@
 /**
  * @class   vtkQuadLayoutRemesher
- * @brief   turns the selected separatrices into a quad layout and remeshes every patch with a K×K
- * grid
+ * @brief   turns the selected separatrices into a quad layout and remeshes it as a finite-element
+ * mesh: sized elements on chords, smoothed on the surface, quality measured with Verdict
  *
  * Last stage of QuadLayout (DESIGN §6). The selected separatrices are straight segments in
  * charts without singularities; their exact arrangement on the surface is the layout (nodes,
  * arcs, patches). Every patch must have exactly 4 convex corners (checked; an invalid layout is
  * an error naming the patch, which vtkConstrainedMatching's safety net prevents). Each patch is
- * developed into its flat integer-grid chart and sampled with a K×K grid; arcs are sampled once
- * and shared, so the output is conforming and watertight wherever the input is. It keeps every
- * singular vertex with its valence, χ and the boundary loops, and has patches × K² quads.
+ * developed into its flat integer-grid chart and meshed; arcs are sampled once and shared, so
+ * the output is conforming and watertight wherever the input is. It keeps every singular vertex
+ * with its valence, χ and the boundary loops.
+ *
+ * Sizing (DESIGN §7), SizingMode:
+ * - TargetEdgeLength (default): chords = classes of opposite arcs; a patch is meshed
+ *   n(c1) × n(c2), n(c) = max(1, round(L(c) / h)), L(c) the mean surface length of the chord's
+ *   arcs, h = TargetEdgeLength or, when that is 0, the input's mean edge length. Arcs are
+ *   sampled by arc length, patches filled by Coons interpolation in their chart, then the whole
+ *   mesh is smoothed on the input surface (nodes and arc samples move too; boundary points
+ *   slide along their loop; no step lowers the worst element or inverts one).
+ * - TargetFaces: the same with the h that gives about TargetFaces faces.
+ * - UniformGrid: the paper's K×K grid per patch (GridResolution), bilinear, not smoothed.
  *
  * Inputs: port 0 the quad mesh; port 1 the selected separatrices (output of
  * vtkConstrainedMatching: polylines with `PortFrom`, `PortTo`, `BaseLength`, `OffsetLength`,
@@ -21,15 +31,25 @@
  * `NumberOfLayoutArcs`, `GridResolution` (vtkIntArray); `PatchAspectRatio`,
  * `PatchMinimumCornerAngle`, `PatchMaximumCornerAngle`, `PatchMeanCornerAngle` (vtkDoubleArray,
  * one tuple per patch, angles in degrees, measured on the surface) and `AspectRatioStatistics`,
- * `CornerAngleStatistics` (vtkDoubleArray, 3 components: min, max, mean).
+ * `CornerAngleStatistics` (vtkDoubleArray, 3 components: min, max, mean); `SizingMode`,
+ * `TargetEdgeLength` (h used), `TargetFaces`, `NumberOfChords`, `SmoothingSweeps`, `PatchGrid`
+ * (n1, n2 per patch). Element quality from vtkMeshQuality (Verdict): cell arrays
+ * `ScaledJacobian`, `AspectRatio`, `Skew`, `Warpage`, `MinimumAngle`, `Area`; field arrays
+ * `<measure>Statistics` (Minimum, P1, Median, P99, Maximum), `NumberOfInvertedElements`
+ * (scaled Jacobian <= 0), `NumberOfPoorElements` (< 0.2), and the same for the input mesh with
+ * the prefix `Input`.
  * Output port 1: the layout arcs as polylines with `ArcId`, `FromNode`, `ToNode`, `LineId`
  * (vtkIntArray; LineId indexes the selected separatrices, -1 on the boundary) and `IsBoundary`
  * (vtkUnsignedCharArray).
  * Output port 2: the input mesh with cell array `LayoutPatchId` (the patch containing each
- * face's centre).
+ * face's centre) and the input's quality cell arrays.
+ * `NumberOfBaseComplexPatches` is copied from the selection's field data (vtkConstrainedMatching
+ * writes it), not recomputed.
  *
- * Parameter: GridResolution K (quads per patch side, default 9 as in the paper's Figure 1,
- * range [1, 256]).
+ * Parameters: SizingMode (default TargetEdgeLength), TargetEdgeLength h (0 = the input's mean
+ * edge length), TargetFaces N (default 10000, used by the TargetFaces mode), GridResolution K
+ * (UniformGrid: quads per patch side, default 9 as in the paper's Figure 1, range [1, 256]),
+ * SmoothingSweeps (default 12; 0 switches smoothing off).
  *
  * @sa vtkConstrainedMatching vtkOptimalBaseComplex
  */
@@ -46,10 +66,46 @@ public:
   vtkTypeMacro(vtkQuadLayoutRemesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How the patches are sized (DESIGN §7).
+  enum SizingModes
+  {
+    SizingUniformGrid = 0,      ///< K×K per patch (GridResolution)
+    SizingTargetEdgeLength = 1, ///< chord sizing with element size h (TargetEdgeLength)
+    SizingTargetFaces = 2       ///< chord sizing for about N faces (TargetFaces)
+  };
+
   ///@{
-  /// Quads per patch side K. Default 9.
+  /// Sizing mode. Default TargetEdgeLength.
+  vtkSetClampMacro(SizingMode, int, SizingUniformGrid, SizingTargetFaces);
+  vtkGetMacro(SizingMode, int);
+  void SetSizingModeToUniformGrid() { this->SetSizingMode(SizingUniformGrid); }
+  void SetSizingModeToTargetEdgeLength() { this->SetSizingMode(SizingTargetEdgeLength); }
+  void SetSizingModeToTargetFaces() { this->SetSizingMode(SizingTargetFaces); }
+  ///@}
+
+  ///@{
+  /// Element size h of the TargetEdgeLength mode; 0 (default) = the input's mean edge length.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// Face count N of the TargetFaces mode. Default 10000.
+  vtkSetClampMacro(TargetFaces, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TargetFaces, int);
+  ///@}
+
+  ///@{
+  /// Quads per patch side K of the UniformGrid mode. Default 9.
   vtkSetClampMacro(GridResolution, int, 1, 256);
   vtkGetMacro(GridResolution, int);
+  ///@}
+
+  ///@{
+  /// Smoothing sweeps of the sized modes at most (they stop earlier when nothing moves).
+  /// Default 12; 0: no smoothing.
+  vtkSetClampMacro(SmoothingSweeps, int, 0, 1000);
+  vtkGetMacro(SmoothingSweeps, int);
   ///@}
 
   /// Connect the selected separatrices (output of vtkConstrainedMatching).
@@ -67,7 +123,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int SizingMode = SizingTargetEdgeLength;
+  double TargetEdgeLength = 0.0;
+  int TargetFaces = 10000;
   int GridResolution = 9;
+  int SmoothingSweeps = 12;
 
 private:
   vtkQuadLayoutRemesher(const vtkQuadLayoutRemesher&) = delete;

@@ -26,10 +26,11 @@ gtest_discover_tests(QuadLayoutCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 6
 add_library(QuadLayoutVtkTestUtilities STATIC
   Common/FilterTestUtilities.cxx
   Common/BaseComplexChecks.cxx
+  Common/ElementQuality.cxx
   Common/SurfaceDistance.cxx)
 target_link_libraries(QuadLayoutVtkTestUtilities PUBLIC
   QuadLayout::Filters QuadLayout::Readers QuadLayoutCore VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonExecutionModel GTest::gtest)
+  VTK::CommonExecutionModel VTK::FiltersVerdict GTest::gtest)
 target_include_directories(QuadLayoutVtkTestUtilities PUBLIC
   "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_compile_definitions(QuadLayoutVtkTestUtilities PUBLIC ${shared_dir_definition})

@@ -6,6 +6,7 @@ add_executable(quadlayout
   JsonWriter.cxx
   MatchCommand.cxx
   PipelineFigures.cxx
+  RemeshFigures.cxx
   RunCommand.cxx
   StagePipeline.cxx
   StatsCommand.cxx)

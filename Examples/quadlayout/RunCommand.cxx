@@ -2,6 +2,7 @@
 #include "LayoutPicture.h"
 #include "PipelineFigures.h"
 #include "StagePipeline.h"
+#include "RemeshFigures.h"
 #include "StatsCommand.h"
 #include "vtkQuadLayoutArrays.h"
 
@@ -57,7 +58,8 @@ int runRun(int argc, char** argv, int first)
     argv,
     first,
     { "no-picture" },
-    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads" });
+    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads",
+      "target-edge-length", "target-faces" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -65,7 +67,7 @@ int runRun(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
-  pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  configureRemesher(arguments, pipeline.remesher());
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   pipeline.runRemesh(epsilon);
   makeDirectory(directory);
@@ -79,7 +81,7 @@ int runRun(int argc, char** argv, int first)
   JsonObject json = baseComplexFigures(pipeline);
   json.append(portGraphFigures(pipeline));
   json.append(matchingFigures(pipeline));
-  json.add("grid", pipeline.remesher()->GetGridResolution());
+  json.append(remeshFigures(remeshed));
   json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
@@ -139,7 +141,30 @@ int runRun(int argc, char** argv, int first)
   std::cerr << "quadlayout: wrote " << directory << "/{layout.vtp, remeshed.vtp, remeshed.obj, "
             << "stats.json" << (pictureNote == "written" ? ", layout.png" : "") << "}" << std::endl;
   json.writeTable(std::cout);
+  printElementQuality(remeshed, std::cout);
   return 0;
+}
+
+//------------------------------------------------------------------------------
+void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesher)
+{
+  const int modes = int(arguments.has("grid")) + int(arguments.has("target-edge-length")) +
+    int(arguments.has("target-faces"));
+  if (modes > 1)
+    throw UsageError("--grid, --target-edge-length and --target-faces exclude each other");
+  remesher->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  if (arguments.has("grid"))
+    remesher->SetSizingModeToUniformGrid();
+  else if (arguments.has("target-faces"))
+  {
+    remesher->SetSizingModeToTargetFaces();
+    remesher->SetTargetFaces(arguments.integer("target-faces", 10000, 1, 1000000000));
+  }
+  else
+  {
+    remesher->SetSizingModeToTargetEdgeLength();
+    remesher->SetTargetEdgeLength(arguments.number("target-edge-length", 0.0, 1e-300, 1e300));
+  }
 }
 
 } // namespace qlcli

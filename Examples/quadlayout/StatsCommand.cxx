@@ -93,7 +93,8 @@ int runBench(int argc, char** argv, int first)
     argv,
     first,
     { "json" },
-    { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid" });
+    { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid",
+      "target-edge-length", "target-faces" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
@@ -101,8 +102,9 @@ int runBench(int argc, char** argv, int first)
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
-  pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  configureRemesher(arguments, pipeline.remesher());
   std::vector<std::vector<double>> samples;
+  std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
@@ -132,6 +134,13 @@ int runBench(int argc, char** argv, int first)
       samples.emplace_back();
     }
     samples.back().push_back(total);
+    if (until == "run")
+    {
+      vtkPolyData* remeshed = pipeline.remesher()->GetOutput();
+      const double quads = std::max<double>(1.0, double(remeshed->GetNumberOfPolys()));
+      remeshPer100k.push_back(1e5 / quads *
+        (realField(remeshed, arrays::RemeshSeconds) + realField(remeshed, arrays::SmoothingSeconds)));
+    }
   }
   JsonObject json;
   json.add("input", pipeline.inputName());
@@ -154,6 +163,16 @@ int runBench(int argc, char** argv, int first)
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
+  if (!remeshPer100k.empty())
+  {
+    std::sort(remeshPer100k.begin(), remeshPer100k.end());
+    json.add("remeshed_faces",
+      static_cast<long long>(pipeline.remesher()->GetOutput()->GetNumberOfPolys()));
+    json.add("remesh_and_smoothing_seconds_per_100k_quads",
+      JsonObject()
+        .add("min", remeshPer100k.front())
+        .add("median", remeshPer100k[remeshPer100k.size() / 2]));
+  }
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -166,6 +185,11 @@ int runBench(int argc, char** argv, int first)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
                 << samples[s][samples[s].size() / 2] << "\n";
+    if (!remeshPer100k.empty())
+      std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
+                << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed
+                << std::setprecision(4) << remeshPer100k.front() << " / "
+                << remeshPer100k[remeshPer100k.size() / 2] << " s\n";
   }
   return 0;
 }

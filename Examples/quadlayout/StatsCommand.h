@@ -10,6 +10,7 @@ class Arguments;
 }
 
 class vtkConstrainedMatching;
+class vtkQuadLayoutRemesher;
 
 namespace qlcli
 {
@@ -34,13 +35,19 @@ int runGraph(int argc, char** argv, int first);
 /// cbc-all-pairs] [--threads N] [--json]`: the optimal selection of separatrices (P1).
 int runMatch(int argc, char** argv, int first);
 
-/// `quadlayout run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
+/// `quadlayout run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K | --target-edge-length H |
+/// --target-faces N] [--time-limit S]
 /// [--strategy ...] [--no-picture]`: the whole chain; writes layout.vtp, remeshed.vtp,
 /// remeshed.obj, stats.json and layout.png into DIR.
 int runRun(int argc, char** argv, int first);
 
 /// Sets α, time limit, threads and strategy of `matcher` from the command line.
 int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher);
+
+/// Sets the remesher's sizing from --grid K (the K×K grid), --target-edge-length H or
+/// --target-faces N (chord sizing); none of them: chord sizing with h = the input's mean edge
+/// length. Two of them are a usage error.
+void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesher);
 
 } // namespace qlcli
 

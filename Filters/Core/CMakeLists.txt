@@ -29,8 +29,11 @@ add_library(QuadLayoutCore STATIC
   PortGraph/PortGraphCheck.cxx
   PortGraph/PortGraphProblem.cxx
   PortGraph/RasteriseSeparatrix.cxx
+  Remesh/ChordSizing.cxx
   Remesh/PatchQuality.cxx
-  Remesh/PatchRemesher.cxx)
+  Remesh/PatchRemesher.cxx
+  Remesh/SurfacePoint.cxx
+  Remesh/SurfaceSmoothing.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(QuadLayoutCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -62,6 +62,7 @@ TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
   EXPECT_EQ(whole->GetSelectionOutput()->GetNumberOfLines(),
     chain.matching->GetOutput()->GetNumberOfLines());
 
+  whole->SetSizingMode(vtkQuadLayoutRemesher::SizingUniformGrid);
   whole->SetGridResolution(2);
   whole->Update();
   EXPECT_EQ(whole->GetOutput(0)->GetNumberOfPolys(),

@@ -70,6 +70,7 @@ TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
   const ql::PolygonMesh polygons = ql::makeShellPlateWithHoles(2);
   auto input = ql::test::toPolyData(polygons);
   Chain chain(input);
+  chain.remesher->SetSizingModeToUniformGrid();
   chain.remesher->SetGridResolution(4);
   const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
   ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
@@ -131,9 +132,9 @@ TEST(vtkQuadLayoutRemesher, ChangingAlphaRerunsOnlyTheMatchingAndAfter)
   EXPECT_EQ(builderRuns.count, 1) << "the graph does not depend on α";
   EXPECT_EQ(matchingRuns.count, 2);
   EXPECT_EQ(remesherRuns.count, 2);
-  chain.remesher->SetGridResolution(3);
+  chain.remesher->SetTargetEdgeLength(0.5);
   chain.remesher->Update();
-  EXPECT_EQ(matchingRuns.count, 2) << "the selection does not depend on K";
+  EXPECT_EQ(matchingRuns.count, 2) << "the selection does not depend on the sizing";
   EXPECT_EQ(remesherRuns.count, 3);
   chain.builder->SetEpsilon(0.1);
   chain.remesher->Update();

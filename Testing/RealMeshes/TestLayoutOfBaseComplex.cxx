@@ -60,6 +60,7 @@ void checkCandidateSwaps(const ql::QuadMesh& mesh,
       continue;
     ++valid;
     ql::RemeshOptions options;
+    options.sizing = ql::RemeshSizing::UniformGrid;
     options.resolution = 2;
     const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layout, options);
     ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << "candidate " << e;
@@ -102,6 +103,7 @@ void checkLayoutAndRemesh(const std::string& path)
       ADD_FAILURE() << problem.message;
   }
   ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::UniformGrid;
   options.resolution = 3;
   const auto t2 = Clock::now();
   const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layout, options);

@@ -2,8 +2,10 @@
 
 #include "Common/Assert.h"
 #include "Common/UnionFind.h"
+#include "Remesh/ChordSizing.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <tuple>
 
@@ -72,11 +74,16 @@ ChartTransform acrossSide(const ChartTransform& base, int s, int t)
 class Remesher
 {
 public:
-  Remesher(const QuadMesh& mesh, const std::vector<Vec3>& positions, const Layout& layout, int k)
+  Remesher(const QuadMesh& mesh,
+    const std::vector<Vec3>& positions,
+    const Layout& layout,
+    const RemeshOptions& options)
     : mesh_(mesh)
     , positions_(positions)
     , layout_(layout)
-    , k_(k)
+    , options_(options)
+    , uniform_(options.sizing == RemeshSizing::UniformGrid)
+    , k_(options.resolution)
   {
   }
 
@@ -84,12 +91,18 @@ public:
   {
     QL_ASSERT(static_cast<int>(positions_.size()) == mesh_.numberOfVertices(),
       "one position per vertex expected");
-    QL_ASSERT(k_ >= 1, "the grid resolution K must be at least 1");
+    QL_ASSERT(!uniform_ || k_ >= 1, "the grid resolution K must be at least 1");
+    QL_ASSERT(options_.sizing != RemeshSizing::TargetFaceCount || options_.targetFaces > 0,
+      "the target face count must be positive");
     findComponentsToRemesh();
     if (!anySingular_)
     {
       result_.mesh.points = positions_;
       result_.patchUv.assign(positions_.size(), Vec2::Zero());
+      result_.surfacePoints.assign(positions_.size(), SurfacePoint{});
+      for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+        for (int c = 0; c < 4; ++c)
+          result_.surfacePoints[mesh_.face(f)[c]] = cornerPoint(f, c);
       for (const auto& q : mesh_.faces())
         result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
       result_.patchOfFace = layout_.patchOfFace;
@@ -107,9 +120,9 @@ public:
         return failed;
       }
     nodeVertex_.assign(layout_.nodes.size(), -1);
-    arcSamples_.assign(layout_.arcs.size() * static_cast<size_t>(std::max(k_ - 1, 0)), -1);
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
+    sizeArcs();
     for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
       if (remeshPatch(p))
       {
@@ -124,6 +137,12 @@ public:
         ++result_.remeshedPatches;
       }
     passThroughComponentsWithoutSingularity();
+    const auto meshed = std::chrono::steady_clock::now();
+    result_.remeshSeconds = std::chrono::duration<double>(meshed - start_).count();
+    if (!uniform_)
+      smooth();
+    result_.smoothingSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
     result_.status = RemeshStatus::Remeshed;
     return std::move(result_);
   }
@@ -164,7 +183,11 @@ private:
       for (Vertex v : mesh_.face(f))
       {
         if (vertexOut[v] < 0)
-          vertexOut[v] = addPoint(positions_[v], Vec2::Zero());
+        {
+          const int c = static_cast<int>(std::find(mesh_.face(f).begin(), mesh_.face(f).end(), v) -
+            mesh_.face(f).begin());
+          vertexOut[v] = addPoint(cornerPoint(f, c), Vec2::Zero());
+        }
         ids.push_back(vertexOut[v]);
       }
       result_.mesh.polygons.push_back(std::move(ids));
@@ -173,20 +196,163 @@ private:
     }
   }
 
-  int addPoint(const Vec3& position, const Vec2& uv)
+  int addPoint(const SurfacePoint& where, const Vec2& uv)
   {
-    result_.mesh.points.push_back(position);
+    result_.mesh.points.push_back(evaluate(where));
     result_.patchUv.push_back(uv);
+    result_.surfacePoints.push_back(where);
     return static_cast<int>(result_.mesh.points.size()) - 1;
   }
 
-  Vec3 evaluate(Face f, Vec2 local) const
+  static SurfacePoint cornerPoint(Face f, int corner)
   {
-    const double x = std::min(1.0, std::max(0.0, local.x()));
-    const double y = std::min(1.0, std::max(0.0, local.y()));
-    const auto& q = mesh_.face(f);
-    return ((1 - x) * (1 - y)) * positions_[q[0]] + (x * (1 - y)) * positions_[q[1]] +
-      (x * y) * positions_[q[2]] + ((1 - x) * y) * positions_[q[3]];
+    static const double x[4] = { 0, 1, 1, 0 }, y[4] = { 0, 0, 1, 1 };
+    return { f, Vec2(x[corner], y[corner]) };
+  }
+
+  static SurfacePoint clamped(Face f, Vec2 local)
+  {
+    return { f,
+      Vec2(std::min(1.0, std::max(0.0, local.x())), std::min(1.0, std::max(0.0, local.y()))) };
+  }
+
+  Vec3 evaluate(const SurfacePoint& p) const { return evaluateSurface(mesh_, positions_, p); }
+
+  // -- Sizing (DESIGN §7): arc lengths on the surface, chords, segments per arc.
+  double surfaceLength(Face f, const Vec2& a, const Vec2& b) const
+  {
+    constexpr int pieces = 4; // a straight chart segment is curved on a bilinear face
+    double length = 0;
+    Vec3 last = evaluate(clamped(f, a));
+    for (int i = 1; i <= pieces; ++i)
+    {
+      const Vec3 next = evaluate(clamped(f, a + (double(i) / pieces) * (b - a)));
+      length += (next - last).norm();
+      last = next;
+    }
+    return length;
+  }
+
+  double arcLength(const LayoutArc& arc) const
+  {
+    double length = 0;
+    if (arc.leftHalfArc < 0)
+      return 0;
+    for (const int c : layout_.halfArcs[arc.leftHalfArc].edges)
+      length += surfaceLength(layout_.polygons[layout_.polygonOfCorner[c]].face,
+        toVec2(layout_.corners[c].position),
+        toVec2(layout_.corners[layout_.nextCorner(c)].position));
+    return length;
+  }
+
+  double meanInputEdgeLength() const
+  {
+    double sum = 0;
+    long long count = 0;
+    for (Halfedge h = 0; h < mesh_.numberOfHalfedges(); ++h)
+      if (mesh_.isBoundaryHalfedge(h) || h < mesh_.opposite(h))
+      {
+        sum += (positions_[mesh_.tail(h)] - positions_[mesh_.tip(h)]).norm();
+        ++count;
+      }
+    return count ? sum / count : 1;
+  }
+
+  /// Segments per arc: K for the uniform grid, n(chord) for the sized modes.
+  void sizeArcs()
+  {
+    const int patches = static_cast<int>(layout_.patches.size());
+    const int arcs = static_cast<int>(layout_.arcs.size());
+    segmentsOfArc_.assign(arcs, k_);
+    if (uniform_)
+    {
+      long long remeshed = 0;
+      for (int p = 0; p < patches; ++p)
+        remeshed += remeshPatch(p) ? 1 : 0;
+      result_.targetFaces = double(remeshed) * k_ * k_;
+    }
+    else
+    {
+      std::vector<char> sized(patches, 0);
+      for (int p = 0; p < patches; ++p)
+        sized[p] = remeshPatch(p) ? 1 : 0;
+      std::vector<double> lengths(arcs, 0);
+      for (int a = 0; a < arcs; ++a)
+        lengths[a] = arcLength(layout_.arcs[a]);
+      Chords chords = findChords(layout_, lengths, sized);
+      double area = 0;
+      for (int p = 0; p < patches; ++p)
+        if (sized[p])
+          area += chords.length[chords.firstChordOfPatch[p]] *
+            chords.length[chords.secondChordOfPatch[p]];
+      if (options_.sizing == RemeshSizing::TargetFaceCount)
+      {
+        result_.edgeLength = edgeLengthForFaceCount(chords, sized, options_.targetFaces);
+        result_.targetFaces = double(options_.targetFaces);
+      }
+      else
+      {
+        result_.edgeLength =
+          options_.targetEdgeLength > 0 ? options_.targetEdgeLength : meanInputEdgeLength();
+        sizeChords(chords, result_.edgeLength);
+        result_.targetFaces = area / (result_.edgeLength * result_.edgeLength);
+      }
+      for (int a = 0; a < arcs; ++a)
+        if (chords.chordOfArc[a] >= 0)
+          segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
+      result_.numberOfChords = static_cast<int>(chords.length.size());
+    }
+    arcSamples_.assign(arcs, {});
+    arcSampleT_.assign(arcs, {});
+    for (int a = 0; a < arcs; ++a)
+    {
+      arcSamples_[a].assign(std::max(segmentsOfArc_[a] - 1, 0), -1);
+      arcSampleT_[a].assign(std::max(segmentsOfArc_[a] - 1, 0), 0.0);
+    }
+    result_.patchGrid.assign(patches, { 0, 0 });
+  }
+
+  /// Parameters t_m (m = 1..n-1) along the chart segment a→b of the patch being remeshed where
+  /// the surface arc length is m/n of the whole: the segment is sampled densely, located and
+  /// its polyline length inverted.
+  std::vector<double> arcLengthParameters(const Vec2& a, const Vec2& b, int n) const
+  {
+    const int samples = std::max(8, 4 * static_cast<int>(std::ceil((b - a).norm())));
+    std::vector<double> cumulative(samples + 1, 0.0);
+    Vec3 last = evaluate(locate(a));
+    for (int i = 1; i <= samples; ++i)
+    {
+      const Vec3 next = evaluate(locate(a + (double(i) / samples) * (b - a)));
+      cumulative[i] = cumulative[i - 1] + (next - last).norm();
+      last = next;
+    }
+    std::vector<double> t(std::max(n - 1, 0));
+    int i = 0;
+    for (int m = 1; m < n; ++m)
+    {
+      const double wanted = cumulative[samples] * double(m) / n;
+      while (i < samples && cumulative[i + 1] < wanted)
+        ++i;
+      const double span = cumulative[std::min(i + 1, samples)] - cumulative[i];
+      const double fraction = span > 0 ? (wanted - cumulative[i]) / span : 0.0;
+      t[m - 1] = std::min(1.0, (i + std::min(1.0, std::max(0.0, fraction))) / samples);
+    }
+    return t;
+  }
+
+  void smooth()
+  {
+    std::vector<char> movable(result_.mesh.points.size(), 0);
+    for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
+      if (result_.patchOfFace[f] >= 0)
+        for (const int v : result_.mesh.polygons[f])
+          movable[v] = 1;
+    for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
+      if (result_.patchOfFace[f] < 0)
+        for (const int v : result_.mesh.polygons[f])
+          movable[v] = 0; // passed-through faces keep their points
+    result_.smoothing = smoothOnSurface(
+      mesh_, positions_, result_.mesh, result_.surfacePoints, movable, options_.smoothing);
   }
 
   // -- Development: a rigid transform per polygon, walking glued edges (DESIGN §6).
@@ -238,7 +404,7 @@ private:
 
   /// The surface point at chart point x of the patch being remeshed: the polygon that contains
   /// it best (smallest violation), then bilinear interpolation in its face.
-  Vec3 locate(const Vec2& x) const
+  SurfacePoint locate(const Vec2& x) const
   {
     constexpr double eps = 1e-9;
     double best = 1e300;
@@ -262,7 +428,7 @@ private:
         }
       }
     QL_ASSERT(bestFace != invalidIndex, "chart point outside its patch's cells");
-    return evaluate(bestFace, bestLocal);
+    return clamped(bestFace, bestLocal);
   }
 
   /// How far `local` lies outside the convex polygon (0 inside).
@@ -287,11 +453,14 @@ private:
     {
       const int point = layout_.nodes[node].point;
       nodeVertex_[node] =
-        addPoint(evaluate(layout_.pointFace[point], toVec2(layout_.pointPosition[point])), uv);
+        addPoint(clamped(layout_.pointFace[point], toVec2(layout_.pointPosition[point])), uv);
     }
     return nodeVertex_[node];
   }
 
+  /// Grid of patch p: n1 × n2 quads (K × K for the uniform grid). Corners are the shared node
+  /// vertices, sides the shared arc samples, the interior bilinear (uniform) or Coons (sized)
+  /// in the flat chart, every point located on the surface through the chart.
   bool gridPatch(int p, std::string& why)
   {
     if (!develop(p, why))
@@ -305,44 +474,46 @@ private:
       corner[i] =
         apply(transform_[layout_.polygonOfCorner[c]], toVec2(layout_.corners[c].position));
     }
-    const int n = k_ + 1;
-    grid_.assign(static_cast<size_t>(n) * n, -1);
-    const auto at = [&](int i, int j) -> int& { return grid_[static_cast<size_t>(j) * n + i]; };
-    const auto uvOf = [&](int i, int j) { return Vec2(double(i) / k_, double(j) / k_); };
-    const int cornerIJ[4][2] = { { 0, 0 }, { k_, 0 }, { k_, k_ }, { 0, k_ } };
+    const int n1 = segmentsOfArc_[layout_.halfArcs[cycle[0]].arc];
+    const int n2 = segmentsOfArc_[layout_.halfArcs[cycle[1]].arc];
+    QL_ASSERT(segmentsOfArc_[layout_.halfArcs[cycle[2]].arc] == n1 &&
+        segmentsOfArc_[layout_.halfArcs[cycle[3]].arc] == n2,
+      "opposite sides of a patch must have equal segment counts");
+    result_.patchGrid[p] = { n1, n2 };
+    const int stride = n1 + 1;
+    grid_.assign(static_cast<size_t>(n1 + 1) * (n2 + 1), -1);
+    chart_.assign(grid_.size(), Vec2::Zero());
+    const auto index = [&](int i, int j) { return static_cast<size_t>(j) * stride + i; };
+    const auto uvOf = [&](int i, int j) { return Vec2(double(i) / n1, double(j) / n2); };
+    const int cornerIJ[4][2] = { { 0, 0 }, { n1, 0 }, { n1, n2 }, { 0, n2 } };
     for (int i = 0; i < 4; ++i)
-      at(cornerIJ[i][0], cornerIJ[i][1]) =
-        nodeVertex(layout_.wedges[patch.visits[i]].node, uvOf(cornerIJ[i][0], cornerIJ[i][1]));
-    // Sides: half-arc cycle[s] runs from visit s to visit s + 1; samples shared per arc.
-    for (int s = 0; s < 4; ++s)
     {
-      const LayoutHalfArc& half = layout_.halfArcs[cycle[s]];
-      for (int m = 1; m < k_; ++m)
-      {
-        const int i = s == 0 ? m : s == 1 ? k_ : s == 2 ? k_ - m : 0;
-        const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? k_ : k_ - m;
-        const int sample = half.forward ? m : k_ - m;
-        int& id = arcSamples_[static_cast<size_t>(half.arc) * (k_ - 1) + (sample - 1)];
-        if (id < 0)
-        {
-          const double t = double(m) / k_;
-          id = addPoint(locate((1 - t) * corner[s] + t * corner[(s + 1) % 4]), uvOf(i, j));
-        }
-        at(i, j) = id;
-      }
+      const size_t at = index(cornerIJ[i][0], cornerIJ[i][1]);
+      grid_[at] =
+        nodeVertex(layout_.wedges[patch.visits[i]].node, uvOf(cornerIJ[i][0], cornerIJ[i][1]));
+      chart_[at] = corner[i];
     }
-    for (int j = 1; j < k_; ++j)
-      for (int i = 1; i < k_; ++i)
+    for (int s = 0; s < 4; ++s)
+      sampleSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
+    for (int j = 1; j < n2; ++j)
+      for (int i = 1; i < n1; ++i)
       {
-        const double u = double(i) / k_, v = double(j) / k_;
-        const Vec2 x = ((1 - u) * (1 - v)) * corner[0] + (u * (1 - v)) * corner[1] +
+        const double u = double(i) / n1, v = double(j) / n2;
+        const Vec2 bilinear = ((1 - u) * (1 - v)) * corner[0] + (u * (1 - v)) * corner[1] +
           (u * v) * corner[2] + ((1 - u) * v) * corner[3];
-        at(i, j) = addPoint(locate(x), uvOf(i, j));
+        // Coons: the boundary curves blended in both directions minus the bilinear part.
+        const Vec2 x = uniform_ ? bilinear
+                                : Vec2((1 - v) * chart_[index(i, 0)] + v * chart_[index(i, n2)] +
+                                    (1 - u) * chart_[index(0, j)] + u * chart_[index(n1, j)] -
+                                    bilinear);
+        grid_[index(i, j)] = addPoint(locate(x), uvOf(i, j));
       }
-    for (int j = 0; j < k_; ++j)
-      for (int i = 0; i < k_; ++i)
+    for (int j = 0; j < n2; ++j)
+      for (int i = 0; i < n1; ++i)
       {
-        result_.mesh.polygons.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
+        result_.mesh.polygons.push_back(
+          { grid_[index(i, j)], grid_[index(i + 1, j)], grid_[index(i + 1, j + 1)],
+            grid_[index(i, j + 1)] });
         result_.patchOfFace.push_back(p);
       }
     for (int polygon : patch.polygons)
@@ -350,15 +521,60 @@ private:
     return true;
   }
 
+  /// Side s of the patch (half-arc `half`, from corner s to corner s + 1): its samples are
+  /// shared per arc, made by the first patch that needs them, uniform in the chart (K×K) or by
+  /// surface arc length (sized); their chart parameter is kept per arc so that the other patch
+  /// knows where they lie in its own chart.
+  template <class Index, class UvOf>
+  void sampleSide(int s,
+    const LayoutHalfArc& half,
+    const Vec2 corner[4],
+    int n1,
+    int n2,
+    const Index& index,
+    const UvOf& uvOf)
+  {
+    const int n = s % 2 == 0 ? n1 : n2;
+    std::vector<int>& ids = arcSamples_[half.arc];
+    std::vector<double>& ts = arcSampleT_[half.arc];
+    const Vec2 a = corner[s], b = corner[(s + 1) % 4];
+    std::vector<double> along;
+    if (!uniform_ && n > 1 && ids.front() < 0)
+      along = arcLengthParameters(a, b, n);
+    for (int m = 1; m < n; ++m)
+    {
+      const int i = s == 0 ? m : s == 1 ? n1 : s == 2 ? n1 - m : 0;
+      const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? n2 : n2 - m;
+      const int sample = half.forward ? m : n - m;
+      int& id = ids[sample - 1];
+      if (id < 0)
+      {
+        const double t = uniform_ ? double(m) / n : along[m - 1];
+        ts[sample - 1] = half.forward ? t : 1 - t;
+        id = addPoint(locate((1 - t) * a + t * b), uvOf(i, j));
+      }
+      const double t = half.forward ? ts[sample - 1] : 1 - ts[sample - 1];
+      grid_[index(i, j)] = id;
+      chart_[index(i, j)] = (1 - t) * a + t * b;
+    }
+  }
+
   const QuadMesh& mesh_;
   const std::vector<Vec3>& positions_;
   const Layout& layout_;
+  const RemeshOptions& options_;
+  const bool uniform_;
   const int k_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::vector<int> segmentsOfArc_;
+  std::vector<std::vector<int>> arcSamples_;   ///< per arc: sample point ids, from → to
+  std::vector<std::vector<double>> arcSampleT_; ///< per arc: chart parameters, from → to
   RemeshResult result_;
   std::vector<int> componentOfFace_;
   std::vector<char> componentHasSingular_;
   bool anySingular_ = false;
-  std::vector<int> nodeVertex_, arcSamples_, grid_;
+  std::vector<int> nodeVertex_, grid_;
+  std::vector<Vec2> chart_; ///< chart position of every grid point of the patch being meshed
   std::vector<ChartTransform> transform_;
   std::vector<char> developed_;
   std::vector<std::tuple<int, int, int>> cells_; ///< (chart cell x, y, polygon), sorted
@@ -371,7 +587,7 @@ RemeshResult remeshLayout(const QuadMesh& mesh,
   const Layout& layout,
   const RemeshOptions& options)
 {
-  return Remesher(mesh, positions, layout, options.resolution).run();
+  return Remesher(mesh, positions, layout, options).run();
 }
 
 } // namespace ql

@@ -4,6 +4,8 @@
 #include "Layout/LayoutCheck.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
+#include "Remesh/SurfaceSmoothing.h"
+#include "Remesh/SurfacePoint.h"
 
 #include <Eigen/Core>
 
@@ -13,10 +15,22 @@
 namespace ql
 {
 
-/// Options of remeshLayout (DESIGN §6).
+/// How remeshLayout sizes the patches.
+enum class RemeshSizing
+{
+  UniformGrid,      ///< every patch a K×K grid, bilinear in its chart (DESIGN §6, the paper)
+  TargetEdgeLength, ///< chord sizing with element size h (DESIGN §7), then smoothing
+  TargetFaceCount   ///< chord sizing with the h that gives about N faces, then smoothing
+};
+
+/// Options of remeshLayout (DESIGN §6, §7).
 struct RemeshOptions
 {
-  int resolution = 9; ///< K: every patch becomes a K×K grid of quads; K >= 1
+  RemeshSizing sizing = RemeshSizing::TargetEdgeLength;
+  int resolution = 9;          ///< K of UniformGrid; K >= 1
+  double targetEdgeLength = 0; ///< h of TargetEdgeLength; <= 0: the input's mean edge length
+  long long targetFaces = 0;   ///< N of TargetFaceCount; > 0
+  SmoothingOptions smoothing;  ///< the sized modes only; UniformGrid is never smoothed
 };
 
 /// What remeshLayout did.
@@ -33,13 +47,26 @@ struct RemeshResult
   RemeshStatus status = RemeshStatus::InvalidLayout;
   PolygonMesh mesh;                     ///< quads, counter-clockwise like the input
   std::vector<int> patchOfFace;         ///< per output face: layout patch, -1 if passed through
-  std::vector<Eigen::Vector2d> patchUv; ///< per output point: (i/K, j/K) in the patch that made it
+  std::vector<Eigen::Vector2d> patchUv; ///< per output point: (i/n1, j/n2) in the patch that made
+                                        ///< it (before smoothing)
+  std::vector<SurfacePoint> surfacePoints; ///< per output point: where it lies on the input
+  std::vector<std::pair<int, int>> patchGrid; ///< per layout patch: n1 × n2 (0 × 0 if not remeshed)
+  int numberOfChords = 0;                    ///< sized modes: chords of the remeshed patches
+  double edgeLength = 0;  ///< sized modes: the element size h used
+  double targetFaces = 0; ///< the face count asked for: N, surface area / h², or patches × K²
+  SmoothingResult smoothing;
+  double remeshSeconds = 0, smoothingSeconds = 0; ///< wall time of the meshing and smoothing
   int remeshedPatches = 0;
   int passedThroughFaces = 0;
   std::string message; ///< why, when status != Remeshed
 };
 
-/// Remeshes every valid patch of `layout` with a K×K grid (DESIGN §6): develops the patch into
+/// Remeshes every valid patch of `layout` (DESIGN §6, §7). UniformGrid: a K×K grid per patch,
+/// exactly the paper's remesh described below. Sized modes: a patch is an n(c1) × n(c2) grid of
+/// its two chords (ChordSizing.h), arcs are sampled by surface arc length, the interior filled by
+/// Coons interpolation in the flat chart, and the whole mesh is then smoothed on the surface
+/// (SurfaceSmoothing.h); the face count is Σ n(c1) n(c2) + passed-through faces.
+/// UniformGrid: develops the patch into
 /// its flat integer-grid chart (a rigid transform per polygon: a quarter-turn rotation plus an
 /// integer translation), maps the unit square's K×K grid bilinearly onto the chart
 /// quadrilateral of its 4 corners, and each chart point back onto the surface by bilinear
@@ -48,7 +75,7 @@ struct RemeshResult
 /// the output is conforming and watertight where the input is; it has patches × K² quads,
 /// keeps every singular vertex with its valence, χ and the boundary loops.
 /// Preconditions: `layout` was built on `mesh`; positions has one entry per vertex.
-/// Cost: O(F + patches × K²) with a hash-free cell lookup per patch.
+/// Cost: O(F + output points × smoothing sweeps) with a hash-free cell lookup per patch.
 RemeshResult remeshLayout(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const Layout& layout,

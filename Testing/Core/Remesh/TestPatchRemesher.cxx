@@ -63,6 +63,7 @@ void expectRemeshInvariants(const ql::PolygonMesh& input,
   bool checkDistance = true)
 {
   ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::UniformGrid;
   options.resolution = k;
   const ql::RemeshResult result = ql::remeshLayout(mesh, input.points, layout, options);
   ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
@@ -248,6 +249,7 @@ TEST(PatchRemesher, DiagonalLayoutIsRemeshedConforming)
   }
   // The diagonal's samples are shared: points on the line y = x between A and B occur once.
   ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::UniformGrid;
   options.resolution = 4;
   const ql::RemeshResult result = ql::remeshLayout(mesh, polygons.points, layout, options);
   int onDiagonal = 0;

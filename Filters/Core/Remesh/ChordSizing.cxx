@@ -1,0 +1,116 @@
+#include "Remesh/ChordSizing.h"
+
+#include "Common/Assert.h"
+#include "Common/UnionFind.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ql
+{
+
+//------------------------------------------------------------------------------
+Chords findChords(const Layout& layout,
+  const std::vector<double>& arcLength,
+  const std::vector<char>& sized)
+{
+  const int arcs = static_cast<int>(layout.arcs.size());
+  const int patches = static_cast<int>(layout.patches.size());
+  UnionFind classes(arcs);
+  std::vector<char> used(arcs, 0);
+  const auto arcOfSide = [&](int p, int s)
+  { return layout.halfArcs[layout.patches[p].boundaryCycles.front()[s]].arc; };
+  for (int p = 0; p < patches; ++p)
+  {
+    if (!sized[p])
+      continue;
+    QL_ASSERT(layout.patches[p].isValid(), "chords need valid patches");
+    for (int s = 0; s < 4; ++s)
+      used[arcOfSide(p, s)] = 1;
+    classes.unite(arcOfSide(p, 0), arcOfSide(p, 2));
+    classes.unite(arcOfSide(p, 1), arcOfSide(p, 3));
+  }
+  std::vector<int> label;
+  classes.label(label);
+  Chords chords;
+  chords.chordOfArc.assign(arcs, -1);
+  std::vector<int> chordOfLabel(arcs, -1), members;
+  for (int a = 0; a < arcs; ++a)
+  {
+    if (!used[a])
+      continue;
+    int& c = chordOfLabel[label[a]];
+    if (c < 0)
+    {
+      c = static_cast<int>(chords.length.size());
+      chords.length.push_back(0);
+      members.push_back(0);
+    }
+    chords.chordOfArc[a] = c;
+    chords.length[c] += arcLength[a];
+    ++members[c];
+  }
+  for (size_t c = 0; c < chords.length.size(); ++c)
+    chords.length[c] /= members[c];
+  chords.firstChordOfPatch.assign(patches, -1);
+  chords.secondChordOfPatch.assign(patches, -1);
+  for (int p = 0; p < patches; ++p)
+    if (sized[p])
+    {
+      chords.firstChordOfPatch[p] = chords.chordOfArc[arcOfSide(p, 0)];
+      chords.secondChordOfPatch[p] = chords.chordOfArc[arcOfSide(p, 1)];
+    }
+  return chords;
+}
+
+//------------------------------------------------------------------------------
+void sizeChords(Chords& chords, double h)
+{
+  QL_ASSERT(h > 0, "the element size h must be positive");
+  chords.segments.resize(chords.length.size());
+  for (size_t c = 0; c < chords.length.size(); ++c)
+    chords.segments[c] = static_cast<int>(std::max(1.0, std::round(chords.length[c] / h)));
+}
+
+//------------------------------------------------------------------------------
+long long sizedFaceCount(const Chords& chords, const std::vector<char>& sized)
+{
+  long long faces = 0;
+  for (size_t p = 0; p < sized.size(); ++p)
+    if (sized[p])
+      faces += static_cast<long long>(chords.segments[chords.firstChordOfPatch[p]]) *
+        chords.segments[chords.secondChordOfPatch[p]];
+  return faces;
+}
+
+//------------------------------------------------------------------------------
+double edgeLengthForFaceCount(Chords& chords, const std::vector<char>& sized, long long faces)
+{
+  QL_ASSERT(faces > 0, "the target face count must be positive");
+  double area = 0;
+  for (size_t p = 0; p < sized.size(); ++p)
+    if (sized[p])
+      area += chords.length[chords.firstChordOfPatch[p]] *
+        chords.length[chords.secondChordOfPatch[p]];
+  double h = std::sqrt(std::max(area, 1e-300) / double(faces));
+  double bestH = h;
+  long long bestMiss = -1;
+  for (int round = 0; round < 12; ++round)
+  {
+    sizeChords(chords, h);
+    const long long count = sizedFaceCount(chords, sized);
+    const long long miss = std::llabs(count - faces);
+    if (bestMiss < 0 || miss < bestMiss)
+    {
+      bestMiss = miss;
+      bestH = h;
+    }
+    if (miss == 0)
+      break;
+    h *= std::sqrt(double(count) / double(faces));
+  }
+  sizeChords(chords, bestH);
+  return bestH;
+}
+
+} // namespace ql

@@ -1,0 +1,61 @@
+#ifndef QL_SURFACE_POINT_H
+#define QL_SURFACE_POINT_H
+
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/QuadMesh.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace ql
+{
+
+/// A point of the input surface: a face and local coordinates in its unit square (corner i of
+/// the face at (0,0), (1,0), (1,1), (0,1)). The surface is the bilinear patch of every quad,
+/// the surface the remesher interpolates on (DESIGN §6), so a point stored this way lies on it
+/// exactly.
+struct SurfacePoint
+{
+  Face face = invalidIndex;
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+};
+
+/// The position of `p` on the bilinear surface of `mesh` with vertex `positions`.
+Vec3 evaluateSurface(const QuadMesh& mesh, const std::vector<Vec3>& positions, const SurfacePoint& p);
+
+/// A surface point near `target`, found by Gauss-Newton steps on |B_f(u, v) - target|² that
+/// walk from `start` across interior edges into neighbouring faces (never across the boundary).
+/// Local, so it finds the closest point of the surface region around `start`, not a far sheet
+/// of the surface that happens to be closer. Cost: O(faces crossed), at most `maximumSteps`.
+SurfacePoint projectOntoSurface(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const SurfacePoint& start,
+  const Vec3& target,
+  int maximumSteps = 64);
+
+/// A point of a boundary loop: boundary halfedge and parameter t ∈ [0, 1] from its tail.
+struct BoundaryPoint
+{
+  Halfedge halfedge = invalidIndex;
+  double t = 0;
+};
+
+/// `p` as a boundary point when it lies on a boundary side of its face (within `tolerance` in
+/// local coordinates); halfedge invalidIndex otherwise.
+BoundaryPoint boundaryPointOf(const QuadMesh& mesh, const SurfacePoint& p, double tolerance = 1e-9);
+
+/// The surface point of a boundary point.
+SurfacePoint surfacePointOf(const BoundaryPoint& b);
+
+/// The boundary point nearest `target` reached by sliding from `start` along its boundary loop,
+/// edge by edge, stopping at singular boundary vertices (corners of the surface stay corners).
+BoundaryPoint projectOntoBoundary(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const BoundaryPoint& start,
+  const Vec3& target,
+  int maximumSteps = 64);
+
+} // namespace ql
+
+#endif

@@ -1,0 +1,58 @@
+#ifndef QL_SURFACE_SMOOTHING_H
+#define QL_SURFACE_SMOOTHING_H
+
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/QuadMesh.h"
+#include "Remesh/SurfacePoint.h"
+
+#include <vector>
+
+namespace ql
+{
+
+/// Options of smoothOnSurface.
+struct SmoothingOptions
+{
+  int sweeps = 12;         ///< Gauss-Seidel sweeps over all movable points at most; 0: none
+  double relaxation = 0.8; ///< fraction of the way to the smoothing target per move
+  /// A move may lower the worst scaled Jacobian of the quads around a point only while all of
+  /// them stay at or above max(acceptedQuality, the mesh's worst element): so the worst element
+  /// of the mesh never gets worse and no element is inverted by a move.
+  double acceptedQuality = 0.5;
+  double convergence = 1e-3; ///< stop when no point moved more than this × mean edge length
+};
+
+/// What smoothOnSurface did.
+struct SmoothingResult
+{
+  int sweeps = 0;
+  long long moves = 0, rejectedMoves = 0;
+  double worstQualityBefore = 0, worstQualityAfter = 0; ///< minimum scaled Jacobian
+};
+
+/// Verdict's quad scaled Jacobian (the definition vtkMeshQuality reports): at each corner the
+/// cross product of its two edges, divided by their lengths, projected on the unit normal of
+/// the quad's principal axes; the minimum over the corners. 1 for a square, <= 0 inverted.
+double quadScaledJacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// Smooths the quad mesh `mesh` on the input surface (DESIGN §7), every point at once: interior
+/// points move towards the mean of a Laplacian and a parallelogram target (the position that
+/// makes each incident quad a parallelogram) and are projected back onto the input's bilinear
+/// surface by walking from their current `where`; boundary points slide along their boundary
+/// loop towards the midpoint of their two boundary neighbours; points with `movable` 0,
+/// boundary corners (boundary valence != 2) and points that do not lie on a boundary side of
+/// the input although they are on the output's boundary stay. A move that would lower the
+/// worst quality around the point below the bound of SmoothingOptions::acceptedQuality is not
+/// taken. Connectivity never changes, so valences, χ and boundary loops are kept. `mesh.points`
+/// and `where` are updated together (points[i] = evaluateSurface(where[i]) for moved points).
+/// Deterministic. Cost: O(sweeps × points × faces walked per projection).
+SmoothingResult smoothOnSurface(const QuadMesh& input,
+  const std::vector<Vec3>& positions,
+  PolygonMesh& mesh,
+  std::vector<SurfacePoint>& where,
+  const std::vector<char>& movable,
+  const SmoothingOptions& options);
+
+} // namespace ql
+
+#endif
