@@ -34,7 +34,8 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   # modules only: ask it for what the filters, readers, tests and the CLI's picture link.
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
     IOGeometry IOLegacy IOPLY IOXML FiltersVerdict
-    OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType IOImage)
+    OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType IOImage
+    RenderingAnnotation)
 else ()
   set(quadlayout_vtk_python_components)
   if (QUADLAYOUT_WRAP_PYTHON)
@@ -43,7 +44,7 @@ else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
     IOCore IOGeometry IOLegacy IOPLY IOXML FiltersVerdict ${quadlayout_vtk_python_components}
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
-    IOImage) # for the CLI's layout.png
+    IOImage RenderingAnnotation) # for the CLI's layout.png (RenderingAnnotation: colour bar)
 endif ()
 
 vtk_module_scan(

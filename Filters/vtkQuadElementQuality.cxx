@@ -122,5 +122,6 @@ void vtkQuadElementQuality::AddToFieldData(vtkFieldData* fields,
   }
   vtkQuadLayoutFieldData::AddInt(
     fields, (prefix + arrays::NumberOfInvertedElements).c_str(), report.inverted);
-  vtkQuadLayoutFieldData::AddInt(fields, (prefix + arrays::NumberOfPoorElements).c_str(), report.poor);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, (prefix + arrays::NumberOfPoorElements).c_str(), report.poor);
 }

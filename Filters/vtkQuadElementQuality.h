@@ -30,10 +30,10 @@ public:
   };
   struct Report
   {
-    std::vector<Summary> measures;  ///< in the order of MeasureNames()
-    long long quads = 0;            ///< cells measured
-    long long inverted = 0;         ///< scaled Jacobian <= 0
-    long long poor = 0;             ///< scaled Jacobian < 0.2
+    std::vector<Summary> measures; ///< in the order of MeasureNames()
+    long long quads = 0;           ///< cells measured
+    long long inverted = 0;        ///< scaled Jacobian <= 0
+    long long poor = 0;            ///< scaled Jacobian < 0.2
   };
 
   /// The cell array names, in the order the reports list them.

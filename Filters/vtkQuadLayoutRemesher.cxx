@@ -145,8 +145,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
 {
   ql::RemeshOptions options;
   const int mode = filter->GetSizingMode();
-  options.sizing = mode == vtkQuadLayoutRemesher::SizingUniformGrid
-    ? ql::RemeshSizing::UniformGrid
+  options.sizing = mode == vtkQuadLayoutRemesher::SizingUniformGrid ? ql::RemeshSizing::UniformGrid
     : mode == vtkQuadLayoutRemesher::SizingTargetFaces ? ql::RemeshSizing::TargetFaceCount
                                                        : ql::RemeshSizing::TargetEdgeLength;
   options.resolution = filter->GetGridResolution();
@@ -186,8 +185,9 @@ void addPatchShapes(vtkFieldData* fields, const ql::RemeshResult& remeshed, int 
   fields->AddArray(perPatchArray(arrays::PatchMaximumCornerAngle,
     quality,
     [](const ql::PatchQuality& q) { return q.maximumCornerAngle; }));
-  fields->AddArray(perPatchArray(
-    arrays::PatchMeanCornerAngle, quality, [](const ql::PatchQuality& q) { return q.meanCornerAngle; }));
+  fields->AddArray(perPatchArray(arrays::PatchMeanCornerAngle,
+    quality,
+    [](const ql::PatchQuality& q) { return q.meanCornerAngle; }));
   ql::QualitySummary aspect, angle;
   ql::summarisePatches(quality, aspect, angle);
   addSummary(fields, arrays::AspectRatioStatistics, aspect);
@@ -359,4 +359,3 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   }
   return 1;
 }
-

@@ -244,7 +244,9 @@
         Last stage of QuadLayout. Input: the quad mesh; Selection: the output of Constrained
         Matching. Output Remeshed: the new quad mesh with cell array PatchId, point array
         PatchUV and the layout's field data (NumberOfLayoutPatches, NumberOfLayoutNodes,
-        NumberOfLayoutArcs, GridResolution, patch quality statistics). Output Layout Arcs: the
+        NumberOfLayoutArcs, GridResolution, patch quality statistics) and Verdict element
+        quality (cell arrays ScaledJacobian, AspectRatio, Skew, Warpage, MinimumAngle, Area;
+        their statistics for output and input in field data). Output Layout Arcs: the
         arcs as polylines (ArcId, FromNode, ToNode, LineId, IsBoundary). Output Labelled Input:
         the input mesh with cell array LayoutPatchId.
       </Documentation>
@@ -269,10 +271,34 @@
         <Documentation>The selected separatrices (output of Constrained
           Matching).</Documentation>
       </InputProperty>
+      <IntVectorProperty name="SizingMode" command="SetSizingMode"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform Grid (K x K)" />
+          <Entry value="1" text="Target Edge Length" />
+          <Entry value="2" text="Target Faces" />
+        </EnumerationDomain>
+        <Documentation>How the patches are sized. Target Edge Length (default): chord sizing,
+          a patch is n(c1) x n(c2) with n(c) = max(1, round(L(c)/h)), then smoothing on the
+          input surface. Target Faces: the same for about N faces. Uniform Grid: the paper's
+          K x K grid per patch, not smoothed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Element size h of Target Edge Length; 0 (default) = about the input's
+          mean edge length (calibrated to area / h0^2 faces).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TargetFaces" command="SetTargetFaces"
+        number_of_elements="1" default_values="10000">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Face count N of Target Faces. Default 10000.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
         number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>Quads per patch side K. Default 9 (the paper's Figure 1).</Documentation>
+        <Documentation>Quads per patch side K of Uniform Grid. Default 9 (the paper's Figure
+          1).</Documentation>
       </IntVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />
@@ -339,10 +365,34 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Accepted relative gap of the matching. Default 0.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SizingMode" command="SetSizingMode"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform Grid (K x K)" />
+          <Entry value="1" text="Target Edge Length" />
+          <Entry value="2" text="Target Faces" />
+        </EnumerationDomain>
+        <Documentation>How the patches are sized. Target Edge Length (default): chord sizing,
+          a patch is n(c1) x n(c2) with n(c) = max(1, round(L(c)/h)), then smoothing on the
+          input surface. Target Faces: the same for about N faces. Uniform Grid: the paper's
+          K x K grid per patch, not smoothed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Element size h of Target Edge Length; 0 (default) = about the input's
+          mean edge length (calibrated to area / h0^2 faces).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TargetFaces" command="SetTargetFaces"
+        number_of_elements="1" default_values="10000">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Face count N of Target Faces. Default 10000.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
         number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>Quads per patch side K of the remesh. Default 9.</Documentation>
+        <Documentation>Quads per patch side K of the remesh's Uniform Grid. Default
+          9.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />

@@ -15,10 +15,10 @@ target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers
 
 # layout.png needs VTK's OpenGL rendering (offscreen through an X display such as xvfb); the
 # top level asks for those modules as optional components.
-if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
+if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage AND TARGET VTK::RenderingAnnotation)
   target_sources(quadlayout PRIVATE LayoutPicture.cxx)
   target_link_libraries(quadlayout PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::InteractionStyle VTK::RenderingFreeType VTK::IOImage)
+    VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingAnnotation VTK::IOImage)
   vtk_module_autoinit(TARGETS quadlayout MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::RenderingFreeType)
 else ()

@@ -7,6 +7,7 @@
 #include <vtkCellData.h>
 #include <vtkCoordinate.h>
 #include <vtkDataArray.h>
+#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
@@ -14,6 +15,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -106,6 +108,53 @@ vtkNew<vtkActor> linesActor(vtkPolyData* data, double r, double g, double b, dou
   return actor;
 }
 
+/// The remeshed surface coloured by Verdict's scaled Jacobian (cell array ScaledJacobian), red
+/// at 0 and below (inverted), through yellow to green at 1 (a square), with its colour bar.
+void addQualityPanel(vtkRenderer* renderer, vtkPolyData* remeshed)
+{
+  vtkNew<vtkLookupTable> colours;
+  colours->SetTableRange(0, 1);
+  colours->SetHueRange(0.0, 0.33); // red -> green
+  colours->SetSaturationRange(0.85, 0.85);
+  colours->SetValueRange(0.95, 0.95);
+  colours->SetBelowRangeColor(0.5, 0, 0.5, 1); // inverted elements in purple
+  colours->UseBelowRangeColorOn();
+  colours->Build();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(remeshed);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray(vtkQuadLayoutArrays::ScaledJacobian);
+  mapper->SetLookupTable(colours);
+  mapper->SetScalarRange(0, 1);
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->ScalarVisibilityOn();
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetEdgeColor(0.35, 0.35, 0.35);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetLineWidth(0.5);
+  renderer->AddActor(actor);
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(colours);
+  bar->SetTitle("scaled Jacobian");
+  bar->SetNumberOfLabels(6);
+  bar->DrawBelowRangeSwatchOn();
+  bar->SetBelowRangeAnnotation("<= 0");
+  bar->SetOrientationToHorizontal();
+  bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  bar->GetPositionCoordinate()->SetValue(0.15, 0.86);
+  bar->SetWidth(0.7);
+  bar->SetHeight(0.12);
+  for (vtkTextProperty* text : { bar->GetTitleTextProperty(), bar->GetLabelTextProperty() })
+  {
+    text->SetColor(0.1, 0.1, 0.1);
+    text->ShadowOff();
+    text->ItalicOff();
+  }
+  renderer->AddViewProp(bar);
+}
+
 vtkNew<vtkTextActor> caption(const std::string& text)
 {
   vtkNew<vtkTextActor> actor;
@@ -132,10 +181,11 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
           "xvfb-run -a -s '-screen 0 1600x900x24' quadlayout run ...";
     return false;
   }
-  vtkNew<vtkRenderer> left, right;
-  left->SetViewport(0, 0, 0.5, 1);
-  right->SetViewport(0.5, 0, 1, 1);
-  for (vtkRenderer* r : { left.Get(), right.Get() })
+  vtkNew<vtkRenderer> left, right, quality;
+  left->SetViewport(0, 0, 1.0 / 3, 1);
+  right->SetViewport(1.0 / 3, 0, 2.0 / 3, 1);
+  quality->SetViewport(2.0 / 3, 0, 1, 1);
+  for (vtkRenderer* r : { left.Get(), right.Get(), quality.Get() })
     r->SetBackground(1, 1, 1);
   left->AddActor(surfaceActor(content.input, false));
   left->AddActor(linesActor(content.baseSeparatrices, 0.8, 0.1, 0.1, 2.0));
@@ -150,6 +200,9 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   right->AddActor(linesActor(content.singularities, 0.1, 0.2, 0.8, 1.0));
   right->AddViewProp(
     caption("optimised layout: " + std::to_string(content.layoutPatches) + " patches"));
+  addQualityPanel(quality, content.remeshed);
+  quality->AddViewProp(
+    caption("element quality: " + std::to_string(content.remeshed->GetNumberOfPolys()) + " quads"));
 
   // Look along the mesh's thinnest bounding-box axis (a plate is seen face on), tilted a little.
   double bounds[6];
@@ -171,7 +224,8 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   camera->OrthogonalizeViewUp();
   left->ResetCamera();
   camera->Zoom(1.1);
-  right->SetActiveCamera(left->GetActiveCamera()); // the same view on both sides
+  right->SetActiveCamera(left->GetActiveCamera()); // the same view in every panel
+  quality->SetActiveCamera(left->GetActiveCamera());
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -179,6 +233,7 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   window->SetMultiSamples(4);
   window->AddRenderer(left);
   window->AddRenderer(right);
+  window->AddRenderer(quality);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);

@@ -8,8 +8,9 @@ class vtkPolyData;
 namespace qlcli
 {
 
-/// What the picture shows: left the input surface with the base complex B, right the remeshed
-/// surface coloured by patch with the optimised layout.
+/// What the picture shows: left the input surface with the base complex B, middle the remeshed
+/// surface coloured by patch with the optimised layout, right the remeshed surface coloured by
+/// Verdict's scaled Jacobian with a colour bar.
 struct LayoutPictureContent
 {
   vtkPolyData* input = nullptr;            ///< the input mesh

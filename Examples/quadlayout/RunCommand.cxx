@@ -1,8 +1,8 @@
 #include "CommandLine.h"
 #include "LayoutPicture.h"
 #include "PipelineFigures.h"
-#include "StagePipeline.h"
 #include "RemeshFigures.h"
+#include "StagePipeline.h"
 #include "StatsCommand.h"
 #include "vtkQuadLayoutArrays.h"
 
@@ -58,8 +58,15 @@ int runRun(int argc, char** argv, int first)
     argv,
     first,
     { "no-picture" },
-    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads",
-      "target-edge-length", "target-faces" });
+    { "output",
+      "alpha",
+      "epsilon",
+      "grid",
+      "time-limit",
+      "strategy",
+      "threads",
+      "target-edge-length",
+      "target-faces" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -116,7 +123,7 @@ int runRun(int argc, char** argv, int first)
       static_cast<int>(field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutPatches));
     std::string why;
     const auto pictureStart = std::chrono::steady_clock::now();
-    if (!writeLayoutPicture(content, directory + "/layout.png", 1600, 800, why))
+    if (!writeLayoutPicture(content, directory + "/layout.png", 2400, 800, why))
     {
       pictureNote = "skipped: " + why;
       std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;

@@ -93,8 +93,16 @@ int runBench(int argc, char** argv, int first)
     argv,
     first,
     { "json" },
-    { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid",
-      "target-edge-length", "target-faces" });
+    { "repeat",
+      "until",
+      "epsilon",
+      "alpha",
+      "time-limit",
+      "strategy",
+      "threads",
+      "grid",
+      "target-edge-length",
+      "target-faces" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
@@ -139,7 +147,8 @@ int runBench(int argc, char** argv, int first)
       vtkPolyData* remeshed = pipeline.remesher()->GetOutput();
       const double quads = std::max<double>(1.0, double(remeshed->GetNumberOfPolys()));
       remeshPer100k.push_back(1e5 / quads *
-        (realField(remeshed, arrays::RemeshSeconds) + realField(remeshed, arrays::SmoothingSeconds)));
+        (realField(remeshed, arrays::RemeshSeconds) +
+          realField(remeshed, arrays::SmoothingSeconds)));
     }
   }
   JsonObject json;

@@ -20,14 +20,21 @@ MESH is a quad mesh file (.obj .off .ply .vtk .vtp); without it, the bundled def
 is used: a bent shell plate with six staggered rectangular holes (generated in code).
 
 commands:
-  run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
-      [--strategy lemon|cbc|cbc-all-pairs] [--threads N] [--no-picture]
-      The whole chain: validation, base complex, port graph, optimal matching, layout and a
-      K×K remesh of every patch (K default 9). Writes into DIR: layout.vtp (the layout arcs),
-      remeshed.vtp and remeshed.obj (the remeshed quad mesh with PatchId), stats.json (every
-      stage's figures and times: the keys of match plus layout_patches, grid, total_seconds)
-      and layout.png (B beside the optimised layout; needs an X display: run it under
-      xvfb-run). A progress line per stage goes to stderr.
+  run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K | --target-edge-length H |
+      --target-faces N] [--time-limit S] [--strategy lemon|cbc|cbc-all-pairs] [--threads N]
+      [--no-picture]
+      The whole chain: validation, base complex, port graph, optimal matching, layout and the
+      remesh. By default the remesh is a finite-element mesh: chords (classes of opposite
+      arcs) get n = max(1, round(L/h)) segments, h about the input's mean edge length (or H,
+      or the h that gives about N faces), arcs are sampled by arc length and the whole mesh is
+      smoothed on the input surface; --grid K is the paper's K×K grid per patch instead.
+      Writes into DIR: layout.vtp (the layout arcs), remeshed.vtp and remeshed.obj (the
+      remeshed quad mesh with PatchId and Verdict quality cell arrays), stats.json (every
+      stage's figures and times: the keys of match plus layout_patches, sizing, grid,
+      target_faces, element_quality {output, input}, total_seconds) and layout.png (B, the
+      optimised layout and the scaled Jacobian with a colour bar; needs an X display: run it
+      under xvfb-run). Prints the element-quality table input -> output. A progress line per
+      stage goes to stderr.
   stats [MESH] [--json]
       Validate the mesh and extract its base complex. Prints vertices, faces, boundary loops,
       Euler characteristic, validity problems, singular vertices by valence, separatrices and
@@ -51,10 +58,12 @@ commands:
       objective, base_complex_objective, lower_bound, solve_seconds, layout_patches to the keys
       of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
-        [--grid K] [--time-limit S] [--strategy ...] [--json]
+        [--grid K | --target-edge-length H | --target-faces N] [--time-limit S]
+        [--strategy ...] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh, no
       files) N times (default 10) and report the minimum, median and maximum wall time per
-      stage (JSON with --json).
+      stage (JSON with --json); with --until run also remesh + smoothing seconds per 100 000
+      output quads.
   help, --help, -h
       This text.
 

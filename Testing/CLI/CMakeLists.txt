@@ -64,7 +64,7 @@ if (QUADLAYOUT_CHECKER_PYTHON AND EXISTS "${quadcheck}")
     list(GET parts 1 patches)
     set(dir "${out}-${mesh}-k9")
     quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}"
-      COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
+      COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --grid 9 --no-picture
       FILES "${dir}/remeshed.obj")
     set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
     quadlayout_cli_test(Quadcheck.${mesh} EXIT 0
@@ -72,5 +72,21 @@ if (QUADLAYOUT_CHECKER_PYTHON AND EXISTS "${quadcheck}")
         "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
       REGEX "RESULT: PASS")
     set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
+    # The default output (chord sizing, smoothing): the same checks but the grid, and the
+    # element-quality table of the CLI.
+    set(sized "${out}-${mesh}-sized")
+    quadlayout_cli_test(RemeshSized.${mesh} EXIT 0 CLEAN "${sized}"
+      COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${sized}" --no-picture
+      REGEX "element quality \\(Verdict\\)" "scaled_jacobian" "\"?sizing\"? +\"TargetEdgeLength\""
+      FILES "${sized}/remeshed.obj" "${sized}/stats.json")
+    set_tests_properties(CLI.RemeshSized.${mesh} PROPERTIES FIXTURES_SETUP remesh-sized-${mesh})
+    quadlayout_cli_test(QuadcheckSized.${mesh} EXIT 0
+      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+        "${sized}/remeshed.obj" --expect-patches ${patches}
+      REGEX "RESULT: PASS")
+    set_tests_properties(CLI.QuadcheckSized.${mesh} PROPERTIES
+      FIXTURES_REQUIRED remesh-sized-${mesh})
   endforeach ()
+  quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
+    COMMAND ${cli} run -o "${out}-never" --grid 3 --target-faces 100 REGEX "exclude each other")
 endif ()

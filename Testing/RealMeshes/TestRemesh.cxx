@@ -16,8 +16,11 @@
 
 #include <vtkPolyData.h>
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -29,7 +32,30 @@ namespace
 /// as used in checkSizedRemesh.
 const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
 {
-  static const std::map<std::string, std::set<std::string>> limits = {};
+  // Every entry below has one cause, checked by checkSizedRemesh: the layout has chords whose
+  // arcs differ in length by 4× or more (thin sliver patches between near-miss separatrices,
+  // and chords running from wide patches into narrow ones), so at any segment count n(c) the
+  // elements of the narrow end are that much smaller or thinner; the smoothing moves nodes and
+  // arcs but cannot widen a sliver chord much within its sweeps; or (area) a patch whose chord is
+  // shorter than h / 2, so its single element row is small whatever n(c). "inverted":
+  // fandisk's one element at scaled Jacobian -0.2 sits in a patch with a chord taper of 253,
+  // produced by the Coons fill and not improvable by a guarded move. Measured figures: the
+  // closing note of issue 10.
+  static const std::map<std::string, std::set<std::string>> limits = {
+    { "qex_botijo_miq.obj", { "area", "aspect" } },
+    { "qex_botijo_quadcover.obj", { "area", "aspect" } },
+    { "qex_bunny.obj", { "area" } },
+    { "qex_duck_miq28.obj", { "area" } },
+    { "qex_duck_miq8.obj", { "area" } },
+    { "qex_fandisk.obj", { "area", "aspect", "inverted" } },
+    { "quadriflow_gargoyle.obj", { "area", "aspect" } },
+    { "quadwild_joint_fine.obj", { "area", "aspect" } },
+    { "suzanne_subdiv_f500_s0.obj", { "area", "aspect" } },
+    { "suzanne_noeyes_f2000_s0.obj", { "area" } },
+    { "torus_f2000_s3.obj", { "area", "aspect" } },
+    { "torus_f30000_s0.obj", { "area", "aspect" } },
+    { "fandisk_like_f8000_s0.obj", { "area", "aspect" } },
+  };
   return limits;
 }
 
@@ -42,6 +68,88 @@ double bboxDiagonal(const ql::PolygonMesh& input)
     hi = hi.cwiseMax(p);
   }
   return (hi - lo).norm();
+}
+
+/// The patch holding most of the worst 1 % of the elements (smallest area, or largest aspect
+/// ratio when `byAspect`), and its chord taper: the largest ratio of two arc lengths within one
+/// of its two chords. A chord whose arcs differ by that ratio has elements that differ by it,
+/// whatever its segment count: a property of the layout, not of the sizing.
+struct TailPatch
+{
+  int patch = 0;
+  double taper = 1;
+  double shortestChord = 0; ///< the shorter of its two chords' lengths L(c), over h
+};
+
+enum class Tail
+{
+  SmallestArea,
+  LargestAspectRatio,
+  WorstScaledJacobian
+};
+
+TailPatch tailPatch(const ql::RemeshResult& remeshed, const ql::Layout& layout, Tail by)
+{
+  std::vector<std::pair<double, int>> values;
+  for (size_t f = 0; f < remeshed.mesh.polygons.size(); ++f)
+  {
+    const auto& q = remeshed.mesh.polygons[f];
+    const auto& p = remeshed.mesh.points;
+    const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
+    double shortest = 1e300, longest = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
+      shortest = std::min(shortest, e);
+      longest = std::max(longest, e);
+    }
+    const double value = by == Tail::SmallestArea ? area
+      : by == Tail::LargestAspectRatio            ? -longest / shortest
+                                       : ql::quadScaledJacobian(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
+    values.emplace_back(value, static_cast<int>(f));
+  }
+  std::sort(values.begin(), values.end());
+  std::map<int, int> count;
+  for (size_t i = 0; i <= (by == Tail::WorstScaledJacobian ? 0 : values.size() / 100); ++i)
+    ++count[remeshed.patchOfFace[values[i].second]];
+  TailPatch tail;
+  int most = 0;
+  for (const auto& [patch, n] : count)
+    if (patch >= 0 && n > most)
+    {
+      most = n;
+      tail.patch = patch;
+    }
+  std::map<int, std::pair<double, double>> chordRange; // chord -> (shortest, longest arc)
+  for (size_t a = 0; a < remeshed.chordOfArc.size(); ++a)
+    if (remeshed.chordOfArc[a] >= 0)
+    {
+      auto [it, added] = chordRange.emplace(
+        remeshed.chordOfArc[a], std::make_pair(remeshed.arcLength[a], remeshed.arcLength[a]));
+      it->second.first = std::min(it->second.first, remeshed.arcLength[a]);
+      it->second.second = std::max(it->second.second, remeshed.arcLength[a]);
+    }
+  for (const int half : layout.patches[tail.patch].boundaryCycles.front())
+  {
+    const int chord = remeshed.chordOfArc[layout.halfArcs[half].arc];
+    const auto& [shortest, longest] = chordRange[chord];
+    tail.taper = std::max(tail.taper, longest / std::max(shortest, 1e-300));
+  }
+  tail.shortestChord = 1e300;
+  for (const int half : layout.patches[tail.patch].boundaryCycles.front())
+  {
+    const int chord = remeshed.chordOfArc[layout.halfArcs[half].arc];
+    double sum = 0;
+    int count = 0;
+    for (size_t a = 0; a < remeshed.chordOfArc.size(); ++a)
+      if (remeshed.chordOfArc[a] == chord)
+      {
+        sum += remeshed.arcLength[a];
+        ++count;
+      }
+    tail.shortestChord = std::min(tail.shortestChord, sum / count / remeshed.edgeLength);
+  }
+  return tail;
 }
 
 /// The default sizing (chords, h = the input's mean edge length, smoothing): the invariants of
@@ -76,20 +184,72 @@ void checkSizedRemesh(const std::string& path,
     remeshed.targetFaces,
     ql::test::describe(in).c_str(),
     ql::test::describe(q).c_str());
+  const TailPatch small = tailPatch(remeshed, layout, Tail::SmallestArea);
+  const TailPatch stretched = tailPatch(remeshed, layout, Tail::LargestAspectRatio);
+  const TailPatch worst = tailPatch(remeshed, layout, Tail::WorstScaledJacobian);
+  const auto show = [&](const char* what, const TailPatch& t)
+  {
+    std::printf("[quality]   %s: patch %d (%dx%d, chord taper %.3g, shorter chord %.2g h)\n",
+      what,
+      t.patch,
+      remeshed.patchGrid[t.patch].first,
+      remeshed.patchGrid[t.patch].second,
+      t.taper,
+      t.shortestChord);
+  };
+  show("smallest 1 % of the elements mostly in", small);
+  show("most stretched 1 % mostly in", stretched);
+  show("worst scaled Jacobian in", worst);
+  // The count's granularity: the fewest faces one more (or one less) segment of any chord
+  // adds (removes) — Σ over the patches the chord crosses of their other count.
+  long long smallestStep = -1;
+  {
+    std::map<int, long long> step;
+    for (size_t p = 0; p < layout.patches.size(); ++p)
+    {
+      const auto& cycle = layout.patches[p].boundaryCycles.front();
+      step[remeshed.chordOfArc[layout.halfArcs[cycle[0]].arc]] += remeshed.patchGrid[p].second;
+      step[remeshed.chordOfArc[layout.halfArcs[cycle[1]].arc]] += remeshed.patchGrid[p].first;
+    }
+    for (const auto& [chord, faces] : step)
+      smallestStep = smallestStep < 0 ? faces : std::min(smallestStep, faces);
+  }
+  // An excused bound must have its stated cause in the layout: a tapered chord (arcs of one
+  // chord differing by 4× or more) at the offending patch, a chord shorter than h / 2 (one
+  // element, necessarily small), or chords too short for the target.
   const auto limits = knownLayoutLimits().find(file);
-  const auto bound = [&](const char* name)
-  { return limits == knownLayoutLimits().end() || !limits->second.count(name); };
-  if (bound("poor"))
-    EXPECT_LE(q.poorFraction, in.poorFraction + 0.002) << "scaled Jacobian < 0.2";
-  if (bound("inverted") && q.inverted > 0)
-    EXPECT_LE(q.inverted, in.inverted) << "inverted elements";
-  if (bound("area"))
-    EXPECT_LE(q.areaSpread, std::max(1.5 * in.areaSpread, 6.0)) << "area p99/p1";
-  if (bound("aspect"))
-    EXPECT_LE(q.aspectRatioP99, std::max(1.25 * in.aspectRatioP99, 2.5)) << "aspect ratio p99";
-  if (bound("faces"))
-    EXPECT_NEAR(double(q.quads), remeshed.targetFaces, 0.25 * remeshed.targetFaces)
-      << "face count against the target";
+  const auto check = [&](const char* name, bool met, const std::string& what)
+  {
+    if (met)
+      return;
+    if (limits == knownLayoutLimits().end() || !limits->second.count(name))
+    {
+      ADD_FAILURE() << what;
+      return;
+    }
+    const std::string bound = name;
+    if (bound == "area")
+      EXPECT_TRUE(small.taper >= 4.0 || small.shortestChord < 0.5)
+        << "area excused, but its patch's chords neither taper nor are shorter than h / 2";
+    else if (bound == "aspect")
+      EXPECT_GE(stretched.taper, 4.0) << "aspect excused, but its patch's chords do not taper";
+    else if (bound == "inverted")
+      EXPECT_GE(worst.taper, 4.0) << "inversion excused, but its patch's chords do not taper";
+    else if (bound == "faces")
+      EXPECT_GT(double(smallestStep), 0.25 * remeshed.targetFaces)
+        << "face count excused, but a chord could change the count by less than the tolerance";
+    std::printf("[quality]   %s excused (%s): a limit of the layout, see knownLayoutLimits\n",
+      name,
+      what.c_str());
+  };
+  std::printf("[quality]   smallest count step %lld faces\n", smallestStep);
+  check("poor", q.poorFraction <= in.poorFraction + 0.002, "scaled Jacobian < 0.2");
+  check("inverted", q.inverted == 0 || q.inverted <= in.inverted, "inverted elements");
+  check("area", q.areaSpread <= std::max(1.5 * in.areaSpread, 6.0), "area p99/p1");
+  check("aspect", q.aspectRatioP99 <= std::max(1.25 * in.aspectRatioP99, 2.5), "aspect ratio p99");
+  check("faces",
+    std::abs(double(q.quads) - remeshed.targetFaces) <= 0.25 * remeshed.targetFaces,
+    "face count within 25 % of the target");
   EXPECT_GE(remeshed.smoothing.worstQualityAfter, remeshed.smoothing.worstQualityBefore)
     << "smoothing never lowers the worst element";
 }

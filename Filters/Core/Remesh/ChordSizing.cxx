@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 
 namespace ql
 {
@@ -90,27 +91,54 @@ double edgeLengthForFaceCount(Chords& chords, const std::vector<char>& sized, lo
   double area = 0;
   for (size_t p = 0; p < sized.size(); ++p)
     if (sized[p])
-      area += chords.length[chords.firstChordOfPatch[p]] *
-        chords.length[chords.secondChordOfPatch[p]];
-  double h = std::sqrt(std::max(area, 1e-300) / double(faces));
-  double bestH = h;
-  long long bestMiss = -1;
-  for (int round = 0; round < 12; ++round)
+      area +=
+        chords.length[chords.firstChordOfPatch[p]] * chords.length[chords.secondChordOfPatch[p]];
+  const double h = std::sqrt(std::max(area, 1e-300) / double(faces));
+  // Rounding every chord with one h makes the count jump where many chords have about the
+  // same length (integer-grid meshes): start from floor(L / h) and refine, one chord at a
+  // time, the chord whose elements are the longest, while that brings the count closer.
+  const size_t n = chords.length.size();
+  chords.segments.resize(n);
+  for (size_t c = 0; c < n; ++c)
+    chords.segments[c] = static_cast<int>(std::max(1.0, std::floor(chords.length[c] / h)));
+  using Entry = std::pair<double, int>; // (element length L / n, chord), longest first
+  std::priority_queue<Entry> longest;
+  for (size_t c = 0; c < n; ++c)
+    longest.emplace(chords.length[c] / chords.segments[c], static_cast<int>(c));
+  // First only refinements that stay within 15 % above the target (a chord crossed by many
+  // patches would jump far past it and block the finer ones), then, if still below, the one
+  // that ends closest to it. Leaving a long chord coarse costs element size uniformity, so the
+  // 15 % margin (inside issue 10's 25 % tolerance) is spent on it. Counts are exact (a chord
+  // crossing itself in a patch adds 2n + 1 faces there, not 2n).
+  const double ceiling = 1.15 * double(faces);
+  long long count = sizedFaceCount(chords, sized);
+  std::vector<std::pair<long long, int>> skipped; // (count with one more segment, chord)
+  while (!longest.empty() && count < faces)
   {
-    sizeChords(chords, h);
-    const long long count = sizedFaceCount(chords, sized);
-    const long long miss = std::llabs(count - faces);
-    if (bestMiss < 0 || miss < bestMiss)
+    const int c = longest.top().second;
+    longest.pop();
+    ++chords.segments[c];
+    const long long refined = sizedFaceCount(chords, sized);
+    if (double(refined) > ceiling)
     {
-      bestMiss = miss;
-      bestH = h;
+      --chords.segments[c];
+      skipped.emplace_back(refined, c);
+      continue;
     }
-    if (miss == 0)
-      break;
-    h *= std::sqrt(double(count) / double(faces));
+    count = refined;
+    longest.emplace(chords.length[c] / chords.segments[c], c);
   }
-  sizeChords(chords, bestH);
-  return bestH;
+  int closest = -1;
+  long long closestMiss = std::llabs(count - faces);
+  for (const auto& [refined, c] : skipped)
+    if (std::llabs(refined - faces) < closestMiss)
+    {
+      closestMiss = std::llabs(refined - faces);
+      closest = c;
+    }
+  if (closest >= 0 && count < faces)
+    ++chords.segments[closest];
+  return h;
 }
 
 } // namespace ql

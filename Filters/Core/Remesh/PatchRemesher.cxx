@@ -184,8 +184,8 @@ private:
       {
         if (vertexOut[v] < 0)
         {
-          const int c = static_cast<int>(std::find(mesh_.face(f).begin(), mesh_.face(f).end(), v) -
-            mesh_.face(f).begin());
+          const int c = static_cast<int>(
+            std::find(mesh_.face(f).begin(), mesh_.face(f).end(), v) - mesh_.face(f).begin());
           vertexOut[v] = addPoint(cornerPoint(f, c), Vec2::Zero());
         }
         ids.push_back(vertexOut[v]);
@@ -290,17 +290,28 @@ private:
         result_.edgeLength = edgeLengthForFaceCount(chords, sized, options_.targetFaces);
         result_.targetFaces = double(options_.targetFaces);
       }
-      else
+      else if (options_.targetEdgeLength > 0)
       {
-        result_.edgeLength =
-          options_.targetEdgeLength > 0 ? options_.targetEdgeLength : meanInputEdgeLength();
+        result_.edgeLength = options_.targetEdgeLength;
         sizeChords(chords, result_.edgeLength);
         result_.targetFaces = area / (result_.edgeLength * result_.edgeLength);
+      }
+      else
+      {
+        // The default: elements of the input's mean edge length h0, i.e. about area / h0²
+        // faces. Rounding n(c) on short chords (L ~ 1.4 h0 gives 1) can miss that count by a
+        // third on meshes with many small patches, so h is calibrated to hit it.
+        const double h0 = meanInputEdgeLength();
+        result_.targetFaces = area / (h0 * h0);
+        result_.edgeLength =
+          edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(result_.targetFaces)));
       }
       for (int a = 0; a < arcs; ++a)
         if (chords.chordOfArc[a] >= 0)
           segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
       result_.numberOfChords = static_cast<int>(chords.length.size());
+      result_.chordOfArc = chords.chordOfArc;
+      result_.arcLength = lengths;
     }
     arcSamples_.assign(arcs, {});
     arcSampleT_.assign(arcs, {});
@@ -310,6 +321,7 @@ private:
       arcSampleT_[a].assign(std::max(segmentsOfArc_[a] - 1, 0), 0.0);
     }
     result_.patchGrid.assign(patches, { 0, 0 });
+    result_.segmentsOfArc = segmentsOfArc_;
   }
 
   /// Parameters t_m (m = 1..n-1) along the chart segment a→b of the patch being remeshed where
@@ -502,18 +514,19 @@ private:
         const Vec2 bilinear = ((1 - u) * (1 - v)) * corner[0] + (u * (1 - v)) * corner[1] +
           (u * v) * corner[2] + ((1 - u) * v) * corner[3];
         // Coons: the boundary curves blended in both directions minus the bilinear part.
-        const Vec2 x = uniform_ ? bilinear
-                                : Vec2((1 - v) * chart_[index(i, 0)] + v * chart_[index(i, n2)] +
-                                    (1 - u) * chart_[index(0, j)] + u * chart_[index(n1, j)] -
-                                    bilinear);
+        const Vec2 x = uniform_
+          ? bilinear
+          : Vec2((1 - v) * chart_[index(i, 0)] + v * chart_[index(i, n2)] +
+              (1 - u) * chart_[index(0, j)] + u * chart_[index(n1, j)] - bilinear);
         grid_[index(i, j)] = addPoint(locate(x), uvOf(i, j));
       }
     for (int j = 0; j < n2; ++j)
       for (int i = 0; i < n1; ++i)
       {
-        result_.mesh.polygons.push_back(
-          { grid_[index(i, j)], grid_[index(i + 1, j)], grid_[index(i + 1, j + 1)],
-            grid_[index(i, j + 1)] });
+        result_.mesh.polygons.push_back({ grid_[index(i, j)],
+          grid_[index(i + 1, j)],
+          grid_[index(i + 1, j + 1)],
+          grid_[index(i, j + 1)] });
         result_.patchOfFace.push_back(p);
       }
     for (int polygon : patch.polygons)
@@ -525,7 +538,7 @@ private:
   /// shared per arc, made by the first patch that needs them, uniform in the chart (K×K) or by
   /// surface arc length (sized); their chart parameter is kept per arc so that the other patch
   /// knows where they lie in its own chart.
-  template <class Index, class UvOf>
+  template<class Index, class UvOf>
   void sampleSide(int s,
     const LayoutHalfArc& half,
     const Vec2 corner[4],
@@ -567,7 +580,7 @@ private:
   const int k_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<int> segmentsOfArc_;
-  std::vector<std::vector<int>> arcSamples_;   ///< per arc: sample point ids, from → to
+  std::vector<std::vector<int>> arcSamples_;    ///< per arc: sample point ids, from → to
   std::vector<std::vector<double>> arcSampleT_; ///< per arc: chart parameters, from → to
   RemeshResult result_;
   std::vector<int> componentOfFace_;

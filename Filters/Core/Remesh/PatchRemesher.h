@@ -4,8 +4,8 @@
 #include "Layout/LayoutCheck.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
-#include "Remesh/SurfaceSmoothing.h"
 #include "Remesh/SurfacePoint.h"
+#include "Remesh/SurfaceSmoothing.h"
 
 #include <Eigen/Core>
 
@@ -27,10 +27,12 @@ enum class RemeshSizing
 struct RemeshOptions
 {
   RemeshSizing sizing = RemeshSizing::TargetEdgeLength;
-  int resolution = 9;          ///< K of UniformGrid; K >= 1
-  double targetEdgeLength = 0; ///< h of TargetEdgeLength; <= 0: the input's mean edge length
-  long long targetFaces = 0;   ///< N of TargetFaceCount; > 0
-  SmoothingOptions smoothing;  ///< the sized modes only; UniformGrid is never smoothed
+  int resolution = 9; ///< K of UniformGrid; K >= 1
+  /// h of TargetEdgeLength; <= 0: the h whose face count is closest to area / h0², h0 the
+  /// input's mean edge length (a plain h0 can miss that count by a third through rounding)
+  double targetEdgeLength = 0;
+  long long targetFaces = 0;  ///< N of TargetFaceCount; > 0
+  SmoothingOptions smoothing; ///< the sized modes only; UniformGrid is never smoothed
 };
 
 /// What remeshLayout did.
@@ -49,10 +51,13 @@ struct RemeshResult
   std::vector<int> patchOfFace;         ///< per output face: layout patch, -1 if passed through
   std::vector<Eigen::Vector2d> patchUv; ///< per output point: (i/n1, j/n2) in the patch that made
                                         ///< it (before smoothing)
-  std::vector<SurfacePoint> surfacePoints; ///< per output point: where it lies on the input
+  std::vector<SurfacePoint> surfacePoints;    ///< per output point: where it lies on the input
   std::vector<std::pair<int, int>> patchGrid; ///< per layout patch: n1 × n2 (0 × 0 if not remeshed)
-  int numberOfChords = 0;                    ///< sized modes: chords of the remeshed patches
-  double edgeLength = 0;  ///< sized modes: the element size h used
+  int numberOfChords = 0;                     ///< sized modes: chords of the remeshed patches
+  std::vector<int> chordOfArc;    ///< sized modes: per layout arc its chord, -1 if not sized
+  std::vector<double> arcLength;  ///< sized modes: per layout arc its surface length
+  std::vector<int> segmentsOfArc; ///< per layout arc: its number of segments
+  double edgeLength = 0;          ///< sized modes: the element size h used
   double targetFaces = 0; ///< the face count asked for: N, surface area / h², or patches × K²
   SmoothingResult smoothing;
   double remeshSeconds = 0, smoothingSeconds = 0; ///< wall time of the meshing and smoothing

@@ -84,7 +84,9 @@ double closestOnEdge(const QuadMesh& mesh,
 } // namespace
 
 //------------------------------------------------------------------------------
-Vec3 evaluateSurface(const QuadMesh& mesh, const std::vector<Vec3>& positions, const SurfacePoint& p)
+Vec3 evaluateSurface(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const SurfacePoint& p)
 {
   const double x = p.uv.x(), y = p.uv.y();
   const auto& q = mesh.face(p.face);

@@ -22,7 +22,9 @@ struct SurfacePoint
 };
 
 /// The position of `p` on the bilinear surface of `mesh` with vertex `positions`.
-Vec3 evaluateSurface(const QuadMesh& mesh, const std::vector<Vec3>& positions, const SurfacePoint& p);
+Vec3 evaluateSurface(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const SurfacePoint& p);
 
 /// A surface point near `target`, found by Gauss-Newton steps on |B_f(u, v) - target|² that
 /// walk from `start` across interior edges into neighbouring faces (never across the boundary).

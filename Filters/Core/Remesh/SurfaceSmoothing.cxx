@@ -16,7 +16,7 @@ namespace
 /// Corners of the output mesh around each point, in CSR form: (face, corner index).
 struct PointStars
 {
-  std::vector<int> first;                 ///< per point: start in `corners`, plus one end
+  std::vector<int> first;                   ///< per point: start in `corners`, plus one end
   std::vector<std::pair<int, int>> corners; ///< (face, corner)
 };
 

@@ -154,14 +154,59 @@ TEST(PatchRemesher, CubeHasSixPatchesOfKSquared)
 {
   const ql::PolygonMesh polygons = ql::makeSubdividedCube(3);
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
+  ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::UniformGrid; // K = 9, the default K
   const ql::RemeshResult result =
-    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
+    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh), options);
   ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed);
   EXPECT_EQ(result.mesh.polygons.size(), 6u * 81u);
   EXPECT_EQ(result.mesh.points.size(), 6u * 81u + 2u); // F = 486, E = 972, V = E - F + 2
   // The grid is regular: neighbouring points 3/9 apart on a cube of side 3.
   for (const auto& q : result.mesh.polygons)
     EXPECT_NEAR((result.mesh.points[q[0]] - result.mesh.points[q[1]]).norm(), 1.0 / 3.0, 1e-12);
+}
+
+TEST(PatchRemesher, ChordSizingOfACubeReproducesItsGrid)
+{
+  // DESIGN §7's witness: at the input's own edge length, every chord of the cube's six 3×3
+  // patches gets the chord's length in edges, so the sized remesh has the input's 54 faces,
+  // and the smoothing keeps the regular grid (every quad a unit square, scaled Jacobian 1).
+  const ql::PolygonMesh polygons = ql::makeSubdividedCube(3);
+  const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
+  const ql::RemeshResult result =
+    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh));
+  ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed);
+  EXPECT_EQ(result.numberOfChords, 3);
+  EXPECT_DOUBLE_EQ(result.edgeLength, 1.0);
+  for (const auto& [n1, n2] : result.patchGrid)
+  {
+    EXPECT_EQ(n1, 3);
+    EXPECT_EQ(n2, 3);
+  }
+  EXPECT_EQ(result.mesh.polygons.size(), 54u);
+  EXPECT_GE(result.smoothing.worstQualityAfter, result.smoothing.worstQualityBefore);
+  for (const auto& q : result.mesh.polygons)
+    EXPECT_NEAR(ql::quadScaledJacobian(result.mesh.points[q[0]],
+                  result.mesh.points[q[1]],
+                  result.mesh.points[q[2]],
+                  result.mesh.points[q[3]]),
+      1.0,
+      1e-6);
+}
+
+TEST(PatchRemesher, TargetFaceCountIsMet)
+{
+  const ql::PolygonMesh polygons = ql::makeSubdividedCube(4);
+  const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
+  ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::TargetFaceCount;
+  options.targetFaces = 600; // 6 patches of 10×10
+  const ql::RemeshResult result =
+    ql::remeshLayout(mesh, polygons.points, layoutOfBaseComplex(mesh), options);
+  ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed);
+  EXPECT_EQ(result.mesh.polygons.size(), 600u);
+  const ql::ValidationReport report = ql::validateQuadMesh(result.mesh);
+  EXPECT_TRUE(report.isValid()) << report.summary();
 }
 
 TEST(PatchRemesher, TorusWithoutSingularityPassesThrough)
