@@ -174,6 +174,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkQuadLayoutRemesher> remesher;
   remesher->SetInputConnection(0, validator->GetOutputPort());
   remesher->SetSelectionConnection(matching->GetOutputPort());
+  remesher->SetSizingModeToUniformGrid(); // K given: the K×K grid per patch
   remesher->SetGridResolution(gridResolution);
   if (!Run(remesher, "vtkQuadLayoutRemesher"))
     return EXIT_FAILURE;

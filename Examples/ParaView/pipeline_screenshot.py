@@ -31,7 +31,8 @@ def main(argv):
     extractor = SingularityExtractor(Input=validator)
     builder = PortGraphBuilder(Input=extractor)
     matching = ConstrainedMatching(Input=OutputPort(builder, 0), Graph=OutputPort(builder, 1))
-    remesher = QuadLayoutRemesher(Input=validator, Selection=matching, GridResolution=6)
+    remesher = QuadLayoutRemesher(Input=validator, Selection=matching,
+        SizingMode="Uniform Grid (K x K)", GridResolution=6)
     remesher.UpdatePipeline()
 
     view = CreateView("RenderView")

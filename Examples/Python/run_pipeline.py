@@ -77,6 +77,7 @@ def main(argv):
     remesher = quadlayout.vtkQuadLayoutRemesher()
     remesher.SetInputConnection(0, validator.GetOutputPort())
     remesher.SetSelectionConnection(matching.GetOutputPort())
+    remesher.SetSizingModeToUniformGrid()  # K given: the K x K grid per patch
     remesher.SetGridResolution(grid_resolution)
     run(remesher, "vtkQuadLayoutRemesher")
     print_stage("vtkQuadLayoutRemesher", remesher.GetOutput(0))

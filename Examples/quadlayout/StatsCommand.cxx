@@ -113,6 +113,7 @@ int runBench(int argc, char** argv, int first)
   configureRemesher(arguments, pipeline.remesher());
   std::vector<std::vector<double>> samples;
   std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
+  double smoothingShare = 0;         // of the last run
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
@@ -146,9 +147,10 @@ int runBench(int argc, char** argv, int first)
     {
       vtkPolyData* remeshed = pipeline.remesher()->GetOutput();
       const double quads = std::max<double>(1.0, double(remeshed->GetNumberOfPolys()));
-      remeshPer100k.push_back(1e5 / quads *
-        (realField(remeshed, arrays::RemeshSeconds) +
-          realField(remeshed, arrays::SmoothingSeconds)));
+      const double meshing = realField(remeshed, arrays::RemeshSeconds);
+      const double smoothing = realField(remeshed, arrays::SmoothingSeconds);
+      remeshPer100k.push_back(1e5 / quads * (meshing + smoothing));
+      smoothingShare = meshing + smoothing > 0 ? smoothing / (meshing + smoothing) : 0;
     }
   }
   JsonObject json;
@@ -180,7 +182,8 @@ int runBench(int argc, char** argv, int first)
     json.add("remesh_and_smoothing_seconds_per_100k_quads",
       JsonObject()
         .add("min", remeshPer100k.front())
-        .add("median", remeshPer100k[remeshPer100k.size() / 2]));
+        .add("median", remeshPer100k[remeshPer100k.size() / 2])
+        .add("smoothing_share", smoothingShare));
   }
   if (arguments.has("json"))
   {
@@ -198,7 +201,8 @@ int runBench(int argc, char** argv, int first)
       std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
                 << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed
                 << std::setprecision(4) << remeshPer100k.front() << " / "
-                << remeshPer100k[remeshPer100k.size() / 2] << " s\n";
+                << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
+                << std::setprecision(0) << 100 * smoothingShare << " %)\n";
   }
   return 0;
 }

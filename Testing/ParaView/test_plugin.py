@@ -124,6 +124,7 @@ def main(argv):
     # Remesher: three named outputs.
     remesher = QuadLayoutRemesher(Input=validator, Selection=matching)
     check(remesher.GridResolution == 9, "remesher default")
+    remesher.SizingMode = "Uniform Grid (K x K)"  # the K x K grid, asked for explicitly
     remesher.GridResolution = 3
     remeshed = fetch(remesher, 0)
     layout_patches = int(field(remeshed, "NumberOfLayoutPatches"))
@@ -137,7 +138,7 @@ def main(argv):
     require(fetch(remesher, 2).GetCellData(), ["LayoutPatchId"], faces, "Labelled Input")
 
     # The whole chain in one filter agrees with the stages.
-    whole = OptimalBaseComplex(Input=validator, GridResolution=3)
+    whole = OptimalBaseComplex(Input=validator, SizingMode="Uniform Grid (K x K)", GridResolution=3)
     check(whole.Alpha == 10 and whole.Strategy == "LEMON branch-and-bound", "chain defaults")
     chained = fetch(whole, 0)
     check(chained.GetNumberOfCells() == remeshed.GetNumberOfCells(), "chain = stages (cells)")

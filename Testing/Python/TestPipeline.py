@@ -120,6 +120,7 @@ def run_chain(source, label):
         remesher = quadlayout.vtkQuadLayoutRemesher()
         remesher.SetInputConnection(0, validator.GetOutputPort())
         remesher.SetSelectionConnection(matching.GetOutputPort())
+        remesher.SetSizingModeToUniformGrid()  # the K x K grid, asked for explicitly
         remesher.SetGridResolution(3)
         update(remesher, "vtkQuadLayoutRemesher")
         remeshed = remesher.GetOutput(0)
