@@ -118,6 +118,9 @@ public:
     , stars_(buildStars(mesh))
   {
     roles_ = classifyPoints(input, mesh, stars_, where, movable, onBoundary_);
+    cached_.resize(mesh.polygons.size());
+    for (size_t f = 0; f < mesh.polygons.size(); ++f)
+      cached_[f] = quality(static_cast<int>(f));
   }
 
   SmoothingResult run()
@@ -159,20 +162,21 @@ private:
     return quadScaledJacobian(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
   }
 
-  double worstAround(int v) const
+  /// The worst quality around v from the cache (the current positions) or recomputed.
+  double worstAround(int v, bool recompute)
   {
     double worst = std::numeric_limits<double>::max();
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-      worst = std::min(worst, quality(stars_.corners[i].first));
+    {
+      const int f = stars_.corners[i].first;
+      worst = std::min(worst, recompute ? (moved_[i - stars_.first[v]] = quality(f)) : cached_[f]);
+    }
     return worst;
   }
 
   double worstQuality() const
   {
-    double worst = std::numeric_limits<double>::max();
-    for (size_t f = 0; f < mesh_.polygons.size(); ++f)
-      worst = std::min(worst, quality(static_cast<int>(f)));
-    return mesh_.polygons.empty() ? 0 : worst;
+    return cached_.empty() ? 0 : *std::min_element(cached_.begin(), cached_.end());
   }
 
   double meanEdgeLength() const
@@ -212,7 +216,7 @@ private:
   double tryMove(int v, double bound)
   {
     const Vec3 old = mesh_.points[v];
-    const double before = worstAround(v);
+    const double before = worstAround(v, false);
     Vec3 target;
     SurfacePoint landing;
     BoundaryPoint slid;
@@ -232,12 +236,15 @@ private:
     }
     const Vec3 moved = evaluateSurface(input_, positions_, landing);
     mesh_.points[v] = moved;
-    const double after = worstAround(v);
+    moved_.resize(stars_.first[v + 1] - stars_.first[v]);
+    const double after = worstAround(v, true);
     if (!(after >= before || after >= bound))
     {
       mesh_.points[v] = old;
       return -1;
     }
+    for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+      cached_[stars_.corners[i].first] = moved_[i - stars_.first[v]];
     where_[v] = landing;
     if (roles_[v].kind == PointKind::Boundary)
       onBoundary_[v] = slid;
@@ -252,6 +259,8 @@ private:
   PointStars stars_;
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
+  std::vector<double> cached_; ///< per face: its quality at the current positions
+  std::vector<double> moved_;  ///< the star's qualities at a tried position
 };
 } // namespace
 
