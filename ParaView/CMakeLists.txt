@@ -1,10 +1,12 @@
 # The ParaView plugin: the modules are built at the top level, so MODULES only adds their
 # client-server wrapping (as in ParaView's ComplexPluginArchitecture example); the proxies are
-# in the two XML files. XML_DOCUMENTATION OFF avoids a Qt5 lookup (TOOLCHAIN.md).
+# in the two XML files. XML_DOCUMENTATION ON (the default, written out) turns the XML's
+# <Documentation> into the GUI's help pages (a .qch embedded in the plugin); it needs Qt5's
+# help and xmlpatterns tools (.ci/paraview installs them).
 paraview_add_plugin(QuadLayout
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  XML_DOCUMENTATION OFF
+  XML_DOCUMENTATION ON
   MODULES QuadLayout::Filters QuadLayout::Readers
   SERVER_MANAGER_XML QuadLayoutFilters.xml QuadLayoutReaders.xml)
 target_link_libraries(QuadLayout PRIVATE QuadLayout::Filters QuadLayout::Readers)

@@ -26,7 +26,8 @@
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="2">
         <IntRangeDomain name="range" min="1" max="200" />
-        <Documentation>Size parameter of the shape, 1 to 200. Default 2.</Documentation>
+        <Documentation>Size parameter of the shape, 1 to 200 (quads per unit length for
+          ShellPlate, per side otherwise, as above). Default 2.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="QuadLayout" />
@@ -61,29 +62,32 @@
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Flip faces so that every orientable component is consistently
-          oriented (the lowest face id of each component keeps its orientation).</Documentation>
+          oriented (the lowest face id of each component keeps its orientation; FlippedFaces
+          counts them). Default off: inconsistent orientation is reported as an
+          error.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DropUnusedPoints" command="SetDropUnusedPoints"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Remove points no face uses (point array OriginalPointId records the
-          input id).</Documentation>
+          input id; DroppedPoints counts them). Default off: unused points are kept.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RejectDegenerateFaces" command="SetRejectDegenerateFaces"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Treat zero-area faces as errors (by default they are reported but
-          harmless).</Documentation>
+        <Documentation>Treat zero-area faces as errors. Default off: they are counted and
+          reported but the mesh stays valid.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumMessagesPerKind" command="SetMaximumMessagesPerKind"
         number_of_elements="1" default_values="100" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" />
-        <Documentation>Maximum number of ValidationMessages per problem kind (the counts stay
-          exact). Default 100.</Documentation>
+        <Documentation>Maximum number of ValidationMessages per problem kind, 1 or more (the
+          counts stay exact). Default 100.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Mesh" index="0" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="1" />
       </Hints>
     </SourceProxy>
 
@@ -98,7 +102,8 @@
         NumberOfBaseComplexPatches, EulerCharacteristic, ...). Output Singularities: the
         singular vertices (PointId, Valence, IsBoundary). Output Separatrices: the separatrices
         of the base complex as polylines (SeparatrixId, PortFrom, PortTo, EndKind, Length).
-        No parameters.
+        No parameters. Apply shows only Mesh; the eye icons show Singularities (as points)
+        and Separatrices.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -115,6 +120,10 @@
       <OutputPort name="Separatrices" index="2" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="1" />
+        <View type="None" port="1" />
+        <View type="None" port="2" />
+        <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
 
@@ -127,7 +136,7 @@
         NumberOfBaseComplexEdges, NumberOf(Disjoint|Diagonal|Flat)Conflicts, Epsilon,
         GraphSeconds, ConflictSeconds). Output Port Graph: one polyline per edge of G (EdgeId,
         PortFrom, PortTo, BaseLength, OffsetLength, Side, InBaseComplex, IsDiagonal); connect
-        both outputs to Constrained Matching.
+        both outputs to Constrained Matching. Apply shows only Mesh.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -142,24 +151,31 @@
       <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1"
         default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Reduction tolerance on the ratio offset/base (DESIGN 3.7); 0 turns the
-          reduction off. It changes the optimum, so it is reported. Default 0.</Documentation>
+        <Documentation>Reduction tolerance, 0 to 1: of two candidate separatrices from the
+          same port and side whose ratios offset/base differ by less than Epsilon, the longer
+          one is dropped unless it is in the base complex. It shrinks the graph and its
+          conflicts (about 2x at 0.05) but changes the optimum (qex_fandisk: 94 patches at 0,
+          68 at 0.05), so it is reported as field data Epsilon. Default 0 (off).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="OutputConflictPairs" command="SetOutputConflictPairs"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Add the conflicting pairs as field data ConflictPairs (can be
-          large).</Documentation>
+          large). Default off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeConflictCounts" command="SetComputeConflictCounts"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Enumerate every conflict for the counts. Default on.</Documentation>
+        <Documentation>Enumerate every conflict for the counts
+          NumberOf(Disjoint|Diagonal|Flat)Conflicts and ConflictSeconds; off saves that time on
+          large meshes (the matching finds its conflicts itself). Default on.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Mesh" index="0" />
       <OutputPort name="Port Graph" index="1" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="1" />
+        <View type="None" port="1" />
       </Hints>
     </SourceProxy>
 
@@ -175,7 +191,7 @@
         Objective, BaseComplexObjective, LowerBound, Gap, SolveSeconds, Alpha, Epsilon, Status,
         Strategy, ConflictRowsUsed, Iterations, NoGoodRounds, NumberOfLayoutPatches and
         NumberOfBaseComplexPatches. Past the time limit the best layout found comes with status
-        TimeLimit and its gap.
+        TimeLimit and its gap. Apply keeps the input mesh visible under the selection.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -200,14 +216,16 @@
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
         default_values="10">
         <DoubleRangeDomain name="range" min="0" max="1e6" />
-        <Documentation>Offset weight alpha in w(e) = |base| + alpha |offset| (DESIGN 5).
-          Default 10, the paper's.</Documentation>
+        <Documentation>Offset weight alpha in w(e) = |base| + alpha |offset|, 0 to 1e6:
+          larger values prefer straight separatrices over short ones. Default 10, the
+          paper's.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1"
         default_values="60">
         <DoubleRangeDomain name="range" min="0.001" max="1e7" />
-        <Documentation>Wall-clock limit of the solve in seconds; past it the best layout
-          found is returned with status TimeLimit and its gap. Default 60.</Documentation>
+        <Documentation>Wall-clock limit of the solve in seconds, 0.001 to 1e7; past it the
+          best layout found is returned with status TimeLimit and its gap. Default
+          60.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Strategy" command="SetStrategy" number_of_elements="1"
         default_values="0">
@@ -216,23 +234,27 @@
           <Entry value="1" text="CBC with lazy clique rows" />
           <Entry value="2" text="CBC with all conflict pairs" />
         </EnumerationDomain>
-        <Documentation>The solver engine. Default LEMON branch-and-bound; CBC with all
-          conflict pairs is for comparison only.</Documentation>
+        <Documentation>The solver engine; all three find the same optimum. Default LEMON
+          branch-and-bound (fastest on most meshes); CBC with lazy clique rows is the fallback
+          for meshes with many singularities; CBC with all conflict pairs is for comparison
+          only.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1"
         default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>Threads for CBC (results stay deterministic). Default 1.</Documentation>
+        <Documentation>Threads for the CBC strategies, 1 to 256 (results stay deterministic;
+          LEMON ignores it). Default 1.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelativeGap" command="SetRelativeGap" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Stop once the relative gap is at most this. Default 0 (prove
-          optimality).</Documentation>
+        <Documentation>Stop once the relative gap (Objective - LowerBound) / Objective is at
+          most this, 0 to 1. Default 0 (prove optimality).</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Selected Separatrices" index="0" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="0" />
       </Hints>
     </SourceProxy>
 
@@ -246,7 +268,8 @@
         PatchUV and the layout's field data (NumberOfLayoutPatches, NumberOfLayoutNodes,
         NumberOfLayoutArcs, GridResolution, patch quality statistics). Output Layout Arcs: the
         arcs as polylines (ArcId, FromNode, ToNode, LineId, IsBoundary). Output Labelled Input:
-        the input mesh with cell array LayoutPatchId.
+        the input mesh with cell array LayoutPatchId. Apply shows only Remeshed, as Surface
+        With Edges, and hides the inputs.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -272,13 +295,19 @@
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
         number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>Quads per patch side K. Default 9 (the paper's Figure 1).</Documentation>
+        <Documentation>Quads per patch side K, 1 to 256: every layout patch becomes a K x K
+          grid, so the output has K^2 quads per patch. Default 9 (the paper's Figure
+          1).</Documentation>
       </IntVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />
       <OutputPort name="Labelled Input" index="2" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="1" />
+        <View type="None" port="1" />
+        <View type="None" port="2" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
       </Hints>
     </SourceProxy>
 
@@ -292,7 +321,8 @@
         remesh. Input: a valid quad mesh. Output Remeshed: the remeshed quad mesh (PatchId,
         PatchUV) with the field data of all three stages (NumberOfGraphEdges, Objective,
         BaseComplexObjective, Gap, Status, ...). Output Layout Arcs: ArcId, FromNode, ToNode,
-        LineId, IsBoundary. Output Selected Separatrices: the matching's output.
+        LineId, IsBoundary. Output Selected Separatrices: the matching's output. Apply shows
+        only Remeshed, as Surface With Edges, and hides the input.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -307,17 +337,21 @@
       <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1"
         default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Reduction tolerance of the port graph. Default 0 (off).</Documentation>
+        <Documentation>Reduction tolerance of the port graph, 0 to 1 (see Port Graph Builder):
+          larger values give a smaller graph and a faster solve but change the optimum.
+          Default 0 (off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
         default_values="10">
         <DoubleRangeDomain name="range" min="0" max="1e6" />
-        <Documentation>Offset weight alpha of the matching. Default 10.</Documentation>
+        <Documentation>Offset weight alpha of the matching, 0 to 1e6 (see Constrained
+          Matching): larger values prefer straight separatrices. Default 10.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1"
         default_values="60">
         <DoubleRangeDomain name="range" min="0.001" max="1e7" />
-        <Documentation>Time limit of the matching in seconds. Default 60.</Documentation>
+        <Documentation>Time limit of the matching in seconds, 0.001 to 1e7; past it the best
+          layout found is used (Status TimeLimit, with its Gap). Default 60.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Strategy" command="SetStrategy" number_of_elements="1"
         default_values="0">
@@ -326,29 +360,36 @@
           <Entry value="1" text="CBC with lazy clique rows" />
           <Entry value="2" text="CBC with all conflict pairs" />
         </EnumerationDomain>
-        <Documentation>The matching's solver engine. Default LEMON
+        <Documentation>The matching's solver engine (see Constrained Matching). Default LEMON
           branch-and-bound.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1"
         default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>CBC threads. Default 1.</Documentation>
+        <Documentation>Threads for the CBC strategies, 1 to 256 (deterministic). Default
+          1.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelativeGap" command="SetRelativeGap" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Accepted relative gap of the matching. Default 0.</Documentation>
+        <Documentation>Accepted relative gap of the matching, 0 to 1. Default 0 (prove
+          optimality).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
         number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="256" />
-        <Documentation>Quads per patch side K of the remesh. Default 9.</Documentation>
+        <Documentation>Quads per patch side K of the remesh, 1 to 256 (K^2 quads per patch);
+          changing it re-runs only the remesh. Default 9.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />
       <OutputPort name="Selected Separatrices" index="2" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
+        <Visibility replace_input="1" />
+        <View type="None" port="1" />
+        <View type="None" port="2" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

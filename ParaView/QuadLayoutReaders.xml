@@ -26,9 +26,15 @@
       <Documentation
         long_help="Reads the vertices and faces of a Wavefront .obj file, keeping point ids and polygons."
         short_help="Read an .obj surface with its connectivity.">
-        Unlike ParaView's OBJ reader, keeps one point per v line even when faces carry vt/vn
-        indices (the connectivity QuadLayout needs), and one polygon per f line of any size;
-        negative indices and mixed index forms work. Errors name the file and the line.
+        Choose this reader, not the Wavefront OBJ Reader, when File | Open asks which reader
+        to use for a mesh you want to give to QuadLayout. When the faces carry vt or vn
+        indices, ParaView's Wavefront OBJ Reader gives every face its own copies of its
+        vertices: crane_spot_quad.obj (2930 vertices, 2928 quads) reads as 11712 points and
+        2928 separate quads, a "valid" mesh with 2928 components and no singularity. This
+        reader keeps one point per v line whatever the vt/vn indices (the connectivity
+        QuadLayout needs), and one polygon per f line of any size; negative indices and mixed
+        index forms work; texture coordinates, normals, groups and materials are ignored.
+        Errors name the file and the line.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
         number_of_elements="1" panel_visibility="never">
@@ -53,6 +59,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
+        <Documentation>The polydata whose points and polygons are written.</Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
         <Documentation>The .off file to write.</Documentation>
