@@ -101,4 +101,23 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
     COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
       "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj"
       "${CMAKE_CURRENT_BINARY_DIR}")
+  # The GUI's help: the .qch the plugin build makes from the XML, embedded in the plugin.
+  quadlayout_add_smoke_test(NAME ParaView.HelpPages EXPECT "PASSED"
+    COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_help.py"
+      "$<TARGET_FILE:QuadLayout>" "${CMAKE_BINARY_DIR}/ParaView/paraview_help/QuadLayout.qch"
+      "${CMAKE_SOURCE_DIR}/ParaView/QuadLayoutFilters.xml"
+      "${CMAKE_SOURCE_DIR}/ParaView/QuadLayoutReaders.xml")
+  # What the first Apply shows (the proxies' display hints).
+  quadlayout_add_smoke_test(NAME ParaView.DisplayDefaults EXPECT "PASSED"
+    COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_display_defaults.py"
+      "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj")
+  # mpiexec -np 2 pvbatch gives the serial result, without errors from the empty rank.
+  find_program(QUADLAYOUT_PVBATCH pvbatch DOC "ParaView's pvbatch")
+  find_program(QUADLAYOUT_MPIEXEC NAMES mpiexec mpirun DOC "OpenMPI's mpiexec, for pvbatch")
+  if (QUADLAYOUT_PVBATCH AND QUADLAYOUT_MPIEXEC)
+    quadlayout_add_smoke_test(NAME ParaView.ParallelPvbatch EXPECT "PASSED"
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/run_parallel.sh" "${QUADLAYOUT_PVBATCH}"
+        "${QUADLAYOUT_MPIEXEC}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/pipeline_summary.py"
+        "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/qex_fandisk.obj")
+  endif ()
 endif ()
