@@ -2,8 +2,8 @@
 
     xvfb-run -a -s '-screen 0 1024x768x24' pvbatch pipeline_screenshot.py PLUGIN [MESH] [PNG]
 
-PLUGIN is the plugin library (build-paraview/lib/x86_64-linux-gnu/paraview-5.11/plugins/
-QuadLayout/QuadLayout.so), MESH an .obj or .off quad mesh ("-" or none: Quad Mesh Source's shell
+PLUGIN is the plugin library (build-paraview/lib/paraview-5.11/plugins/QuadLayout/
+QuadLayout.so), MESH an .obj or .off quad mesh ("-" or none: Quad Mesh Source's shell
 plate), PNG the picture to write (default quadlayout_pipeline.png). The remeshed surface is
 coloured by PatchId, with its K x K grid and the layout arcs drawn on it.
 """
@@ -13,6 +13,27 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (the pvpython idiom; LoadPlugin adds proxies)
+
+
+def color_by_patch(representation, view, producer, port=0):
+    """Colours by PatchId, one distinct colour per patch; returns the number of patches.
+
+    ParaView 5.11 cannot make an integer array categorical by default (no proxy hint does it,
+    and a categorical colour map needs one annotation per value), so the script does it: one
+    annotation per patch id and hues by the golden ratio, so that neighbours differ."""
+    patches = int(servermanager.Fetch(producer, idx=port).GetFieldData()
+        .GetArray("NumberOfLayoutPatches").GetValue(0))
+    ColorBy(representation, ("CELLS", "PatchId"))
+    lut = GetColorTransferFunction("PatchId")
+    lut.Annotations = [text for i in range(patches) for text in (str(i), str(i))]
+    lut.IndexedColors = [c for i in range(patches)
+        for c in colorsys.hsv_to_rgb((i * 0.618034) % 1.0, 0.45, 0.95)]
+    # Annotated first: else the GUI tries to annotate the values itself and, past 32 values,
+    # stops at a warning dialog.
+    lut.AnnotationsInitialized = 1
+    lut.InterpretValuesAsCategories = 1
+    representation.SetScalarBarVisibility(view, False)
+    return patches
 
 
 def main(argv):
@@ -46,16 +67,7 @@ def main(argv):
     surface.EdgeColor = [0.25, 0.25, 0.25]
     surface.Ambient = 0.35  # the plate is seen from both sides: keep its back face readable
     surface.Diffuse = 0.75
-    ColorBy(surface, ("CELLS", "PatchId"))
-    # One distinct colour per patch (hues by the golden ratio), so that neighbours differ.
-    patches = int(servermanager.Fetch(remesher, idx=0).GetFieldData()
-        .GetArray("NumberOfLayoutPatches").GetValue(0))
-    lut = GetColorTransferFunction("PatchId")
-    lut.InterpretValuesAsCategories = 1
-    lut.Annotations = [text for i in range(patches) for text in (str(i), str(i))]
-    lut.IndexedColors = [c for i in range(patches)
-        for c in colorsys.hsv_to_rgb((i * 0.618034) % 1.0, 0.45, 0.95)]
-    surface.SetScalarBarVisibility(view, False)
+    patches = color_by_patch(surface, view, remesher)
 
     arcs = Show(OutputPort(remesher, 1), view)
     arcs.ColorArrayName = ["POINTS", ""]
