@@ -8,6 +8,10 @@
 # Needs paraview, Xvfb and python3 (all in .ci/paraview's packages).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
+if [ ! -f "$2" ]; then
+  echo "SKIPPED: $2 is absent (no shared folder)"
+  exit 0
+fi
 plugin=$(realpath "$1") mesh=$(realpath "$2") png=$3
 work=$(mktemp -d)
 pids=()
@@ -55,6 +59,14 @@ if [ "$(cat "$work/done" 2>/dev/null)" != shown ]; then
   echo "gui_screenshot: the GUI did not show the pipeline"
   exit 1
 fi
-sleep 3  # the script ran before the event loop painted the panels
+# The script ran before the event loop painted the panels: grab until two grabs 2 s apart are
+# the same picture (at most 30 s).
 mkdir -p "$(dirname "$png")"
-DISPLAY=$display python3 "$here/grab_screen.py" "$png"
+DISPLAY=$display python3 "$here/grab_screen.py" "$work/previous.png" >/dev/null
+for i in $(seq 1 15); do
+  sleep 2
+  DISPLAY=$display python3 "$here/grab_screen.py" "$png" >/dev/null
+  cmp -s "$png" "$work/previous.png" && break
+  cp "$png" "$work/previous.png"
+done
+echo "grab_screen: wrote $png"
