@@ -248,8 +248,8 @@
       <DoubleVectorProperty name="RelativeGap" command="SetRelativeGap" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Stop once the relative gap (Objective - LowerBound) / Objective is at
-          most this, 0 to 1. Default 0 (prove optimality).</Documentation>
+        <Documentation>Stop once the relative gap (Objective - LowerBound) / max(1, Objective)
+          is at most this, 0 to 1. Default 0 (prove optimality).</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Selected Separatrices" index="0" />
       <Hints>
