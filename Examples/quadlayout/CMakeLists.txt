@@ -16,6 +16,7 @@ endif ()
 
 add_executable(quadlayout
   quadlayout.cxx
+  BatchCommand.cxx
   CommandLine.cxx
   GraphCommand.cxx
   JsonWriter.cxx
@@ -37,5 +38,12 @@ if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
     VTK::RenderingFreeType)
 else ()
   target_sources(quadlayout PRIVATE LayoutPictureUnavailable.cxx)
+endif ()
+# `batch` deals meshes over MPI ranks when MPI is there (Debian: libopenmpi-dev, which
+# libvtk9-dev pulls in); without it, batch runs every mesh in one process.
+find_package(MPI COMPONENTS C QUIET)
+if (MPI_C_FOUND)
+  target_compile_definitions(quadlayout PRIVATE QUADLAYOUT_WITH_MPI)
+  target_link_libraries(quadlayout PRIVATE MPI::MPI_C)
 endif ()
 install(TARGETS quadlayout RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

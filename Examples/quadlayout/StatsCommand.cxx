@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <sys/resource.h>
 
 namespace qlcli
 {
@@ -86,6 +87,26 @@ int runStats(int argc, char** argv, int first)
   return 0;
 }
 
+namespace
+{
+/// The process's peak resident set so far (getrusage's ru_maxrss is in kB on Linux).
+long long peakMemoryBytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;
+}
+
+/// User + system CPU seconds of the process (robust against a loaded machine, unlike wall).
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 int runBench(int argc, char** argv, int first)
 {
@@ -99,6 +120,7 @@ int runBench(int argc, char** argv, int first)
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
     throw UsageError("--until expects base-complex, graph, match or run, got '" + until + "'");
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
+  const long long librariesBytes = peakMemoryBytes(); // VTK & co. before any mesh
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
   pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
@@ -154,6 +176,14 @@ int runBench(int argc, char** argv, int first)
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
+  // Peak resident memory of the whole process (getrusage), and per input quad: the issue's
+  // budget is ~350 bytes per quad for the whole run, VTK's libraries included.
+  const long long peak = peakMemoryBytes();
+  const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
+  json.add("peak_memory_bytes", peak);
+  json.add("memory_before_input_bytes", librariesBytes);
+  json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
+  json.add("cpu_seconds", cpuSeconds());
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -166,6 +196,10 @@ int runBench(int argc, char** argv, int first)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
                 << samples[s][samples[s].size() / 2] << "\n";
+    std::cout << "  peak memory        " << std::setprecision(1) << peak / 1048576.0 << " MB ("
+              << librariesBytes / 1048576.0 << " MB before the input), "
+              << (quads > 0 ? static_cast<double>(peak) / quads : 0.0) << " bytes per quad\n"
+              << "  cpu seconds        " << std::setprecision(3) << cpuSeconds() << "\n";
   }
   return 0;
 }

@@ -39,6 +39,10 @@ int runMatch(int argc, char** argv, int first);
 /// remeshed.obj, stats.json and layout.png into DIR.
 int runRun(int argc, char** argv, int first);
 
+/// `quadlayout batch LIST|DIR -o DIR [run options] [--force]`: `run` on many meshes (over MPI
+/// ranks under mpirun), then summary.csv and summary.json.
+int runBatch(int argc, char** argv, int first);
+
 /// Sets α, time limit, threads and strategy of `matcher` from the command line.
 int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher);
 

@@ -54,7 +54,16 @@ commands:
         [--grid K] [--time-limit S] [--strategy ...] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh, no
       files) N times (default 10) and report the minimum, median and maximum wall time per
-      stage (JSON with --json).
+      stage (JSON with --json), the peak memory (getrusage), peak bytes per input quad and
+      the CPU seconds.
+  batch LIST|DIR -o DIR [run options] [--force]
+      run on every mesh of a folder (.obj .off .ply .vtk .vtp) or of a list file (one path a
+      line, relative to the list), each into DIR/<mesh name>/, then DIR/summary.csv and
+      DIR/summary.json: one row per mesh with status, layout_patches, objective, gap, patch
+      aspect ratio, seconds, or the error (a mesh that fails leaves error.txt and never stops
+      the batch; exit code 1 if any failed). Meshes whose stats.json exists are skipped unless
+      --force. Under `mpirun -np N` (when built with MPI) the meshes are dealt over the ranks
+      and rank 0 writes the summary.
   help, --help, -h
       This text.
 
@@ -87,6 +96,8 @@ int main(int argc, char** argv)
       return qlcli::runRun(argc, argv, 2);
     if (command == "match")
       return qlcli::runMatch(argc, argv, 2);
+    if (command == "batch")
+      return qlcli::runBatch(argc, argv, 2);
     if (command == "bench")
       return qlcli::runBench(argc, argv, 2);
     throw qlcli::UsageError("unknown command '" + command + "'");
