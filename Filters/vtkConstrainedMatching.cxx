@@ -139,6 +139,13 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     options.matching.strategy = toStrategy(this->Strategy);
     options.matching.threads = this->Threads;
     options.matching.relativeGap = this->RelativeGap;
+    // Progress over the solve's share [0.1, 0.9]; AbortExecute (set by an observer of the
+    // ProgressEvent, e.g. ParaView's or the CLI's Ctrl-C) stops it with the best layout so far.
+    options.matching.progress = [this](double used)
+    {
+      this->UpdateProgress(0.1 + 0.8 * used);
+      return !this->GetAbortExecute();
+    };
     const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
     this->UpdateProgress(0.9);
 
@@ -151,6 +158,9 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     if (m.status == ql::SolveStatus::TimeLimit)
       vtkWarningMacro(<< "Time limit of " << this->TimeLimit << " s reached: returning the best "
                       << "layout found (objective " << m.objective << ", gap " << m.gap << ").");
+    if (m.status == ql::SolveStatus::Aborted)
+      vtkWarningMacro(<< "Aborted: returning the best layout found so far (objective "
+                      << m.objective << ", gap " << m.gap << ").");
     if (result.fellBackToBaseComplex)
       vtkWarningMacro(<< result.message);
 

@@ -11,6 +11,7 @@ add_executable(QuadLayoutCoreTests
   Core/PortGraph/TestPortGraph.cxx
   Core/PortGraph/TestConflicts.cxx
   Core/Matching/TestConstrainedMatching.cxx
+  Core/Matching/TestMatchingAbort.cxx
   Core/Layout/TestLayout.cxx
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx

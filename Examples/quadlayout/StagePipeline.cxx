@@ -1,5 +1,6 @@
 #include "StagePipeline.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkPolyData.h>
@@ -9,8 +10,10 @@
 #include <vtkSingularityExtractor.h>
 
 #include <chrono>
+#include <csignal>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 namespace qlcli
 {
@@ -37,6 +40,42 @@ public:
       message.pop_back();
   }
   std::string message;
+};
+
+/// Set by Ctrl-C during the matching stage: the solve stops and returns its best layout.
+volatile std::sig_atomic_t interrupted = 0;
+
+void onInterrupt(int)
+{
+  interrupted = 1;
+  std::signal(SIGINT, SIG_DFL); // a second Ctrl-C ends the program at once
+}
+
+/// One progress display per stage on stderr: a line rewritten in place on a terminal (every
+/// 0.2 s), plain lines every 2 s otherwise (logs). Passes a Ctrl-C on as AbortExecute.
+class ProgressDisplay : public vtkCommand
+{
+public:
+  static ProgressDisplay* New() { return new ProgressDisplay; }
+  void Execute(vtkObject* caller, unsigned long, void* callData) override
+  {
+    if (interrupted)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(terminal ? 200 : 2000))
+      return;
+    last = now;
+    const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+    std::cerr << (terminal ? "\r" : "") << "quadlayout: " << stage << " "
+              << static_cast<int>(100 * fraction) << " %"
+              << (interrupted ? " (interrupted: keeping the best layout so far)" : "")
+              << (terminal ? "" : "\n") << std::flush;
+    shown = true;
+  }
+  std::string stage;
+  bool terminal = isatty(2) != 0;
+  bool shown = false;
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
 };
 } // namespace
 
@@ -77,12 +116,26 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
 {
   vtkNew<ErrorCollector> errors;
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<ProgressDisplay> display;
+  display->stage = stage;
+  const unsigned long progressTag =
+    progress_ ? algorithm->AddObserver(vtkCommand::ProgressEvent, display) : 0;
+  // Ctrl-C stops only the solve (its best layout is still written); elsewhere it ends the run.
+  const bool interruptible = progress_ && algorithm == matcher_.GetPointer();
+  if (interruptible)
+    std::signal(SIGINT, onInterrupt);
   const auto start = std::chrono::steady_clock::now();
   const int ok = algorithm->GetExecutive()->Update();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (interruptible)
+    std::signal(SIGINT, SIG_DFL);
   algorithm->RemoveObserver(tag);
+  if (progress_)
+    algorithm->RemoveObserver(progressTag);
   times_.push_back({ stage, seconds });
+  if (progress_ && display->shown && display->terminal)
+    std::cerr << "\r\033[K"; // clear the progress line
   if (progress_)
     std::cerr << "quadlayout: " << stage << (ok && errors->message.empty() ? " done" : " FAILED")
               << " in " << seconds << " s" << std::endl;

@@ -22,6 +22,8 @@ const char* toString(SolveStatus status)
       return "Optimal";
     case SolveStatus::TimeLimit:
       return "TimeLimit";
+    case SolveStatus::Aborted:
+      return "Aborted";
     case SolveStatus::Infeasible:
       return "Infeasible";
     case SolveStatus::Failed:
@@ -217,7 +219,8 @@ MatchingResult solveByComponents(std::vector<Component>& components,
     result.iterations += part.iterations;
     optimal += part.status == SolveStatus::Optimal ? 1 : 0;
     if (part.status == SolveStatus::Failed ||
-      (part.status == SolveStatus::TimeLimit && result.status == SolveStatus::Optimal))
+      ((part.status == SolveStatus::TimeLimit || part.status == SolveStatus::Aborted) &&
+        result.status == SolveStatus::Optimal))
     {
       result.status = part.status;
       result.message = part.message;
@@ -246,9 +249,10 @@ MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
   }
   const detail::Deadline firstShare(detail::Deadline::Clock::now(),
     std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
-      options.branchAndBoundMaximumSeconds));
+      options.branchAndBoundMaximumSeconds),
+    options.progress);
   MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
-  if (first.status != SolveStatus::TimeLimit ||
+  if (first.status != SolveStatus::TimeLimit || deadline.aborted() ||
     deadline.remaining() < options.fallbackMinimumSeconds ||
     static_cast<long long>(problem.allConflicts().size()) > options.fallbackMaximumPairs)
   {
@@ -278,7 +282,8 @@ MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
 MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
   const MatchingOptions& options)
 {
-  const detail::Deadline deadline(detail::Deadline::Clock::now(), options.timeLimitSeconds);
+  const detail::Deadline deadline(
+    detail::Deadline::Clock::now(), options.timeLimitSeconds, options.progress);
   MatchingResult result;
   // Preconditions: a well-formed problem whose B is feasible (DESIGN §3: B is always a perfect,
   // conflict-free matching of the port graph).
@@ -336,6 +341,10 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
   {
     result.selectedEdges = base; // a failed engine still leaves the user B
     result.objective = matchingWeight(problem, base);
+  }
+  if (result.status == SolveStatus::TimeLimit && deadline.aborted())
+  {
+    result.status = SolveStatus::Aborted;
   }
   result.lowerBound = std::min(result.lowerBound, result.objective);
   result.gap = (result.objective - result.lowerBound) / std::max(1.0, std::abs(result.objective));

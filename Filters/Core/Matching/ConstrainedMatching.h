@@ -3,6 +3,7 @@
 
 #include "Matching/MatchingProblem.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,10 @@ struct MatchingOptions
   /// No fallback with less time left than this: CBC 2.10.8 overruns short limits (and has
   /// crashed when one struck during a short solve).
   double fallbackMinimumSeconds = 2.0;
+  /// Progress and abort (STYLE): called about every 0.1 s of solving with the fraction of the
+  /// time limit used; returning false stops the solve, which then returns its best selection so
+  /// far (never worse than B) with status Aborted. A running CBC solve is not interrupted.
+  std::function<bool(double)> progress;
 };
 
 /// How a solve ended (cf. LEMON's ProblemType).
@@ -77,6 +82,7 @@ enum class SolveStatus
 {
   Optimal,    ///< proven optimal (within `relativeGap`)
   TimeLimit,  ///< stopped by the time limit: the best solution found, never worse than B
+  Aborted,    ///< stopped by MatchingOptions::progress: the best found so far, never worse than B
   Infeasible, ///< no conflict-free matching exists (cannot happen when B is valid)
   Failed,     ///< bad input or a solver failure; `message` says why
 };

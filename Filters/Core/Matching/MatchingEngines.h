@@ -7,8 +7,10 @@
 #include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingProblem.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -18,23 +20,47 @@ namespace ql
 namespace detail
 {
 
-/// Wall-clock budget of one solve.
+/// Wall-clock budget of one solve, and the caller's progress/abort callback
+/// (MatchingOptions::progress): expired() once the time is up or the callback said stop.
 class Deadline
 {
 public:
   using Clock = std::chrono::steady_clock;
-  Deadline(Clock::time_point start, double seconds)
+  Deadline(Clock::time_point start,
+    double seconds,
+    std::function<bool(double)> progress = std::function<bool(double)>())
     : start_(start)
     , seconds_(seconds)
+    , progress_(std::move(progress))
+    , lastReport_(start - std::chrono::seconds(1)) // ask at the first check
   {
   }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   double remaining() const { return seconds_ - elapsed(); }
-  bool expired() const { return remaining() <= 0.0; }
+  bool expired() const { return remaining() <= 0.0 || aborted(); }
+  /// The callback said stop. It is asked at the first check, then at most every 0.1 s
+  /// (expired() sits in hot loops).
+  bool aborted() const
+  {
+    if (aborted_ || !progress_)
+      return aborted_;
+    const Clock::time_point now = Clock::now();
+    if (now - lastReport_ >= std::chrono::milliseconds(100))
+    {
+      lastReport_ = now;
+      const double used =
+        seconds_ > 0 ? std::chrono::duration<double>(now - start_).count() / seconds_ : 1.0;
+      aborted_ = !progress_(std::min(1.0, used));
+    }
+    return aborted_;
+  }
 
 private:
   Clock::time_point start_;
   double seconds_;
+  std::function<bool(double)> progress_;
+  mutable Clock::time_point lastReport_;
+  mutable bool aborted_ = false;
 };
 
 /// The conflict pairs found so far by `conflictsAmong` (the lazy rows of DESIGN §5), each once,

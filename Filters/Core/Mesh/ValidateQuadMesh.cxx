@@ -22,7 +22,8 @@ struct SideUse
 {
   int low, high; ///< point ids, low < high
   int face;
-  bool forward; ///< runs low -> high in the face
+  bool forward;              ///< runs low -> high in the face
+  int lowCorner, highCorner; ///< corner slots (running over the usable faces' corners)
   bool operator<(const SideUse& o) const
   {
     return std::tie(low, high, face, forward) < std::tie(o.low, o.high, o.face, o.forward);
@@ -131,10 +132,17 @@ bool checkFaceIds(const PolygonMesh& mesh,
       ++uses[id];
   if (!idsInRange)
     return false;
-  std::vector<int> sorted = polygon;
-  std::sort(sorted.begin(), sorted.end());
-  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
-  if (repeat == sorted.end())
+  // A repeated id, found without a heap copy for the usual small polygon (one per face showed in
+  // the profile at 1 M quads).
+  int small[8];
+  std::vector<int> large;
+  int* const first =
+    size <= 8 ? small : (large.assign(polygon.begin(), polygon.end()), large.data());
+  if (size <= 8)
+    std::copy(polygon.begin(), polygon.end(), small);
+  std::sort(first, first + size);
+  const int* const repeat = std::adjacent_find(first, first + size);
+  if (repeat == first + size)
     return true;
   report.faceValidity[f] |= FaceRepeatsVertex | FaceIsDegenerate;
   problems.add(ProblemKind::RepeatedVertex,
@@ -218,10 +226,12 @@ struct EdgeScan
   UnionFind fans{ 0 }; ///< over cornerKeys: corners joined across manifold edges
 };
 
-/// The sides of the usable faces, sorted so that the uses of one edge are adjacent.
+/// The sides of the usable faces, sorted so that the uses of one edge are adjacent. Corner slots
+/// number the usable faces' corners face by face, in the order of sortedCorners' input.
 std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char>& usable)
 {
   std::vector<SideUse> sides;
+  int slot = 0;
   for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
   {
     if (!usable[f])
@@ -231,11 +241,47 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char
     for (int i = 0; i < size; ++i)
     {
       const int a = polygon[i], b = polygon[(i + 1) % size];
-      sides.push_back({ std::min(a, b), std::max(a, b), f, a < b });
+      const int ca = slot + i, cb = slot + (i + 1) % size;
+      sides.push_back(
+        { std::min(a, b), std::max(a, b), f, a < b, a < b ? ca : cb, a < b ? cb : ca });
     }
+    slot += size;
   }
   std::sort(sides.begin(), sides.end());
   return sides;
+}
+
+/// (point, face) of every usable corner, sorted, by a counting sort over the points (faces are
+/// visited in order, so each point's faces come out sorted): the same list as std::sort would
+/// give, in linear time. `cornerOfSlot` maps a corner slot (see sortedSides) to its index in it;
+/// the profile at 1 M quads showed the binary searches that did this before.
+std::vector<std::pair<int, int>> sortedCorners(const PolygonMesh& mesh,
+  const std::vector<char>& usable,
+  std::vector<int>& cornerOfSlot)
+{
+  std::vector<int> start(mesh.points.size() + 1, 0);
+  int slots = 0;
+  for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
+    if (usable[f])
+      for (int id : mesh.polygons[f])
+      {
+        ++start[id + 1];
+        ++slots;
+      }
+  for (size_t p = 1; p < start.size(); ++p)
+    start[p] += start[p - 1];
+  std::vector<std::pair<int, int>> corners(slots);
+  cornerOfSlot.resize(slots);
+  int slot = 0;
+  for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
+    if (usable[f])
+      for (int id : mesh.polygons[f])
+      {
+        const int at = start[id]++;
+        corners[at] = { id, f };
+        cornerOfSlot[slot++] = at;
+      }
+  return corners;
 }
 
 /// Reports an edge used by more than two faces.
@@ -268,18 +314,8 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
   const std::vector<SideUse> sides = sortedSides(mesh, usable);
   EdgeScan scan;
   scan.neighbours.resize(numberOfFaces);
-  for (int f = 0; f < numberOfFaces; ++f)
-    if (usable[f])
-      for (int id : mesh.polygons[f])
-        scan.cornerKeys.emplace_back(id, f);
-  std::sort(scan.cornerKeys.begin(), scan.cornerKeys.end());
-  const auto cornerIndex = [&](int point, int face)
-  {
-    return static_cast<int>(
-      std::lower_bound(
-        scan.cornerKeys.begin(), scan.cornerKeys.end(), std::make_pair(point, face)) -
-      scan.cornerKeys.begin());
-  };
+  std::vector<int> cornerOfSlot;
+  scan.cornerKeys = sortedCorners(mesh, usable, cornerOfSlot);
   scan.fans = UnionFind(static_cast<int>(scan.cornerKeys.size()));
   UnionFind components(numberOfFaces);
   for (size_t k = 0; k < sides.size();)
@@ -296,8 +332,8 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
       const SideUse& s = sides[k];
       const SideUse& t = sides[k + 1];
       const int a = s.low, b = s.high;
-      scan.fans.unite(cornerIndex(a, s.face), cornerIndex(a, t.face));
-      scan.fans.unite(cornerIndex(b, s.face), cornerIndex(b, t.face));
+      scan.fans.unite(cornerOfSlot[s.lowCorner], cornerOfSlot[t.lowCorner]);
+      scan.fans.unite(cornerOfSlot[s.highCorner], cornerOfSlot[t.highCorner]);
       const bool sameDirection = s.forward == t.forward;
       scan.neighbours[s.face].emplace_back(t.face, sameDirection);
       scan.neighbours[t.face].emplace_back(s.face, sameDirection);
