@@ -13,6 +13,7 @@
 #include <csignal>
 #include <iostream>
 #include <sstream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace qlcli
@@ -41,6 +42,14 @@ public:
   }
   std::string message;
 };
+
+double processCpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
 
 /// Set by Ctrl-C during the matching stage: the solve stops and returns its best layout.
 volatile std::sig_atomic_t interrupted = 0;
@@ -125,6 +134,7 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
   if (interruptible)
     std::signal(SIGINT, onInterrupt);
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = processCpuSeconds();
   const int ok = algorithm->GetExecutive()->Update();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -133,7 +143,7 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
   algorithm->RemoveObserver(tag);
   if (progress_)
     algorithm->RemoveObserver(progressTag);
-  times_.push_back({ stage, seconds });
+  times_.push_back({ stage, seconds, processCpuSeconds() - cpuStart });
   if (progress_ && display->shown && display->terminal)
     std::cerr << "\r\033[K"; // clear the progress line
   if (progress_)

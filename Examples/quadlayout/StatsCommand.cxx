@@ -125,6 +125,7 @@ int runBench(int argc, char** argv, int first)
   configureMatcher(arguments, pipeline.matcher());
   pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
   std::vector<std::vector<double>> samples;
+  std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
@@ -137,23 +138,28 @@ int runBench(int argc, char** argv, int first)
       pipeline.runPortGraph(epsilon);
     else
       pipeline.runBaseComplex();
-    double total = 0;
+    double total = 0, cpuTotal = 0;
     for (size_t s = 0; s < pipeline.times().size(); ++s)
     {
       if (r == 0)
       {
         stages.push_back(pipeline.times()[s].stage);
         samples.emplace_back();
+        cpuSamples.emplace_back();
       }
       samples[s].push_back(pipeline.times()[s].seconds);
+      cpuSamples[s].push_back(pipeline.times()[s].cpuSeconds);
       total += pipeline.times()[s].seconds;
+      cpuTotal += pipeline.times()[s].cpuSeconds;
     }
     if (r == 0)
     {
       stages.push_back("total");
       samples.emplace_back();
+      cpuSamples.emplace_back();
     }
     samples.back().push_back(total);
+    cpuSamples.back().push_back(cpuTotal);
   }
   JsonObject json;
   json.add("input", pipeline.inputName());
@@ -169,10 +175,12 @@ int runBench(int argc, char** argv, int first)
   {
     std::vector<double>& v = samples[s];
     std::sort(v.begin(), v.end());
+    std::sort(cpuSamples[s].begin(), cpuSamples[s].end());
     JsonObject stat;
     stat.add("min_seconds", v.front());
     stat.add("median_seconds", v[v.size() / 2]);
     stat.add("max_seconds", v.back());
+    stat.add("min_cpu_seconds", cpuSamples[s].front());
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
@@ -191,11 +199,12 @@ int runBench(int argc, char** argv, int first)
   }
   else
   {
-    std::cout << pipeline.inputName() << ", " << repeat << " runs (min / median seconds)\n";
+    std::cout << pipeline.inputName() << ", " << repeat
+              << " runs (min / median wall seconds, min CPU seconds)\n";
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
-                << samples[s][samples[s].size() / 2] << "\n";
+                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
     std::cout << "  peak memory        " << std::setprecision(1) << peak / 1048576.0 << " MB ("
               << librariesBytes / 1048576.0 << " MB before the input), "
               << (quads > 0 ? static_cast<double>(peak) / quads : 0.0) << " bytes per quad\n"
