@@ -20,6 +20,8 @@
 #include <dirent.h>
 
 #ifdef QUADLAYOUT_WITH_MPI
+#define OMPI_SKIP_MPICXX 1 // the C API only: the deprecated C++ bindings need libmpi_cxx
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 
