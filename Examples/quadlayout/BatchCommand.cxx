@@ -237,7 +237,7 @@ int writeSummary(const std::vector<std::string>& meshes,
   {
     const std::string stats = readWhole(folders[i] + "/stats.json");
     const JsonObject row = summaryRow(meshes[i], folders[i]);
-    json << (i ? ",\n" : "");
+    json << (i ? ",\n" : "") << "    ";
     row.write(json, 2);
     if (stats.empty())
     {

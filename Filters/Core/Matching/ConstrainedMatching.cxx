@@ -194,6 +194,23 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
 }
 
 //------------------------------------------------------------------------------------------------
+/// The caller's progress callback for an inner solve with its own deadline: it still reports
+/// the fraction of the whole solve's time limit, so that the display does not jump back.
+std::function<bool(double)> overallProgress(const MatchingOptions& options,
+  const detail::Deadline& deadline)
+{
+  if (!options.progress)
+  {
+    return {};
+  }
+  return [&options, &deadline](double)
+  {
+    return options.progress(
+      std::min(1.0, deadline.elapsed() / std::max(1e-9, options.timeLimitSeconds)));
+  };
+}
+
+//------------------------------------------------------------------------------------------------
 /// Solves each component with what is left of the time limit and adds the results up.
 MatchingResult solveByComponents(std::vector<Component>& components,
   const MatchingOptions& options,
@@ -206,6 +223,7 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   {
     MatchingOptions sub = options;
     sub.timeLimitSeconds = std::max(0.0, deadline.remaining());
+    sub.progress = overallProgress(options, deadline);
     const MatchingResult part = solveConstrainedMatching(component.problem, sub);
     for (int i : part.selectedEdges)
     {
@@ -250,7 +268,7 @@ MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
   const detail::Deadline firstShare(detail::Deadline::Clock::now(),
     std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
       options.branchAndBoundMaximumSeconds),
-    options.progress);
+    overallProgress(options, deadline));
   MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
   if (first.status != SolveStatus::TimeLimit || deadline.aborted() ||
     deadline.remaining() < options.fallbackMinimumSeconds ||
