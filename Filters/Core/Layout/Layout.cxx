@@ -301,8 +301,15 @@ private:
   // -- Phase 2: every face's square cut into convex polygons.
   void cutFaces()
   {
-    layout_.polygons.reserve(mesh_.numberOfFaces());
-    layout_.corners.reserve(4 * static_cast<size_t>(mesh_.numberOfFaces()));
+    // A chord usually cuts one polygon of its face in two (two crossing chords make four): the
+    // reserve covers that, sparing the final reallocation that copied every corner (exact
+    // positions and lines) at 1 M quads (memmove and page faults in the profile). More chords
+    // in a face only reallocate, as before.
+    const size_t faces = static_cast<size_t>(mesh_.numberOfFaces());
+    const size_t polygons = faces + 2 * chords_.size();
+    layout_.polygons.reserve(polygons);
+    layout_.corners.reserve(4 * polygons);
+    layout_.polygonOfCorner.reserve(4 * polygons);
     std::vector<WorkPolygon> current, next;
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
     {
