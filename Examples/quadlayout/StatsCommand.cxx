@@ -105,6 +105,18 @@ double cpuSeconds()
   return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
     1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
+/// Peak resident memory of the whole process (getrusage), and per input quad (the budget of
+/// issue 12 is ~350 bytes per quad for the whole run, VTK's libraries included), and CPU time.
+JsonObject memoryFigures(long long quads, long long librariesBytes)
+{
+  const long long peak = peakMemoryBytes();
+  JsonObject json;
+  json.add("peak_memory_bytes", peak);
+  json.add("memory_before_input_bytes", librariesBytes);
+  json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
+  json.add("cpu_seconds", cpuSeconds());
+  return json;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -184,14 +196,9 @@ int runBench(int argc, char** argv, int first)
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
-  // Peak resident memory of the whole process (getrusage), and per input quad: the issue's
-  // budget is ~350 bytes per quad for the whole run, VTK's libraries included.
-  const long long peak = peakMemoryBytes();
   const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
-  json.add("peak_memory_bytes", peak);
-  json.add("memory_before_input_bytes", librariesBytes);
-  json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
-  json.add("cpu_seconds", cpuSeconds());
+  const JsonObject memory = memoryFigures(quads, librariesBytes);
+  json.append(memory);
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -205,10 +212,7 @@ int runBench(int argc, char** argv, int first)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
                 << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
-    std::cout << "  peak memory        " << std::setprecision(1) << peak / 1048576.0 << " MB ("
-              << librariesBytes / 1048576.0 << " MB before the input), "
-              << (quads > 0 ? static_cast<double>(peak) / quads : 0.0) << " bytes per quad\n"
-              << "  cpu seconds        " << std::setprecision(3) << cpuSeconds() << "\n";
+    memory.writeTable(std::cout);
   }
   return 0;
 }
