@@ -15,6 +15,7 @@ add_executable(QuadLayoutCoreTests
   Core/PortGraph/TestConflicts.cxx
   Core/PortGraph/TestExactGeometry.cxx
   Core/Matching/TestConstrainedMatching.cxx
+  Core/Matching/TestMatchingAbort.cxx
   Core/Layout/TestLayout.cxx
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx

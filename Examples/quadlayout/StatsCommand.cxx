@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <sys/resource.h>
 
 namespace qlcli
 {
@@ -86,6 +87,38 @@ int runStats(int argc, char** argv, int first)
   return 0;
 }
 
+namespace
+{
+/// The process's peak resident set so far (getrusage's ru_maxrss is in kB on Linux).
+long long peakMemoryBytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;
+}
+
+/// User + system CPU seconds of the process (robust against a loaded machine, unlike wall).
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+/// Peak resident memory of the whole process (getrusage), and per input quad (the budget of
+/// issue 12 is ~350 bytes per quad for the whole run, VTK's libraries included), and CPU time.
+JsonObject memoryFigures(long long quads, long long librariesBytes)
+{
+  const long long peak = peakMemoryBytes();
+  JsonObject json;
+  json.add("peak_memory_bytes", peak);
+  json.add("memory_before_input_bytes", librariesBytes);
+  json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
+  json.add("cpu_seconds", cpuSeconds());
+  return json;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 int runBench(int argc, char** argv, int first)
 {
@@ -108,12 +141,14 @@ int runBench(int argc, char** argv, int first)
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
     throw UsageError("--until expects base-complex, graph, match or run, got '" + until + "'");
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
+  const long long librariesBytes = peakMemoryBytes(); // VTK & co. before any mesh
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
   std::vector<std::vector<double>> samples;
   std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
   double smoothingShare = 0;         // of the last run
+  std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
   for (int r = 0; r < repeat; ++r)
   {
@@ -126,21 +161,25 @@ int runBench(int argc, char** argv, int first)
       pipeline.runPortGraph(epsilon);
     else
       pipeline.runBaseComplex();
-    double total = 0;
+    double total = 0, cpuTotal = 0;
     for (size_t s = 0; s < pipeline.times().size(); ++s)
     {
       if (r == 0)
       {
         stages.push_back(pipeline.times()[s].stage);
         samples.emplace_back();
+        cpuSamples.emplace_back();
       }
       samples[s].push_back(pipeline.times()[s].seconds);
+      cpuSamples[s].push_back(pipeline.times()[s].cpuSeconds);
       total += pipeline.times()[s].seconds;
+      cpuTotal += pipeline.times()[s].cpuSeconds;
     }
     if (r == 0)
     {
       stages.push_back("total");
       samples.emplace_back();
+      cpuSamples.emplace_back();
     }
     samples.back().push_back(total);
     if (until == "run")
@@ -152,6 +191,7 @@ int runBench(int argc, char** argv, int first)
       remeshPer100k.push_back(1e5 / quads * (meshing + smoothing));
       smoothingShare = meshing + smoothing > 0 ? smoothing / (meshing + smoothing) : 0;
     }
+    cpuSamples.back().push_back(cpuTotal);
   }
   JsonObject json;
   json.add("input", pipeline.inputName());
@@ -167,10 +207,12 @@ int runBench(int argc, char** argv, int first)
   {
     std::vector<double>& v = samples[s];
     std::sort(v.begin(), v.end());
+    std::sort(cpuSamples[s].begin(), cpuSamples[s].end());
     JsonObject stat;
     stat.add("min_seconds", v.front());
     stat.add("median_seconds", v[v.size() / 2]);
     stat.add("max_seconds", v.back());
+    stat.add("min_cpu_seconds", cpuSamples[s].front());
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
@@ -185,6 +227,9 @@ int runBench(int argc, char** argv, int first)
         .add("median", remeshPer100k[remeshPer100k.size() / 2])
         .add("smoothing_share", smoothingShare));
   }
+  const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
+  const JsonObject memory = memoryFigures(quads, librariesBytes);
+  json.append(memory);
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -192,7 +237,8 @@ int runBench(int argc, char** argv, int first)
   }
   else
   {
-    std::cout << pipeline.inputName() << ", " << repeat << " runs (min / median seconds)\n";
+    std::cout << pipeline.inputName() << ", " << repeat
+              << " runs (min / median wall seconds, min CPU seconds)\n";
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
@@ -203,6 +249,8 @@ int runBench(int argc, char** argv, int first)
                 << std::setprecision(4) << remeshPer100k.front() << " / "
                 << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
                 << std::setprecision(0) << 100 * smoothingShare << " %)\n";
+                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
+    memory.writeTable(std::cout);
   }
   return 0;
 }
