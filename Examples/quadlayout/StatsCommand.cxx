@@ -242,14 +242,13 @@ int runBench(int argc, char** argv, int first)
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
-                << samples[s][samples[s].size() / 2] << "\n";
+                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
     if (!remeshPer100k.empty())
       std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
                 << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed
                 << std::setprecision(4) << remeshPer100k.front() << " / "
                 << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
                 << std::setprecision(0) << 100 * smoothingShare << " %)\n";
-                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
     memory.writeTable(std::cout);
   }
   return 0;

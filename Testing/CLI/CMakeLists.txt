@@ -108,7 +108,7 @@ quadlayout_cli_test(BenchStagesUntilMatch EXIT 0 COMMAND ${cli} bench --json --r
     "\"min_seconds\": [0-9.e-]+,[^}]*\"median_seconds\": [0-9.e-]+,[^}]*\"max_seconds\""
   REJECT "layout and remesh")
 quadlayout_cli_test(BenchBaseComplexOnly EXIT 0 COMMAND ${cli} bench --repeat 2 --until base-complex
-  REGEX "2 runs \\(min / median seconds\\)" "base complex +[0-9.]+ / [0-9.]+"
+  REGEX "2 runs \\(min / median wall seconds" "base complex +[0-9.]+ / [0-9.]+"
   REJECT "port graph" "matching")
 quadlayout_cli_test(BenchBadUntil EXIT 2 COMMAND ${cli} bench --until remesh REGEX "--until expects")
 quadlayout_cli_test(BenchBadRepeat EXIT 2 COMMAND ${cli} bench --repeat 0 REGEX "--repeat expects")
