@@ -77,9 +77,9 @@ struct ForwardReference
 class OBJParser
 {
 public:
-  OBJParser(const std::string& fileName, std::string_view text, vtkAlgorithm* progress)
+  OBJParser(const std::string& fileName, LineReader& lines, vtkAlgorithm* progress)
     : FileName(fileName)
-    , Lines(text)
+    , Lines(lines)
     , Progress(progress)
   {
   }
@@ -110,7 +110,7 @@ private:
   bool ParseFaceVertex(std::string_view element, PolygonSoup& soup);
 
   std::string FileName;
-  LineCursor Lines;
+  LineReader& Lines;
   vtkAlgorithm* Progress;
   std::string Joined;                   ///< a statement continued over lines with '\'
   long long StatementLine = 0;          ///< first line of the current statement
@@ -125,6 +125,35 @@ private:
 };
 
 //------------------------------------------------------------------------------
+/// `statement` without trailing whitespace; true when it then ends in a continuation '\'.
+bool EndsInContinuation(std::string_view& statement)
+{
+  while (!statement.empty() && IsSpace(statement.back()))
+  {
+    statement.remove_suffix(1);
+  }
+  if (statement.empty() || statement.back() != '\\')
+  {
+    return false;
+  }
+  statement.remove_suffix(1);
+  return true;
+}
+
+/// True for a keyword of printable ASCII: anything else is binary data, not an OBJ statement.
+bool IsTextKeyword(std::string_view keyword)
+{
+  for (const char c : keyword)
+  {
+    if (static_cast<unsigned char>(c) < 0x21 || static_cast<unsigned char>(c) > 0x7e)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool OBJParser::NextStatement()
 {
   std::string_view line;
@@ -132,20 +161,29 @@ bool OBJParser::NextStatement()
   {
     this->StatementLine = this->Lines.Line();
     std::string_view statement = StripComment(line);
-    if (!statement.empty() && statement.back() == '\\')
+    if (EndsInContinuation(statement))
     {
-      // A '\' at the end (outside a comment) continues the statement on the next line.
-      this->Joined.assign(statement.data(), statement.size() - 1);
-      while (this->Lines.Next(line))
+      // A '\' at the end (outside a comment, spaces after it allowed) continues the statement
+      // on the next line.
+      this->Joined.assign(statement.data(), statement.size());
+      bool continues = true;
+      while (continues && this->Lines.Next(line))
       {
-        const std::string_view more = StripComment(line);
+        std::string_view more = StripComment(line);
+        continues = EndsInContinuation(more);
         this->Joined += ' ';
-        const bool continues = !more.empty() && more.back() == '\\';
-        this->Joined.append(more.data(), continues ? more.size() - 1 : more.size());
-        if (!continues)
+        this->Joined.append(more.data(), more.size());
+        if (this->Joined.size() > LineReader::MaximumLineBytes)
         {
-          break;
+          this->Fail(this->StatementLine,
+            "the statement continued with '\\' is longer than " +
+              std::to_string(LineReader::MaximumLineBytes >> 20) + " MiB: not a text OBJ file");
+          return false;
         }
+      }
+      if (this->Lines.Failed())
+      {
+        return false;
       }
       statement = this->Joined;
     }
@@ -166,6 +204,11 @@ bool OBJParser::Parse(PolygonSoup& soup)
   {
     anyContent = true;
     const std::string_view keyword = this->Tokens[0];
+    if (!IsTextKeyword(keyword))
+    {
+      return this->Fail(this->StatementLine,
+        Quote(keyword) + " is not an OBJ keyword: binary data, not a text OBJ file");
+    }
     if (keyword == "v")
     {
       if (!this->ParseVertex(soup))
@@ -206,6 +249,14 @@ bool OBJParser::Parse(PolygonSoup& soup)
     }
   }
 
+  if (!this->Error.empty())
+  {
+    return false; // NextStatement failed
+  }
+  if (this->Lines.Failed())
+  {
+    return this->Fail(this->Lines.Line(), this->Lines.Failure());
+  }
   const long long lastLine = this->Lines.Line();
   if (!anyContent)
   {
@@ -376,9 +427,9 @@ int vtkQuadMeshOBJReader::RequestData(vtkInformation* vtkNotUsed(request),
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 0;
   }
-  std::string contents;
+  LineReader lines;
   std::string why;
-  if (!ReadWholeFile(this->FileName, contents, why))
+  if (!lines.Open(this->FileName, why))
   {
     vtkErrorMacro(<< this->FileName << ": " << why);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
@@ -386,7 +437,7 @@ int vtkQuadMeshOBJReader::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   PolygonSoup soup;
-  OBJParser parser(this->FileName, contents, this);
+  OBJParser parser(this->FileName, lines, this);
   if (!parser.Parse(soup))
   {
     vtkErrorMacro(<< parser.Error);

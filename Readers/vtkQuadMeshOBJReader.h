@@ -9,15 +9,21 @@
  * `i//n` or `i/t/n`, forms may be mixed, and negative indices count back from the last vertex
  * read so far. `vt`, `vn`, `vp`, `g`, `o`, `s`, `usemtl`, `mtllib` and the other OBJ statements
  * are ignored; `l` and `p` elements are counted and reported in one warning. `#` starts a
- * comment, a trailing `\` continues a line, and a last line without a newline is read.
+ * comment, a trailing `\` (spaces after it allowed) continues a line, a UTF-8 byte-order mark
+ * is skipped and a last line without a newline is read. Polygons with more than four corners are
+ * kept as they are (vtkQuadMeshValidator reports them: "face 7 has 5 corners, expected 4"). The
+ * file is read line by line: memory grows with the mesh, not with the file, so a huge file of
+ * garbage is rejected at its first bad line.
  *
  * Output (port 0): vtkPolyData with double-precision points and one polygon per face; no
  * point or cell arrays.
  *
  * Errors (vtkErrorMacro, output empty, RequestData returns 0) name the file and the line, e.g.
  * "mesh.obj, line 12: face uses vertex 9, but there are 8 vertices": missing file, empty file or
- * no vertices, a bad number, a vertex index of 0 or out of range, and a face with fewer than 3
- * vertices. GetErrorCode() is set too (vtkErrorCode::FileFormatError and friends).
+ * no vertices, a bad number, a vertex index of 0 or out of range, a face with fewer than 3
+ * vertices, binary data (a NUL byte, or a keyword of non-printable bytes) and a line (or a
+ * statement continued with `\`) longer than 16 MiB. GetErrorCode() is set too
+ * (vtkErrorCode::FileFormatError and friends).
  *
  * Parameter: FileName (no default).
  *

@@ -19,7 +19,7 @@ namespace
 {
 using namespace vtkQuadMeshTextParsing;
 
-/// What the header keyword `[ST][C][N][4][n]OFF` announces.
+/// What the header `[ST][C][N][4][n]OFF` announces.
 struct OFFHeader
 {
   bool Texture = false;
@@ -30,32 +30,66 @@ struct OFFHeader
 };
 
 //------------------------------------------------------------------------------
+/// Reads the prefix letters of `word` (the header with any spaces between its letters removed)
+/// up to a final "OFF". The letters may come in any order (files in the wild write NCOFF as
+/// well as CNOFF), each at most once.
 bool ParseHeaderKeyword(std::string_view word, OFFHeader& header)
 {
-  const auto take = [&word](std::string_view prefix)
+  if (word.size() < 3 || word.substr(word.size() - 3) != "OFF")
   {
-    if (word.substr(0, prefix.size()) != prefix)
+    return false;
+  }
+  word.remove_suffix(3);
+  header = OFFHeader();
+  while (!word.empty())
+  {
+    bool* flag = nullptr;
+    std::size_t length = 1;
+    switch (word.front())
     {
-      return false;
+      case 'S':
+        flag = word.substr(0, 2) == "ST" ? &header.Texture : nullptr;
+        length = 2;
+        break;
+      case 'C':
+        flag = &header.Colour;
+        break;
+      case 'N':
+        flag = &header.Normal;
+        break;
+      case '4':
+        flag = &header.FourD;
+        break;
+      case 'n':
+        flag = &header.AnyDimension;
+        break;
+      default:
+        break;
     }
-    word.remove_prefix(prefix.size());
-    return true;
-  };
-  header.Texture = take("ST");
-  header.Colour = take("C");
-  header.Normal = take("N");
-  header.FourD = take("4");
-  header.AnyDimension = take("n");
-  return word == "OFF";
+    if (!flag || *flag)
+    {
+      return false; // an unknown or repeated letter
+    }
+    *flag = true;
+    word.remove_prefix(length);
+  }
+  return true;
+}
+
+/// True when `token` is made of header prefix letters only (the "N" of "N OFF").
+bool IsHeaderPrefix(std::string_view token)
+{
+  OFFHeader ignored;
+  return ParseHeaderKeyword(std::string(token) + "OFF", ignored);
 }
 
 /// Parses one OFF text; on failure Error holds "<file>, line <n>: <what>".
 class OFFParser
 {
 public:
-  OFFParser(const std::string& fileName, std::string_view text, vtkAlgorithm* progress)
+  OFFParser(const std::string& fileName, LineReader& lines, vtkAlgorithm* progress)
     : FileName(fileName)
-    , Lines(text)
+    , Lines(lines)
     , Progress(progress)
   {
   }
@@ -66,8 +100,13 @@ public:
   unsigned long ErrorCode = vtkErrorCode::NoError;
 
 private:
-  bool Fail(const std::string& what, unsigned long code = vtkErrorCode::FileFormatError)
+  bool Fail(std::string what, unsigned long code = vtkErrorCode::FileFormatError)
   {
+    if (this->Lines.Failed()) // the line itself was refused: say that, not what was missing
+    {
+      what = this->Lines.Failure();
+      code = vtkErrorCode::FileFormatError;
+    }
     std::ostringstream message;
     message << this->FileName << ", line " << (this->Lines.Line() > 0 ? this->Lines.Line() : 1)
             << ": " << what;
@@ -100,17 +139,31 @@ private:
     return this->Progress->GetAbortExecute() != 0;
   }
 
+  /// What a vertex line holds, for messages: "x y z, normal, colour r g b [a]".
+  std::string VertexLayout() const
+  {
+    std::string layout = this->Dimension == 3 ? "x y z"
+      : this->Dimension == 4 && !this->Header.AnyDimension
+      ? "x y z w"
+      : std::to_string(this->Dimension) + " coordinates";
+    layout += this->Header.Normal ? ", normal" : "";
+    layout += this->Header.Colour ? ", colour r g b [a]" : "";
+    layout += this->Header.Texture ? ", texture s t" : "";
+    return layout;
+  }
+
   bool ParseHeader(std::vector<std::string_view>& rest);
   bool ParseCounts(std::vector<std::string_view> rest);
   bool ParseVertices(PolygonSoup& soup);
   bool ParseFaces(PolygonSoup& soup);
 
   std::string FileName;
-  LineCursor Lines;
+  LineReader& Lines;
   vtkAlgorithm* Progress;
   std::vector<std::string_view> Tokens;
   OFFHeader Header;
   long long Dimension = 3;
+  long long ValuesPerVertex = 3; ///< at least; a colour may have one value more
   long long NumberOfVertices = 0;
   long long NumberOfFaces = 0;
   long long Steps = 0;
@@ -131,12 +184,20 @@ bool OFFParser::ParseHeader(std::vector<std::string_view>& rest)
   {
     return this->Fail("the file is empty (expected an OFF header)");
   }
-  if (!ParseHeaderKeyword(this->Tokens[0], this->Header))
+  // The prefix letters may stand apart from OFF ("N OFF", "ST C OFF"): join them first.
+  std::size_t keywordEnd = 0;
+  std::string keyword;
+  while (keywordEnd < this->Tokens.size() - 1 && IsHeaderPrefix(this->Tokens[keywordEnd]))
+  {
+    keyword += this->Tokens[keywordEnd++];
+  }
+  keyword += this->Tokens[keywordEnd];
+  if (!ParseHeaderKeyword(keyword, this->Header))
   {
     return this->Fail(
       "expected an OFF header ([ST][C][N][4][n]OFF), found " + Quote(this->Tokens[0]));
   }
-  rest.assign(this->Tokens.begin() + 1, this->Tokens.end());
+  rest.assign(this->Tokens.begin() + keywordEnd + 1, this->Tokens.end());
   if (!rest.empty() && rest.front() == "BINARY")
   {
     return this->Fail("binary OFF is not supported; convert the file to ASCII OFF");
@@ -163,6 +224,10 @@ bool OFFParser::ParseHeader(std::vector<std::string_view>& rest)
     this->Dimension = dimension + (this->Header.FourD ? 1 : 0);
     rest.erase(rest.begin());
   }
+  // Per vertex: the coordinates, then a normal (N), a colour (C: r g b [a]), texture
+  // coordinates (ST).
+  this->ValuesPerVertex = this->Dimension + (this->Header.Normal ? 3 : 0) +
+    (this->Header.Colour ? 3 : 0) + (this->Header.Texture ? 2 : 0);
   return true;
 }
 
@@ -214,11 +279,29 @@ bool OFFParser::ParseVertices(PolygonSoup& soup)
           " vertices, file ends after " + std::to_string(vertex),
         vtkErrorCode::PrematureEndOfFileError);
     }
-    if (static_cast<long long>(this->Tokens.size()) < this->Dimension)
+    const long long values = static_cast<long long>(this->Tokens.size());
+    if (values < this->Dimension)
     {
-      return this->Fail("vertex " + std::to_string(vertex) + " has " +
-        std::to_string(this->Tokens.size()) + " coordinates, expected " +
-        std::to_string(this->Dimension));
+      return this->Fail("vertex " + std::to_string(vertex) + " has " + std::to_string(values) +
+        " coordinates, expected " + std::to_string(this->Dimension));
+    }
+    if (values < this->ValuesPerVertex)
+    {
+      return this->Fail("vertex " + std::to_string(vertex) + " has " + std::to_string(values) +
+        " values, expected " + std::to_string(this->ValuesPerVertex) + " (" + this->VertexLayout() +
+        ")");
+    }
+    // The normal, colour and texture values are not kept, but must be numbers; values after
+    // them are ignored as before (some writers append a colour to plain OFF vertices).
+    const long long announced = this->ValuesPerVertex + (this->Header.Colour ? 1 : 0);
+    for (long long i = this->Dimension; i < values && i < announced; ++i)
+    {
+      double ignored = 0.0;
+      if (!ParseDouble(this->Tokens[i], ignored))
+      {
+        return this->Fail("vertex " + std::to_string(vertex) + ": " + Quote(this->Tokens[i]) +
+          " is not a number (" + this->VertexLayout() + ")");
+      }
     }
     for (long long i = 0; i < 3; ++i)
     {
@@ -318,9 +401,9 @@ int vtkQuadMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 0;
   }
-  std::string contents;
+  LineReader lines;
   std::string why;
-  if (!ReadWholeFile(this->FileName, contents, why))
+  if (!lines.Open(this->FileName, why))
   {
     vtkErrorMacro(<< this->FileName << ": " << why);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
@@ -328,7 +411,7 @@ int vtkQuadMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   PolygonSoup soup;
-  OFFParser parser(this->FileName, contents, this);
+  OFFParser parser(this->FileName, lines, this);
   if (!parser.Parse(soup))
   {
     vtkErrorMacro(<< parser.Error);

@@ -1,6 +1,6 @@
 /**
  * @file    vtkQuadMeshTextParsing.h
- * @brief   private helpers of the OFF and OBJ readers: whole-file input, lines, tokens, numbers
+ * @brief   private helpers of the OFF and OBJ readers: streamed lines, tokens, numbers
  *
  * Numbers are parsed with std::from_chars, so that the result does not depend on the C locale
  * (strtod reads "1,5" in a German locale). Not wrapped, not installed.
@@ -19,8 +19,8 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -28,74 +28,143 @@
 
 namespace vtkQuadMeshTextParsing
 {
-/// Read all of `path` into `contents`; on failure `why` says why (errno text).
-inline bool ReadWholeFile(const char* path, std::string& contents, std::string& why)
-{
-  errno = 0;
-  std::ifstream in(path, std::ios::in | std::ios::binary);
-  if (!in)
-  {
-    why = std::string("cannot open file: ") + (errno ? std::strerror(errno) : "unknown error");
-    return false;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-  {
-    why = "read error";
-    return false;
-  }
-  contents = buffer.str();
-  return true;
-}
-
-/// Whitespace as the OFF and OBJ formats mean it (NUL counts as a character, not a space).
+/// Whitespace as the OFF and OBJ formats mean it (NUL is not text: LineReader rejects it).
 inline bool IsSpace(char c)
 {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
-/// The lines of a text, numbered from 1, without their end-of-line characters.
-class LineCursor
+/// The lines of a file, numbered from 1, without their end-of-line characters, read in blocks:
+/// memory stays bounded by the longest line whatever the file's size, so that a huge file of
+/// garbage is rejected at its first bad line instead of being read whole. A line is refused
+/// (Failed(), with the line's number) when it holds a NUL byte (binary data, not text) or is
+/// longer than MaximumLineBytes. A UTF-8 byte-order mark at the start is skipped.
+class LineReader
 {
 public:
-  explicit LineCursor(std::string_view text)
-    : Text(text)
+  static constexpr std::size_t MaximumLineBytes = std::size_t(16) << 20;
+
+  /// Opens `path`; on failure `why` says why (errno text).
+  bool Open(const char* path, std::string& why)
   {
+    errno = 0;
+    this->In.open(path, std::ios::in | std::ios::binary);
+    if (!this->In)
+    {
+      why = std::string("cannot open file: ") + (errno ? std::strerror(errno) : "unknown error");
+      return false;
+    }
+    // The size for Progress() only: no seeking, so that pipes and FIFOs can be read too.
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    this->FileSize = error ? 0.0 : static_cast<double>(size);
+    return true;
   }
 
-  /// Next line into `line`; false at the end of the text. A last line without '\n' counts.
+  /// Next line into `line` (valid until the next call); false at the end of the file or when
+  /// the line is refused (then Failed() is true). A last line without '\n' counts.
   bool Next(std::string_view& line)
   {
-    if (this->Position >= this->Text.size())
+    if (this->Failed())
     {
       return false;
     }
-    const std::size_t end = this->Text.find('\n', this->Position);
-    const std::size_t stop = end == std::string_view::npos ? this->Text.size() : end;
-    line = this->Text.substr(this->Position, stop - this->Position);
+    this->Current.clear();
+    bool sawNewline = false;
+    while (!sawNewline)
+    {
+      if (this->BlockPosition == this->BlockEnd && !this->FillBlock())
+      {
+        if (this->Failed())
+        {
+          return false;
+        }
+        if (this->Current.empty())
+        {
+          return false; // end of file
+        }
+        break; // a last line without '\n'
+      }
+      const char* begin = this->Block.data() + this->BlockPosition;
+      const std::size_t available = this->BlockEnd - this->BlockPosition;
+      const void* newline = std::memchr(begin, '\n', available);
+      const std::size_t length =
+        newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : available;
+      if (std::memchr(begin, '\0', length))
+      {
+        return this->Refuse("a NUL byte: binary data, not a text file");
+      }
+      if (this->Current.size() + length > MaximumLineBytes)
+      {
+        return this->Refuse("the line is longer than " + std::to_string(MaximumLineBytes >> 20) +
+          " MiB: not a text mesh file");
+      }
+      this->Current.append(begin, length);
+      this->BlockPosition += newline ? length + 1 : length;
+      this->Consumed += static_cast<double>(newline ? length + 1 : length);
+      sawNewline = newline != nullptr;
+    }
+    ++this->LineNumber;
+    line = this->Current;
+    if (this->LineNumber == 1 && line.substr(0, 3) == "\xEF\xBB\xBF")
+    {
+      line.remove_prefix(3); // UTF-8 byte-order mark
+    }
     if (!line.empty() && line.back() == '\r')
     {
       line.remove_suffix(1);
     }
-    this->Position = stop == this->Text.size() ? stop : stop + 1;
-    ++this->LineNumber;
     return true;
   }
 
   /// Number of the line Next() returned last (0 before the first call).
   long long Line() const { return this->LineNumber; }
 
-  /// Fraction of the text consumed, for UpdateProgress().
+  /// Why the line after Line() was refused ("" when none was).
+  bool Failed() const { return !this->Refusal.empty(); }
+  const std::string& Failure() const { return this->Refusal; }
+
+  /// Fraction of the file consumed, for UpdateProgress().
   double Progress() const
   {
-    return this->Text.empty() ? 1.0 : static_cast<double>(this->Position) / this->Text.size();
+    return this->FileSize > 0.0 ? std::min(1.0, this->Consumed / this->FileSize) : 1.0;
   }
 
 private:
-  std::string_view Text;
-  std::size_t Position = 0;
+  bool FillBlock()
+  {
+    this->BlockPosition = this->BlockEnd = 0;
+    if (!this->In)
+    {
+      return false;
+    }
+    this->In.read(this->Block.data(), static_cast<std::streamsize>(this->Block.size()));
+    this->BlockEnd = static_cast<std::size_t>(this->In.gcount());
+    if (this->In.bad())
+    {
+      this->Refusal = "read error";
+      return false;
+    }
+    return this->BlockEnd > 0;
+  }
+
+  bool Refuse(const std::string& why)
+  {
+    this->Refusal = why;
+    this->Current.clear();
+    ++this->LineNumber; // the refused line, so that Line() names it
+    return false;
+  }
+
+  std::ifstream In;
+  std::vector<char> Block = std::vector<char>(std::size_t(1) << 16);
+  std::size_t BlockPosition = 0;
+  std::size_t BlockEnd = 0;
+  std::string Current;
   long long LineNumber = 0;
+  double Consumed = 0.0;
+  double FileSize = 0.0;
+  std::string Refusal;
 };
 
 /// `line` up to its first `#`.

@@ -247,3 +247,42 @@ TEST(vtkQuadMeshOBJReader, PrintSelfShowsFileName)
   reader->Print(printed);
   EXPECT_NE(printed.str().find("FileName: some/mesh.obj"), std::string::npos);
 }
+
+TEST(vtkQuadMeshOBJReader, ContinuationsOverSeveralLinesWithSpacesAndCRLF)
+{
+  ScratchDirectory dir;
+  const std::string text = std::string(gridVertices) + "f 1 \\\n 2 \\  \n5 4\nf 2 3 \\\r\n6 5\r\n" +
+    "f 4 5 8 7 # a comment after the face \\\nf 5 6 9 8\n";
+  const ReadOutcome outcome = read<vtkQuadMeshOBJReader>(dir.write("continued.obj", text));
+  ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
+  EXPECT_EQ(ql::readertest::polygonsOf(outcome.output), gridQuads);
+  // An error in a continued statement names the statement's first line.
+  const std::string bad = dir.write("badcont.obj", std::string(gridVertices) + "f 1 2 \\\n x 4\n");
+  expectFailure(read<vtkQuadMeshOBJReader>(bad), bad, 10, "face vertex 'x'");
+}
+
+TEST(vtkQuadMeshOBJReader, EveryIgnoredStatementOfTheFormatLeavesTheMeshAlone)
+{
+  ScratchDirectory dir;
+  std::ostringstream text;
+  text << "\xEF\xBB\xBFmtllib a.mtl b.mtl\no object name with spaces\n"
+       << gridVertices << "vt 0.5 0.5\nvt 0.5 0.5 0\nvn 0 0 1\nvp 0.1 0.2\ng left right\n"
+       << "s off\nusemtl m\xc3\xa9tal\nf 1/1/1 2/2/1 5/1/1 4/1/1\ns 1\nf 2//1 3//1 6//1 5//1\n"
+       << "g\nusemtl red\nf 4/1 5/1 8/1 7/1\no second\nf 5 6 9 8\n";
+  const ReadOutcome outcome = read<vtkQuadMeshOBJReader>(dir.write("statements.obj", text.str()));
+  expectGrid(outcome);
+  EXPECT_TRUE(outcome.warnings.empty()) << outcome.warnings;
+}
+
+TEST(vtkQuadMeshOBJReader, BinaryDataNamesItsLine)
+{
+  ScratchDirectory dir;
+  const std::string nulText = std::string(gridVertices) + std::string("f 1 2\0 5 4\n", 11);
+  const std::string nulFile = dir.write("nul.obj", nulText);
+  expectFailure(read<vtkQuadMeshOBJReader>(nulFile), nulFile, 10, "a NUL byte: binary data");
+  const std::string binary = dir.write("binary.obj", "v 0 0 0\n\x89\x01\x7f garbage\n");
+  expectFailure(read<vtkQuadMeshOBJReader>(binary),
+    binary,
+    2,
+    "is not an OBJ keyword: binary data, not a text OBJ file");
+}

@@ -83,6 +83,24 @@ TEST(vtkQuadMeshOFFReader, CountsOnTheHeaderLine)
   expectCube(readOFF(dir, "cube2.off", std::string("OFF 8 6\n") + cubeVertices + cubeFaces));
 }
 
+/// The cube's vertex lines with `suffix` after each.
+std::string cubeVerticesWith(const std::string& suffix)
+{
+  std::ostringstream text;
+  std::istringstream vertices(cubeVertices);
+  for (std::string line; std::getline(vertices, line);)
+  {
+    text << line << suffix << "\n";
+  }
+  return text.str();
+}
+
+/// The cube with `header` on line 1, the counts on line 2 and `suffix` after every vertex.
+std::string cubeWithHeader(const std::string& header, const std::string& suffix)
+{
+  return header + "\n8 6 12\n" + cubeVerticesWith(suffix) + cubeFaces;
+}
+
 TEST(vtkQuadMeshOFFReader, EveryHeaderVariant)
 {
   ScratchDirectory dir;
@@ -91,39 +109,94 @@ TEST(vtkQuadMeshOFFReader, EveryHeaderVariant)
     const char* header;
     const char* vertexSuffix; // what the variant appends to x y z
   };
+  // Vertex lines: x y z [w] [normal] [colour r g b [a]] [s t] (Geomview's order). The prefix
+  // letters come together or apart, in Geomview's order or another.
   const Variant variants[] = {
     { "OFF", "" },
     { "NOFF", " 0 0 1" },
+    { "N OFF", " 0 0 1" },
     { "COFF", " 0.5 0.5 0.5 1" },
+    { "COFF", " 0.5 0.5 0.5" },
+    { "C OFF", " 255 0 0" },
     { "CNOFF", " 0 0 1 255 0 0 255" },
-    { "NCOFF", "" }, // not a valid prefix order: rejected below
+    { "NCOFF", " 0 0 1 255 0 0 255" },
+    { "C N OFF", " 0 0 1 255 0 0" },
     { "STOFF", " 0.25 0.75" },
+    { "ST OFF", " 0.25 0.75" },
+    { "STCOFF", " 1 1 1 0.5 0.5" },
+    { "ST C OFF", " 1 1 1 1 0.5 0.5" },
     { "STCNOFF", " 0 0 1 1 1 1 1 0.5 0.5" },
     { "4OFF", " 1" },
+    { "4 OFF", " 1" },
     { "C4OFF", " 1 0 0 0 1" },
+    { "OFF", " 0 0 0 255" }, // a colour without the C: ignored, as other readers do
   };
   for (const Variant& variant : variants)
   {
-    SCOPED_TRACE(variant.header);
-    std::ostringstream text;
-    text << variant.header << "\n8 6 12\n";
-    std::istringstream vertices(cubeVertices);
-    for (std::string line; std::getline(vertices, line);)
-    {
-      text << line << variant.vertexSuffix << "\n";
-    }
-    text << cubeFaces;
-    const std::string file = dir.write(std::string(variant.header) + ".off", text.str());
-    const ReadOutcome outcome = read<vtkQuadMeshOFFReader>(file);
-    if (std::string(variant.header) == "NCOFF")
-    {
-      expectFailure(outcome, file, 1, "expected an OFF header");
-    }
-    else
-    {
-      expectCube(outcome);
-    }
+    SCOPED_TRACE(std::string(variant.header) + " |" + variant.vertexSuffix);
+    expectCube(readOFF(dir, "variant.off", cubeWithHeader(variant.header, variant.vertexSuffix)));
   }
+}
+
+TEST(vtkQuadMeshOFFReader, PrefixLettersApartWithCountsOnTheHeaderLine)
+{
+  ScratchDirectory dir;
+  expectCube(readOFF(dir, "n.off", "N OFF 8 6 12\n" + cubeVerticesWith(" 0 0 1") + cubeFaces));
+  expectCube(readOFF(dir, "nd.off", std::string("n OFF 3 8 6 12\n") + cubeVertices + cubeFaces));
+  expectCube(readOFF(dir, "bom.off", "\xEF\xBB\xBF" + cube()));
+}
+
+TEST(vtkQuadMeshOFFReader, MalformedHeadersAndVertexLinesNameTheLine)
+{
+  ScratchDirectory dir;
+  struct Case
+  {
+    const char* name;
+    std::string text;
+    int line;
+    const char* what;
+  };
+  const Case cases[] = {
+    { "repeated.off", cubeWithHeader("NNOFF", " 0 0 1 0 0 1"), 1, "found 'NNOFF'" },
+    { "repeatedapart.off", cubeWithHeader("N N OFF", " 0 0 1"), 1, "found 'N'" },
+    { "unknownletter.off", cubeWithHeader("X OFF", ""), 1, "found 'X'" },
+    { "lonelyprefix.off", "N\n8 6 12\n", 1, "found 'N'" },
+    { "nonormal.off",
+      cubeWithHeader("NOFF", ""),
+      3,
+      "vertex 0 has 3 values, expected 6 (x y z, normal)" },
+    { "shortnormal.off", cubeWithHeader("N OFF", " 0 1"), 3, "vertex 0 has 5 values, expected 6" },
+    { "shortcolour.off",
+      cubeWithHeader("COFF", " 1 1"),
+      3,
+      "expected 6 (x y z, colour r g b [a])" },
+    { "textnormal.off",
+      cubeWithHeader("NOFF", " 0 zero 1"),
+      3,
+      "vertex 0: 'zero' is not a number (x y z, normal)" },
+    { "textcolour.off",
+      cubeWithHeader("COFF", " 1 1 1 red"),
+      3,
+      "vertex 0: 'red' is not a number" },
+    { "notexture.off",
+      cubeWithHeader("STCNOFF", " 0 0 1 1 1 1"),
+      3,
+      "expected 11 (x y z, normal, colour r g b [a], texture s t)" },
+    { "no4th.off", cubeWithHeader("4 OFF", ""), 3, "vertex 0 has 3 coordinates, expected 4" },
+  };
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.name);
+    const std::string file = dir.write(c.name, c.text);
+    expectFailure(read<vtkQuadMeshOFFReader>(file), file, c.line, c.what);
+  }
+}
+
+TEST(vtkQuadMeshOFFReader, BinaryDataNamesItsLine)
+{
+  ScratchDirectory dir;
+  const std::string file = dir.write("nul.off", std::string("OFF\n8 6 12\n0 0 0\n1 0\0 0\n", 24));
+  expectFailure(read<vtkQuadMeshOFFReader>(file), file, 4, "a NUL byte: binary data");
 }
 
 TEST(vtkQuadMeshOFFReader, nOFFWithItsDimension)
