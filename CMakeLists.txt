@@ -14,11 +14,21 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(QUADLAYOUT_WRAP_PYTHON "Wrap the VTK modules for Python (import quadlayout)" OFF)
 option(QUADLAYOUT_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin" OFF)
 option(QUADLAYOUT_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(QUADLAYOUT_BUILD_FUZZERS
+  "Build the libFuzzer targets of Testing/Fuzz (clang; implies the sanitizers; own build tree)" OFF)
 set(QUADLAYOUT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
   "The team's shared folder (real meshes, reference implementation); tests skip without it")
 
-if (QUADLAYOUT_ENABLE_ASAN)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+if (QUADLAYOUT_BUILD_FUZZERS)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "QUADLAYOUT_BUILD_FUZZERS needs clang (e.g. CXX=clang++-14 CC=clang-14)")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link) # coverage for libFuzzer in every library
+endif ()
+if (QUADLAYOUT_ENABLE_ASAN OR QUADLAYOUT_BUILD_FUZZERS)
+  # -fno-sanitize-recover: an undefined-behaviour report stops the program (and fails the test)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
@@ -91,4 +101,7 @@ endif ()
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+if (QUADLAYOUT_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
 endif ()

@@ -51,6 +51,7 @@ void vtkPortGraphBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Epsilon: " << this->Epsilon << "\n";
   os << indent << "OutputConflictPairs: " << this->OutputConflictPairs << "\n";
   os << indent << "ComputeConflictCounts: " << this->ComputeConflictCounts << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << " MiB\n";
 }
 
 //------------------------------------------------------------------------------
@@ -74,6 +75,7 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     const auto graphStart = std::chrono::steady_clock::now();
     ql::PortGraphOptions options;
     options.epsilon = this->Epsilon;
+    options.memory.bytes = static_cast<std::size_t>(this->MaximumMemory * 1048576.0);
     const ql::TraceSet traces = ql::traceSeparatrices(mesh);
     const ql::PortGraph graph = ql::buildPortGraph(mesh, traces, options);
     const double graphSeconds = secondsSince(graphStart);
@@ -85,7 +87,7 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     const auto conflictStart = std::chrono::steady_clock::now();
     ql::ConflictSets conflicts;
     if (this->ComputeConflictCounts || this->OutputConflictPairs)
-      conflicts = ql::enumerateConflicts(mesh, graph);
+      conflicts = ql::enumerateConflicts(mesh, graph, options.memory);
     const double conflictSeconds = secondsSince(conflictStart);
     this->UpdateProgress(0.8);
 

@@ -22,7 +22,9 @@
  *
  * Parameters: Epsilon (ratio tolerance of the reduction, DESIGN §3.7; default 0 = off, range
  * [0, 1]; it changes the optimum, so it is reported), OutputConflictPairs (default off: the
- * pair list can be large), ComputeConflictCounts (default on: enumerates every conflict).
+ * pair list can be large), ComputeConflictCounts (default on: enumerates every conflict),
+ * MaximumMemory (MiB for the candidates and conflict pairs, default 0 = no limit; past it an
+ * error saying how much was needed).
  *
  * @sa vtkSingularityExtractor vtkConstrainedMatching
  */
@@ -59,6 +61,14 @@ public:
   vtkBooleanMacro(ComputeConflictCounts, bool);
   ///@}
 
+  ///@{
+  /// Memory budget in MiB for the candidates and the conflict pairs, whose size the mesh does
+  /// not bound (DESIGN §3–4); past it RequestData fails with a message saying how much was
+  /// needed, instead of the process being killed by the system. Default 0 (no limit).
+  vtkSetClampMacro(MaximumMemory, double, 0.0, 1.0e9);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
   /// The graph's edges as polylines (output port 1).
   vtkPolyData* GetGraphOutput();
 
@@ -71,6 +81,7 @@ protected:
   double Epsilon = 0.0;
   bool OutputConflictPairs = false;
   bool ComputeConflictCounts = true;
+  double MaximumMemory = 0.0;
 
 private:
   vtkPortGraphBuilder(const vtkPortGraphBuilder&) = delete;

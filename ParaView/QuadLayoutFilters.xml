@@ -145,6 +145,12 @@
         <Documentation>Reduction tolerance on the ratio offset/base (DESIGN 3.7); 0 turns the
           reduction off. It changes the optimum, so it is reported. Default 0.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumMemory" command="SetMaximumMemory"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>Memory budget in MiB for the candidates and conflict pairs; past it the
+          filter fails with a message instead of exhausting memory. 0: no limit.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="OutputConflictPairs" command="SetOutputConflictPairs"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />

@@ -78,6 +78,9 @@ add_subdirectory(Benchmarks)
 # --- The command-line program, as users run it.
 add_subdirectory(CLI)
 
+# --- Reliability (issue 14): time limits, determinism, memory budget, malformed input.
+add_subdirectory(Reliability)
+
 # --- Python: the wrapped modules through the interpreter VTK was built for.
 if (QUADLAYOUT_WRAP_PYTHON)
   quadlayout_add_smoke_test(NAME Python.PipelineDefaultInput EXPECT "PASSED"

@@ -9,9 +9,10 @@ namespace qlcli
 //------------------------------------------------------------------------------
 int runGraph(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" }, { "epsilon" });
+  const Arguments arguments(argc, argv, first, { "json" }, { "epsilon", "max-memory" });
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
+  configureMemory(arguments, pipeline.graphBuilder());
   pipeline.runPortGraph(epsilon);
   JsonObject json = baseComplexFigures(pipeline);
   const JsonObject graph = portGraphFigures(pipeline);

@@ -3,6 +3,8 @@
 #include "StagePipeline.h"
 #include "StatsCommand.h"
 
+#include <unistd.h>
+
 namespace qlcli
 {
 
@@ -25,13 +27,28 @@ int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher
 }
 
 //------------------------------------------------------------------------------
+void configureMemory(const Arguments& arguments, vtkPortGraphBuilder* graphBuilder)
+{
+  // Half the physical memory by default: the budget is for G and its conflicts alone, and the
+  // mesh, the solver and the remesh need their share.
+  const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+    static_cast<double>(sysconf(_SC_PAGE_SIZE)) / 1048576.0;
+  graphBuilder->SetMaximumMemory(
+    arguments.number("max-memory", physical > 0 ? physical / 2 : 0.0, 1.0, 1.0e9));
+}
+
+//------------------------------------------------------------------------------
 int runMatch(int argc, char** argv, int first)
 {
-  const Arguments arguments(
-    argc, argv, first, { "json" }, { "alpha", "epsilon", "time-limit", "strategy", "threads" });
+  const Arguments arguments(argc,
+    argv,
+    first,
+    { "json" },
+    { "alpha", "epsilon", "time-limit", "strategy", "threads", "max-memory" });
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
+  configureMemory(arguments, pipeline.graphBuilder());
   pipeline.runMatching(epsilon);
   JsonObject json = baseComplexFigures(pipeline);
   const JsonObject graph = portGraphFigures(pipeline), matching = matchingFigures(pipeline);

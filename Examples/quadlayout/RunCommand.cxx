@@ -57,7 +57,7 @@ int runRun(int argc, char** argv, int first)
     argv,
     first,
     { "no-picture" },
-    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads" });
+    { "output", "alpha", "epsilon", "grid", "time-limit", "strategy", "threads", "max-memory" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -65,6 +65,7 @@ int runRun(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
+  configureMemory(arguments, pipeline.graphBuilder());
   pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   pipeline.runRemesh(epsilon);

@@ -93,7 +93,15 @@ int runBench(int argc, char** argv, int first)
     argv,
     first,
     { "json" },
-    { "repeat", "until", "epsilon", "alpha", "time-limit", "strategy", "threads", "grid" });
+    { "repeat",
+      "until",
+      "epsilon",
+      "alpha",
+      "time-limit",
+      "strategy",
+      "threads",
+      "grid",
+      "max-memory" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
@@ -101,6 +109,7 @@ int runBench(int argc, char** argv, int first)
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
+  configureMemory(arguments, pipeline.graphBuilder());
   pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
   std::vector<std::vector<double>> samples;
   std::vector<std::string> stages;

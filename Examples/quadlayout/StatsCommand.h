@@ -10,6 +10,7 @@ class Arguments;
 }
 
 class vtkConstrainedMatching;
+class vtkPortGraphBuilder;
 
 namespace qlcli
 {
@@ -41,6 +42,9 @@ int runRun(int argc, char** argv, int first);
 
 /// Sets α, time limit, threads and strategy of `matcher` from the command line.
 int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher);
+
+/// Sets the port graph's memory budget from --max-memory MB (default: half the physical memory).
+void configureMemory(const Arguments& arguments, vtkPortGraphBuilder* graphBuilder);
 
 } // namespace qlcli
 

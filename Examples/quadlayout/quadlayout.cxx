@@ -58,6 +58,10 @@ commands:
   help, --help, -h
       This text.
 
+graph, match, run and bench also take --max-memory MB: the memory budget of the port graph and
+its conflict pairs (default half the physical memory); past it the command stops with exit
+code 1 and says how much was needed, instead of being killed by the system.
+
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.
 )";

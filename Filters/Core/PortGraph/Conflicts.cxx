@@ -188,7 +188,9 @@ ConflictPairs flatConflicts(const QuadMesh& mesh, const PortGraph& graph)
 }
 
 //------------------------------------------------------------------------------
-ConflictSets enumerateConflicts(const QuadMesh& mesh, const PortGraph& graph)
+ConflictSets enumerateConflicts(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const MemoryBudget& memory)
 {
   ConflictSets sets;
   std::vector<std::vector<std::pair<int, int>>> byFace(mesh.numberOfFaces());
@@ -206,7 +208,12 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh, const PortGraph& graph)
             pieceExemptions(mesh, graph, e, p),
             graph.edges[f].pieces[q],
             pieceExemptions(mesh, graph, f, q)))
+        {
           sets.disjoint.push_back(ordered(e, f));
+          if (sets.disjoint.size() % 65536 == 0)
+            memory.charge(sets.disjoint.size() * sizeof(sets.disjoint[0]),
+              "the conflict set (" + std::to_string(sets.disjoint.size()) + " pairs so far)");
+        }
       }
   sortUnique(sets.disjoint);
   sets.diagonal = diagonalConflicts(graph);

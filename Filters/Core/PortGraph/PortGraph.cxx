@@ -204,6 +204,8 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
 
   // Discoveries of both ends, merged by (port pair, n, m, side) before the helix rule (§3.5).
   std::vector<Discovery> found = discover(mesh, traces, stats);
+  options.memory.charge(found.size() * sizeof(Discovery),
+    "the port graph (" + std::to_string(found.size()) + " candidate discoveries)");
   std::sort(found.begin(),
     found.end(),
     [](const Discovery& a, const Discovery& b)
@@ -213,6 +215,8 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
   // same from the other end, so the raster drop applies to both discoveries.
   RasterScratch scratch;
   std::vector<PortGraphEdge> realised;
+  // Each edge is held up to three times (realised, candidates, graph.edges; pieces move).
+  std::size_t realisedBytes = found.size() * sizeof(Discovery);
   for (size_t k = 0; k < found.size();)
   {
     size_t end = k + 1;
@@ -255,8 +259,14 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
       "candidate from port " << e.portA << " ends in face " << raster.lastFace
                              << ", not beside port " << q << " (σ convention)");
     e.pieces = std::move(raster.pieces);
+    realisedBytes += 3 * sizeof(PortGraphEdge) + e.pieces.size() * sizeof(SeparatrixPiece);
+    if (realised.size() % 1024 == 0)
+      options.memory.charge(realisedBytes,
+        "the port graph (" + std::to_string(realised.size()) + " candidates realised so far)");
     realised.push_back(std::move(e));
   }
+  options.memory.charge(
+    realisedBytes, "the port graph (" + std::to_string(realised.size()) + " candidates)");
   stats.uniqueCandidates = static_cast<int>(realised.size());
 
   // Helix rule (§3.6): per unordered port pair keep the shortest base, then the smallest offset

@@ -2,6 +2,7 @@
 #define QL_PORT_GRAPH_H
 
 #include "BaseComplex/TraceSeparatrices.h"
+#include "Common/MemoryBudget.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/SeparatrixPiece.h"
 
@@ -16,6 +17,9 @@ struct PortGraphOptions
   /// Reduction tolerance ε on the ratio offset/base (DESIGN §3.7); 0 turns it off. It changes
   /// the optimum, so report it with the result.
   double epsilon = 0.0;
+  /// Limit on the memory of the candidates as they are found and realised; past it
+  /// buildPortGraph throws MemoryBudgetExceeded. Default: none.
+  MemoryBudget memory;
 };
 
 /// One edge of G: a separatrix of B or a candidate separatrix (DESIGN §3).
