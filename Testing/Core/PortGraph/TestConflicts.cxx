@@ -165,7 +165,8 @@ BruteForce bruteForceConflicts(const Built& b)
           const P ux{ pos(ox).x - pos(vx).x, pos(ox).y - pos(vx).y };
           const P uy{ pos(oy).x - pos(vy).x, pos(oy).y - pos(vy).y };
           const bool consecutive = dq.x == -dp.y && dq.y == dp.x; // dq = dp turned +90°
-          const bool sharedFace = [&]
+          // Copies of the bindings: C++17 lambdas cannot capture structured bindings (clang).
+          const bool sharedFace = [&, px = px, py = py]
           {
             for (const Vertex v : b.mesh.face(QuadMesh::faceOf(px)))
               if (v == b.mesh.tip(py))
