@@ -2,8 +2,9 @@
 // The input is an OFF file (the seeds are real meshes cut down to <= 200 faces); inputs the
 // reader or the validator reject end there (the reader targets check those paths). On a valid
 // quad mesh every later stage must succeed: the port graph, the matching (a short time limit;
-// status Optimal or TimeLimit, objective never above B's), the layout and its 2×2 remesh (all
-// quads, point ids in range). Never a crash, a leak, a sanitizer report or a hang.
+// status Optimal, TimeLimit or NothingToOptimise (no port: a torus), objective never above B's),
+// the layout and its 2×2 remesh (all quads, point ids in range). Never a crash, a leak, a sanitizer
+// report or a hang.
 #include "FuzzSupport.h"
 
 #include "vtkQuadLayoutArrays.h"
@@ -61,7 +62,7 @@ void checkMatching(vtkPolyData* selection)
   auto* status = vtkStringArray::SafeDownCast(
     selection->GetFieldData()->GetAbstractArray(vtkQuadLayoutArrays::Status));
   const std::string value = status && status->GetNumberOfValues() ? status->GetValue(0) : "";
-  if (value != "Optimal" && value != "TimeLimit")
+  if (value != "Optimal" && value != "TimeLimit" && value != "NothingToOptimise")
   {
     qlfuzz::fail("matching status '" + value + "' on a valid quad mesh");
   }
@@ -113,7 +114,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   vtkNew<vtkConstrainedMatching> matcher;
   matcher->SetInputConnection(0, graph->GetOutputPort(0));
   matcher->SetGraphConnection(graph->GetOutputPort(1));
-  matcher->SetTimeLimit(0.25);
+  matcher->SetTimeLimit(0.1);
   mustUpdate(matcher, "the matching");
   checkMatching(matcher->GetOutput());
   vtkNew<vtkQuadLayoutRemesher> remesher;
