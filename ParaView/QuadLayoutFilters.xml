@@ -157,6 +157,12 @@
           conflicts (about 2x at 0.05) but changes the optimum (qex_fandisk: 94 patches at 0,
           68 at 0.05), so it is reported as field data Epsilon. Default 0 (off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumMemory" command="SetMaximumMemory"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>Memory budget in MiB for the candidates and conflict pairs; past it the
+          filter fails with a message instead of exhausting memory. 0: no limit.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="OutputConflictPairs" command="SetOutputConflictPairs"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />

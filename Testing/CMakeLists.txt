@@ -96,6 +96,9 @@ if (QUADLAYOUT_REQUIRE_SHARED_DATA)
   set(require_mesh_flag --require-mesh)
 endif ()
 
+# --- Reliability (issue 14): time limits, determinism, memory budget, malformed input.
+add_subdirectory(Reliability)
+
 # --- Python: the wrapped modules through the interpreter VTK was built for.
 if (QUADLAYOUT_WRAP_PYTHON)
   quadlayout_add_smoke_test(NAME Python.PipelineDefaultInput EXPECT "PASSED"

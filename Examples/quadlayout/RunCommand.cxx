@@ -69,7 +69,8 @@ int runRun(int argc, char** argv, int first)
       "export",
       "shell-thickness",
       "target-edge-length",
-      "target-faces" });
+      "target-faces",
+      "max-memory" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -85,6 +86,7 @@ int runRun(int argc, char** argv, int first)
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
+  configureMemory(arguments, pipeline.graphBuilder());
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   pipeline.runRemesh(epsilon);
   makeDirectory(directory);

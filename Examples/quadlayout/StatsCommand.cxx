@@ -135,7 +135,8 @@ int runBench(int argc, char** argv, int first)
       "threads",
       "grid",
       "target-edge-length",
-      "target-faces" });
+      "target-faces",
+      "max-memory" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")
@@ -145,6 +146,7 @@ int runBench(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
+  configureMemory(arguments, pipeline.graphBuilder());
   std::vector<std::vector<double>> samples;
   std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
   double smoothingShare = 0;         // of the last run

@@ -10,6 +10,7 @@ class Arguments;
 }
 
 class vtkConstrainedMatching;
+class vtkPortGraphBuilder;
 class vtkQuadLayoutRemesher;
 
 namespace qlcli
@@ -52,6 +53,8 @@ int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher
 /// --target-faces N (chord sizing); none of them: chord sizing with h = the input's mean edge
 /// length. Two of them are a usage error.
 void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesher);
+/// Sets the port graph's memory budget from --max-memory MB (default: half the physical memory).
+void configureMemory(const Arguments& arguments, vtkPortGraphBuilder* graphBuilder);
 
 } // namespace qlcli
 

@@ -200,14 +200,17 @@ PortGraphEdge candidateOf(const QuadMesh& mesh, const PortGraph& graph, const Di
 
 /// Realises each distinct candidate of `found` (sorted by key) once, from its smaller
 /// discovering end; the segment is the same from the other end, so the raster drop applies to
-/// both discoveries.
+/// both discoveries. Charges `memory` for what it holds (MemoryBudgetExceeded past it).
 std::vector<PortGraphEdge> realiseCandidates(const QuadMesh& mesh,
   const PortGraph& graph,
   const std::vector<Discovery>& found,
+  const MemoryBudget& memory,
   PortGraphStatistics& stats)
 {
   RasterScratch scratch;
   std::vector<PortGraphEdge> realised;
+  // Each edge is held up to three times (realised, candidates, graph.edges; pieces move).
+  std::size_t realisedBytes = found.size() * sizeof(Discovery);
   for (size_t k = 0; k < found.size();)
   {
     size_t end = k + 1;
@@ -239,8 +242,14 @@ std::vector<PortGraphEdge> realiseCandidates(const QuadMesh& mesh,
       "candidate from port " << e.portA << " ends in face " << raster.lastFace
                              << ", not beside port " << q << " (σ convention)");
     e.pieces = std::move(raster.pieces);
+    realisedBytes += 3 * sizeof(PortGraphEdge) + e.pieces.size() * sizeof(SeparatrixPiece);
+    if (realised.size() % 1024 == 0)
+      memory.charge(realisedBytes,
+        "the port graph (" + std::to_string(realised.size()) + " candidates realised so far)");
     realised.push_back(std::move(e));
   }
+  memory.charge(
+    realisedBytes, "the port graph (" + std::to_string(realised.size()) + " candidates)");
   stats.uniqueCandidates = static_cast<int>(realised.size());
   return realised;
 }
@@ -292,13 +301,15 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
 
   // Discoveries of both ends, merged by (port pair, n, m, side) before the helix rule (§3.5).
   std::vector<Discovery> found = discover(mesh, traces, stats);
+  options.memory.charge(found.size() * sizeof(Discovery),
+    "the port graph (" + std::to_string(found.size()) + " candidate discoveries)");
   std::sort(found.begin(),
     found.end(),
     [](const Discovery& a, const Discovery& b)
     { return std::make_tuple(a.key(), a.fromNode) < std::make_tuple(b.key(), b.fromNode); });
 
   std::vector<PortGraphEdge> candidates =
-    applyHelixRule(realiseCandidates(mesh, graph, found, stats), stats);
+    applyHelixRule(realiseCandidates(mesh, graph, found, options.memory, stats), stats);
   const std::vector<char> drop = epsilonDrops(candidates, graph.numberOfPorts(), options.epsilon);
   for (size_t c = 0; c < candidates.size(); ++c)
   {
