@@ -18,6 +18,7 @@ add_library(QuadLayoutCore STATIC
   Matching/MatchingBranchAndBound.cxx
   Matching/MatchingCheck.cxx
   Matching/MatchingMip.cxx
+  Matching/MatchingPortfolio.cxx
   Matching/MinCostMatching.cxx
   Mesh/MeshGenerators.cxx
   Mesh/QuadMesh.cxx

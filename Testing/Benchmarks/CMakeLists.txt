@@ -6,3 +6,7 @@ if (benchmark_FOUND)
   target_include_directories(QuadLayoutBenchmarks PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
   target_link_libraries(QuadLayoutBenchmarks PRIVATE QuadLayoutCore benchmark::benchmark)
 endif ()
+
+# The engines on real meshes, interleaved (no Google Benchmark needed): see the file's header.
+add_executable(QuadLayoutCompareEngines CompareEnginesOnMeshes.cxx)
+target_link_libraries(QuadLayoutCompareEngines PRIVATE QuadLayoutVtkTestUtilities)

@@ -1,14 +1,21 @@
-// The only translation unit that sees CBC (STYLE §3).
+// The only translation unit that sees CBC (STYLE §3). CBC's C++ driver (CbcMain1, what the cbc
+// program and its C interface run) rather than the C interface: only the C++ side lets a
+// search running beside it stop CBC and trade solutions with it (CbcEventHandler).
 
 #include "Common/Assert.h"
 #include "Matching/MipSolver.h"
 
-#include <Cbc_C_Interface.h>
+#include <CbcEventHandler.hpp>
+#include <CbcModel.hpp>
+#include <CbcSolver.hpp>
+#include <OsiClpSolverInterface.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace ql
 {
@@ -18,20 +25,74 @@ namespace
 /// CBC's "no bound" (COIN_DBL_MAX); IEEE infinity upsets its preprocessing.
 constexpr double kCoinInfinity = std::numeric_limits<double>::max();
 
-/// Columns and rows are buffered and loaded at once (Cbc_loadProblem): Cbc_addRow appends to a
-/// packed matrix that is copied on every call, quadratic at 300k rows.
+/// Between nodes: stop when the monitor asks, publish CBC's new incumbents, adopt better ones
+/// found elsewhere (CbcModel::setBestSolution checks them against the rows first).
+class MonitorEvents final : public CbcEventHandler
+{
+public:
+  explicit MonitorEvents(MipMonitor* monitor)
+    : monitor_(monitor)
+  {
+  }
+  CbcEventHandler* clone() const override { return new MonitorEvents(*this); }
+
+  CbcAction event(CbcEvent whichEvent) override
+  {
+    if (monitor_ == nullptr || model_ == nullptr)
+    {
+      return noAction;
+    }
+    const int columns = model_->getNumCols();
+    const double* best = model_->bestSolution();
+    if (best != nullptr && model_->getObjValue() < published_ - 1e-9)
+    {
+      published_ = model_->getObjValue();
+      monitor_->solutionFound(std::vector<double>(best, best + columns), published_);
+    }
+    const bool betweenSteps = whichEvent == node || whichEvent == treeStatus;
+    if ((betweenSteps || whichEvent == generatedCuts || whichEvent == heuristicPass) &&
+      monitor_->stopRequested())
+    {
+      return stop;
+    }
+    if (betweenSteps)
+    {
+      std::vector<double> values;
+      double found = 0.0;
+      const double current = best != nullptr ? model_->getObjValue() : kCoinInfinity;
+      if (monitor_->betterSolution(current, values, found) &&
+        static_cast<int>(values.size()) == columns)
+      {
+        published_ = found; // it came from the monitor: no need to send it back
+        model_->setBestSolution(CBC_ROUNDING, found, values.data(), 0);
+      }
+    }
+    return noAction;
+  }
+
+private:
+  MipMonitor* monitor_;
+  double published_ = kCoinInfinity;
+};
+
+/// CbcMain1's hook runs with the model that really searches (a copy of ours): the event
+/// handler goes there. CbcMain1 takes a plain function, hence the thread-local hand-over.
+thread_local MipMonitor* currentMonitor = nullptr;
+
+int attachMonitor(CbcModel* model, int whereFrom)
+{
+  if (whereFrom == 3 && currentMonitor != nullptr) // 3: just before branch-and-bound
+  {
+    MonitorEvents events(currentMonitor);
+    model->passInEventHandler(&events);
+  }
+  return 0;
+}
+
+/// Columns and rows are buffered and loaded at once (one column-major matrix).
 class CbcMipSolver final : public MipSolver
 {
 public:
-  CbcMipSolver()
-    : model_(Cbc_newModel())
-  {
-    QL_ASSERT(model_ != nullptr, "Cbc_newModel failed");
-  }
-  ~CbcMipSolver() override { Cbc_deleteModel(model_); }
-  CbcMipSolver(const CbcMipSolver&) = delete;
-  CbcMipSolver& operator=(const CbcMipSolver&) = delete;
-
   //----------------------------------------------------------------------------------------------
   int addColumn(double cost, double lower, double upper, bool integer) override
   {
@@ -79,29 +140,91 @@ public:
     threads_ = threads;
     deterministic_ = deterministic;
   }
+  void setMonitor(MipMonitor* monitor) override { monitor_ = monitor; }
 
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
   {
-    load();
-    Cbc_solve(model_);
+    OsiClpSolverInterface solver;
+    load(solver);
+    CbcModel model(solver);
+    CbcSolverUsefulData data;
+    data.noPrinting_ = true;
+    data.useSignalHandler_ = false;
+    CbcMain0(model, data);
+    model.setLogLevel(0);
+    if (!mipStart_.empty())
+    {
+      // CbcMain1 finds the start's columns by name (what CBC's C interface does too).
+      std::vector<std::pair<std::string, double>> start;
+      start.reserve(mipStart_.size());
+      for (int c = 0; c < static_cast<int>(mipStart_.size()); ++c)
+      {
+        start.emplace_back(model.solver()->getColName(c), mipStart_[c]);
+      }
+      model.setMIPStart(start);
+    }
+    const std::string seconds = std::to_string(timeLimit_);
+    const std::string gap = std::to_string(gap_);
+    const std::string threads = std::to_string(threads_ + (deterministic_ ? 100 : 0));
+    // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
+    // preprocessed search (seen with loaded clique models); our rows need no preprocessing.
+    // "threads" 100 + n is n threads with a repeatable search. The limit is wall clock, as ours.
+    std::vector<const char*> arguments = { "quadlayout",
+      "-log",
+      "0",
+      "-preprocess",
+      "off",
+      "-timeMode",
+      "elapsed",
+      "-seconds",
+      seconds.c_str(),
+      "-ratioGap",
+      gap.c_str() };
+    if (threads_ > 1)
+    {
+      arguments.insert(arguments.end(), { "-threads", threads.c_str() });
+    }
+    std::vector<std::string> extra; // EXPERIMENT
+    if (const char* text = std::getenv("QL_CBC_PARAMS"))
+    {
+      std::string all = text;
+      for (std::size_t at = 0; at < all.size();)
+      {
+        std::size_t comma = all.find(',', at);
+        comma = comma == std::string::npos ? all.size() : comma;
+        const std::string item = all.substr(at, comma - at);
+        extra.push_back("-" + item.substr(0, item.find('=')));
+        extra.push_back(item.substr(item.find('=') + 1));
+        at = comma + 1;
+      }
+    }
+    for (const std::string& word : extra)
+    {
+      arguments.push_back(word.c_str());
+    }
+    arguments.insert(arguments.end(), { "-solve", "-quit" });
+    currentMonitor = monitor_;
+    CbcMain1(static_cast<int>(arguments.size()), arguments.data(), model, attachMonitor, data);
+    currentMonitor = nullptr;
+
     const int numberOfColumns = static_cast<int>(cost_.size());
-    const double* best = Cbc_bestSolution(model_);
+    const double* best = model.bestSolution();
     if (best != nullptr)
     {
       solution_.assign(best, best + numberOfColumns);
-      objective_ = Cbc_getObjValue(model_);
+      objective_ = model.getObjValue();
     }
-    bound_ = Cbc_getBestPossibleObjValue(model_);
-    if (Cbc_isProvenOptimal(model_))
+    bound_ = model.getBestPossibleObjValue();
+    if (model.isProvenOptimal())
     {
       return best != nullptr ? MipStatus::Optimal : MipStatus::Failed;
     }
-    if (Cbc_isProvenInfeasible(model_))
+    if (model.isProvenInfeasible())
     {
       return MipStatus::Infeasible;
     }
-    if (Cbc_isAbandoned(model_))
+    if (model.isAbandoned())
     {
       return MipStatus::Failed;
     }
@@ -114,8 +237,8 @@ public:
 
 private:
   //----------------------------------------------------------------------------------------------
-  /// Column-major matrix from the buffered rows, then the parameters and the MIP start.
-  void load()
+  /// Column-major matrix from the buffered rows.
+  void load(OsiClpSolverInterface& solver)
   {
     const int numberOfColumns = static_cast<int>(cost_.size());
     const int numberOfRows = static_cast<int>(rowLower_.size());
@@ -141,21 +264,8 @@ private:
         value[at] = rowValues_[k];
       }
     }
-    Cbc_setLogLevel(model_, 0);
-    Cbc_setParameter(model_, "timeMode", "elapsed"); // the limit is wall clock, as ours
-    Cbc_setMaximumSeconds(model_, timeLimit_);
-    // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
-    // preprocessed search (seen with loaded clique models); our rows need no preprocessing.
-    Cbc_setParameter(model_, "preprocess", "off");
-    Cbc_setAllowableFractionGap(model_, gap_);
-    if (threads_ > 1)
-    {
-      // CBC's "threads" parameter: 100 + n is n threads with a repeatable search.
-      Cbc_setParameter(
-        model_, "threads", std::to_string(threads_ + (deterministic_ ? 100 : 0)).c_str());
-    }
-    Cbc_loadProblem(model_,
-      numberOfColumns,
+    solver.messageHandler()->setLogLevel(0);
+    solver.loadProblem(numberOfColumns,
       numberOfRows,
       start.data(),
       index.data(),
@@ -169,21 +279,11 @@ private:
     {
       if (integer_[c])
       {
-        Cbc_setInteger(model_, c);
+        solver.setInteger(c);
       }
-    }
-    if (!mipStart_.empty())
-    {
-      std::vector<int> indices(numberOfColumns);
-      for (int c = 0; c < numberOfColumns; ++c)
-      {
-        indices[c] = c;
-      }
-      Cbc_setMIPStartI(model_, numberOfColumns, indices.data(), mipStart_.data());
     }
   }
 
-  Cbc_Model* model_;
   std::vector<double> cost_, columnLower_, columnUpper_;
   std::vector<char> integer_;
   std::vector<int> rowStart_, rowColumns_;
@@ -193,6 +293,7 @@ private:
   double gap_ = 0.0;
   int threads_ = 1;
   bool deterministic_ = true;
+  MipMonitor* monitor_ = nullptr;
   std::vector<double> solution_;
   double objective_ = std::numeric_limits<double>::infinity();
   double bound_ = -std::numeric_limits<double>::infinity();

@@ -142,24 +142,33 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
   for (int c = 0; c < static_cast<int>(components.size()); ++c)
   {
     MatchingProblem& sub = components[c].problem;
-    // The global oracle on the component's edges, mapped back and forth.
-    auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
-    auto localOf = std::make_shared<const std::vector<int>>(localEdge);
-    const auto& oracle = problem.conflictsAmong;
-    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected)
+    // Every pair of the component is known: answer from its partner lists (asking the global
+    // oracle costs O(mesh) per call, which thousands of small components multiply).
+    auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
+    for (const auto& [e, f] : *localPairs[c])
     {
-      std::vector<int> global;
-      global.reserve(selected.size());
-      for (int i : selected)
+      (*partners)[e].push_back(f);
+      (*partners)[f].push_back(e);
+    }
+    sub.conflictsAmong = [partners](const std::vector<int>& selected)
+    {
+      std::vector<char> isSelected(partners->size(), 0);
+      for (int e : selected)
       {
-        global.push_back((*globalIds)[i]); // increasing, as the oracle wants
+        isSelected[e] = 1;
       }
-      ConflictPairs found = oracle(global);
-      for (auto& [e, f] : found)
+      ConflictPairs found;
+      for (int e : selected)
       {
-        e = (*localOf)[e];
-        f = (*localOf)[f];
+        for (int f : (*partners)[e])
+        {
+          if (f > e && isSelected[f])
+          {
+            found.emplace_back(e, f);
+          }
+        }
       }
+      std::sort(found.begin(), found.end());
       return found;
     };
     const std::shared_ptr<const ConflictPairs> all = localPairs[c];
@@ -213,53 +222,21 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   return result;
 }
 
-//------------------------------------------------------------------------------------------------
-/// The default engine with its CBC fallback (MatchingOptions::cbcFallback).
-MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
-  const MatchingOptions& options,
-  const detail::Deadline& deadline)
-{
-  const bool fallback = options.cbcFallback && problem.allConflicts;
-  if (!fallback)
-  {
-    return detail::solveByBranchAndBound(problem, options, deadline);
-  }
-  const detail::Deadline firstShare(detail::Deadline::Clock::now(),
-    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
-      options.branchAndBoundMaximumSeconds));
-  MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
-  if (first.status != SolveStatus::TimeLimit ||
-    deadline.remaining() < options.fallbackMinimumSeconds ||
-    static_cast<long long>(problem.allConflicts().size()) > options.fallbackMaximumPairs)
-  {
-    return first;
-  }
-  MatchingOptions second = options;
-  second.strategy = SolverStrategy::CbcAllPairs;
-  const MatchingResult mip = detail::solveByMip(problem, second, deadline);
-  if (mip.status == SolveStatus::Failed || mip.selectedEdges.empty())
-  {
-    first.message += "; the CBC fallback failed: " + mip.message;
-    return first;
-  }
-  MatchingResult best = mip.objective < first.objective ? mip : first;
-  best.lowerBound = std::max(first.lowerBound, mip.lowerBound);
-  best.status = mip.status == SolveStatus::Optimal ? SolveStatus::Optimal : SolveStatus::TimeLimit;
-  best.iterations = first.iterations + mip.iterations;
-  best.conflictRowsUsed = std::max(first.conflictRowsUsed, mip.conflictRowsUsed);
-  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) + " (bound " +
-    std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
-  return best;
-}
-
 } // namespace
 
 //------------------------------------------------------------------------------------------------
-MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
+MatchingResult solveConstrainedMatching(const MatchingProblem& input,
   const MatchingOptions& options)
 {
   const detail::Deadline deadline(detail::Deadline::Clock::now(), options.timeLimitSeconds);
   MatchingResult result;
+  // Every engine below may list the pairs; the graph's enumeration runs once.
+  MatchingProblem problem = input;
+  if (input.allConflicts)
+  {
+    auto pairs = std::make_shared<const ConflictPairs>(input.allConflicts());
+    problem.allConflicts = [pairs]() { return *pairs; };
+  }
   // Preconditions: a well-formed problem whose B is feasible (DESIGN §3: B is always a perfect,
   // conflict-free matching of the port graph).
   std::string why = checkMatchingProblem(problem);
@@ -298,7 +275,7 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
   else
   {
     result = options.strategy == SolverStrategy::LemonBranchAndBound
-      ? solveByBranchAndBoundThenCbc(problem, options, deadline)
+      ? detail::solveByPortfolio(problem, options, deadline)
       : detail::solveByMip(problem, options, deadline);
   }
 

@@ -45,7 +45,9 @@ struct MatchingOptions
 {
   double timeLimitSeconds = 60.0; ///< wall clock, whole solve; past it, return the best found
   SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
-  int threads = 1; ///< CBC threads; the branch-and-bound is single-threaded
+  /// 1: one search at a time, the same selection every run. 2 or more: the tree and CBC side by
+  /// side (the same objective whenever Optimal; which optimum is returned may vary).
+  int threads = 1;
   /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
   /// strikes makes a result depend on the machine.
   bool deterministic = true;
@@ -57,18 +59,19 @@ struct MatchingOptions
   /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
   /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
   bool decomposeComponents = true;
-  /// LemonBranchAndBound only: when the branch-and-bound has not proven optimality within
-  /// `branchAndBoundShare` of the time limit, hand the rest of the time to CBC with every
-  /// conflict pair as a row (MIP start from the branch-and-bound's dives) and keep the better
-  /// result and the better bound. Needs `allConflicts`; skipped beyond `fallbackMaximumPairs`.
-  /// Measured: quadriflow_gargoyle at ε = 0.05 is proven optimal this way (CBC ~11 s), where the
-  /// branch-and-bound alone leaves a 9 % gap after 30 s.
+  /// LemonBranchAndBound only, with `allConflicts` and at most `fallbackMaximumPairs` pairs:
+  /// CBC joins the tree, on the pairs as the rows of a clique cover (tighter and fewer than
+  /// one row per pair). With threads >= 2 both run side by side from the start (CBC after
+  /// `cbcStartDelaySeconds`, which the easy instances never reach), trade incumbents, and the
+  /// first proof stops the other. With one thread the tree runs alone for `branchAndBoundShare`
+  /// of the limit (at most `branchAndBoundMaximumSeconds`), then CBC gets the rest of the time,
+  /// starting from the tree's incumbent. The better result and the better bound are kept.
   bool cbcFallback = true;
   double branchAndBoundShare = 0.25;
-  double branchAndBoundMaximumSeconds = 5.0; ///< and at most this long before the fallback
-  long long fallbackMaximumPairs = 400000;
-  /// No fallback with less time left than this: CBC 2.10.8 overruns short limits (and has
-  /// crashed when one struck during a short solve).
+  double branchAndBoundMaximumSeconds = 1.0;
+  double cbcStartDelaySeconds = 0.1;
+  long long fallbackMaximumPairs = 2000000;
+  /// One thread: no fallback with less time left than this (CBC 2.10.8 overruns short limits).
   double fallbackMinimumSeconds = 2.0;
 };
 

@@ -68,10 +68,12 @@ public:
   BranchAndBound(const MatchingProblem& problem,
     const MatchingOptions& options,
     const Deadline& deadline,
-    ConflictStore& conflicts)
+    ConflictStore& conflicts,
+    SharedIncumbent* shared = nullptr)
     : problem_(problem)
     , options_(options)
     , deadline_(deadline)
+    , shared_(shared)
     , matcher_(problem, options.virtualNodeGadget)
     , conflicts_(conflicts)
     , incident_(problem.numberOfNodes)
@@ -95,6 +97,12 @@ public:
       noGoods_.push_back(sorted);
     }
     selectedMask_.assign(numberOfEdges, 0);
+  }
+
+  /// Out of time, or the search beside this one has finished.
+  bool mustStop() const
+  {
+    return deadline_.expired() || (shared_ != nullptr && shared_->stopRequested());
   }
 
   /// Seeds the incumbent (B, or better).
@@ -153,7 +161,7 @@ public:
     std::vector<double> g(numberOfRows, 0.0);
     for (int iteration = 0; iteration < maximumIterations && theta > 1e-4; ++iteration)
     {
-      if (deadline_.expired() || deadline_.elapsed() > stopAt || prunable(bestBound))
+      if (mustStop() || deadline_.elapsed() > stopAt || prunable(bestBound))
       {
         break;
       }
@@ -230,7 +238,15 @@ public:
         open = decltype(open)(); // best-first: every other open node is at least as bad
         break;
       }
-      if (deadline_.expired())
+      if (shared_ != nullptr)
+      {
+        shared_->fetchBetter(best_.objective, best_);
+        if (prunable(open.top().bound))
+        {
+          continue; // the loop's first test empties the queue
+        }
+      }
+      if (mustStop())
       {
         bound = std::min(open.top().bound, best_.objective);
         return false;
@@ -407,6 +423,10 @@ private:
     {
       best_.edges = x;
       best_.objective = objective;
+      if (shared_ != nullptr)
+      {
+        shared_->offer(best_);
+      }
     }
   }
 
@@ -416,7 +436,7 @@ private:
   /// an edge outside B, B stays allowed, and a dive from the root always ends feasible.
   void dive(std::vector<char> allowed, std::vector<int> x)
   {
-    for (int step = 0; step < 1000 && !deadline_.expired(); ++step)
+    for (int step = 0; step < 1000 && !mustStop(); ++step)
     {
       const std::vector<std::vector<int>> violated = violations(x);
       if (violated.empty())
@@ -601,6 +621,7 @@ private:
   const MatchingProblem& problem_;
   const MatchingOptions& options_;
   const Deadline& deadline_;
+  SharedIncumbent* shared_;
   MinCostMatching matcher_;
   ConflictStore& conflicts_;
   std::vector<std::vector<int>> incident_;
@@ -646,11 +667,12 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
-  const Deadline& deadline)
+  const Deadline& deadline,
+  SharedIncumbent* shared)
 {
   MatchingResult result;
   ConflictStore conflicts(static_cast<int>(problem.edges.size()));
-  BranchAndBound search(problem, options, deadline, conflicts);
+  BranchAndBound search(problem, options, deadline, conflicts, shared);
   Incumbent base;
   base.edges = baseComplexEdges(problem);
   base.objective = matchingWeight(problem, base.edges);

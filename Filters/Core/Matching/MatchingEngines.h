@@ -6,8 +6,11 @@
 
 #include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingProblem.h"
+#include "Matching/MipSolver.h"
 
+#include <atomic>
 #include <chrono>
+#include <mutex>
 #include <cstdint>
 #include <unordered_set>
 #include <utility>
@@ -97,11 +100,38 @@ struct Incumbent
   double objective = 0.0;
 };
 
+/// The best solution of two searches running side by side (the portfolio: the tree on one
+/// thread, CBC on the other), and the flag that stops both once one has a proof. Thread-safe.
+/// As a MipMonitor it speaks in column values (one per edge, 1 = selected).
+class SharedIncumbent final : public MipMonitor
+{
+public:
+  SharedIncumbent(const MatchingProblem& problem, const Incumbent& start);
+  /// Keeps `candidate` when it is better than the best so far; true if it was.
+  bool offer(const Incumbent& candidate);
+  /// Copies the best solution into `into` when it is better than `objective`; true if it was.
+  bool fetchBetter(double objective, Incumbent& into);
+  Incumbent best();
+  void requestStop() { stop_ = true; }
+  bool stopRequested() override { return stop_; }
+  void solutionFound(const std::vector<double>& values, double objective) override;
+  bool betterSolution(double objective, std::vector<double>& values, double& found) override;
+
+private:
+  const MatchingProblem& problem_;
+  std::mutex mutex_;
+  Incumbent best_;
+  std::atomic<double> bestObjective_;
+  std::atomic<bool> stop_{ false };
+};
+
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
-/// checkMatchingProblem and B passed checkMatching.
+/// checkMatchingProblem and B passed checkMatching. With `shared`, it trades incumbents with a
+/// search beside it and stops (status TimeLimit, its bound kept) when that one asks.
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
-  const Deadline& deadline);
+  const Deadline& deadline,
+  SharedIncumbent* shared = nullptr);
 
 /// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
 /// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills
@@ -115,7 +145,19 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 
 /// Engine 2: CBC in an outer row-generation loop (CbcLazyCliques) or with every pair up front
 /// (CbcAllPairs). Same preconditions.
+/// `cliqueRowsOfAllPairs`: with CbcAllPairs, the pairs go in as the rows of a clique cover
+/// (CliqueCover.h) instead of one row each: the same integer points, a tighter and smaller LP.
+/// `monitor`: polled by CBC between nodes (see MipMonitor).
 MatchingResult solveByMip(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  bool cliqueRowsOfAllPairs = false,
+  MipMonitor* monitor = nullptr);
+
+/// The default engine (LemonBranchAndBound with allConflicts): on two threads the tree and CBC
+/// on the clique-covered pairs side by side, first proof wins; on one thread the tree for a
+/// short share of the time, then CBC for the rest (MatchingOptions::cbcFallback).
+MatchingResult solveByPortfolio(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline);
 

@@ -71,7 +71,9 @@ int buildModel(MipSolver& solver,
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
-  const Deadline& deadline)
+  const Deadline& deadline,
+  bool cliqueRowsOfAllPairs,
+  MipMonitor* monitor)
 {
   MatchingResult result;
   const int numberOfEdges = static_cast<int>(problem.edges.size());
@@ -87,6 +89,29 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   // answers are the first lazy rows.
   double lowerBound = -kInfinity;
   best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
+  if (monitor != nullptr)
+  {
+    // Start from the better of the dive's solution and what the search beside has found.
+    std::vector<double> values(numberOfEdges, 0.0);
+    for (int e : best.edges)
+    {
+      values[e] = 1.0;
+    }
+    monitor->solutionFound(values, best.objective);
+    double found = 0.0;
+    if (monitor->betterSolution(best.objective, values, found))
+    {
+      best.edges.clear();
+      for (int e = 0; e < numberOfEdges; ++e)
+      {
+        if (values[e] > 0.5)
+        {
+          best.edges.push_back(e);
+        }
+      }
+      best.objective = matchingWeight(problem, best.edges);
+    }
+  }
   if (allPairs)
   {
     QL_ASSERT(static_cast<bool>(problem.allConflicts), "CbcAllPairs needs allConflicts");
@@ -107,7 +132,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   {
     ++rounds;
     std::vector<std::vector<int>> rows;
-    if (allPairs)
+    if (allPairs && !cliqueRowsOfAllPairs)
     {
       for (const auto& [e, f] : conflicts.pairs())
       {
@@ -123,6 +148,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     solver->setTimeLimit(deadline.remaining());
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
+    solver->setMonitor(monitor);
     const MipStatus mipStatus = solver->solve();
     if (mipStatus == MipStatus::Failed || mipStatus == MipStatus::Infeasible)
     {
@@ -187,7 +213,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   result.iterations = rounds;
   std::ostringstream message;
   message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
-          << (allPairs ? " pair rows" : " clique rows") << " for " << conflicts.size()
+          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for " << conflicts.size()
           << " conflict pairs";
   result.message = message.str();
   return result;

@@ -17,6 +17,22 @@ enum class MipStatus
   Failed,     ///< numerical trouble or a solver error
 };
 
+/// What a MIP solve shares with a search running beside it (the two-thread portfolio of the
+/// matching stage). The solver calls it from its own thread between nodes; implementations are
+/// thread-safe.
+class MipMonitor
+{
+public:
+  virtual ~MipMonitor() = default;
+  /// True once the other search has finished: the solver stops at its next node.
+  virtual bool stopRequested() = 0;
+  /// The solver found a solution (one value per column) of this objective.
+  virtual void solutionFound(const std::vector<double>& values, double objective) = 0;
+  /// A solution of objective < `objective` found elsewhere, for the solver to adopt (its
+  /// values in `values`, its objective in `found`); false when there is none.
+  virtual bool betterSolution(double objective, std::vector<double>& values, double& found) = 0;
+};
+
 /// A small mixed-integer programming interface (STYLE §3), minimisation only: columns, rows
 /// lower <= a·x <= upper, a MIP start, one solve. Only CbcMipSolver.cxx includes CBC, as
 /// LEMON's lemon/cbc.h hides it. An object is used for one solve.
@@ -37,6 +53,8 @@ public:
   /// Stop when (objective - bound) <= gap · |objective|.
   virtual void setRelativeGap(double gap) = 0;
   virtual void setThreads(int threads, bool deterministic) = 0;
+  /// Polled during the search (not owned; may be null).
+  virtual void setMonitor(MipMonitor* monitor) = 0;
   virtual MipStatus solve() = 0;
   /// The best solution found (one value per column); empty if none.
   virtual std::vector<double> solution() const = 0;
@@ -46,7 +64,7 @@ public:
   virtual double bestBound() const = 0;
 };
 
-/// CBC 2.10 through its C API, silent (log level 0).
+/// CBC 2.10 (its solver driver CbcMain1, as the cbc program runs it), silent (log level 0).
 std::unique_ptr<MipSolver> makeCbcMipSolver();
 
 } // namespace ql

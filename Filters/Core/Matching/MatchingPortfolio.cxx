@@ -1,0 +1,225 @@
+// The default engine of P1 (DESIGN §5) when every conflict pair is listed: the LEMON tree and
+// CBC on the clique-covered pairs, side by side on two threads (first proof wins, incumbents
+// shared both ways) or one after the other on one thread.
+
+#include "Matching/MatchingCheck.h"
+#include "Matching/MatchingEngines.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <thread>
+
+namespace ql
+{
+namespace detail
+{
+
+//------------------------------------------------------------------------------------------------
+SharedIncumbent::SharedIncumbent(const MatchingProblem& problem, const Incumbent& start)
+  : problem_(problem)
+  , best_(start)
+  , bestObjective_(start.objective)
+{
+}
+
+//------------------------------------------------------------------------------------------------
+bool SharedIncumbent::offer(const Incumbent& candidate)
+{
+  if (candidate.objective >= bestObjective_)
+  {
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (candidate.objective >= best_.objective)
+  {
+    return false;
+  }
+  best_ = candidate;
+  bestObjective_ = candidate.objective;
+  return true;
+}
+
+//------------------------------------------------------------------------------------------------
+bool SharedIncumbent::fetchBetter(double objective, Incumbent& into)
+{
+  if (bestObjective_ >= objective)
+  {
+    return false; // the common case, without the lock
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (best_.objective >= objective)
+  {
+    return false;
+  }
+  into = best_;
+  return true;
+}
+
+//------------------------------------------------------------------------------------------------
+Incumbent SharedIncumbent::best()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return best_;
+}
+
+//------------------------------------------------------------------------------------------------
+void SharedIncumbent::solutionFound(const std::vector<double>& values, double objective)
+{
+  if (objective >= bestObjective_)
+  {
+    return;
+  }
+  Incumbent candidate;
+  for (int e = 0; e < static_cast<int>(values.size()); ++e)
+  {
+    if (values[e] > 0.5)
+    {
+      candidate.edges.push_back(e);
+    }
+  }
+  // CBC's rows are the whole of P1, but take nothing on trust: the certificate decides.
+  candidate.objective = matchingWeight(problem_, candidate.edges);
+  if (checkMatching(problem_, candidate.edges).empty())
+  {
+    offer(candidate);
+  }
+}
+
+//------------------------------------------------------------------------------------------------
+bool SharedIncumbent::betterSolution(double objective, std::vector<double>& values, double& found)
+{
+  Incumbent better;
+  if (!fetchBetter(objective, better))
+  {
+    return false;
+  }
+  values.assign(problem_.edges.size(), 0.0);
+  for (int e : better.edges)
+  {
+    values[e] = 1.0;
+  }
+  found = better.objective;
+  return true;
+}
+
+namespace
+{
+
+//------------------------------------------------------------------------------------------------
+/// One result from the two searches' results: the best selection, the better bound, Optimal
+/// when either proved it.
+MatchingResult combine(const MatchingResult& tree, const MatchingResult& mip, const char* how)
+{
+  const bool mipUsable = mip.status != SolveStatus::Failed && !mip.selectedEdges.empty();
+  MatchingResult best = mipUsable && mip.objective < tree.objective ? mip : tree;
+  best.baseComplexObjective = tree.baseComplexObjective;
+  best.lowerBound = mipUsable ? std::max(tree.lowerBound, mip.lowerBound) : tree.lowerBound;
+  const bool proven = tree.status == SolveStatus::Optimal ||
+    (mipUsable && mip.status == SolveStatus::Optimal);
+  best.status = proven ? SolveStatus::Optimal : SolveStatus::TimeLimit;
+  if (proven)
+  {
+    // The prover's bound holds for the best of both selections, which is at most its own.
+    best.lowerBound = std::max(best.lowerBound,
+      tree.status == SolveStatus::Optimal ? tree.lowerBound : mip.lowerBound);
+  }
+  best.iterations = tree.iterations + mip.iterations;
+  best.conflictRowsUsed = std::max(tree.conflictRowsUsed, mip.conflictRowsUsed);
+  best.conflictPairsFound = std::max(tree.conflictPairsFound, mip.conflictPairsFound);
+  best.message = std::string(how) + "; tree: " + tree.message + "; CBC: " + mip.message;
+  return best;
+}
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveSideBySide(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline)
+{
+  Incumbent base;
+  base.edges = baseComplexEdges(problem);
+  base.objective = matchingWeight(problem, base.edges);
+  SharedIncumbent shared(problem, base);
+  MatchingOptions mipOptions = options;
+  mipOptions.strategy = SolverStrategy::CbcAllPairs;
+  mipOptions.threads = 1; // the other core runs the tree
+  MatchingResult mip;
+  std::thread cbc(
+    [&]()
+    {
+      // Most instances take the tree a few milliseconds: CBC starts only when it is still busy.
+      const Deadline delay(Deadline::Clock::now(), options.cbcStartDelaySeconds);
+      while (!delay.expired() && !shared.stopRequested())
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      if (shared.stopRequested())
+      {
+        mip.status = SolveStatus::Failed;
+        mip.message = "not started: the tree finished first";
+        return;
+      }
+      mip = solveByMip(problem, mipOptions, deadline, true, &shared);
+      if (mip.status == SolveStatus::Optimal)
+      {
+        shared.requestStop();
+      }
+    });
+  MatchingResult tree = solveByBranchAndBound(problem, options, deadline, &shared);
+  shared.requestStop();
+  cbc.join();
+  // Each side's selection may be older than the shared best: return the shared best.
+  MatchingResult result = combine(tree, mip, "tree and CBC side by side");
+  const Incumbent best = shared.best();
+  if (best.objective < result.objective)
+  {
+    result.selectedEdges = best.edges;
+    result.objective = best.objective;
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline)
+{
+  const Deadline firstShare(Deadline::Clock::now(),
+    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
+      options.branchAndBoundMaximumSeconds));
+  MatchingResult first = solveByBranchAndBound(problem, options, firstShare);
+  if (first.status != SolveStatus::TimeLimit ||
+    deadline.remaining() < options.fallbackMinimumSeconds)
+  {
+    return first;
+  }
+  MatchingOptions second = options;
+  second.strategy = SolverStrategy::CbcAllPairs;
+  Incumbent start;
+  start.edges = first.selectedEdges;
+  start.objective = first.objective;
+  SharedIncumbent shared(problem, start); // hands the tree's incumbent to CBC as its start
+  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared);
+  return combine(first, mip, "tree, then CBC");
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+MatchingResult solveByPortfolio(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline)
+{
+  const bool withCbc = options.cbcFallback && problem.allConflicts &&
+    static_cast<long long>(problem.allConflicts().size()) <= options.fallbackMaximumPairs;
+  if (!withCbc)
+  {
+    return solveByBranchAndBound(problem, options, deadline);
+  }
+  return options.threads >= 2 ? solveSideBySide(problem, options, deadline)
+                              : solveOneAfterTheOther(problem, options, deadline);
+}
+
+} // namespace detail
+} // namespace ql
