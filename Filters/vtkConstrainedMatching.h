@@ -24,7 +24,8 @@
  *
  * Parameters: Alpha (offset weight α, default 10, range [0, 1e6]); TimeLimit (seconds, default
  * 60); Strategy (0 LEMON branch-and-bound, the default; 1 CBC with lazy clique rows; 2 CBC with
- * every conflict pair up front, for comparison only); Threads (CBC threads, default 1);
+ * every conflict pair up front, for comparison only); Threads (default 1; with 2 or more the
+ * LEMON tree and CBC run side by side, the same objective but possibly another optimum);
  * RelativeGap (stop within this relative gap, default 0 = prove the optimum).
  *
  * @sa vtkPortGraphBuilder vtkQuadLayoutRemesher
@@ -69,7 +70,9 @@ public:
   ///@}
 
   ///@{
-  /// Threads for CBC (results stay deterministic). Default 1.
+  /// Default 1: the same selection every run. 2 or more: strategy 0 runs its tree and CBC side by
+  /// side (first proof wins; the objective is the same whenever Optimal, the selection may be
+  /// another optimum); CBC strategies give CBC that many threads (its repeatable mode).
   vtkSetClampMacro(Threads, int, 1, 256);
   vtkGetMacro(Threads, int);
   ///@}

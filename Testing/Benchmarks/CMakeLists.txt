@@ -8,5 +8,6 @@ if (benchmark_FOUND)
 endif ()
 
 # The engines on real meshes, interleaved (no Google Benchmark needed): see the file's header.
-add_executable(QuadLayoutCompareEngines CompareEnginesOnMeshes.cxx)
+add_executable(QuadLayoutCompareEngines CompareEnginesOnMeshes.cxx
+  ../Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCompareEngines PRIVATE QuadLayoutVtkTestUtilities)

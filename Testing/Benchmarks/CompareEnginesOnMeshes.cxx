@@ -4,9 +4,13 @@
 //   QuadLayoutCompareEngines [--repeat N] [--time-limit S] [--threads N] [--epsilon E]...
 //     [--engine default|cbc-all-pairs|cbc|tree-only|cbc-cliques]... MESH|FOLDER...
 // Without --epsilon: 0 and 0.05; without --engine: default and cbc-all-pairs.
+// --crossing CxR:RADIUS:CONE[:SEED] adds a synthetic crossing-segment instance (C×R grid points,
+// MatchingProblemGenerators.h) beyond the shared meshes: 40x40:9.5:1 has ~11 k binaries and
+// ~400 k conflict pairs, 60x60:9.5:1 ~1 M.
 
 #include "FilterTestUtilities.h"
 #include "Matching/ConstrainedMatching.h"
+#include "MatchingProblemGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraph.h"
 #include "PortGraph/PortGraphProblem.h"
@@ -15,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <dirent.h>
 #include <iomanip>
 #include <iostream>
@@ -35,6 +40,7 @@ struct Settings
   std::vector<double> epsilons;
   std::vector<std::string> engines;
   std::vector<std::string> meshes;
+  std::vector<std::string> crossing; ///< CxR:RADIUS:CONE[:SEED]
 };
 
 bool isDirectory(const std::string& path)
@@ -79,6 +85,8 @@ Settings parse(int argc, char** argv)
       settings.threads = std::max(1, std::atoi(argv[++i]));
     else if (argument == "--epsilon" && hasValue)
       settings.epsilons.push_back(std::atof(argv[++i]));
+    else if (argument == "--crossing" && hasValue)
+      settings.crossing.push_back(argv[++i]);
     else if (argument == "--engine" && hasValue)
       settings.engines.push_back(argv[++i]);
     else if (isDirectory(argument))
@@ -112,7 +120,7 @@ ql::MatchingOptions engineOptions(const std::string& engine, const Settings& set
   {
     // The default engine's CBC part alone: one thread, no time for the tree.
     options.threads = 1;
-    options.branchAndBoundMaximumSeconds = 0.0;
+    options.branchAndBoundMaximumMatchings = 0;
   }
   else if (engine != "default")
   {
@@ -129,19 +137,93 @@ std::string baseName(const std::string& path)
   return name.substr(0, name.rfind('.'));
 }
 
+//------------------------------------------------------------------------------------------------
+/// Runs every engine `repeat` times, interleaved, and prints one row per engine.
+void compareEngines(const std::string& name,
+  const std::string& epsilon,
+  const ql::MatchingProblem& problem,
+  const Settings& settings)
+{
+  const std::size_t pairs = problem.allConflicts().size();
+  std::map<std::string, std::vector<double>> seconds, cpu;
+  std::map<std::string, ql::MatchingResult> last;
+  for (int run = 0; run < settings.repeat; ++run)
+  {
+    for (const std::string& engine : settings.engines)
+    {
+      const std::clock_t cpuStart = std::clock();
+      const ql::MatchingResult result =
+        ql::solveConstrainedMatching(problem, engineOptions(engine, settings));
+      seconds[engine].push_back(result.solveSeconds);
+      cpu[engine].push_back(static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+      last[engine] = result;
+    }
+  }
+  for (const std::string& engine : settings.engines)
+  {
+    std::vector<double> times = seconds[engine];
+    std::ostringstream each;
+    for (std::size_t i = 0; i < times.size(); ++i)
+      each << (i ? " " : "") << std::fixed << std::setprecision(2) << times[i] << " ("
+           << cpu[engine][i] << ")";
+    std::sort(times.begin(), times.end());
+    const double median = times.size() % 2 == 1
+      ? times[times.size() / 2]
+      : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+    const ql::MatchingResult& result = last[engine];
+    std::printf("| %s | %s | %zu | %zu | %s | %s | %.2f | %s | %.0f | %.1f |\n",
+      name.c_str(),
+      epsilon.c_str(),
+      problem.edges.size(),
+      pairs,
+      engine.c_str(),
+      each.str().c_str(),
+      median,
+      ql::toString(result.status),
+      result.objective,
+      result.lowerBound);
+    if (std::getenv("QL_SHOW_MESSAGE") != nullptr)
+      std::printf("    %s\n", result.message.c_str());
+    std::fflush(stdout);
+  }
+}
+
+//------------------------------------------------------------------------------------------------
+/// "CxR:RADIUS:CONE[:SEED]" as generator options; exits on a malformed text.
+ql::CrossingSegmentsOptions crossingOptions(const std::string& text)
+{
+  ql::CrossingSegmentsOptions options;
+  unsigned seed = 1;
+  const int read = std::sscanf(text.c_str(),
+    "%dx%d:%lf:%lf:%u",
+    &options.columns,
+    &options.rows,
+    &options.radius,
+    &options.coneSlope,
+    &seed);
+  if (read < 4)
+  {
+    std::cerr << "--crossing expects CxR:RADIUS:CONE[:SEED], got '" << text << "'\n";
+    std::exit(2);
+  }
+  options.seed = seed;
+  return options;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   const Settings settings = parse(argc, argv);
-  if (settings.meshes.empty())
+  if (settings.meshes.empty() && settings.crossing.empty())
   {
     std::cerr << "usage: QuadLayoutCompareEngines [--repeat N] [--time-limit S] [--threads N] "
-                 "[--epsilon E]... [--engine NAME]... MESH|FOLDER...\n";
+                 "[--epsilon E]... [--engine NAME]... [--crossing CxR:RADIUS:CONE[:SEED]]... "
+                 "MESH|FOLDER...\n";
     return 2;
   }
-  std::printf("| mesh | ε | edges | pairs | engine | seconds (each run) | median s | status | "
-              "objective | bound |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| mesh | ε | edges | pairs | engine | wall s (CPU s) each run | median wall s | "
+              "status | objective | bound |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : settings.meshes)
   {
     const ql::QuadMesh mesh = ql::toQuadMesh(ql::test::readMesh(path));
@@ -150,61 +232,16 @@ int main(int argc, char** argv)
       ql::PortGraphOptions graphOptions;
       graphOptions.epsilon = epsilon;
       const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
-      const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
-      const std::size_t pairs = problem.allConflicts().size();
-      std::map<std::string, std::vector<double>> seconds;
-      std::map<std::string, ql::MatchingResult> last;
-      for (int run = 0; run < settings.repeat; ++run)
-      {
-        for (const std::string& engine : settings.engines)
-        {
-          // EXPERIMENT: "name+VAR=value;VAR=value" sets environment variables for that run.
-          const std::string::size_type plus = engine.find('+');
-          std::vector<std::string> names;
-          if (plus != std::string::npos)
-          {
-            std::stringstream list(engine.substr(plus + 1));
-            std::string item;
-            while (std::getline(list, item, ';'))
-            {
-              const std::string::size_type eq = item.find('=');
-              names.push_back(item.substr(0, eq));
-              setenv(names.back().c_str(), item.substr(eq + 1).c_str(), 1);
-            }
-          }
-          const ql::MatchingResult result = ql::solveConstrainedMatching(
-            problem, engineOptions(engine.substr(0, plus), settings));
-          for (const std::string& name : names)
-            unsetenv(name.c_str());
-          seconds[engine].push_back(result.solveSeconds);
-          last[engine] = result;
-        }
-      }
-      for (const std::string& engine : settings.engines)
-      {
-        std::vector<double> times = seconds[engine];
-        std::ostringstream each;
-        for (std::size_t i = 0; i < times.size(); ++i)
-          each << (i ? " " : "") << std::fixed << std::setprecision(2) << times[i];
-        std::sort(times.begin(), times.end());
-        const double median = times.size() % 2 == 1
-          ? times[times.size() / 2]
-          : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
-        const ql::MatchingResult& result = last[engine];
-        std::printf("| %s | %g | %zu | %zu | %s | %s | %.2f | %s | %.0f | %.1f |\n",
-          baseName(path).c_str(),
-          epsilon,
-          problem.edges.size(),
-          pairs,
-          engine.c_str(),
-          each.str().c_str(),
-          median,
-          ql::toString(result.status),
-          result.objective,
-          result.lowerBound);
-        std::fflush(stdout);
-      }
+      std::ostringstream label;
+      label << epsilon;
+      compareEngines(
+        baseName(path), label.str(), ql::makeMatchingProblem(mesh, graph, 10.0), settings);
     }
+  }
+  for (const std::string& text : settings.crossing)
+  {
+    compareEngines(
+      "crossing " + text, "-", ql::makeCrossingSegmentsProblem(crossingOptions(text)), settings);
   }
   return 0;
 }

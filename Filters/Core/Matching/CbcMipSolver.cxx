@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <utility>
@@ -59,11 +58,14 @@ public:
     {
       std::vector<double> values;
       double found = 0.0;
-      const double current = best != nullptr ? model_->getObjValue() : kCoinInfinity;
+      // Each solution is offered once: CBC may decline one (then its objective stays put).
+      const double current =
+        std::min(best != nullptr ? model_->getObjValue() : kCoinInfinity, adopted_);
       if (monitor_->betterSolution(current, values, found) &&
         static_cast<int>(values.size()) == columns)
       {
-        published_ = found; // it came from the monitor: no need to send it back
+        adopted_ = found;
+        published_ = std::min(published_, found); // it came from the monitor: not sent back
         model_->setBestSolution(CBC_ROUNDING, found, values.data(), 0);
       }
     }
@@ -73,6 +75,7 @@ public:
 private:
   MipMonitor* monitor_;
   double published_ = kCoinInfinity;
+  double adopted_ = kCoinInfinity;
 };
 
 /// CbcMain1's hook runs with the model that really searches (a copy of ours): the event
@@ -145,6 +148,10 @@ public:
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
   {
+    if (monitor_ != nullptr && monitor_->stopRequested())
+    {
+      return MipStatus::NoSolution; // the search beside finished while the model was built
+    }
     OsiClpSolverInterface solver;
     load(solver);
     CbcModel model(solver);
@@ -184,24 +191,6 @@ public:
     if (threads_ > 1)
     {
       arguments.insert(arguments.end(), { "-threads", threads.c_str() });
-    }
-    std::vector<std::string> extra; // EXPERIMENT
-    if (const char* text = std::getenv("QL_CBC_PARAMS"))
-    {
-      std::string all = text;
-      for (std::size_t at = 0; at < all.size();)
-      {
-        std::size_t comma = all.find(',', at);
-        comma = comma == std::string::npos ? all.size() : comma;
-        const std::string item = all.substr(at, comma - at);
-        extra.push_back("-" + item.substr(0, item.find('=')));
-        extra.push_back(item.substr(item.find('=') + 1));
-        at = comma + 1;
-      }
-    }
-    for (const std::string& word : extra)
-    {
-      arguments.push_back(word.c_str());
     }
     arguments.insert(arguments.end(), { "-solve", "-quit" });
     currentMonitor = monitor_;

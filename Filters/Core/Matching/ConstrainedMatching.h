@@ -63,12 +63,15 @@ struct MatchingOptions
   /// CBC joins the tree, on the pairs as the rows of a clique cover (tighter and fewer than
   /// one row per pair). With threads >= 2 both run side by side from the start (CBC after
   /// `cbcStartDelaySeconds`, which the easy instances never reach), trade incumbents, and the
-  /// first proof stops the other. With one thread the tree runs alone for `branchAndBoundShare`
-  /// of the limit (at most `branchAndBoundMaximumSeconds`), then CBC gets the rest of the time,
-  /// starting from the tree's incumbent. The better result and the better bound are kept.
+  /// first proof stops the other. With one thread the tree runs alone for at most
+  /// `branchAndBoundMaximumMatchings` LEMON solves (a work budget, not a time: the hand-over
+  /// point, hence the selection, is the same on every run and machine), then CBC gets the rest
+  /// of the time, starting from the tree's incumbent. The better result and bound are kept.
+  /// Measured: the tree wins where it needs few matchings (suzanne_subdiv_f2000 at ε = 0, 895
+  /// matchings, 0.5 s, where CBC has no proof in 30 s); CBC wins on the rest (fandisk_like_f8000
+  /// at ε = 0.05: CBC 0.15 s, the tree 4 724 matchings and 3 s).
   bool cbcFallback = true;
-  double branchAndBoundShare = 0.25;
-  double branchAndBoundMaximumSeconds = 1.0;
+  long long branchAndBoundMaximumMatchings = 1000;
   double cbcStartDelaySeconds = 0.1;
   long long fallbackMaximumPairs = 2000000;
   /// One thread: no fallback with less time left than this (CBC 2.10.8 overruns short limits).

@@ -102,13 +102,17 @@ public:
   /// Out of time, or the search beside this one has finished.
   bool mustStop() const
   {
-    return deadline_.expired() || (shared_ != nullptr && shared_->stopRequested());
+    return deadline_.expired() || (shared_ != nullptr && shared_->stopRequested()) ||
+      (maximumMatchings_ >= 0 && solves_ >= maximumMatchings_);
   }
+
+  /// A work budget: stop after this many matchings (< 0: none).
+  void setMaximumMatchings(long long maximum) { maximumMatchings_ = maximum; }
 
   /// Seeds the incumbent (B, or better).
   void setIncumbent(const Incumbent& incumbent) { best_ = incumbent; }
   const Incumbent& incumbent() const { return best_; }
-  int solves() const { return solves_; }
+  long long solves() const { return solves_; }
   int numberOfRows() const { return static_cast<int>(rows_.size()); }
 
   //----------------------------------------------------------------------------------------------
@@ -635,7 +639,8 @@ private:
   bool integral_ = true;
   bool allConflictsKnown_ = false; ///< the store holds every pair: no oracle calls needed
   Incumbent best_;
-  int solves_ = 0;
+  long long solves_ = 0;
+  long long maximumMatchings_ = -1;
 };
 
 //------------------------------------------------------------------------------------------------
@@ -668,11 +673,13 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
-  SharedIncumbent* shared)
+  SharedIncumbent* shared,
+  long long maximumMatchings)
 {
   MatchingResult result;
   ConflictStore conflicts(static_cast<int>(problem.edges.size()));
   BranchAndBound search(problem, options, deadline, conflicts, shared);
+  search.setMaximumMatchings(maximumMatchings);
   Incumbent base;
   base.edges = baseComplexEdges(problem);
   base.objective = matchingWeight(problem, base.edges);
@@ -686,6 +693,10 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   {
     // B is a perfect matching, so this is a broken invariant of the matching oracle.
     QL_ASSERT(false, "the conflict-free relaxation is infeasible although B is a matching");
+  }
+  if (shared != nullptr)
+  {
+    shared->markRootDone();
   }
   const double conflictFreeBound = bound;
   if (options.lagrangianBounds && !search.prunable(bound))
@@ -720,9 +731,10 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
   std::ostringstream message;
-  message << (finished ? "optimal" : "time limit") << " after " << nodes << " nodes, "
-          << search.solves() << " matchings, " << conflicts.size()
-          << " conflict pairs found; conflict-free bound " << conflictFreeBound
+  const bool budgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
+  message << (finished ? "optimal" : (budgetSpent ? "matching budget spent" : "time limit"))
+          << " after " << nodes << " nodes, " << search.solves() << " matchings, "
+          << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
           << " clique rows after " << rootSeconds << " s";
   result.message = message.str();

@@ -10,8 +10,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <mutex>
 #include <cstdint>
+#include <mutex>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -113,6 +113,9 @@ public:
   bool fetchBetter(double objective, Incumbent& into);
   Incumbent best();
   void requestStop() { stop_ = true; }
+  /// The tree's root (relaxation and first dive) is done: its incumbent is a good MIP start.
+  void markRootDone() { rootDone_ = true; }
+  bool rootDone() const { return rootDone_; }
   bool stopRequested() override { return stop_; }
   void solutionFound(const std::vector<double>& values, double objective) override;
   bool betterSolution(double objective, std::vector<double>& values, double& found) override;
@@ -123,15 +126,18 @@ private:
   Incumbent best_;
   std::atomic<double> bestObjective_;
   std::atomic<bool> stop_{ false };
+  std::atomic<bool> rootDone_{ false };
 };
 
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
 /// checkMatchingProblem and B passed checkMatching. With `shared`, it trades incumbents with a
-/// search beside it and stops (status TimeLimit, its bound kept) when that one asks.
+/// search beside it and stops (status TimeLimit, its bound kept) when that one asks. It stops the
+/// same way after `maximumMatchings` LEMON solves (< 0: no budget).
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
-  SharedIncumbent* shared = nullptr);
+  SharedIncumbent* shared = nullptr,
+  long long maximumMatchings = -1);
 
 /// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
 /// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills

@@ -88,16 +88,14 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   // The MIP start and the conflict-free bound come from engine 1's root and dives; its oracle
   // answers are the first lazy rows.
   double lowerBound = -kInfinity;
-  best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
-  if (monitor != nullptr)
+  if (monitor == nullptr)
   {
-    // Start from the better of the dive's solution and what the search beside has found.
-    std::vector<double> values(numberOfEdges, 0.0);
-    for (int e : best.edges)
-    {
-      values[e] = 1.0;
-    }
-    monitor->solutionFound(values, best.objective);
+    best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
+  }
+  else
+  {
+    // The tree beside (or before) this search has dived already: start from its best.
+    std::vector<double> values;
     double found = 0.0;
     if (monitor->betterSolution(best.objective, values, found))
     {
@@ -213,8 +211,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   result.iterations = rounds;
   std::ostringstream message;
   message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
-          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for " << conflicts.size()
-          << " conflict pairs";
+          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for "
+          << conflicts.size() << " conflict pairs";
   result.message = message.str();
   return result;
 }

@@ -116,14 +116,14 @@ MatchingResult combine(const MatchingResult& tree, const MatchingResult& mip, co
   MatchingResult best = mipUsable && mip.objective < tree.objective ? mip : tree;
   best.baseComplexObjective = tree.baseComplexObjective;
   best.lowerBound = mipUsable ? std::max(tree.lowerBound, mip.lowerBound) : tree.lowerBound;
-  const bool proven = tree.status == SolveStatus::Optimal ||
-    (mipUsable && mip.status == SolveStatus::Optimal);
+  const bool proven =
+    tree.status == SolveStatus::Optimal || (mipUsable && mip.status == SolveStatus::Optimal);
   best.status = proven ? SolveStatus::Optimal : SolveStatus::TimeLimit;
   if (proven)
   {
     // The prover's bound holds for the best of both selections, which is at most its own.
-    best.lowerBound = std::max(best.lowerBound,
-      tree.status == SolveStatus::Optimal ? tree.lowerBound : mip.lowerBound);
+    best.lowerBound = std::max(
+      best.lowerBound, tree.status == SolveStatus::Optimal ? tree.lowerBound : mip.lowerBound);
   }
   best.iterations = tree.iterations + mip.iterations;
   best.conflictRowsUsed = std::max(tree.conflictRowsUsed, mip.conflictRowsUsed);
@@ -148,9 +148,11 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
   std::thread cbc(
     [&]()
     {
-      // Most instances take the tree a few milliseconds: CBC starts only when it is still busy.
+      // Most instances take the tree a few milliseconds: CBC starts only when it is still busy,
+      // and from the tree's first dive (a poor start costs CBC seconds of heuristics).
       const Deadline delay(Deadline::Clock::now(), options.cbcStartDelaySeconds);
-      while (!delay.expired() && !shared.stopRequested())
+      while (
+        (!delay.expired() || !shared.rootDone()) && !shared.stopRequested() && !deadline.expired())
       {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
@@ -185,10 +187,8 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline)
 {
-  const Deadline firstShare(Deadline::Clock::now(),
-    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
-      options.branchAndBoundMaximumSeconds));
-  MatchingResult first = solveByBranchAndBound(problem, options, firstShare);
+  MatchingResult first = solveByBranchAndBound(
+    problem, options, deadline, nullptr, options.branchAndBoundMaximumMatchings);
   if (first.status != SolveStatus::TimeLimit ||
     deadline.remaining() < options.fallbackMinimumSeconds)
   {

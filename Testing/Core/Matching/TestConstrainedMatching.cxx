@@ -253,7 +253,7 @@ TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
     const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
     const double expected = BruteForce(problem).solve();
     ql::MatchingOptions options; // the default engine, but no time at all for its tree
-    options.branchAndBoundShare = 0.0;
+    options.branchAndBoundMaximumMatchings = 0;
     options.decomposeComponents = false;
     options.timeLimitSeconds = 30;
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
@@ -264,6 +264,60 @@ TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
     fellBack += result.message.find("then CBC") != std::string::npos ? 1 : 0;
   }
   EXPECT_GT(fellBack, 0) << "no instance reached the CBC fallback";
+}
+
+TEST(ConstrainedMatching, TwoThreadPortfolioMatchesBruteForce)
+{
+  // CBC starts at once beside the tree; whichever proves first, the optimum is brute force's.
+  int cbcRan = 0;
+  for (std::uint32_t seed = 400; seed <= 440; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options;
+    options.threads = 2;
+    options.cbcStartDelaySeconds = 0.0;
+    options.decomposeComponents = seed % 2 == 0;
+    options.timeLimitSeconds = 30;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "two threads"));
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << describe(seed, options.strategy, "");
+    EXPECT_NEAR(result.objective, expected, 1e-9)
+      << describe(seed, options.strategy, "two threads") << result.message;
+    cbcRan += result.message.find("CBC: not started") == std::string::npos &&
+        result.message.find("side by side") != std::string::npos
+      ? 1
+      : 0;
+  }
+  EXPECT_GT(cbcRan, 0) << "CBC never ran beside the tree";
+}
+
+TEST(ConstrainedMatching, TwoThreadsGiveTheOneThreadOptimum)
+{
+  // Crossing-segment instances hard enough for both searches to run: the same objective (the
+  // selection may be another optimum), both certified.
+  for (std::uint32_t seed = 1; seed <= 3; ++seed)
+  {
+    ql::CrossingSegmentsOptions instance;
+    instance.columns = 16 + 4 * static_cast<int>(seed);
+    instance.rows = 20;
+    instance.radius = 4.0 + 0.5 * seed;
+    instance.seed = seed;
+    const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+    ASSERT_GT(problem.allConflicts().size(), 1000u) << "seed " << seed;
+    ql::MatchingOptions one;
+    one.timeLimitSeconds = 60.0;
+    ql::MatchingOptions two = one;
+    two.threads = 2;
+    two.cbcStartDelaySeconds = 0.0;
+    const ql::MatchingResult a = ql::solveConstrainedMatching(problem, one);
+    const ql::MatchingResult b = ql::solveConstrainedMatching(problem, two);
+    expectCertificate(problem, a, "one thread, seed " + std::to_string(seed));
+    expectCertificate(problem, b, "two threads, seed " + std::to_string(seed) + b.message);
+    ASSERT_EQ(a.status, ql::SolveStatus::Optimal) << a.message;
+    ASSERT_EQ(b.status, ql::SolveStatus::Optimal) << b.message;
+    EXPECT_NEAR(a.objective, b.objective, 1e-9) << "seed " << seed;
+  }
 }
 
 TEST(ConstrainedMatching, CopyGadgetAndNoLagrangianMatchBruteForce)
@@ -351,11 +405,12 @@ TEST(ConstrainedMatching, TinyTimeLimitNeverWorseThanB)
   const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
   for (ql::SolverStrategy strategy : kStrategies)
   {
-    for (double limit : { 0.0, 1e-3, 0.05, 0.5 })
+    for (double limit : { 0.0, 1e-3, 0.05, 0.5, 2.5 })
     {
       ql::MatchingOptions options;
       options.strategy = strategy;
       options.timeLimitSeconds = limit;
+      options.threads = limit == 2.5 ? 2 : 1; // the portfolio stops on time too
       const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
       std::ostringstream context;
       context << ql::toString(strategy) << " limit " << limit << ": " << result.message;
