@@ -40,6 +40,34 @@ ql::SolverStrategy toStrategy(int strategy)
       return ql::SolverStrategy::LemonBranchAndBound;
   }
 }
+
+/// The matching's figures as field data of the selection (the documented output arrays).
+void addResultFields(const ql::OptimalLayoutResult& result,
+  double alpha,
+  double epsilon,
+  ql::SolverStrategy strategy,
+  vtkFieldData* fields)
+{
+  const ql::MatchingResult& m = result.matching;
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Objective, m.objective);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::LowerBound, m.lowerBound);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Gap, m.gap);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::SolveSeconds, m.solveSeconds);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Alpha, alpha);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, epsilon);
+  vtkQuadLayoutFieldData::AddString(fields,
+    arrays::Status,
+    result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
+  vtkQuadLayoutFieldData::AddString(fields, arrays::Strategy, ql::toString(strategy));
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -52,7 +80,8 @@ vtkConstrainedMatching::vtkConstrainedMatching()
 int vtkConstrainedMatching::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  (void)port;
+  if (port == 1) // optional for the executive, so that RequestData says what is missing
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
 
@@ -79,8 +108,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // empty in, empty out
   if (!graphInput)
   {
-    vtkErrorMacro(
-      << "No port graph on input port 1: connect output port 1 of vtkPortGraphBuilder.");
+    vtkErrorMacro(<< "No port graph on input port 1: connect the Port Graph output (port 1) of "
+                     "the Port Graph Builder (SetGraphConnection).");
     return 0;
   }
 
@@ -133,26 +162,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       weight->InsertNextValue(graph.edges[e].weight(this->Alpha));
     selected->GetCellData()->AddArray(weight);
 
-    vtkFieldData* fields = selected->GetFieldData();
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Objective, m.objective);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::BaseComplexObjective, m.baseComplexObjective);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::LowerBound, m.lowerBound);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Gap, m.gap);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::SolveSeconds, m.solveSeconds);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Alpha, this->Alpha);
-    vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, epsilon);
-    vtkQuadLayoutFieldData::AddString(fields,
-      arrays::Status,
-      result.nothingToOptimise ? std::string("NothingToOptimise") : ql::toString(m.status));
-    vtkQuadLayoutFieldData::AddString(
-      fields, arrays::Strategy, ql::toString(options.matching.strategy));
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
-    vtkQuadLayoutFieldData::AddInt(
-      fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
+    addResultFields(
+      result, this->Alpha, epsilon, options.matching.strategy, selected->GetFieldData());
     output->ShallowCopy(selected);
   }
   catch (const ql::PortGraphRecordError& e)

@@ -2,6 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(shared_dir_definition "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
+if (QUADLAYOUT_REQUIRE_SHARED_DATA) # missing shared data fails the tests (Common/SharedData.h)
+  add_compile_definitions(QL_REQUIRE_SHARED_DATA=1)
+endif ()
 
 # --- Core: VTK-free algorithms, one folder per stage as in Filters/Core.
 add_executable(QuadLayoutCoreTests
@@ -10,10 +13,13 @@ add_executable(QuadLayoutCoreTests
   Core/BaseComplex/TestBaseComplex.cxx
   Core/PortGraph/TestPortGraph.cxx
   Core/PortGraph/TestConflicts.cxx
+  Core/PortGraph/TestExactGeometry.cxx
   Core/Matching/TestConstrainedMatching.cxx
   Core/Layout/TestLayout.cxx
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx
+  Core/Remesh/TestPatchQuality.cxx
+  Core/Common/TestUnionFind.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
@@ -40,7 +46,9 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestSingularityExtractor.cxx
   Filters/TestPortGraphBuilder.cxx
   Filters/TestQuadLayoutRemesher.cxx
-  Filters/TestOptimalBaseComplex.cxx)
+  Filters/TestOptimalBaseComplex.cxx
+  Filters/TestConstrainedMatching.cxx
+  Filters/TestQuadMeshSource.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
@@ -63,13 +71,15 @@ add_executable(QuadLayoutReadersTests
   Readers/TestQuadMeshOFFReader.cxx
   Readers/TestQuadMeshReader.cxx
   Readers/TestQuadMeshWriters.cxx
+  Readers/TestQuadMeshFEMWriter.cxx
   Readers/TestReaderFuzz.cxx
   Readers/TestSharedMeshFiles.cxx)
 target_link_libraries(QuadLayoutReadersTests PRIVATE
   QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  GTest::gtest_main)
+  VTK::IOExodus "${QUADLAYOUT_GMSH_LIBRARY}" GTest::gtest_main) # Exodus read-back, Gmsh state
 target_compile_definitions(QuadLayoutReadersTests PRIVATE
   "QL_SHARED_DIR=\"${QUADLAYOUT_SHARED_DIR}\"")
+target_include_directories(QuadLayoutReadersTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 gtest_discover_tests(QuadLayoutReadersTests TEST_PREFIX "Readers." DISCOVERY_TIMEOUT 60)
 
 # --- Benchmarks (Google Benchmark), not run by ctest.
@@ -77,6 +87,12 @@ add_subdirectory(Benchmarks)
 
 # --- The command-line program, as users run it.
 add_subdirectory(CLI)
+
+# Scripts given a shared mesh skip without it, or fail when the shared data is required.
+set(require_mesh_flag)
+if (QUADLAYOUT_REQUIRE_SHARED_DATA)
+  set(require_mesh_flag --require-mesh)
+endif ()
 
 # --- Python: the wrapped modules through the interpreter VTK was built for.
 if (QUADLAYOUT_WRAP_PYTHON)
@@ -86,7 +102,7 @@ if (QUADLAYOUT_WRAP_PYTHON)
   quadlayout_add_smoke_test(NAME Python.PipelineSharedMesh EXPECT "PASSED"
     ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
     COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipeline.py"
-      "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj")
+      "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj" ${require_mesh_flag})
   quadlayout_add_smoke_test(NAME Python.ParaViewProxiesMatchCxx EXPECT "PASSED"
     ENVIRONMENT "PYTHONPATH=${QUADLAYOUT_PYTHONPATH}"
     COMMAND "${QUADLAYOUT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewXml.py"
@@ -99,6 +115,24 @@ if (QUADLAYOUT_BUILD_PARAVIEW_PLUGIN)
   find_program(QUADLAYOUT_PVPYTHON pvpython DOC "ParaView's pvpython, for the plugin test")
   quadlayout_add_smoke_test(NAME ParaView.Plugin EXPECT "PASSED"
     COMMAND "${QUADLAYOUT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
+      ${require_mesh_flag}
       "$<TARGET_FILE:QuadLayout>" "${QUADLAYOUT_SHARED_DIR}/data/real/osd_catmark_pawn.obj"
       "${CMAKE_CURRENT_BINARY_DIR}")
 endif ()
+
+# --- Installation: `cmake --install` into a prefix in the build tree, then the CLI
+# (Examples/quadlayout) built as a separate project that finds the installed package.
+set(consumer_args "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" "-DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}"
+  "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DVTK_DIR=${VTK_DIR}")
+if (CMAKE_CXX_COMPILER_LAUNCHER)
+  list(APPEND consumer_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif ()
+string(REPLACE ";" "|" consumer_args "${consumer_args}")
+string(REPLACE ";" "|" consumer_prefix_path "${CMAKE_PREFIX_PATH}")
+add_test(NAME Install.ConsumerBuildsTheCLI COMMAND "${CMAKE_COMMAND}"
+  "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test" "-DGENERATOR=${CMAKE_GENERATOR}"
+  "-DCONFIGURE_ARGS=${consumer_args}" "-DPREFIX_PATH=${consumer_prefix_path}"
+  "-DIN_TREE_CLI=$<TARGET_FILE:quadlayout>"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/ConsumerBuildsTheCLI.cmake")
+set_tests_properties(Install.ConsumerBuildsTheCLI PROPERTIES TIMEOUT 900)

@@ -1,16 +1,12 @@
 #include "StagePipeline.h"
 
-#include "vtkQuadLayoutArrays.h"
-
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
-#include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkQuadMeshReader.h>
 #include <vtkQuadMeshSource.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
-#include <vtkStringArray.h>
 
 #include <chrono>
 #include <iostream>
@@ -21,28 +17,27 @@ namespace qlcli
 
 namespace
 {
-/// Collects the error messages of one algorithm, so that the CLI can print them as one line.
+/// Keeps the first error message of one algorithm without the prefix vtkErrorMacro writes
+/// before it ("ERROR: In <file>, line <n>\n<class> (<address>): "), rebuilt from the caller.
 class ErrorCollector : public vtkCommand
 {
 public:
   static ErrorCollector* New() { return new ErrorCollector; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
+  void Execute(vtkObject* caller, unsigned long, void* callData) override
   {
-    if (callData && message.empty())
-      message = static_cast<const char*>(callData);
+    if (!callData || !message.empty())
+      return;
+    message = static_cast<const char*>(callData);
+    std::ostringstream prefix;
+    prefix << caller->GetClassName() << " (" << static_cast<void*>(caller) << "): ";
+    const size_t at = message.find(prefix.str());
+    if (at != std::string::npos)
+      message.erase(0, at + prefix.str().size());
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+      message.pop_back();
   }
   std::string message;
 };
-
-/// VTK's error text starts with "ERROR: In file, line N\nvtkClass (0x...): "; keep the tail.
-std::string withoutVtkPrefix(const std::string& message)
-{
-  const size_t colon = message.find("): ");
-  std::string tail = colon == std::string::npos ? message : message.substr(colon + 3);
-  while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' '))
-    tail.pop_back();
-  return tail;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -92,8 +87,8 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
     std::cerr << "quadlayout: " << stage << (ok && errors->message.empty() ? " done" : " FAILED")
               << " in " << seconds << " s" << std::endl;
   if (!ok || !errors->message.empty())
-    throw InputError(stage + " failed: " +
-      (errors->message.empty() ? std::string("no details") : withoutVtkPrefix(errors->message)));
+    throw InputError(stage +
+      " failed: " + (errors->message.empty() ? std::string("no details") : errors->message));
 }
 
 //------------------------------------------------------------------------------
@@ -105,19 +100,7 @@ void StagePipeline::runBaseComplex()
     throw InputError(inputName_ + " holds no faces (empty mesh)");
   timedUpdate(validator_, "validate");
   if (!validator_->GetIsValid())
-  {
-    std::ostringstream out;
-    out << inputName_ << " is not a valid quad mesh:";
-    auto* messages =
-      vtkStringArray::SafeDownCast(validator_->GetOutput()->GetFieldData()->GetAbstractArray(
-        vtkQuadLayoutArrays::ValidationMessages));
-    const vtkIdType shown = messages ? std::min<vtkIdType>(messages->GetNumberOfValues(), 10) : 0;
-    for (vtkIdType i = 0; i < shown; ++i)
-      out << "\n  " << messages->GetValue(i);
-    if (messages && messages->GetNumberOfValues() > shown)
-      out << "\n  ... (" << messages->GetNumberOfValues() - shown << " more)";
-    throw InputError(out.str());
-  }
+    throw InputError(inputName_ + " is not a valid quad mesh:\n" + validator_->GetProblemSummary());
   timedUpdate(extractor_, "base complex");
 }
 

@@ -22,12 +22,17 @@ is used: a bent shell plate with six staggered rectangular holes (generated in c
 commands:
   run [MESH] -o DIR [--alpha A] [--epsilon E] [--grid K] [--time-limit S]
       [--strategy lemon|cbc|cbc-all-pairs] [--threads N] [--no-picture]
+      [--export exo,inp,bdf,msh] [--shell-thickness T]
       The whole chain: validation, base complex, port graph, optimal matching, layout and a
       K×K remesh of every patch (K default 9). Writes into DIR: layout.vtp (the layout arcs),
       remeshed.vtp and remeshed.obj (the remeshed quad mesh with PatchId), stats.json (every
       stage's figures and times: the keys of match plus layout_patches, grid, total_seconds)
       and layout.png (B beside the optimised layout; needs an X display: run it under
       xvfb-run). A progress line per stage goes to stderr.
+      --export writes remeshed.<format> for finite-element solvers: exo (Exodus II), inp
+      (Abaqus), bdf (Nastran), msh (Gmsh 4.1): 4-node shells, element sets PATCH_<id> and
+      ALL_ELEMENTS, node sets BOUNDARY_<l>; --shell-thickness T (input's length unit) adds the
+      shell section with a placeholder material. An unknown format is an error (exit 1).
   stats [MESH] [--json]
       Validate the mesh and extract its base complex. Prints vertices, faces, boundary loops,
       Euler characteristic, validity problems, singular vertices by valence, separatrices and
@@ -46,12 +51,12 @@ commands:
       Solve the constrained matching P1: the optimal set of separatrices for offset weight A
       (default 10), within S seconds (default 60; past it the best layout found is kept, with
       status TimeLimit and its gap). lemon (default) is LEMON's matching inside a
-      branch-and-bound, joined by CBC on clique rows when the tree needs more than 1 s
-      (--threads 2: side by side from the start, first proof wins; same objective, the
-      selection may be another optimum); cbc is COIN-OR CBC with lazily generated clique rows;
-      cbc-all-pairs puts every conflict pair in the model up front (for comparison). --json adds status,
-      objective, base_complex_objective, lower_bound, solve_seconds, layout_patches to the keys
-      of graph.
+      branch-and-bound, joined by CBC on clique rows when the tree needs more than 1000
+      matchings (--threads 2: side by side from the start, first proof wins; same objective,
+      the selection may be another optimum); cbc is COIN-OR CBC with lazily generated clique
+      rows; cbc-all-pairs puts every conflict pair in the model up front (for comparison).
+      --json adds status, objective, base_complex_objective, lower_bound, gap, threads,
+      time_limit_seconds, solve_seconds, layout_patches to the keys of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
         [--grid K] [--time-limit S] [--strategy ...] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh, no

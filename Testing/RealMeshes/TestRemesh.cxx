@@ -7,8 +7,10 @@
 
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/OptimalLayout.h"
+#include "Matching/MatchingCheck.h"
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
 #include "Remesh/PatchRemesher.h"
 
 #include <vtkPolyData.h>
@@ -32,6 +34,9 @@ void checkWholeChain(const std::string& path)
   options.matching.timeLimitSeconds = 3; // a TimeLimit layout must be just as valid
   const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
   ASSERT_NE(result.matching.status, ql::SolveStatus::Failed) << result.matching.message;
+  // A TimeLimit result too: never worse than B, its bound and gap consistent.
+  EXPECT_EQ(
+    ql::checkMatchingResult(ql::makeMatchingProblem(mesh, graph, 10.0), result.matching), "");
   if (result.nothingToOptimise)
     return;
   EXPECT_TRUE(result.check.isValid());
@@ -72,8 +77,8 @@ TEST(RemeshSharedMeshes, RealMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const auto& row : ql::test::readMarkdownTable(shared + "/data/real/README.md", "B patches"))
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const auto& row : ql::test::meshTable(shared + "/data/real", "B patches"))
     checkWholeChain(shared + "/data/real/" + row.at("file"));
 }
 
@@ -81,9 +86,8 @@ TEST(RemeshSharedMeshes, QuadriflowMeshes)
 {
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
-    GTEST_SKIP() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const auto& row :
-    ql::test::readMarkdownTable(shared + "/data/quadriflow/README.md", "patches"))
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const auto& row : ql::test::meshTable(shared + "/data/quadriflow", "patches"))
     checkWholeChain(shared + "/data/quadriflow/" + row.at("file"));
 }
 

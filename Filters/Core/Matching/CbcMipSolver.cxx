@@ -137,6 +137,7 @@ public:
     mipStart_ = values;
   }
   void setTimeLimit(double seconds) override { timeLimit_ = std::max(0.01, seconds); }
+  void setNodeLimit(long long nodes) override { nodeLimit_ = nodes; }
   void setRelativeGap(double gap) override { gap_ = gap; }
   void setThreads(int threads, bool deterministic) override
   {
@@ -191,6 +192,12 @@ public:
     if (threads_ > 1)
     {
       arguments.insert(arguments.end(), { "-threads", threads.c_str() });
+    }
+    const std::string nodes =
+      std::to_string(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max()));
+    if (nodeLimit_ > 0)
+    {
+      arguments.insert(arguments.end(), { "-maxNodes", nodes.c_str() });
     }
     arguments.insert(arguments.end(), { "-solve", "-quit" });
     currentMonitor = monitor_;
@@ -279,6 +286,7 @@ private:
   std::vector<double> rowValues_, rowLower_, rowUpper_;
   std::vector<double> mipStart_;
   double timeLimit_ = 1e9;
+  long long nodeLimit_ = 0;
   double gap_ = 0.0;
   int threads_ = 1;
   bool deterministic_ = true;

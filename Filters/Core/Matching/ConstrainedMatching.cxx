@@ -58,12 +58,12 @@ struct Component
 };
 
 //------------------------------------------------------------------------------------------------
-/// The components with at least one edge, smallest first (ties: by their first edge id), or an
-/// empty list when the problem does not separate. Needs `allConflicts`.
-std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
+/// The edges of each component (joined by shared nodes, conflicts and no-good rows), in order of
+/// their first edge; the components' problems are still empty.
+std::vector<Component> groupEdgesByComponent(const MatchingProblem& problem,
+  const ConflictPairs& pairs)
 {
   const int numberOfEdges = static_cast<int>(problem.edges.size());
-  const ConflictPairs pairs = problem.allConflicts();
   UnionFind nodes(problem.numberOfNodes);
   for (const MatchingEdge& edge : problem.edges)
   {
@@ -94,6 +94,59 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     }
     components[c].edges.push_back(e);
   }
+  return components;
+}
+
+//------------------------------------------------------------------------------------------------
+/// Each component's oracles. Every pair of a component is known: `conflictsAmong` answers from
+/// its partner lists (the global oracle costs O(mesh) per call, which thousands of small
+/// components multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
+void attachOracles(const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
+  std::vector<Component>& components)
+{
+  for (int c = 0; c < static_cast<int>(components.size()); ++c)
+  {
+    MatchingProblem& sub = components[c].problem;
+    auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
+    for (const auto& [e, f] : *localPairs[c])
+    {
+      (*partners)[e].push_back(f);
+      (*partners)[f].push_back(e);
+    }
+    sub.conflictsAmong = [partners](const std::vector<int>& selected)
+    {
+      std::vector<char> isSelected(partners->size(), 0);
+      for (int e : selected)
+      {
+        isSelected[e] = 1;
+      }
+      ConflictPairs found;
+      for (int e : selected)
+      {
+        for (int f : (*partners)[e])
+        {
+          if (f > e && isSelected[f])
+          {
+            found.emplace_back(e, f);
+          }
+        }
+      }
+      std::sort(found.begin(), found.end());
+      return found;
+    };
+    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
+    sub.allConflicts = [all]() { return *all; };
+  }
+}
+
+//------------------------------------------------------------------------------------------------
+/// The components with at least one edge, smallest first (ties: by their first edge id), or an
+/// empty list when the problem does not separate. Needs `allConflicts`.
+std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
+{
+  const int numberOfEdges = static_cast<int>(problem.edges.size());
+  const ConflictPairs pairs = problem.allConflicts();
+  std::vector<Component> components = groupEdgesByComponent(problem, pairs);
   if (components.size() <= 1)
   {
     return {};
@@ -139,41 +192,7 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     }
     components[componentOfEdge[row.front()]].problem.noGoods.push_back(local);
   }
-  for (int c = 0; c < static_cast<int>(components.size()); ++c)
-  {
-    MatchingProblem& sub = components[c].problem;
-    // Every pair of the component is known: answer from its partner lists (asking the global
-    // oracle costs O(mesh) per call, which thousands of small components multiply).
-    auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
-    for (const auto& [e, f] : *localPairs[c])
-    {
-      (*partners)[e].push_back(f);
-      (*partners)[f].push_back(e);
-    }
-    sub.conflictsAmong = [partners](const std::vector<int>& selected)
-    {
-      std::vector<char> isSelected(partners->size(), 0);
-      for (int e : selected)
-      {
-        isSelected[e] = 1;
-      }
-      ConflictPairs found;
-      for (int e : selected)
-      {
-        for (int f : (*partners)[e])
-        {
-          if (f > e && isSelected[f])
-          {
-            found.emplace_back(e, f);
-          }
-        }
-      }
-      std::sort(found.begin(), found.end());
-      return found;
-    };
-    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
-    sub.allConflicts = [all]() { return *all; };
-  }
+  attachOracles(localPairs, components);
   std::stable_sort(components.begin(),
     components.end(),
     [](const Component& a, const Component& b) { return a.edges.size() < b.edges.size(); });

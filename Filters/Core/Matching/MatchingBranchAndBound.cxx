@@ -106,6 +106,12 @@ public:
       (maximumMatchings_ >= 0 && solves_ >= maximumMatchings_);
   }
 
+  /// mustStop, or the node budget (MatchingOptions::maxNodes) is spent.
+  bool mustStopAt(int nodesSolved) const
+  {
+    return mustStop() || (options_.maxNodes > 0 && nodesSolved >= options_.maxNodes);
+  }
+
   /// A work budget: stop after this many matchings (< 0: none).
   void setMaximumMatchings(long long maximum) { maximumMatchings_ = maximum; }
 
@@ -250,7 +256,7 @@ public:
           continue; // the loop's first test empties the queue
         }
       }
-      if (mustStop())
+      if (mustStopAt(nodesSolved))
       {
         bound = std::min(open.top().bound, best_.objective);
         return false;
@@ -731,8 +737,12 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
   std::ostringstream message;
-  const bool budgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
-  message << (finished ? "optimal" : (budgetSpent ? "matching budget spent" : "time limit"))
+  const bool nodeBudgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
+  const bool matchingBudgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
+  message << (finished                 ? "optimal"
+                 : nodeBudgetSpent     ? "node limit"
+                 : matchingBudgetSpent ? "matching budget spent"
+                                       : "time limit")
           << " after " << nodes << " nodes, " << search.solves() << " matchings, "
           << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
