@@ -2,6 +2,7 @@
 #include "ExportCommand.h"
 #include "LayoutPicture.h"
 #include "PipelineFigures.h"
+#include "RemeshFigures.h"
 #include "StagePipeline.h"
 #include "StatsCommand.h"
 #include "vtkQuadLayoutArrays.h"
@@ -66,7 +67,9 @@ int runRun(int argc, char** argv, int first)
       "strategy",
       "threads",
       "export",
-      "shell-thickness" });
+      "shell-thickness",
+      "target-edge-length",
+      "target-faces" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -81,7 +84,7 @@ int runRun(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
-  pipeline.remesher()->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  configureRemesher(arguments, pipeline.remesher());
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   pipeline.runRemesh(epsilon);
   makeDirectory(directory);
@@ -96,7 +99,7 @@ int runRun(int argc, char** argv, int first)
   JsonObject json = baseComplexFigures(pipeline);
   json.append(portGraphFigures(pipeline));
   json.append(matchingFigures(pipeline));
-  json.add("grid", pipeline.remesher()->GetGridResolution());
+  json.append(remeshFigures(remeshed));
   json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
@@ -131,7 +134,7 @@ int runRun(int argc, char** argv, int first)
       static_cast<int>(field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutPatches));
     std::string why;
     const auto pictureStart = std::chrono::steady_clock::now();
-    if (!writeLayoutPicture(content, directory + "/layout.png", 1600, 800, why))
+    if (!writeLayoutPicture(content, directory + "/layout.png", 2400, 800, why))
     {
       pictureNote = "skipped: " + why;
       std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;
@@ -156,7 +159,30 @@ int runRun(int argc, char** argv, int first)
   std::cerr << "quadlayout: wrote " << directory << "/{layout.vtp, remeshed.vtp, remeshed.obj, "
             << "stats.json" << (pictureNote == "written" ? ", layout.png" : "") << "}" << std::endl;
   json.writeTable(std::cout);
+  printElementQuality(remeshed, std::cout);
   return 0;
+}
+
+//------------------------------------------------------------------------------
+void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesher)
+{
+  const int modes = int(arguments.has("grid")) + int(arguments.has("target-edge-length")) +
+    int(arguments.has("target-faces"));
+  if (modes > 1)
+    throw UsageError("--grid, --target-edge-length and --target-faces exclude each other");
+  remesher->SetGridResolution(arguments.integer("grid", 9, 1, 256));
+  if (arguments.has("grid"))
+    remesher->SetSizingModeToUniformGrid();
+  else if (arguments.has("target-faces"))
+  {
+    remesher->SetSizingModeToTargetFaces();
+    remesher->SetTargetFaces(arguments.integer("target-faces", 10000, 1, 1000000000));
+  }
+  else
+  {
+    remesher->SetSizingModeToTargetEdgeLength();
+    remesher->SetTargetEdgeLength(arguments.number("target-edge-length", 0.0, 1e-300, 1e300));
+  }
 }
 
 } // namespace qlcli

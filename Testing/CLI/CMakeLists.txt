@@ -74,7 +74,7 @@ foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq
   list(GET parts 1 patches)
   set(dir "${out}-${mesh}-k9")
   quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${shared_real}/${mesh}.obj"
-    COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
+    COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --grid 9 --no-picture
     FILES "${dir}/remeshed.obj")
   set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
   quadlayout_cli_test(Quadcheck.${mesh} EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
@@ -82,7 +82,23 @@ foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq
       "${dir}/remeshed.obj" --grid 9 --grid-exact --expect-patches ${patches}
     REGEX "RESULT: PASS")
   set_tests_properties(CLI.Quadcheck.${mesh} PROPERTIES FIXTURES_REQUIRED remesh-${mesh})
+  # The default output (chord sizing, smoothing): the same checks but the grid, and the
+  # element-quality table of the CLI.
+  set(sized "${out}-${mesh}-sized")
+  quadlayout_cli_test(RemeshSized.${mesh} EXIT 0 CLEAN "${sized}" NEEDS "${shared_real}/${mesh}.obj"
+    COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${sized}" --no-picture
+    REGEX "element quality \\(Verdict\\)" "scaled_jacobian" "\"?sizing\"? +\"TargetEdgeLength\""
+    FILES "${sized}/remeshed.obj" "${sized}/stats.json")
+  set_tests_properties(CLI.RemeshSized.${mesh} PROPERTIES FIXTURES_SETUP remesh-sized-${mesh})
+  quadlayout_cli_test(QuadcheckSized.${mesh} EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+      "${sized}/remeshed.obj" --expect-patches ${patches}
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.QuadcheckSized.${mesh} PROPERTIES
+    FIXTURES_REQUIRED remesh-sized-${mesh})
 endforeach ()
+quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
+  COMMAND ${cli} run -o "${out}-never" --grid 3 --target-faces 100 REGEX "exclude each other")
 
 # The matching options and the benchmark command (issue 18): each run must show the option's
 # effect, so that an option that were ignored or mis-wired fails.
