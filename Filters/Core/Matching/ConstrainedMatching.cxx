@@ -100,32 +100,40 @@ std::vector<Component> groupEdgesByComponent(const MatchingProblem& problem,
 }
 
 //------------------------------------------------------------------------------------------------
-/// Gives each component the global oracles on its edges, mapped to local ids and back.
-void attachOracles(const MatchingProblem& problem,
-  const std::vector<int>& localEdge,
-  const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
+/// Each component's oracles. Every pair of a component is known: `conflictsAmong` answers from
+/// its partner lists (the global oracle costs O(mesh) per call, which thousands of small
+/// components multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
+void attachOracles(const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
   std::vector<Component>& components)
 {
   for (int c = 0; c < static_cast<int>(components.size()); ++c)
   {
     MatchingProblem& sub = components[c].problem;
-    auto globalIds = std::make_shared<const std::vector<int>>(components[c].edges);
-    auto localOf = std::make_shared<const std::vector<int>>(localEdge);
-    const auto& oracle = problem.conflictsAmong;
-    sub.conflictsAmong = [oracle, globalIds, localOf](const std::vector<int>& selected)
+    auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
+    for (const auto& [e, f] : *localPairs[c])
     {
-      std::vector<int> global;
-      global.reserve(selected.size());
-      for (int i : selected)
+      (*partners)[e].push_back(f);
+      (*partners)[f].push_back(e);
+    }
+    sub.conflictsAmong = [partners](const std::vector<int>& selected)
+    {
+      std::vector<char> isSelected(partners->size(), 0);
+      for (int e : selected)
       {
-        global.push_back((*globalIds)[i]); // increasing, as the oracle wants
+        isSelected[e] = 1;
       }
-      ConflictPairs found = oracle(global);
-      for (auto& [e, f] : found)
+      ConflictPairs found;
+      for (int e : selected)
       {
-        e = (*localOf)[e];
-        f = (*localOf)[f];
+        for (int f : (*partners)[e])
+        {
+          if (f > e && isSelected[f])
+          {
+            found.emplace_back(e, f);
+          }
+        }
       }
+      std::sort(found.begin(), found.end());
       return found;
     };
     const std::shared_ptr<const ConflictPairs> all = localPairs[c];
@@ -186,7 +194,7 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
     }
     components[componentOfEdge[row.front()]].problem.noGoods.push_back(local);
   }
-  attachOracles(problem, localEdge, localPairs, components);
+  attachOracles(localPairs, components);
   std::stable_sort(components.begin(),
     components.end(),
     [](const Component& a, const Component& b) { return a.edges.size() < b.edges.size(); });
@@ -254,55 +262,22 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   return result;
 }
 
-//------------------------------------------------------------------------------------------------
-/// The default engine with its CBC fallback (MatchingOptions::cbcFallback).
-MatchingResult solveByBranchAndBoundThenCbc(const MatchingProblem& problem,
-  const MatchingOptions& options,
-  const detail::Deadline& deadline)
-{
-  const bool fallback = options.cbcFallback && problem.allConflicts;
-  if (!fallback)
-  {
-    return detail::solveByBranchAndBound(problem, options, deadline);
-  }
-  const detail::Deadline firstShare(detail::Deadline::Clock::now(),
-    std::min(std::max(0.0, deadline.remaining()) * options.branchAndBoundShare,
-      options.branchAndBoundMaximumSeconds),
-    overallProgress(options, deadline));
-  MatchingResult first = detail::solveByBranchAndBound(problem, options, firstShare);
-  if (first.status != SolveStatus::TimeLimit || deadline.aborted() ||
-    deadline.remaining() < options.fallbackMinimumSeconds ||
-    static_cast<long long>(problem.allConflicts().size()) > options.fallbackMaximumPairs)
-  {
-    return first;
-  }
-  MatchingOptions second = options;
-  second.strategy = SolverStrategy::CbcAllPairs;
-  const MatchingResult mip = detail::solveByMip(problem, second, deadline);
-  if (mip.status == SolveStatus::Failed || mip.selectedEdges.empty())
-  {
-    first.message += "; the CBC fallback failed: " + mip.message;
-    return first;
-  }
-  MatchingResult best = mip.objective < first.objective ? mip : first;
-  best.lowerBound = std::max(first.lowerBound, mip.lowerBound);
-  best.status = mip.status == SolveStatus::Optimal ? SolveStatus::Optimal : SolveStatus::TimeLimit;
-  best.iterations = first.iterations + mip.iterations;
-  best.conflictRowsUsed = std::max(first.conflictRowsUsed, mip.conflictRowsUsed);
-  best.message = "branch-and-bound stopped at " + std::to_string(first.objective) + " (bound " +
-    std::to_string(first.lowerBound) + "), then CBC with all pairs: " + mip.message;
-  return best;
-}
-
 } // namespace
 
 //------------------------------------------------------------------------------------------------
-MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
+MatchingResult solveConstrainedMatching(const MatchingProblem& input,
   const MatchingOptions& options)
 {
   const detail::Deadline deadline(
     detail::Deadline::Clock::now(), options.timeLimitSeconds, options.progress);
   MatchingResult result;
+  // Every engine below may list the pairs; the graph's enumeration runs once.
+  MatchingProblem problem = input;
+  if (input.allConflicts)
+  {
+    auto pairs = std::make_shared<const ConflictPairs>(input.allConflicts());
+    problem.allConflicts = [pairs]() { return *pairs; };
+  }
   // Preconditions: a well-formed problem whose B is feasible (DESIGN §3: B is always a perfect,
   // conflict-free matching of the port graph).
   std::string why = checkMatchingProblem(problem);
@@ -341,7 +316,7 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& problem,
   else
   {
     result = options.strategy == SolverStrategy::LemonBranchAndBound
-      ? solveByBranchAndBoundThenCbc(problem, options, deadline)
+      ? detail::solveByPortfolio(problem, options, deadline)
       : detail::solveByMip(problem, options, deadline);
   }
 

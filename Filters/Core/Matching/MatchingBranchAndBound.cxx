@@ -68,10 +68,12 @@ public:
   BranchAndBound(const MatchingProblem& problem,
     const MatchingOptions& options,
     const Deadline& deadline,
-    ConflictStore& conflicts)
+    ConflictStore& conflicts,
+    SharedIncumbent* shared = nullptr)
     : problem_(problem)
     , options_(options)
     , deadline_(deadline)
+    , shared_(shared)
     , matcher_(problem, options.virtualNodeGadget)
     , conflicts_(conflicts)
     , incident_(problem.numberOfNodes)
@@ -97,10 +99,26 @@ public:
     selectedMask_.assign(numberOfEdges, 0);
   }
 
+  /// Out of time, or the search beside this one has finished.
+  bool mustStop() const
+  {
+    return deadline_.expired() || (shared_ != nullptr && shared_->stopRequested()) ||
+      (maximumMatchings_ >= 0 && solves_ >= maximumMatchings_);
+  }
+
+  /// mustStop, or the node budget (MatchingOptions::maxNodes) is spent.
+  bool mustStopAt(int nodesSolved) const
+  {
+    return mustStop() || (options_.maxNodes > 0 && nodesSolved >= options_.maxNodes);
+  }
+
+  /// A work budget: stop after this many matchings (< 0: none).
+  void setMaximumMatchings(long long maximum) { maximumMatchings_ = maximum; }
+
   /// Seeds the incumbent (B, or better).
   void setIncumbent(const Incumbent& incumbent) { best_ = incumbent; }
   const Incumbent& incumbent() const { return best_; }
-  int solves() const { return solves_; }
+  long long solves() const { return solves_; }
   int numberOfRows() const { return static_cast<int>(rows_.size()); }
 
   //----------------------------------------------------------------------------------------------
@@ -153,7 +171,7 @@ public:
     std::vector<double> g(numberOfRows, 0.0);
     for (int iteration = 0; iteration < maximumIterations && theta > 1e-4; ++iteration)
     {
-      if (deadline_.expired() || deadline_.elapsed() > stopAt || prunable(bestBound))
+      if (mustStop() || deadline_.elapsed() > stopAt || prunable(bestBound))
       {
         break;
       }
@@ -230,7 +248,15 @@ public:
         open = decltype(open)(); // best-first: every other open node is at least as bad
         break;
       }
-      if (deadline_.expired() || (options_.maxNodes > 0 && nodesSolved >= options_.maxNodes))
+      if (shared_ != nullptr)
+      {
+        shared_->fetchBetter(best_.objective, best_);
+        if (prunable(open.top().bound))
+        {
+          continue; // the loop's first test empties the queue
+        }
+      }
+      if (mustStopAt(nodesSolved))
       {
         bound = std::min(open.top().bound, best_.objective);
         return false;
@@ -407,6 +433,10 @@ private:
     {
       best_.edges = x;
       best_.objective = objective;
+      if (shared_ != nullptr)
+      {
+        shared_->offer(best_);
+      }
     }
   }
 
@@ -416,7 +446,7 @@ private:
   /// an edge outside B, B stays allowed, and a dive from the root always ends feasible.
   void dive(std::vector<char> allowed, std::vector<int> x)
   {
-    for (int step = 0; step < 1000 && !deadline_.expired(); ++step)
+    for (int step = 0; step < 1000 && !mustStop(); ++step)
     {
       const std::vector<std::vector<int>> violated = violations(x);
       if (violated.empty())
@@ -601,6 +631,7 @@ private:
   const MatchingProblem& problem_;
   const MatchingOptions& options_;
   const Deadline& deadline_;
+  SharedIncumbent* shared_;
   MinCostMatching matcher_;
   ConflictStore& conflicts_;
   std::vector<std::vector<int>> incident_;
@@ -614,7 +645,8 @@ private:
   bool integral_ = true;
   bool allConflictsKnown_ = false; ///< the store holds every pair: no oracle calls needed
   Incumbent best_;
-  int solves_ = 0;
+  long long solves_ = 0;
+  long long maximumMatchings_ = -1;
 };
 
 //------------------------------------------------------------------------------------------------
@@ -646,11 +678,14 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
-  const Deadline& deadline)
+  const Deadline& deadline,
+  SharedIncumbent* shared,
+  long long maximumMatchings)
 {
   MatchingResult result;
   ConflictStore conflicts(static_cast<int>(problem.edges.size()));
-  BranchAndBound search(problem, options, deadline, conflicts);
+  BranchAndBound search(problem, options, deadline, conflicts, shared);
+  search.setMaximumMatchings(maximumMatchings);
   Incumbent base;
   base.edges = baseComplexEdges(problem);
   base.objective = matchingWeight(problem, base.edges);
@@ -664,6 +699,10 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   {
     // B is a perfect matching, so this is a broken invariant of the matching oracle.
     QL_ASSERT(false, "the conflict-free relaxation is infeasible although B is a matching");
+  }
+  if (shared != nullptr)
+  {
+    shared->markRootDone();
   }
   const double conflictFreeBound = bound;
   if (options.lagrangianBounds && !search.prunable(bound))
@@ -698,10 +737,12 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
   std::ostringstream message;
-  const bool budgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
-  message << (finished         ? "optimal"
-                 : budgetSpent ? "node limit"
-                               : "time limit")
+  const bool nodeBudgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
+  const bool matchingBudgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
+  message << (finished                 ? "optimal"
+                 : nodeBudgetSpent     ? "node limit"
+                 : matchingBudgetSpent ? "matching budget spent"
+                                       : "time limit")
           << " after " << nodes << " nodes, " << search.solves() << " matchings, "
           << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()

@@ -114,7 +114,9 @@ std::vector<int> edgesAtOne(const std::vector<double>& values, int numberOfEdges
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
-  const Deadline& deadline)
+  const Deadline& deadline,
+  bool cliqueRowsOfAllPairs,
+  MipMonitor* monitor)
 {
   MatchingResult result;
   const int numberOfEdges = static_cast<int>(problem.edges.size());
@@ -129,7 +131,28 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   // The MIP start and the conflict-free bound come from engine 1's root and dives; its oracle
   // answers are the first lazy rows.
   double lowerBound = -kInfinity;
-  best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
+  if (monitor == nullptr)
+  {
+    best = diveForIncumbent(problem, options, deadline, best, conflicts, lowerBound);
+  }
+  else
+  {
+    // The tree beside (or before) this search has dived already: start from its best.
+    std::vector<double> values;
+    double found = 0.0;
+    if (monitor->betterSolution(best.objective, values, found))
+    {
+      best.edges.clear();
+      for (int e = 0; e < numberOfEdges; ++e)
+      {
+        if (values[e] > 0.5)
+        {
+          best.edges.push_back(e);
+        }
+      }
+      best.objective = matchingWeight(problem, best.edges);
+    }
+  }
   if (allPairs)
   {
     QL_ASSERT(static_cast<bool>(problem.allConflicts), "CbcAllPairs needs allConflicts");
@@ -150,11 +173,15 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   {
     ++rounds;
     std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
-    rowsUsed = buildModel(*solver, problem, conflictRows(problem, conflicts, allPairs), best.edges);
+    rowsUsed = buildModel(*solver,
+      problem,
+      conflictRows(problem, conflicts, allPairs && !cliqueRowsOfAllPairs),
+      best.edges);
     solver->setTimeLimit(deadline.remaining());
     solver->setNodeLimit(options.maxNodes);
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
+    solver->setMonitor(monitor);
     const MipStatus mipStatus = solver->solve();
     if (mipStatus == MipStatus::Failed || mipStatus == MipStatus::Infeasible)
     {
@@ -209,8 +236,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   result.iterations = rounds;
   std::ostringstream message;
   message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
-          << (allPairs ? " pair rows" : " clique rows") << " for " << conflicts.size()
-          << " conflict pairs";
+          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for "
+          << conflicts.size() << " conflict pairs";
   result.message = message.str();
   return result;
 }
