@@ -110,7 +110,8 @@ void vtkQuadElementQuality::AddToFieldData(vtkFieldData* fields,
 {
   for (const Summary& s : report.measures)
   {
-    const std::string name = prefix + s.measure + "Statistics";
+    // "Element" keeps them apart from the per-patch AspectRatioStatistics of the layout.
+    const std::string name = prefix + s.measure + "ElementStatistics";
     auto array = vtkQuadLayoutFieldData::Named<vtkDoubleArray>(name.c_str(), 5, 1);
     const char* components[5] = { "Minimum", "P1", "Median", "P99", "Maximum" };
     for (int k = 0; k < 5; ++k)

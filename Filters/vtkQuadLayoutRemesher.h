@@ -35,7 +35,7 @@
  * `TargetEdgeLength` (h used), `TargetFaces`, `NumberOfChords`, `SmoothingSweeps`, `PatchGrid`
  * (n1, n2 per patch). Element quality from vtkMeshQuality (Verdict): cell arrays
  * `ScaledJacobian`, `AspectRatio`, `Skew`, `Warpage`, `MinimumAngle`, `Area`; field arrays
- * `<measure>Statistics` (Minimum, P1, Median, P99, Maximum), `NumberOfInvertedElements`
+ * `<measure>ElementStatistics` (Minimum, P1, Median, P99, Maximum), `NumberOfInvertedElements`
  * (scaled Jacobian <= 0), `NumberOfPoorElements` (< 0.2), and the same for the input mesh with
  * the prefix `Input`.
  * Output port 1: the layout arcs as polylines with `ArcId`, `FromNode`, `ToNode`, `LineId`

@@ -35,7 +35,7 @@ const char* const statistics[] = { "min", "p1", "median", "p99", "max" };
 
 vtkDataArray* statisticsOf(vtkPolyData* remeshed, const std::string& prefix, const char* measure)
 {
-  return remeshed->GetFieldData()->GetArray((prefix + measure + "Statistics").c_str());
+  return remeshed->GetFieldData()->GetArray((prefix + measure + "ElementStatistics").c_str());
 }
 
 JsonObject qualityOf(vtkPolyData* remeshed, const std::string& prefix)

@@ -12,6 +12,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -22,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 namespace arrays = vtkQuadLayoutArrays;
@@ -153,4 +155,37 @@ TEST(vtkQuadLayoutRemesher, RejectsASelectionFromAnotherMesh)
   EXPECT_NE(outcome.filterError.find("does not fit the mesh"), std::string::npos)
     << outcome.filterError;
   EXPECT_TRUE(outcome.executiveError);
+}
+
+// The per-patch shape summaries and the per-element Verdict summaries are different arrays:
+// each summary agrees with the values it summarises (a name clash once overwrote the former).
+TEST(vtkQuadLayoutRemesher, PatchAndElementSummariesAreTheirOwnArrays)
+{
+  Chain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
+  const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
+  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+  vtkFieldData* fields = chain.remesher->GetOutput(0)->GetFieldData();
+  vtkDataArray* perPatch = fields->GetArray(arrays::PatchAspectRatio);
+  vtkDataArray* patchSummary = fields->GetArray(arrays::AspectRatioStatistics);
+  ASSERT_NE(perPatch, nullptr);
+  ASSERT_NE(patchSummary, nullptr);
+  ASSERT_EQ(patchSummary->GetNumberOfComponents(), 3); // min, max, mean
+  double lowest = perPatch->GetComponent(0, 0), highest = lowest;
+  for (vtkIdType p = 0; p < perPatch->GetNumberOfTuples(); ++p)
+  {
+    lowest = std::min(lowest, perPatch->GetComponent(p, 0));
+    highest = std::max(highest, perPatch->GetComponent(p, 0));
+  }
+  EXPECT_DOUBLE_EQ(patchSummary->GetComponent(0, 0), lowest);
+  EXPECT_DOUBLE_EQ(patchSummary->GetComponent(0, 1), highest);
+
+  vtkDataArray* perElement = chain.remesher->GetOutput(0)->GetCellData()->GetArray("AspectRatio");
+  vtkDataArray* elementSummary = fields->GetArray("AspectRatioElementStatistics");
+  ASSERT_NE(perElement, nullptr);
+  ASSERT_NE(elementSummary, nullptr);
+  ASSERT_EQ(elementSummary->GetNumberOfComponents(), 5); // min, p1, median, p99, max
+  double range[2];
+  perElement->GetRange(range, 0);
+  EXPECT_DOUBLE_EQ(elementSummary->GetComponent(0, 0), range[0]);
+  EXPECT_DOUBLE_EQ(elementSummary->GetComponent(0, 4), range[1]);
 }
