@@ -1,6 +1,7 @@
 // vtkConstrainedMatching on its own (DESIGN §5–6): its properties, its errors (no graph, a graph
 // of another mesh), the time-limit warning, and the field data against the core's certificate.
 #include "FilterTestUtilities.h"
+#include "StageChain.h"
 #include "vtkConstrainedMatching.h"
 #include "vtkPortGraphBuilder.h"
 #include "vtkQuadLayoutArrays.h"
@@ -24,12 +25,6 @@ namespace arrays = vtkQuadLayoutArrays;
 
 namespace
 {
-std::string stringField(vtkPolyData* data, const char* name)
-{
-  auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
-  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
-}
-
 double realField(vtkPolyData* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
@@ -119,8 +114,8 @@ TEST(vtkConstrainedMatching, FieldDataCertifyTheSolution)
     ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
     EXPECT_TRUE(outcome.warning.empty()) << outcome.warning;
     vtkPolyData* out = chain.matcher->GetOutput();
-    EXPECT_EQ(stringField(out, arrays::Status), "Optimal");
-    EXPECT_EQ(stringField(out, arrays::Strategy),
+    EXPECT_EQ(ql::test::stringField(out, arrays::Status), "Optimal");
+    EXPECT_EQ(ql::test::stringField(out, arrays::Strategy),
       strategy == 0     ? "LemonBranchAndBound"
         : strategy == 1 ? "CbcLazyCliques"
                         : "CbcAllPairs");
@@ -171,7 +166,7 @@ TEST(vtkConstrainedMatching, TimeLimitGivesAWarningAndItsGap)
   EXPECT_NE(outcome.warning.find("Time limit of 0.001 s reached"), std::string::npos)
     << outcome.warning;
   vtkPolyData* out = chain.matcher->GetOutput();
-  EXPECT_EQ(stringField(out, arrays::Status), "TimeLimit");
+  EXPECT_EQ(ql::test::stringField(out, arrays::Status), "TimeLimit");
   EXPECT_GT(realField(out, arrays::Gap), 0.0);
   expectConsistentFigures(out, 10.0);
 }

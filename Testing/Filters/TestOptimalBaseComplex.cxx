@@ -1,4 +1,5 @@
 #include "FilterTestUtilities.h"
+#include "StageChain.h"
 #include "vtkQuadLayoutArrays.h"
 
 #include "Mesh/MeshGenerators.h"
@@ -16,35 +17,10 @@
 
 namespace arrays = vtkQuadLayoutArrays;
 
-namespace
-{
-/// The explicit chain builder -> matching -> remesher on one input.
-struct Chain
-{
-  vtkNew<vtkPortGraphBuilder> builder;
-  vtkNew<vtkConstrainedMatching> matching;
-  vtkNew<vtkQuadLayoutRemesher> remesher;
-  explicit Chain(vtkPolyData* input)
-  {
-    builder->SetInputData(input);
-    matching->SetInputConnection(0, builder->GetOutputPort(0));
-    matching->SetGraphConnection(builder->GetOutputPort(1));
-    remesher->SetInputConnection(0, builder->GetOutputPort(0));
-    remesher->SetSelectionConnection(matching->GetOutputPort(0));
-  }
-};
-
-std::string stringField(vtkPolyData* data, const char* name)
-{
-  auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
-  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
-}
-} // namespace
-
 TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
 {
   auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
-  Chain chain(input);
+  ql::test::StageChain chain(input);
   chain.remesher->Update();
   vtkNew<vtkOptimalBaseComplex> whole;
   whole->SetInputData(input);
@@ -55,7 +31,7 @@ TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
   EXPECT_EQ(out->GetNumberOfPoints(), chain.remesher->GetOutput(0)->GetNumberOfPoints());
   EXPECT_EQ(ql::test::fieldValue(out, arrays::Objective),
     ql::test::fieldValue(chain.matching->GetOutput(), arrays::Objective));
-  EXPECT_EQ(stringField(out, arrays::Status), "Optimal");
+  EXPECT_EQ(ql::test::stringField(out, arrays::Status), "Optimal");
   EXPECT_GT(ql::test::fieldValue(out, arrays::NumberOfGraphEdges), 0);
   EXPECT_EQ(whole->GetLayoutOutput()->GetNumberOfLines(),
     chain.remesher->GetLayoutOutput()->GetNumberOfLines());

@@ -1,5 +1,6 @@
 #include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
+#include "StageChain.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadMeshConversion.h"
 
@@ -30,22 +31,6 @@ namespace arrays = vtkQuadLayoutArrays;
 
 namespace
 {
-/// The explicit chain builder -> matching -> remesher on one input.
-struct Chain
-{
-  vtkNew<vtkPortGraphBuilder> builder;
-  vtkNew<vtkConstrainedMatching> matching;
-  vtkNew<vtkQuadLayoutRemesher> remesher;
-  explicit Chain(vtkPolyData* input)
-  {
-    builder->SetInputData(input);
-    matching->SetInputConnection(0, builder->GetOutputPort(0));
-    matching->SetGraphConnection(builder->GetOutputPort(1));
-    remesher->SetInputConnection(0, builder->GetOutputPort(0));
-    remesher->SetSelectionConnection(matching->GetOutputPort(0));
-  }
-};
-
 /// Counts the executions of an algorithm (EndEvent fires once per RequestData).
 struct ExecutionCounter
 {
@@ -60,18 +45,13 @@ struct ExecutionCounter
   }
 };
 
-std::string stringField(vtkPolyData* data, const char* name)
-{
-  auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
-  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
-}
 } // namespace
 
 TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
 {
   const ql::PolygonMesh polygons = ql::makeShellPlateWithHoles(2);
   auto input = ql::test::toPolyData(polygons);
-  Chain chain(input);
+  ql::test::StageChain chain(input);
   chain.remesher->SetSizingModeToUniformGrid();
   chain.remesher->SetGridResolution(4);
   const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
@@ -123,7 +103,7 @@ TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
 TEST(vtkQuadLayoutRemesher, ChangingAlphaRerunsOnlyTheMatchingAndAfter)
 {
   auto input = ql::test::toPolyData(ql::makeShellPlateWithHoles(2));
-  Chain chain(input);
+  ql::test::StageChain chain(input);
   ExecutionCounter builderRuns(chain.builder), matchingRuns(chain.matching),
     remesherRuns(chain.remesher);
   chain.remesher->Update();
@@ -146,7 +126,7 @@ TEST(vtkQuadLayoutRemesher, ChangingAlphaRerunsOnlyTheMatchingAndAfter)
 
 TEST(vtkQuadLayoutRemesher, RejectsASelectionFromAnotherMesh)
 {
-  Chain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
+  ql::test::StageChain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
   chain.matching->Update();
   vtkNew<vtkQuadLayoutRemesher> remesher;
   remesher->SetInputData(ql::test::toPolyData(ql::makeSubdividedCube(3)));
@@ -161,7 +141,7 @@ TEST(vtkQuadLayoutRemesher, RejectsASelectionFromAnotherMesh)
 // each summary agrees with the values it summarises (a name clash once overwrote the former).
 TEST(vtkQuadLayoutRemesher, PatchAndElementSummariesAreTheirOwnArrays)
 {
-  Chain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
+  ql::test::StageChain chain(ql::test::toPolyData(ql::makeShellPlateWithHoles(2)));
   const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
   ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
   vtkFieldData* fields = chain.remesher->GetOutput(0)->GetFieldData();
