@@ -43,7 +43,8 @@ public:
   /// them.
   static Report Measure(vtkPolyData* mesh);
 
-  /// Writes `report` into `fields`: `<prefix><measure>ElementStatistics` (5 components) per measure,
+  /// Writes `report` into `fields`: `<prefix><measure>ElementStatistics` (5 components) per
+  /// measure,
   /// `<prefix>NumberOfInvertedElements`, `<prefix>NumberOfPoorElements`.
   static void AddToFieldData(vtkFieldData* fields, const Report& report, const std::string& prefix);
 };
