@@ -161,7 +161,8 @@
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1e9" />
         <Documentation>Memory budget in MiB for the candidates and conflict pairs; past it the
-          filter fails with a message instead of exhausting memory. 0: no limit.</Documentation>
+          filter fails with a message instead of exhausting memory; 0 to 1e9. Default 0 (no
+          limit).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="OutputConflictPairs" command="SetOutputConflictPairs"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
