@@ -3,6 +3,7 @@ set(classes
   vtkQuadMeshOBJReader
   vtkQuadMeshOFFReader
   vtkQuadMeshOFFWriter
+  vtkQuadMeshPolyDataWriter
   vtkQuadMeshReader
   vtkQuadMeshWriter)
 

@@ -58,7 +58,6 @@ vtkQuadMeshFEMWriter::vtkQuadMeshFEMWriter()
 //------------------------------------------------------------------------------
 vtkQuadMeshFEMWriter::~vtkQuadMeshFEMWriter()
 {
-  this->SetFileName(nullptr);
   this->SetPatchIdArrayName(nullptr);
 }
 
@@ -84,32 +83,11 @@ int vtkQuadMeshFEMWriter::FormatOfExtension(const char* extension)
 }
 
 //------------------------------------------------------------------------------
-vtkPolyData* vtkQuadMeshFEMWriter::GetInput()
-{
-  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
-}
-
-//------------------------------------------------------------------------------
-int vtkQuadMeshFEMWriter::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 void vtkQuadMeshFEMWriter::WriteData()
 {
-  vtkPolyData* input = this->GetInput();
+  vtkPolyData* input = this->GetInputToWrite();
   if (!input)
   {
-    vtkErrorMacro(<< "No polydata to write.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro(<< "No FileName set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
   const std::string fileName = this->FileName;
@@ -180,7 +158,6 @@ void vtkQuadMeshFEMWriter::WriteData()
 void vtkQuadMeshFEMWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Format: " << FormatName(this->Format) << "\n";
   os << indent << "ShellThickness: " << this->ShellThickness << "\n";
   os << indent

@@ -47,15 +47,13 @@
 #define vtkQuadMeshFEMWriter_h
 
 #include "vtkQuadLayoutReadersModule.h"
-#include "vtkWriter.h"
+#include "vtkQuadMeshPolyDataWriter.h"
 
-class vtkPolyData;
-
-class QUADLAYOUTREADERS_EXPORT vtkQuadMeshFEMWriter : public vtkWriter
+class QUADLAYOUTREADERS_EXPORT vtkQuadMeshFEMWriter : public vtkQuadMeshPolyDataWriter
 {
 public:
   static vtkQuadMeshFEMWriter* New();
-  vtkTypeMacro(vtkQuadMeshFEMWriter, vtkWriter);
+  vtkTypeMacro(vtkQuadMeshFEMWriter, vtkQuadMeshPolyDataWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The formats; FromExtension (the default) picks one by the file name's extension.
@@ -67,14 +65,6 @@ public:
     Nastran = 3,
     Gmsh = 4
   };
-
-  ///@{
-  /**
-   * The file to write. Default none.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
 
   ///@{
   /**
@@ -103,11 +93,6 @@ public:
   ///@}
 
   /**
-   * The polydata to write.
-   */
-  vtkPolyData* GetInput();
-
-  /**
    * The extensions this writer accepts, as ".bdf .e .exo .inp .msh .nas".
    */
   static const char* GetSupportedExtensions();
@@ -122,9 +107,7 @@ protected:
   ~vtkQuadMeshFEMWriter() override;
 
   void WriteData() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  char* FileName = nullptr;
   int Format = FromExtension;
   double ShellThickness = 0.0;
   char* PatchIdArrayName = nullptr;

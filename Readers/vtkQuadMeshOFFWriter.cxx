@@ -20,38 +20,14 @@ vtkStandardNewMacro(vtkQuadMeshOFFWriter);
 vtkQuadMeshOFFWriter::vtkQuadMeshOFFWriter() = default;
 
 //------------------------------------------------------------------------------
-vtkQuadMeshOFFWriter::~vtkQuadMeshOFFWriter()
-{
-  this->SetFileName(nullptr);
-}
-
-//------------------------------------------------------------------------------
-vtkPolyData* vtkQuadMeshOFFWriter::GetInput()
-{
-  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
-}
-
-//------------------------------------------------------------------------------
-int vtkQuadMeshOFFWriter::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
-}
+vtkQuadMeshOFFWriter::~vtkQuadMeshOFFWriter() = default;
 
 //------------------------------------------------------------------------------
 void vtkQuadMeshOFFWriter::WriteData()
 {
-  vtkPolyData* input = this->GetInput();
+  vtkPolyData* input = this->GetInputToWrite();
   if (!input)
   {
-    vtkErrorMacro(<< "No polydata to write.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro(<< "No FileName set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
   errno = 0;
@@ -108,5 +84,4 @@ void vtkQuadMeshOFFWriter::WriteData()
 void vtkQuadMeshOFFWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
 }

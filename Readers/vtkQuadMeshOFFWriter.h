@@ -23,38 +23,20 @@
 #define vtkQuadMeshOFFWriter_h
 
 #include "vtkQuadLayoutReadersModule.h"
-#include "vtkWriter.h"
+#include "vtkQuadMeshPolyDataWriter.h"
 
-class vtkPolyData;
-
-class QUADLAYOUTREADERS_EXPORT vtkQuadMeshOFFWriter : public vtkWriter
+class QUADLAYOUTREADERS_EXPORT vtkQuadMeshOFFWriter : public vtkQuadMeshPolyDataWriter
 {
 public:
   static vtkQuadMeshOFFWriter* New();
-  vtkTypeMacro(vtkQuadMeshOFFWriter, vtkWriter);
+  vtkTypeMacro(vtkQuadMeshOFFWriter, vtkQuadMeshPolyDataWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The .off file to write. Default none.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  /**
-   * The polydata to write.
-   */
-  vtkPolyData* GetInput();
 
 protected:
   vtkQuadMeshOFFWriter();
   ~vtkQuadMeshOFFWriter() override;
 
   void WriteData() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-
-  char* FileName = nullptr;
 
 private:
   vtkQuadMeshOFFWriter(const vtkQuadMeshOFFWriter&) = delete;

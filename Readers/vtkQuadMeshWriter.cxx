@@ -41,10 +41,7 @@ bool RunWriter(Writer* writer,
 vtkQuadMeshWriter::vtkQuadMeshWriter() = default;
 
 //------------------------------------------------------------------------------
-vtkQuadMeshWriter::~vtkQuadMeshWriter()
-{
-  this->SetFileName(nullptr);
-}
+vtkQuadMeshWriter::~vtkQuadMeshWriter() = default;
 
 //------------------------------------------------------------------------------
 const char* vtkQuadMeshWriter::GetSupportedExtensions()
@@ -53,32 +50,11 @@ const char* vtkQuadMeshWriter::GetSupportedExtensions()
 }
 
 //------------------------------------------------------------------------------
-vtkPolyData* vtkQuadMeshWriter::GetInput()
-{
-  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
-}
-
-//------------------------------------------------------------------------------
-int vtkQuadMeshWriter::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 void vtkQuadMeshWriter::WriteData()
 {
-  vtkPolyData* input = this->GetInput();
+  vtkPolyData* input = this->GetInputToWrite();
   if (!input)
   {
-    vtkErrorMacro(<< "No polydata to write.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro(<< "No FileName set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
 
@@ -144,5 +120,4 @@ void vtkQuadMeshWriter::WriteData()
 void vtkQuadMeshWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
 }

@@ -27,15 +27,13 @@
 #define vtkQuadMeshWriter_h
 
 #include "vtkQuadLayoutReadersModule.h"
-#include "vtkWriter.h"
+#include "vtkQuadMeshPolyDataWriter.h"
 
-class vtkPolyData;
-
-class QUADLAYOUTREADERS_EXPORT vtkQuadMeshWriter : public vtkWriter
+class QUADLAYOUTREADERS_EXPORT vtkQuadMeshWriter : public vtkQuadMeshPolyDataWriter
 {
 public:
   static vtkQuadMeshWriter* New();
-  vtkTypeMacro(vtkQuadMeshWriter, vtkWriter);
+  vtkTypeMacro(vtkQuadMeshWriter, vtkQuadMeshPolyDataWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -45,11 +43,6 @@ public:
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}
-
-  /**
-   * The polydata to write.
-   */
-  vtkPolyData* GetInput();
 
   /**
    * The extensions this writer accepts, as ".obj .off .vtk .vtp, and for finite-element
@@ -62,9 +55,6 @@ protected:
   ~vtkQuadMeshWriter() override;
 
   void WriteData() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-
-  char* FileName = nullptr;
 
 private:
   vtkQuadMeshWriter(const vtkQuadMeshWriter&) = delete;
