@@ -23,8 +23,9 @@ double uniform01(std::mt19937& rng)
   return static_cast<double>(rng()) / 4294967296.0;
 }
 
+} // namespace
+
 //------------------------------------------------------------------------------------------------
-/// Installs `conflictsAmong` and `allConflicts` answering from a precomputed pair list.
 void attachConflicts(MatchingProblem& problem, ConflictPairs pairs)
 {
   for (auto& [e, f] : pairs)
@@ -59,8 +60,6 @@ void attachConflicts(MatchingProblem& problem, ConflictPairs pairs)
   };
   problem.allConflicts = [all]() { return *all; };
 }
-
-} // namespace
 
 //------------------------------------------------------------------------------------------------
 MatchingProblem makeRandomMatchingProblem(const RandomMatchingProblemOptions& options)

@@ -13,6 +13,10 @@ namespace ql
 /// ordinary node. Conflicts are precomputed; `conflictsAmong` answers from them in
 /// O(Σ partners · log |selection|) and `allConflicts` lists them. Deterministic in the seed.
 
+/// Installs `conflictsAmong` and `allConflicts` answering from a precomputed pair list (in any
+/// order, duplicates allowed; each pair is reported once, smaller id first).
+void attachConflicts(MatchingProblem& problem, ConflictPairs pairs);
+
 /// Parameters of makeRandomMatchingProblem.
 struct RandomMatchingProblemOptions
 {

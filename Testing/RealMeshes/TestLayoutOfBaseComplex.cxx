@@ -2,6 +2,7 @@
 // the layout's patches are B's patches (same face partition), the layout is valid, and the
 // K = 3 remesh keeps χ, the boundary loops and the singular valences. Skips when the shared
 // folder is absent (fails when QUADLAYOUT_REQUIRE_SHARED_DATA is on).
+#include "BaseComplexChecks.h"
 #include "FilterTestUtilities.h"
 
 #include "BaseComplex/BaseComplex.h"
@@ -20,15 +21,6 @@
 
 namespace
 {
-std::map<std::pair<bool, int>, int> singularValences(const ql::QuadMesh& mesh)
-{
-  std::map<std::pair<bool, int>, int> histogram;
-  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    if (mesh.isSingular(v))
-      ++histogram[{ mesh.isBoundaryVertex(v), mesh.valence(v) }];
-  return histogram;
-}
-
 /// Every candidate of G swapped into B (replacing the B edges at its ports): the arrangement
 /// builds without a broken invariant, and every valid result remeshes with the invariants.
 void checkCandidateSwaps(const ql::QuadMesh& mesh,
@@ -68,7 +60,9 @@ void checkCandidateSwaps(const ql::QuadMesh& mesh,
     EXPECT_EQ(remeshed.eulerCharacteristic(), mesh.eulerCharacteristic()) << "candidate " << e;
     EXPECT_EQ(
       static_cast<int>(result.mesh.polygons.size()), 4 * static_cast<int>(layout.patches.size()));
-    EXPECT_EQ(singularValences(remeshed), singularValences(mesh)) << "candidate " << e;
+    EXPECT_EQ(
+      ql::test::singularValenceHistogram(remeshed), ql::test::singularValenceHistogram(mesh))
+      << "candidate " << e;
   }
   std::cout << "[ layout ]   " << graph.edges.size() - graph.numberOfBaseEdges
             << " candidates swapped into B, " << valid << " valid layouts remeshed\n";
@@ -120,7 +114,8 @@ void checkLayoutAndRemesh(const std::string& path)
       result.remeshedPatches * 9 + result.passedThroughFaces);
     EXPECT_EQ(remeshed.eulerCharacteristic(), mesh.eulerCharacteristic());
     EXPECT_EQ(remeshed.boundaryLoops().size(), mesh.boundaryLoops().size());
-    EXPECT_EQ(singularValences(remeshed), singularValences(mesh));
+    EXPECT_EQ(
+      ql::test::singularValenceHistogram(remeshed), ql::test::singularValenceHistogram(mesh));
   }
   if (mesh.numberOfFaces() <= 1100 && bc.numberOfSingularities > 0 && allGrids)
     checkCandidateSwaps(mesh, polygons, bc);

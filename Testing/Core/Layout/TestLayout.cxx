@@ -6,11 +6,16 @@
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraph.h"
 
+#include "PolyominoCells.h"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
 #include <map>
 #include <set>
+
+using ql::test::cellFace;
+using ql::test::P;
 
 namespace
 {
@@ -78,24 +83,6 @@ void expectLayoutOfBaseComplexMatches(const ql::QuadMesh& mesh)
       EXPECT_TRUE(patch.isValid());
   }
   EXPECT_EQ(check.faces, static_cast<int>(bc.patches.size()));
-}
-
-ql::ExactPoint P(std::int64_t x, std::int64_t y, std::int64_t d = 1)
-{
-  return ql::makeExactPoint(x, y, d);
-}
-
-/// The face of a polyomino at cell (i, j): its corner 0 is at (i, j) and its local axes are
-/// the global ones (makePolyomino keeps that orientation).
-int cellFace(const ql::PolygonMesh& polygons, int i, int j)
-{
-  for (int f = 0; f < static_cast<int>(polygons.polygons.size()); ++f)
-  {
-    const ql::Vec3& p = polygons.points[polygons.polygons[f][0]];
-    if (p.x() == i && p.y() == j)
-      return f;
-  }
-  return -1;
 }
 
 /// A straight segment in the plane of a polyomino, from (x0, y0) to (x1, y1) (integers), cut

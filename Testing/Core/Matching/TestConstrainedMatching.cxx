@@ -525,20 +525,7 @@ TEST(ConstrainedMatching, IndependentComponentsAddUp)
     {
       all.emplace_back(e + edgeShift, f + edgeShift);
     }
-    both.allConflicts = [all]() { return all; };
-    both.conflictsAmong = [all](const std::vector<int>& selected)
-    {
-      ql::ConflictPairs found;
-      for (const auto& [e, f] : all)
-      {
-        if (std::binary_search(selected.begin(), selected.end(), e) &&
-          std::binary_search(selected.begin(), selected.end(), f))
-        {
-          found.emplace_back(e, f);
-        }
-      }
-      return found;
-    };
+    ql::attachConflicts(both, all);
     const double expected = BruteForce(a).solve() + BruteForce(b).solve();
     for (bool decompose : { true, false })
     {
@@ -666,21 +653,7 @@ ql::MatchingProblem checkerProblem()
     { 0, 2, 0.5, false },
     { 1, 3, 0.5, false },
     { 3, 4, 0.0, false } };
-  const ql::ConflictPairs pairs = { { 2, 3 } };
-  problem.allConflicts = [pairs]() { return pairs; };
-  problem.conflictsAmong = [pairs](const std::vector<int>& selected)
-  {
-    ql::ConflictPairs found;
-    for (const auto& [e, f] : pairs)
-    {
-      if (std::binary_search(selected.begin(), selected.end(), e) &&
-        std::binary_search(selected.begin(), selected.end(), f))
-      {
-        found.emplace_back(e, f);
-      }
-    }
-    return found;
-  };
+  ql::attachConflicts(problem, { { 2, 3 } });
   problem.noGoods = { { 5, 4 } };
   return problem;
 }

@@ -7,17 +7,13 @@
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 
+#include "PolyominoCells.h"
+
 #include <gtest/gtest.h>
 
 #include <numeric>
 
-namespace
-{
-ql::ExactPoint P(std::int64_t x, std::int64_t y, std::int64_t d = 1)
-{
-  return ql::makeExactPoint(x, y, d);
-}
-} // namespace
+using ql::test::P;
 
 TEST(ExactGeometry, PointsAreNormalised)
 {

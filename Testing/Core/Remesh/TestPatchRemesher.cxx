@@ -7,10 +7,16 @@
 #include "Mesh/ValidateQuadMesh.h"
 #include "Remesh/PatchRemesher.h"
 
+#include "BaseComplexChecks.h"
+#include "PolyominoCells.h"
+
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <map>
+
+using ql::test::cellFace;
+using ql::test::P;
 
 namespace
 {
@@ -45,15 +51,6 @@ double distanceToTriangle(const ql::Vec3& p,
   return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
-std::map<std::pair<bool, int>, int> singularValences(const ql::QuadMesh& mesh)
-{
-  std::map<std::pair<bool, int>, int> histogram;
-  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    if (mesh.isSingular(v))
-      ++histogram[{ mesh.isBoundaryVertex(v), mesh.valence(v) }];
-  return histogram;
-}
-
 /// Every invariant of DESIGN §6 on the remeshed output of `layout`. The input quads must be
 /// planar for the distance check (true for every generated mesh).
 void expectRemeshInvariants(const ql::PolygonMesh& input,
@@ -78,7 +75,7 @@ void expectRemeshInvariants(const ql::PolygonMesh& input,
   const ql::QuadMesh output = ql::toQuadMesh(result.mesh);
   EXPECT_EQ(output.eulerCharacteristic(), mesh.eulerCharacteristic());
   EXPECT_EQ(output.boundaryLoops().size(), mesh.boundaryLoops().size());
-  EXPECT_EQ(singularValences(output), singularValences(mesh));
+  EXPECT_EQ(ql::test::singularValenceHistogram(output), ql::test::singularValenceHistogram(mesh));
   if (checkDistance)
   {
     Eigen::AlignedBox3d box;
@@ -223,22 +220,6 @@ TEST(PatchRemesher, TorusWithoutSingularityPassesThrough)
 
 namespace
 {
-ql::ExactPoint P(std::int64_t x, std::int64_t y, std::int64_t d = 1)
-{
-  return ql::makeExactPoint(x, y, d);
-}
-
-int cellFace(const ql::PolygonMesh& polygons, int i, int j)
-{
-  for (int f = 0; f < static_cast<int>(polygons.polygons.size()); ++f)
-  {
-    const ql::Vec3& p = polygons.points[polygons.polygons[f][0]];
-    if (p.x() == i && p.y() == j)
-      return f;
-  }
-  return -1;
-}
-
 /// The Z shape of TestLayout.cxx with the diagonal A(2,2)-B(4,4) and the separatrices x = 2
 /// (y 0..2) and x = 4 (y 4..6): 4 valid patches, two of them with a diagonal side.
 ///
