@@ -17,7 +17,8 @@
  * `PortFrom`, `PortTo`, `BaseLength`, `OffsetLength`, `Side`, `InBaseComplex`, `IsDiagonal`) plus
  * `Weight` (vtkDoubleArray). Field data: `Objective`, `BaseComplexObjective`, `LowerBound`,
  * `Gap`, `SolveSeconds`, `Alpha`, `Epsilon` (vtkDoubleArray); `Status` and `Strategy`
- * (vtkStringArray: "Optimal", "TimeLimit", "Infeasible", "Failed"); `ConflictRowsUsed`,
+ * (vtkStringArray; Status is "Optimal", "TimeLimit", "Aborted", "Infeasible", "Failed", or
+ * "NothingToOptimise" for a mesh without ports: a torus, a cylinder); `ConflictRowsUsed`,
  * `Iterations`, `NoGoodRounds`, `NumberOfLayoutPatches`, `NumberOfBaseComplexPatches`
  * (vtkIntArray). A TimeLimit result is a valid layout at least as good as B: it comes with a
  * warning and its gap. A mesh without singularity passes through with an empty selection.
