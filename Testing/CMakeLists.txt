@@ -10,6 +10,7 @@ endif ()
 add_executable(QuadLayoutCoreTests
   Core/Mesh/TestQuadMesh.cxx
   Core/Mesh/TestValidateQuadMesh.cxx
+  Core/Mesh/TestFeatureCurves.cxx
   Core/BaseComplex/TestBaseComplex.cxx
   Core/PortGraph/TestPortGraph.cxx
   Core/PortGraph/TestConflicts.cxx

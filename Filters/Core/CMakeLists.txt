@@ -20,6 +20,8 @@ add_library(QuadLayoutCore STATIC
   Matching/MatchingMip.cxx
   Matching/MatchingPortfolio.cxx
   Matching/MinCostMatching.cxx
+  Mesh/FeatureCurves.cxx
+  Mesh/FeatureCut.cxx
   Mesh/MeshGenerators.cxx
   Mesh/QuadMesh.cxx
   Mesh/ValidateQuadMesh.cxx

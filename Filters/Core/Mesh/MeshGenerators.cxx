@@ -246,6 +246,20 @@ PolygonMesh makeSectorDisk(int valence, int size)
 }
 
 //------------------------------------------------------------------------------
+PolygonMesh makeFoldedPlate(int nx, int ny, int foldColumn, double foldDegrees)
+{
+  PolygonMesh mesh = makeGrid(nx, ny);
+  const double angle = foldDegrees * 3.14159265358979323846 / 180.0;
+  for (Vec3& p : mesh.points)
+    if (p.x() > foldColumn)
+    {
+      const double d = p.x() - foldColumn;
+      p = Vec3(foldColumn + d * std::cos(angle), p.y(), d * std::sin(angle));
+    }
+  return mesh;
+}
+
+//------------------------------------------------------------------------------
 PolygonMesh makeShellPlateWithHoles(int resolution)
 {
   // Plate of 24 × 12 units with two rows of three rectangular holes staggered by half a unit: the

@@ -40,6 +40,11 @@ PolygonMesh makeSectorDisk(int valence, int size);
 /// and valence-5 vertices on that face.
 PolygonMesh makeCubeWithSplitFace(int k);
 
+/// An nx × ny grid of unit squares folded along the grid line x = foldColumn: the part with
+/// x > foldColumn is turned up about that line so that the two faces of each fold edge make a
+/// dihedral angle of foldDegrees (a bent sheet-metal plate: one crease of ny edges).
+PolygonMesh makeFoldedPlate(int nx, int ny, int foldColumn, double foldDegrees);
+
 /// The CLI's default input: a bent rectangular shell plate (like an FEM shell part) with
 /// two rows of staggered rectangular holes whose concave corners create near-miss separatrix
 /// strips. `resolution` scales the number of quads per unit length.

@@ -1,0 +1,50 @@
+#include "Mesh/FeatureCut.h"
+
+namespace ql
+{
+
+//------------------------------------------------------------------------------
+FeatureCut cutAlongFeatureCurves(const QuadMesh& mesh, const FeatureCurves& features)
+{
+  FeatureCut cut;
+  cut.faces = mesh.faces();
+  cut.inputVertex.resize(mesh.numberOfVertices());
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    cut.inputVertex[v] = v;
+  if (features.numberOfFeatureEdges == 0)
+    return cut;
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    // Outgoing halfedge k's face lies CCW after it: a new fan starts at every feature halfedge.
+    // On the boundary the CCW order starts at the boundary halfedge, which starts the first fan;
+    // in the interior the first fan starts at the first feature halfedge.
+    const std::vector<Halfedge> around = mesh.outgoing(v);
+    int first = -1, featuresAtV = 0;
+    for (size_t k = 0; k < around.size(); ++k)
+      if (features.isFeatureHalfedge[around[k]])
+      {
+        if (first < 0)
+          first = static_cast<int>(k);
+        ++featuresAtV;
+      }
+    const bool boundary = mesh.isBoundaryVertex(v);
+    if (featuresAtV == 0 || (!boundary && featuresAtV == 1))
+      continue; // one fan: a dangling end stays one vertex
+    const int start = boundary ? 0 : first;
+    Vertex copy = v;
+    for (size_t i = 0; i < around.size(); ++i)
+    {
+      const Halfedge g = around[(start + i) % around.size()];
+      if (i > 0 && features.isFeatureHalfedge[g])
+      {
+        copy = static_cast<Vertex>(cut.inputVertex.size());
+        cut.inputVertex.push_back(v);
+        ++cut.numberOfAddedVertices;
+      }
+      cut.faces[QuadMesh::faceOf(g)][QuadMesh::cornerOf(g)] = copy;
+    }
+  }
+  return cut;
+}
+
+} // namespace ql
