@@ -106,6 +106,20 @@ constexpr const char* Area = "Area";                     // cell, double
 constexpr const char* NumberOfInvertedElements = "NumberOfInvertedElements"; // field: SJ <= 0
 constexpr const char* NumberOfPoorElements = "NumberOfPoorElements";         // field: SJ < 0.2
 constexpr const char* InputPrefix = "Input"; // prefix of the input's statistics and counts
+
+// vtkFeatureCurveExtractor (DESIGN §8)
+constexpr const char* FeatureEdge = "FeatureEdge";         // input cell (lines): nonzero = feature
+constexpr const char* FeatureCurveId = "FeatureCurveId";   // cell, int; -1 on corner cells
+constexpr const char* IsClosed = "IsClosed";               // cell, unsigned char
+constexpr const char* IsFeatureCorner = "IsFeatureCorner"; // point, unsigned char
+constexpr const char* NumberOfFeatureEdges = "NumberOfFeatureEdges";
+constexpr const char* NumberOfFeatureCurves = "NumberOfFeatureCurves";
+constexpr const char* NumberOfFeatureCorners = "NumberOfFeatureCorners";
+constexpr const char* NumberOfSkippedFeatureEdges = "NumberOfSkippedFeatureEdges";
+constexpr const char* FeatureAngle = "FeatureAngle"; // field, double, degrees
+// vtkFeatureCut
+constexpr const char* InputPointId = "InputPointId";           // point, id: the point it copies
+constexpr const char* NumberOfCutPoints = "NumberOfCutPoints"; // field, int: copies added
 }
 
 #endif

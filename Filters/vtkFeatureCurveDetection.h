@@ -1,0 +1,37 @@
+#ifndef vtkFeatureCurveDetection_h
+#define vtkFeatureCurveDetection_h
+
+#include "vtkQuadLayoutFiltersModule.h" // for the export macro
+
+#include "Mesh/FeatureCurves.h"
+
+class vtkAlgorithm;
+class vtkFieldData;
+class vtkPolyData;
+
+/**
+ * @class vtkFeatureCurveDetection
+ * @brief private: ql::findFeatureCurves on a filter's input, shared by vtkFeatureCurveExtractor
+ * and vtkFeatureCut (the same feature edges, corners and curves in both).
+ */
+class QUADLAYOUTFILTERS_EXPORT vtkFeatureCurveDetection
+{
+public:
+  /// Feature edges by dihedral angle plus the input's line cells marked by a nonzero
+  /// `FeatureEdge` cell array. A marked segment that is no mesh edge is reported through `self`
+  /// (naming the line cell and its points) and gives false.
+  static bool Find(vtkAlgorithm* self,
+    vtkPolyData* input,
+    const ql::QuadMesh& mesh,
+    const ql::PolygonMesh& geometry,
+    double featureAngle,
+    double cornerAngle,
+    ql::FeatureCurves& features);
+  /// The field arrays NumberOfFeatureEdges, NumberOfFeatureCurves, NumberOfFeatureCorners,
+  /// NumberOfSkippedFeatureEdges and FeatureAngle.
+  static void AddCounts(const ql::FeatureCurves& features,
+    double featureAngle,
+    vtkFieldData* fields);
+};
+
+#endif

@@ -1,0 +1,108 @@
+#include "vtkFeatureCut.h"
+
+#include "vtkFeatureCurveDetection.h"
+#include "vtkQuadLayoutArrays.h"
+#include "vtkQuadLayoutFieldData.h"
+#include "vtkQuadMeshConversion.h"
+
+#include "Mesh/FeatureCut.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkFeatureCut);
+
+namespace
+{
+namespace arrays = vtkQuadLayoutArrays;
+
+/// The cut mesh as polydata: copied points and point data, the polygons with their cell data.
+void buildCutMesh(vtkPolyData* input, const ql::FeatureCut& cut, vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(cut.inputVertex.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(n);
+  vtkPointData* inPoints = input->GetPointData();
+  vtkPointData* outPoints = output->GetPointData();
+  outPoints->CopyAllocate(inPoints, n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    points->SetPoint(p, input->GetPoint(cut.inputVertex[p]));
+    outPoints->CopyData(inPoints, cut.inputVertex[p], p);
+  }
+  output->SetPoints(points);
+
+  vtkNew<vtkCellArray> polys;
+  for (const std::array<ql::Vertex, 4>& face : cut.faces)
+  {
+    const vtkIdType ids[4] = { face[0], face[1], face[2], face[3] };
+    polys->InsertNextCell(4, ids);
+  }
+  output->SetPolys(polys);
+  // Polygons follow verts and lines in the input's cell numbering.
+  const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkCellData* outCells = output->GetCellData();
+  outCells->CopyAllocate(input->GetCellData(), polys->GetNumberOfCells());
+  for (vtkIdType f = 0; f < polys->GetNumberOfCells(); ++f)
+    outCells->CopyData(input->GetCellData(), firstPolygon + f, f);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkFeatureCut::vtkFeatureCut() = default;
+
+//------------------------------------------------------------------------------
+void vtkFeatureCut::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1; // empty in, empty out
+
+  ql::PolygonMesh geometry;
+  ql::QuadMesh mesh;
+  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+    return 0;
+  ql::FeatureCurves features;
+  if (!vtkFeatureCurveDetection::Find(
+        this, input, mesh, geometry, this->FeatureAngle, this->CornerAngle, features))
+    return 0;
+  this->UpdateProgress(0.5);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  vtkNew<vtkPolyData> result;
+  if (cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0)
+    result->ShallowCopy(input); // nothing to cut: exactly the input, so exactly today's layout
+  else
+    buildCutMesh(input, cut, result);
+  vtkNew<vtkIdTypeArray> inputPoint;
+  inputPoint->SetName(arrays::InputPointId);
+  inputPoint->SetNumberOfValues(static_cast<vtkIdType>(cut.inputVertex.size()));
+  for (size_t p = 0; p < cut.inputVertex.size(); ++p)
+    inputPoint->SetValue(static_cast<vtkIdType>(p), cut.inputVertex[p]);
+  result->GetPointData()->AddArray(inputPoint);
+  vtkFeatureCurveDetection::AddCounts(features, this->FeatureAngle, result->GetFieldData());
+  vtkQuadLayoutFieldData::AddInt(
+    result->GetFieldData(), arrays::NumberOfCutPoints, cut.numberOfAddedVertices);
+  output->ShallowCopy(result);
+  return 1;
+}

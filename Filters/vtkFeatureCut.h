@@ -1,0 +1,71 @@
+/**
+ * @class   vtkFeatureCut
+ * @brief   cuts a quad mesh open along its feature curves, so that the layout respects them
+ *
+ * DESIGN §8. Input: a valid quad mesh (see vtkQuadMeshValidator). The feature edges are found as
+ * in vtkFeatureCurveExtractor (FeatureAngle, CornerAngle, line cells marked by `FeatureEdge`);
+ * every point on a feature curve is split into one copy per fan of faces between consecutive
+ * feature edges (a dangling curve end is not split), so the curves become boundary loops of the
+ * output. Downstream stages (vtkSingularityExtractor, vtkPortGraphBuilder,
+ * vtkConstrainedMatching) then treat them as boundaries: no separatrix or layout arc crosses a
+ * feature curve, every feature curve is made of layout arcs, and feature corners and dangling
+ * ends become layout nodes.
+ *
+ * Output: the same polygons in the same order (their cell data kept; vertex and line cells
+ * dropped, as their point ids no longer apply), the input's points followed by the copies (point
+ * data copied from the point they copy), and
+ * - point array `InputPointId` (vtkIdTypeArray): the input point each output point copies;
+ * - field data as vtkFeatureCurveExtractor's plus `NumberOfCutPoints` (copies added).
+ * Without feature edges the output is the input (plus those arrays): the layout is exactly the
+ * one of the uncut mesh.
+ *
+ * The remesher does not glue the two sides of a cut back yet (DESIGN §8's shared counts): a
+ * remesh of the output is a mesh with the curves as open seams.
+ *
+ * @sa vtkFeatureCurveExtractor vtkSingularityExtractor
+ */
+#ifndef vtkFeatureCut_h
+#define vtkFeatureCut_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkQuadLayoutFiltersModule.h"
+
+class QUADLAYOUTFILTERS_EXPORT vtkFeatureCut : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFeatureCut* New();
+  vtkTypeMacro(vtkFeatureCut, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Dihedral angle (degrees) above which an interior edge is a feature edge; 0 turns the test
+   * off. Default 35, range [0, 180].
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Turn angle (degrees) above which a curve vertex is a corner. Default 35, range [0, 180].
+   */
+  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkGetMacro(CornerAngle, double);
+  ///@}
+
+protected:
+  vtkFeatureCut();
+  ~vtkFeatureCut() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double FeatureAngle = 35.0;
+  double CornerAngle = 35.0;
+
+private:
+  vtkFeatureCut(const vtkFeatureCut&) = delete;
+  void operator=(const vtkFeatureCut&) = delete;
+};
+
+#endif

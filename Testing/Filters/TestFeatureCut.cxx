@@ -1,0 +1,135 @@
+#include "FilterTestUtilities.h"
+#include "StageChain.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include "Mesh/MeshGenerators.h"
+#include "vtkFeatureCut.h"
+
+#include <vtkCellData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace arrays = vtkQuadLayoutArrays;
+
+namespace
+{
+/// Layout patches of the chain builder -> matching -> remesher (K = 2 grid) on `mesh`.
+long long layoutPatches(vtkPolyData* mesh, vtkPolyData* arcs = nullptr)
+{
+  ql::test::StageChain chain(mesh);
+  chain.remesher->SetSizingMode(vtkQuadLayoutRemesher::SizingUniformGrid);
+  chain.remesher->SetGridResolution(2);
+  const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
+  EXPECT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+  if (arcs)
+    arcs->DeepCopy(chain.remesher->GetLayoutOutput());
+  return ql::test::fieldValue(chain.remesher->GetOutput(), arrays::NumberOfLayoutPatches);
+}
+
+vtkSmartPointer<vtkPolyData> cut(vtkPolyData* input, double angle)
+{
+  vtkNew<vtkFeatureCut> cutter;
+  cutter->SetInputData(input);
+  cutter->SetFeatureAngle(angle);
+  const auto outcome = ql::test::updateAndCollectErrors(cutter);
+  EXPECT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+  vtkSmartPointer<vtkPolyData> output = cutter->GetOutput();
+  return output;
+}
+} // namespace
+
+TEST(vtkFeatureCut, FoldedPlateCreaseBecomesLayoutArcs)
+{
+  // An 8 × 6 L-shaped plate (its concave corner gives the layout something to optimise) folded by
+  // 60° along x = 3, a line that crosses the whole plate.
+  const int ny = 6, fold = 3;
+  std::vector<std::pair<int, int>> cells;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < 8; ++i)
+      if (i < 5 || j < 3)
+        cells.emplace_back(i, j);
+  ql::PolygonMesh folded = ql::makePolyomino(cells);
+  const double angle = 60 * 3.14159265358979323846 / 180;
+  for (ql::Vec3& p : folded.points)
+    if (p.x() > fold)
+      p =
+        ql::Vec3(fold + (p.x() - fold) * std::cos(angle), p.y(), (p.x() - fold) * std::sin(angle));
+  vtkSmartPointer<vtkPolyData> plate = ql::test::toPolyData(folded);
+  vtkSmartPointer<vtkPolyData> opened = cut(plate, 35);
+  EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfFeatureEdges), ny);
+  EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfCutPoints), ny + 1);
+  ASSERT_EQ(opened->GetNumberOfPoints(), plate->GetNumberOfPoints() + ny + 1);
+  EXPECT_EQ(opened->GetNumberOfPolys(), plate->GetNumberOfPolys());
+  // Every copy sits where the point it copies sits.
+  auto* inputPoint =
+    vtkIdTypeArray::SafeDownCast(opened->GetPointData()->GetArray(arrays::InputPointId));
+  ASSERT_NE(inputPoint, nullptr);
+  for (vtkIdType p = 0; p < opened->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    opened->GetPoint(p, a);
+    plate->GetPoint(inputPoint->GetValue(p), b);
+    EXPECT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << p;
+  }
+
+  // Cut, no arc crosses the crease (no arc has points strictly on both flanges), and arcs along
+  // the crease cover it once from each flange.
+  vtkNew<vtkPolyData> arcs;
+  EXPECT_GT(layoutPatches(opened, arcs), layoutPatches(plate));
+  const auto onCrease = [&](const double* p)
+  { return std::abs(p[0] - fold) < 1e-12 && std::abs(p[2]) < 1e-12; };
+  int creaseSegments = 0;
+  for (vtkIdType c = 0; c < arcs->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    arcs->GetCellPoints(c, npts, pts);
+    bool left = false, right = false;
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      double p[3], q[3];
+      arcs->GetPoint(pts[i], p);
+      left = left || (!onCrease(p) && p[2] < 1e-12);
+      right = right || (!onCrease(p) && p[2] > 1e-12);
+      if (i + 1 < npts)
+      {
+        arcs->GetPoint(pts[i + 1], q);
+        creaseSegments += onCrease(p) && onCrease(q);
+      }
+    }
+    EXPECT_FALSE(left && right) << "arc " << c << " crosses the crease";
+  }
+  EXPECT_EQ(creaseSegments, 2 * ny);
+}
+
+TEST(vtkFeatureCut, NoFeaturesGivesTheInputAndItsLayout)
+{
+  vtkSmartPointer<vtkPolyData> plate = ql::test::toPolyData(ql::makeShellPlateWithHoles(1));
+  vtkSmartPointer<vtkPolyData> same = cut(plate, 35);
+  EXPECT_EQ(ql::test::fieldValue(same, arrays::NumberOfFeatureEdges), 0);
+  EXPECT_EQ(same->GetNumberOfPoints(), plate->GetNumberOfPoints());
+  EXPECT_EQ(same->GetPolys()->GetData()->GetVoidPointer(0),
+    plate->GetPolys()->GetData()->GetVoidPointer(0)); // the very same connectivity
+  EXPECT_EQ(layoutPatches(same), layoutPatches(plate));
+  // Off on a mesh with creases: the same, too.
+  vtkSmartPointer<vtkPolyData> cube = ql::test::toPolyData(ql::makeSubdividedCube(3));
+  EXPECT_EQ(cut(cube, 0)->GetNumberOfPoints(), cube->GetNumberOfPoints());
+}
+
+TEST(vtkFeatureCut, CubeFallsApartIntoItsSides)
+{
+  const int k = 3;
+  vtkSmartPointer<vtkPolyData> cube = ql::test::toPolyData(ql::makeSubdividedCube(k));
+  vtkSmartPointer<vtkPolyData> opened = cut(cube, 35);
+  EXPECT_EQ(opened->GetNumberOfPoints(), 6 * (k + 1) * (k + 1));
+  EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfFeatureCorners), 8);
+}
