@@ -91,6 +91,85 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="FeatureCurveExtractor" class="vtkFeatureCurveExtractor" label="Feature Curve Extractor">
+      <Documentation
+        long_help="Finds the sharp feature edges of a quad mesh and chains them into feature curves."
+        short_help="Sharp feature curves.">
+        Sharp features (DESIGN section 8): interior edges whose faces' normals differ by more
+        than FeatureAngle, or given by the user, chained into curves between corners (dangling
+        ends, junctions, ends on the boundary, turns). Output: one polyline per curve
+        (FeatureCurveId, IsClosed, Length) and one vertex per corner (FeatureCurveId -1), on the
+        input's points (point array IsFeatureCorner); field data NumberOfFeatureEdges,
+        NumberOfFeatureCurves, NumberOfFeatureCorners.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A valid quad mesh (see Quad Mesh Validator); line cells with a nonzero
+          cell array FeatureEdge are feature edges given by the user.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
+        default_values="35">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Dihedral angle in degrees, 0 to 180, above which an interior edge is a
+          feature edge; 0 turns the test off. Default 35.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerAngle" command="SetCornerAngle" number_of_elements="1"
+        default_values="35" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Turn angle in degrees, 0 to 180, above which a curve vertex is a corner
+          (0: only combinatorial corners). Default 35.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="FeatureCut" class="vtkFeatureCut" label="Feature Cut">
+      <Documentation
+        long_help="Cuts a quad mesh open along its sharp feature curves so that the layout respects them."
+        short_help="Cut along feature curves.">
+        Sharp features as internal boundaries (DESIGN section 8): every point on a feature
+        curve is split into one copy per fan of faces between feature edges, so the curves
+        become boundary loops and the following stages (Singularity Extractor, Port Graph
+        Builder, Constrained Matching) never cross them. Output: the same faces, the points
+        and their copies (point array InputPointId), the feature counts and NumberOfCutPoints
+        as field data. Remeshing the output leaves the curves as open seams (gluing is not
+        implemented yet).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A valid quad mesh (see Quad Mesh Validator); line cells with a nonzero
+          cell array FeatureEdge are feature edges given by the user.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
+        default_values="35">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Dihedral angle in degrees, 0 to 180, above which an interior edge is a
+          feature edge; 0 turns the test off. Default 35.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerAngle" command="SetCornerAngle" number_of_elements="1"
+        default_values="35" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Turn angle in degrees, 0 to 180, above which a curve vertex is a corner
+          (0: only combinatorial corners). Default 35.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="QuadLayout" />
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="SingularityExtractor" class="vtkSingularityExtractor"
       label="Singularity Extractor">
       <Documentation

@@ -9,10 +9,12 @@ namespace qlcli
 //------------------------------------------------------------------------------
 int runGraph(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" }, { "epsilon", "max-memory" });
+  const Arguments arguments(
+    argc, argv, first, { "json", "cut-features" }, { "epsilon", "max-memory", "feature-angle" });
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMemory(arguments, pipeline.graphBuilder());
+  configureFeatures(arguments, pipeline, true);
   pipeline.runPortGraph(epsilon);
   JsonObject json = baseComplexFigures(pipeline);
   const JsonObject graph = portGraphFigures(pipeline);

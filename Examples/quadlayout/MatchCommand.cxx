@@ -43,12 +43,13 @@ int runMatch(int argc, char** argv, int first)
   const Arguments arguments(argc,
     argv,
     first,
-    { "json" },
-    { "alpha", "epsilon", "time-limit", "strategy", "threads", "max-memory" });
+    { "json", "cut-features" },
+    { "alpha", "epsilon", "time-limit", "strategy", "threads", "max-memory", "feature-angle" });
   const double epsilon = arguments.number("epsilon", 0.0, 0.0, 1.0);
   StagePipeline pipeline(meshArgument(arguments));
   configureMatcher(arguments, pipeline.matcher());
   configureMemory(arguments, pipeline.graphBuilder());
+  configureFeatures(arguments, pipeline, true);
   pipeline.runMatching(epsilon);
   JsonObject json = baseComplexFigures(pipeline);
   const JsonObject graph = portGraphFigures(pipeline), matching = matchingFigures(pipeline);

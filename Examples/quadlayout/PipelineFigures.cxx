@@ -56,6 +56,12 @@ JsonObject baseComplexFigures(StagePipeline& pipeline)
   json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));
   json.add("total_trace_length", field(mesh, arrays::TotalTraceLength));
   json.add("base_complex_patches", field(mesh, arrays::NumberOfBaseComplexPatches));
+  vtkPolyData* features = pipeline.featureCurves()->GetOutput();
+  json.add("feature_angle", pipeline.featureCurves()->GetFeatureAngle());
+  json.add("feature_edges", field(features, arrays::NumberOfFeatureEdges));
+  json.add("feature_curves", field(features, arrays::NumberOfFeatureCurves));
+  json.add("feature_corners", field(features, arrays::NumberOfFeatureCorners));
+  json.add("features_cut", pipeline.cutsFeatures());
   return json;
 }
 

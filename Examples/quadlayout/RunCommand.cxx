@@ -70,7 +70,8 @@ int runRun(int argc, char** argv, int first)
       "shell-thickness",
       "target-edge-length",
       "target-faces",
-      "max-memory" });
+      "max-memory",
+      "feature-angle" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -87,6 +88,7 @@ int runRun(int argc, char** argv, int first)
   configureMatcher(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
   configureMemory(arguments, pipeline.graphBuilder());
+  configureFeatures(arguments, pipeline, false);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   pipeline.runRemesh(epsilon);
   makeDirectory(directory);

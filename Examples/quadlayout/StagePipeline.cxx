@@ -105,6 +105,10 @@ StagePipeline::StagePipeline(const std::string& meshPath)
   }
   validator_ = vtkSmartPointer<vtkQuadMeshValidator>::New();
   validator_->SetInputConnection(source_->GetOutputPort());
+  featureCurves_ = vtkSmartPointer<vtkFeatureCurveExtractor>::New();
+  featureCurves_->SetInputConnection(validator_->GetOutputPort());
+  featureCut_ = vtkSmartPointer<vtkFeatureCut>::New();
+  featureCut_->SetInputConnection(validator_->GetOutputPort());
   extractor_ = vtkSmartPointer<vtkSingularityExtractor>::New();
   extractor_->SetInputConnection(validator_->GetOutputPort());
   graphBuilder_ = vtkSmartPointer<vtkPortGraphBuilder>::New();
@@ -164,7 +168,22 @@ void StagePipeline::runBaseComplex()
   timedUpdate(validator_, "validate");
   if (!validator_->GetIsValid())
     throw InputError(inputName_ + " is not a valid quad mesh:\n" + validator_->GetProblemSummary());
+  timedUpdate(featureCurves_, "features");
+  if (cutFeatures_)
+    timedUpdate(featureCut_, "feature cut");
   timedUpdate(extractor_, "base complex");
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::setFeatures(double degrees, bool cut)
+{
+  featureCurves_->SetFeatureAngle(degrees);
+  featureCut_->SetFeatureAngle(degrees);
+  cutFeatures_ = cut;
+  vtkPolyDataAlgorithm* mesh = cut ? static_cast<vtkPolyDataAlgorithm*>(featureCut_.Get())
+                                   : static_cast<vtkPolyDataAlgorithm*>(validator_.Get());
+  extractor_->SetInputConnection(mesh->GetOutputPort());
+  graphBuilder_->SetInputConnection(mesh->GetOutputPort());
 }
 
 //------------------------------------------------------------------------------

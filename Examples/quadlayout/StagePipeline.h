@@ -2,6 +2,8 @@
 #define QL_CLI_STAGE_PIPELINE_H
 
 #include <vtkConstrainedMatching.h>
+#include <vtkFeatureCurveExtractor.h>
+#include <vtkFeatureCut.h>
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkPortGraphBuilder.h>
 #include <vtkQuadLayoutRemesher.h>
@@ -51,6 +53,13 @@ public:
   void runMatching(double epsilon);
   /// runMatching, then the layout and its K×K remesh (set K through remesher() first).
   void runRemesh(double epsilon);
+  /// Feature detection (DESIGN §8) with dihedral angle `degrees` (0 = off), run after the
+  /// validation; with `cut`, the later stages work on the mesh cut open along the curves (graph
+  /// and match only: the remesh cannot glue the cut back yet).
+  void setFeatures(double degrees, bool cut);
+  bool cutsFeatures() const { return cutFeatures_; }
+  vtkFeatureCurveExtractor* featureCurves() { return featureCurves_.Get(); }
+  vtkFeatureCut* featureCut() { return featureCut_.Get(); }
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
   /// Prints "quadlayout: <stage> done in <s> s" on stderr after each stage.
@@ -70,6 +79,9 @@ private:
   std::string inputName_;
   vtkSmartPointer<vtkPolyDataAlgorithm> source_;
   vtkSmartPointer<vtkQuadMeshValidator> validator_;
+  vtkSmartPointer<vtkFeatureCurveExtractor> featureCurves_;
+  vtkSmartPointer<vtkFeatureCut> featureCut_;
+  bool cutFeatures_ = false;
   vtkSmartPointer<vtkSingularityExtractor> extractor_;
   vtkSmartPointer<vtkPortGraphBuilder> graphBuilder_;
   vtkSmartPointer<vtkConstrainedMatching> matcher_;

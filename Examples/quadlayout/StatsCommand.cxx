@@ -53,6 +53,12 @@ void printTable(StagePipeline& pipeline)
   row("separatrices of B", field(mesh, arrays::NumberOfSeparatrices));
   row("longest separatrix (edges)", field(mesh, arrays::LongestSeparatrix));
   row("patches of B", field(mesh, arrays::NumberOfBaseComplexPatches));
+  vtkPolyData* features = pipeline.featureCurves()->GetOutput();
+  std::cout << "  " << std::left << std::setw(28) << "feature angle (degrees)"
+            << pipeline.featureCurves()->GetFeatureAngle() << "\n";
+  row("feature edges", field(features, arrays::NumberOfFeatureEdges));
+  row("feature curves", field(features, arrays::NumberOfFeatureCurves));
+  row("feature corners", field(features, arrays::NumberOfFeatureCorners));
   if (field(mesh, arrays::NumberOfSingularities) == 0)
     std::cout << "  note: no singular vertex: there is no layout to optimise (the mesh is "
                  "passed through unchanged)\n";
@@ -70,10 +76,21 @@ std::string meshArgument(const Arguments& arguments)
 }
 
 //------------------------------------------------------------------------------
+void configureFeatures(const Arguments& arguments, StagePipeline& pipeline, bool cutAllowed)
+{
+  const double degrees = arguments.number("feature-angle", 35.0, 0.0, 180.0);
+  const bool cut = cutAllowed && arguments.has("cut-features");
+  if (cut && degrees == 0.0)
+    throw UsageError("--cut-features needs a --feature-angle above 0");
+  pipeline.setFeatures(degrees, cut);
+}
+
+//------------------------------------------------------------------------------
 int runStats(int argc, char** argv, int first)
 {
-  const Arguments arguments(argc, argv, first, { "json" }, {});
+  const Arguments arguments(argc, argv, first, { "json" }, { "feature-angle" });
   StagePipeline pipeline(meshArgument(arguments));
+  configureFeatures(arguments, pipeline, false);
   pipeline.runBaseComplex();
   if (arguments.has("json"))
   {

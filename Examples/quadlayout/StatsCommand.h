@@ -7,6 +7,7 @@ namespace qlcli
 {
 
 class Arguments;
+class StagePipeline;
 }
 
 class vtkConstrainedMatching;
@@ -53,6 +54,9 @@ int configureMatcher(const Arguments& arguments, vtkConstrainedMatching* matcher
 /// --target-faces N (chord sizing); none of them: chord sizing with h = the input's mean edge
 /// length. Two of them are a usage error.
 void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesher);
+/// Sets feature detection from --feature-angle DEG (default 35, 0 = off) and, where
+/// `cutAllowed`, cutting the mesh along the feature curves from --cut-features (DESIGN §8).
+void configureFeatures(const Arguments& arguments, StagePipeline& pipeline, bool cutAllowed);
 /// Sets the port graph's memory budget from --max-memory MB (default: half the physical memory).
 void configureMemory(const Arguments& arguments, vtkPortGraphBuilder* graphBuilder);
 

@@ -86,6 +86,13 @@ graph, match, run and bench also take --max-memory MB: the memory budget of the 
 its conflict pairs (default half the physical memory); past it the command stops with exit
 code 1 and says how much was needed, instead of being killed by the system.
 
+stats, graph, match and run also take --feature-angle DEG (default 35, 0 = off): interior edges
+whose faces' normals differ by more than DEG are sharp feature edges, chained into feature
+curves with corners (DESIGN §8); --json reports feature_angle, feature_edges, feature_curves,
+feature_corners and features_cut. graph and match take --cut-features: the mesh is cut open
+along the feature curves first, so that no layout arc crosses one and every curve is made of
+layout arcs. run does not cut yet (the remesh cannot glue the two sides back): it only reports.
+
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.
 )";

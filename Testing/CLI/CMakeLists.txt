@@ -52,6 +52,7 @@ quadlayout_cli_test(InvalidMeshNamesTheFace EXIT 1 NEEDS "${shared_real}/bad/cra
   REGEX "not a valid quad mesh" "face [0-9]+ has [35] corners, expected 4")
 quadlayout_cli_test(RealMeshRun EXIT 0 CLEAN "${out}-fandisk" NEEDS "${shared_real}/qex_fandisk.obj"
   COMMAND ${cli} run "${shared_real}/qex_fandisk.obj" -o "${out}-fandisk" --no-picture
+    --feature-angle 0
   REGEX "\"?layout patches\"? +94"
   FILES "${out}-fandisk/stats.json" "${out}-fandisk/remeshed.obj")
 
@@ -75,6 +76,7 @@ foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq
   set(dir "${out}-${mesh}-k9")
   quadlayout_cli_test(Remesh.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${shared_real}/${mesh}.obj"
     COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --grid 9 --no-picture
+      --feature-angle 0
     FILES "${dir}/remeshed.obj")
   set_tests_properties(CLI.Remesh.${mesh} PROPERTIES FIXTURES_SETUP remesh-${mesh})
   quadlayout_cli_test(Quadcheck.${mesh} EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
@@ -87,6 +89,7 @@ foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq
   set(sized "${out}-${mesh}-sized")
   quadlayout_cli_test(RemeshSized.${mesh} EXIT 0 CLEAN "${sized}" NEEDS "${shared_real}/${mesh}.obj"
     COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${sized}" --no-picture
+      --feature-angle 0
     REGEX "element quality \\(Verdict\\)" "scaled_jacobian" "\"?sizing\"? +\"TargetEdgeLength\""
     FILES "${sized}/remeshed.obj" "${sized}/stats.json")
   set_tests_properties(CLI.RemeshSized.${mesh} PROPERTIES FIXTURES_SETUP remesh-sized-${mesh})
@@ -97,6 +100,22 @@ foreach (case IN ITEMS "qex_fandisk:94" "qex_botijo_quadcover:258" "qex_duck_miq
   set_tests_properties(CLI.QuadcheckSized.${mesh} PROPERTIES
     FIXTURES_REQUIRED remesh-sized-${mesh})
 endforeach ()
+# Sharp features (issue 15, DESIGN §8): counted by stats, off at 0, and `match --cut-features`
+# computes the layout on the mesh cut open along them (the paper's method stays the default).
+quadlayout_cli_test(StatsFeatures EXIT 0 NEEDS "${shared_real}/qex_fandisk.obj"
+  COMMAND ${cli} stats "${shared_real}/qex_fandisk.obj" --json
+  REGEX "\"feature_angle\": 35" "\"feature_edges\": [1-9]" "\"feature_curves\": [1-9]"
+    "\"feature_corners\": [1-9]" "\"features_cut\": false")
+quadlayout_cli_test(StatsFeaturesOff EXIT 0 NEEDS "${shared_real}/qex_fandisk.obj"
+  COMMAND ${cli} stats "${shared_real}/qex_fandisk.obj" --json --feature-angle 0
+  REGEX "\"feature_edges\": 0," "\"feature_curves\": 0,")
+quadlayout_cli_test(MatchCutFeatures EXIT 0 NEEDS "${shared_real}/qex_fandisk.obj"
+  COMMAND ${cli} match "${shared_real}/qex_fandisk.obj" --json --cut-features
+  REGEX "\"features_cut\": true" "\"status\": \"Optimal\"" "\"feature_edges\": [1-9]")
+quadlayout_cli_test(CutFeaturesNeedsAnAngle EXIT 2 COMMAND ${cli} match --cut-features
+  --feature-angle 0 REGEX "--cut-features needs a --feature-angle above 0")
+quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
+  REGEX "--feature-angle expects")
 quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
   COMMAND ${cli} run -o "${out}-never" --grid 3 --target-faces 100 REGEX "exclude each other")
 
