@@ -103,6 +103,8 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   vtkFeatureCurveDetection::AddCounts(features, this->FeatureAngle, result->GetFieldData());
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfCutPoints, cut.numberOfAddedVertices);
+  vtkQuadLayoutFieldData::AddInt(
+    result->GetFieldData(), arrays::NumberOfUncutFeatureEdges, cut.numberOfUncutFeatureEdges);
   output->ShallowCopy(result);
   return 1;
 }

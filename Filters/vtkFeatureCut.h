@@ -15,7 +15,9 @@
  * dropped, as their point ids no longer apply), the input's points followed by the copies (point
  * data copied from the point they copy), and
  * - point array `InputPointId` (vtkIdTypeArray): the input point each output point copies;
- * - field data as vtkFeatureCurveExtractor's plus `NumberOfCutPoints` (copies added).
+ * - field data as vtkFeatureCurveExtractor's plus `NumberOfCutPoints` (copies added) and
+ *   `NumberOfUncutFeatureEdges` (isolated feature edges, one edge between two dangling ends:
+ *   there is no point to split, so they stay closed).
  * Without feature edges the output is the input (plus those arrays): the layout is exactly the
  * one of the uncut mesh.
  *

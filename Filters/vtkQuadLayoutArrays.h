@@ -120,6 +120,7 @@ constexpr const char* FeatureAngle = "FeatureAngle"; // field, double, degrees
 // vtkFeatureCut
 constexpr const char* InputPointId = "InputPointId";           // point, id: the point it copies
 constexpr const char* NumberOfCutPoints = "NumberOfCutPoints"; // field, int: copies added
+constexpr const char* NumberOfUncutFeatureEdges = "NumberOfUncutFeatureEdges"; // field, int
 }
 
 #endif

@@ -64,7 +64,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestPortGraph.cxx
   RealMeshes/TestLayoutOfBaseComplex.cxx
   RealMeshes/TestOptimalLayout.cxx
-  RealMeshes/TestRemesh.cxx)
+  RealMeshes/TestRemesh.cxx
+  RealMeshes/TestFeatureLayout.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)

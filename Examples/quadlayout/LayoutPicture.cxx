@@ -190,6 +190,9 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   left->AddActor(surfaceActor(content.input, false));
   left->AddActor(linesActor(content.baseSeparatrices, 0.8, 0.1, 0.1, 2.0));
   left->AddActor(linesActor(content.singularities, 0.1, 0.2, 0.8, 1.0));
+  if (content.featureCurves && content.featureCurves->GetNumberOfCells() > 0)
+    for (vtkRenderer* r : { left.Get(), right.Get() })
+      r->AddActor(linesActor(content.featureCurves, 0.1, 0.65, 0.2, 3.0));
   left->AddViewProp(
     caption("base complex B: " + std::to_string(content.baseComplexPatches) + " patches"));
   vtkNew<vtkPolyData> coloured; // the caller's data stays untouched

@@ -10,7 +10,8 @@ namespace qlcli
 
 /// What the picture shows: left the input surface with the base complex B, middle the remeshed
 /// surface coloured by patch with the optimised layout, right the remeshed surface coloured by
-/// Verdict's scaled Jacobian with a colour bar.
+/// Verdict's scaled Jacobian with a colour bar. Sharp feature curves (when given) are drawn in
+/// green over the left and middle panels.
 struct LayoutPictureContent
 {
   vtkPolyData* input = nullptr;            ///< the input mesh
@@ -18,6 +19,7 @@ struct LayoutPictureContent
   vtkPolyData* singularities = nullptr;    ///< vtkSingularityExtractor output 1
   vtkPolyData* remeshed = nullptr;         ///< vtkQuadLayoutRemesher output 0 (PatchId)
   vtkPolyData* layoutArcs = nullptr;       ///< vtkQuadLayoutRemesher output 1
+  vtkPolyData* featureCurves = nullptr;    ///< vtkFeatureCurveExtractor output, or none
   int baseComplexPatches = 0, layoutPatches = 0;
 };
 

@@ -132,6 +132,7 @@ int runRun(int argc, char** argv, int first)
     content.singularities = pipeline.extractor()->GetSingularitiesOutput();
     content.remeshed = remeshed;
     content.layoutArcs = arcs;
+    content.featureCurves = pipeline.featureCurves()->GetOutput();
     content.baseComplexPatches = static_cast<int>(
       field(pipeline.extractor()->GetOutput(0), vtkQuadLayoutArrays::NumberOfBaseComplexPatches));
     content.layoutPatches =

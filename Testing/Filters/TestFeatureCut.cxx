@@ -67,6 +67,7 @@ TEST(vtkFeatureCut, FoldedPlateCreaseBecomesLayoutArcs)
   vtkSmartPointer<vtkPolyData> opened = cut(plate, 35);
   EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfFeatureEdges), ny);
   EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfCutPoints), ny + 1);
+  EXPECT_EQ(ql::test::fieldValue(opened, arrays::NumberOfUncutFeatureEdges), 0);
   ASSERT_EQ(opened->GetNumberOfPoints(), plate->GetNumberOfPoints() + ny + 1);
   EXPECT_EQ(opened->GetNumberOfPolys(), plate->GetNumberOfPolys());
   // Every copy sits where the point it copies sits.

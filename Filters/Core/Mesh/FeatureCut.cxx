@@ -44,6 +44,17 @@ FeatureCut cutAlongFeatureCurves(const QuadMesh& mesh, const FeatureCurves& feat
       cut.faces[QuadMesh::faceOf(g)][QuadMesh::cornerOf(g)] = copy;
     }
   }
+  // An edge is opened when its two faces got different copies of one of its ends.
+  for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+  {
+    const Halfedge o = mesh.opposite(h);
+    if (features.isFeatureHalfedge[h] && h < o &&
+      cut.faces[QuadMesh::faceOf(h)][QuadMesh::cornerOf(h)] ==
+        cut.faces[QuadMesh::faceOf(QuadMesh::next(o))][QuadMesh::cornerOf(QuadMesh::next(o))] &&
+      cut.faces[QuadMesh::faceOf(o)][QuadMesh::cornerOf(o)] ==
+        cut.faces[QuadMesh::faceOf(QuadMesh::next(h))][QuadMesh::cornerOf(QuadMesh::next(h))])
+      ++cut.numberOfUncutFeatureEdges;
+  }
   return cut;
 }
 

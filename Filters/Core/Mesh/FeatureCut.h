@@ -20,6 +20,9 @@ struct FeatureCut
   std::vector<std::array<Vertex, 4>> faces; ///< cut vertex ids, face f as the input's face f
   std::vector<Vertex> inputVertex;          ///< per cut vertex, the input vertex it copies
   int numberOfAddedVertices = 0;            ///< cut vertices beyond the input's
+  /// Feature edges the cut cannot open: an isolated feature edge (a curve of one edge with two
+  /// dangling ends) has no vertex to split, so it stays an interior edge of the cut mesh.
+  int numberOfUncutFeatureEdges = 0;
 
   /// The connectivity of the cut mesh (always a valid quad mesh when the input is one).
   QuadMesh mesh() const { return QuadMesh(static_cast<int>(inputVertex.size()), faces); }

@@ -75,6 +75,7 @@ void expectConsistentCut(const ql::QuadMesh& mesh,
 {
   const ql::QuadMesh cutMesh = cut.mesh(); // throws on a non-manifold result
   ASSERT_EQ(cutMesh.numberOfFaces(), mesh.numberOfFaces());
+  EXPECT_EQ(cut.numberOfUncutFeatureEdges, 0); // no isolated feature edge in these tests
   EXPECT_EQ(cutMesh.numberOfVertices(), mesh.numberOfVertices() + cut.numberOfAddedVertices);
   for (ql::Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
   {
@@ -183,6 +184,29 @@ TEST(FeatureCurves, UserSlitHasTwoDanglingEnds)
   const ql::QuadMesh cutMesh = cut.mesh();
   EXPECT_EQ(cutMesh.eulerCharacteristic(), 0);
   EXPECT_EQ(cutMesh.boundaryLoops().size(), 2u);
+}
+
+TEST(FeatureCurves, IsolatedEdgeCannotBeOpened)
+{
+  // One feature edge with two dangling ends: no vertex to split, the cut leaves it closed and
+  // says so.
+  const ql::PolygonMesh grid = ql::makeGrid(4, 4);
+  const ql::QuadMesh mesh = ql::toQuadMesh(grid);
+  ql::FeatureOptions options;
+  options.featureAngleDegrees = 0;
+  options.userEdges = { { gridPoint(grid, 2, 1), gridPoint(grid, 2, 2) } };
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, grid.points, options);
+  EXPECT_EQ(features.curves.size(), 1u);
+  EXPECT_EQ(features.numberOfCorners, 2);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  EXPECT_EQ(cut.numberOfAddedVertices, 0);
+  EXPECT_EQ(cut.numberOfUncutFeatureEdges, 1);
+  // Two edges in a row are a slit: its middle point splits and both edges open.
+  options.userEdges.push_back({ gridPoint(grid, 2, 2), gridPoint(grid, 2, 3) });
+  const ql::FeatureCut slit =
+    ql::cutAlongFeatureCurves(mesh, ql::findFeatureCurves(mesh, grid.points, options));
+  EXPECT_EQ(slit.numberOfAddedVertices, 1);
+  EXPECT_EQ(slit.numberOfUncutFeatureEdges, 0);
 }
 
 TEST(FeatureCurves, TurnsAndJunctionsAreCorners)
