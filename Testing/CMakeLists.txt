@@ -10,6 +10,7 @@ endif ()
 add_executable(QuadLayoutCoreTests
   Core/Mesh/TestQuadMesh.cxx
   Core/Mesh/TestValidateQuadMesh.cxx
+  Core/Mesh/TestFeatureCurves.cxx
   Core/BaseComplex/TestBaseComplex.cxx
   Core/PortGraph/TestPortGraph.cxx
   Core/PortGraph/TestConflicts.cxx
@@ -50,7 +51,9 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadLayoutRemesher.cxx
   Filters/TestOptimalBaseComplex.cxx
   Filters/TestConstrainedMatching.cxx
-  Filters/TestQuadMeshSource.cxx)
+  Filters/TestQuadMeshSource.cxx
+  Filters/TestFeatureCurveExtractor.cxx
+  Filters/TestFeatureCut.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
@@ -61,7 +64,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestPortGraph.cxx
   RealMeshes/TestLayoutOfBaseComplex.cxx
   RealMeshes/TestOptimalLayout.cxx
-  RealMeshes/TestRemesh.cxx)
+  RealMeshes/TestRemesh.cxx
+  RealMeshes/TestFeatureLayout.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)
