@@ -145,6 +145,7 @@ public:
     deterministic_ = deterministic;
   }
   void setMonitor(MipMonitor* monitor) override { monitor_ = monitor; }
+  void setCliqueModelTuning(bool on) override { cliqueTuning_ = on; }
 
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
@@ -177,6 +178,10 @@ public:
     const std::string threads = std::to_string(threads_ + (deterministic_ ? 100 : 0));
     // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
     // preprocessed search (seen with loaded clique models); our rows need no preprocessing.
+    // Clique tuning: CglProbing trips Clp's assertion lowerValue <= upperValue in
+    // ClpNonLinearCost (an abort from CbcModel::branchAndBound's computeLargestAway) on the clique
+    // model of fandisk_like_f8000 at ε = 0; Gomory cuts and the heuristics cost more than they
+    // give once the tree's incumbent is the start.
     // "threads" 100 + n is n threads with a repeatable search. The limit is wall clock, as ours.
     std::vector<const char*> arguments = { "quadlayout",
       "-log",
@@ -189,6 +194,11 @@ public:
       seconds.c_str(),
       "-ratioGap",
       gap.c_str() };
+    if (cliqueTuning_)
+    {
+      arguments.insert(
+        arguments.end(), { "-probing", "off", "-gomory", "off", "-heuristics", "off" });
+    }
     if (threads_ > 1)
     {
       arguments.insert(arguments.end(), { "-threads", threads.c_str() });
@@ -291,6 +301,7 @@ private:
   int threads_ = 1;
   bool deterministic_ = true;
   MipMonitor* monitor_ = nullptr;
+  bool cliqueTuning_ = false;
   std::vector<double> solution_;
   double objective_ = std::numeric_limits<double>::infinity();
   double bound_ = -std::numeric_limits<double>::infinity();

@@ -60,6 +60,10 @@ struct MatchingOptions
   double relativeGap = 0.0;
   /// Lagrangian multipliers on the conflicts found so far tighten the branch-and-bound's bounds.
   bool lagrangianBounds = true;
+  /// After the root's multipliers: fix to 0 every edge whose reduced cost (LP dual of the
+  /// matching polytope under the multipliers) proves it absent from any better solution; the
+  /// tree and CBC then work on the rest.
+  bool reducedCostFixing = true;
   VirtualNodeGadget virtualNodeGadget = VirtualNodeGadget::Automatic;
   /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
   /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
@@ -69,14 +73,18 @@ struct MatchingOptions
   /// one row per pair). With threads >= 2 both run side by side from the start (CBC after
   /// `cbcStartDelaySeconds`, which the easy instances never reach), trade incumbents, and the
   /// first proof stops the other. With one thread the tree runs alone for at most
-  /// `branchAndBoundMaximumMatchings` LEMON solves (a work budget, not a time: the hand-over
-  /// point, hence the selection, is the same on every run and machine), then CBC gets the rest
-  /// of the time, starting from the tree's incumbent. The better result and bound are kept.
-  /// Measured: the tree wins where it needs few matchings (suzanne_subdiv_f2000 at ε = 0, 895
-  /// matchings, 0.5 s, where CBC has no proof in 30 s); CBC wins on the rest (fandisk_like_f8000
-  /// at ε = 0.05: CBC 0.15 s, the tree 4 724 matchings and 3 s).
+  /// `branchAndBoundMaximumMatchings` LEMON solves and at most `branchAndBoundMatchingWork`
+  /// edges summed over its solves (work budgets, not a time: the hand-over point, hence the
+  /// selection, is the same on every run and machine), then CBC gets the rest of the time,
+  /// starting from the tree's incumbent and without the edges the tree fixed by reduced costs.
+  /// The better result and bound are kept. Measured (CPU seconds, loaded 2-core machine): the
+  /// tree wins where it needs about a thousand cheap matchings (suzanne_noeyes_f2000 at
+  /// ε = 0.05: 1 059 matchings of 679 edges, 0.33 s, CBC all pairs 1.8 s); CBC from the tree's
+  /// incumbent wins where matchings are large (quadriflow_gargoyle at ε = 0.05, 2 124 edges:
+  /// 4.3 s after 300 matchings, 5.4 s after 1 000, 8.3 s after 2 000).
   bool cbcFallback = true;
-  long long branchAndBoundMaximumMatchings = 1000;
+  long long branchAndBoundMaximumMatchings = 2000;
+  double branchAndBoundMatchingWork = 1e6;
   double cbcStartDelaySeconds = 0.1;
   long long fallbackMaximumPairs = 2000000;
   /// One thread: no fallback with less time left than this (CBC 2.10.8 overruns short limits).

@@ -97,6 +97,7 @@ public:
       noGoods_.push_back(sorted);
     }
     selectedMask_.assign(numberOfEdges, 0);
+    rootAllowed_.assign(numberOfEdges, 1);
   }
 
   /// Out of time, or the search beside this one has finished.
@@ -125,7 +126,7 @@ public:
   /// The root relaxation (λ = 0) and a dive from it. Returns false if the root is infeasible.
   bool root(double& rootBound)
   {
-    std::vector<char> allowed(problem_.edges.size(), 1);
+    const std::vector<char> allowed = rootAllowed_;
     std::vector<int> x;
     double value = 0.0;
     if (!relax(allowed, x, value))
@@ -160,7 +161,7 @@ public:
   double subgradient(double startBound, double timeShare, int maximumIterations)
   {
     const double stopAt = deadline_.elapsed() + timeShare * std::max(0.0, deadline_.remaining());
-    std::vector<char> allowed(problem_.edges.size(), 1);
+    const std::vector<char> allowed = rootAllowed_;
     const int numberOfRows = static_cast<int>(rows_.size());
     std::vector<double> lambda(numberOfRows, 0.0);
     std::vector<double> bestLambda = lambda;
@@ -228,6 +229,48 @@ public:
     setCosts(bestLambda);
     return bestBound;
   }
+
+  //----------------------------------------------------------------------------------------------
+  /// Reduced-cost fixing at the root: with the current multipliers, the matching's LP dual gives
+  /// every edge e a bound L + rc_e on any solution that selects it (MinCostMatching::solve); an
+  /// edge whose bound cannot beat the incumbent is 0 in every better solution and leaves the
+  /// problem for the tree (and for CBC beside it). Edges of the incumbent stay. Returns how many
+  /// edges were fixed by this call.
+  int fixByReducedCosts()
+  {
+    std::vector<int> x;
+    std::vector<double> reducedCost;
+    double value = 0.0;
+    ++solves_;
+    if (!matcher_.solve(cost_, rootAllowed_, x, value, &reducedCost))
+    {
+      return 0;
+    }
+    const double bound = value - lambdaSum_;
+    // LEMON's duals are floating point: keep a margin far above their error.
+    const double tolerance = 1e-6 * std::max(1.0, std::abs(bound));
+    markSelection(best_.edges, true);
+    int fixed = 0;
+    for (int e = 0; e < static_cast<int>(rootAllowed_.size()); ++e)
+    {
+      const double withEdge = bound + reducedCost[e] - tolerance;
+      if (rootAllowed_[e] && !selectedMask_[e] && prunable(withEdge))
+      {
+        rootAllowed_[e] = 0;
+        fixedBound_ = std::min(fixedBound_, withEdge);
+        ++fixed;
+      }
+    }
+    markSelection(best_.edges, false);
+    fixedCount_ += fixed;
+    return fixed;
+  }
+
+  /// Edges still allowed after reduced-cost fixing, and a lower bound on every solution that
+  /// selects a fixed one (+infinity when none is fixed).
+  const std::vector<char>& rootAllowed() const { return rootAllowed_; }
+  double fixedBound() const { return fixedBound_; }
+  int fixedCount() const { return fixedCount_; }
 
   //----------------------------------------------------------------------------------------------
   /// The tree search. Returns true when it finished (optimal), false on the time limit; `bound` is
@@ -484,8 +527,7 @@ private:
   /// false when the decisions contradict each other.
   bool buildAllowed(const std::vector<TreeNode>& tree, int id, std::vector<char>& allowed)
   {
-    const int numberOfEdges = static_cast<int>(problem_.edges.size());
-    allowed.assign(numberOfEdges, 1);
+    allowed = rootAllowed_;
     std::vector<int> forced;
     for (int node = id; node >= 0; node = tree[node].parent)
     {
@@ -641,6 +683,9 @@ private:
   std::vector<double> cost_;           ///< weight + Lagrangian multipliers of the rows at each edge
   double lambdaSum_ = 0.0;             ///< Σ multipliers: subtracted from the matching value
   std::vector<char> selectedMask_;
+  std::vector<char> rootAllowed_; ///< edges not fixed to 0 by fixByReducedCosts
+  double fixedBound_ = kInfinity; ///< lower bound of every solution using a fixed edge
+  int fixedCount_ = 0;
   std::vector<int> rootSelection_;
   bool integral_ = true;
   bool allConflictsKnown_ = false; ///< the store holds every pair: no oracle calls needed
@@ -680,7 +725,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   SharedIncumbent* shared,
-  long long maximumMatchings)
+  long long maximumMatchings,
+  EdgeFixings* fixings)
 {
   MatchingResult result;
   ConflictStore conflicts(static_cast<int>(problem.edges.size()));
@@ -711,8 +757,22 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     bound = std::max(bound, search.subgradient(bound, 0.2, 300));
   }
   const double lagrangianBound = bound;
+  if (options.reducedCostFixing && !search.prunable(bound))
+  {
+    search.fixByReducedCosts();
+  }
   const double rootSeconds = deadline.elapsed();
   finished = search.search(bound, bound, nodes);
+  if (fixings != nullptr)
+  {
+    // For the search that takes over: fix again against the tree's final incumbent.
+    if (!finished && options.reducedCostFixing && !deadline.expired())
+    {
+      search.fixByReducedCosts();
+    }
+    fixings->allowed = search.rootAllowed();
+    fixings->bound = roundBound(search.fixedBound(), search.integral());
+  }
 
   const Incumbent& best = search.incumbent();
   result.selectedEdges = best.edges;
@@ -729,7 +789,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   }
   else
   {
-    result.lowerBound = roundBound(std::min(bound, best.objective), search.integral());
+    result.lowerBound =
+      roundBound(std::min({ bound, search.fixedBound(), best.objective }), search.integral());
   }
   result.status = finished ? SolveStatus::Optimal : SolveStatus::TimeLimit;
   // The rows that carried multipliers (clique rows), else the pairs the tree branched on.
@@ -746,7 +807,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
           << " after " << nodes << " nodes, " << search.solves() << " matchings, "
           << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
-          << " clique rows after " << rootSeconds << " s";
+          << " clique rows after " << rootSeconds << " s, " << search.fixedCount()
+          << " edges fixed by reduced costs";
   result.message = message.str();
   return result;
 }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <unordered_set>
 #include <utility>
@@ -117,6 +118,14 @@ struct Incumbent
   double objective = 0.0;
 };
 
+/// Edges the tree's root fixed to 0 by reduced costs against its incumbent (valid for every
+/// solution better than it), and a lower bound on every solution that selects a fixed edge.
+struct EdgeFixings
+{
+  std::vector<char> allowed; ///< per edge, 0 = fixed to 0; empty = nothing fixed
+  double bound = std::numeric_limits<double>::infinity();
+};
+
 /// The best solution of two searches running side by side (the portfolio: the tree on one
 /// thread, CBC on the other), and the flag that stops both once one has a proof. Thread-safe.
 /// As a MipMonitor it speaks in column values (one per edge, 1 = selected).
@@ -154,7 +163,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   SharedIncumbent* shared = nullptr,
-  long long maximumMatchings = -1);
+  long long maximumMatchings = -1,
+  EdgeFixings* fixings = nullptr);
 
 /// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
 /// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills
@@ -170,12 +180,14 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 /// (CbcAllPairs). Same preconditions.
 /// `cliqueRowsOfAllPairs`: with CbcAllPairs, the pairs go in as the rows of a clique cover
 /// (CliqueCover.h) instead of one row each: the same integer points, a tighter and smaller LP.
-/// `monitor`: polled by CBC between nodes (see MipMonitor).
+/// `monitor`: polled by CBC between nodes (see MipMonitor). `fixings`: columns fixed to 0 (their
+/// pairs leave the model); the bound returned is then min(CBC's, fixings->bound).
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs = false,
-  MipMonitor* monitor = nullptr);
+  MipMonitor* monitor = nullptr,
+  const EdgeFixings* fixings = nullptr);
 
 /// The default engine (LemonBranchAndBound with allConflicts): on two threads the tree and CBC
 /// on the clique-covered pairs side by side, first proof wins; on one thread the tree for a

@@ -28,13 +28,14 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 int buildModel(MipSolver& solver,
   const MatchingProblem& problem,
   const std::vector<std::vector<int>>& conflictRows,
-  const std::vector<int>& start)
+  const std::vector<int>& start,
+  const std::vector<char>& allowed)
 {
   const int numberOfEdges = static_cast<int>(problem.edges.size());
   std::vector<std::vector<int>> incident(problem.numberOfNodes);
   for (int e = 0; e < numberOfEdges; ++e)
   {
-    solver.addColumn(problem.edges[e].weight, 0.0, 1.0, true);
+    solver.addColumn(problem.edges[e].weight, 0.0, allowed[e] ? 1.0 : 0.0, true);
     incident[problem.edges[e].u].push_back(e);
     incident[problem.edges[e].v].push_back(e);
   }
@@ -68,16 +69,27 @@ int buildModel(MipSolver& solver,
 
 //------------------------------------------------------------------------------------------------
 /// This round's conflict rows: every pair found so far, or a clique cover of them.
+/// Pairs with an edge fixed to 0 are left out (the column bound already keeps them apart).
 std::vector<std::vector<int>> conflictRows(const MatchingProblem& problem,
   const ConflictStore& conflicts,
-  bool allPairs)
+  bool allPairs,
+  const std::vector<char>& allowed)
 {
+  ConflictPairs pairs;
+  pairs.reserve(conflicts.pairs().size());
+  for (const auto& [e, f] : conflicts.pairs())
+  {
+    if (allowed[e] && allowed[f])
+    {
+      pairs.emplace_back(e, f);
+    }
+  }
   if (!allPairs)
   {
-    return coverConflictsByCliques(problem, conflicts.pairs());
+    return coverConflictsByCliques(problem, pairs);
   }
   std::vector<std::vector<int>> rows;
-  for (const auto& [e, f] : conflicts.pairs())
+  for (const auto& [e, f] : pairs)
   {
     rows.push_back({ e, f });
   }
@@ -116,7 +128,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs,
-  MipMonitor* monitor)
+  MipMonitor* monitor,
+  const EdgeFixings* fixings)
 {
   MatchingResult result;
   const int numberOfEdges = static_cast<int>(problem.edges.size());
@@ -159,6 +172,20 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     conflicts.add(problem.allConflicts());
   }
 
+  // Columns fixed to 0 by the tree's reduced costs, except those the start selects (a start
+  // found after the fixing may, within the fixing's tolerance).
+  std::vector<char> allowed(numberOfEdges, 1);
+  double fixedBound = kInfinity;
+  if (fixings != nullptr && static_cast<int>(fixings->allowed.size()) == numberOfEdges)
+  {
+    allowed = fixings->allowed;
+    fixedBound = fixings->bound;
+    for (int e : best.edges)
+    {
+      allowed[e] = 1;
+    }
+  }
+
   SolveStatus status = SolveStatus::TimeLimit;
   std::string why = "time or node limit before the MIP finished";
   int rounds = 0;
@@ -175,13 +202,15 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
     rowsUsed = buildModel(*solver,
       problem,
-      conflictRows(problem, conflicts, allPairs && !cliqueRowsOfAllPairs),
-      best.edges);
+      conflictRows(problem, conflicts, allPairs && !cliqueRowsOfAllPairs, allowed),
+      best.edges,
+      allowed);
     solver->setTimeLimit(deadline.remaining());
     solver->setNodeLimit(options.maxNodes);
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
     solver->setMonitor(monitor);
+    solver->setCliqueModelTuning(!(allPairs && !cliqueRowsOfAllPairs));
     const MipStatus mipStatus = solver->solve();
     if (mipStatus == MipStatus::Failed || mipStatus == MipStatus::Infeasible)
     {
@@ -222,6 +251,16 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     }
   }
 
+  // A solution with a fixed edge costs at least fixedBound (at least the start's objective, up to
+  // the tolerance of the fixing): the proof covers them when the optimum found is no worse.
+  lowerBound = std::min(lowerBound, fixedBound);
+  if (status == SolveStatus::Optimal &&
+    fixedBound < best.objective -
+        std::max(options.relativeGap, 1e-9) * std::max(1.0, std::abs(best.objective)))
+  {
+    status = SolveStatus::TimeLimit;
+    why = "a region fixed by reduced costs is not covered by the proof";
+  }
   result.status = status;
   result.selectedEdges = best.edges;
   result.objective = best.objective;

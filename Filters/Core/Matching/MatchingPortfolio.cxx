@@ -187,8 +187,13 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline)
 {
-  MatchingResult first = solveByBranchAndBound(
-    problem, options, deadline, nullptr, options.branchAndBoundMaximumMatchings);
+  // The tree's share: a number of matchings, fewer when each is large.
+  const long long byWork = static_cast<long long>(
+    options.branchAndBoundMatchingWork / std::max<std::size_t>(1, problem.edges.size()));
+  const long long budget = std::min(options.branchAndBoundMaximumMatchings, byWork);
+  EdgeFixings fixings;
+  MatchingResult first =
+    solveByBranchAndBound(problem, options, deadline, nullptr, budget, &fixings);
   if (first.status != SolveStatus::TimeLimit ||
     deadline.remaining() < options.fallbackMinimumSeconds)
   {
@@ -200,7 +205,7 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   start.edges = first.selectedEdges;
   start.objective = first.objective;
   SharedIncumbent shared(problem, start); // hands the tree's incumbent to CBC as its start
-  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared);
+  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared, &fixings);
   return combine(first, mip, "tree, then CBC");
 }
 

@@ -5,8 +5,54 @@
 #include <lemon/matching.h>
 #include <lemon/smart_graph.h>
 
+#include <algorithm>
+
 namespace ql
 {
+namespace
+{
+
+//------------------------------------------------------------------------------------------------
+/// Per problem edge, the slack y_u + y_v + Σ_{blossoms B ∋ u, v} z_B - w_e of LEMON's optimal dual
+/// (maximisation of w = -cost, so w·x <= dual - Σ slack_e x_e for every perfect matching x),
+/// averaged over the copies of the edge (Copy gadget: a matching x of the problem is (x, x) in
+/// the doubled graph and costs half of it). Real edges are LEMON edges 0 .. copies·|realEdge|-1.
+template<class Graph, class Matching, class WeightMap>
+void dualSlacks(const Graph& graph,
+  const Matching& matching,
+  const WeightMap& weight,
+  const std::vector<int>& realEdge,
+  int copies,
+  std::vector<double>& slack)
+{
+  // The blossoms containing each node (nested blossoms are nested ranges of LEMON's node list).
+  std::vector<std::vector<int>> blossomsOf(graph.maxNodeId() + 1);
+  for (int k = 0; k < matching.blossomNum(); ++k)
+  {
+    for (typename Matching::BlossomIt it(matching, k); it != lemon::INVALID; ++it)
+    {
+      blossomsOf[graph.id(typename Graph::Node(it))].push_back(k);
+    }
+  }
+  const double scale = Matching::dualScale;
+  const int allowedCount = static_cast<int>(realEdge.size());
+  for (int i = 0; i < copies * allowedCount; ++i)
+  {
+    const typename Graph::Edge edge = graph.edgeFromId(i);
+    const int u = graph.id(graph.u(edge)), v = graph.id(graph.v(edge));
+    double dual = (matching.nodeValue(graph.u(edge)) + matching.nodeValue(graph.v(edge))) / scale;
+    for (int k : blossomsOf[u])
+    {
+      if (std::find(blossomsOf[v].begin(), blossomsOf[v].end(), k) != blossomsOf[v].end())
+      {
+        dual += matching.blossomValue(k) / scale;
+      }
+    }
+    slack[realEdge[i % allowedCount]] += std::max(0.0, dual - weight[edge]) / copies;
+  }
+}
+
+} // namespace
 
 //------------------------------------------------------------------------------------------------
 MinCostMatching::MinCostMatching(const MatchingProblem& problem, VirtualNodeGadget gadget)
@@ -34,7 +80,8 @@ MinCostMatching::MinCostMatching(const MatchingProblem& problem, VirtualNodeGadg
 bool MinCostMatching::solve(const std::vector<double>& cost,
   const std::vector<char>& allowed,
   std::vector<int>& selected,
-  double& value) const
+  double& value,
+  std::vector<double>* reducedCosts) const
 {
   using Graph = lemon::SmartGraph;
   const int n = problem_.numberOfNodes;
@@ -127,6 +174,11 @@ bool MinCostMatching::solve(const std::vector<double>& cost,
       selected.push_back(realEdge[i]);
       value += cost[realEdge[i]];
     }
+  }
+  if (reducedCosts != nullptr)
+  {
+    reducedCosts->assign(numberOfEdges, 0.0);
+    dualSlacks(graph, matching, weight, realEdge, copy ? 2 : 1, *reducedCosts);
   }
   return true;
 }

@@ -26,10 +26,16 @@ public:
   /// `cost` and `allowed` have one entry per edge (allowed[e] == 0: edge e may not be used).
   /// Returns false when no matching covers every ordinary node. Else `selected` holds the chosen
   /// edge ids, sorted, and `value` = Σ cost over them.
+  /// `reducedCosts` (optional): per allowed edge, a lower bound on how much any matching of the
+  /// allowed edges that uses it costs more than `value` (the slack of LEMON's dual solution, the
+  /// LP dual of the perfect-matching polytope with its blossom rows); 0 for edges not allowed.
+  /// Reduced-cost fixing: an edge whose value + reduced cost cannot beat a known solution is 0
+  /// in every better one.
   bool solve(const std::vector<double>& cost,
     const std::vector<char>& allowed,
     std::vector<int>& selected,
-    double& value) const;
+    double& value,
+    std::vector<double>* reducedCosts = nullptr) const;
 
   /// The gadget actually used.
   VirtualNodeGadget gadget() const { return gadget_; }

@@ -55,6 +55,9 @@ public:
   /// Stop when (objective - bound) <= gap · |objective|.
   virtual void setRelativeGap(double gap) = 0;
   virtual void setThreads(int threads, bool deterministic) = 0;
+  /// Tuned for the clique-row model of P1 with a good MIP start: no Gomory cuts and no primal
+  /// heuristics (measured on quadriflow_gargoyle at ε = 0.05: 2.5× less CPU to the proof).
+  virtual void setCliqueModelTuning(bool on) = 0;
   /// Polled during the search (not owned; may be null).
   virtual void setMonitor(MipMonitor* monitor) = 0;
   virtual MipStatus solve() = 0;

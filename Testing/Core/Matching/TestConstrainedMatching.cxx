@@ -217,6 +217,133 @@ TEST(ConstrainedMatching, GadgetsMatchBruteForceWithoutConflicts)
   }
 }
 
+TEST(ConstrainedMatching, ReducedCostsBoundEveryMatchingThroughAnEdge)
+{
+  // Reduced-cost fixing (MinCostMatching's LP duals, blossoms included) is only valid if
+  // value + rc_e <= the cheapest matching that selects e: checked against that matching, found by
+  // forbidding every other edge at e's ends, on random graphs (odd cycles: blossoms) with both
+  // gadgets and fractional costs.
+  int positive = 0;
+  for (std::uint32_t seed = 1; seed <= 80; ++seed)
+  {
+    ql::RandomMatchingProblemOptions options = smallOptions(seed);
+    options.extraEdges = 10 + static_cast<int>(seed % 13);
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(options);
+    std::vector<double> cost;
+    for (const ql::MatchingEdge& edge : problem.edges)
+    {
+      cost.push_back(edge.weight + 0.25 * static_cast<double>((seed * 7 + cost.size()) % 5));
+    }
+    const int numberOfEdges = static_cast<int>(problem.edges.size());
+    const std::vector<char> all(numberOfEdges, 1);
+    for (ql::VirtualNodeGadget gadget :
+      { ql::VirtualNodeGadget::Clique, ql::VirtualNodeGadget::Copy })
+    {
+      std::ostringstream context;
+      context << "seed " << seed << " copy " << (gadget == ql::VirtualNodeGadget::Copy);
+      const ql::MinCostMatching matcher(problem, gadget);
+      std::vector<int> selected;
+      std::vector<double> reducedCost;
+      double value = 0.0;
+      ASSERT_TRUE(matcher.solve(cost, all, selected, value, &reducedCost)) << context.str();
+      ASSERT_EQ(static_cast<int>(reducedCost.size()), numberOfEdges);
+      for (int e : selected)
+      {
+        EXPECT_NEAR(reducedCost[e], 0.0, 1e-7) << context.str() << " selected edge " << e;
+      }
+      for (int e = 0; e < numberOfEdges; ++e)
+      {
+        const ql::MatchingEdge& edge = problem.edges[e];
+        EXPECT_GE(reducedCost[e], 0.0);
+        if (problem.isVirtualNode[edge.u] && problem.isVirtualNode[edge.v])
+        {
+          continue; // forbidding the other edges would not force e
+        }
+        std::vector<char> throughE = all;
+        for (int f = 0; f < numberOfEdges; ++f)
+        {
+          const ql::MatchingEdge& other = problem.edges[f];
+          const bool touches =
+            other.u == edge.u || other.u == edge.v || other.v == edge.u || other.v == edge.v;
+          throughE[f] = f == e || !touches ? 1 : 0;
+        }
+        std::vector<int> forced;
+        double forcedValue = 0.0;
+        if (!matcher.solve(cost, throughE, forced, forcedValue))
+        {
+          continue; // no matching uses e: any bound holds
+        }
+        ASSERT_TRUE(std::binary_search(forced.begin(), forced.end(), e)) << context.str();
+        EXPECT_LE(value + reducedCost[e], forcedValue + 1e-7) << context.str() << " edge " << e;
+        positive += reducedCost[e] > 1e-6 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(positive, 100); // the bound is not vacuous
+}
+
+TEST(ConstrainedMatching, ReducedCostFixingKeepsTheOptimumAndItsBound)
+{
+  // The tree fixes edges by reduced costs against its incumbent: the optimum must stay CBC's (all
+  // pairs up front, no fixing), and a budget-stopped tree's bound must stay below it.
+  int fixedSomewhere = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed)
+  {
+    ql::CrossingSegmentsOptions instance;
+    instance.columns = 16 + 2 * static_cast<int>(seed);
+    instance.rows = 16;
+    instance.radius = 2.0 + 0.5 * seed;
+    instance.seed = seed;
+    const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+    const ql::MatchingResult reference =
+      ql::solveConstrainedMatching(problem, budgeted(ql::SolverStrategy::CbcAllPairs));
+    ASSERT_EQ(reference.status, ql::SolveStatus::Optimal) << reference.message;
+    for (long long budget : { 5LL, 50LL, 200000LL })
+    {
+      for (bool fallback : { false, true })
+      {
+        ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound, budget);
+        options.cbcFallback = fallback;
+        options.decomposeComponents = false;
+        const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+        std::ostringstream context;
+        context << "seed " << seed << " budget " << budget << " fallback " << fallback << ": "
+                << result.message;
+        expectCertificate(problem, result, context.str());
+        EXPECT_LE(result.lowerBound, reference.objective + 1e-9) << context.str();
+        EXPECT_GE(result.objective, reference.objective - 1e-9) << context.str();
+        if (result.status == ql::SolveStatus::Optimal)
+        {
+          EXPECT_NEAR(result.objective, reference.objective, 1e-9) << context.str();
+        }
+        const std::string::size_type at = result.message.find(" edges fixed by reduced costs");
+        ASSERT_NE(at, std::string::npos) << context.str();
+        const std::string::size_type from = result.message.rfind(' ', at - 1) + 1;
+        fixedSomewhere += std::stoi(result.message.substr(from, at - from));
+      }
+    }
+  }
+  // Small random instances, where the root's incumbent is often close: against brute force.
+  for (std::uint32_t seed = 1; seed <= 120; ++seed)
+  {
+    ql::RandomMatchingProblemOptions random = smallOptions(seed);
+    random.extraEdges += 10;
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(random);
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
+    options.decomposeComponents = false;
+    options.cbcFallback = seed % 2 == 0;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    expectCertificate(problem, result, describe(seed, options.strategy, "fixing"));
+    EXPECT_NEAR(result.objective, expected, 1e-9) << "seed " << seed << ": " << result.message;
+    const std::string::size_type at = result.message.find(" edges fixed by reduced costs");
+    ASSERT_NE(at, std::string::npos) << result.message;
+    const std::string::size_type from = result.message.rfind(' ', at - 1) + 1;
+    fixedSomewhere += std::stoi(result.message.substr(from, at - from));
+  }
+  EXPECT_GT(fixedSomewhere, 0); // the fixing took part
+}
+
 TEST(ConstrainedMatching, GadgetReportsNoMatching)
 {
   // 0 - 1   2 (ordinary, isolated): no matching covers node 2.
