@@ -91,7 +91,8 @@ struct MatchingOptions
   double fallbackMinimumSeconds = 2.0;
   /// Progress and abort (STYLE): called about every 0.1 s of solving with the fraction of the
   /// time limit used; returning false stops the solve, which then returns its best selection so
-  /// far (never worse than B) with status Aborted. A running CBC solve is not interrupted.
+  /// far (never worse than B) with status Aborted. The default engine's CBC stage stops at its
+  /// next node or cut pass; the CBC strategies (CbcLazyCliques, CbcAllPairs) are not interrupted.
   std::function<bool(double)> progress;
 };
 

@@ -132,7 +132,11 @@ struct EdgeFixings
 class SharedIncumbent final : public MipMonitor
 {
 public:
-  SharedIncumbent(const MatchingProblem& problem, const Incumbent& start);
+  /// `abortWatch`: a deadline whose progress callback may also stop the search (read from one
+  /// thread only: Deadline is not thread-safe).
+  SharedIncumbent(const MatchingProblem& problem,
+    const Incumbent& start,
+    const Deadline* abortWatch = nullptr);
   /// Keeps `candidate` when it is better than the best so far; true if it was.
   bool offer(const Incumbent& candidate);
   /// Copies the best solution into `into` when it is better than `objective`; true if it was.
@@ -142,12 +146,16 @@ public:
   /// The tree's root (relaxation and first dive) is done: its incumbent is a good MIP start.
   void markRootDone() { rootDone_ = true; }
   bool rootDone() const { return rootDone_; }
-  bool stopRequested() override { return stop_; }
+  bool stopRequested() override
+  {
+    return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
+  }
   void solutionFound(const std::vector<double>& values, double objective) override;
   bool betterSolution(double objective, std::vector<double>& values, double& found) override;
 
 private:
   const MatchingProblem& problem_;
+  const Deadline* abortWatch_;
   std::mutex mutex_;
   Incumbent best_;
   std::atomic<double> bestObjective_;

@@ -17,8 +17,11 @@ namespace detail
 {
 
 //------------------------------------------------------------------------------------------------
-SharedIncumbent::SharedIncumbent(const MatchingProblem& problem, const Incumbent& start)
+SharedIncumbent::SharedIncumbent(const MatchingProblem& problem,
+  const Incumbent& start,
+  const Deadline* abortWatch)
   : problem_(problem)
+  , abortWatch_(abortWatch)
   , best_(start)
   , bestObjective_(start.objective)
 {
@@ -204,7 +207,8 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   Incumbent start;
   start.edges = first.selectedEdges;
   start.objective = first.objective;
-  SharedIncumbent shared(problem, start); // hands the tree's incumbent to CBC as its start
+  // Hands the tree's incumbent to CBC as its start, and the caller's abort to CBC's events.
+  SharedIncumbent shared(problem, start, &deadline);
   const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared, &fixings);
   return combine(first, mip, "tree, then CBC");
 }

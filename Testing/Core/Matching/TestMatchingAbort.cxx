@@ -50,6 +50,29 @@ TEST(MatchingAbort, AbortedSolveKeepsAFeasibleSelectionNoWorseThanB)
   }
 }
 
+TEST(MatchingAbort, AbortStopsTheDefaultEnginesCbcStage)
+{
+  // One thread, no share for the tree: CBC (on the clique rows) runs almost the whole solve, and
+  // the callback's false must stop it long before the time limit.
+  const ql::MatchingProblem problem = hardProblem();
+  const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
+  int calls = 0;
+  ql::MatchingOptions options;
+  options.timeLimitSeconds = 60.0;
+  options.branchAndBoundMaximumMatchings = 0;
+  options.decomposeComponents = false; // one Deadline: its callback is asked every 0.1 s
+  options.progress = [&calls](double) { return ++calls < 5; };
+  const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+  SCOPED_TRACE(result.message);
+  EXPECT_NE(result.message.find("tree, then CBC"), std::string::npos); // CBC did run
+  EXPECT_EQ(result.status, ql::SolveStatus::Aborted);
+  EXPECT_GE(calls, 5);
+  EXPECT_EQ(ql::checkMatching(problem, result.selectedEdges), "");
+  EXPECT_LE(result.objective, base + 1e-9);
+  EXPECT_LE(result.lowerBound, result.objective + 1e-9);
+  EXPECT_LT(result.solveSeconds, 30.0); // far below the 60 s limit: the abort stopped CBC
+}
+
 TEST(MatchingAbort, ProgressThatNeverStopsChangesNothing)
 {
   ql::CrossingSegmentsOptions instance; // small: solved to optimality at once
