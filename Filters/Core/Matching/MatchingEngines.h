@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <unordered_set>
 #include <utility>
@@ -117,13 +118,25 @@ struct Incumbent
   double objective = 0.0;
 };
 
+/// Edges the tree's root fixed to 0 by reduced costs against its incumbent (valid for every
+/// solution better than it), and a lower bound on every solution that selects a fixed edge.
+struct EdgeFixings
+{
+  std::vector<char> allowed; ///< per edge, 0 = fixed to 0; empty = nothing fixed
+  double bound = std::numeric_limits<double>::infinity();
+};
+
 /// The best solution of two searches running side by side (the portfolio: the tree on one
 /// thread, CBC on the other), and the flag that stops both once one has a proof. Thread-safe.
 /// As a MipMonitor it speaks in column values (one per edge, 1 = selected).
 class SharedIncumbent final : public MipMonitor
 {
 public:
-  SharedIncumbent(const MatchingProblem& problem, const Incumbent& start);
+  /// `abortWatch`: a deadline whose progress callback may also stop the search (read from one
+  /// thread only: Deadline is not thread-safe).
+  SharedIncumbent(const MatchingProblem& problem,
+    const Incumbent& start,
+    const Deadline* abortWatch = nullptr);
   /// Keeps `candidate` when it is better than the best so far; true if it was.
   bool offer(const Incumbent& candidate);
   /// Copies the best solution into `into` when it is better than `objective`; true if it was.
@@ -133,12 +146,16 @@ public:
   /// The tree's root (relaxation and first dive) is done: its incumbent is a good MIP start.
   void markRootDone() { rootDone_ = true; }
   bool rootDone() const { return rootDone_; }
-  bool stopRequested() override { return stop_; }
+  bool stopRequested() override
+  {
+    return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
+  }
   void solutionFound(const std::vector<double>& values, double objective) override;
   bool betterSolution(double objective, std::vector<double>& values, double& found) override;
 
 private:
   const MatchingProblem& problem_;
+  const Deadline* abortWatch_;
   std::mutex mutex_;
   Incumbent best_;
   std::atomic<double> bestObjective_;
@@ -154,7 +171,8 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   SharedIncumbent* shared = nullptr,
-  long long maximumMatchings = -1);
+  long long maximumMatchings = -1,
+  EdgeFixings* fixings = nullptr);
 
 /// The root of engine 1 without the tree: the conflict-free bound, then dives (forbid one edge of
 /// every violated pair, re-solve) for a feasible solution at least as good as `start`. Fills
@@ -170,12 +188,14 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 /// (CbcAllPairs). Same preconditions.
 /// `cliqueRowsOfAllPairs`: with CbcAllPairs, the pairs go in as the rows of a clique cover
 /// (CliqueCover.h) instead of one row each: the same integer points, a tighter and smaller LP.
-/// `monitor`: polled by CBC between nodes (see MipMonitor).
+/// `monitor`: polled by CBC between nodes (see MipMonitor). `fixings`: columns fixed to 0 (their
+/// pairs leave the model); the bound returned is then min(CBC's, fixings->bound).
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs = false,
-  MipMonitor* monitor = nullptr);
+  MipMonitor* monitor = nullptr,
+  const EdgeFixings* fixings = nullptr);
 
 /// The default engine (LemonBranchAndBound with allConflicts): on two threads the tree and CBC
 /// on the clique-covered pairs side by side, first proof wins; on one thread the tree for a

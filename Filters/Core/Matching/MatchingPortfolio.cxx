@@ -17,8 +17,11 @@ namespace detail
 {
 
 //------------------------------------------------------------------------------------------------
-SharedIncumbent::SharedIncumbent(const MatchingProblem& problem, const Incumbent& start)
+SharedIncumbent::SharedIncumbent(const MatchingProblem& problem,
+  const Incumbent& start,
+  const Deadline* abortWatch)
   : problem_(problem)
+  , abortWatch_(abortWatch)
   , best_(start)
   , bestObjective_(start.objective)
 {
@@ -187,8 +190,13 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline)
 {
-  MatchingResult first = solveByBranchAndBound(
-    problem, options, deadline, nullptr, options.branchAndBoundMaximumMatchings);
+  // The tree's share: a number of matchings, fewer when each is large.
+  const long long byWork = static_cast<long long>(
+    options.branchAndBoundMatchingWork / std::max<std::size_t>(1, problem.edges.size()));
+  const long long budget = std::min(options.branchAndBoundMaximumMatchings, byWork);
+  EdgeFixings fixings;
+  MatchingResult first =
+    solveByBranchAndBound(problem, options, deadline, nullptr, budget, &fixings);
   if (first.status != SolveStatus::TimeLimit ||
     deadline.remaining() < options.fallbackMinimumSeconds)
   {
@@ -199,8 +207,9 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   Incumbent start;
   start.edges = first.selectedEdges;
   start.objective = first.objective;
-  SharedIncumbent shared(problem, start); // hands the tree's incumbent to CBC as its start
-  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared);
+  // Hands the tree's incumbent to CBC as its start, and the caller's abort to CBC's events.
+  SharedIncumbent shared(problem, start, &deadline);
+  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared, &fixings);
   return combine(first, mip, "tree, then CBC");
 }
 
