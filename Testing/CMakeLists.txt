@@ -21,6 +21,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
   Core/Common/TestUnionFind.cxx
+  Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)

@@ -23,6 +23,9 @@ add_library(QuadLayoutCore STATIC
   Mesh/MeshGenerators.cxx
   Mesh/QuadMesh.cxx
   Mesh/ValidateQuadMesh.cxx
+  Pairs/PairRemovalLayout.cxx
+  Pairs/PairRemovalProblem.cxx
+  Pairs/SingularityPairs.cxx
   PortGraph/Conflicts.cxx
   PortGraph/ExactGeometry.cxx
   PortGraph/PortGraph.cxx

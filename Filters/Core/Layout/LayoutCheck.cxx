@@ -52,7 +52,29 @@ std::vector<int> linesBoundingPatch(const Layout& layout, int patch)
 //------------------------------------------------------------------------------
 LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
 {
+  return checkLayout(mesh, layout, {});
+}
+
+//------------------------------------------------------------------------------
+LayoutCheck checkLayout(const QuadMesh& mesh,
+  const Layout& layout,
+  const std::vector<std::pair<Vertex, Vertex>>& removedPairs)
+{
   LayoutCheck check;
+  // Removed singularities are accepted inside a patch (only there: a removed vertex with line
+  // ends would be a wedge node, i.e. not inside, and stays a problem elsewhere).
+  std::vector<Vertex> removed;
+  for (const auto& [v3, v5] : removedPairs)
+    removed.insert(removed.end(), { v3, v5 });
+  std::sort(removed.begin(), removed.end());
+  const auto isRemoved = [&](int node)
+  { return std::binary_search(removed.begin(), removed.end(), layout.nodes[node].vertex); };
+  const auto isValid = [&](const LayoutPatch& patch)
+  {
+    return patch.boundaryCycles.size() == 1 && patch.visits.size() == 4 &&
+      patch.convexCorners == 4 && !patch.hasNodelessBoundary &&
+      std::all_of(patch.innerSingularNodes.begin(), patch.innerSingularNodes.end(), isRemoved);
+  };
   const auto add = [&](LayoutProblemKind kind,
                      int patch,
                      int node,
@@ -65,7 +87,7 @@ LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
   for (int p = 0; p < static_cast<int>(layout.patches.size()); ++p)
   {
     const LayoutPatch& patch = layout.patches[p];
-    if (patch.isValid())
+    if (isValid(patch))
       continue;
     check.invalidPatches.push_back(p);
     const std::vector<int> bounding = linesBoundingPatch(layout, p);
@@ -86,11 +108,12 @@ LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
         out.str());
     }
     for (int node : patch.innerSingularNodes)
-      add(LayoutProblemKind::SingularVertexInside,
-        p,
-        node,
-        bounding,
-        name + " holds singular vertex " + std::to_string(layout.nodes[node].vertex) + " inside");
+      if (!isRemoved(node))
+        add(LayoutProblemKind::SingularVertexInside,
+          p,
+          node,
+          bounding,
+          name + " holds singular vertex " + std::to_string(layout.nodes[node].vertex) + " inside");
     if (patch.boundaryCycles.size() != 1 || patch.hasNodelessBoundary)
       add(LayoutProblemKind::NotADisk,
         p,
@@ -119,7 +142,36 @@ LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout)
   for (const LayoutNode& node : layout.nodes)
     boundaryNodes += node.onBoundary ? 1 : 0;
   const int twiceEdges = static_cast<int>(layout.wedges.size()) + boundaryNodes;
-  check.vertices = static_cast<int>(layout.nodes.size());
+  // A removed singularity is a node without arcs inside its patch, not a layout vertex.
+  int removedInside = 0;
+  std::vector<int> patchOfRemoved(mesh.numberOfVertices(), -1);
+  for (int p = 0; p < static_cast<int>(layout.patches.size()); ++p)
+    for (int node : layout.patches[p].innerSingularNodes)
+      if (isRemoved(node))
+      {
+        ++removedInside;
+        patchOfRemoved[layout.nodes[node].vertex] = p;
+      }
+  for (const auto& [v3, v5] : removedPairs)
+    if (patchOfRemoved[v3] < 0 || patchOfRemoved[v3] != patchOfRemoved[v5])
+    {
+      std::vector<int> lines;
+      for (const int p : { patchOfRemoved[v3], patchOfRemoved[v5] })
+        if (p >= 0)
+        {
+          const std::vector<int> bounding = linesBoundingPatch(layout, p);
+          lines.insert(lines.end(), bounding.begin(), bounding.end());
+        }
+      std::sort(lines.begin(), lines.end());
+      lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+      add(LayoutProblemKind::SeparatedPair,
+        patchOfRemoved[v3],
+        -1,
+        lines,
+        "removed pair (" + std::to_string(v3) + ", " + std::to_string(v5) +
+          ") is not inside one patch");
+    }
+  check.vertices = static_cast<int>(layout.nodes.size()) - removedInside;
   check.edges = twiceEdges / 2;
   check.faces = static_cast<int>(layout.patches.size());
   check.eulerCharacteristic = check.vertices - check.edges + check.faces;

@@ -5,6 +5,7 @@
 #include "Mesh/QuadMesh.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ql
@@ -19,7 +20,8 @@ enum class LayoutProblemKind
   SingularVertexInside, ///< a singular vertex strictly inside a patch
   NotADisk,             ///< several boundary cycles, or one without node
   OverlappingLines,     ///< two selected lines share a segment
-  EulerCharacteristic   ///< V - E + F != χ(M)
+  EulerCharacteristic,  ///< V - E + F != χ(M)
+  SeparatedPair         ///< the two singularities of a removed pair lie in different patches
 };
 
 /// One problem, with the culprits for the solver's safety net (DESIGN §6).
@@ -50,6 +52,15 @@ std::vector<int> linesBoundingPatch(const Layout& layout, int patch);
 /// a disk) and the Euler characteristic (DESIGN §6). Problems name the patch and carry the
 /// culprit lines: the two lines at a flat wedge, the lines bounding an invalid patch.
 LayoutCheck checkLayout(const QuadMesh& mesh, const Layout& layout);
+
+/// The same check for a layout from which singularity pairs were removed (DESIGN §9): each
+/// removed pair (valence-3 vertex, valence-5 vertex) must lie strictly inside one patch, which is
+/// then valid with exactly those singular vertices inside (still 4 convex corners); no other
+/// singular vertex may be inside a patch. Removed vertices are no layout vertices in the Euler
+/// check. With no pair this is checkLayout.
+LayoutCheck checkLayout(const QuadMesh& mesh,
+  const Layout& layout,
+  const std::vector<std::pair<Vertex, Vertex>>& removedPairs);
 
 } // namespace ql
 

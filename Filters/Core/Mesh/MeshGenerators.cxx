@@ -285,3 +285,29 @@ PolygonMesh makeShellPlateWithHoles(int resolution)
 }
 
 } // namespace ql
+
+namespace ql
+{
+
+//------------------------------------------------------------------------------
+PolygonMesh makeGridWithRotatedEdge(int nx, int ny, int i, int j)
+{
+  PolygonMesh mesh;
+  const auto id = [&](int x, int y) { return y * (nx + 1) + x; };
+  for (int y = 0; y <= ny; ++y)
+    for (int x = 0; x <= nx; ++x)
+      mesh.points.emplace_back(double(x), double(y), 0.0);
+  mesh.points[id(i + 1, j)].y() -= 0.25;     // B
+  mesh.points[id(i + 1, j + 1)].y() += 0.25; // E
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x)
+      if (y != j || (x != i && x != i + 1))
+        mesh.polygons.push_back({ id(x, y), id(x + 1, y), id(x + 1, y + 1), id(x, y + 1) });
+  const int a = id(i, j), b = id(i + 1, j), c = id(i + 2, j), d = id(i + 2, j + 1),
+            e = id(i + 1, j + 1), f = id(i, j + 1);
+  mesh.polygons.push_back({ a, b, c, d });
+  mesh.polygons.push_back({ a, d, e, f });
+  return mesh;
+}
+
+} // namespace ql

@@ -40,6 +40,14 @@ PolygonMesh makeSectorDisk(int valence, int size);
 /// and valence-5 vertices on that face.
 PolygonMesh makeCubeWithSplitFace(int k);
 
+/// An nx × ny grid (makeGrid) in which the interior edge between cells (i, j) and (i + 1, j) is
+/// rotated: the two cells become the quads (A, B, C, D) and (A, D, E, F) of their hexagon A..F
+/// (A = (i, j) counter-clockwise). B = (i + 1, j) and E = (i + 1, j + 1) get valence 3, A and
+/// D = (i + 2, j + 1) valence 5: two 3–5 pairs, each on one grid edge (A–B, D–E). B and E are
+/// moved 1/4 away from the hexagon's centre so that no quad is flat. Precondition:
+/// 1 <= i, i + 2 < nx, 1 <= j, j + 1 < ny (the hexagon is interior).
+PolygonMesh makeGridWithRotatedEdge(int nx, int ny, int i, int j);
+
 /// The CLI's default input: a bent rectangular shell plate (like an FEM shell part) with
 /// two rows of staggered rectangular holes whose concave corners create near-miss separatrix
 /// strips. `resolution` scales the number of quads per unit length.

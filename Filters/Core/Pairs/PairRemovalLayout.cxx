@@ -1,0 +1,324 @@
+#include "Pairs/PairRemovalLayout.h"
+
+#include "Matching/MatchingCheck.h"
+#include "Pairs/PairRemovalProblem.h"
+#include "PortGraph/PortGraphProblem.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+namespace ql
+{
+
+namespace
+{
+/// The layout patch holding vertex v's first incident face.
+int patchOfVertex(const QuadMesh& mesh, const Layout& layout, Vertex v)
+{
+  return layout.patchOfFace[QuadMesh::faceOf(mesh.outgoing(v).front())];
+}
+
+/// One solve of a program whose edges map to edges of G, with the layout safety net.
+struct Step
+{
+  OptimalLayoutResult optimal;
+  std::vector<int> programSelection;
+  std::vector<int> realEdges; ///< edges of G
+  bool valid = false;         ///< a layout without candidate-made defects
+};
+
+/// How a program's edges relate to G: `toGraph` maps a selection to edges of G; `removalEdges`
+/// gives the program edges that choose the removal of the pairs inside a patch (joint choice),
+/// empty when the removal is fixed.
+struct ProgramMap
+{
+  std::function<std::vector<int>(const std::vector<int>&)> toGraph;
+  std::function<std::vector<int>(const Layout&, int patch)> removalEdges;
+  std::function<int(int graphEdge)> programEdge; ///< -1 when the edge is not in the program
+  /// A selection that no layout fix can make acceptable (a penalty edge): stop at once.
+  std::function<bool(const std::vector<int>&)> hopeless = [](const std::vector<int>&)
+  { return false; };
+};
+
+/// Solves `problem`, builds and checks the layout of its solution with `removed` inside, adds
+/// no-good rows (program ids) for the invalid patches a candidate or a removal helps make, and
+/// repeats (DESIGN §6). `valid` is false when the solve failed or the rounds ran out, or when
+/// an invalid patch remains that only B lines (and fixed removals) make.
+Step solveWithSafetyNet(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options,
+  MatchingProblem& problem,
+  const ProgramMap& map,
+  const std::function<std::vector<std::pair<Vertex, Vertex>>(const std::vector<int>&)>& removed)
+{
+  Step step;
+  OptimalLayoutResult& optimal = step.optimal;
+  for (int round = 0;; ++round)
+  {
+    optimal.matching = solveConstrainedMatching(problem, options.matching);
+    if (optimal.matching.status == SolveStatus::Failed ||
+      optimal.matching.status == SolveStatus::Infeasible)
+    {
+      optimal.message = "the matching failed (" + optimal.matching.message + ")";
+      return step;
+    }
+    step.programSelection = optimal.matching.selectedEdges;
+    if (map.hopeless(step.programSelection))
+      return step;
+    step.realEdges = map.toGraph(step.programSelection);
+    optimal.lines = linesOfEdges(graph, step.realEdges);
+    optimal.layout = buildLayout(mesh, optimal.lines);
+    optimal.check = checkLayout(mesh, optimal.layout, removed(step.programSelection));
+    if (optimal.check.isValid())
+    {
+      step.valid = true;
+      return step;
+    }
+    std::set<std::vector<int>> rows;
+    for (const LayoutProblem& p : optimal.check.problems)
+    {
+      if (p.kind == LayoutProblemKind::EulerCharacteristic)
+        continue; // global: the patch problems carry the culprits
+      std::vector<int> row;
+      bool optional = false;
+      for (const int line : p.lines)
+      {
+        const int g = step.realEdges[line];
+        row.push_back(map.programEdge(g));
+        optional = optional || !graph.edges[g].inBaseComplex;
+      }
+      for (const int e : map.removalEdges(optimal.layout, p.patch))
+      {
+        row.push_back(e);
+        optional = true;
+      }
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      if (optional)
+        rows.insert(row);
+    }
+    if (rows.empty())
+    {
+      // B's own defects: acceptable only when nothing is removed (then B has them too).
+      step.valid = removed(step.programSelection).empty();
+      return step;
+    }
+    if (round == options.maximumNoGoodRounds)
+      return step;
+    problem.noGoods.insert(problem.noGoods.end(), rows.begin(), rows.end());
+    optimal.noGoodRows += static_cast<int>(rows.size());
+    ++optimal.noGoodRounds;
+  }
+}
+
+/// The greedy choice: closest pair first, kept when its Proposition 1 program (with the pairs
+/// kept so far) is feasible without penalty edges, valid, and dearer by at most the pair weight.
+void chooseGreedily(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options,
+  const PairRemovalOptions& removal,
+  PairRemovalLayoutResult& result)
+{
+  const MatchingProblem original = makeMatchingProblem(mesh, graph, options.alpha);
+  std::vector<std::vector<int>> noGoods; // in G ids, gathered over all solves
+  // A removal attempt is a heuristic step: a work budget (the same on every machine) and at most
+  // the time limit keep hopeless attempts, whose penalty edges make the gap huge, short.
+  OptimalLayoutOptions attemptOptions = options;
+  attemptOptions.matching.maxNodes = removal.attemptMaximumNodes;
+  attemptOptions.matching.cbcFallback = false; // CBC would take the rest of the time limit
+  attemptOptions.matching.branchAndBoundMaximumMatchings =
+    std::min(options.matching.branchAndBoundMaximumMatchings, removal.attemptMaximumNodes);
+  const auto attempt = [&](const std::vector<int>& pairs, Step& step, MatchingProblem& program)
+  {
+    std::vector<SingularityPair> chosen;
+    std::vector<std::pair<Vertex, Vertex>> vertices;
+    for (const int p : pairs)
+    {
+      chosen.push_back(result.candidates[p]);
+      vertices.emplace_back(result.candidates[p].valence3, result.candidates[p].valence5);
+    }
+    MatchingProblem withNoGoods = original;
+    withNoGoods.noGoods = noGoods;
+    FixedRemovalProblem fixed = makeFixedRemovalProblem(withNoGoods, chosen);
+    const size_t keptRows = fixed.problem.noGoods.size();
+    ProgramMap map;
+    map.toGraph = [&](const std::vector<int>& s) { return originalEdges(fixed, s); };
+    map.removalEdges = [](const Layout&, int) { return std::vector<int>{}; };
+    map.programEdge = [&](int g) { return fixed.edgeOfOriginal[g]; };
+    map.hopeless = [&](const std::vector<int>& s) { return usesPenaltyEdge(fixed, s); };
+    step = solveWithSafetyNet(mesh,
+      graph,
+      pairs.empty() ? options : attemptOptions,
+      fixed.problem,
+      map,
+      [&](const std::vector<int>&) { return vertices; });
+    ++result.solves;
+    for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
+      noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
+    program = fixed.problem;
+    return step.valid && !usesPenaltyEdge(fixed, step.programSelection);
+  };
+  Step best;
+  MatchingProblem bestProgram;
+  if (!attempt({}, best, bestProgram))
+  {
+    result.optimal = best.optimal; // as optimiseLayout: B's layout when nothing better is valid
+    result.optimal.fellBackToBaseComplex = true;
+    result.optimal.message = "no valid layout found; returning B";
+    return;
+  }
+  // First all disjoint candidates at once, closest first (pairs often only go together: a lone
+  // 3–5 pair left behind may have no matching), then, if that fails, one at a time.
+  std::vector<char> used(mesh.numberOfVertices(), 0);
+  std::vector<int> disjoint;
+  for (int p = 0; p < static_cast<int>(result.candidates.size()); ++p)
+  {
+    const SingularityPair& pair = result.candidates[p];
+    if (!used[pair.valence3] && !used[pair.valence5])
+    {
+      disjoint.push_back(p);
+      used[pair.valence3] = used[pair.valence5] = 1;
+    }
+  }
+  const double plainObjective = best.optimal.matching.objective;
+  {
+    Step step;
+    MatchingProblem program;
+    if (attempt(disjoint, step, program) &&
+      step.optimal.matching.objective <= plainObjective + removal.pairWeight * disjoint.size())
+    {
+      best = std::move(step);
+      bestProgram = std::move(program);
+      result.removed = disjoint;
+      disjoint.clear();
+    }
+  }
+  std::fill(used.begin(), used.end(), 0);
+  for (const int p : disjoint)
+  {
+    const SingularityPair& pair = result.candidates[p];
+    std::vector<int> tried = result.removed;
+    tried.push_back(p);
+    Step step;
+    MatchingProblem program;
+    if (!attempt(tried, step, program) ||
+      step.optimal.matching.objective > best.optimal.matching.objective + removal.pairWeight)
+      continue;
+    best = std::move(step);
+    bestProgram = std::move(program);
+    result.removed = tried;
+    used[pair.valence3] = used[pair.valence5] = 1;
+  }
+  std::sort(result.removed.begin(), result.removed.end());
+  result.optimal = std::move(best.optimal);
+  result.programMatching = result.optimal.matching;
+  result.optimal.matching.selectedEdges = best.realEdges;
+  result.program = std::move(bestProgram);
+}
+
+/// The joint choice: one program with selection variables for every candidate.
+void chooseJointly(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options,
+  const PairRemovalOptions& removal,
+  PairRemovalLayoutResult& result)
+{
+  PairRemovalProblem wrapped = makePairRemovalProblem(
+    makeMatchingProblem(mesh, graph, options.alpha), result.candidates, removal.pairWeight);
+  ProgramMap map;
+  map.toGraph = [&](const std::vector<int>& s) { return originalEdges(wrapped, s); };
+  map.programEdge = [](int g) { return g; };
+  const auto removedVertices = [&](const std::vector<int>& s)
+  {
+    std::vector<std::pair<Vertex, Vertex>> vertices;
+    for (const int p : removedPairs(wrapped, s))
+      vertices.emplace_back(wrapped.pairs[p].valence3, wrapped.pairs[p].valence5);
+    return vertices;
+  };
+  std::vector<int> selection;
+  map.removalEdges = [&](const Layout& layout, int patch)
+  {
+    std::vector<int> edges;
+    for (const int p : removedPairs(wrapped, selection))
+    {
+      const SingularityPair& pair = wrapped.pairs[p];
+      if (patch < 0 || patchOfVertex(mesh, layout, pair.valence3) == patch ||
+        patchOfVertex(mesh, layout, pair.valence5) == patch)
+        for (const int e : removalEdgesOfPair(wrapped, p))
+          edges.push_back(e);
+    }
+    return edges;
+  };
+  const auto removedOf = [&](const std::vector<int>& s)
+  {
+    selection = s;
+    return removedVertices(s);
+  };
+  Step step = solveWithSafetyNet(mesh, graph, options, wrapped.problem, map, removedOf);
+  result.solves = 1;
+  result.optimal = std::move(step.optimal);
+  if (!step.valid)
+  {
+    std::vector<int> base(graph.numberOfBaseEdges);
+    for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+      base[e] = e;
+    result.optimal.fellBackToBaseComplex = true;
+    result.optimal.message += "; no valid layout found, returning B";
+    result.optimal.matching.selectedEdges = base;
+    result.optimal.matching.objective = result.optimal.matching.baseComplexObjective;
+    result.optimal.lines = linesOfEdges(graph, base);
+    result.optimal.layout = buildLayout(mesh, result.optimal.lines);
+    result.optimal.check = checkLayout(mesh, result.optimal.layout);
+    return;
+  }
+  result.removed = removedPairs(wrapped, step.programSelection);
+  result.programMatching = result.optimal.matching;
+  result.optimal.matching.selectedEdges = step.realEdges;
+  result.program = wrapped.problem;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<std::pair<Vertex, Vertex>> PairRemovalLayoutResult::removedPairs() const
+{
+  std::vector<std::pair<Vertex, Vertex>> pairs;
+  for (const int p : removed)
+    pairs.emplace_back(candidates[p].valence3, candidates[p].valence5);
+  return pairs;
+}
+
+//------------------------------------------------------------------------------
+PairRemovalLayoutResult optimiseLayoutRemovingPairs(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options,
+  const PairRemovalOptions& removal)
+{
+  PairRemovalLayoutResult result;
+  std::vector<int> base(graph.numberOfBaseEdges);
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+    base[e] = e;
+  const Layout baseLayout = buildLayout(mesh, linesOfEdges(graph, base));
+  result.candidates = findSingularityPairs(mesh, graph, removal.pairs);
+  if (graph.numberOfPorts() == 0 || result.candidates.empty())
+  {
+    result.optimal = optimiseLayout(mesh, graph, options); // nothing to remove
+    result.programMatching = result.optimal.matching;
+    result.program = makeMatchingProblem(mesh, graph, options.alpha);
+    return result;
+  }
+  if (removal.choice == PairChoice::Joint)
+    chooseJointly(mesh, graph, options, removal, result);
+  else
+    chooseGreedily(mesh, graph, options, removal, result);
+  result.optimal.baseComplexPatches = static_cast<int>(baseLayout.patches.size());
+  MatchingResult& m = result.optimal.matching;
+  m.objective = m.baseComplexObjective = 0;
+  for (const int e : m.selectedEdges)
+    m.objective += graph.edges[e].weight(options.alpha);
+  for (const int e : base)
+    m.baseComplexObjective += graph.edges[e].weight(options.alpha);
+  return result;
+}
+
+} // namespace ql
