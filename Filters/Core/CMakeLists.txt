@@ -34,6 +34,7 @@ add_library(QuadLayoutCore STATIC
   PortGraph/PortGraphProblem.cxx
   PortGraph/RasteriseSeparatrix.cxx
   Remesh/ChordSizing.cxx
+  Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SurfacePoint.cxx

@@ -25,7 +25,8 @@ Chords findChords(const Layout& layout,
   {
     if (!sized[p])
       continue;
-    QL_ASSERT(layout.patches[p].isValid(), "chords need valid patches");
+    QL_ASSERT(layout.patches[p].boundaryCycles.size() == 1 && layout.patches[p].visits.size() == 4,
+      "chords need four-sided patches");
     for (int s = 0; s < 4; ++s)
       used[arcOfSide(p, s)] = 1;
     classes.unite(arcOfSide(p, 0), arcOfSide(p, 2));

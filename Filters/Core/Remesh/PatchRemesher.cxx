@@ -3,6 +3,7 @@
 #include "Common/Assert.h"
 #include "Common/UnionFind.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/PatchParametrisation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -112,7 +113,7 @@ public:
       return std::move(result_);
     }
     for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
-      if (remeshPatch(p) && !layout_.patches[p].isValid())
+      if (remeshPatch(p) && !isValidWithRemovedInside(layout_, p, options_.removedSingularities))
       {
         RemeshResult failed;
         failed.status = RemeshStatus::InvalidLayout;
@@ -123,7 +124,7 @@ public:
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
     sizeArcs();
-    for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
+    for (int p : patchesFlatFirst())
       if (remeshPatch(p))
       {
         std::string why;
@@ -164,6 +165,19 @@ private:
           componentHasSingular_[componentOfFace_[f]] = 1;
           anySingular_ = true;
         }
+  }
+
+  /// Flat patches first, so that a patch with removed singularities inside (no chart) finds the
+  /// arcs it shares with them already sampled. The plain order when nothing was removed.
+  std::vector<int> patchesFlatFirst() const
+  {
+    std::vector<int> order(layout_.patches.size());
+    for (size_t p = 0; p < order.size(); ++p)
+      order[p] = static_cast<int>(p);
+    std::stable_partition(order.begin(),
+      order.end(),
+      [&](int p) { return layout_.patches[p].innerSingularNodes.empty(); });
+    return order;
   }
 
   bool remeshPatch(int p) const
@@ -418,6 +432,8 @@ private:
   /// it best (smallest violation), then bilinear interpolation in its face.
   SurfacePoint locate(const Vec2& x) const
   {
+    if (curved_.bijective)
+      return curved_.locate(x); // the patch's "chart" is its map onto the unit square
     constexpr double eps = 1e-9;
     double best = 1e300;
     Face bestFace = invalidIndex;
@@ -475,12 +491,22 @@ private:
   /// in the flat chart, every point located on the surface through the chart.
   bool gridPatch(int p, std::string& why)
   {
-    if (!develop(p, why))
-      return false;
     const LayoutPatch& patch = layout_.patches[p];
+    Vec2 corner[4] = { Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1) };
+    curved_ = PatchParametrisation{};
+    if (!patch.innerSingularNodes.empty()) // removed singularities inside: no flat chart
+    {
+      curved_ = parametrisePatch(mesh_, positions_, layout_, p);
+      if (!curved_.bijective)
+      {
+        why = curved_.message;
+        return false;
+      }
+    }
+    else if (!develop(p, why))
+      return false;
     const std::vector<int>& cycle = patch.boundaryCycles.front();
-    Vec2 corner[4];
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < 4 && !curved_.bijective; ++i)
     {
       const int c = layout_.wedges[patch.visits[i]].firstCorner;
       corner[i] =
@@ -531,6 +557,7 @@ private:
       }
     for (int polygon : patch.polygons)
       developed_[polygon] = 0;
+    curved_ = PatchParametrisation{};
     return true;
   }
 
@@ -591,6 +618,7 @@ private:
   std::vector<ChartTransform> transform_;
   std::vector<char> developed_;
   std::vector<std::tuple<int, int, int>> cells_; ///< (chart cell x, y, polygon), sorted
+  PatchParametrisation curved_; ///< the map of the patch being meshed, when it has no chart
 };
 } // namespace
 

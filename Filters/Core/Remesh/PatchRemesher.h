@@ -33,6 +33,9 @@ struct RemeshOptions
   double targetEdgeLength = 0;
   long long targetFaces = 0;  ///< N of TargetFaceCount; > 0
   SmoothingOptions smoothing; ///< the sized modes only; UniformGrid is never smoothed
+  /// Singular vertices removed by the layout (DESIGN §9), sorted: a patch holding some of them
+  /// (and no other) is remeshed through PatchParametrisation instead of its flat chart.
+  std::vector<Vertex> removedSingularities;
 };
 
 /// What remeshLayout did.
