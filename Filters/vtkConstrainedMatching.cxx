@@ -6,6 +6,7 @@
 #include "vtkQuadMeshConversion.h"
 
 #include "Layout/OptimalLayout.h"
+#include "Pairs/PairRemovalLayout.h"
 #include "PortGraph/PortGraphAssembly.h"
 
 #include <vtkCellData.h>
@@ -20,6 +21,10 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+
+#include <algorithm>
 #include <exception>
 
 vtkStandardNewMacro(vtkConstrainedMatching);
@@ -68,12 +73,58 @@ void addResultFields(const ql::OptimalLayoutResult& result,
   vtkQuadLayoutFieldData::AddInt(
     fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
 }
+/// The removal's figures on the selection and the candidate pairs as lines (DESIGN §9).
+void addPairs(const ql::PolygonMesh& geometry,
+  const ql::PairRemovalLayoutResult& removal,
+  vtkFieldData* fields,
+  vtkPolyData* pairsOutput)
+{
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::RemovablePairs, static_cast<int>(removal.candidates.size()));
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::RemovedSingularityPairs, static_cast<int>(removal.removed.size()));
+  vtkNew<vtkIntArray> removedVertices;
+  removedVertices->SetName(arrays::RemovedSingularities);
+  for (const auto& [v3, v5] : removal.removedPairs())
+  {
+    removedVertices->InsertNextValue(v3);
+    removedVertices->InsertNextValue(v5);
+  }
+  fields->AddArray(removedVertices);
+
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> size, removed, base, offset;
+  size->SetName(arrays::PairSize);
+  removed->SetName(arrays::PairRemoved);
+  base->SetName(arrays::BaseLength);
+  offset->SetName(arrays::OffsetLength);
+  for (size_t p = 0; p < removal.candidates.size(); ++p)
+  {
+    const ql::SingularityPair& pair = removal.candidates[p];
+    const ql::Vec3& a = geometry.points[pair.valence3];
+    const ql::Vec3& b = geometry.points[pair.valence5];
+    const vtkIdType ids[2] = { points->InsertNextPoint(a.x(), a.y(), a.z()),
+      points->InsertNextPoint(b.x(), b.y(), b.z()) };
+    lines->InsertNextCell(2, ids);
+    size->InsertNextValue(pair.size());
+    removed->InsertNextValue(
+      std::binary_search(removal.removed.begin(), removal.removed.end(), static_cast<int>(p)));
+    base->InsertNextValue(pair.base);
+    offset->InsertNextValue(pair.offset);
+  }
+  pairsOutput->SetPoints(points);
+  pairsOutput->SetLines(lines);
+  for (vtkIntArray* array : { size.Get(), removed.Get(), base.Get(), offset.Get() })
+    pairsOutput->GetCellData()->AddArray(array);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
 vtkConstrainedMatching::vtkConstrainedMatching()
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
 }
 
 //------------------------------------------------------------------------------
@@ -94,6 +145,9 @@ void vtkConstrainedMatching::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Strategy: " << this->Strategy << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "RelativeGap: " << this->RelativeGap << "\n";
+  os << indent << "RemoveSingularityPairs: " << this->RemoveSingularityPairs << "\n";
+  os << indent << "MaximumPairSize: " << this->MaximumPairSize << "\n";
+  os << indent << "PairWeight: " << this->PairWeight << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -146,7 +200,17 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       this->UpdateProgress(0.1 + 0.8 * used);
       return !this->GetAbortExecute();
     };
-    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
+    ql::PairRemovalLayoutResult removal;
+    if (this->RemoveSingularityPairs)
+    {
+      ql::PairRemovalOptions pairOptions;
+      pairOptions.pairs.maximumSize = this->MaximumPairSize;
+      pairOptions.pairWeight = this->PairWeight;
+      removal = ql::optimiseLayoutRemovingPairs(mesh, graph, options, pairOptions);
+    }
+    else
+      removal.optimal = ql::optimiseLayout(mesh, graph, options);
+    const ql::OptimalLayoutResult& result = removal.optimal;
     this->UpdateProgress(0.9);
 
     const ql::MatchingResult& m = result.matching;
@@ -174,6 +238,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
 
     addResultFields(
       result, this->Alpha, epsilon, options.matching.strategy, selected->GetFieldData());
+    if (this->RemoveSingularityPairs)
+      addPairs(geometry, removal, selected->GetFieldData(), vtkPolyData::GetData(outputVector, 1));
     output->ShallowCopy(selected);
   }
   catch (const ql::PortGraphRecordError& e)

@@ -28,6 +28,15 @@
  * LEMON tree and CBC run side by side, the same objective but possibly another optimum);
  * RelativeGap (stop within this relative gap, default 0 = prove the optimum).
  *
+ * Singularity-pair removal (DESIGN §9, off by default): with RemoveSingularityPairs on, close
+ * valence 3–5 pairs (joined by an edge of the graph of size max(base, offset) <=
+ * MaximumPairSize) are candidates, and pairs are removed greedily, closest first, while the
+ * program stays feasible, the layout valid and the objective grows by at most PairWeight per
+ * pair. The selection then carries `RemovablePairs`, `RemovedSingularityPairs` (vtkIntArray)
+ * and `RemovedSingularities` (vtkIntArray of point ids, read by vtkQuadLayoutRemesher); output
+ * port 1 holds the candidate pairs as lines (valence 3 to valence 5) with `PairSize`,
+ * `PairRemoved`, `BaseLength`, `OffsetLength` cell arrays (empty when removal is off).
+ *
  * @sa vtkPortGraphBuilder vtkQuadLayoutRemesher
  */
 #ifndef vtkConstrainedMatching_h
@@ -83,6 +92,28 @@ public:
   vtkGetMacro(RelativeGap, double);
   ///@}
 
+  ///@{
+  /// Remove close valence 3–5 singularity pairs (DESIGN §9). Default off.
+  vtkSetMacro(RemoveSingularityPairs, bool);
+  vtkGetMacro(RemoveSingularityPairs, bool);
+  vtkBooleanMacro(RemoveSingularityPairs, bool);
+  ///@}
+
+  ///@{
+  /// Largest candidate pair, in grid steps (max(base, offset) of the joining edge). Default 4.
+  vtkSetClampMacro(MaximumPairSize, int, 1, 100000);
+  vtkGetMacro(MaximumPairSize, int);
+  ///@}
+
+  ///@{
+  /// Objective increase accepted per removed pair (w = base + α·offset units). Default 100.
+  vtkSetClampMacro(PairWeight, double, 0.0, 1.0e12);
+  vtkGetMacro(PairWeight, double);
+  ///@}
+
+  /// The candidate pairs (output port 1).
+  vtkPolyData* GetPairsOutput() { return this->GetOutput(1); }
+
   /// Connect the port graph (output port 1 of vtkPortGraphBuilder).
   void SetGraphConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -98,6 +129,9 @@ protected:
   int Strategy = LemonBranchAndBound;
   int Threads = 1;
   double RelativeGap = 0.0;
+  bool RemoveSingularityPairs = false;
+  int MaximumPairSize = 4;
+  double PairWeight = 100.0;
 
 private:
   vtkConstrainedMatching(const vtkConstrainedMatching&) = delete;

@@ -106,6 +106,14 @@ constexpr const char* Area = "Area";                     // cell, double
 constexpr const char* NumberOfInvertedElements = "NumberOfInvertedElements"; // field: SJ <= 0
 constexpr const char* NumberOfPoorElements = "NumberOfPoorElements";         // field: SJ < 0.2
 constexpr const char* InputPrefix = "Input"; // prefix of the input's statistics and counts
+// Singularity-pair removal (DESIGN §9): field arrays of the matching's selection, and the cell
+// arrays of its candidate-pair output (one line per pair, from its valence-3 to its valence-5
+// vertex).
+constexpr const char* RemovablePairs = "RemovablePairs";                   // field, int
+constexpr const char* RemovedSingularityPairs = "RemovedSingularityPairs"; // field, int
+constexpr const char* RemovedSingularities = "RemovedSingularities";       // field, int vertex ids
+constexpr const char* PairSize = "PairSize";                               // cell, int: max(n, m)
+constexpr const char* PairRemoved = "PairRemoved";                         // cell, int 0/1
 }
 
 #endif

@@ -28,6 +28,7 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <array>
 #include <exception>
 
@@ -319,8 +320,23 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     this->UpdateProgress(0.3);
     // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
     // components without singular vertex.
-    const ql::RemeshResult remeshed =
-      ql::remeshLayout(mesh, geometry.points, layout, remeshOptions(this));
+    ql::RemeshOptions options = remeshOptions(this);
+    // Singularity pairs the matching removed (DESIGN §9) lie inside patches: remeshed by a map.
+    if (vtkDataArray* removed = selection->GetFieldData()->GetArray(arrays::RemovedSingularities))
+    {
+      for (vtkIdType i = 0; i < removed->GetNumberOfTuples(); ++i)
+      {
+        const long long v = static_cast<long long>(removed->GetTuple1(i));
+        if (v < 0 || v >= mesh.numberOfVertices())
+        {
+          vtkErrorMacro(<< "RemovedSingularities names point " << v << ", not a mesh point.");
+          return 0;
+        }
+        options.removedSingularities.push_back(static_cast<ql::Vertex>(v));
+      }
+      std::sort(options.removedSingularities.begin(), options.removedSingularities.end());
+    }
+    const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)
     {
       vtkErrorMacro(<< "Remeshing failed: " << remeshed.message);

@@ -22,6 +22,7 @@ add_executable(quadlayout
   GraphCommand.cxx
   JsonWriter.cxx
   MatchCommand.cxx
+  PairFigures.cxx
   PipelineFigures.cxx
   RemeshFigures.cxx
   RunCommand.cxx

@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 #include "ExportCommand.h"
 #include "LayoutPicture.h"
+#include "PairFigures.h"
 #include "PipelineFigures.h"
 #include "RemeshFigures.h"
 #include "StagePipeline.h"
@@ -58,7 +59,7 @@ int runRun(int argc, char** argv, int first)
   const Arguments arguments(argc,
     argv,
     first,
-    { "no-picture" },
+    { "no-picture", "remove-singularity-pairs" },
     { "output",
       "alpha",
       "epsilon",
@@ -70,7 +71,9 @@ int runRun(int argc, char** argv, int first)
       "shell-thickness",
       "target-edge-length",
       "target-faces",
-      "max-memory" });
+      "max-memory",
+      "max-pair-size",
+      "pair-weight" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -85,6 +88,7 @@ int runRun(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
+  configurePairRemoval(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
   configureMemory(arguments, pipeline.graphBuilder());
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
@@ -102,6 +106,7 @@ int runRun(int argc, char** argv, int first)
   json.append(portGraphFigures(pipeline));
   json.append(matchingFigures(pipeline));
   json.append(remeshFigures(remeshed));
+  json.append(pairRemovalFigures(pipeline.matcher(), remeshed));
   json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));

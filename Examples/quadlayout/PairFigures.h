@@ -1,0 +1,23 @@
+#ifndef QLCLI_PAIR_FIGURES_H
+#define QLCLI_PAIR_FIGURES_H
+
+#include "CommandLine.h"
+#include "JsonWriter.h"
+#include "vtkConstrainedMatching.h"
+
+#include <vtkPolyData.h>
+
+namespace qlcli
+{
+
+/// --remove-singularity-pairs, --max-pair-size S, --pair-weight W onto the matcher (DESIGN §9).
+void configurePairRemoval(const Arguments& arguments, vtkConstrainedMatching* matcher);
+
+/// stats.json's removal keys: removable_pairs and removed_singularity_pairs (from the matcher's
+/// selection; 0 when removal is off) and output_singularities (singular vertices of `remeshed`:
+/// interior valence != 4, boundary valence != 2, valence = incident faces).
+JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
+
+} // namespace qlcli
+
+#endif
