@@ -258,7 +258,27 @@
         <Documentation>Stop once the relative gap (Objective - LowerBound) / max(1, Objective)
           is at most this, 0 to 1. Default 0 (prove optimality).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RemoveSingularityPairs" command="SetRemoveSingularityPairs"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Remove close valence 3-5 singularity pairs (greedily, closest first)
+          when the layout stays valid; the pairs then lie inside patches. Default
+          off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumPairSize" command="SetMaximumPairSize"
+        number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>Largest candidate pair in grid steps, 1 to 100000. Default
+          4.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PairWeight" command="SetPairWeight" number_of_elements="1"
+        default_values="100" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e12" />
+        <Documentation>Objective increase accepted per removed pair, 0 to 1e12. Default
+          100.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Selected Separatrices" index="0" />
+      <OutputPort name="Singularity Pairs" index="1" />
       <Hints>
         <ShowInMenu category="QuadLayout" />
         <Visibility replace_input="0" />

@@ -51,7 +51,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadLayoutRemesher.cxx
   Filters/TestOptimalBaseComplex.cxx
   Filters/TestConstrainedMatching.cxx
-  Filters/TestQuadMeshSource.cxx)
+  Filters/TestQuadMeshSource.cxx
+  Filters/TestSingularityPairRemoval.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
@@ -62,7 +63,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestPortGraph.cxx
   RealMeshes/TestLayoutOfBaseComplex.cxx
   RealMeshes/TestOptimalLayout.cxx
-  RealMeshes/TestRemesh.cxx)
+  RealMeshes/TestRemesh.cxx
+  RealMeshes/TestSingularityPairRemoval.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)

@@ -36,7 +36,7 @@ struct PairRemovalOptions
   /// Reward per removed pair, in objective units (w = base + α·offset): the solver removes a
   /// pair when that lowers Σ w_e - W·(removed pairs). 0 removes only pairs whose removal does
   /// not make the layout dearer.
-  double pairWeight = 10.0;
+  double pairWeight = 100.0;
 };
 
 /// The optimised layout with the removed pairs.

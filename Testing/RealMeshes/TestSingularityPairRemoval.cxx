@@ -1,0 +1,96 @@
+// Singularity-pair removal (DESIGN §9) on shared meshes with many close 3–5 pairs: the result
+// is certified, its layout valid with the removed pairs inside, and its remesh a valid quad mesh
+// with the input's χ and boundary loops and exactly 2 × removed fewer singular vertices, with no
+// more inverted elements than the remesh without removal. A representative subset (the run is a
+// P1 solve per tried pair); the closing note of issue 16 has every mesh.
+#include "FilterTestUtilities.h"
+#include "vtkQuadElementQuality.h"
+
+#include "Layout/OptimalLayout.h"
+#include "Matching/MatchingCheck.h"
+#include "Mesh/ValidateQuadMesh.h"
+#include "Pairs/PairRemovalLayout.h"
+#include "Remesh/PatchRemesher.h"
+
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace
+{
+int singularVertices(const ql::QuadMesh& mesh)
+{
+  int count = 0;
+  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    count += mesh.isSingular(v) ? 1 : 0;
+  return count;
+}
+
+long long invertedElements(const ql::PolygonMesh& mesh)
+{
+  return vtkQuadElementQuality::Measure(ql::test::toPolyData(mesh)).inverted;
+}
+
+void checkRemoval(const std::string& path)
+{
+  SCOPED_TRACE(path);
+  const ql::PolygonMesh input = ql::test::readMesh(path);
+  const ql::QuadMesh mesh = ql::toQuadMesh(input);
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  ql::OptimalLayoutOptions options;
+  options.matching.timeLimitSeconds = 1e9;
+  options.matching.maxNodes = 20000; // a work budget: the same result on every machine
+  const ql::OptimalLayoutResult plain = ql::optimiseLayout(mesh, graph, options);
+  const ql::PairRemovalOptions removalOptions;
+  const ql::PairRemovalLayoutResult removal =
+    ql::optimiseLayoutRemovingPairs(mesh, graph, options, removalOptions);
+  const ql::OptimalLayoutResult& optimal = removal.optimal;
+
+  // The pairs: candidates of the right valences, removed ones disjoint.
+  std::vector<ql::Vertex> removed;
+  for (const auto& [v3, v5] : removal.removedPairs())
+  {
+    EXPECT_EQ(mesh.valence(v3), 3);
+    EXPECT_EQ(mesh.valence(v5), 5);
+    removed.insert(removed.end(), { v3, v5 });
+  }
+  std::sort(removed.begin(), removed.end());
+  EXPECT_TRUE(std::adjacent_find(removed.begin(), removed.end()) == removed.end());
+  EXPECT_GE(removal.removed.size(), 1u) << "no pair removed among " << removal.candidates.size();
+
+  // The solve and its layout.
+  EXPECT_EQ(ql::checkMatchingResult(removal.program, removal.programMatching), "");
+  EXPECT_FALSE(optimal.fellBackToBaseComplex) << optimal.message;
+  EXPECT_TRUE(optimal.check.isValid())
+    << (optimal.check.problems.empty() ? "" : optimal.check.problems[0].message);
+  EXPECT_TRUE(ql::checkLayout(mesh, optimal.layout, removal.removedPairs()).isValid());
+  EXPECT_LE(optimal.matching.objective,
+    plain.matching.objective + removalOptions.pairWeight * removal.removed.size() + 1e-9);
+
+  // The remesh.
+  ql::RemeshOptions remeshOptions;
+  const ql::RemeshResult without =
+    ql::remeshLayout(mesh, input.points, plain.layout, remeshOptions);
+  remeshOptions.removedSingularities = removed;
+  const ql::RemeshResult with = ql::remeshLayout(mesh, input.points, optimal.layout, remeshOptions);
+  ASSERT_EQ(with.status, ql::RemeshStatus::Remeshed) << with.message;
+  ASSERT_EQ(without.status, ql::RemeshStatus::Remeshed) << without.message;
+  const ql::QuadMesh output = ql::toQuadMesh(with.mesh);
+  EXPECT_EQ(singularVertices(output), singularVertices(mesh) - static_cast<int>(removed.size()));
+  EXPECT_EQ(output.eulerCharacteristic(), mesh.eulerCharacteristic());
+  EXPECT_EQ(output.boundaryLoops().size(), mesh.boundaryLoops().size());
+  EXPECT_LE(invertedElements(with.mesh), invertedElements(without.mesh));
+}
+} // namespace
+
+TEST(SingularityPairRemoval, QuadriflowAndRealMeshes)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const char* file :
+    { "quadriflow/torus_f2000_s0.obj", "quadriflow/torus_f2000_s3.obj", "real/qex_duck_miq8.obj" })
+    checkRemoval(shared + "/data/" + file);
+}
