@@ -234,3 +234,24 @@ if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
     set_tests_properties(CLI.Batch.MpiSummary PROPERTIES FIXTURES_REQUIRED batch-mpi)
   endif ()
 endif ()
+
+# Singularity-pair removal (issue 16, DESIGN §9): the run removes close 3–5 pairs of a QuadriFlow
+# mesh, and the independent checker confirms the output (pure quad, manifold, oriented, the
+# input's χ and boundary loops, exactly 2 × removed fewer singular vertices).
+set(shared_quadriflow "${QUADLAYOUT_SHARED_DIR}/data/quadriflow")
+set(pairs_dir "${out}-pairs-torus")
+quadlayout_cli_test(RemovePairs EXIT 0 CLEAN "${pairs_dir}"
+  NEEDS "${shared_quadriflow}/torus_f2000_s0.obj"
+  COMMAND ${cli} run "${shared_quadriflow}/torus_f2000_s0.obj" -o "${pairs_dir}" --no-picture
+    --remove-singularity-pairs --max-pair-size 4 --pair-weight 100
+  REGEX "removed singularity pairs +[1-9]" FILES "${pairs_dir}/stats.json")
+set_tests_properties(CLI.RemovePairs PROPERTIES FIXTURES_SETUP remove-pairs)
+quadlayout_cli_test(QuadcheckRemovedPairs EXIT 0 NEEDS "${quadcheck}"
+  "${shared_quadriflow}/torus_f2000_s0.obj"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_pair_removal.py"
+    "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" "${shared_quadriflow}/torus_f2000_s0.obj"
+    "${pairs_dir}"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.QuadcheckRemovedPairs PROPERTIES FIXTURES_REQUIRED remove-pairs)
+quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
+  --pair-weight 5 REGEX "need --remove-singularity-pairs")
