@@ -5,6 +5,7 @@
 #include "PortGraph/PortGraphProblem.h"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <set>
 
@@ -120,6 +121,7 @@ void chooseGreedily(const QuadMesh& mesh,
   const PairRemovalOptions& removal,
   PairRemovalLayoutResult& result)
 {
+  const auto start = std::chrono::steady_clock::now();
   const MatchingProblem original = makeMatchingProblem(mesh, graph, options.alpha);
   std::vector<std::vector<int>> noGoods; // in G ids, gathered over all solves
   // A removal attempt is a heuristic step: a work budget (the same on every machine) and at most
@@ -195,8 +197,16 @@ void chooseGreedily(const QuadMesh& mesh,
     }
   }
   std::fill(used.begin(), used.end(), 0);
+  int attempts = 0;
   for (const int p : disjoint)
   {
+    const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (attempts++ == removal.maximumAttempts || elapsed > options.matching.timeLimitSeconds)
+    {
+      result.stoppedEarly = true;
+      break;
+    }
     const SingularityPair& pair = result.candidates[p];
     std::vector<int> tried = result.removed;
     tried.push_back(p);

@@ -33,6 +33,11 @@ struct PairRemovalOptions
   /// attempt; an attempt that runs out keeps its best solution found, a removal only if that
   /// solution is valid.
   long long attemptMaximumNodes = 200;
+  /// Greedy: at most this many single-pair attempts (after the all-at-once one); the closest
+  /// pairs come first, so the cut drops the least promising. The whole choice also stops
+  /// trying once options.matching.timeLimitSeconds have passed (machine-dependent, like any
+  /// time limit; `stoppedEarly` says so).
+  int maximumAttempts = 200;
   /// Reward per removed pair, in objective units (w = base + α·offset): the solver removes a
   /// pair when that lowers Σ w_e - W·(removed pairs). 0 removes only pairs whose removal does
   /// not make the layout dearer.
@@ -53,7 +58,8 @@ struct PairRemovalLayoutResult
   /// the certificates (checkMatchingResult(program, programMatching)).
   MatchingProblem program;
   MatchingResult programMatching;
-  int solves = 0; ///< P1 solves (greedy: one per candidate tried, plus the first)
+  int solves = 0;            ///< P1 solves (greedy: one per candidate tried, plus the first)
+  bool stoppedEarly = false; ///< greedy: maximumAttempts or the time limit cut the attempts
   /// The removed pairs as (valence-3, valence-5) vertices, for checkLayout and the remesh.
   std::vector<std::pair<Vertex, Vertex>> removedPairs() const;
 };
