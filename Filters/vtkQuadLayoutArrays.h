@@ -121,6 +121,14 @@ constexpr const char* FeatureAngle = "FeatureAngle"; // field, double, degrees
 constexpr const char* InputPointId = "InputPointId";           // point, id: the point it copies
 constexpr const char* NumberOfCutPoints = "NumberOfCutPoints"; // field, int: copies added
 constexpr const char* NumberOfUncutFeatureEdges = "NumberOfUncutFeatureEdges"; // field, int
+// Singularity-pair removal (DESIGN §9): field arrays of the matching's selection, and the cell
+// arrays of its candidate-pair output (one line per pair, from its valence-3 to its valence-5
+// vertex).
+constexpr const char* RemovablePairs = "RemovablePairs";                   // field, int
+constexpr const char* RemovedSingularityPairs = "RemovedSingularityPairs"; // field, int
+constexpr const char* RemovedSingularities = "RemovedSingularities";       // field, int vertex ids
+constexpr const char* PairSize = "PairSize";                               // cell, int: max(n, m)
+constexpr const char* PairRemoved = "PairRemoved";                         // cell, int 0/1
 }
 
 #endif

@@ -22,6 +22,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
   Core/Common/TestUnionFind.cxx
+  Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
@@ -53,7 +54,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestConstrainedMatching.cxx
   Filters/TestQuadMeshSource.cxx
   Filters/TestFeatureCurveExtractor.cxx
-  Filters/TestFeatureCut.cxx)
+  Filters/TestFeatureCut.cxx
+  Filters/TestSingularityPairRemoval.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
@@ -65,7 +67,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestLayoutOfBaseComplex.cxx
   RealMeshes/TestOptimalLayout.cxx
   RealMeshes/TestRemesh.cxx
-  RealMeshes/TestFeatureLayout.cxx)
+  RealMeshes/TestFeatureLayout.cxx
+  RealMeshes/TestSingularityPairRemoval.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 #include "ExportCommand.h"
 #include "LayoutPicture.h"
+#include "PairFigures.h"
 #include "PipelineFigures.h"
 #include "RemeshFigures.h"
 #include "StagePipeline.h"
@@ -58,7 +59,7 @@ int runRun(int argc, char** argv, int first)
   const Arguments arguments(argc,
     argv,
     first,
-    { "no-picture" },
+    { "no-picture", "remove-singularity-pairs" },
     { "output",
       "alpha",
       "epsilon",
@@ -71,7 +72,9 @@ int runRun(int argc, char** argv, int first)
       "target-edge-length",
       "target-faces",
       "max-memory",
-      "feature-angle" });
+      "feature-angle",
+      "max-pair-size",
+      "pair-weight" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -86,6 +89,7 @@ int runRun(int argc, char** argv, int first)
   StagePipeline pipeline(meshArgument(arguments));
   pipeline.setProgress(true);
   configureMatcher(arguments, pipeline.matcher());
+  configurePairRemoval(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
   configureMemory(arguments, pipeline.graphBuilder());
   configureFeatures(arguments, pipeline, false);
@@ -104,6 +108,7 @@ int runRun(int argc, char** argv, int first)
   json.append(portGraphFigures(pipeline));
   json.append(matchingFigures(pipeline));
   json.append(remeshFigures(remeshed));
+  json.append(pairRemovalFigures(pipeline.matcher(), remeshed));
   json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));

@@ -25,6 +25,9 @@ add_library(QuadLayoutCore STATIC
   Mesh/MeshGenerators.cxx
   Mesh/QuadMesh.cxx
   Mesh/ValidateQuadMesh.cxx
+  Pairs/PairRemovalLayout.cxx
+  Pairs/PairRemovalProblem.cxx
+  Pairs/SingularityPairs.cxx
   PortGraph/Conflicts.cxx
   PortGraph/ExactGeometry.cxx
   PortGraph/PortGraph.cxx
@@ -33,6 +36,7 @@ add_library(QuadLayoutCore STATIC
   PortGraph/PortGraphProblem.cxx
   PortGraph/RasteriseSeparatrix.cxx
   Remesh/ChordSizing.cxx
+  Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SurfacePoint.cxx
