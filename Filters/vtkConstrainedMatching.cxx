@@ -113,10 +113,12 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+  const std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(this, input);
+  if (!core)
     return 0;
+  const ql::PolygonMesh& geometry = core->geometry;
+  const ql::QuadMesh& mesh = core->mesh;
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
   std::string why;
@@ -129,7 +131,7 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
   const double epsilon = epsilonArray ? epsilonArray->GetTuple1(0) : 0.0;
   try
   {
-    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+    const ql::TraceSet& traces = core->Traces();
     const ql::PortGraph graph = ql::assemblePortGraph(mesh, traces, records, epsilon);
     this->UpdateProgress(0.1);
 

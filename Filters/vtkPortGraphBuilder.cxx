@@ -65,10 +65,12 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
   if (!input || input->GetNumberOfCells() == 0)
     return 1; // empty in, empty out
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+  const std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(this, input);
+  if (!core)
     return 0;
+  const ql::PolygonMesh& geometry = core->geometry;
+  const ql::QuadMesh& mesh = core->mesh;
   try
   {
     // Phase 1: G itself (DESIGN §3).
@@ -76,7 +78,7 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     ql::PortGraphOptions options;
     options.epsilon = this->Epsilon;
     options.memory.bytes = static_cast<std::size_t>(this->MaximumMemory * 1048576.0);
-    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+    const ql::TraceSet& traces = core->Traces();
     const ql::PortGraph graph = ql::buildPortGraph(mesh, traces, options);
     const double graphSeconds = secondsSince(graphStart);
     this->UpdateProgress(0.5);

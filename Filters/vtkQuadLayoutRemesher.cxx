@@ -115,11 +115,12 @@ void writeArcs(const ql::QuadMesh& mesh,
 }
 /// The layout of the selected separatrices (DESIGN §6); `nothingToOptimise` when the mesh has
 /// no separatrix at all.
-ql::Layout layoutOfSelection(const ql::QuadMesh& mesh,
+ql::Layout layoutOfSelection(const vtkQuadMeshCore& core,
   const std::vector<ql::PortGraphEdgeRecord>& records,
   bool& nothingToOptimise)
 {
-  const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+  const ql::QuadMesh& mesh = core.mesh;
+  const ql::TraceSet& traces = core.Traces();
   std::vector<ql::SelectedLine> lines;
   for (const auto& pieces : ql::realiseRecords(mesh, traces, records))
     lines.push_back(ql::selectedLineOfPieces(pieces));
@@ -299,10 +300,12 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< "No selection on input port 1: connect the output of vtkConstrainedMatching.");
     return 0;
   }
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+  const std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(this, input);
+  if (!core)
     return 0;
+  const ql::PolygonMesh& geometry = core->geometry;
+  const ql::QuadMesh& mesh = core->mesh;
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
   std::string why;
@@ -315,7 +318,7 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     bool nothingToOptimise = false;
-    const ql::Layout layout = layoutOfSelection(mesh, records, nothingToOptimise);
+    const ql::Layout layout = layoutOfSelection(*core, records, nothingToOptimise);
     this->UpdateProgress(0.3);
     // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
     // components without singular vertex.

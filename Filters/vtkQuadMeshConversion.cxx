@@ -5,12 +5,87 @@
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkDataArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationObjectBaseKey.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <exception>
+
+namespace
+{
+/// Holds a shared core mesh in a vtkInformation, with what it was built from: the points,
+/// their data array and the polygons (identity and MTime), so that a changed input misses.
+class vtkQuadMeshCoreHolder : public vtkObject
+{
+public:
+  static vtkQuadMeshCoreHolder* New();
+  vtkTypeMacro(vtkQuadMeshCoreHolder, vtkObject);
+
+  /// The key of `input`'s current points and polygons.
+  void SetKey(vtkPolyData* input)
+  {
+    vtkPoints* points = input->GetPoints();
+    vtkCellArray* polys = input->GetPolys();
+    this->Points = points;
+    this->PointsData = points->GetData();
+    this->PointsTime = points->GetMTime();
+    this->Polys = polys;
+    this->PolysTime = polys ? polys->GetMTime() : 0;
+  }
+  bool Fits(vtkPolyData* input) const
+  {
+    vtkPoints* points = input->GetPoints();
+    vtkCellArray* polys = input->GetPolys();
+    return points == this->Points && points->GetData() == this->PointsData &&
+      points->GetMTime() == this->PointsTime && polys == this->Polys &&
+      (polys ? polys->GetMTime() : 0) == this->PolysTime;
+  }
+
+  std::shared_ptr<const vtkQuadMeshCore> Core;
+
+protected:
+  vtkQuadMeshCoreHolder() = default;
+  ~vtkQuadMeshCoreHolder() override = default;
+
+private:
+  // Compared, never dereferenced: the holder lives in the points array's information.
+  const void* Points = nullptr;
+  const void* PointsData = nullptr;
+  const void* Polys = nullptr;
+  vtkMTimeType PointsTime = 0;
+  vtkMTimeType PolysTime = 0;
+
+  vtkQuadMeshCoreHolder(const vtkQuadMeshCoreHolder&) = delete;
+  void operator=(const vtkQuadMeshCoreHolder&) = delete;
+};
+vtkStandardNewMacro(vtkQuadMeshCoreHolder);
+} // namespace
+
+vtkInformationKeyMacro(vtkQuadMeshConversion, SHARED_CORE, ObjectBase);
+
+//------------------------------------------------------------------------------
+const ql::TraceSet& vtkQuadMeshCore::Traces() const
+{
+  std::call_once(this->TracesOnce,
+    [this]
+    {
+      if (!this->TracesStore)
+        this->TracesStore = std::make_unique<ql::TraceSet>(ql::traceSeparatrices(this->mesh));
+    });
+  return *this->TracesStore;
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshCore::AdoptTraces(ql::TraceSet&& traces) const
+{
+  std::call_once(this->TracesOnce,
+    [this, &traces] { this->TracesStore = std::make_unique<ql::TraceSet>(std::move(traces)); });
+}
 
 //------------------------------------------------------------------------------
 bool vtkQuadMeshConversion::ToPolygonMesh(vtkPolyData* input,
@@ -98,6 +173,34 @@ bool vtkQuadMeshConversion::ToCoreOrError(vtkAlgorithm* self,
     return true;
   vtkErrorWithObjectMacro(self, << InvalidInputMessage(why));
   return false;
+}
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const vtkQuadMeshCore> vtkQuadMeshConversion::SharedCoreOrError(vtkAlgorithm* self,
+  vtkPolyData* input)
+{
+  vtkInformation* information = nullptr;
+  if (input && input->GetPoints() && input->GetPoints()->GetData() &&
+    input->GetNumberOfStrips() == 0)
+  {
+    information = input->GetPoints()->GetData()->GetInformation();
+    auto* holder = vtkQuadMeshCoreHolder::SafeDownCast(information->Get(SHARED_CORE()));
+    if (holder && holder->Fits(input))
+      return holder->Core;
+  }
+  auto core = std::make_shared<vtkQuadMeshCore>();
+  if (!ToCoreOrError(self, input, core->geometry, core->mesh))
+    return nullptr;
+  core->geometry.polygons.clear(); // the faces are core->mesh's; do not keep them twice
+  core->geometry.polygons.shrink_to_fit();
+  if (information)
+  {
+    vtkNew<vtkQuadMeshCoreHolder> holder;
+    holder->Core = core;
+    information->Set(SHARED_CORE(), holder);
+    holder->SetKey(input); // after Set, in case the information counts in the array's MTime
+  }
+  return core;
 }
 
 //------------------------------------------------------------------------------

@@ -3,13 +3,40 @@
 
 #include "vtkQuadLayoutFiltersModule.h" // for the export macro
 
+#include "BaseComplex/TraceSeparatrices.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 class vtkAlgorithm;
+class vtkInformationObjectBaseKey;
 class vtkPolyData;
+
+/**
+ * @class vtkQuadMeshCore
+ * @brief private: the core mesh of one vtkPolyData, built once and shared by the filters.
+ *
+ * Every stage needs the same ql::QuadMesh of the same points and polygons; rebuilding it (and
+ * its validation) in each filter was most of the linear stages' time at a million quads
+ * (issue 12). `geometry` holds the points only (its polygons are `mesh`'s faces).
+ */
+struct vtkQuadMeshCore
+{
+  ql::PolygonMesh geometry; ///< points only; polygons cleared once `mesh` is built
+  ql::QuadMesh mesh;
+
+  /// ql::traceSeparatrices(mesh), computed on first use and kept.
+  const ql::TraceSet& Traces() const;
+  /// Hands traces that were computed elsewhere from this mesh (the base complex's) to the cache.
+  void AdoptTraces(ql::TraceSet&& traces) const;
+
+private:
+  mutable std::once_flag TracesOnce;
+  mutable std::unique_ptr<ql::TraceSet> TracesStore;
+};
 
 /**
  * @class vtkQuadMeshConversion
@@ -43,6 +70,13 @@ public:
     ql::PolygonMesh& geometry,
     ql::QuadMesh& mesh);
 
+  /// The core mesh of `input`, shared: built (as ToCore) on the first call and attached to the
+  /// input's points array, reused while the points and polygons are the same objects with the
+  /// same MTime (the filters pass them on by shallow copy). Null on failure, reported as
+  /// ToCoreOrError does. The result is read-only: filters must not change it.
+  static std::shared_ptr<const vtkQuadMeshCore> SharedCoreOrError(vtkAlgorithm* self,
+    vtkPolyData* input);
+
   /// Points and polygons of `mesh` as new polydata.
   static void ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData* output);
 
@@ -53,6 +87,10 @@ public:
     ql::Face f,
     double x,
     double y);
+
+private:
+  /// The information key of the points array under which the shared core is kept.
+  static vtkInformationObjectBaseKey* SHARED_CORE();
 };
 
 #endif

@@ -206,13 +206,15 @@ int vtkSingularityExtractor::RequestData(vtkInformation* vtkNotUsed(request),
   if (!input || input->GetNumberOfCells() == 0)
     return 1; // empty in, empty out
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+  const std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(this, input);
+  if (!core)
     return 0;
+  const ql::PolygonMesh& geometry = core->geometry;
+  const ql::QuadMesh& mesh = core->mesh;
   try
   {
-    const ql::BaseComplex bc = ql::extractBaseComplex(mesh);
+    ql::BaseComplex bc = ql::extractBaseComplex(mesh);
     this->UpdateProgress(0.7);
     vtkNew<vtkPolyData> annotated, vertices, lines;
     annotateMesh(input, mesh, bc, annotated);
@@ -221,6 +223,7 @@ int vtkSingularityExtractor::RequestData(vtkInformation* vtkNotUsed(request),
     output->ShallowCopy(annotated);
     singularities->ShallowCopy(vertices);
     separatrices->ShallowCopy(lines);
+    core->AdoptTraces(std::move(bc.traces)); // the later stages trace the same separatrices
   }
   catch (const std::exception& e)
   {

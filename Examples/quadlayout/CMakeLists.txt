@@ -9,7 +9,7 @@ if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   set(CMAKE_CXX_EXTENSIONS OFF)
   include(GNUInstallDirs)
   find_package(QuadLayout REQUIRED)
-  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOGeometry
     OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
     IOImage)
 endif ()
@@ -28,7 +28,8 @@ add_executable(quadlayout
   StagePipeline.cxx
   StatsCommand.cxx)
 target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::IOGeometry) # bench times vtkOBJReader as the reference parse
 
 # layout.png needs VTK's OpenGL rendering (offscreen through an X display such as xvfb); the
 # top level asks for those modules as optional components.

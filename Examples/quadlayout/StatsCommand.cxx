@@ -8,11 +8,14 @@
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
 #include <vtkPolyData.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
 
 #include <algorithm>
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <sys/resource.h>
@@ -116,6 +119,26 @@ JsonObject memoryFigures(long long quads, long long librariesBytes)
   json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
   json.add("cpu_seconds", cpuSeconds());
   return json;
+}
+
+/// The reference for "fast" (DESIGN §10): VTK's own vtkOBJReader parsing the same file, best
+/// of `repeat` wall times; 0 when the input is not an .obj file.
+double vtkObjReaderSeconds(const std::string& path, int repeat)
+{
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".obj") != 0)
+    return 0.0;
+  double best = 0.0;
+  for (int r = 0; r < repeat; ++r)
+  {
+    vtkNew<vtkOBJReader> reader;
+    reader->SetFileName(path.c_str());
+    const auto start = std::chrono::steady_clock::now();
+    reader->Update();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    best = r == 0 ? seconds : std::min(best, seconds);
+  }
+  return best;
 }
 } // namespace
 
@@ -232,6 +255,16 @@ int runBench(int argc, char** argv, int first)
   const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
   const JsonObject memory = memoryFigures(quads, librariesBytes);
   json.append(memory);
+  // After the memory figures: the reference reader's own memory must not count as ours.
+  const double referenceParse = vtkObjReaderSeconds(meshArgument(arguments), repeat);
+  JsonObject reference;
+  if (referenceParse > 0)
+  {
+    reference.add("vtk_obj_reader_seconds", referenceParse);
+    reference.add("read_over_vtk_obj_reader", samples[0].front() / referenceParse);
+    reference.add("total_over_vtk_obj_reader", samples.back().front() / referenceParse);
+    json.append(reference);
+  }
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -252,6 +285,7 @@ int runBench(int argc, char** argv, int first)
                 << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
                 << std::setprecision(0) << 100 * smoothingShare << " %)\n";
     memory.writeTable(std::cout);
+    reference.writeTable(std::cout);
   }
   return 0;
 }
