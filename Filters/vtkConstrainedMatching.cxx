@@ -148,7 +148,7 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       this->UpdateProgress(0.1 + 0.8 * used);
       return !this->GetAbortExecute();
     };
-    const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
+    ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, options);
     this->UpdateProgress(0.9);
 
     const ql::MatchingResult& m = result.matching;
@@ -177,6 +177,9 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     addResultFields(
       result, this->Alpha, epsilon, options.matching.strategy, selected->GetFieldData());
     output->ShallowCopy(selected);
+    // The remesher needs this very layout: hand it over instead of having it rebuilt.
+    vtkQuadMeshConversion::AttachLayout(
+      output, core, std::make_shared<const ql::Layout>(std::move(result.layout)));
   }
   catch (const ql::PortGraphRecordError& e)
   {

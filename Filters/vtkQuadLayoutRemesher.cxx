@@ -318,7 +318,14 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     bool nothingToOptimise = false;
-    const ql::Layout layout = layoutOfSelection(*core, records, nothingToOptimise);
+    std::shared_ptr<const ql::Layout> handed =
+      vtkQuadMeshConversion::AttachedLayout(selection, *core);
+    if (handed)
+      nothingToOptimise = core->Traces().traces.empty();
+    else
+      handed =
+        std::make_shared<const ql::Layout>(layoutOfSelection(*core, records, nothingToOptimise));
+    const ql::Layout& layout = *handed;
     this->UpdateProgress(0.3);
     // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
     // components without singular vertex.

@@ -18,35 +18,35 @@
 
 namespace
 {
-/// Holds a shared core mesh in a vtkInformation, with what it was built from: the points,
-/// their data array and the polygons (identity and MTime), so that a changed input misses.
+/// Holds a shared object in a vtkInformation, with what it was computed from: the points of a
+/// polydata, their data array and one of its cell arrays (identity and MTime), and optionally
+/// the core mesh it was computed on, so that a changed input misses.
 class vtkQuadMeshCoreHolder : public vtkObject
 {
 public:
   static vtkQuadMeshCoreHolder* New();
   vtkTypeMacro(vtkQuadMeshCoreHolder, vtkObject);
 
-  /// The key of `input`'s current points and polygons.
-  void SetKey(vtkPolyData* input)
+  /// The key of `input`'s current points and `cells` (its polygons or its lines).
+  void SetKey(vtkPolyData* input, vtkCellArray* cells)
   {
     vtkPoints* points = input->GetPoints();
-    vtkCellArray* polys = input->GetPolys();
     this->Points = points;
     this->PointsData = points->GetData();
     this->PointsTime = points->GetMTime();
-    this->Polys = polys;
-    this->PolysTime = polys ? polys->GetMTime() : 0;
+    this->Cells = cells;
+    this->CellsTime = cells ? cells->GetMTime() : 0;
   }
-  bool Fits(vtkPolyData* input) const
+  bool Fits(vtkPolyData* input, vtkCellArray* cells, const vtkQuadMeshCore* owner) const
   {
     vtkPoints* points = input->GetPoints();
-    vtkCellArray* polys = input->GetPolys();
     return points == this->Points && points->GetData() == this->PointsData &&
-      points->GetMTime() == this->PointsTime && polys == this->Polys &&
-      (polys ? polys->GetMTime() : 0) == this->PolysTime;
+      points->GetMTime() == this->PointsTime && cells == this->Cells &&
+      (cells ? cells->GetMTime() : 0) == this->CellsTime && this->Owner.lock().get() == owner;
   }
 
-  std::shared_ptr<const vtkQuadMeshCore> Core;
+  std::shared_ptr<const void> Payload;
+  std::weak_ptr<const vtkQuadMeshCore> Owner; ///< empty for the core itself
 
 protected:
   vtkQuadMeshCoreHolder() = default;
@@ -56,9 +56,9 @@ private:
   // Compared, never dereferenced: the holder lives in the points array's information.
   const void* Points = nullptr;
   const void* PointsData = nullptr;
-  const void* Polys = nullptr;
+  const void* Cells = nullptr;
   vtkMTimeType PointsTime = 0;
-  vtkMTimeType PolysTime = 0;
+  vtkMTimeType CellsTime = 0;
 
   vtkQuadMeshCoreHolder(const vtkQuadMeshCoreHolder&) = delete;
   void operator=(const vtkQuadMeshCoreHolder&) = delete;
@@ -67,6 +67,7 @@ vtkStandardNewMacro(vtkQuadMeshCoreHolder);
 } // namespace
 
 vtkInformationKeyMacro(vtkQuadMeshConversion, SHARED_CORE, ObjectBase);
+vtkInformationKeyMacro(vtkQuadMeshConversion, SHARED_LAYOUT, ObjectBase);
 
 //------------------------------------------------------------------------------
 const ql::TraceSet& vtkQuadMeshCore::Traces() const
@@ -185,8 +186,8 @@ std::shared_ptr<const vtkQuadMeshCore> vtkQuadMeshConversion::SharedCoreOrError(
   {
     information = input->GetPoints()->GetData()->GetInformation();
     auto* holder = vtkQuadMeshCoreHolder::SafeDownCast(information->Get(SHARED_CORE()));
-    if (holder && holder->Fits(input))
-      return holder->Core;
+    if (holder && holder->Fits(input, input->GetPolys(), nullptr))
+      return std::static_pointer_cast<const vtkQuadMeshCore>(holder->Payload);
   }
   auto core = std::make_shared<vtkQuadMeshCore>();
   if (!ToCoreOrError(self, input, core->geometry, core->mesh))
@@ -196,11 +197,38 @@ std::shared_ptr<const vtkQuadMeshCore> vtkQuadMeshConversion::SharedCoreOrError(
   if (information)
   {
     vtkNew<vtkQuadMeshCoreHolder> holder;
-    holder->Core = core;
+    holder->Payload = core;
     information->Set(SHARED_CORE(), holder);
-    holder->SetKey(input); // after Set, in case the information counts in the array's MTime
+    holder->SetKey(input, input->GetPolys()); // after Set, in case it counts in the MTime
   }
   return core;
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshConversion::AttachLayout(vtkPolyData* selection,
+  const std::shared_ptr<const vtkQuadMeshCore>& core,
+  std::shared_ptr<const ql::Layout> layout)
+{
+  if (!selection || !selection->GetPoints() || !selection->GetPoints()->GetData() || !core)
+    return;
+  vtkNew<vtkQuadMeshCoreHolder> holder;
+  holder->Payload = std::move(layout);
+  holder->Owner = core;
+  selection->GetPoints()->GetData()->GetInformation()->Set(SHARED_LAYOUT(), holder);
+  holder->SetKey(selection, selection->GetLines());
+}
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const ql::Layout> vtkQuadMeshConversion::AttachedLayout(vtkPolyData* selection,
+  const vtkQuadMeshCore& core)
+{
+  if (!selection || !selection->GetPoints() || !selection->GetPoints()->GetData())
+    return nullptr;
+  auto* holder = vtkQuadMeshCoreHolder::SafeDownCast(
+    selection->GetPoints()->GetData()->GetInformation()->Get(SHARED_LAYOUT()));
+  if (!holder || !holder->Fits(selection, selection->GetLines(), &core))
+    return nullptr;
+  return std::static_pointer_cast<const ql::Layout>(holder->Payload);
 }
 
 //------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include "vtkQuadLayoutFiltersModule.h" // for the export macro
 
 #include "BaseComplex/TraceSeparatrices.h"
+#include "Layout/Layout.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
 
@@ -88,9 +89,21 @@ public:
     double x,
     double y);
 
+  /// Attaches to the matcher's `selection` the layout it built from it on `core`, so that the
+  /// remesher does not rebuild it (issue 12: the layout is per face). Kept while the
+  /// selection's points and lines and the core stay the same.
+  static void AttachLayout(vtkPolyData* selection,
+    const std::shared_ptr<const vtkQuadMeshCore>& core,
+    std::shared_ptr<const ql::Layout> layout);
+  /// The layout AttachLayout attached to `selection` on `core`; null when there is none or
+  /// when the selection or the core changed since.
+  static std::shared_ptr<const ql::Layout> AttachedLayout(vtkPolyData* selection,
+    const vtkQuadMeshCore& core);
+
 private:
-  /// The information key of the points array under which the shared core is kept.
+  /// The information keys of a points array under which the shared core and layout are kept.
   static vtkInformationObjectBaseKey* SHARED_CORE();
+  static vtkInformationObjectBaseKey* SHARED_LAYOUT();
 };
 
 #endif
