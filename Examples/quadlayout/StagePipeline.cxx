@@ -143,7 +143,12 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
   algorithm->RemoveObserver(tag);
   if (progress_)
     algorithm->RemoveObserver(progressTag);
-  times_.push_back({ stage, seconds, processCpuSeconds() - cpuStart });
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  times_.push_back({ stage,
+    seconds,
+    processCpuSeconds() - cpuStart,
+    static_cast<long long>(usage.ru_maxrss) * 1024 });
   if (progress_ && display->shown && display->terminal)
     std::cerr << "\r\033[K"; // clear the progress line
   if (progress_)

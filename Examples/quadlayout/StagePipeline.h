@@ -29,6 +29,7 @@ struct StageTime
   std::string stage;
   double seconds = 0.0;
   double cpuSeconds = 0.0; ///< user + system CPU of the process (robust on a loaded machine)
+  long long peakBytes = 0; ///< peak resident memory of the process when the stage ended
 };
 
 /// The CLI's pipeline: source (a file reader, or the bundled default input when no file is

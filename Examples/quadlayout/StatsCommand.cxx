@@ -175,6 +175,7 @@ int runBench(int argc, char** argv, int first)
   double smoothingShare = 0;         // of the last run
   std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
+  std::vector<long long> stagePeaks; // peak resident bytes at the end of each stage, last run
   for (int r = 0; r < repeat; ++r)
   {
     pipeline.invalidate();
@@ -187,6 +188,7 @@ int runBench(int argc, char** argv, int first)
     else
       pipeline.runBaseComplex();
     double total = 0, cpuTotal = 0;
+    stagePeaks.clear();
     for (size_t s = 0; s < pipeline.times().size(); ++s)
     {
       if (r == 0)
@@ -197,6 +199,7 @@ int runBench(int argc, char** argv, int first)
       }
       samples[s].push_back(pipeline.times()[s].seconds);
       cpuSamples[s].push_back(pipeline.times()[s].cpuSeconds);
+      stagePeaks.push_back(pipeline.times()[s].peakBytes);
       total += pipeline.times()[s].seconds;
       cpuTotal += pipeline.times()[s].cpuSeconds;
     }
@@ -238,6 +241,8 @@ int runBench(int argc, char** argv, int first)
     stat.add("median_seconds", v[v.size() / 2]);
     stat.add("max_seconds", v.back());
     stat.add("min_cpu_seconds", cpuSamples[s].front());
+    if (s < stagePeaks.size())
+      stat.add("peak_memory_bytes_after", stagePeaks[s]);
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
@@ -277,7 +282,10 @@ int runBench(int argc, char** argv, int first)
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
-                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
+                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front()
+                << (s < stagePeaks.size() ? "  peak " + std::to_string(stagePeaks[s] >> 20) + " MB"
+                                          : std::string())
+                << "\n";
     if (!remeshPer100k.empty())
       std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
                 << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed

@@ -11,6 +11,7 @@ add_library(QuadLayoutCore STATIC
   Layout/Layout.cxx
   Layout/LayoutCheck.cxx
   Layout/OptimalLayout.cxx
+  Layout/PatchCount.cxx
   Layout/SelectedLine.cxx
   Matching/CbcMipSolver.cxx
   Matching/CliqueCover.cxx

@@ -1,5 +1,6 @@
 #include "Layout/OptimalLayout.h"
 
+#include "Layout/PatchCount.h"
 #include "PortGraph/PortGraphProblem.h"
 
 #include <algorithm>
@@ -72,12 +73,20 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
   const std::vector<int> base = baseEdges(graph);
   const auto layoutOf = [&](const std::vector<int>& edges)
   {
+    result.layout = Layout(); // per face: never two at once
     result.lines = linesOfEdges(graph, edges);
     result.layout = buildLayout(mesh, result.lines);
     result.check = checkLayout(mesh, result.layout);
   };
-  layoutOf(base);
-  result.baseComplexPatches = static_cast<int>(result.layout.patches.size());
+  // B's layout itself is only returned when nothing is optimised or the safety net falls
+  // back; otherwise its patch count is all that is needed, and that is cheap for B's lines.
+  result.baseComplexPatches =
+    graph.numberOfPorts() == 0 ? -1 : countPatchesOfSideLines(mesh, linesOfEdges(graph, base));
+  if (result.baseComplexPatches < 0)
+  {
+    layoutOf(base);
+    result.baseComplexPatches = static_cast<int>(result.layout.patches.size());
+  }
   if (graph.numberOfPorts() == 0)
   {
     result.nothingToOptimise = true;
