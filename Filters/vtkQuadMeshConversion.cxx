@@ -14,6 +14,8 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+#include <array>
 #include <exception>
 
 namespace
@@ -192,16 +194,43 @@ std::shared_ptr<const vtkQuadMeshCore> vtkQuadMeshConversion::SharedCoreOrError(
   auto core = std::make_shared<vtkQuadMeshCore>();
   if (!ToCoreOrError(self, input, core->geometry, core->mesh))
     return nullptr;
+  if (information)
+    Attach(input, core);
+  return core;
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshConversion::Attach(vtkPolyData* input, std::shared_ptr<vtkQuadMeshCore> core)
+{
   core->geometry.polygons.clear(); // the faces are core->mesh's; do not keep them twice
   core->geometry.polygons.shrink_to_fit();
-  if (information)
+  vtkNew<vtkQuadMeshCoreHolder> holder;
+  holder->Payload = std::move(core);
+  input->GetPoints()->GetData()->GetInformation()->Set(SHARED_CORE(), holder);
+  holder->SetKey(input, input->GetPolys()); // after Set, in case it counts in the MTime
+}
+
+//------------------------------------------------------------------------------
+void vtkQuadMeshConversion::AttachValidatedCore(vtkPolyData* output, ql::PolygonMesh&& geometry)
+{
+  if (!output || !output->GetPoints() || !output->GetPoints()->GetData() ||
+    output->GetNumberOfStrips() > 0)
+    return;
+  try
   {
-    vtkNew<vtkQuadMeshCoreHolder> holder;
-    holder->Payload = core;
-    information->Set(SHARED_CORE(), holder);
-    holder->SetKey(input, input->GetPolys()); // after Set, in case it counts in the MTime
+    // What ql::toQuadMesh does once its validation passed.
+    std::vector<std::array<ql::Vertex, 4>> faces(geometry.polygons.size());
+    for (size_t f = 0; f < faces.size(); ++f)
+      std::copy(geometry.polygons[f].begin(), geometry.polygons[f].end(), faces[f].begin());
+    auto core = std::make_shared<vtkQuadMeshCore>();
+    core->mesh = ql::QuadMesh(static_cast<int>(geometry.points.size()), std::move(faces));
+    core->geometry = std::move(geometry);
+    Attach(output, std::move(core));
   }
-  return core;
+  catch (const std::exception&)
+  {
+    // Not attached: the next stage converts and reports the problem itself.
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -89,6 +89,12 @@ public:
     double x,
     double y);
 
+  /// For the validator: `geometry` was just validated with the default options (as ToCore
+  /// does) and found valid, and `output` holds exactly its points and polygons. Builds the core
+  /// mesh from it (taking `geometry`) and attaches it to `output` as SharedCoreOrError would,
+  /// so that the next stage does not convert and validate again.
+  static void AttachValidatedCore(vtkPolyData* output, ql::PolygonMesh&& geometry);
+
   /// Attaches to the matcher's `selection` the layout it built from it on `core`, so that the
   /// remesher does not rebuild it (issue 12: the layout is per face). Kept while the
   /// selection's points and lines and the core stay the same.
@@ -101,6 +107,8 @@ public:
     const vtkQuadMeshCore& core);
 
 private:
+  /// Attaches `core` (built from `input`) to `input`'s points array.
+  static void Attach(vtkPolyData* input, std::shared_ptr<vtkQuadMeshCore> core);
   /// The information keys of a points array under which the shared core and layout are kept.
   static vtkInformationObjectBaseKey* SHARED_CORE();
   static vtkInformationObjectBaseKey* SHARED_LAYOUT();

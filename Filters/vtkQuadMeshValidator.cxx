@@ -188,5 +188,11 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
                        "remeshed surface interpolates them as they are.");
   addReportFields(report, this->IsValid, result->GetFieldData());
   output->ShallowCopy(result);
+  // With the default checks and nothing repaired, this was ToCore's validation of these very
+  // points and polygons: hand the mesh on as the core the next stages share (issue 12).
+  if (this->IsValid && !this->RepairOrientation && !this->DropUnusedPoints &&
+    !this->RejectDegenerateFaces && output->GetPoints() == input->GetPoints() &&
+    output->GetPolys() == input->GetPolys())
+    vtkQuadMeshConversion::AttachValidatedCore(output, std::move(mesh));
   return 1;
 }
