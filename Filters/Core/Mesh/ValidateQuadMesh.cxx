@@ -9,6 +9,7 @@
 #include <deque>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace ql
 {
@@ -217,11 +218,54 @@ void reportUnusedPoints(const std::vector<int>& uses, ReportBuilder& problems)
 }
 
 /// What the edge check leaves for the fan and orientation steps.
+/// Per face, its neighbours across manifold edges and whether both traverse the edge the same
+/// way, in one flat array (compressed rows): a vector per face cost a few allocations per face,
+/// the validation's largest cost at a million quads (issue 12).
+struct FaceNeighbours
+{
+  using Item = std::pair<int, bool>;
+  struct Range
+  {
+    const Item* first;
+    const Item* last;
+    const Item* begin() const { return first; }
+    const Item* end() const { return last; }
+  };
+  std::vector<int> offsets{ 0 }; ///< face f's items are items[offsets[f] .. offsets[f + 1])
+  std::vector<Item> items;
+
+  size_t size() const { return offsets.size() - 1; }
+  Range operator[](int f) const
+  {
+    return { items.data() + offsets[f], items.data() + offsets[f + 1] };
+  }
+  /// From manifold edges (face, face, same direction), each listed in both faces in edge order.
+  static FaceNeighbours fromEdges(int numberOfFaces,
+    const std::vector<std::tuple<int, int, bool>>& edges)
+  {
+    FaceNeighbours n;
+    n.offsets.assign(numberOfFaces + 1, 0);
+    for (const auto& [f, g, same] : edges)
+    {
+      ++n.offsets[f + 1];
+      ++n.offsets[g + 1];
+    }
+    for (int f = 0; f < numberOfFaces; ++f)
+      n.offsets[f + 1] += n.offsets[f];
+    n.items.resize(n.offsets.back());
+    std::vector<int> next(n.offsets.begin(), n.offsets.end() - 1);
+    for (const auto& [f, g, same] : edges)
+    {
+      n.items[next[f]++] = { g, same };
+      n.items[next[g]++] = { f, same };
+    }
+    return n;
+  }
+};
+
 struct EdgeScan
 {
-  /// Per face, its neighbours across manifold edges and whether both traverse the edge the
-  /// same way.
-  std::vector<std::vector<std::pair<int, bool>>> neighbours;
+  FaceNeighbours neighbours;
   std::vector<std::pair<int, int>> cornerKeys; ///< (point, face) of every usable corner, sorted
   UnionFind fans{ 0 }; ///< over cornerKeys: corners joined across manifold edges
 };
@@ -313,7 +357,8 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
   const std::vector<SideUse> sides = sortedSides(mesh, usable);
   EdgeScan scan;
-  scan.neighbours.resize(numberOfFaces);
+  std::vector<std::tuple<int, int, bool>> manifoldEdges;
+  manifoldEdges.reserve(sides.size() / 2);
   std::vector<int> cornerOfSlot;
   scan.cornerKeys = sortedCorners(mesh, usable, cornerOfSlot);
   scan.fans = UnionFind(static_cast<int>(scan.cornerKeys.size()));
@@ -335,8 +380,7 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
       scan.fans.unite(cornerOfSlot[s.lowCorner], cornerOfSlot[t.lowCorner]);
       scan.fans.unite(cornerOfSlot[s.highCorner], cornerOfSlot[t.highCorner]);
       const bool sameDirection = s.forward == t.forward;
-      scan.neighbours[s.face].emplace_back(t.face, sameDirection);
-      scan.neighbours[t.face].emplace_back(s.face, sameDirection);
+      manifoldEdges.emplace_back(s.face, t.face, sameDirection);
       if (sameDirection)
       {
         report.faceValidity[s.face] |= FaceIsInconsistentlyOriented;
@@ -351,6 +395,7 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
     }
     k = end;
   }
+  scan.neighbours = FaceNeighbours::fromEdges(numberOfFaces, manifoldEdges);
   std::vector<int> componentOfFace;
   report.connectedComponents = components.label(componentOfFace);
   for (int f = 0; f < numberOfFaces; ++f)
@@ -395,7 +440,7 @@ void checkFans(const std::vector<std::pair<int, int>>& cornerKeys,
 /// Orientation: propagates from the lowest face id of each component (breadth first, so the
 /// result is deterministic); a contradiction means the component is not orientable. Returns
 /// flip[f]: 1 when face f must be reversed to agree with its component's seed.
-std::vector<int> orientComponents(const std::vector<std::vector<std::pair<int, bool>>>& neighbours,
+std::vector<int> orientComponents(const FaceNeighbours& neighbours,
   const std::vector<char>& usable,
   ReportBuilder& problems)
 {
