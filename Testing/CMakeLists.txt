@@ -50,7 +50,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadLayoutRemesher.cxx
   Filters/TestOptimalBaseComplex.cxx
   Filters/TestConstrainedMatching.cxx
-  Filters/TestQuadMeshSource.cxx)
+  Filters/TestQuadMeshSource.cxx
+  Filters/TestSharedCoreMesh.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
