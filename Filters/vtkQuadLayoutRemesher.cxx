@@ -319,7 +319,7 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   {
     bool nothingToOptimise = false;
     std::shared_ptr<const ql::Layout> handed =
-      vtkQuadMeshConversion::AttachedLayout(selection, *core);
+      vtkQuadMeshConversion::TakeAttachedLayout(selection, *core);
     if (handed)
       nothingToOptimise = core->Traces().traces.empty();
     else

@@ -248,7 +248,7 @@ void vtkQuadMeshConversion::AttachLayout(vtkPolyData* selection,
 }
 
 //------------------------------------------------------------------------------
-std::shared_ptr<const ql::Layout> vtkQuadMeshConversion::AttachedLayout(vtkPolyData* selection,
+std::shared_ptr<const ql::Layout> vtkQuadMeshConversion::TakeAttachedLayout(vtkPolyData* selection,
   const vtkQuadMeshCore& core)
 {
   if (!selection || !selection->GetPoints() || !selection->GetPoints()->GetData())
@@ -257,7 +257,11 @@ std::shared_ptr<const ql::Layout> vtkQuadMeshConversion::AttachedLayout(vtkPolyD
     selection->GetPoints()->GetData()->GetInformation()->Get(SHARED_LAYOUT()));
   if (!holder || !holder->Fits(selection, selection->GetLines(), &core))
     return nullptr;
-  return std::static_pointer_cast<const ql::Layout>(holder->Payload);
+  auto layout = std::static_pointer_cast<const ql::Layout>(holder->Payload);
+  // Handed over once: the layout is per face and the selection may live on (ParaView), so it
+  // is not kept there; a later run of the remesher alone builds it again.
+  selection->GetPoints()->GetData()->GetInformation()->Remove(SHARED_LAYOUT());
+  return layout;
 }
 
 //------------------------------------------------------------------------------

@@ -101,9 +101,9 @@ public:
   static void AttachLayout(vtkPolyData* selection,
     const std::shared_ptr<const vtkQuadMeshCore>& core,
     std::shared_ptr<const ql::Layout> layout);
-  /// The layout AttachLayout attached to `selection` on `core`; null when there is none or
-  /// when the selection or the core changed since.
-  static std::shared_ptr<const ql::Layout> AttachedLayout(vtkPolyData* selection,
+  /// The layout AttachLayout attached to `selection` on `core`, detached from it (handed over
+  /// once); null when there is none or when the selection or the core changed since.
+  static std::shared_ptr<const ql::Layout> TakeAttachedLayout(vtkPolyData* selection,
     const vtkQuadMeshCore& core);
 
 private:

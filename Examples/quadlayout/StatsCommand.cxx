@@ -19,6 +19,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sys/resource.h>
+#include <utility>
 
 namespace qlcli
 {
@@ -122,23 +123,27 @@ JsonObject memoryFigures(long long quads, long long librariesBytes)
 }
 
 /// The reference for "fast" (DESIGN §10): VTK's own vtkOBJReader parsing the same file, best
-/// of `repeat` wall times; 0 when the input is not an .obj file.
-double vtkObjReaderSeconds(const std::string& path, int repeat)
+/// of `repeat` runs, wall and CPU seconds (CPU is the fairer figure on a loaded machine);
+/// zeros when the input is not an .obj file.
+std::pair<double, double> vtkObjReaderSeconds(const std::string& path, int repeat)
 {
   if (path.size() < 4 || path.compare(path.size() - 4, 4, ".obj") != 0)
-    return 0.0;
-  double best = 0.0;
+    return { 0.0, 0.0 };
+  double best = 0.0, bestCpu = 0.0;
   for (int r = 0; r < repeat; ++r)
   {
     vtkNew<vtkOBJReader> reader;
     reader->SetFileName(path.c_str());
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = cpuSeconds();
     reader->Update();
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = cpuSeconds() - cpuStart;
     best = r == 0 ? seconds : std::min(best, seconds);
+    bestCpu = r == 0 ? cpu : std::min(bestCpu, cpu);
   }
-  return best;
+  return { best, bestCpu };
 }
 } // namespace
 
@@ -261,13 +266,19 @@ int runBench(int argc, char** argv, int first)
   const JsonObject memory = memoryFigures(quads, librariesBytes);
   json.append(memory);
   // After the memory figures: the reference reader's own memory must not count as ours.
-  const double referenceParse = vtkObjReaderSeconds(meshArgument(arguments), repeat);
+  const auto [referenceParse, referenceCpu] = vtkObjReaderSeconds(meshArgument(arguments), repeat);
   JsonObject reference;
   if (referenceParse > 0)
   {
     reference.add("vtk_obj_reader_seconds", referenceParse);
+    reference.add("vtk_obj_reader_cpu_seconds", referenceCpu);
     reference.add("read_over_vtk_obj_reader", samples[0].front() / referenceParse);
     reference.add("total_over_vtk_obj_reader", samples.back().front() / referenceParse);
+    if (referenceCpu > 0)
+    {
+      reference.add("read_cpu_over_vtk_obj_reader_cpu", cpuSamples[0].front() / referenceCpu);
+      reference.add("total_cpu_over_vtk_obj_reader_cpu", cpuSamples.back().front() / referenceCpu);
+    }
     json.append(reference);
   }
   if (arguments.has("json"))
