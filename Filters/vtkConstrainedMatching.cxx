@@ -167,10 +167,12 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
+  const std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(this, input);
+  if (!core)
     return 0;
+  const ql::PolygonMesh& geometry = core->geometry;
+  const ql::QuadMesh& mesh = core->mesh;
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
   std::string why;
@@ -183,7 +185,7 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
   const double epsilon = epsilonArray ? epsilonArray->GetTuple1(0) : 0.0;
   try
   {
-    const ql::TraceSet traces = ql::traceSeparatrices(mesh);
+    const ql::TraceSet& traces = core->Traces();
     const ql::PortGraph graph = ql::assemblePortGraph(mesh, traces, records, epsilon);
     this->UpdateProgress(0.1);
 
@@ -210,7 +212,7 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     }
     else
       removal.optimal = ql::optimiseLayout(mesh, graph, options);
-    const ql::OptimalLayoutResult& result = removal.optimal;
+    ql::OptimalLayoutResult& result = removal.optimal;
     this->UpdateProgress(0.9);
 
     const ql::MatchingResult& m = result.matching;
@@ -241,6 +243,9 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     if (this->RemoveSingularityPairs)
       addPairs(geometry, removal, selected->GetFieldData(), vtkPolyData::GetData(outputVector, 1));
     output->ShallowCopy(selected);
+    // The remesher needs this very layout: hand it over instead of having it rebuilt.
+    vtkQuadMeshConversion::AttachLayout(
+      output, core, std::make_shared<const ql::Layout>(std::move(result.layout)));
   }
   catch (const ql::PortGraphRecordError& e)
   {

@@ -3,13 +3,41 @@
 
 #include "vtkQuadLayoutFiltersModule.h" // for the export macro
 
+#include "BaseComplex/TraceSeparatrices.h"
+#include "Layout/Layout.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 class vtkAlgorithm;
+class vtkInformationObjectBaseKey;
 class vtkPolyData;
+
+/**
+ * @class vtkQuadMeshCore
+ * @brief private: the core mesh of one vtkPolyData, built once and shared by the filters.
+ *
+ * Every stage needs the same ql::QuadMesh of the same points and polygons; rebuilding it (and
+ * its validation) in each filter was most of the linear stages' time at a million quads
+ * (issue 12). `geometry` holds the points only (its polygons are `mesh`'s faces).
+ */
+struct vtkQuadMeshCore
+{
+  ql::PolygonMesh geometry; ///< points only; polygons cleared once `mesh` is built
+  ql::QuadMesh mesh;
+
+  /// ql::traceSeparatrices(mesh), computed on first use and kept.
+  const ql::TraceSet& Traces() const;
+  /// Hands traces that were computed elsewhere from this mesh (the base complex's) to the cache.
+  void AdoptTraces(ql::TraceSet&& traces) const;
+
+private:
+  mutable std::once_flag TracesOnce;
+  mutable std::unique_ptr<ql::TraceSet> TracesStore;
+};
 
 /**
  * @class vtkQuadMeshConversion
@@ -43,6 +71,13 @@ public:
     ql::PolygonMesh& geometry,
     ql::QuadMesh& mesh);
 
+  /// The core mesh of `input`, shared: built (as ToCore) on the first call and attached to the
+  /// input's points array, reused while the points and polygons are the same objects with the
+  /// same MTime (the filters pass them on by shallow copy). Null on failure, reported as
+  /// ToCoreOrError does. The result is read-only: filters must not change it.
+  static std::shared_ptr<const vtkQuadMeshCore> SharedCoreOrError(vtkAlgorithm* self,
+    vtkPolyData* input);
+
   /// Points and polygons of `mesh` as new polydata.
   static void ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData* output);
 
@@ -53,6 +88,30 @@ public:
     ql::Face f,
     double x,
     double y);
+
+  /// For the validator: `geometry` was just validated with the default options (as ToCore
+  /// does) and found valid, and `output` holds exactly its points and polygons. Builds the core
+  /// mesh from it (taking `geometry`) and attaches it to `output` as SharedCoreOrError would,
+  /// so that the next stage does not convert and validate again.
+  static void AttachValidatedCore(vtkPolyData* output, ql::PolygonMesh&& geometry);
+
+  /// Attaches to the matcher's `selection` the layout it built from it on `core`, so that the
+  /// remesher does not rebuild it (issue 12: the layout is per face). Kept while the
+  /// selection's points and lines and the core stay the same.
+  static void AttachLayout(vtkPolyData* selection,
+    const std::shared_ptr<const vtkQuadMeshCore>& core,
+    std::shared_ptr<const ql::Layout> layout);
+  /// The layout AttachLayout attached to `selection` on `core`, detached from it (handed over
+  /// once); null when there is none or when the selection or the core changed since.
+  static std::shared_ptr<const ql::Layout> TakeAttachedLayout(vtkPolyData* selection,
+    const vtkQuadMeshCore& core);
+
+private:
+  /// Attaches `core` (built from `input`) to `input`'s points array.
+  static void Attach(vtkPolyData* input, std::shared_ptr<vtkQuadMeshCore> core);
+  /// The information keys of a points array under which the shared core and layout are kept.
+  static vtkInformationObjectBaseKey* SHARED_CORE();
+  static vtkInformationObjectBaseKey* SHARED_LAYOUT();
 };
 
 #endif

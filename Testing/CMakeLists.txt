@@ -55,7 +55,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshSource.cxx
   Filters/TestFeatureCurveExtractor.cxx
   Filters/TestFeatureCut.cxx
-  Filters/TestSingularityPairRemoval.cxx)
+  Filters/TestSingularityPairRemoval.cxx
+  Filters/TestSharedCoreMesh.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 

@@ -8,14 +8,18 @@
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
 #include <vtkPolyData.h>
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
 
 #include <algorithm>
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <sys/resource.h>
+#include <utility>
 
 namespace qlcli
 {
@@ -134,6 +138,30 @@ JsonObject memoryFigures(long long quads, long long librariesBytes)
   json.add("cpu_seconds", cpuSeconds());
   return json;
 }
+
+/// The reference for "fast" (DESIGN §10): VTK's own vtkOBJReader parsing the same file, best
+/// of `repeat` runs, wall and CPU seconds (CPU is the fairer figure on a loaded machine);
+/// zeros when the input is not an .obj file.
+std::pair<double, double> vtkObjReaderSeconds(const std::string& path, int repeat)
+{
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".obj") != 0)
+    return { 0.0, 0.0 };
+  double best = 0.0, bestCpu = 0.0;
+  for (int r = 0; r < repeat; ++r)
+  {
+    vtkNew<vtkOBJReader> reader;
+    reader->SetFileName(path.c_str());
+    const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = cpuSeconds();
+    reader->Update();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = cpuSeconds() - cpuStart;
+    best = r == 0 ? seconds : std::min(best, seconds);
+    bestCpu = r == 0 ? cpu : std::min(bestCpu, cpu);
+  }
+  return { best, bestCpu };
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -169,6 +197,7 @@ int runBench(int argc, char** argv, int first)
   double smoothingShare = 0;         // of the last run
   std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
+  std::vector<long long> stagePeaks; // peak resident bytes at the end of each stage, last run
   for (int r = 0; r < repeat; ++r)
   {
     pipeline.invalidate();
@@ -181,6 +210,7 @@ int runBench(int argc, char** argv, int first)
     else
       pipeline.runBaseComplex();
     double total = 0, cpuTotal = 0;
+    stagePeaks.clear();
     for (size_t s = 0; s < pipeline.times().size(); ++s)
     {
       if (r == 0)
@@ -191,6 +221,7 @@ int runBench(int argc, char** argv, int first)
       }
       samples[s].push_back(pipeline.times()[s].seconds);
       cpuSamples[s].push_back(pipeline.times()[s].cpuSeconds);
+      stagePeaks.push_back(pipeline.times()[s].peakBytes);
       total += pipeline.times()[s].seconds;
       cpuTotal += pipeline.times()[s].cpuSeconds;
     }
@@ -232,6 +263,8 @@ int runBench(int argc, char** argv, int first)
     stat.add("median_seconds", v[v.size() / 2]);
     stat.add("max_seconds", v.back());
     stat.add("min_cpu_seconds", cpuSamples[s].front());
+    if (s < stagePeaks.size())
+      stat.add("peak_memory_bytes_after", stagePeaks[s]);
     perStage.add(stages[s], stat);
   }
   json.add("stages", perStage);
@@ -249,6 +282,22 @@ int runBench(int argc, char** argv, int first)
   const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
   const JsonObject memory = memoryFigures(quads, librariesBytes);
   json.append(memory);
+  // After the memory figures: the reference reader's own memory must not count as ours.
+  const auto [referenceParse, referenceCpu] = vtkObjReaderSeconds(meshArgument(arguments), repeat);
+  JsonObject reference;
+  if (referenceParse > 0)
+  {
+    reference.add("vtk_obj_reader_seconds", referenceParse);
+    reference.add("vtk_obj_reader_cpu_seconds", referenceCpu);
+    reference.add("read_over_vtk_obj_reader", samples[0].front() / referenceParse);
+    reference.add("total_over_vtk_obj_reader", samples.back().front() / referenceParse);
+    if (referenceCpu > 0)
+    {
+      reference.add("read_cpu_over_vtk_obj_reader_cpu", cpuSamples[0].front() / referenceCpu);
+      reference.add("total_cpu_over_vtk_obj_reader_cpu", cpuSamples.back().front() / referenceCpu);
+    }
+    json.append(reference);
+  }
   if (arguments.has("json"))
   {
     json.write(std::cout);
@@ -261,7 +310,10 @@ int runBench(int argc, char** argv, int first)
     for (size_t s = 0; s < stages.size(); ++s)
       std::cout << "  " << std::left << std::setw(19) << stages[s] << std::fixed
                 << std::setprecision(4) << samples[s].front() << " / "
-                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front() << "\n";
+                << samples[s][samples[s].size() / 2] << "  cpu " << cpuSamples[s].front()
+                << (s < stagePeaks.size() ? "  peak " + std::to_string(stagePeaks[s] >> 20) + " MB"
+                                          : std::string())
+                << "\n";
     if (!remeshPer100k.empty())
       std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
                 << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed
@@ -269,6 +321,7 @@ int runBench(int argc, char** argv, int first)
                 << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
                 << std::setprecision(0) << 100 * smoothingShare << " %)\n";
     memory.writeTable(std::cout);
+    reference.writeTable(std::cout);
   }
   return 0;
 }
