@@ -49,7 +49,7 @@
  * Parameters: SizingMode (default TargetEdgeLength), TargetEdgeLength h (0 = the input's mean
  * edge length), TargetFaces N (default 10000, used by the TargetFaces mode), GridResolution K
  * (UniformGrid: quads per patch side, default 9 as in the paper's Figure 1, range [1, 256]),
- * SmoothingSweeps (default 12; 0 switches smoothing off).
+ * SmoothingSweeps (default 30; 0 switches smoothing off).
  *
  * @sa vtkConstrainedMatching vtkOptimalBaseComplex
  */
@@ -127,7 +127,7 @@ protected:
   double TargetEdgeLength = 0.0;
   int TargetFaces = 10000;
   int GridResolution = 9;
-  int SmoothingSweeps = 12;
+  int SmoothingSweeps = 30;
 
 private:
   vtkQuadLayoutRemesher(const vtkQuadLayoutRemesher&) = delete;

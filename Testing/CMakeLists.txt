@@ -20,6 +20,7 @@ add_executable(QuadLayoutCoreTests
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
+  Core/Remesh/TestSurfaceSmoothing.cxx
   Core/Common/TestUnionFind.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)

@@ -38,8 +38,11 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
   // arcs differ in length by 4× or more (thin sliver patches between near-miss separatrices,
   // and chords running from wide patches into narrow ones), so at any segment count n(c) the
   // elements of the narrow end are that much smaller or thinner; the smoothing moves nodes and
-  // arcs but cannot widen a sliver chord much within its sweeps; or (area) a patch whose chord is
-  // shorter than h / 2, so its single element row is small whatever n(c). "inverted":
+  // arcs (and its aspect and area guards keep it from trading size and shape away: botijo_miq
+  // 228 -> 11, torus_f2000_s3 147 -> ~120) but cannot widen a sliver chord by several element
+  // widths within its sweeps, a global change it makes only by small local moves; or (area) a
+  // patch whose chord is shorter than h / 2, so its single element row is small whatever n(c).
+  // "inverted":
   // fandisk's one element at scaled Jacobian -0.2 sits in a patch with a chord taper of 253,
   // produced by the Coons fill and not improvable by a guarded move. Measured figures: the
   // closing note of issue 10.
@@ -47,12 +50,10 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     { "qex_botijo_miq.obj", { "area", "aspect" } },
     { "qex_botijo_quadcover.obj", { "area", "aspect" } },
     { "qex_bunny.obj", { "area" } },
-    { "qex_duck_miq28.obj", { "area" } },
     { "qex_duck_miq8.obj", { "area" } },
     { "qex_fandisk.obj", { "area", "aspect", "inverted" } },
     { "quadriflow_gargoyle.obj", { "area", "aspect" } },
     { "quadwild_joint_fine.obj", { "area", "aspect" } },
-    { "suzanne_subdiv_f500_s0.obj", { "area", "aspect" } },
     { "suzanne_noeyes_f2000_s0.obj", { "area" } },
     { "torus_f2000_s3.obj", { "area", "aspect" } },
     { "torus_f30000_s0.obj", { "area", "aspect" } },

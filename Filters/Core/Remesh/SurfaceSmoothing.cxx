@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace ql
 {
@@ -118,36 +119,47 @@ public:
     , stars_(buildStars(mesh))
   {
     roles_ = classifyPoints(input, mesh, stars_, where, movable, onBoundary_);
+    double area = 0;
+    for (size_t f = 0; f < mesh.polygons.size(); ++f)
+      area += quadArea(static_cast<int>(f));
+    meanArea_ = area / double(mesh.polygons.size());
     cached_.resize(mesh.polygons.size());
     for (size_t f = 0; f < mesh.polygons.size(); ++f)
-      cached_[f] = quality(static_cast<int>(f));
+      cached_[f] = figures(static_cast<int>(f));
   }
 
   SmoothingResult run()
   {
     SmoothingResult result;
     result.worstQualityBefore = result.worstQualityAfter = worstQuality();
-    const double tolerance = options_.convergence * meanEdgeLength();
+    h_ = meanEdgeLength();
+    const double tolerance = options_.convergence * h_;
+    colourPoints();
+    // Only points whose star changed since their last try are tried again: after the first
+    // sweeps most of a Coons-filled patch is still, and the work goes where points still move.
+    std::vector<char> active(roles_.size(), 1), next(roles_.size(), 0);
+    std::vector<int> batch;
     for (int sweep = 0; sweep < options_.sweeps; ++sweep)
     {
-      const double worst = worstQuality();
-      const double bound = std::max(options_.acceptedQuality, worst);
-      double largestMove = 0;
-      for (int v = 0; v < static_cast<int>(roles_.size()); ++v)
+      Bounds bounds;
+      bounds.quality = std::max(options_.acceptedQuality, worstQuality());
+      bounds.aspectRatio = options_.acceptedAspectRatio;
+      bounds.areaDeviation = options_.acceptedAreaDeviation;
+      long long tried = 0;
+      std::fill(next.begin(), next.end(), 0);
+      for (const std::vector<int>& colour : colours_)
       {
-        if (roles_[v].kind == PointKind::Fixed)
-          continue;
-        const double moved = tryMove(v, bound);
-        if (moved < 0)
-          ++result.rejectedMoves;
-        else
-        {
-          ++result.moves;
-          largestMove = std::max(largestMove, moved);
-        }
+        batch.clear();
+        for (const int v : colour)
+          if (active[v])
+            batch.push_back(v);
+        tried += static_cast<long long>(batch.size());
+        for (const int v : moveAll(batch, bounds, tolerance, result))
+          markStar(v, next);
       }
       ++result.sweeps;
-      if (largestMove <= tolerance)
+      active.swap(next);
+      if (tried == 0 || std::find(active.begin(), active.end(), 1) == active.end())
         break;
     }
     result.worstQualityAfter = worstQuality();
@@ -155,28 +167,179 @@ public:
   }
 
 private:
-  double quality(int f) const
+  /// The figures the guard watches, per face: scaled Jacobian, aspect ratio and the area's
+  /// deviation from the mean element area (max(A / Ā, Ā / A)).
+  struct Figures
+  {
+    double quality = 0, aspectRatio = 0, areaDeviation = 0;
+  };
+
+  /// A figure may get worse around a point only while it stays within its bound.
+  struct Bounds
+  {
+    double quality = 0, aspectRatio = 0, areaDeviation = 0;
+  };
+
+  /// Greedy colouring, in point order, of the points that move: no two points of one colour
+  /// share a face, so the moves of one colour are independent of each other (a point's target
+  /// and guard only read the points of its faces) and can be made in any order or in parallel
+  /// with the same result.
+  void colourPoints()
+  {
+    const int n = static_cast<int>(roles_.size());
+    std::vector<int> colour(n, -1);
+    std::vector<char> taken;
+    colours_.clear();
+    for (int v = 0; v < n; ++v)
+    {
+      if (roles_[v].kind == PointKind::Fixed)
+        continue;
+      taken.assign(colours_.size() + 1, 0);
+      for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+        for (const int w : mesh_.polygons[stars_.corners[i].first])
+          if (colour[w] >= 0)
+            taken[colour[w]] = 1;
+      colour[v] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
+      if (colour[v] == static_cast<int>(colours_.size()))
+        colours_.emplace_back();
+      colours_[colour[v]].push_back(v);
+    }
+  }
+
+  /// Tries to move every point of `batch` (one colour), on up to SmoothingOptions::threads
+  /// threads over contiguous chunks; returns the points that moved farther than `tolerance`,
+  /// in batch order.
+  std::vector<int> moveAll(const std::vector<int>& batch,
+    const Bounds& bounds,
+    double tolerance,
+    SmoothingResult& result)
+  {
+    constexpr size_t pointsPerThread = 2048; // below that a thread costs more than it saves
+    const size_t threads = std::max<size_t>(1,
+      std::min<size_t>(
+        static_cast<size_t>(std::max(options_.threads, 1)), batch.size() / pointsPerThread));
+    struct Chunk
+    {
+      std::vector<Figures> scratch;
+      std::vector<int> far;
+      long long moves = 0, rejected = 0;
+    };
+    std::vector<Chunk> chunks(threads);
+    const auto work = [&](size_t t)
+    {
+      Chunk& chunk = chunks[t];
+      const size_t from = batch.size() * t / threads, to = batch.size() * (t + 1) / threads;
+      for (size_t i = from; i < to; ++i)
+      {
+        const double moved = tryMove(batch[i], bounds, chunk.scratch);
+        if (moved < 0)
+          ++chunk.rejected;
+        else
+        {
+          ++chunk.moves;
+          if (moved > tolerance)
+            chunk.far.push_back(batch[i]);
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t)
+      pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& thread : pool)
+      thread.join();
+    std::vector<int> far;
+    for (const Chunk& chunk : chunks)
+    {
+      result.moves += chunk.moves;
+      result.rejectedMoves += chunk.rejected;
+      far.insert(far.end(), chunk.far.begin(), chunk.far.end());
+    }
+    return far;
+  }
+
+  /// The points of every face around v (v included) are tried in the next sweep.
+  void markStar(int v, std::vector<char>& next) const
+  {
+    for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+      for (const int w : mesh_.polygons[stars_.corners[i].first])
+        next[w] = 1;
+  }
+
+  double quadArea(int f) const
   {
     const auto& q = mesh_.polygons[f];
     const auto& p = mesh_.points;
-    return quadScaledJacobian(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
+    return 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
   }
 
-  /// The worst quality around v from the cache (the current positions) or recomputed.
-  double worstAround(int v, bool recompute)
+  /// The scaled Jacobian as quadScaledJacobian (sharing its edges and lengths), Verdict's aspect
+  /// ratio (longest edge × perimeter / (4 × area), 1 for a square) and the area deviation.
+  Figures figures(int f) const
   {
-    double worst = std::numeric_limits<double>::max();
+    const auto& q = mesh_.polygons[f];
+    const auto& p = mesh_.points;
+    const Vec3 e[4] = {
+      p[q[1]] - p[q[0]], p[q[2]] - p[q[1]], p[q[3]] - p[q[2]], p[q[0]] - p[q[3]]
+    };
+    const double length[4] = { e[0].norm(), e[1].norm(), e[2].norm(), e[3].norm() };
+    const double area = 0.5 * (e[0] + e[1]).cross(e[1] + e[2]).norm();
+    Figures figures;
+    constexpr double huge = std::numeric_limits<double>::max();
+    const double shortest = *std::min_element(length, length + 4);
+    if (shortest < std::numeric_limits<double>::min())
+      return { 0.0, huge, huge }; // as quadScaledJacobian
+    Vec3 normal = (e[0] - e[2]).cross(e[1] - e[3]);
+    const double norm = normal.norm();
+    if (norm > 0)
+      normal /= norm;
+    figures.quality = huge;
+    for (int k = 0; k < 4; ++k)
+      figures.quality = std::min(figures.quality,
+        normal.dot(e[(k + 3) % 4].cross(e[k])) / (length[k] * length[(k + 3) % 4]));
+    const double longest = *std::max_element(length, length + 4);
+    figures.aspectRatio =
+      area > 0 ? longest * (length[0] + length[1] + length[2] + length[3]) / (4 * area) : huge;
+    figures.areaDeviation = area > 0 ? std::max(area / meanArea_, meanArea_ / area) : huge;
+    return figures;
+  }
+
+  /// The worst figures around v from the cache (the current positions), or recomputed into
+  /// `fresh` (one entry per face of the star) when it is given.
+  Figures worstAround(int v, std::vector<Figures>* fresh) const
+  {
+    Figures worst{ std::numeric_limits<double>::max(), 0, 0 };
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
     {
       const int f = stars_.corners[i].first;
-      worst = std::min(worst, recompute ? (moved_[i - stars_.first[v]] = quality(f)) : cached_[f]);
+      const Figures& x = fresh ? ((*fresh)[i - stars_.first[v]] = figures(f)) : cached_[f];
+      worst.quality = std::min(worst.quality, x.quality);
+      worst.aspectRatio = std::max(worst.aspectRatio, x.aspectRatio);
+      worst.areaDeviation = std::max(worst.areaDeviation, x.areaDeviation);
     }
     return worst;
   }
 
+  /// The scaled Jacobian first: a move may not lower it below its bound (unless it raises the
+  /// star's worst). Around an element below that bound a move is a repair and only its scaled
+  /// Jacobian counts; elsewhere neither the aspect ratio nor the area deviation may get worse
+  /// past its bound.
+  static bool acceptable(const Figures& before, const Figures& after, const Bounds& bounds)
+  {
+    if (!(after.quality >= before.quality || after.quality >= bounds.quality))
+      return false;
+    if (before.quality < bounds.quality)
+      return true;
+    return (after.aspectRatio <= before.aspectRatio || after.aspectRatio <= bounds.aspectRatio) &&
+      (after.areaDeviation <= before.areaDeviation || after.areaDeviation <= bounds.areaDeviation);
+  }
+
   double worstQuality() const
   {
-    return cached_.empty() ? 0 : *std::min_element(cached_.begin(), cached_.end());
+    double worst = std::numeric_limits<double>::max();
+    for (const Figures& f : cached_)
+      worst = std::min(worst, f.quality);
+    return cached_.empty() ? 0 : worst;
   }
 
   double meanEdgeLength() const
@@ -213,10 +376,10 @@ private:
   }
 
   /// Moves v if the guard allows; returns the distance moved, or -1 when rejected.
-  double tryMove(int v, double bound)
+  double tryMove(int v, const Bounds& bounds, std::vector<Figures>& scratch)
   {
     const Vec3 old = mesh_.points[v];
-    const double before = worstAround(v, false);
+    const Figures before = worstAround(v, nullptr);
     Vec3 target;
     SurfacePoint landing;
     BoundaryPoint slid;
@@ -236,15 +399,15 @@ private:
     }
     const Vec3 moved = evaluateSurface(input_, positions_, landing);
     mesh_.points[v] = moved;
-    moved_.resize(stars_.first[v + 1] - stars_.first[v]);
-    const double after = worstAround(v, true);
-    if (!(after >= before || after >= bound))
+    scratch.resize(stars_.first[v + 1] - stars_.first[v]);
+    const Figures after = worstAround(v, &scratch);
+    if (!acceptable(before, after, bounds))
     {
       mesh_.points[v] = old;
       return -1;
     }
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-      cached_[stars_.corners[i].first] = moved_[i - stars_.first[v]];
+      cached_[stars_.corners[i].first] = scratch[i - stars_.first[v]];
     where_[v] = landing;
     if (roles_[v].kind == PointKind::Boundary)
       onBoundary_[v] = slid;
@@ -259,8 +422,10 @@ private:
   PointStars stars_;
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
-  std::vector<double> cached_; ///< per face: its quality at the current positions
-  std::vector<double> moved_;  ///< the star's qualities at a tried position
+  std::vector<Figures> cached_;           ///< per face: its figures at the current positions
+  std::vector<std::vector<int>> colours_; ///< the moving points by colour, see colourPoints
+  double meanArea_ = 0; ///< Ā: the mean element area, the size every element aims at
+  double h_ = 0;        ///< the mean edge length
 };
 } // namespace
 

@@ -13,13 +13,24 @@ namespace ql
 /// Options of smoothOnSurface.
 struct SmoothingOptions
 {
-  int sweeps = 12;         ///< Gauss-Seidel sweeps over all movable points at most; 0: none
+  int sweeps = 30;         ///< Gauss-Seidel sweeps over the moving points at most; 0: none
   double relaxation = 0.8; ///< fraction of the way to the smoothing target per move
   /// A move may lower the worst scaled Jacobian of the quads around a point only while all of
   /// them stay at or above max(acceptedQuality, the mesh's worst element): so the worst element
   /// of the mesh never gets worse and no element is inverted by a move.
   double acceptedQuality = 0.5;
-  double convergence = 1e-3; ///< stop when no point moved more than this × mean edge length
+  /// Likewise for the largest aspect ratio (Verdict's) and the largest area deviation
+  /// max(A / Ā, Ā / A) from the mean element area Ā around a point: a move may worsen them
+  /// only while they stay within these bounds, so long runs cannot trade size and shape away
+  /// for the scaled Jacobian.
+  double acceptedAspectRatio = 2.0;
+  double acceptedAreaDeviation = 3.0;
+  /// A point is tried again only after a point of its faces moved more than this × the mean
+  /// edge length; the sweeps stop when none did.
+  double convergence = 1e-2;
+  /// Threads for the moves of one colour (points sharing no face); the result does not depend
+  /// on it.
+  int threads = 2;
 };
 
 /// What smoothOnSurface did.

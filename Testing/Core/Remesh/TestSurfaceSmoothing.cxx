@@ -1,0 +1,144 @@
+// The whole-mesh smoothing on the input surface (DESIGN §7): the same result on one thread as
+// on two (the moves of one colour are independent), a still mesh stops after one sweep, and the
+// aspect-ratio and area guards hold back moves that a free smoothing makes.
+#include "Mesh/MeshGenerators.h"
+#include "Mesh/ValidateQuadMesh.h"
+#include "Remesh/SurfaceSmoothing.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace
+{
+/// The subdivided cube as the output mesh on itself: every point at a corner of one of its
+/// faces, or, with `jitter` > 0, moved into that face by up to `jitter` in its local
+/// coordinates (a fixed pseudo-random sequence), so that the smoothing has work to do.
+struct SmoothingCase
+{
+  ql::PolygonMesh input, mesh;
+  ql::QuadMesh quads;
+  std::vector<ql::SurfacePoint> where;
+  std::vector<char> movable;
+};
+
+SmoothingCase makeCase(int k, double jitter)
+{
+  SmoothingCase s;
+  s.input = ql::makeSubdividedCube(k);
+  s.quads = ql::toQuadMesh(s.input);
+  s.mesh = s.input;
+  s.where.assign(s.input.points.size(), ql::SurfacePoint{});
+  s.movable.assign(s.input.points.size(), 1);
+  static const double x[4] = { 0, 1, 1, 0 }, y[4] = { 0, 0, 1, 1 };
+  std::uint32_t state = 12345;
+  const auto random = [&state]() // in [0, 1)
+  {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24);
+  };
+  std::vector<char> placed(s.input.points.size(), 0);
+  for (ql::Face f = 0; f < s.quads.numberOfFaces(); ++f)
+    for (int c = 0; c < 4; ++c)
+    {
+      const int v = s.quads.face(f)[c];
+      if (placed[v])
+        continue;
+      placed[v] = 1;
+      // Into the face: from corner (x, y) towards the centre.
+      const Eigen::Vector2d corner(x[c], y[c]);
+      const Eigen::Vector2d inward = Eigen::Vector2d(0.5, 0.5) - corner;
+      const Eigen::Vector2d uv =
+        corner + jitter * Eigen::Vector2d(random() * inward.x(), random() * inward.y()) * 2.0;
+      s.where[v] = { f, uv };
+      s.mesh.points[v] = ql::evaluateSurface(s.quads, s.input.points, s.where[v]);
+    }
+  return s;
+}
+
+ql::SmoothingResult smooth(SmoothingCase& s, const ql::SmoothingOptions& options)
+{
+  return ql::smoothOnSurface(s.quads, s.input.points, s.mesh, s.where, s.movable, options);
+}
+} // namespace
+
+TEST(SurfaceSmoothing, TwoThreadsGiveTheResultOfOne)
+{
+  // 6 × 64² faces: the colours hold more points than one thread takes, so two threads run.
+  SmoothingCase one = makeCase(64, 0.2), two = makeCase(64, 0.2);
+  ql::SmoothingOptions options;
+  options.threads = 1;
+  const ql::SmoothingResult a = smooth(one, options);
+  options.threads = 2;
+  const ql::SmoothingResult b = smooth(two, options);
+  EXPECT_GT(a.moves, 0);
+  EXPECT_EQ(a.moves, b.moves);
+  EXPECT_EQ(a.rejectedMoves, b.rejectedMoves);
+  EXPECT_EQ(a.sweeps, b.sweeps);
+  ASSERT_EQ(one.mesh.points.size(), two.mesh.points.size());
+  for (size_t v = 0; v < one.mesh.points.size(); ++v)
+  {
+    ASSERT_EQ(one.mesh.points[v], two.mesh.points[v]) << "point " << v;
+    ASSERT_EQ(one.where[v].face, two.where[v].face) << "point " << v;
+  }
+}
+
+TEST(SurfaceSmoothing, StillMeshStopsAfterOneSweep)
+{
+  SmoothingCase s = makeCase(6, 0);
+  const std::vector<ql::Vec3> before = s.mesh.points;
+  ql::SmoothingOptions options;
+  const ql::SmoothingResult result = smooth(s, options);
+  EXPECT_EQ(result.sweeps, 1) << "no point moved farther than the convergence tolerance";
+  for (size_t v = 0; v < before.size(); ++v)
+    EXPECT_LT((s.mesh.points[v] - before[v]).norm(), 1e-9) << "point " << v;
+}
+
+TEST(SurfaceSmoothing, AspectAndAreaGuardsHoldMovesBack)
+{
+  // The cube's quads are good (scaled Jacobian above the accepted 0.5 after a mild jitter), so
+  // no move is a repair and the aspect and area guards apply to every move.
+  const auto largest = [](const ql::PolygonMesh& m, bool aspect, double meanArea)
+  {
+    double worst = 0;
+    for (const auto& q : m.polygons)
+    {
+      const auto& p = m.points;
+      double longest = 0, sum = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
+        longest = std::max(longest, e);
+        sum += e;
+      }
+      const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
+      worst = std::max(
+        worst, aspect ? longest * sum / (4 * area) : std::max(area / meanArea, meanArea / area));
+    }
+    return worst;
+  };
+  const auto meanArea = [](const ql::PolygonMesh& m)
+  {
+    double sum = 0;
+    for (const auto& q : m.polygons)
+      sum += 0.5 * (m.points[q[2]] - m.points[q[0]]).cross(m.points[q[3]] - m.points[q[1]]).norm();
+    return sum / double(m.polygons.size());
+  };
+  SmoothingCase tight = makeCase(8, 0.15), unguarded = makeCase(8, 0.15);
+  const double area = meanArea(tight.mesh);
+  const double aspectBefore = largest(tight.mesh, true, area);
+  const double deviationBefore = largest(tight.mesh, false, area);
+  ql::SmoothingOptions options;
+  options.acceptedAspectRatio = 1.0; // no move may raise the worst aspect ratio around a point
+  options.acceptedAreaDeviation = 1.0;
+  const ql::SmoothingResult held = smooth(tight, options);
+  EXPECT_GE(held.worstQualityBefore, options.acceptedQuality) << "the setup makes no repairs";
+  EXPECT_LE(largest(tight.mesh, true, area), aspectBefore + 1e-12);
+  EXPECT_LE(largest(tight.mesh, false, area), deviationBefore + 1e-12);
+  options.acceptedAspectRatio = 1e9;
+  options.acceptedAreaDeviation = 1e9;
+  const ql::SmoothingResult unheld = smooth(unguarded, options);
+  EXPECT_GT(held.rejectedMoves, unheld.rejectedMoves) << "the guards refused moves";
+}
