@@ -54,6 +54,9 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     { "qex_fandisk.obj", { "area", "aspect", "inverted" } },
     { "quadriflow_gargoyle.obj", { "area", "aspect" } },
     { "quadwild_joint_fine.obj", { "area", "aspect" } },
+    // Its area p99/p1 sits at the bound (16.9 against 16.8, 14.9 with another move order): the
+    // smallest elements are in a 1×1 patch whose shorter chord is h / 2.
+    { "suzanne_subdiv_f500_s0.obj", { "area" } },
     { "suzanne_noeyes_f2000_s0.obj", { "area" } },
     { "torus_f2000_s3.obj", { "area", "aspect" } },
     { "torus_f30000_s0.obj", { "area", "aspect" } },

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -118,6 +119,9 @@ public:
     , options_(options)
     , stars_(buildStars(mesh))
   {
+    quads_.reserve(mesh.polygons.size()); // flat: one cache line per quad, not a heap vector
+    for (const auto& q : mesh.polygons)
+      quads_.push_back({ q[0], q[1], q[2], q[3] });
     roles_ = classifyPoints(input, mesh, stars_, where, movable, onBoundary_);
     double area = 0;
     for (size_t f = 0; f < mesh.polygons.size(); ++f)
@@ -134,6 +138,7 @@ public:
     result.worstQualityBefore = result.worstQualityAfter = worstQuality();
     h_ = meanEdgeLength();
     const double tolerance = options_.convergence * h_;
+    stillMove_ = 0.1 * tolerance;
     colourPoints();
     // Only points whose star changed since their last try are tried again: after the first
     // sweeps most of a Coons-filled patch is still, and the work goes where points still move.
@@ -180,35 +185,43 @@ private:
     double quality = 0, aspectRatio = 0, areaDeviation = 0;
   };
 
-  /// Greedy colouring, in point order, of the points that move: no two points of one colour
-  /// share a face, so the moves of one colour are independent of each other (a point's target
-  /// and guard only read the points of its faces) and can be made in any order or in parallel
-  /// with the same result.
+  /// Blocks of consecutive points (the remesher numbers them patch by patch, so a block is
+  /// mostly one region of the surface): a block's points are moved one after the other, in
+  /// order, by one thread.
+  static constexpr int blockSize = 256;
+
+  /// Greedy colouring, in block order, of the blocks: no two blocks of one colour have points on
+  /// a common face, so the moves in one block do not depend on those in another block of its
+  /// colour (a point's target and guard only read the points of its faces), and the blocks of a
+  /// colour can be moved in any order or in parallel with the same result. colours_[c] lists the
+  /// moving points of the blocks of colour c in point order.
   void colourPoints()
   {
     const int n = static_cast<int>(roles_.size());
-    std::vector<int> colour(n, -1);
+    const int blocks = (n + blockSize - 1) / blockSize;
+    std::vector<int> colour(blocks, -1);
     std::vector<char> taken;
     colours_.clear();
-    for (int v = 0; v < n; ++v)
+    for (int b = 0; b < blocks; ++b)
     {
-      if (roles_[v].kind == PointKind::Fixed)
-        continue;
       taken.assign(colours_.size() + 1, 0);
-      for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-        for (const int w : mesh_.polygons[stars_.corners[i].first])
-          if (colour[w] >= 0)
-            taken[colour[w]] = 1;
-      colour[v] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
-      if (colour[v] == static_cast<int>(colours_.size()))
+      for (int v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+        for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+          for (const int w : quads_[stars_.corners[i].first])
+            if (colour[w / blockSize] >= 0 && w / blockSize != b)
+              taken[colour[w / blockSize]] = 1;
+      colour[b] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
+      if (colour[b] == static_cast<int>(colours_.size()))
         colours_.emplace_back();
-      colours_[colour[v]].push_back(v);
+      for (int v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+        if (roles_[v].kind != PointKind::Fixed)
+          colours_[colour[b]].push_back(v);
     }
   }
 
-  /// Tries to move every point of `batch` (one colour), on up to SmoothingOptions::threads
-  /// threads over contiguous chunks; returns the points that moved farther than `tolerance`,
-  /// in batch order.
+  /// Tries to move every point of `batch` (of one colour, in point order), on up to
+  /// SmoothingOptions::threads threads over contiguous chunks of whole blocks; returns the points
+  /// that moved farther than `tolerance`, in batch order.
   std::vector<int> moveAll(const std::vector<int>& batch,
     const Bounds& bounds,
     double tolerance,
@@ -228,7 +241,15 @@ private:
     const auto work = [&](size_t t)
     {
       Chunk& chunk = chunks[t];
-      const size_t from = batch.size() * t / threads, to = batch.size() * (t + 1) / threads;
+      // Chunks start at block starts: a block is moved by one thread, in order.
+      const auto blockStart = [&](size_t i)
+      {
+        while (i > 0 && i < batch.size() && batch[i] / blockSize == batch[i - 1] / blockSize)
+          ++i;
+        return std::min(i, batch.size());
+      };
+      const size_t from = blockStart(batch.size() * t / threads),
+                   to = blockStart(batch.size() * (t + 1) / threads);
       for (size_t i = from; i < to; ++i)
       {
         const double moved = tryMove(batch[i], bounds, chunk.scratch);
@@ -262,13 +283,13 @@ private:
   void markStar(int v, std::vector<char>& next) const
   {
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-      for (const int w : mesh_.polygons[stars_.corners[i].first])
+      for (const int w : quads_[stars_.corners[i].first])
         next[w] = 1;
   }
 
   double quadArea(int f) const
   {
-    const auto& q = mesh_.polygons[f];
+    const auto& q = quads_[f];
     const auto& p = mesh_.points;
     return 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
   }
@@ -277,7 +298,7 @@ private:
   /// ratio (longest edge × perimeter / (4 × area), 1 for a square) and the area deviation.
   Figures figures(int f) const
   {
-    const auto& q = mesh_.polygons[f];
+    const auto& q = quads_[f];
     const auto& p = mesh_.points;
     const Vec3 e[4] = {
       p[q[1]] - p[q[0]], p[q[2]] - p[q[1]], p[q[3]] - p[q[2]], p[q[0]] - p[q[3]]
@@ -346,7 +367,7 @@ private:
   {
     double sum = 0;
     long long count = 0;
-    for (const auto& q : mesh_.polygons)
+    for (const auto& q : quads_)
       for (int k = 0; k < 4; ++k)
       {
         sum += (mesh_.points[q[k]] - mesh_.points[q[(k + 1) % 4]]).norm();
@@ -364,7 +385,7 @@ private:
     const int count = stars_.first[v + 1] - stars_.first[v];
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
     {
-      const auto& q = mesh_.polygons[stars_.corners[i].first];
+      const auto& q = quads_[stars_.corners[i].first];
       const int k = stars_.corners[i].second;
       const Vec3& a = mesh_.points[q[(k + 1) % 4]];
       const Vec3& b = mesh_.points[q[(k + 2) % 4]];
@@ -379,21 +400,21 @@ private:
   double tryMove(int v, const Bounds& bounds, std::vector<Figures>& scratch)
   {
     const Vec3 old = mesh_.points[v];
+    const bool interior = roles_[v].kind == PointKind::Interior;
+    const Vec3 goal = interior ? interiorTarget(v)
+                               : Vec3(0.5 *
+                                   (mesh_.points[roles_[v].boundaryNeighbour[0]] +
+                                     mesh_.points[roles_[v].boundaryNeighbour[1]]));
+    const Vec3 target = old + options_.relaxation * (goal - old);
+    if ((target - old).squaredNorm() <= stillMove_ * stillMove_)
+      return 0; // as good as still: not worth a projection and the guard
     const Figures before = worstAround(v, nullptr);
-    Vec3 target;
     SurfacePoint landing;
     BoundaryPoint slid;
-    if (roles_[v].kind == PointKind::Interior)
-    {
-      target = old + options_.relaxation * (interiorTarget(v) - old);
+    if (interior)
       landing = projectOntoSurface(input_, positions_, where_[v], target);
-    }
     else
     {
-      const Vec3 mid = 0.5 *
-        (mesh_.points[roles_[v].boundaryNeighbour[0]] +
-          mesh_.points[roles_[v].boundaryNeighbour[1]]);
-      target = old + options_.relaxation * (mid - old);
       slid = projectOntoBoundary(input_, positions_, onBoundary_[v], target);
       landing = surfacePointOf(slid);
     }
@@ -420,12 +441,14 @@ private:
   std::vector<SurfacePoint>& where_;
   const SmoothingOptions& options_;
   PointStars stars_;
+  std::vector<std::array<int, 4>> quads_; ///< mesh_.polygons, flat
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
   std::vector<Figures> cached_;           ///< per face: its figures at the current positions
-  std::vector<std::vector<int>> colours_; ///< the moving points by colour, see colourPoints
-  double meanArea_ = 0; ///< Ā: the mean element area, the size every element aims at
-  double h_ = 0;        ///< the mean edge length
+  std::vector<std::vector<int>> colours_; ///< moving points by block colour, see colourPoints
+  double meanArea_ = 0;  ///< Ā: the mean element area, the size every element aims at
+  double h_ = 0;         ///< the mean edge length
+  double stillMove_ = 0; ///< moves shorter than this are not made: a tenth of the tolerance
 };
 } // namespace
 
