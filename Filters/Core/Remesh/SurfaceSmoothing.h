@@ -22,14 +22,16 @@ struct SmoothingOptions
   /// Likewise for the largest aspect ratio (Verdict's) and the largest area deviation
   /// max(A / Ā, Ā / A) from the mean element area Ā around a point: a move may worsen them
   /// only while they stay within these bounds, so long runs cannot trade size and shape away
-  /// for the scaled Jacobian.
+  /// for the scaled Jacobian (unguarded, 300 sweeps took botijo_miq's area p99/p1 from 228 to
+  /// 25 700; guarded, 30 sweeps bring it to 11). A move around an element below
+  /// acceptedQuality is a repair: only its scaled Jacobian counts.
   double acceptedAspectRatio = 2.0;
   double acceptedAreaDeviation = 3.0;
   /// A point is tried again only after a point of its faces moved more than this × the mean
   /// edge length; the sweeps stop when none did.
   double convergence = 1e-2;
-  /// Threads for the moves of one colour (points sharing no face); the result does not depend
-  /// on it.
+  /// Threads for the moves of one colour (blocks of points sharing no face); the result does
+  /// not depend on it.
   int threads = 2;
 };
 
@@ -53,10 +55,13 @@ double quadScaledJacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 /// loop towards the midpoint of their two boundary neighbours; points with `movable` 0,
 /// boundary corners (boundary valence != 2) and points that do not lie on a boundary side of
 /// the input although they are on the output's boundary stay. A move that would lower the
-/// worst quality around the point below the bound of SmoothingOptions::acceptedQuality is not
-/// taken. Connectivity never changes, so valences, χ and boundary loops are kept. `mesh.points`
-/// and `where` are updated together (points[i] = evaluateSurface(where[i]) for moved points).
-/// Deterministic. Cost: O(sweeps × points × faces walked per projection).
+/// worst quality around the point below the bound of SmoothingOptions::acceptedQuality, or
+/// worsen its aspect ratio or area past their bounds, is not taken. Points are moved by
+/// colour, in blocks of consecutive points that share no face with the other blocks of their
+/// colour, and only while their faces still move (SmoothingOptions::convergence). Connectivity
+/// never changes, so valences, χ and boundary loops are kept. `mesh.points` and `where` are updated
+/// together (points[i] = evaluateSurface(where[i]) for moved points). Deterministic, whatever the
+/// thread count. Cost: O(sweeps × points × faces walked per projection).
 SmoothingResult smoothOnSurface(const QuadMesh& input,
   const std::vector<Vec3>& positions,
   PolygonMesh& mesh,
