@@ -159,8 +159,7 @@ public:
           if (active[v])
             batch.push_back(v);
         tried += static_cast<long long>(batch.size());
-        for (const int v : moveAll(batch, bounds, tolerance, result))
-          markStar(v, next);
+        moveAll(batch, bounds, tolerance, result, next);
       }
       ++result.sweeps;
       active.swap(next);
@@ -220,12 +219,14 @@ private:
   }
 
   /// Tries to move every point of `batch` (of one colour, in point order), on up to
-  /// SmoothingOptions::threads threads over contiguous chunks of whole blocks; returns the points
-  /// that moved farther than `tolerance`, in batch order.
-  std::vector<int> moveAll(const std::vector<int>& batch,
+  /// SmoothingOptions::threads threads over contiguous chunks of whole blocks; marks in `next`
+  /// the points of the faces of every point that moved farther than `tolerance`, and the points
+  /// whose repair was refused.
+  void moveAll(const std::vector<int>& batch,
     const Bounds& bounds,
     double tolerance,
-    SmoothingResult& result)
+    SmoothingResult& result,
+    std::vector<char>& next)
   {
     constexpr size_t pointsPerThread = 2048; // below that a thread costs more than it saves
     const size_t threads = std::max<size_t>(1,
@@ -234,7 +235,7 @@ private:
     struct Chunk
     {
       std::vector<Figures> scratch;
-      std::vector<int> far;
+      std::vector<int> far, retry;
       long long moves = 0, rejected = 0;
     };
     std::vector<Chunk> chunks(threads);
@@ -254,7 +255,12 @@ private:
       {
         const double moved = tryMove(batch[i], bounds, chunk.scratch);
         if (moved < 0)
+        {
           ++chunk.rejected;
+          // A refused repair is tried again: its neighbours may have made room meanwhile.
+          if (worstAround(batch[i], nullptr).quality < bounds.quality)
+            chunk.retry.push_back(batch[i]);
+        }
         else
         {
           ++chunk.moves;
@@ -269,14 +275,15 @@ private:
     work(0);
     for (std::thread& thread : pool)
       thread.join();
-    std::vector<int> far;
     for (const Chunk& chunk : chunks)
     {
       result.moves += chunk.moves;
       result.rejectedMoves += chunk.rejected;
-      far.insert(far.end(), chunk.far.begin(), chunk.far.end());
+      for (const int v : chunk.far)
+        markStar(v, next);
+      for (const int v : chunk.retry)
+        next[v] = 1;
     }
-    return far;
   }
 
   /// The points of every face around v (v included) are tried in the next sweep.
