@@ -21,6 +21,7 @@ add_executable(QuadLayoutCoreTests
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
+  Core/Remesh/TestSurfaceSmoothing.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
