@@ -3,6 +3,7 @@
 #include "FilterTestUtilities.h"
 #include "StageChain.h"
 #include "vtkQuadLayoutArrays.h"
+#include "vtkQuadMeshConversion.h"
 
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
@@ -10,7 +11,6 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
 
 #include <gtest/gtest.h>
 
@@ -29,16 +29,13 @@ int singularVertices(const ql::QuadMesh& mesh)
   return count;
 }
 
+/// The quad mesh of a filter's output (points included: the validator checks them).
 ql::QuadMesh coreOf(vtkPolyData* data)
 {
   ql::PolygonMesh polygons;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
-  {
-    data->GetCellPoints(c, ids);
-    polygons.polygons.emplace_back(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
-  }
-  polygons.points.resize(data->GetNumberOfPoints());
+  std::string why;
+  if (!vtkQuadMeshConversion::ToPolygonMesh(data, polygons, why))
+    ADD_FAILURE() << "not a polygon mesh: " << why;
   return ql::toQuadMesh(polygons);
 }
 } // namespace
