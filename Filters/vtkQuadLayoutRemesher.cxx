@@ -152,6 +152,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.targetEdgeLength = filter->GetTargetEdgeLength();
   options.targetFaces = filter->GetTargetFaces();
   options.smoothing.sweeps = filter->GetSmoothingSweeps();
+  options.featureAngleDegrees = filter->GetFeatureAngle();
   return options;
 }
 
@@ -283,6 +284,7 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetFaces: " << this->TargetFaces << "\n";
   os << indent << "GridResolution: " << this->GridResolution << "\n";
   os << indent << "SmoothingSweeps: " << this->SmoothingSweeps << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }
 
 //------------------------------------------------------------------------------

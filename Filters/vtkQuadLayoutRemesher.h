@@ -17,7 +17,10 @@
  *   arcs, h = TargetEdgeLength or, when that is 0, the input's mean edge length. Arcs are
  *   sampled by arc length, patches filled by Coons interpolation in their chart, then the whole
  *   mesh is smoothed on the input surface (nodes and arc samples move too; boundary points
- *   slide along their loop; no step lowers the worst element or inverts one).
+ *   slide along their loop; no step lowers the worst element or inverts one). The input's
+ *   feature curves (edges with a dihedral angle above FeatureAngle, as vtkFeatureCurveExtractor
+ *   finds them) are kept: points on a curve slide along it only, feature corners stay, and no
+ *   point crosses a feature edge (DESIGN §8).
  * - TargetFaces: the same with the h that gives about TargetFaces faces.
  * - UniformGrid: the paper's K×K grid per patch (GridResolution), bilinear, not smoothed.
  *
@@ -49,7 +52,8 @@
  * Parameters: SizingMode (default TargetEdgeLength), TargetEdgeLength h (0 = the input's mean
  * edge length), TargetFaces N (default 10000, used by the TargetFaces mode), GridResolution K
  * (UniformGrid: quads per patch side, default 9 as in the paper's Figure 1, range [1, 256]),
- * SmoothingSweeps (default 12; 0 switches smoothing off).
+ * SmoothingSweeps (default 12; 0 switches smoothing off), FeatureAngle (default 35 degrees; 0
+ * smooths across creases as if there were none).
  *
  * @sa vtkConstrainedMatching vtkOptimalBaseComplex
  */
@@ -108,6 +112,14 @@ public:
   vtkGetMacro(SmoothingSweeps, int);
   ///@}
 
+  ///@{
+  /// Dihedral angle (degrees) above which an input edge is a feature edge that the smoothing
+  /// keeps (the same test as vtkFeatureCurveExtractor's FeatureAngle). Default 35, range
+  /// [0, 180]; 0: no feature is kept. A mesh without feature edges is remeshed the same either way.
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
   /// Connect the selected separatrices (output of vtkConstrainedMatching).
   void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -128,6 +140,7 @@ protected:
   int TargetFaces = 10000;
   int GridResolution = 9;
   int SmoothingSweeps = 12;
+  double FeatureAngle = 35.0;
 
 private:
   vtkQuadLayoutRemesher(const vtkQuadLayoutRemesher&) = delete;

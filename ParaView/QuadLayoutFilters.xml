@@ -410,6 +410,13 @@
           patch becomes a K x K grid, so the output has K^2 quads per patch. Default 9 (the paper's Figure
           1).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
+        default_values="35">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Dihedral angle in degrees, 0 to 180, above which an input edge is a
+          feature edge that the smoothing keeps (points on it slide along it, corners stay);
+          0 turns it off. Default 35.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />
       <OutputPort name="Labelled Input" index="2" />

@@ -71,7 +71,8 @@ int runRun(int argc, char** argv, int first)
       "target-edge-length",
       "target-faces",
       "max-memory",
-      "feature-angle" });
+      "feature-angle",
+      "smoothing-sweeps" });
   const std::string directory = arguments.text("output", "");
   if (directory.empty())
     throw UsageError("run needs an output directory: -o DIR");
@@ -188,6 +189,8 @@ void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesh
     remesher->SetSizingModeToTargetEdgeLength();
     remesher->SetTargetEdgeLength(arguments.number("target-edge-length", 0.0, 1e-300, 1e300));
   }
+  // 0 keeps the unsmoothed placement (arc samples and Coons fill), e.g. to compare against it.
+  remesher->SetSmoothingSweeps(arguments.integer("smoothing-sweeps", 12, 0, 1000));
 }
 
 } // namespace qlcli

@@ -179,6 +179,7 @@ void StagePipeline::setFeatures(double degrees, bool cut)
 {
   featureCurves_->SetFeatureAngle(degrees);
   featureCut_->SetFeatureAngle(degrees);
+  remesher_->SetFeatureAngle(degrees); // the smoothing keeps the same feature curves
   cutFeatures_ = cut;
   vtkPolyDataAlgorithm* mesh = cut ? static_cast<vtkPolyDataAlgorithm*>(featureCut_.Get())
                                    : static_cast<vtkPolyDataAlgorithm*>(validator_.Get());

@@ -91,7 +91,9 @@ whose faces' normals differ by more than DEG are sharp feature edges, chained in
 curves with corners (DESIGN §8); --json reports feature_angle, feature_edges, feature_curves,
 feature_corners and features_cut. graph and match take --cut-features: the mesh is cut open
 along the feature curves first, so that no layout arc crosses one and every curve is made of
-layout arcs. run does not cut yet (the remesh cannot glue the two sides back): it only reports.
+layout arcs. run does not cut yet (the remesh cannot glue the two sides back), but its smoothing
+keeps the curves: points on a curve slide along it only, corners stay, no point crosses one.
+run takes --smoothing-sweeps N (default 12; 0: the unsmoothed placement).
 
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.

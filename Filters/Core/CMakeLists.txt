@@ -35,6 +35,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/ChordSizing.cxx
   Remesh/PatchQuality.cxx
   Remesh/PatchRemesher.cxx
+  Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx
   Remesh/SurfaceSmoothing.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,6 +2,7 @@
 
 #include "Common/Assert.h"
 #include "Common/UnionFind.h"
+#include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
 
 #include <algorithm>
@@ -363,8 +364,20 @@ private:
       if (result_.patchOfFace[f] < 0)
         for (const int v : result_.mesh.polygons[f])
           movable[v] = 0; // passed-through faces keep their points
-    result_.smoothing = smoothOnSurface(
-      mesh_, positions_, result_.mesh, result_.surfacePoints, movable, options_.smoothing);
+    FeatureCurves features;
+    if (options_.featureAngleDegrees > 0 && options_.smoothing.sweeps > 0)
+    {
+      FeatureOptions featureOptions;
+      featureOptions.featureAngleDegrees = options_.featureAngleDegrees;
+      features = findFeatureCurves(mesh_, positions_, featureOptions);
+    }
+    result_.smoothing = smoothOnSurface(mesh_,
+      positions_,
+      result_.mesh,
+      result_.surfacePoints,
+      movable,
+      options_.smoothing,
+      features.numberOfFeatureEdges > 0 ? &features : nullptr);
   }
 
   // -- Development: a rigid transform per polygon, walking glued edges (DESIGN §6).

@@ -33,6 +33,11 @@ struct RemeshOptions
   double targetEdgeLength = 0;
   long long targetFaces = 0;  ///< N of TargetFaceCount; > 0
   SmoothingOptions smoothing; ///< the sized modes only; UniformGrid is never smoothed
+  /// The input's feature edges (dihedral angle above this, degrees; findFeatureCurves) are kept
+  /// by the smoothing: points on a feature curve slide along it, feature corners stay, no point
+  /// crosses a feature edge (DESIGN §8). 0 (or less): off. A mesh without feature edges is
+  /// smoothed exactly as with 0.
+  double featureAngleDegrees = 35.0;
 };
 
 /// What remeshLayout did.

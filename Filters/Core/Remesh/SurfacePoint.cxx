@@ -70,7 +70,7 @@ Halfedge previousBoundaryHalfedge(const QuadMesh& mesh, Halfedge h)
   return g;
 }
 
-/// Closest parameter on the segment of boundary halfedge h to `target`, in [0, 1].
+/// Closest parameter on the segment of halfedge h to `target`, in [0, 1].
 double closestOnEdge(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   Halfedge h,
@@ -99,7 +99,8 @@ SurfacePoint projectOntoSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const SurfacePoint& start,
   const Vec3& target,
-  int maximumSteps)
+  int maximumSteps,
+  const std::vector<char>* barrier)
 {
   SurfacePoint p = start;
   int crossingsInPlace = 0; // crossings without progress: the closest point is on that edge
@@ -145,8 +146,9 @@ SurfacePoint projectOntoSurface(const QuadMesh& mesh,
       crossingsInPlace = 0;
       continue;
     }
-    const Halfedge opposite = mesh.opposite(QuadMesh::halfedge(p.face, side));
-    if (opposite == invalidIndex)
+    const Halfedge exit = QuadMesh::halfedge(p.face, side);
+    const Halfedge opposite = mesh.opposite(exit);
+    if (opposite == invalidIndex || (barrier && (*barrier)[exit]))
     {
       const Vec2 slid = clampToSquare(p.uv + s); // slide along the boundary side
       if ((slid - p.uv).lpNorm<Eigen::Infinity>() < 1e-14)
@@ -201,28 +203,35 @@ BoundaryPoint projectOntoBoundary(const QuadMesh& mesh,
   const Vec3& target,
   int maximumSteps)
 {
+  LineWalk boundary;
+  boundary.following = [&mesh](Halfedge h)
+  { return mesh.isSingular(mesh.tip(h)) ? invalidIndex : nextBoundaryHalfedge(mesh, h); };
+  boundary.preceding = [&mesh](Halfedge h)
+  { return mesh.isSingular(mesh.tail(h)) ? invalidIndex : previousBoundaryHalfedge(mesh, h); };
+  return slideAlongLine(mesh, positions, boundary, start, target, maximumSteps);
+}
+
+//------------------------------------------------------------------------------
+BoundaryPoint slideAlongLine(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const LineWalk& line,
+  const BoundaryPoint& start,
+  const Vec3& target,
+  int maximumSteps)
+{
   BoundaryPoint b = start;
   b.t = closestOnEdge(mesh, positions, b.halfedge, target);
   for (int step = 0; step < maximumSteps; ++step)
   {
-    if (b.t >= 1 && !mesh.isSingular(mesh.tip(b.halfedge)))
-    {
-      const Halfedge next = nextBoundaryHalfedge(mesh, b.halfedge);
-      const double t = closestOnEdge(mesh, positions, next, target);
-      if (t <= 0)
-        break;
-      b = { next, t };
-    }
-    else if (b.t <= 0 && !mesh.isSingular(mesh.tail(b.halfedge)))
-    {
-      const Halfedge previous = previousBoundaryHalfedge(mesh, b.halfedge);
-      const double t = closestOnEdge(mesh, positions, previous, target);
-      if (t >= 1)
-        break;
-      b = { previous, t };
-    }
-    else
+    const Halfedge next = b.t >= 1 ? line.following(b.halfedge)
+      : b.t <= 0                   ? line.preceding(b.halfedge)
+                                   : invalidIndex;
+    if (next == invalidIndex)
       break;
+    const double t = closestOnEdge(mesh, positions, next, target);
+    if (b.t >= 1 ? t <= 0 : t >= 1)
+      break; // the closest point is the vertex between the two edges
+    b = { next, t };
   }
   return b;
 }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace ql
@@ -29,14 +30,18 @@ Vec3 evaluateSurface(const QuadMesh& mesh,
 /// A surface point near `target`, found by Gauss-Newton steps on |B_f(u, v) - target|² that
 /// walk from `start` across interior edges into neighbouring faces (never across the boundary).
 /// Local, so it finds the closest point of the surface region around `start`, not a far sheet
-/// of the surface that happens to be closer. Cost: O(faces crossed), at most `maximumSteps`.
+/// of the surface that happens to be closer. Halfedges marked in `barrier` (per halfedge; both
+/// halves of an edge should be marked, e.g. feature edges) are walls like the boundary: the walk
+/// slides along them and never crosses. Cost: O(faces crossed), at most `maximumSteps`.
 SurfacePoint projectOntoSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const SurfacePoint& start,
   const Vec3& target,
-  int maximumSteps = 64);
+  int maximumSteps = 64,
+  const std::vector<char>* barrier = nullptr);
 
-/// A point of a boundary loop: boundary halfedge and parameter t ∈ [0, 1] from its tail.
+/// A point of a boundary loop (or of any line of halfedges, see slideAlongLine): the halfedge and
+/// parameter t ∈ [0, 1] from its tail.
 struct BoundaryPoint
 {
   Halfedge halfedge = invalidIndex;
@@ -54,6 +59,24 @@ SurfacePoint surfacePointOf(const BoundaryPoint& b);
 /// edge by edge, stopping at singular boundary vertices (corners of the surface stay corners).
 BoundaryPoint projectOntoBoundary(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
+  const BoundaryPoint& start,
+  const Vec3& target,
+  int maximumSteps = 64);
+
+/// A line of halfedges to slide along: `following(h)` is the halfedge that continues h beyond
+/// its tip, `preceding(h)` the one that leads into its tail; invalidIndex where the line stops
+/// (a corner that must stay a corner).
+struct LineWalk
+{
+  std::function<Halfedge(Halfedge)> following, preceding;
+};
+
+/// The point of the line nearest `target` reached by sliding from `start`, edge by edge, until
+/// the distance stops decreasing or the line stops. projectOntoBoundary is this on the boundary
+/// loops; feature curves (SlidingLines.h) use it too.
+BoundaryPoint slideAlongLine(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const LineWalk& line,
   const BoundaryPoint& start,
   const Vec3& target,
   int maximumSteps = 64);

@@ -1,6 +1,7 @@
 #include "Remesh/SurfaceSmoothing.h"
 
 #include "Common/Assert.h"
+#include "Remesh/SlidingLines.h"
 
 #include <Eigen/Geometry>
 
@@ -45,12 +46,59 @@ enum class PointKind : unsigned char
   Boundary
 };
 
-/// What one point needs during the sweeps.
+/// What one point needs during the sweeps. Boundary: the point slides along its line (a
+/// boundary loop or a feature curve) towards the midpoint of its two neighbours on that line;
+/// on a feature curve they are -1 when it has not exactly two, and it slides towards its
+/// interior target instead.
 struct PointRole
 {
   PointKind kind = PointKind::Fixed;
   int boundaryNeighbour[2] = { -1, -1 };
 };
+
+// -- Feature curves (DESIGN §8): which points lie on them, and their neighbours along them.
+
+constexpr int offFeatures = -1, atFeatureCorner = -2;
+
+/// Per point: its feature curve, atFeatureCorner or offFeatures; `onCurve` gets its curve point.
+std::vector<int> featureCurveOfPoints(const QuadMesh& input,
+  const SlidingLines& lines,
+  const std::vector<SurfacePoint>& where,
+  std::vector<BoundaryPoint>& onCurve)
+{
+  std::vector<int> curve(where.size(), offFeatures);
+  onCurve.assign(where.size(), BoundaryPoint{});
+  if (!lines.hasFeatures)
+    return curve;
+  for (size_t v = 0; v < where.size(); ++v)
+  {
+    const Vertex at = featureVertexAt(input, lines, where[v]);
+    if (at != invalidIndex && lines.isCorner[at])
+      curve[v] = atFeatureCorner;
+    else if ((onCurve[v] = featurePointOf(input, lines, where[v])).halfedge != invalidIndex)
+      curve[v] = lines.curveOfHalfedge[onCurve[v].halfedge];
+  }
+  return curve;
+}
+
+/// The role of an interior output point v lying on feature curve `curve[v]` (>= 0): it slides
+/// along the curve; its neighbours on it are the edge neighbours on the same curve or at a
+/// corner, when there are exactly two.
+PointRole featureRole(int v, const std::vector<int>& edgeNeighbours, const std::vector<int>& curve)
+{
+  PointRole role;
+  role.kind = PointKind::Boundary;
+  std::vector<int> along;
+  for (const int w : edgeNeighbours)
+    if (curve[w] == curve[v] || curve[w] == atFeatureCorner)
+      along.push_back(w);
+  if (along.size() == 2)
+  {
+    role.boundaryNeighbour[0] = along[0];
+    role.boundaryNeighbour[1] = along[1];
+  }
+  return role;
+}
 
 /// Classifies every point: an edge v→w is on the output's boundary when no face has w→v.
 std::vector<PointRole> classifyPoints(const QuadMesh& input,
@@ -58,10 +106,13 @@ std::vector<PointRole> classifyPoints(const QuadMesh& input,
   const PointStars& stars,
   const std::vector<SurfacePoint>& where,
   const std::vector<char>& movable,
+  const SlidingLines& lines,
   std::vector<BoundaryPoint>& onBoundary)
 {
   const int n = static_cast<int>(mesh.points.size());
   std::vector<PointRole> roles(n);
+  std::vector<BoundaryPoint> onCurve;
+  const std::vector<int> curve = featureCurveOfPoints(input, lines, where, onCurve);
   onBoundary.assign(n, BoundaryPoint{});
   std::vector<int> after, before, ends;
   for (int v = 0; v < n; ++v)
@@ -84,6 +135,14 @@ std::vector<PointRole> classifyPoints(const QuadMesh& input,
     for (const int w : before)
       if (std::find(after.begin(), after.end(), w) == after.end())
         ends.push_back(w);
+    if (curve[v] == atFeatureCorner)
+      continue; // feature corners stay
+    if (ends.empty() && curve[v] >= 0)
+    {
+      roles[v] = featureRole(v, after, curve);
+      onBoundary[v] = onCurve[v];
+      continue;
+    }
     if (ends.empty())
     {
       roles[v].kind = PointKind::Interior;
@@ -109,15 +168,18 @@ public:
     PolygonMesh& mesh,
     std::vector<SurfacePoint>& where,
     const std::vector<char>& movable,
-    const SmoothingOptions& options)
+    const SmoothingOptions& options,
+    const FeatureCurves* features)
     : input_(input)
     , positions_(positions)
     , mesh_(mesh)
     , where_(where)
     , options_(options)
     , stars_(buildStars(mesh))
+    , lines_(buildSlidingLines(input, features))
   {
-    roles_ = classifyPoints(input, mesh, stars_, where, movable, onBoundary_);
+    walk_ = lines_.walk();
+    roles_ = classifyPoints(input, mesh, stars_, where, movable, lines_, onBoundary_);
     cached_.resize(mesh.polygons.size());
     for (size_t f = 0; f < mesh.polygons.size(); ++f)
       cached_[f] = quality(static_cast<int>(f));
@@ -223,15 +285,21 @@ private:
     if (roles_[v].kind == PointKind::Interior)
     {
       target = old + options_.relaxation * (interiorTarget(v) - old);
-      landing = projectOntoSurface(input_, positions_, where_[v], target);
+      landing = projectOntoSurface(input_,
+        positions_,
+        where_[v],
+        target,
+        64,
+        lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
     }
     else
     {
-      const Vec3 mid = 0.5 *
-        (mesh_.points[roles_[v].boundaryNeighbour[0]] +
-          mesh_.points[roles_[v].boundaryNeighbour[1]]);
+      const Vec3 mid = roles_[v].boundaryNeighbour[0] < 0 ? interiorTarget(v)
+                                                          : 0.5 *
+          (mesh_.points[roles_[v].boundaryNeighbour[0]] +
+            mesh_.points[roles_[v].boundaryNeighbour[1]]);
       target = old + options_.relaxation * (mid - old);
-      slid = projectOntoBoundary(input_, positions_, onBoundary_[v], target);
+      slid = slideAlongLine(input_, positions_, walk_, onBoundary_[v], target);
       landing = surfacePointOf(slid);
     }
     const Vec3 moved = evaluateSurface(input_, positions_, landing);
@@ -257,6 +325,8 @@ private:
   std::vector<SurfacePoint>& where_;
   const SmoothingOptions& options_;
   PointStars stars_;
+  SlidingLines lines_; ///< boundary loops and feature curves
+  LineWalk walk_;      ///< along lines_
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
   std::vector<double> cached_; ///< per face: its quality at the current positions
@@ -291,7 +361,8 @@ SmoothingResult smoothOnSurface(const QuadMesh& input,
   PolygonMesh& mesh,
   std::vector<SurfacePoint>& where,
   const std::vector<char>& movable,
-  const SmoothingOptions& options)
+  const SmoothingOptions& options,
+  const FeatureCurves* features)
 {
   QL_ASSERT(where.size() == mesh.points.size() && movable.size() == mesh.points.size(),
     "one surface point and one movable flag per point expected");
@@ -299,7 +370,7 @@ SmoothingResult smoothOnSurface(const QuadMesh& input,
     QL_ASSERT(q.size() == 4, "smoothOnSurface needs a pure quad mesh");
   if (options.sweeps <= 0 || mesh.polygons.empty())
     return SmoothingResult{};
-  return Smoother(input, positions, mesh, where, movable, options).run();
+  return Smoother(input, positions, mesh, where, movable, options, features).run();
 }
 
 } // namespace ql

@@ -1,6 +1,7 @@
 #ifndef QL_SURFACE_SMOOTHING_H
 #define QL_SURFACE_SMOOTHING_H
 
+#include "Mesh/FeatureCurves.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
 #include "Remesh/SurfacePoint.h"
@@ -46,12 +47,18 @@ double quadScaledJacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 /// taken. Connectivity never changes, so valences, χ and boundary loops are kept. `mesh.points`
 /// and `where` are updated together (points[i] = evaluateSurface(where[i]) for moved points).
 /// Deterministic. Cost: O(sweeps × points × faces walked per projection).
+/// With `features` (findFeatureCurves on `input`), the feature curves are kept (DESIGN §8,
+/// SlidingLines.h): a point on a curve slides along it only (towards the midpoint of its two
+/// output neighbours on the same curve, or its interior target when it has not exactly two),
+/// a point at a feature corner stays, and no other point crosses a feature edge. Without feature
+/// edges the result is exactly that of no `features`.
 SmoothingResult smoothOnSurface(const QuadMesh& input,
   const std::vector<Vec3>& positions,
   PolygonMesh& mesh,
   std::vector<SurfacePoint>& where,
   const std::vector<char>& movable,
-  const SmoothingOptions& options);
+  const SmoothingOptions& options,
+  const FeatureCurves* features = nullptr);
 
 } // namespace ql
 
