@@ -21,6 +21,7 @@ add_executable(QuadLayoutCoreTests
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
+  Core/Remesh/TestFeatureSmoothing.cxx
   Core/Common/TestUnionFind.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
@@ -65,7 +66,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestLayoutOfBaseComplex.cxx
   RealMeshes/TestOptimalLayout.cxx
   RealMeshes/TestRemesh.cxx
-  RealMeshes/TestFeatureLayout.cxx)
+  RealMeshes/TestFeatureLayout.cxx
+  RealMeshes/TestFeatureRemesh.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,164 @@
+// The default remesh keeps the creases of the shared CAD meshes (DESIGN §8, issue 15): on the
+// optimal layout of the uncut mesh (what `quadlayout run` remeshes), the smoothing with feature
+// curves keeps every remeshed point that the placement put exactly on a crease on a crease, and
+// keeps at least as many of the input's sharp-edge samples as the smoothing without them
+// (issue 15's criterion, as Testing/RealMeshes/sharp_edges_kept.py: an input edge with a
+// dihedral angle above 35° sampled at its ends and middle, kept when a sharp output edge lies
+// within 1e-4 of the bounding-box diagonal).
+#include "FilterTestUtilities.h"
+
+#include "Layout/OptimalLayout.h"
+#include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
+#include "Remesh/PatchRemesher.h"
+
+#include <Eigen/Geometry>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace
+{
+using Segment = std::pair<ql::Vec3, ql::Vec3>;
+
+double degreesBetween(const ql::Vec3& a, const ql::Vec3& b)
+{
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+/// The interior edges whose two quads' normals (cross product of the diagonals) differ by more
+/// than 35°: the criterion's sharp edges, computed independently of findFeatureCurves.
+std::vector<Segment> sharpEdges(const ql::PolygonMesh& mesh)
+{
+  std::map<std::pair<int, int>, std::vector<int>> faces;
+  for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = mesh.polygons[f][k], b = mesh.polygons[f][(k + 1) % 4];
+      faces[{ std::min(a, b), std::max(a, b) }].push_back(f);
+    }
+  const auto normal = [&](int f)
+  {
+    const auto& q = mesh.polygons[f];
+    const auto& p = mesh.points;
+    return ql::Vec3((p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]));
+  };
+  std::vector<Segment> sharp;
+  for (const auto& [edge, fs] : faces)
+    if (fs.size() == 2 && degreesBetween(normal(fs[0]), normal(fs[1])) > 35.0)
+      sharp.push_back({ mesh.points[edge.first], mesh.points[edge.second] });
+  return sharp;
+}
+
+double distanceToSegment(const ql::Vec3& p, const Segment& s)
+{
+  const ql::Vec3 ab = s.second - s.first;
+  const double d = ab.squaredNorm();
+  const double t = d > 0 ? std::clamp((p - s.first).dot(ab) / d, 0.0, 1.0) : 0.0;
+  return (p - (s.first + t * ab)).norm();
+}
+
+double nearest(const ql::Vec3& p, const std::vector<Segment>& segments)
+{
+  double best = 1e300;
+  for (const Segment& s : segments)
+    best = std::min(best, distanceToSegment(p, s));
+  return best;
+}
+
+double bboxDiagonal(const ql::PolygonMesh& mesh)
+{
+  ql::Vec3 lo = mesh.points[0], hi = mesh.points[0];
+  for (const ql::Vec3& p : mesh.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+/// Issue 15's criterion: input sharp-edge samples (ends and middle) near a sharp output edge.
+int keptSamples(const std::vector<Segment>& inputSharp,
+  const ql::PolygonMesh& output,
+  double tolerance)
+{
+  const std::vector<Segment> outputSharp = sharpEdges(output);
+  int kept = 0;
+  for (const Segment& s : inputSharp)
+    for (const ql::Vec3& p : { s.first, s.second, ql::Vec3(0.5 * (s.first + s.second)) })
+      kept += nearest(p, outputSharp) <= tolerance;
+  return kept;
+}
+
+const char* const sharpMeshes[] = { "qex_fandisk.obj",
+  "qm_rockerarm.obj",
+  "quadwild_joint.obj",
+  "quadwild_joint_fine.obj",
+  "qm_aquadom_quad.obj" };
+} // namespace
+
+TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  int keptWith = 0, keptWithout = 0;
+  for (const char* file : sharpMeshes)
+  {
+    SCOPED_TRACE(file);
+    const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/real/" + file);
+    const ql::QuadMesh mesh = ql::toQuadMesh(input);
+    ql::OptimalLayoutOptions layoutOptions;
+    layoutOptions.matching.timeLimitSeconds = 1e9; // stop on work, not on the clock
+    layoutOptions.matching.maxNodes = 200000;
+    const ql::OptimalLayoutResult layout =
+      ql::optimiseLayout(mesh, ql::buildPortGraph(mesh), layoutOptions);
+    ASSERT_TRUE(layout.check.isValid()) << layout.message;
+
+    ql::RemeshOptions unsmoothed, withFeatures, withoutFeatures;
+    unsmoothed.smoothing.sweeps = 0;
+    withoutFeatures.featureAngleDegrees = 0;
+    const ql::RemeshResult placed = ql::remeshLayout(mesh, input.points, layout.layout, unsmoothed);
+    const ql::RemeshResult kept = ql::remeshLayout(mesh, input.points, layout.layout, withFeatures);
+    const ql::RemeshResult free =
+      ql::remeshLayout(mesh, input.points, layout.layout, withoutFeatures);
+    ASSERT_EQ(placed.status, ql::RemeshStatus::Remeshed) << placed.message;
+    ASSERT_EQ(kept.mesh.polygons, placed.mesh.polygons); // smoothing never changes connectivity
+
+    // Points the placement put exactly on a crease (arc samples of arcs along a crease, nodes
+    // at crease vertices) are still exactly on one after smoothing.
+    const double diagonal = bboxDiagonal(input);
+    const std::vector<Segment> creases = sharpEdges(input);
+    ASSERT_FALSE(creases.empty());
+    int onCrease = 0;
+    for (size_t v = 0; v < placed.mesh.points.size(); ++v)
+      if (nearest(placed.mesh.points[v], creases) <= 1e-12 * diagonal)
+      {
+        ++onCrease;
+        EXPECT_LE(nearest(kept.mesh.points[v], creases), 1e-10 * diagonal)
+          << "remeshed point " << v << " left its crease";
+      }
+    EXPECT_GT(onCrease, 0);
+
+    const double tolerance = 1e-4 * diagonal;
+    const int samples = 3 * static_cast<int>(creases.size());
+    const int keptPlaced = keptSamples(creases, placed.mesh, tolerance);
+    const int keptSmoothed = keptSamples(creases, kept.mesh, tolerance);
+    const int keptFree = keptSamples(creases, free.mesh, tolerance);
+    EXPECT_GE(keptSmoothed, keptFree);
+    keptWith += keptSmoothed;
+    keptWithout += keptFree;
+    std::cout << file << ": sharp-edge samples kept of " << samples << ": placement " << keptPlaced
+              << ", smoothed with features " << keptSmoothed << ", without " << keptFree << "; "
+              << onCrease << " remeshed points on creases; worst scaled Jacobian "
+              << kept.smoothing.worstQualityAfter << " (without features "
+              << free.smoothing.worstQualityAfter << ")\n";
+  }
+  EXPECT_GT(keptWith, keptWithout);
+}
