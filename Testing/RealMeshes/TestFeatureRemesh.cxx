@@ -1,6 +1,7 @@
 // The default remesh keeps the creases of the shared CAD meshes (DESIGN §8, issue 15): on the
 // optimal layout of the uncut mesh (what `quadlayout run` remeshes), the smoothing with feature
-// curves keeps every remeshed point that the placement put exactly on a crease on a crease, and
+// curves keeps every remeshed point that the placement put exactly on a kept feature curve (one
+// of at least RemeshOptions::minimumFeatureCurveElements elements) on a crease, and
 // keeps at least as many of the input's sharp-edge samples as the smoothing without them
 // (issue 15's criterion, as Testing/RealMeshes/sharp_edges_kept.py: an input edge with a
 // dihedral angle above 35° sampled at its ends and middle, kept when a sharp output edge lies
@@ -8,9 +9,11 @@
 #include "FilterTestUtilities.h"
 
 #include "Layout/OptimalLayout.h"
+#include "Mesh/FeatureCurves.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraphProblem.h"
 #include "Remesh/PatchRemesher.h"
+#include "Remesh/SlidingLines.h"
 
 #include <Eigen/Geometry>
 
@@ -131,14 +134,23 @@ TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
     ASSERT_EQ(placed.status, ql::RemeshStatus::Remeshed) << placed.message;
     ASSERT_EQ(kept.mesh.polygons, placed.mesh.polygons); // smoothing never changes connectivity
 
-    // Points the placement put exactly on a crease (arc samples of arcs along a crease, nodes
-    // at crease vertices) are still exactly on one after smoothing.
+    // Points the placement put exactly on a kept curve (arc samples of arcs along it, nodes at
+    // its vertices) are still on a crease after smoothing (within rounding).
     const double diagonal = bboxDiagonal(input);
     const std::vector<Segment> creases = sharpEdges(input);
     ASSERT_FALSE(creases.empty());
+    const ql::FeatureCurves curves = ql::withoutShortCurves(mesh,
+      input.points,
+      ql::findFeatureCurves(mesh, input.points),
+      withFeatures.minimumFeatureCurveElements * kept.edgeLength);
+    // On a curve by its surface point (a side or vertex of a curve edge): a folded input can put
+    // other edges on top of a curve geometrically.
+    const ql::SlidingLines lines = ql::buildSlidingLines(mesh, &curves);
     int onCrease = 0;
     for (size_t v = 0; v < placed.mesh.points.size(); ++v)
-      if (nearest(placed.mesh.points[v], creases) <= 1e-12 * diagonal)
+      if (ql::featurePointOf(mesh, lines, placed.surfacePoints[v], 1e-12).halfedge !=
+          ql::invalidIndex ||
+        ql::featureVertexAt(mesh, lines, placed.surfacePoints[v], 1e-12) != ql::invalidIndex)
       {
         ++onCrease;
         EXPECT_LE(nearest(kept.mesh.points[v], creases), 1e-10 * diagonal)

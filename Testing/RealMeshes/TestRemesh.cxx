@@ -57,6 +57,10 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     { "torus_f2000_s3.obj", { "area", "aspect" } },
     { "torus_f30000_s0.obj", { "area", "aspect" } },
     { "fandisk_like_f8000_s0.obj", { "area", "aspect" } },
+    // Issue 15: the smoothing keeps its creases, so points no longer move across them to even
+    // out its tapered chords (taper 48 in the patch holding the smallest elements): area p99/p1
+    // 12.6 against a bound of 11.1 (it met the bound, smoothing the creases away).
+    { "fandisk_like_f2000_s0.obj", { "area" } },
     // Its optimal layout (reached when the 3 s limit does not strike) has a patch whose chord
     // taper is reported as 7e299: a near-zero arc length (to be looked into).
     { "suzanne_subdiv_f8000_s0.obj", { "area" } },

@@ -4,6 +4,7 @@
 #include "Common/UnionFind.h"
 #include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/SlidingLines.h"
 
 #include <algorithm>
 #include <chrono>
@@ -369,7 +370,10 @@ private:
     {
       FeatureOptions featureOptions;
       featureOptions.featureAngleDegrees = options_.featureAngleDegrees;
-      features = findFeatureCurves(mesh_, positions_, featureOptions);
+      features = withoutShortCurves(mesh_,
+        positions_,
+        findFeatureCurves(mesh_, positions_, featureOptions),
+        options_.minimumFeatureCurveElements * result_.edgeLength);
     }
     result_.smoothing = smoothOnSurface(mesh_,
       positions_,

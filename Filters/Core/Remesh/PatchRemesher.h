@@ -38,6 +38,8 @@ struct RemeshOptions
   /// crosses a feature edge (DESIGN §8). 0 (or less): off. A mesh without feature edges is
   /// smoothed exactly as with 0.
   double featureAngleDegrees = 35.0;
+  /// Feature curves shorter than this many element sizes h are not kept (withoutShortCurves).
+  double minimumFeatureCurveElements = 4.0;
 };
 
 /// What remeshLayout did.

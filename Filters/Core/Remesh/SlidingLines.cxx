@@ -88,6 +88,44 @@ SlidingLines buildSlidingLines(const QuadMesh& mesh, const FeatureCurves* featur
 }
 
 //------------------------------------------------------------------------------
+FeatureCurves withoutShortCurves(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const FeatureCurves& features,
+  double minimumLength)
+{
+  FeatureCurves kept;
+  kept.isFeatureHalfedge.assign(features.isFeatureHalfedge.size(), 0);
+  kept.curveOfHalfedge.assign(features.curveOfHalfedge.size(), -1);
+  kept.isCorner.assign(features.isCorner.size(), 0);
+  kept.numberOfSkippedUserEdges = features.numberOfSkippedUserEdges;
+  for (const FeatureCurve& curve : features.curves)
+  {
+    double length = 0;
+    for (const Halfedge h : curve.halfedges)
+      length += (positions[mesh.tip(h)] - positions[mesh.tail(h)]).norm();
+    if (length < minimumLength)
+      continue;
+    const int id = static_cast<int>(kept.curves.size());
+    for (const Halfedge h : curve.halfedges)
+      for (const Halfedge g : { h, mesh.opposite(h) })
+      {
+        kept.isFeatureHalfedge[g] = 1;
+        kept.curveOfHalfedge[g] = id;
+      }
+    kept.numberOfFeatureEdges += static_cast<int>(curve.halfedges.size());
+    if (!curve.closed)
+      for (const Vertex v : { curve.vertices.front(), curve.vertices.back() })
+        if (!kept.isCorner[v])
+        {
+          kept.isCorner[v] = 1;
+          ++kept.numberOfCorners;
+        }
+    kept.curves.push_back(curve);
+  }
+  return kept;
+}
+
+//------------------------------------------------------------------------------
 Vertex featureVertexAt(const QuadMesh& mesh,
   const SlidingLines& lines,
   const SurfacePoint& p,

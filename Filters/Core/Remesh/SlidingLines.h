@@ -34,6 +34,16 @@ struct SlidingLines
 /// a boundary loop stops at a feature corner as well, so a crease's end on the boundary stays.
 SlidingLines buildSlidingLines(const QuadMesh& mesh, const FeatureCurves* features);
 
+/// `features` without the curves shorter than `minimumLength` (sum of their edge lengths): a
+/// remesh with elements of size h cannot follow a crease much shorter than a few elements, and
+/// the many one- or two-edge "curves" of a coarse organic mesh (edges just above the angle on a
+/// bumpy surface) are no crease at all; keeping them would pin corners all over the surface.
+/// Curves are renumbered; corners are the ends of the kept open curves.
+FeatureCurves withoutShortCurves(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const FeatureCurves& features,
+  double minimumLength);
+
 /// The feature vertex at `p` when `p` lies at a face corner (within `tolerance` in local
 /// coordinates) whose vertex is on a feature curve or a corner; invalidIndex otherwise.
 Vertex featureVertexAt(const QuadMesh& mesh,
