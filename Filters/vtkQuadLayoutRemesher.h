@@ -19,8 +19,9 @@
  *   mesh is smoothed on the input surface (nodes and arc samples move too; boundary points
  *   slide along their loop; no step lowers the worst element or inverts one). The input's
  *   feature curves (edges with a dihedral angle above FeatureAngle, as vtkFeatureCurveExtractor
- *   finds them) are kept: points on a curve slide along it only, feature corners stay, and no
- *   point crosses a feature edge (DESIGN §8).
+ *   finds them, without curves shorter than 4 elements) are kept: points placed within half an
+ *   element of a curve are first snapped onto it, points on a curve slide along it only, feature
+ *   corners stay, and no point crosses a feature edge (DESIGN §8).
  * - TargetFaces: the same with the h that gives about TargetFaces faces.
  * - UniformGrid: the paper's K×K grid per patch (GridResolution), bilinear, not smoothed.
  *

@@ -34,6 +34,7 @@ add_library(QuadLayoutCore STATIC
   PortGraph/RasteriseSeparatrix.cxx
   Remesh/ChordSizing.cxx
   Remesh/PatchQuality.cxx
+  Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx

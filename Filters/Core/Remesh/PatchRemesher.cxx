@@ -4,6 +4,7 @@
 #include "Common/UnionFind.h"
 #include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/FeatureSnapping.h"
 #include "Remesh/SlidingLines.h"
 
 #include <algorithm>
@@ -375,6 +376,15 @@ private:
         findFeatureCurves(mesh_, positions_, featureOptions),
         options_.minimumFeatureCurveElements * result_.edgeLength);
     }
+    if (features.numberOfFeatureEdges > 0 && options_.snapToFeatureCurves)
+      snapToFeatureCurves(mesh_,
+        positions_,
+        buildSlidingLines(mesh_, &features),
+        result_.mesh,
+        result_.surfacePoints,
+        movable,
+        0.5,
+        options_.smoothing.acceptedQuality);
     result_.smoothing = smoothOnSurface(mesh_,
       positions_,
       result_.mesh,

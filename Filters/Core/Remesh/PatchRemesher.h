@@ -40,6 +40,9 @@ struct RemeshOptions
   double featureAngleDegrees = 35.0;
   /// Feature curves shorter than this many element sizes h are not kept (withoutShortCurves).
   double minimumFeatureCurveElements = 4.0;
+  /// Before smoothing, points placed near a kept feature curve move onto it
+  /// (snapToFeatureCurves), so that rows of the remesh along a crease follow it.
+  bool snapToFeatureCurves = true;
 };
 
 /// What remeshLayout did.

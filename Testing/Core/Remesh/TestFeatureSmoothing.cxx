@@ -3,9 +3,11 @@
 // mesh to smooth. Points on the crease must stay on the crease line and slide along it, the
 // crease's ends (feature corners on the boundary) must not move, and no other point may cross
 // the crease. Without the feature curves the same smoothing does take points off the crease,
-// so the test sees the constraint; a mesh without feature edges is smoothed exactly as without.
+// so the test sees the constraint; a mesh without feature edges is smoothed exactly as without;
+// points placed near the crease snap onto it.
 #include "Mesh/FeatureCurves.h"
 #include "Mesh/MeshGenerators.h"
+#include "Remesh/FeatureSnapping.h"
 #include "Remesh/SlidingLines.h"
 #include "Remesh/SurfaceSmoothing.h"
 
@@ -181,4 +183,41 @@ TEST(FeatureSmoothing, SlidingLinesFollowTheCreaseOnBothSides)
   for (ql::Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
     if (mesh.isBoundaryHalfedge(h) && lines.isCorner[mesh.tip(h)])
       EXPECT_EQ(lines.following[h], ql::invalidIndex);
+}
+
+TEST(FeatureSmoothing, PointsNearTheCreaseSnapOntoIt)
+{
+  // The plate with its inner crease points moved 0.2 of a unit diagonally into a face: off the
+  // crease, closer to it than half their shortest edge; the far points stay where they are.
+  const ql::PolygonMesh input = ql::makeFoldedPlate(nx, ny, foldColumn, 60);
+  const ql::QuadMesh mesh = connectivity(input);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
+  const ql::SlidingLines lines = ql::buildSlidingLines(mesh, &features);
+  ql::PolygonMesh output = input;
+  std::vector<ql::SurfacePoint> where(input.points.size());
+  std::vector<char> placed(input.points.size(), 0), moved(input.points.size(), 0);
+  for (ql::Face f = 0; f < mesh.numberOfFaces(); ++f)
+    for (int c = 0; c < 4; ++c)
+    {
+      const ql::Vertex v = mesh.face(f)[c];
+      if (placed[v])
+        continue;
+      placed[v] = 1;
+      moved[v] = onCrease(input.points[v]) && !mesh.isBoundaryVertex(v);
+      where[v] = { f,
+        cornerUv(c) + (moved[v] ? 0.2 : 0.0) * (Eigen::Vector2d(0.5, 0.5) - cornerUv(c)) };
+      output.points[v] = ql::evaluateSurface(mesh, input.points, where[v]);
+    }
+  const std::vector<ql::Vec3> before = output.points;
+  const int snapped = ql::snapToFeatureCurves(
+    mesh, input.points, lines, output, where, std::vector<char>(before.size(), 1), 0.5, 0.0);
+  EXPECT_EQ(snapped, ny - 1);
+  for (size_t v = 0; v < before.size(); ++v)
+  {
+    if (moved[v])
+      EXPECT_TRUE(onCrease(output.points[v])) << "point " << v << " not snapped";
+    else
+      EXPECT_EQ(output.points[v], before[v]) << "point " << v << " moved";
+    EXPECT_LT((output.points[v] - ql::evaluateSurface(mesh, input.points, where[v])).norm(), 1e-12);
+  }
 }
