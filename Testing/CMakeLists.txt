@@ -22,6 +22,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
   Core/Remesh/TestSurfaceSmoothing.cxx
+  Core/Remesh/TestFeatureSmoothing.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
@@ -70,7 +71,8 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestOptimalLayout.cxx
   RealMeshes/TestRemesh.cxx
   RealMeshes/TestFeatureLayout.cxx
-  RealMeshes/TestSingularityPairRemoval.cxx)
+  RealMeshes/TestSingularityPairRemoval.cxx
+  RealMeshes/TestFeatureRemesh.cxx)
 target_link_libraries(QuadLayoutRealMeshTests PRIVATE QuadLayoutVtkTestUtilities
   GTest::gtest_main)
 gtest_discover_tests(QuadLayoutRealMeshTests TEST_PREFIX "RealMeshes." DISCOVERY_TIMEOUT 60)

@@ -39,7 +39,9 @@ add_library(QuadLayoutCore STATIC
   Remesh/ChordSizing.cxx
   Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
+  Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
+  Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx
   Remesh/SurfaceSmoothing.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,8 +2,11 @@
 
 #include "Common/Assert.h"
 #include "Common/UnionFind.h"
+#include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/FeatureSnapping.h"
 #include "Remesh/PatchParametrisation.h"
+#include "Remesh/SlidingLines.h"
 
 #include <algorithm>
 #include <chrono>
@@ -377,8 +380,32 @@ private:
       if (result_.patchOfFace[f] < 0)
         for (const int v : result_.mesh.polygons[f])
           movable[v] = 0; // passed-through faces keep their points
-    result_.smoothing = smoothOnSurface(
-      mesh_, positions_, result_.mesh, result_.surfacePoints, movable, options_.smoothing);
+    FeatureCurves features;
+    if (options_.featureAngleDegrees > 0 && options_.smoothing.sweeps > 0)
+    {
+      FeatureOptions featureOptions;
+      featureOptions.featureAngleDegrees = options_.featureAngleDegrees;
+      features = withoutShortCurves(mesh_,
+        positions_,
+        findFeatureCurves(mesh_, positions_, featureOptions),
+        options_.minimumFeatureCurveElements * result_.edgeLength);
+    }
+    if (features.numberOfFeatureEdges > 0 && options_.snapToFeatureCurves)
+      snapToFeatureCurves(mesh_,
+        positions_,
+        buildSlidingLines(mesh_, &features),
+        result_.mesh,
+        result_.surfacePoints,
+        movable,
+        0.5,
+        options_.smoothing.acceptedQuality);
+    result_.smoothing = smoothOnSurface(mesh_,
+      positions_,
+      result_.mesh,
+      result_.surfacePoints,
+      movable,
+      options_.smoothing,
+      features.numberOfFeatureEdges > 0 ? &features : nullptr);
   }
 
   // -- Development: a rigid transform per polygon, walking glued edges (DESIGN §6).

@@ -36,6 +36,16 @@ struct RemeshOptions
   /// Singular vertices removed by the layout (DESIGN §9), sorted: a patch holding some of them
   /// (and no other) is remeshed through PatchParametrisation instead of its flat chart.
   std::vector<Vertex> removedSingularities;
+  /// The input's feature edges (dihedral angle above this, degrees; findFeatureCurves) are kept
+  /// by the smoothing: points on a feature curve slide along it, feature corners stay, no point
+  /// crosses a feature edge (DESIGN §8). 0 (or less): off. A mesh without feature edges is
+  /// smoothed exactly as with 0.
+  double featureAngleDegrees = 35.0;
+  /// Feature curves shorter than this many element sizes h are not kept (withoutShortCurves).
+  double minimumFeatureCurveElements = 4.0;
+  /// Before smoothing, points placed near a kept feature curve move onto it
+  /// (snapToFeatureCurves), so that rows of the remesh along a crease follow it.
+  bool snapToFeatureCurves = true;
 };
 
 /// What remeshLayout did.

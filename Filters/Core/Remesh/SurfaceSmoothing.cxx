@@ -1,6 +1,7 @@
 #include "Remesh/SurfaceSmoothing.h"
 
 #include "Common/Assert.h"
+#include "Remesh/SlidingLines.h"
 
 #include <Eigen/Geometry>
 
@@ -47,12 +48,59 @@ enum class PointKind : unsigned char
   Boundary
 };
 
-/// What one point needs during the sweeps.
+/// What one point needs during the sweeps. Boundary: the point slides along its line (a
+/// boundary loop or a feature curve) towards the midpoint of its two neighbours on that line;
+/// on a feature curve they are -1 when it has not exactly two, and it slides towards its
+/// interior target instead.
 struct PointRole
 {
   PointKind kind = PointKind::Fixed;
   int boundaryNeighbour[2] = { -1, -1 };
 };
+
+// -- Feature curves (DESIGN §8): which points lie on them, and their neighbours along them.
+
+constexpr int offFeatures = -1, atFeatureCorner = -2;
+
+/// Per point: its feature curve, atFeatureCorner or offFeatures; `onCurve` gets its curve point.
+std::vector<int> featureCurveOfPoints(const QuadMesh& input,
+  const SlidingLines& lines,
+  const std::vector<SurfacePoint>& where,
+  std::vector<BoundaryPoint>& onCurve)
+{
+  std::vector<int> curve(where.size(), offFeatures);
+  onCurve.assign(where.size(), BoundaryPoint{});
+  if (!lines.hasFeatures)
+    return curve;
+  for (size_t v = 0; v < where.size(); ++v)
+  {
+    const Vertex at = featureVertexAt(input, lines, where[v]);
+    if (at != invalidIndex && lines.isCorner[at])
+      curve[v] = atFeatureCorner;
+    else if ((onCurve[v] = featurePointOf(input, lines, where[v])).halfedge != invalidIndex)
+      curve[v] = lines.curveOfHalfedge[onCurve[v].halfedge];
+  }
+  return curve;
+}
+
+/// The role of an interior output point v lying on feature curve `curve[v]` (>= 0): it slides
+/// along the curve; its neighbours on it are the edge neighbours on the same curve or at a
+/// corner, when there are exactly two.
+PointRole featureRole(int v, const std::vector<int>& edgeNeighbours, const std::vector<int>& curve)
+{
+  PointRole role;
+  role.kind = PointKind::Boundary;
+  std::vector<int> along;
+  for (const int w : edgeNeighbours)
+    if (curve[w] == curve[v] || curve[w] == atFeatureCorner)
+      along.push_back(w);
+  if (along.size() == 2)
+  {
+    role.boundaryNeighbour[0] = along[0];
+    role.boundaryNeighbour[1] = along[1];
+  }
+  return role;
+}
 
 /// Classifies every point: an edge v→w is on the output's boundary when no face has w→v.
 std::vector<PointRole> classifyPoints(const QuadMesh& input,
@@ -60,10 +108,13 @@ std::vector<PointRole> classifyPoints(const QuadMesh& input,
   const PointStars& stars,
   const std::vector<SurfacePoint>& where,
   const std::vector<char>& movable,
+  const SlidingLines& lines,
   std::vector<BoundaryPoint>& onBoundary)
 {
   const int n = static_cast<int>(mesh.points.size());
   std::vector<PointRole> roles(n);
+  std::vector<BoundaryPoint> onCurve;
+  const std::vector<int> curve = featureCurveOfPoints(input, lines, where, onCurve);
   onBoundary.assign(n, BoundaryPoint{});
   std::vector<int> after, before, ends;
   for (int v = 0; v < n; ++v)
@@ -86,6 +137,14 @@ std::vector<PointRole> classifyPoints(const QuadMesh& input,
     for (const int w : before)
       if (std::find(after.begin(), after.end(), w) == after.end())
         ends.push_back(w);
+    if (curve[v] == atFeatureCorner)
+      continue; // feature corners stay
+    if (ends.empty() && curve[v] >= 0)
+    {
+      roles[v] = featureRole(v, after, curve);
+      onBoundary[v] = onCurve[v];
+      continue;
+    }
     if (ends.empty())
     {
       roles[v].kind = PointKind::Interior;
@@ -111,18 +170,21 @@ public:
     PolygonMesh& mesh,
     std::vector<SurfacePoint>& where,
     const std::vector<char>& movable,
-    const SmoothingOptions& options)
+    const SmoothingOptions& options,
+    const FeatureCurves* features)
     : input_(input)
     , positions_(positions)
     , mesh_(mesh)
     , where_(where)
     , options_(options)
     , stars_(buildStars(mesh))
+    , lines_(buildSlidingLines(input, features))
   {
     quads_.reserve(mesh.polygons.size()); // flat: one cache line per quad, not a heap vector
     for (const auto& q : mesh.polygons)
       quads_.push_back({ q[0], q[1], q[2], q[3] });
-    roles_ = classifyPoints(input, mesh, stars_, where, movable, onBoundary_);
+    walk_ = lines_.walk();
+    roles_ = classifyPoints(input, mesh, stars_, where, movable, lines_, onBoundary_);
     double area = 0;
     for (size_t f = 0; f < mesh.polygons.size(); ++f)
       area += quadArea(static_cast<int>(f));
@@ -408,10 +470,13 @@ private:
   {
     const Vec3 old = mesh_.points[v];
     const bool interior = roles_[v].kind == PointKind::Interior;
-    const Vec3 goal = interior ? interiorTarget(v)
-                               : Vec3(0.5 *
-                                   (mesh_.points[roles_[v].boundaryNeighbour[0]] +
-                                     mesh_.points[roles_[v].boundaryNeighbour[1]]));
+    // A line point without two neighbours on its line (a curve end inside a patch row) aims
+    // where an interior point would, but still slides along its line.
+    const Vec3 goal = interior || roles_[v].boundaryNeighbour[0] < 0
+      ? interiorTarget(v)
+      : Vec3(0.5 *
+          (mesh_.points[roles_[v].boundaryNeighbour[0]] +
+            mesh_.points[roles_[v].boundaryNeighbour[1]]));
     const Vec3 target = old + options_.relaxation * (goal - old);
     if ((target - old).squaredNorm() <= stillMove_ * stillMove_)
       return 0; // as good as still: not worth a projection and the guard
@@ -419,10 +484,15 @@ private:
     SurfacePoint landing;
     BoundaryPoint slid;
     if (interior)
-      landing = projectOntoSurface(input_, positions_, where_[v], target);
+      landing = projectOntoSurface(input_,
+        positions_,
+        where_[v],
+        target,
+        64,
+        lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
     else
     {
-      slid = projectOntoBoundary(input_, positions_, onBoundary_[v], target);
+      slid = slideAlongLine(input_, positions_, walk_, onBoundary_[v], target);
       landing = surfacePointOf(slid);
     }
     const Vec3 moved = evaluateSurface(input_, positions_, landing);
@@ -449,6 +519,8 @@ private:
   const SmoothingOptions& options_;
   PointStars stars_;
   std::vector<std::array<int, 4>> quads_; ///< mesh_.polygons, flat
+  SlidingLines lines_;                    ///< boundary loops and feature curves
+  LineWalk walk_;                         ///< along lines_
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
   std::vector<Figures> cached_;           ///< per face: its figures at the current positions
@@ -486,7 +558,8 @@ SmoothingResult smoothOnSurface(const QuadMesh& input,
   PolygonMesh& mesh,
   std::vector<SurfacePoint>& where,
   const std::vector<char>& movable,
-  const SmoothingOptions& options)
+  const SmoothingOptions& options,
+  const FeatureCurves* features)
 {
   QL_ASSERT(where.size() == mesh.points.size() && movable.size() == mesh.points.size(),
     "one surface point and one movable flag per point expected");
@@ -494,7 +567,7 @@ SmoothingResult smoothOnSurface(const QuadMesh& input,
     QL_ASSERT(q.size() == 4, "smoothOnSurface needs a pure quad mesh");
   if (options.sweeps <= 0 || mesh.polygons.empty())
     return SmoothingResult{};
-  return Smoother(input, positions, mesh, where, movable, options).run();
+  return Smoother(input, positions, mesh, where, movable, options, features).run();
 }
 
 } // namespace ql
