@@ -196,7 +196,9 @@ void configureRemesher(const Arguments& arguments, vtkQuadLayoutRemesher* remesh
     remesher->SetTargetEdgeLength(arguments.number("target-edge-length", 0.0, 1e-300, 1e300));
   }
   // 0 keeps the unsmoothed placement (arc samples and Coons fill), e.g. to compare against it.
-  remesher->SetSmoothingSweeps(arguments.integer("smoothing-sweeps", 12, 0, 1000));
+  // The default is the filter's own, so that the CLI and a pipeline give the same mesh.
+  remesher->SetSmoothingSweeps(
+    arguments.integer("smoothing-sweeps", remesher->GetSmoothingSweeps(), 0, 1000));
 }
 
 } // namespace qlcli

@@ -98,7 +98,7 @@ feature_corners and features_cut. graph and match take --cut-features: the mesh 
 along the feature curves first, so that no layout arc crosses one and every curve is made of
 layout arcs. run does not cut yet (the remesh cannot glue the two sides back), but its smoothing
 keeps the curves: points on a curve slide along it only, corners stay, no point crosses one.
-run takes --smoothing-sweeps N (default 12; 0: the unsmoothed placement).
+run takes --smoothing-sweeps N (default 30; 0: the unsmoothed placement).
 
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.
