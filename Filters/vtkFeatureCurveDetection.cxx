@@ -2,6 +2,7 @@
 
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadLayoutFieldData.h"
+#include "vtkQuadMeshConversion.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -44,6 +45,19 @@ void collectUserEdges(vtkPolyData* input,
 }
 
 } // namespace
+
+//------------------------------------------------------------------------------
+bool vtkFeatureCurveDetection::ConvertAndFind(vtkAlgorithm* self,
+  vtkPolyData* input,
+  double featureAngle,
+  double cornerAngle,
+  ql::PolygonMesh& geometry,
+  ql::QuadMesh& mesh,
+  ql::FeatureCurves& features)
+{
+  return vtkQuadMeshConversion::ToCoreOrError(self, input, geometry, mesh) &&
+    Find(self, input, mesh, geometry, featureAngle, cornerAngle, features);
+}
 
 //------------------------------------------------------------------------------
 bool vtkFeatureCurveDetection::Find(vtkAlgorithm* self,

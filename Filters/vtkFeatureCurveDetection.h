@@ -27,6 +27,15 @@ public:
     double featureAngle,
     double cornerAngle,
     ql::FeatureCurves& features);
+  /// The filters' first step: converts `input` (ToCoreOrError) and finds its feature curves as
+  /// Find does; false, reported through `self`, when either fails.
+  static bool ConvertAndFind(vtkAlgorithm* self,
+    vtkPolyData* input,
+    double featureAngle,
+    double cornerAngle,
+    ql::PolygonMesh& geometry,
+    ql::QuadMesh& mesh,
+    ql::FeatureCurves& features);
   /// The field arrays NumberOfFeatureEdges, NumberOfFeatureCurves, NumberOfFeatureCorners,
   /// NumberOfSkippedFeatureEdges and FeatureAngle.
   static void AddCounts(const ql::FeatureCurves& features,

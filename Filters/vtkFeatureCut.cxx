@@ -3,7 +3,6 @@
 #include "vtkFeatureCurveDetection.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadLayoutFieldData.h"
-#include "vtkQuadMeshConversion.h"
 
 #include "Mesh/FeatureCut.h"
 
@@ -81,11 +80,9 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
 
   ql::PolygonMesh geometry;
   ql::QuadMesh mesh;
-  if (!vtkQuadMeshConversion::ToCoreOrError(this, input, geometry, mesh))
-    return 0;
   ql::FeatureCurves features;
-  if (!vtkFeatureCurveDetection::Find(
-        this, input, mesh, geometry, this->FeatureAngle, this->CornerAngle, features))
+  if (!vtkFeatureCurveDetection::ConvertAndFind(
+        this, input, this->FeatureAngle, this->CornerAngle, geometry, mesh, features))
     return 0;
   this->UpdateProgress(0.5);
   const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
