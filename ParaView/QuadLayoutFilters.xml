@@ -361,6 +361,7 @@
       <Hints>
         <ShowInMenu category="QuadLayout" />
         <Visibility replace_input="0" />
+        <View type="None" port="1" />
       </Hints>
     </SourceProxy>
 
