@@ -4,9 +4,11 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCoordinate.h>
 #include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -16,6 +18,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -108,6 +111,30 @@ vtkNew<vtkActor> linesActor(vtkPolyData* data, double r, double g, double b, dou
   return actor;
 }
 
+/// The candidate pairs whose PairRemoved flag is set, as lines on the same points; null when
+/// there is none.
+vtkSmartPointer<vtkPolyData> removedPairs(vtkPolyData* pairs)
+{
+  vtkDataArray* removed =
+    pairs ? pairs->GetCellData()->GetArray(vtkQuadLayoutArrays::PairRemoved) : nullptr;
+  if (!removed)
+    return nullptr;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pairs->GetNumberOfCells(); ++c)
+    if (removed->GetTuple1(c) != 0)
+    {
+      pairs->GetCellPoints(c, ids);
+      lines->InsertNextCell(ids);
+    }
+  if (lines->GetNumberOfCells() == 0)
+    return nullptr;
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(pairs->GetPoints());
+  result->SetLines(lines);
+  return result;
+}
+
 /// The remeshed surface coloured by Verdict's scaled Jacobian (cell array ScaledJacobian), red
 /// at 0 and below (inverted), through yellow to green at 1 (a square), with its colour bar.
 void addQualityPanel(vtkRenderer* renderer, vtkPolyData* remeshed)
@@ -193,6 +220,10 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   if (content.featureCurves && content.featureCurves->GetNumberOfCells() > 0)
     for (vtkRenderer* r : { left.Get(), right.Get() })
       r->AddActor(linesActor(content.featureCurves, 0.1, 0.65, 0.2, 3.0));
+  const vtkSmartPointer<vtkPolyData> pairs = removedPairs(content.singularityPairs);
+  if (pairs)
+    for (vtkRenderer* r : { left.Get(), right.Get() })
+      r->AddActor(linesActor(pairs, 0.85, 0.1, 0.75, 7.0));
   left->AddViewProp(
     caption("base complex B: " + std::to_string(content.baseComplexPatches) + " patches"));
   vtkNew<vtkPolyData> coloured; // the caller's data stays untouched
@@ -202,7 +233,9 @@ bool writeLayoutPicture(const LayoutPictureContent& content,
   right->AddActor(linesActor(content.layoutArcs, 0.05, 0.05, 0.05, 2.5));
   right->AddActor(linesActor(content.singularities, 0.1, 0.2, 0.8, 1.0));
   right->AddViewProp(
-    caption("optimised layout: " + std::to_string(content.layoutPatches) + " patches"));
+    caption("optimised layout: " + std::to_string(content.layoutPatches) + " patches" +
+      (pairs ? ", " + std::to_string(pairs->GetNumberOfCells()) + " singularity pairs removed"
+             : std::string())));
   addQualityPanel(quality, content.remeshed);
   quality->AddViewProp(
     caption("element quality: " + std::to_string(content.remeshed->GetNumberOfPolys()) + " quads"));

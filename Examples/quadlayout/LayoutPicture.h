@@ -11,7 +11,8 @@ namespace qlcli
 /// What the picture shows: left the input surface with the base complex B, middle the remeshed
 /// surface coloured by patch with the optimised layout, right the remeshed surface coloured by
 /// Verdict's scaled Jacobian with a colour bar. Sharp feature curves (when given) are drawn in
-/// green over the left and middle panels.
+/// green over the left and middle panels; singularity pairs the matching removed (when given)
+/// as thick magenta segments, from the valence-3 to the valence-5 vertex, over both.
 struct LayoutPictureContent
 {
   vtkPolyData* input = nullptr;            ///< the input mesh
@@ -20,6 +21,8 @@ struct LayoutPictureContent
   vtkPolyData* remeshed = nullptr;         ///< vtkQuadLayoutRemesher output 0 (PatchId)
   vtkPolyData* layoutArcs = nullptr;       ///< vtkQuadLayoutRemesher output 1
   vtkPolyData* featureCurves = nullptr;    ///< vtkFeatureCurveExtractor output, or none
+  vtkPolyData* singularityPairs =
+    nullptr; ///< vtkConstrainedMatching output 1 (PairRemoved), or none
   int baseComplexPatches = 0, layoutPatches = 0;
 };
 

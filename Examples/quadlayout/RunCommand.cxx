@@ -140,6 +140,7 @@ int runRun(int argc, char** argv, int first)
     content.remeshed = remeshed;
     content.layoutArcs = arcs;
     content.featureCurves = pipeline.featureCurves()->GetOutput();
+    content.singularityPairs = pipeline.matcher()->GetPairsOutput();
     content.baseComplexPatches = static_cast<int>(
       field(pipeline.extractor()->GetOutput(0), vtkQuadLayoutArrays::NumberOfBaseComplexPatches));
     content.layoutPatches =
