@@ -47,16 +47,17 @@ void collectUserEdges(vtkPolyData* input,
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkFeatureCurveDetection::ConvertAndFind(vtkAlgorithm* self,
+std::shared_ptr<const vtkQuadMeshCore> vtkFeatureCurveDetection::ConvertAndFind(vtkAlgorithm* self,
   vtkPolyData* input,
   double featureAngle,
   double cornerAngle,
-  ql::PolygonMesh& geometry,
-  ql::QuadMesh& mesh,
   ql::FeatureCurves& features)
 {
-  return vtkQuadMeshConversion::ToCoreOrError(self, input, geometry, mesh) &&
-    Find(self, input, mesh, geometry, featureAngle, cornerAngle, features);
+  std::shared_ptr<const vtkQuadMeshCore> core =
+    vtkQuadMeshConversion::SharedCoreOrError(self, input);
+  if (!core || !Find(self, input, core->mesh, core->geometry, featureAngle, cornerAngle, features))
+    return nullptr;
+  return core;
 }
 
 //------------------------------------------------------------------------------

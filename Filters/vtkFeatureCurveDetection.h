@@ -5,9 +5,12 @@
 
 #include "Mesh/FeatureCurves.h"
 
+#include <memory> // for std::shared_ptr
+
 class vtkAlgorithm;
 class vtkFieldData;
 class vtkPolyData;
+struct vtkQuadMeshCore;
 
 /**
  * @class vtkFeatureCurveDetection
@@ -27,14 +30,13 @@ public:
     double featureAngle,
     double cornerAngle,
     ql::FeatureCurves& features);
-  /// The filters' first step: converts `input` (ToCoreOrError) and finds its feature curves as
-  /// Find does; false, reported through `self`, when either fails.
-  static bool ConvertAndFind(vtkAlgorithm* self,
+  /// The filters' first step: the input's shared core mesh (vtkQuadMeshConversion::
+  /// SharedCoreOrError: converted and validated once per input, not again here) and its feature
+  /// curves as Find gives them; null, reported through `self`, when either fails.
+  static std::shared_ptr<const vtkQuadMeshCore> ConvertAndFind(vtkAlgorithm* self,
     vtkPolyData* input,
     double featureAngle,
     double cornerAngle,
-    ql::PolygonMesh& geometry,
-    ql::QuadMesh& mesh,
     ql::FeatureCurves& features);
   /// The field arrays NumberOfFeatureEdges, NumberOfFeatureCurves, NumberOfFeatureCorners,
   /// NumberOfSkippedFeatureEdges and FeatureAngle.

@@ -3,6 +3,7 @@
 #include "vtkFeatureCurveDetection.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadLayoutFieldData.h"
+#include "vtkQuadMeshConversion.h" // vtkQuadMeshCore
 
 #include "Mesh/FeatureCurves.h"
 
@@ -91,11 +92,10 @@ int vtkFeatureCurveExtractor::RequestData(vtkInformation* vtkNotUsed(request),
   if (!input || input->GetNumberOfCells() == 0)
     return 1; // empty in, empty out
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
   ql::FeatureCurves features;
-  if (!vtkFeatureCurveDetection::ConvertAndFind(
-        this, input, this->FeatureAngle, this->CornerAngle, geometry, mesh, features))
+  const std::shared_ptr<const vtkQuadMeshCore> core = vtkFeatureCurveDetection::ConvertAndFind(
+    this, input, this->FeatureAngle, this->CornerAngle, features);
+  if (!core)
     return 0;
   this->UpdateProgress(0.7);
   vtkNew<vtkPolyData> curves;

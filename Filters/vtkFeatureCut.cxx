@@ -3,6 +3,7 @@
 #include "vtkFeatureCurveDetection.h"
 #include "vtkQuadLayoutArrays.h"
 #include "vtkQuadLayoutFieldData.h"
+#include "vtkQuadMeshConversion.h" // vtkQuadMeshCore
 
 #include "Mesh/FeatureCut.h"
 
@@ -78,14 +79,13 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   if (!input || input->GetNumberOfCells() == 0)
     return 1; // empty in, empty out
 
-  ql::PolygonMesh geometry;
-  ql::QuadMesh mesh;
   ql::FeatureCurves features;
-  if (!vtkFeatureCurveDetection::ConvertAndFind(
-        this, input, this->FeatureAngle, this->CornerAngle, geometry, mesh, features))
+  const std::shared_ptr<const vtkQuadMeshCore> core = vtkFeatureCurveDetection::ConvertAndFind(
+    this, input, this->FeatureAngle, this->CornerAngle, features);
+  if (!core)
     return 0;
   this->UpdateProgress(0.5);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, features);
   vtkNew<vtkPolyData> result;
   if (cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0)
     result->ShallowCopy(input); // nothing to cut: exactly the input, so exactly today's layout
