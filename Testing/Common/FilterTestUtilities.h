@@ -42,6 +42,14 @@ long long fieldValue(vtkPolyData* data, const char* name);
 /// The shared folder of the team (../shared), or empty when absent.
 std::string sharedDirectory();
 
+/// The shared meshes with sharp feature edges (CAD parts: creases and fillets along mesh
+/// lines), in the folders' README tables; the feature tests (issue 15) run on these.
+inline constexpr const char* sharpFeatureMeshes[] = { "qex_fandisk.obj",
+  "qm_rockerarm.obj",
+  "quadwild_joint.obj",
+  "quadwild_joint_fine.obj",
+  "qm_aquadom_quad.obj" };
+
 /// One row of a README table of shared meshes: column name -> cell text.
 using TableRow = std::map<std::string, std::string>;
 /// Parses the markdown table number `occurrence` (0 = first) in `readme` among those with a

@@ -45,11 +45,6 @@ std::vector<char> singularityFreeFaces(const ql::QuadMesh& mesh)
   return free;
 }
 
-const char* const sharpMeshes[] = { "qex_fandisk.obj",
-  "qm_rockerarm.obj",
-  "quadwild_joint.obj",
-  "quadwild_joint_fine.obj",
-  "qm_aquadom_quad.obj" };
 } // namespace
 
 TEST(FeatureLayoutSharedMeshes, CutMeshGivesAValidLayoutAlongTheCurves)
@@ -57,7 +52,7 @@ TEST(FeatureLayoutSharedMeshes, CutMeshGivesAValidLayoutAlongTheCurves)
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
     QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  for (const char* file : sharpMeshes)
+  for (const char* file : ql::test::sharpFeatureMeshes)
   {
     SCOPED_TRACE(file);
     const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/real/" + file);

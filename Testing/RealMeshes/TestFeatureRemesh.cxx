@@ -99,11 +99,6 @@ int keptSamples(const std::vector<Segment>& inputSharp,
   return kept;
 }
 
-const char* const sharpMeshes[] = { "qex_fandisk.obj",
-  "qm_rockerarm.obj",
-  "quadwild_joint.obj",
-  "quadwild_joint_fine.obj",
-  "qm_aquadom_quad.obj" };
 } // namespace
 
 TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
@@ -112,7 +107,7 @@ TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
   if (shared.empty())
     QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
   int keptWith = 0, keptWithout = 0;
-  for (const char* file : sharpMeshes)
+  for (const char* file : ql::test::sharpFeatureMeshes)
   {
     SCOPED_TRACE(file);
     const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/real/" + file);

@@ -432,18 +432,28 @@ TEST(ConstrainedMatching, TwoThreadPortfolioMatchesBruteForce)
   EXPECT_GT(cbcRan, 0) << "CBC never ran beside the tree";
 }
 
+namespace
+{
+/// Crossing-segment instances of seeds 1–3 with over 1000 conflict pairs: hard enough that the
+/// tree search and CBC both run.
+ql::MatchingProblem hardCrossingSegments(std::uint32_t seed)
+{
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = 16 + 4 * static_cast<int>(seed);
+  instance.rows = 20;
+  instance.radius = 4.0 + 0.5 * seed;
+  instance.seed = seed;
+  return ql::makeCrossingSegmentsProblem(instance);
+}
+} // namespace
+
 TEST(ConstrainedMatching, TwoThreadsGiveTheOneThreadOptimum)
 {
   // Crossing-segment instances hard enough for both searches to run: the same objective (the
   // selection may be another optimum), both certified.
   for (std::uint32_t seed = 1; seed <= 3; ++seed)
   {
-    ql::CrossingSegmentsOptions instance;
-    instance.columns = 16 + 4 * static_cast<int>(seed);
-    instance.rows = 20;
-    instance.radius = 4.0 + 0.5 * seed;
-    instance.seed = seed;
-    const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+    const ql::MatchingProblem problem = hardCrossingSegments(seed);
     ASSERT_GT(problem.allConflicts().size(), 1000u) << "seed " << seed;
     ql::MatchingOptions one;
     one.timeLimitSeconds = 60.0;
@@ -596,12 +606,7 @@ TEST(ConstrainedMatching, EnginesAgreeOnCrossingSegmentInstances)
 {
   for (std::uint32_t seed = 1; seed <= 3; ++seed)
   {
-    ql::CrossingSegmentsOptions instance;
-    instance.columns = 16 + 4 * static_cast<int>(seed);
-    instance.rows = 20;
-    instance.radius = 4.0 + 0.5 * seed;
-    instance.seed = seed;
-    const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+    const ql::MatchingProblem problem = hardCrossingSegments(seed);
     ASSERT_GT(problem.numberOfNodes, 200);
     ASSERT_GT(problem.allConflicts().size(), 1000u) << "seed " << seed;
     std::vector<double> objectives;
