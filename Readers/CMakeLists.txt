@@ -14,6 +14,7 @@ vtk_module_add_module(QuadLayout::Readers
   CLASSES ${classes}
   SOURCES vtkQuadMeshFEMModel.cxx vtkQuadMeshExodusExport.cxx vtkQuadMeshGmshExport.cxx
     vtkQuadMeshAbaqusExport.cxx vtkQuadMeshNastranExport.cxx
+    vtkQuadMeshFEMTextFile.cxx
   PRIVATE_HEADERS vtkQuadMeshErrorCapture.h vtkQuadMeshFileNames.h vtkQuadMeshTextParsing.h
     vtkQuadMeshFEMModel.h vtkQuadMeshFEMExport.h)
 

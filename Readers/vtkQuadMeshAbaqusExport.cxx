@@ -7,14 +7,11 @@
 
 #include <charconv>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
 namespace
 {
-using File = std::unique_ptr<FILE, int (*)(FILE*)>;
-
 /// The shortest text that reads back as exactly `value` (so coordinates survive bit for bit).
 std::string ShortestReal(double value)
 {
@@ -46,65 +43,58 @@ bool vtkQuadMeshWriteAbaqus(const vtkQuadMeshFEMModel& model,
   const std::string& path,
   std::string& error)
 {
-  File out(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!out)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  FILE* f = out.get();
-  std::fprintf(f,
-    "*HEADING\nQuadLayout remeshed quad surface: S4R shells, length unit of the input mesh\n"
-    "** Element sets: %s and PATCH_<id> (one per layout patch); node sets: BOUNDARY_<l> (one "
-    "per boundary loop).\n",
-    vtkQuadMeshFEMModel::AllElementsSetName());
-  std::fprintf(f, "*NODE\n");
-  for (std::size_t i = 0; i < model.Points.size(); ++i)
-  {
-    const auto& p = model.Points[i];
-    std::fprintf(f,
-      "%zu, %s, %s, %s\n",
-      i + 1,
-      ShortestReal(p[0]).c_str(),
-      ShortestReal(p[1]).c_str(),
-      ShortestReal(p[2]).c_str());
-  }
-  std::fprintf(f, "*ELEMENT, TYPE=S4R, ELSET=%s\n", vtkQuadMeshFEMModel::AllElementsSetName());
-  for (std::size_t e = 0; e < model.Quads.size(); ++e)
-  {
-    const auto& q = model.Quads[e];
-    std::fprintf(f,
-      "%zu, %lld, %lld, %lld, %lld\n",
-      e + 1,
-      static_cast<long long>(q[0]) + 1,
-      static_cast<long long>(q[1]) + 1,
-      static_cast<long long>(q[2]) + 1,
-      static_cast<long long>(q[3]) + 1);
-  }
-  for (std::size_t k = 0; k < model.PatchIds.size(); ++k)
-    WriteSet(
-      f, "ELSET", vtkQuadMeshFEMModel::PatchSetName(model.PatchIds[k]), model.PatchMembers[k]);
-  for (std::size_t l = 0; l < model.BoundaryLoops.size(); ++l)
-    WriteSet(
-      f, "NSET", vtkQuadMeshFEMModel::BoundarySetName(static_cast<int>(l)), model.BoundaryLoops[l]);
-  if (thickness > 0.0)
-  {
-    const char* material = vtkQuadMeshFEMModel::PlaceholderMaterialName();
-    std::fprintf(f,
-      "** Shell thickness in the input's length unit. %s is a placeholder, not a material:\n"
-      "** replace it (and its E = 1, nu = 0.3) before any analysis.\n"
-      "*SHELL SECTION, ELSET=%s, MATERIAL=%s\n%s\n*MATERIAL, NAME=%s\n*ELASTIC\n1., 0.3\n",
-      material,
-      vtkQuadMeshFEMModel::AllElementsSetName(),
-      material,
-      ShortestReal(thickness).c_str(),
-      material);
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(out.release()) != 0 || failed)
-  {
-    error = "the disk refused the data";
-    return false;
-  }
-  return true;
+  return vtkQuadMeshWriteTextFile(path,
+    error,
+    [&](FILE* f)
+    {
+      std::fprintf(f,
+        "*HEADING\nQuadLayout remeshed quad surface: S4R shells, length unit of the input mesh\n"
+        "** Element sets: %s and PATCH_<id> (one per layout patch); node sets: BOUNDARY_<l> (one "
+        "per boundary loop).\n",
+        vtkQuadMeshFEMModel::AllElementsSetName());
+      std::fprintf(f, "*NODE\n");
+      for (std::size_t i = 0; i < model.Points.size(); ++i)
+      {
+        const auto& p = model.Points[i];
+        std::fprintf(f,
+          "%zu, %s, %s, %s\n",
+          i + 1,
+          ShortestReal(p[0]).c_str(),
+          ShortestReal(p[1]).c_str(),
+          ShortestReal(p[2]).c_str());
+      }
+      std::fprintf(f, "*ELEMENT, TYPE=S4R, ELSET=%s\n", vtkQuadMeshFEMModel::AllElementsSetName());
+      for (std::size_t e = 0; e < model.Quads.size(); ++e)
+      {
+        const auto& q = model.Quads[e];
+        std::fprintf(f,
+          "%zu, %lld, %lld, %lld, %lld\n",
+          e + 1,
+          static_cast<long long>(q[0]) + 1,
+          static_cast<long long>(q[1]) + 1,
+          static_cast<long long>(q[2]) + 1,
+          static_cast<long long>(q[3]) + 1);
+      }
+      for (std::size_t k = 0; k < model.PatchIds.size(); ++k)
+        WriteSet(
+          f, "ELSET", vtkQuadMeshFEMModel::PatchSetName(model.PatchIds[k]), model.PatchMembers[k]);
+      for (std::size_t l = 0; l < model.BoundaryLoops.size(); ++l)
+        WriteSet(f,
+          "NSET",
+          vtkQuadMeshFEMModel::BoundarySetName(static_cast<int>(l)),
+          model.BoundaryLoops[l]);
+      if (thickness > 0.0)
+      {
+        const char* material = vtkQuadMeshFEMModel::PlaceholderMaterialName();
+        std::fprintf(f,
+          "** Shell thickness in the input's length unit. %s is a placeholder, not a material:\n"
+          "** replace it (and its E = 1, nu = 0.3) before any analysis.\n"
+          "*SHELL SECTION, ELSET=%s, MATERIAL=%s\n%s\n*MATERIAL, NAME=%s\n*ELASTIC\n1., 0.3\n",
+          material,
+          vtkQuadMeshFEMModel::AllElementsSetName(),
+          material,
+          ShortestReal(thickness).c_str(),
+          material);
+      }
+    });
 }

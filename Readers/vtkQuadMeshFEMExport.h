@@ -15,9 +15,18 @@
 #ifndef vtkQuadMeshFEMExport_h
 #define vtkQuadMeshFEMExport_h
 
+#include <cstdio>
+#include <functional>
 #include <string>
 
 struct vtkQuadMeshFEMModel;
+
+/// The text formats' common frame (Abaqus, Nastran): opens `path`, lets `body` write to it and
+/// closes it, false with "cannot open the file" or "the disk refused the data" (any stream
+/// error during `body`, or a failing close: a full disk often shows only there) in `error`.
+bool vtkQuadMeshWriteTextFile(const std::string& path,
+  std::string& error,
+  const std::function<void(FILE*)>& body);
 
 bool vtkQuadMeshWriteExodus(const vtkQuadMeshFEMModel& model,
   double thickness,

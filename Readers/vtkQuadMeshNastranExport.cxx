@@ -8,14 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
 #include <string>
 #include <vector>
 
 namespace
 {
-using File = std::unique_ptr<FILE, int (*)(FILE*)>;
-
 /// "1.2500" -> "1.25", "3.000" -> "3.": the zeros after the last significant decimal.
 std::string TrimZeros(std::string text)
 {
@@ -166,48 +163,39 @@ bool vtkQuadMeshWriteNastran(const vtkQuadMeshFEMModel& model,
       "more than 99999999 grid points, elements or patches do not fit Nastran's 8-character fields";
     return false;
   }
-  File out(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!out)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  FILE* f = out.get();
-  std::fprintf(f,
-    "$ QuadLayout remeshed quad surface: CQUAD4 shells, length unit of the input mesh.\n"
-    "$ Element sets: PID = patch id + 1 (PATCH_<id>, named below); SET1 %zu = %s.\n"
-    "$ Node sets: SET1 l + 1 = BOUNDARY_<l>, the grid points of boundary loop l (%zu loops).\n",
-    model.BoundaryLoops.size() + 1,
-    vtkQuadMeshFEMModel::AllElementsSetName(),
-    model.BoundaryLoops.size());
-  for (std::size_t k = 0; k < model.PatchIds.size(); ++k)
-    std::fprintf(f,
-      "$ PID %d = %s (%zu elements)\n",
-      model.PatchIds[k] + 1,
-      vtkQuadMeshFEMModel::PatchSetName(model.PatchIds[k]).c_str(),
-      model.PatchMembers[k].size());
-  WriteGrids(f, model);
-  for (std::size_t e = 0; e < model.Quads.size(); ++e)
-  {
-    const auto& q = model.Quads[e];
-    WriteCard(f,
-      "CQUAD4",
-      { std::to_string(e + 1),
-        std::to_string(model.PatchOfQuad[e] + 1),
-        std::to_string(q[0] + 1),
-        std::to_string(q[1] + 1),
-        std::to_string(q[2] + 1),
-        std::to_string(q[3] + 1) });
-  }
-  WriteSets(f, model);
-  if (thickness > 0.0)
-    WriteProperties(f, model, thickness);
-  std::fprintf(f, "ENDDATA\n");
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(out.release()) != 0 || failed)
-  {
-    error = "the disk refused the data";
-    return false;
-  }
-  return true;
+  return vtkQuadMeshWriteTextFile(path,
+    error,
+    [&](FILE* f)
+    {
+      std::fprintf(f,
+        "$ QuadLayout remeshed quad surface: CQUAD4 shells, length unit of the input mesh.\n"
+        "$ Element sets: PID = patch id + 1 (PATCH_<id>, named below); SET1 %zu = %s.\n"
+        "$ Node sets: SET1 l + 1 = BOUNDARY_<l>, the grid points of boundary loop l (%zu loops).\n",
+        model.BoundaryLoops.size() + 1,
+        vtkQuadMeshFEMModel::AllElementsSetName(),
+        model.BoundaryLoops.size());
+      for (std::size_t k = 0; k < model.PatchIds.size(); ++k)
+        std::fprintf(f,
+          "$ PID %d = %s (%zu elements)\n",
+          model.PatchIds[k] + 1,
+          vtkQuadMeshFEMModel::PatchSetName(model.PatchIds[k]).c_str(),
+          model.PatchMembers[k].size());
+      WriteGrids(f, model);
+      for (std::size_t e = 0; e < model.Quads.size(); ++e)
+      {
+        const auto& q = model.Quads[e];
+        WriteCard(f,
+          "CQUAD4",
+          { std::to_string(e + 1),
+            std::to_string(model.PatchOfQuad[e] + 1),
+            std::to_string(q[0] + 1),
+            std::to_string(q[1] + 1),
+            std::to_string(q[2] + 1),
+            std::to_string(q[3] + 1) });
+      }
+      WriteSets(f, model);
+      if (thickness > 0.0)
+        WriteProperties(f, model, thickness);
+      std::fprintf(f, "ENDDATA\n");
+    });
 }
