@@ -105,6 +105,7 @@ void vtkOptimalBaseComplex::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SizingMode: " << this->SizingMode << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TargetFaces: " << this->TargetFaces << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -132,6 +133,7 @@ int vtkOptimalBaseComplex::RequestData(vtkInformation* vtkNotUsed(request),
   this->Remesher->SetSizingMode(this->SizingMode);
   this->Remesher->SetTargetEdgeLength(this->TargetEdgeLength);
   this->Remesher->SetTargetFaces(this->TargetFaces);
+  this->Remesher->SetFeatureAngle(this->FeatureAngle);
 
   vtkNew<StageErrors> errors;
   errors->labels = { { this->Builder, "Port Graph Builder" },

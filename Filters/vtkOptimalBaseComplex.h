@@ -98,6 +98,13 @@ public:
   vtkGetMacro(TargetFaces, int);
   ///@}
 
+  ///@{
+  /// Dihedral angle in degrees above which an input edge is a feature edge that the remesh's
+  /// smoothing keeps (vtkQuadLayoutRemesher::FeatureAngle). Default 35, range 0-180; 0 off.
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
   /// The layout arcs (output port 1).
   vtkPolyData* GetLayoutOutput();
   /// The selected separatrices (output port 2).
@@ -119,6 +126,7 @@ protected:
   int SizingMode = 1;
   double TargetEdgeLength = 0.0;
   int TargetFaces = 10000;
+  double FeatureAngle = 35.0;
 
 private:
   vtkOptimalBaseComplex(const vtkOptimalBaseComplex&) = delete;

@@ -543,6 +543,13 @@
         <Documentation>Quads per patch side K of the remesh's Uniform Grid sizing, 1 to 256 (K^2
           quads per patch); changing it re-runs only the remesh. Default 9.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
+        default_values="35">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Dihedral angle in degrees, 0 to 180, above which an input edge is a
+          feature edge that the remesh's smoothing keeps (points on it slide along it, corners
+          stay); 0 turns it off. Default 35.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Remeshed" index="0" />
       <OutputPort name="Layout Arcs" index="1" />
       <OutputPort name="Selected Separatrices" index="2" />

@@ -10,10 +10,13 @@
 
 #include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
 #include <gtest/gtest.h>
+
+#include <vector>
 
 namespace arrays = vtkQuadLayoutArrays;
 
@@ -72,4 +75,39 @@ TEST(vtkOptimalBaseComplex, StrategyIsClampedToTheEngines)
   EXPECT_EQ(whole->GetStrategy(), vtkConstrainedMatching::LemonBranchAndBound);
   whole->SetStrategy(7);
   EXPECT_EQ(whole->GetStrategy(), vtkConstrainedMatching::CbcAllPairs);
+}
+
+// The whole-chain filter hands FeatureAngle to its remesher: on a folded plate, whose crease
+// (10 long, so more than the 4 h a kept curve needs) the remesh samples off the grid lines at
+// h = 1.3, each angle gives the explicit chain's points
+// for that angle, and keeping the crease (35) moves points that ignoring it (0) does not.
+TEST(vtkOptimalBaseComplex, FeatureAngleReachesTheRemesh)
+{
+  auto input = ql::test::toPolyData(ql::makeFoldedPlate(9, 10, 4, 60.0));
+  std::vector<std::vector<double>> pointsByAngle;
+  for (double angle : { 0.0, 35.0 })
+  {
+    ql::test::StageChain chain(input);
+    chain.remesher->SetTargetEdgeLength(1.3);
+    chain.remesher->SetFeatureAngle(angle);
+    chain.remesher->Update();
+    vtkNew<vtkOptimalBaseComplex> whole;
+    whole->SetInputData(input);
+    whole->SetTargetEdgeLength(1.3);
+    whole->SetFeatureAngle(angle);
+    const auto outcome = ql::test::updateAndCollectErrors(whole);
+    ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+    vtkPoints* expected = chain.remesher->GetOutput(0)->GetPoints();
+    vtkPoints* actual = whole->GetOutput(0)->GetPoints();
+    ASSERT_EQ(actual->GetNumberOfPoints(), expected->GetNumberOfPoints()) << angle;
+    std::vector<double> coordinates;
+    for (vtkIdType i = 0; i < actual->GetNumberOfPoints(); ++i)
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_EQ(actual->GetPoint(i)[k], expected->GetPoint(i)[k]) << "point " << i;
+        coordinates.push_back(actual->GetPoint(i)[k]);
+      }
+    pointsByAngle.push_back(coordinates);
+  }
+  EXPECT_NE(pointsByAngle[0], pointsByAngle[1]);
 }
