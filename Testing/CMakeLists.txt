@@ -23,6 +23,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchQuality.cxx
   Core/Remesh/TestSurfaceSmoothing.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
+  Core/Remesh/TestFeatureGlue.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx

@@ -39,6 +39,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/ChordSizing.cxx
   Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
+  Remesh/FeatureGlue.cxx
   Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SlidingLines.cxx

@@ -4,6 +4,7 @@
 #include "Common/UnionFind.h"
 #include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/FeatureGlue.h"
 #include "Remesh/FeatureSnapping.h"
 #include "Remesh/PatchParametrisation.h"
 #include "Remesh/SlidingLines.h"
@@ -88,6 +89,7 @@ public:
     , options_(options)
     , uniform_(options.sizing == RemeshSizing::UniformGrid)
     , k_(options.resolution)
+    , glue_(options.glue)
   {
   }
 
@@ -98,7 +100,25 @@ public:
     QL_ASSERT(!uniform_ || k_ >= 1, "the grid resolution K must be at least 1");
     QL_ASSERT(options_.sizing != RemeshSizing::TargetFaceCount || options_.targetFaces > 0,
       "the target face count must be positive");
+    QL_ASSERT(!glue_ || !uniform_, "the uniform grid cannot glue a feature cut");
     findComponentsToRemesh();
+    if (!anySingular_ && glue_)
+    {
+      // Nothing to remesh on the cut mesh: the input itself, uncut.
+      result_.mesh.points = glue_->positions;
+      result_.patchUv.assign(glue_->positions.size(), Vec2::Zero());
+      result_.surfacePoints.assign(glue_->positions.size(), SurfacePoint{});
+      for (Face f = 0; f < glue_->input.numberOfFaces(); ++f)
+        for (int c = 0; c < 4; ++c)
+          result_.surfacePoints[glue_->input.face(f)[c]] = cornerPoint(f, c);
+      for (const auto& q : glue_->input.faces())
+        result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
+      result_.patchOfFace = layout_.patchOfFace;
+      result_.passedThroughFaces = mesh_.numberOfFaces();
+      result_.status = RemeshStatus::PassedThrough;
+      result_.message = "no singular vertex: nothing to optimise, mesh passed through (DESIGN §6)";
+      return std::move(result_);
+    }
     if (!anySingular_)
     {
       result_.mesh.points = positions_;
@@ -127,6 +147,13 @@ public:
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
     sizeArcs();
+    if (!glueFailure_.empty())
+    {
+      RemeshResult failed;
+      failed.status = RemeshStatus::InvalidLayout;
+      failed.message = glueFailure_;
+      return failed;
+    }
     for (int p : patchesFlatFirst())
       if (remeshPatch(p))
       {
@@ -199,13 +226,15 @@ private:
       std::vector<int> ids;
       for (Vertex v : mesh_.face(f))
       {
-        if (vertexOut[v] < 0)
+        // Glued: one point per input vertex, shared with the remeshed side of a curve.
+        int& out = glue_ ? vertexPoint_[glue_->inputVertex[v]] : vertexOut[v];
+        if (out < 0)
         {
           const int c = static_cast<int>(
             std::find(mesh_.face(f).begin(), mesh_.face(f).end(), v) - mesh_.face(f).begin());
-          vertexOut[v] = addPoint(cornerPoint(f, c), Vec2::Zero());
+          out = addPoint(cornerPoint(f, c), Vec2::Zero());
         }
-        ids.push_back(vertexOut[v]);
+        ids.push_back(out);
       }
       result_.mesh.polygons.push_back(std::move(ids));
       result_.patchOfFace.push_back(-1);
@@ -213,8 +242,9 @@ private:
     }
   }
 
-  int addPoint(const SurfacePoint& where, const Vec2& uv)
+  int addPoint(const SurfacePoint& where, const Vec2& uv, bool pinned = false)
   {
+    pinned_.push_back(pinned ? 1 : 0);
     result_.mesh.points.push_back(evaluate(where));
     result_.patchUv.push_back(uv);
     result_.surfacePoints.push_back(where);
@@ -323,6 +353,8 @@ private:
         result_.edgeLength =
           edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(result_.targetFaces)));
       }
+      if (glue_)
+        glueCounts(chords, sized);
       for (int a = 0; a < arcs; ++a)
         if (chords.chordOfArc[a] >= 0)
           segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
@@ -369,6 +401,31 @@ private:
     return t;
   }
 
+  /// The glue's pieces and their one count per piece (DESIGN §8); the chords' counts follow.
+  void glueCounts(Chords& chords, const std::vector<char>& sized)
+  {
+    vertexPoint_.assign(glue_->positions.size(), -1);
+    try
+    {
+      pieces_ = findGluePieces(mesh_, layout_, *glue_, sized);
+    }
+    catch (const std::runtime_error& e)
+    {
+      glueFailure_ = e.what();
+      return;
+    }
+    if (!solveGlueCounts(pieces_, chords, pieceSegments_, glueFailure_))
+      return;
+    pieceSamples_.assign(pieces_.pieces.size(), {});
+    pieceSampleIds_.assign(pieces_.pieces.size(), {});
+    for (size_t p = 0; p < pieces_.pieces.size(); ++p)
+    {
+      pieceSamples_[p] =
+        samplesOfPiece(pieces_.pieces[p], pieceSegments_[p], glue_->input, glue_->positions);
+      pieceSampleIds_[p].assign(pieceSamples_[p].size(), -1);
+    }
+  }
+
   void smooth()
   {
     std::vector<char> movable(result_.mesh.points.size(), 0);
@@ -380,6 +437,23 @@ private:
       if (result_.patchOfFace[f] < 0)
         for (const int v : result_.mesh.polygons[f])
           movable[v] = 0; // passed-through faces keep their points
+    if (glue_)
+    {
+      // Glued curve points lie on the input's curves (at its vertices where the counts allow):
+      // they stay, so that the crease is kept exactly; the rest smooths on the uncut surface
+      // and never crosses a curve.
+      for (size_t v = 0; v < movable.size(); ++v)
+        if (pinned_[v])
+          movable[v] = 0;
+      result_.smoothing = smoothOnSurface(glue_->input,
+        glue_->positions,
+        result_.mesh,
+        result_.surfacePoints,
+        movable,
+        options_.smoothing,
+        glue_->features.numberOfFeatureEdges > 0 ? &glue_->features : nullptr);
+      return;
+    }
     FeatureCurves features;
     if (options_.featureAngleDegrees > 0 && options_.smoothing.sweeps > 0)
     {
@@ -504,6 +578,20 @@ private:
 
   int nodeVertex(int node, const Vec2& uv)
   {
+    if (nodeVertex_[node] < 0 && glue_ && layout_.nodes[node].vertex != invalidIndex)
+    {
+      // One point per input vertex: the nodes on both sides of a curve are welded.
+      const Vertex input = glue_->inputVertex[layout_.nodes[node].vertex];
+      int& out = vertexPoint_[input];
+      if (out < 0)
+      {
+        const int point = layout_.nodes[node].point;
+        out = addPoint(clamped(layout_.pointFace[point], toVec2(layout_.pointPosition[point])),
+          uv,
+          glue_->onCurve[input] != 0);
+      }
+      nodeVertex_[node] = out;
+    }
     if (nodeVertex_[node] < 0)
     {
       const int point = layout_.nodes[node].point;
@@ -559,7 +647,10 @@ private:
       chart_[at] = corner[i];
     }
     for (int s = 0; s < 4; ++s)
-      sampleSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
+      if (glue_ && !pieces_.ofArc[layout_.halfArcs[cycle[s]].arc].empty())
+        sampleGluedSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
+      else
+        sampleSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
     for (int j = 1; j < n2; ++j)
       for (int i = 1; i < n1; ++i)
       {
@@ -626,12 +717,85 @@ private:
     }
   }
 
+  /// Side s along a boundary arc of the cut mesh (glue): its samples are those of its pieces
+  /// (samplesOfPiece), plus the piece ends inside the arc (nodes of the other side or corners),
+  /// each at its exact place on a mesh edge and shared with the other side of the curve: by input
+  /// vertex when at one, else by piece and sample.
+  template<class Index, class UvOf>
+  void sampleGluedSide(int s,
+    const LayoutHalfArc& half,
+    const Vec2 corner[4],
+    int n1,
+    int n2,
+    const Index& index,
+    const UvOf& uvOf)
+  {
+    static const double cu[4] = { 0, 1, 1, 0 }, cv[4] = { 0, 0, 1, 1 };
+    QL_ASSERT(half.forward, "a boundary arc has only its left half-arc");
+    const int n = s % 2 == 0 ? n1 : n2;
+    const std::vector<Halfedge>& hs = pieces_.halfedgesOfArc[half.arc];
+    const double edges = static_cast<double>(hs.size());
+    const Vec2 a = corner[s], b = corner[(s + 1) % 4];
+    int m = 0;
+    // Sample m of the side at `position` edges from its start; `slot` its shared point id.
+    const auto place = [&](double position, int& slot)
+    {
+      ++m;
+      QL_ASSERT(m < n, "a glued side has more samples than segments");
+      const int i = s == 0 ? m : s == 1 ? n1 : s == 2 ? n1 - m : 0;
+      const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? n2 : n2 - m;
+      const int k = static_cast<int>(std::floor(position));
+      const double fraction = position - k;
+      const Vertex inputVertex = glue_->inputVertex[mesh_.tail(hs[k])];
+      int& id = fraction == 0 ? vertexPoint_[inputVertex] : slot;
+      if (id < 0)
+      {
+        const int c = QuadMesh::cornerOf(hs[k]), d = (c + 1) & 3;
+        const SurfacePoint where{ QuadMesh::faceOf(hs[k]),
+          Vec2(
+            (1 - fraction) * cu[c] + fraction * cu[d], (1 - fraction) * cv[c] + fraction * cv[d]) };
+        id = addPoint(where, uvOf(i, j), fraction == 0 && glue_->onCurve[inputVertex] != 0);
+      }
+      const double t = position / edges;
+      grid_[index(i, j)] = id;
+      chart_[index(i, j)] = (1 - t) * a + t * b;
+    };
+    int offset = 0, unused = -1;
+    const auto& ofArc = pieces_.ofArc[half.arc];
+    for (size_t q = 0; q < ofArc.size(); ++q)
+    {
+      const int piece = ofArc[q].first;
+      const bool forward = ofArc[q].second;
+      const int e = static_cast<int>(pieces_.pieces[piece].halfedges.size());
+      const auto& samples = pieceSamples_[piece];
+      const int count = static_cast<int>(samples.size());
+      for (int i = 0; i < count; ++i)
+      {
+        const int own = forward ? i : count - 1 - i;
+        const double along = samples[own].first + samples[own].second;
+        place(offset + (forward ? along : e - along), pieceSampleIds_[piece][own]);
+      }
+      offset += e;
+      if (q + 1 < ofArc.size())
+        place(offset, unused);
+    }
+    QL_ASSERT(m == n - 1, "a glued side's pieces do not add up to its segment count");
+  }
+
   const QuadMesh& mesh_;
   const std::vector<Vec3>& positions_;
   const Layout& layout_;
   const RemeshOptions& options_;
   const bool uniform_;
   const int k_;
+  const FeatureGlue* glue_;
+  GluePieces pieces_;                                             ///< glue: the curve pieces
+  std::vector<int> pieceSegments_;                                ///< glue: per piece its count
+  std::vector<std::vector<std::pair<int, double>>> pieceSamples_; ///< glue: per piece
+  std::vector<std::vector<int>> pieceSampleIds_; ///< glue: per piece sample its point or -1
+  std::vector<int> vertexPoint_;                 ///< glue: per input vertex its point or -1
+  std::vector<char> pinned_;                     ///< per point: a glued curve point (stays)
+  std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<int> segmentsOfArc_;
   std::vector<std::vector<int>> arcSamples_;    ///< per arc: sample point ids, from → to

@@ -15,6 +15,8 @@
 namespace ql
 {
 
+struct FeatureGlue;
+
 /// How remeshLayout sizes the patches.
 enum class RemeshSizing
 {
@@ -46,6 +48,15 @@ struct RemeshOptions
   /// Before smoothing, points placed near a kept feature curve move onto it
   /// (snapToFeatureCurves), so that rows of the remesh along a crease follow it.
   bool snapToFeatureCurves = true;
+  /// The mesh to remesh is the input cut open along its feature curves (FeatureCut.h) and the
+  /// layout was optimised on it: glue the two sides of every curve back (DESIGN §8, FeatureGlue.h).
+  /// Both sides of a curve piece get one segment count and the same samples, welded into one
+  /// point (at the input's curve vertices where the count allows), so the output is a mesh of
+  /// the uncut surface whose feature curves are rows of edges. Those curve points stay where
+  /// they are placed during smoothing (their neighbours move), the smoothing runs on the uncut
+  /// mesh with the glue's curves, and featureAngleDegrees, minimumFeatureCurveElements and
+  /// snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
+  const FeatureGlue* glue = nullptr;
 };
 
 /// What remeshLayout did.

@@ -1,0 +1,92 @@
+#ifndef QL_FEATURE_GLUE_H
+#define QL_FEATURE_GLUE_H
+
+#include "Layout/Layout.h"
+#include "Mesh/FeatureCurves.h"
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/QuadMesh.h"
+#include "Remesh/ChordSizing.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+
+/// What a remesh of a mesh cut along its feature curves needs to glue its two sides back
+/// (DESIGN §8): the uncut mesh (the same faces, in the same order, so a halfedge id and a surface
+/// point mean the same in both), its positions, the curves the cut opened and the vertex map.
+struct FeatureGlue
+{
+  QuadMesh input;
+  std::vector<Vec3> positions;     ///< per input vertex
+  FeatureCurves features;          ///< on `input`: exactly the edges the cut opened
+  std::vector<Vertex> inputVertex; ///< per cut vertex, the input vertex it copies
+  std::vector<char> onCurve;       ///< per input vertex: on a feature curve
+};
+
+/// The glue of the cut mesh `cut` (positions `cutPositions`, `inputVertex` its map onto the
+/// uncut vertices, as FeatureCut gives): the uncut mesh rebuilt by merging the copies, and as its
+/// feature curves exactly the edges that are boundary in the cut but interior in the uncut mesh
+/// (so user-given feature edges come back too, and nothing the cut did not open).
+/// `cornerAngleDegrees` as in FeatureOptions. Throws std::invalid_argument when the map does not
+/// fit the cut mesh. Cost: O(V + F log F).
+FeatureGlue glueOfCut(const QuadMesh& cut,
+  const std::vector<Vec3>& cutPositions,
+  const std::vector<Vertex>& inputVertex,
+  double cornerAngleDegrees = 35.0);
+
+/// The boundary of the cut mesh split into pieces at every layout node and feature corner: a
+/// piece of a feature curve is seen by the patches on both sides (as halfedges running opposite
+/// ways), a piece of the input's boundary by one; every boundary arc of a remeshed patch is a
+/// sequence of whole pieces. Both sides of a piece must get one segment count (DESIGN §8).
+struct GluePiece
+{
+  std::vector<Halfedge> halfedges; ///< in order, as the first arc that walks it runs
+  bool onCurve = false;            ///< feature edges (two sides), else the input's boundary
+  bool atInputVertices = false;    ///< a side is passed through: its count is its edge count
+};
+
+struct GluePieces
+{
+  std::vector<GluePiece> pieces;
+  /// Per layout arc: its pieces in order along the arc's left half-arc, each with `true` when
+  /// walked as the piece's own order; empty for arcs that are no boundary of a remeshed patch.
+  std::vector<std::vector<std::pair<int, bool>>> ofArc;
+  /// Per layout arc: its halfedges in order (boundary arcs of remeshed patches only).
+  std::vector<std::vector<Halfedge>> halfedgesOfArc;
+};
+
+/// Finds the pieces of the boundary arcs of the remeshed patches (`remeshed` per patch) of
+/// `layout` (on the cut mesh). Throws std::runtime_error when an arc's boundary edge is only
+/// partly a polygon edge (a layout the glue cannot read). Cost: O(boundary edges).
+GluePieces findGluePieces(const QuadMesh& cut,
+  const Layout& layout,
+  const FeatureGlue& glue,
+  const std::vector<char>& remeshed);
+
+/// Segment counts that glue: one count n_p >= 1 per piece, the count of every chord the sum of
+/// its arcs' pieces (each arc), a piece with a passed-through side exactly its edge count.
+/// Minimises Σ_c |n_c - chords.segments[c]| + 2 Σ_{curve pieces} |n_p - edges(p)|: the chord
+/// sizing as far as the glue allows, and curve pieces preferably at the input's resolution, so
+/// that they can be sampled at the input's curve vertices (a resampled curved crease misses the
+/// crease between its samples). A small integer program (CBC). On success, `chords.segments`
+/// holds the new counts and `pieceSegments` one per piece; false (with `why`) when no counts
+/// glue. Cost: one MIP of (chords + pieces) × 2 columns.
+bool solveGlueCounts(const GluePieces& pieces,
+  Chords& chords,
+  std::vector<int>& pieceSegments,
+  std::string& why);
+
+/// Where the samples m = 1 .. n-1 of a piece with `n` segments lie along it: (edge index, fraction
+/// in [0, 1)) in the piece's own order; at the input vertices (fraction 0) when n equals its
+/// edge count, else at equal arc length along the piece's polyline (the input's curve).
+std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
+  int n,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions);
+
+} // namespace ql
+
+#endif

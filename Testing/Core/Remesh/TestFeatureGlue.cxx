@@ -1,0 +1,187 @@
+// The remesh of a layout optimised on the mesh cut open along its feature curves, glued back
+// (DESIGN §8, issue 15): on folded plates, a plain one (one patch on each flange) and one with
+// two 3–5 singularity pairs on one flange only, whose separatrices end on the crease from one
+// side (layout nodes the other flange does not have: the crease is split into pieces whose
+// counts both sides share). The glued output must be one conforming quad mesh of the uncut
+// plate: every input crease edge an output edge (the crease sampled at the input's vertices),
+// every output point on the crease line shared by both flanges, χ, boundary loops and
+// singular valences those of the input.
+#include "Layout/OptimalLayout.h"
+#include "Mesh/FeatureCurves.h"
+#include "Mesh/FeatureCut.h"
+#include "Mesh/MeshGenerators.h"
+#include "Mesh/ValidateQuadMesh.h"
+#include "PortGraph/PortGraphProblem.h"
+#include "Remesh/FeatureGlue.h"
+#include "Remesh/PatchRemesher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace
+{
+constexpr double foldDegrees = 60;
+
+ql::QuadMesh connectivity(const ql::PolygonMesh& mesh)
+{
+  std::vector<std::array<ql::Vertex, 4>> faces;
+  for (const auto& q : mesh.polygons)
+    faces.push_back({ q[0], q[1], q[2], q[3] });
+  return ql::QuadMesh(static_cast<int>(mesh.points.size()), faces);
+}
+
+/// `mesh` (planar, z = 0) folded up along the line x = column as makeFoldedPlate folds a grid.
+ql::PolygonMesh folded(ql::PolygonMesh mesh, double column)
+{
+  const double angle = foldDegrees * M_PI / 180.0;
+  for (ql::Vec3& p : mesh.points)
+    if (p.x() > column)
+    {
+      const double d = p.x() - column;
+      p = ql::Vec3(column + d * std::cos(angle), p.y(), d * std::sin(angle));
+    }
+  return mesh;
+}
+
+bool onCrease(const ql::Vec3& p, double column)
+{
+  return std::abs(p.x() - column) < 1e-9 && std::abs(p.z()) < 1e-9;
+}
+
+/// Sorted singular valences (boundary ones offset by 100) of a quad mesh.
+std::vector<int> singularValences(const ql::QuadMesh& mesh)
+{
+  std::vector<int> valences;
+  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    if (mesh.valence(v) > 0 && mesh.isSingular(v))
+      valences.push_back(mesh.valence(v) + (mesh.isBoundaryVertex(v) ? 100 : 0));
+  std::sort(valences.begin(), valences.end());
+  return valences;
+}
+
+struct Glued
+{
+  ql::RemeshResult result;
+  int layoutPatches = 0;
+  int uncutPatches = 0;
+};
+
+/// Cut `input` along its feature curves, optimise the layout on the cut mesh and remesh it glued.
+Glued glueRemesh(const ql::PolygonMesh& input, int sweeps = 30)
+{
+  const ql::QuadMesh mesh = connectivity(input);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  const ql::QuadMesh cutMesh = cut.mesh();
+  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
+  const ql::OptimalLayoutResult layout =
+    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
+  EXPECT_TRUE(layout.check.isValid()) << layout.message;
+  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+  EXPECT_EQ(glue.features.numberOfFeatureEdges, features.numberOfFeatureEdges);
+  ql::RemeshOptions options;
+  options.glue = &glue;
+  options.smoothing.sweeps = sweeps;
+  Glued glued;
+  glued.result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+  glued.layoutPatches = static_cast<int>(layout.layout.patches.size());
+  glued.uncutPatches =
+    static_cast<int>(ql::optimiseLayout(mesh, ql::buildPortGraph(mesh), {}).layout.patches.size());
+  return glued;
+}
+
+/// The checks every glued remesh of a folded plate must pass.
+void expectGluedPlate(const ql::PolygonMesh& input, const Glued& glued, double column)
+{
+  const ql::RemeshResult& result = glued.result;
+  ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
+  const ql::PolygonMesh& output = result.mesh;
+  ASSERT_TRUE(ql::validateQuadMesh(output).isValid());
+  const ql::QuadMesh in = connectivity(input), out = connectivity(output);
+  EXPECT_EQ(out.eulerCharacteristic(), in.eulerCharacteristic());
+  EXPECT_EQ(out.boundaryLoops().size(), in.boundaryLoops().size());
+  EXPECT_EQ(singularValences(out), singularValences(in));
+
+  // Every input crease edge is an output edge: the crease is sampled at the input's vertices.
+  std::map<std::pair<long, long>, int> outputPoint;
+  const auto keyOf = [](const ql::Vec3& p)
+  { return std::make_pair(std::lround(p.y() * 1e6), std::lround(p.x() * 1e6)); };
+  for (size_t v = 0; v < output.points.size(); ++v)
+    if (onCrease(output.points[v], column))
+    {
+      // One output point per crease position: the two flanges' samples are welded.
+      EXPECT_TRUE(outputPoint.emplace(keyOf(output.points[v]), static_cast<int>(v)).second)
+        << "two output points at crease position y = " << output.points[v].y();
+    }
+  std::set<std::pair<int, int>> outputEdges;
+  for (const auto& q : output.polygons)
+    for (int k = 0; k < 4; ++k)
+      outputEdges.insert({ std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]) });
+  int creaseEdges = 0;
+  for (const auto& q : input.polygons)
+    for (int k = 0; k < 4; ++k)
+    {
+      const ql::Vec3 &a = input.points[q[k]], &b = input.points[q[(k + 1) % 4]];
+      if (!onCrease(a, column) || !onCrease(b, column) || a.y() > b.y())
+        continue;
+      ++creaseEdges;
+      const auto ia = outputPoint.find(keyOf(a)), ib = outputPoint.find(keyOf(b));
+      ASSERT_TRUE(ia != outputPoint.end() && ib != outputPoint.end())
+        << "crease vertex at y = " << a.y() << " or " << b.y() << " is no output point";
+      EXPECT_TRUE(
+        outputEdges.count({ std::min(ia->second, ib->second), std::max(ia->second, ib->second) }))
+        << "crease edge from y = " << a.y() << " to " << b.y() << " is no output edge";
+    }
+  EXPECT_GT(creaseEdges, 0);
+  // Nothing but crease edges lies on the crease, and no output quad straddles it: every quad is
+  // on one flange (its points at x <= column on the flat one, on or above z = 0 on the other).
+  for (const auto& q : output.polygons)
+  {
+    bool flat = false, raised = false;
+    for (const int v : q)
+    {
+      flat = flat || (output.points[v].z() < 1e-9 && output.points[v].x() < column - 1e-9);
+      raised = raised || output.points[v].z() > 1e-9;
+    }
+    EXPECT_FALSE(flat && raised) << "an output quad straddles the crease";
+  }
+}
+} // namespace
+
+TEST(FeatureGlue, FoldedPlateIsGluedAlongItsCrease)
+{
+  const ql::PolygonMesh input = ql::makeFoldedPlate(8, 6, 4, foldDegrees);
+  const Glued glued = glueRemesh(input);
+  expectGluedPlate(input, glued, 4);
+  EXPECT_EQ(glued.layoutPatches, 2); // one patch per flange: the crease is a layout arc
+}
+
+TEST(FeatureGlue, NodesOnOneSideOnlySplitTheOtherSidesArc)
+{
+  // Two 3–5 pairs on the flat flange; their separatrices end on the crease from the left only.
+  const double column = 7;
+  const ql::PolygonMesh input = folded(ql::makeGridWithRotatedEdge(11, 8, 2, 3), column);
+  const Glued glued = glueRemesh(input);
+  expectGluedPlate(input, glued, column);
+  // The raised flange is one patch whose crease side is one arc; the flat flange's layout
+  // nodes on the crease split it into several pieces, all sampled at the input's vertices.
+  EXPECT_GT(glued.layoutPatches, 2);
+}
+
+TEST(FeatureGlue, GlueOfCutRestoresTheUncutMesh)
+{
+  const ql::PolygonMesh input = folded(ql::makeGridWithRotatedEdge(11, 8, 2, 3), 7);
+  const ql::QuadMesh mesh = connectivity(input);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  ASSERT_GT(cut.numberOfAddedVertices, 0);
+  const ql::FeatureGlue glue = ql::glueOfCut(cut.mesh(), cut.carry(input.points), cut.inputVertex);
+  EXPECT_EQ(glue.input.faces(), mesh.faces());
+  EXPECT_EQ(glue.positions, input.points);
+  EXPECT_EQ(glue.features.isFeatureHalfedge, features.isFeatureHalfedge);
+  EXPECT_THROW(ql::glueOfCut(cut.mesh(), input.points, cut.inputVertex), std::invalid_argument);
+}
