@@ -9,6 +9,7 @@
 #include "BaseComplex/TraceSeparatrices.h"
 #include "Layout/Layout.h"
 #include "PortGraph/PortGraphAssembly.h"
+#include "Remesh/FeatureGlue.h"
 #include "Remesh/PatchQuality.h"
 #include "Remesh/PatchRemesher.h"
 
@@ -31,6 +32,7 @@
 #include <algorithm>
 #include <array>
 #include <exception>
+#include <memory>
 
 vtkStandardNewMacro(vtkQuadLayoutRemesher);
 
@@ -347,6 +349,37 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         options.removedSingularities.push_back(static_cast<ql::Vertex>(v));
       }
       std::sort(options.removedSingularities.begin(), options.removedSingularities.end());
+    }
+    // A mesh cut along its feature curves (vtkFeatureCut's InputPointId) is glued back: the
+    // output is a remesh of the uncut surface (DESIGN §8).
+    std::unique_ptr<ql::FeatureGlue> glue;
+    if (vtkDataArray* inputPoint = input->GetPointData()->GetArray(arrays::InputPointId))
+    {
+      std::vector<ql::Vertex> inputVertex(static_cast<size_t>(mesh.numberOfVertices()));
+      bool cut = false;
+      for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+      {
+        const double id = inputPoint->GetTuple1(v);
+        if (id < 0 || id >= mesh.numberOfVertices())
+        {
+          vtkErrorMacro(<< "InputPointId names point " << id << ", not a point of the cut mesh.");
+          return 0;
+        }
+        inputVertex[v] = static_cast<ql::Vertex>(id);
+        cut = cut || inputVertex[v] != v;
+      }
+      if (cut && options.sizing == ql::RemeshSizing::UniformGrid)
+      {
+        vtkErrorMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves (one "
+                         "K for every arc cannot match both sides): use a sized mode or the uncut "
+                         "mesh.");
+        return 0;
+      }
+      if (cut)
+      {
+        glue = std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, geometry.points, inputVertex));
+        options.glue = glue.get();
+      }
     }
     const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)

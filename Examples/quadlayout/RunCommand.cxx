@@ -95,8 +95,29 @@ int runRun(int argc, char** argv, int first)
   configureRemesher(arguments, pipeline.remesher());
   configureMemory(arguments, pipeline.graphBuilder());
   configureFeatures(arguments, pipeline, false);
+  // With features on, the layout is optimised on the mesh cut open along them and the remesh
+  // glues the cut back (DESIGN §8), so that the creases become rows of edges; the uniform grid
+  // (one K for every arc) cannot glue, so --grid keeps the uncut layout.
+  const double featureAngle = arguments.number("feature-angle", 35.0, 0.0, 180.0);
+  if (featureAngle > 0 && !arguments.has("grid"))
+    pipeline.setFeatures(featureAngle, true);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
-  pipeline.runRemesh(epsilon);
+  try
+  {
+    pipeline.runRemesh(epsilon);
+  }
+  catch (const InputError& e)
+  {
+    if (!pipeline.cutsFeatures())
+      throw;
+    // A cut layout the glue cannot read (DESIGN §8 gives no counts for it): the uncut layout,
+    // whose smoothing still keeps the creases as far as it can.
+    std::cerr << "quadlayout: warning: " << e.what()
+              << "; remeshing the uncut layout instead (creases kept by the smoothing only)"
+              << std::endl;
+    pipeline.setFeatures(featureAngle, false);
+    pipeline.runRemesh(epsilon);
+  }
   makeDirectory(directory);
 
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
