@@ -67,6 +67,7 @@ void vtkFeatureCut::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "ExtendDanglingEnds: " << this->ExtendDanglingEnds << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -84,8 +85,12 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
     this, input, this->FeatureAngle, this->CornerAngle, features);
   if (!core)
     return 0;
+  // The counts in field data are the detected curves'; the cut follows their continuations too.
+  const ql::FeatureCurves cutCurves = this->ExtendDanglingEnds
+    ? ql::withDanglingEndsExtended(core->mesh, core->geometry.points, features, this->CornerAngle)
+    : features;
   this->UpdateProgress(0.5);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, features);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, cutCurves);
   vtkNew<vtkPolyData> result;
   if (cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0)
     result->ShallowCopy(input); // nothing to cut: exactly the input, so exactly today's layout

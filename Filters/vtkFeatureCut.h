@@ -56,6 +56,18 @@ public:
   vtkGetMacro(CornerAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Continue every curve that ends inside the surface straight on along its mesh line until the
+   * boundary, a singular vertex or another curve, and cut along the continuation too
+   * (ql::danglingEndExtensions: a dangling end cut open is a 360° slit end whose three
+   * separatrices all become layout arcs). Default on.
+   */
+  vtkSetMacro(ExtendDanglingEnds, vtkTypeBool);
+  vtkGetMacro(ExtendDanglingEnds, vtkTypeBool);
+  vtkBooleanMacro(ExtendDanglingEnds, vtkTypeBool);
+  ///@}
+
 protected:
   vtkFeatureCut();
   ~vtkFeatureCut() override = default;
@@ -64,6 +76,7 @@ protected:
 
   double FeatureAngle = 35.0;
   double CornerAngle = 35.0;
+  vtkTypeBool ExtendDanglingEnds = 1;
 
 private:
   vtkFeatureCut(const vtkFeatureCut&) = delete;

@@ -58,4 +58,65 @@ FeatureCut cutAlongFeatureCurves(const QuadMesh& mesh, const FeatureCurves& feat
   return cut;
 }
 
+//------------------------------------------------------------------------------
+std::vector<std::array<Vertex, 2>> danglingEndExtensions(const QuadMesh& mesh,
+  const FeatureCurves& features)
+{
+  std::vector<std::array<Vertex, 2>> edges;
+  if (features.numberOfFeatureEdges == 0)
+    return edges;
+  std::vector<int> featureEdgesAt(mesh.numberOfVertices(), 0);
+  std::vector<Halfedge> arriving(mesh.numberOfVertices(), invalidIndex);
+  for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+    if (features.isFeatureHalfedge[h])
+    {
+      ++featureEdgesAt[mesh.tip(h)]; // each edge once per end: its halfedge arriving there
+      arriving[mesh.tip(h)] = h;
+    }
+  std::vector<char> taken(mesh.numberOfVertices(), 0); // on a curve or an extension
+  std::vector<char> reached(mesh.numberOfVertices(), 0);
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    taken[v] = featureEdgesAt[v] > 0;
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    if (featureEdgesAt[v] != 1 || !mesh.isRegularInterior(v) || reached[v])
+      continue;
+    // From the curve's last edge into v, straight on through regular vertices.
+    Halfedge h = arriving[v];
+    while (true)
+    {
+      const Halfedge g = mesh.straightStep(h);
+      const Vertex u = mesh.tip(g);
+      edges.push_back({ mesh.tail(g), u });
+      if (taken[u] || !mesh.isRegularInterior(u))
+      {
+        reached[u] = 1; // a dangling end met by an extension dangles no more
+        break;
+      }
+      taken[u] = 1;
+      h = g;
+    }
+  }
+  return edges;
+}
+
+//------------------------------------------------------------------------------
+FeatureCurves withDanglingEndsExtended(const QuadMesh& mesh,
+  const std::vector<Vec3>& points,
+  const FeatureCurves& features,
+  double cornerAngleDegrees)
+{
+  const std::vector<std::array<Vertex, 2>> extensions = danglingEndExtensions(mesh, features);
+  if (extensions.empty())
+    return features;
+  FeatureOptions options;
+  options.featureAngleDegrees = 0; // exactly the given edges and the extensions
+  options.cornerAngleDegrees = cornerAngleDegrees;
+  for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+    if (features.isFeatureHalfedge[h] && h < mesh.opposite(h))
+      options.userEdges.push_back({ mesh.tail(h), mesh.tip(h) });
+  options.userEdges.insert(options.userEdges.end(), extensions.begin(), extensions.end());
+  return findFeatureCurves(mesh, points, options);
+}
+
 } // namespace ql

@@ -44,6 +44,25 @@ struct FeatureCut
 /// order. Cost: O(V + F).
 FeatureCut cutAlongFeatureCurves(const QuadMesh& mesh, const FeatureCurves& features);
 
+/// The edges that continue every dangling curve end (an interior, regular vertex with one
+/// feature edge) straight on along its mesh line (DESIGN §2's straight step) until the boundary, a
+/// singular vertex or a vertex already on a curve or an extension. Why (DESIGN §8 is silent): cut
+/// open, a dangling end is a boundary vertex of valence 4, a 360° slit end with three ports whose
+/// separatrices all become layout arcs (qm_rockerarm's 127 dangling ends took its cut layout from
+/// 75 to 625 patches); continued, the curve passes straight through the end (two faces on each
+/// side, a regular boundary vertex of the cut mesh) and the continuation is one layout line,
+/// welded back like a curve by the glue. An isolated feature edge gets both ends continued, so
+/// that it is cut too. Cost: O(length of the continuations).
+std::vector<std::array<Vertex, 2>> danglingEndExtensions(const QuadMesh& mesh,
+  const FeatureCurves& features);
+
+/// `features` with danglingEndExtensions added as feature edges (curves and corners found again,
+/// corners by `cornerAngleDegrees` as in FeatureOptions); `features` itself when nothing dangles.
+FeatureCurves withDanglingEndsExtended(const QuadMesh& mesh,
+  const std::vector<Vec3>& points,
+  const FeatureCurves& features,
+  double cornerAngleDegrees = 35.0);
+
 } // namespace ql
 
 #endif

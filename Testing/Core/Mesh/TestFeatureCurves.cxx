@@ -297,3 +297,74 @@ TEST(FeatureCurves, UserEdgeThatIsNoEdgeIsAnError)
   EXPECT_EQ(features.numberOfSkippedUserEdges, 1);
   EXPECT_EQ(features.numberOfFeatureEdges, 0);
 }
+
+namespace
+{
+/// The feature edges of `features` as sorted point pairs.
+std::set<std::pair<int, int>> featureEdgeSet(const ql::QuadMesh& mesh,
+  const ql::FeatureCurves& features)
+{
+  std::set<std::pair<int, int>> edges;
+  for (ql::Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+    if (features.isFeatureHalfedge[h])
+      edges.insert({ std::min(mesh.tail(h), mesh.tip(h)), std::max(mesh.tail(h), mesh.tip(h)) });
+  return edges;
+}
+} // namespace
+
+TEST(FeatureCut, DanglingEndsAreContinuedStraightToTheBoundary)
+{
+  // A user crease on x = 4 from the bottom boundary to (4, 3), dangling there: continued
+  // straight up to the top boundary, so that the cut splits the plate in two without a 360°
+  // slit end (a boundary vertex of valence 4 in the cut mesh).
+  const ql::PolygonMesh grid = ql::makeGrid(8, 6);
+  const ql::QuadMesh mesh = ql::toQuadMesh(grid);
+  ql::FeatureOptions options;
+  options.featureAngleDegrees = 0;
+  for (int j = 0; j < 3; ++j)
+    options.userEdges.push_back({ gridPoint(grid, 4, j), gridPoint(grid, 4, j + 1) });
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, grid.points, options);
+  std::set<std::pair<int, int>> expected;
+  for (int j = 3; j < 6; ++j)
+  {
+    const int a = gridPoint(grid, 4, j), b = gridPoint(grid, 4, j + 1);
+    expected.insert({ std::min(a, b), std::max(a, b) });
+  }
+  std::set<std::pair<int, int>> extensions;
+  for (const auto& e : ql::danglingEndExtensions(mesh, features))
+    extensions.insert({ std::min(e[0], e[1]), std::max(e[0], e[1]) });
+  EXPECT_EQ(extensions, expected);
+
+  const ql::FeatureCurves extended = ql::withDanglingEndsExtended(mesh, grid.points, features);
+  expectConsistentCurves(mesh, extended);
+  EXPECT_EQ(extended.numberOfFeatureEdges, 6);
+  const ql::QuadMesh cut = ql::cutAlongFeatureCurves(mesh, extended).mesh();
+  EXPECT_EQ(cut.boundaryLoops().size(), 2u); // two plates
+  for (ql::Vertex v = 0; v < cut.numberOfVertices(); ++v)
+    if (cut.isBoundaryVertex(v))
+      EXPECT_LE(cut.valence(v), 3) << "cut vertex " << v << " is a slit end";
+  // Without the continuation the dangling end is a slit end of valence 4.
+  const ql::QuadMesh slit = ql::cutAlongFeatureCurves(mesh, features).mesh();
+  EXPECT_EQ(slit.boundaryLoops().size(), 1u);
+  EXPECT_EQ(slit.valence(gridPoint(grid, 4, 3)), 4);
+}
+
+TEST(FeatureCut, IsolatedFeatureEdgeIsContinuedBothWaysAndCut)
+{
+  const ql::PolygonMesh grid = ql::makeGrid(6, 6);
+  const ql::QuadMesh mesh = ql::toQuadMesh(grid);
+  ql::FeatureOptions options;
+  options.featureAngleDegrees = 0;
+  options.userEdges.push_back({ gridPoint(grid, 3, 2), gridPoint(grid, 3, 3) });
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, grid.points, options);
+  EXPECT_EQ(ql::cutAlongFeatureCurves(mesh, features).numberOfUncutFeatureEdges, 1);
+  const ql::FeatureCurves extended = ql::withDanglingEndsExtended(mesh, grid.points, features);
+  EXPECT_EQ(extended.numberOfFeatureEdges, 6); // the whole line x = 3
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, extended);
+  EXPECT_EQ(cut.numberOfUncutFeatureEdges, 0);
+  EXPECT_EQ(cut.mesh().boundaryLoops().size(), 2u);
+  // Nothing dangles: nothing to continue, the curves come back unchanged.
+  EXPECT_TRUE(ql::danglingEndExtensions(mesh, extended).empty());
+  EXPECT_EQ(featureEdgeSet(mesh, ql::withDanglingEndsExtended(mesh, grid.points, extended)),
+    featureEdgeSet(mesh, extended));
+}
