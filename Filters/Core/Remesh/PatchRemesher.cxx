@@ -371,6 +371,8 @@ private:
     }
     result_.patchGrid.assign(patches, { 0, 0 });
     result_.segmentsOfArc = segmentsOfArc_;
+    if (glue_ && glueFailure_.empty())
+      presetOppositeSides();
   }
 
   /// Parameters t_m (m = 1..n-1) along the chart segment a→b of the patch being remeshed where
@@ -697,7 +699,16 @@ private:
     std::vector<double>& ts = arcSampleT_[half.arc];
     const Vec2 a = corner[s], b = corner[(s + 1) % 4];
     std::vector<double> along;
-    if (!uniform_ && n > 1 && ids.front() < 0)
+    if (!uniform_ && n > 1 && ids.front() < 0 && glue_ && presetArc_[half.arc])
+    {
+      along.resize(n - 1);
+      for (int m = 1; m < n; ++m)
+      {
+        const int sample = half.forward ? m : n - m;
+        along[m - 1] = half.forward ? ts[sample - 1] : 1 - ts[sample - 1];
+      }
+    }
+    else if (!uniform_ && n > 1 && ids.front() < 0)
       along = arcLengthParameters(a, b, n);
     for (int m = 1; m < n; ++m)
     {
@@ -760,8 +771,19 @@ private:
       grid_[index(i, j)] = id;
       chart_[index(i, j)] = (1 - t) * a + t * b;
     };
-    int offset = 0, unused = -1;
-    const auto& ofArc = pieces_.ofArc[half.arc];
+    int unused = -1;
+    for (const auto& [position, slot] : gluedSamples(half.arc))
+      place(position, slot ? *slot : unused);
+    QL_ASSERT(m == n - 1, "a glued side's pieces do not add up to its segment count");
+  }
+
+  /// The samples of a glued arc along its left half-arc: position in edges from its start and
+  /// the piece sample's point slot (null at a piece end, which is an input vertex).
+  std::vector<std::pair<double, int*>> gluedSamples(int arc)
+  {
+    std::vector<std::pair<double, int*>> result;
+    int offset = 0;
+    const auto& ofArc = pieces_.ofArc[arc];
     for (size_t q = 0; q < ofArc.size(); ++q)
     {
       const int piece = ofArc[q].first;
@@ -773,13 +795,50 @@ private:
       {
         const int own = forward ? i : count - 1 - i;
         const double along = samples[own].first + samples[own].second;
-        place(offset + (forward ? along : e - along), pieceSampleIds_[piece][own]);
+        result.push_back({ offset + (forward ? along : e - along), &pieceSampleIds_[piece][own] });
       }
       offset += e;
       if (q + 1 < ofArc.size())
-        place(offset, unused);
+        result.push_back({ double(offset), nullptr });
     }
-    QL_ASSERT(m == n - 1, "a glued side's pieces do not add up to its segment count");
+    return result;
+  }
+
+  /// The side opposite a glued side in a patch is sampled at the same chart parameters (mirrored),
+  /// not by its own arc length: a glued side follows the input's vertex spacing, and a thin
+  /// strip along a crease (qm_rockerarm: 1 × 82 elements) with its two long sides sampled
+  /// differently shears into inverted quads (52 in rockerarm's placement). The first patch to
+  /// preset an arc wins; an arc already glued keeps its own samples.
+  void presetOppositeSides()
+  {
+    presetArc_.assign(layout_.arcs.size(), 0);
+    for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
+    {
+      if (!remeshPatch(p))
+        continue;
+      const std::vector<int>& cycle = layout_.patches[p].boundaryCycles.front();
+      for (int s = 0; s < 4; ++s)
+      {
+        const int arc = layout_.halfArcs[cycle[s]].arc;
+        const LayoutHalfArc& opposite = layout_.halfArcs[cycle[(s + 2) % 4]];
+        const int n = segmentsOfArc_[arc];
+        if (pieces_.ofArc[arc].empty() || !pieces_.ofArc[opposite.arc].empty() ||
+          presetArc_[opposite.arc] || n < 2 || segmentsOfArc_[opposite.arc] != n)
+          continue;
+        const double edges = static_cast<double>(pieces_.halfedgesOfArc[arc].size());
+        const std::vector<std::pair<double, int*>> samples = gluedSamples(arc);
+        for (int m = 1; m < n; ++m)
+        {
+          // Sample m of the glued side faces sample n - m of the opposite one (sides run
+          // opposite ways round the patch).
+          const double t = 1 - samples[m - 1].first / edges;
+          const int onOpposite = n - m;
+          const int sample = opposite.forward ? onOpposite : n - onOpposite;
+          arcSampleT_[opposite.arc][sample - 1] = opposite.forward ? t : 1 - t;
+        }
+        presetArc_[opposite.arc] = 1;
+      }
+    }
   }
 
   const QuadMesh& mesh_;
@@ -795,6 +854,7 @@ private:
   std::vector<std::vector<int>> pieceSampleIds_; ///< glue: per piece sample its point or -1
   std::vector<int> vertexPoint_;                 ///< glue: per input vertex its point or -1
   std::vector<char> pinned_;                     ///< per point: a glued curve point (stays)
+  std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<int> segmentsOfArc_;
