@@ -8,10 +8,13 @@
 // within 1e-4 of the bounding-box diagonal).
 #include "FilterTestUtilities.h"
 
+#include "ElementQuality.h"
 #include "Layout/OptimalLayout.h"
 #include "Mesh/FeatureCurves.h"
+#include "Mesh/FeatureCut.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraphProblem.h"
+#include "Remesh/FeatureGlue.h"
 #include "Remesh/PatchRemesher.h"
 #include "Remesh/SlidingLines.h"
 
@@ -168,4 +171,72 @@ TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
               << free.smoothing.worstQualityAfter << ")\n";
   }
   EXPECT_GT(keptWith, keptWithout);
+}
+
+// What `quadlayout run` does with features on (DESIGN §8): the layout optimised on the mesh cut
+// along its feature curves (dangling ends continued), remeshed and glued back. On every shared
+// CAD mesh it keeps at least 99 % of the input's sharp-edge samples (the criterion above, at
+// 1e-4 of the diagonal), the output is one quad mesh of the uncut surface with the input's χ,
+// boundary loops and singular valences, and issue 10's element-quality bounds hold against the
+// input (as in TestRemesh.cxx: SJ < 0.2 at most 0.2 points more, no inverted quad beyond the
+// input's, area p99/p1 within max(1.5 × input, 6), aspect p99 within max(1.25 × input, 2.5)).
+TEST(FeatureRemeshSharedMeshes, GluedCutLayoutKeepsTheCreases)
+{
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  for (const char* file : ql::test::sharpFeatureMeshes)
+  {
+    SCOPED_TRACE(file);
+    const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/real/" + file);
+    const ql::QuadMesh mesh = ql::toQuadMesh(input);
+    const ql::FeatureCurves curves =
+      ql::withDanglingEndsExtended(mesh, input.points, ql::findFeatureCurves(mesh, input.points));
+    const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, curves);
+    const ql::QuadMesh cutMesh = cut.mesh();
+    const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
+    ql::OptimalLayoutOptions layoutOptions;
+    layoutOptions.matching.timeLimitSeconds = 1e9; // stop on work, not on the clock
+    layoutOptions.matching.maxNodes = 200000;
+    const ql::OptimalLayoutResult layout =
+      ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), layoutOptions);
+    // The layout check is global: a cut component without singular vertex (a fillet band
+    // between two closed curves: qm_rockerarm) has no valid layout and is passed through by the
+    // remesh (DESIGN §6), which refuses any invalid patch elsewhere.
+    const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+    ql::RemeshOptions options;
+    options.glue = &glue;
+    const ql::RemeshResult glued = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+    ASSERT_EQ(glued.status, ql::RemeshStatus::Remeshed) << glued.message;
+
+    const ql::QuadMesh out = ql::toQuadMesh(glued.mesh);
+    EXPECT_EQ(out.eulerCharacteristic(), mesh.eulerCharacteristic());
+    EXPECT_EQ(out.boundaryLoops().size(), mesh.boundaryLoops().size());
+    std::vector<int> in, outValences;
+    for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+      if (mesh.valence(v) > 0 && mesh.isSingular(v))
+        in.push_back(mesh.valence(v) + (mesh.isBoundaryVertex(v) ? 100 : 0));
+    for (ql::Vertex v = 0; v < out.numberOfVertices(); ++v)
+      if (out.valence(v) > 0 && out.isSingular(v))
+        outValences.push_back(out.valence(v) + (out.isBoundaryVertex(v) ? 100 : 0));
+    std::sort(in.begin(), in.end());
+    std::sort(outValences.begin(), outValences.end());
+    EXPECT_EQ(outValences, in) << "the glue added or lost a singular vertex";
+
+    const std::vector<Segment> creases = sharpEdges(input);
+    const int samples = 3 * static_cast<int>(creases.size());
+    const int kept = keptSamples(creases, glued.mesh, 1e-4 * bboxDiagonal(input));
+    EXPECT_GE(kept, 0.99 * samples) << kept << " of " << samples << " sharp-edge samples kept";
+
+    const ql::test::QualityFigures before = ql::test::measureQuality(input);
+    const ql::test::QualityFigures q = ql::test::measureQuality(glued.mesh);
+    EXPECT_LE(q.poorFraction, before.poorFraction + 0.002);
+    EXPECT_LE(q.inverted, before.inverted);
+    EXPECT_LE(q.areaSpread, std::max(1.5 * before.areaSpread, 6.0));
+    EXPECT_LE(q.aspectRatioP99, std::max(1.25 * before.aspectRatioP99, 2.5));
+    std::cout << file << ": cut layout " << layout.layout.patches.size() << " patches ("
+              << glued.passedThroughFaces << " input faces passed through); " << kept << " of "
+              << samples << " sharp-edge samples kept; " << ql::test::describe(q) << " (input "
+              << ql::test::describe(before) << ")\n";
+  }
 }

@@ -447,6 +447,19 @@ private:
       for (size_t v = 0; v < movable.size(); ++v)
         if (pinned_[v])
           movable[v] = 0;
+      // So do the quads along a curve (two corners on it): placed at the input's resolution
+      // they are the input's own quads there, and the crease's dihedral angle is theirs; smoothed,
+      // a crease just above the feature angle fell below it (qm_aquadom_quad's 35.1° edge: 98.6 %
+      // of sharp-edge samples kept instead of 100 %; fandisk 99.8 -> 100 %).
+      for (const auto& q : result_.mesh.polygons)
+      {
+        int pinnedCorners = 0;
+        for (const int v : q)
+          pinnedCorners += pinned_[v];
+        if (pinnedCorners >= 2)
+          for (const int v : q)
+            movable[v] = 0;
+      }
       result_.smoothing = smoothOnSurface(glue_->input,
         glue_->positions,
         result_.mesh,

@@ -52,10 +52,10 @@ struct RemeshOptions
   /// layout was optimised on it: glue the two sides of every curve back (DESIGN §8, FeatureGlue.h).
   /// Both sides of a curve piece get one segment count and the same samples, welded into one
   /// point (at the input's curve vertices where the count allows), so the output is a mesh of
-  /// the uncut surface whose feature curves are rows of edges. Those curve points stay where
-  /// they are placed during smoothing (their neighbours move), the smoothing runs on the uncut
-  /// mesh with the glue's curves, and featureAngleDegrees, minimumFeatureCurveElements and
-  /// snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
+  /// the uncut surface whose feature curves are rows of edges. Those curve points and the quads
+  /// along the curves stay where they are placed during smoothing, the rest smooths on the uncut
+  /// mesh with the glue's curves as barriers, and featureAngleDegrees, minimumFeatureCurveElements
+  /// and snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
   const FeatureGlue* glue = nullptr;
 };
 
