@@ -112,6 +112,44 @@ quadlayout_cli_test(StatsFeaturesOff EXIT 0 NEEDS "${shared_real}/qex_fandisk.ob
 quadlayout_cli_test(MatchCutFeatures EXIT 0 NEEDS "${shared_real}/qex_fandisk.obj"
   COMMAND ${cli} match "${shared_real}/qex_fandisk.obj" --json --cut-features
   REGEX "\"features_cut\": true" "\"status\": \"Optimal\"" "\"feature_edges\": [1-9]")
+# `run` with features on (the default 35°) remeshes the layout of the mesh cut along them, glued
+# back (DESIGN §8, issue 15): on every shared CAD mesh, issue 15's independent criterion keeps
+# at least 99 % of the input's sharp-edge samples and quadcheck.py accepts the output (the
+# input's χ, boundary loops and singular valences). A mesh without sharp edges gives exactly the
+# output of features off.
+set(sharp_kept "${CMAKE_CURRENT_SOURCE_DIR}/../RealMeshes/sharp_edges_kept.py")
+foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fine qm_aquadom_quad)
+  set(dir "${out}-${mesh}-features")
+  quadlayout_cli_test(RemeshFeatures.${mesh} EXIT 0 CLEAN "${dir}"
+    NEEDS "${shared_real}/${mesh}.obj"
+    COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture
+    REJECT "warning: layout and remesh failed"
+    FILES "${dir}/remeshed.obj" "${dir}/stats.json")
+  set_tests_properties(CLI.RemeshFeatures.${mesh} PROPERTIES FIXTURES_SETUP features-${mesh})
+  quadlayout_cli_test(SharpEdgesKept.${mesh} EXIT 0 NEEDS "${shared_real}/${mesh}.obj"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${shared_real}/${mesh}.obj"
+      "${dir}/remeshed.obj" --min 0.99
+    REGEX "kept: [0-9]+")
+  quadlayout_cli_test(QuadcheckFeatures.${mesh} EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+      "${dir}/remeshed.obj"
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.SharpEdgesKept.${mesh} CLI.QuadcheckFeatures.${mesh} PROPERTIES
+    FIXTURES_REQUIRED features-${mesh})
+endforeach ()
+set(flat "quadwild_pattern_patch5")
+foreach (angle IN ITEMS 35 0)
+  quadlayout_cli_test(NoSharpEdges.angle${angle} EXIT 0 CLEAN "${out}-${flat}-angle${angle}"
+    NEEDS "${shared_real}/${flat}.obj"
+    COMMAND ${cli} run "${shared_real}/${flat}.obj" -o "${out}-${flat}-angle${angle}" --no-picture
+      --feature-angle ${angle}
+    FILES "${out}-${flat}-angle${angle}/remeshed.obj")
+  set_tests_properties(CLI.NoSharpEdges.angle${angle} PROPERTIES FIXTURES_SETUP no-sharp-edges)
+endforeach ()
+quadlayout_cli_test(NoSharpEdgesSameOutput EXIT 0 NEEDS "${shared_real}/${flat}.obj"
+  COMMAND "${CMAKE_COMMAND}" -E compare_files "${out}-${flat}-angle35/remeshed.obj"
+    "${out}-${flat}-angle0/remeshed.obj")
+set_tests_properties(CLI.NoSharpEdgesSameOutput PROPERTIES FIXTURES_REQUIRED no-sharp-edges)
 quadlayout_cli_test(CutFeaturesNeedsAnAngle EXIT 2 COMMAND ${cli} match --cut-features
   --feature-angle 0 REGEX "--cut-features needs a --feature-angle above 0")
 quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
