@@ -18,6 +18,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <string>
+
 vtkStandardNewMacro(vtkFeatureCut);
 
 namespace
@@ -105,6 +107,13 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   vtkFeatureCurveDetection::AddCounts(features, this->FeatureAngle, result->GetFieldData());
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfCutPoints, cut.numberOfAddedVertices);
+  // The uncut mesh's figures, for reports about the input of a layout made on the cut mesh.
+  vtkQuadLayoutFieldData::AddInt(result->GetFieldData(),
+    (std::string(arrays::InputPrefix) + arrays::NumberOfBoundaryLoops).c_str(),
+    static_cast<int>(core->mesh.boundaryLoops().size()));
+  vtkQuadLayoutFieldData::AddInt(result->GetFieldData(),
+    (std::string(arrays::InputPrefix) + arrays::EulerCharacteristic).c_str(),
+    core->mesh.eulerCharacteristic());
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfUncutFeatureEdges, cut.numberOfUncutFeatureEdges);
   output->ShallowCopy(result);

@@ -370,10 +370,11 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       }
       if (cut && options.sizing == ql::RemeshSizing::UniformGrid)
       {
-        vtkErrorMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves (one "
-                         "K for every arc cannot match both sides): use a sized mode or the uncut "
-                         "mesh.");
-        return 0;
+        // One K for every arc cannot match both sides of a curve: the cut mesh as it is.
+        vtkWarningMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves: "
+                           "the output is a remesh of the cut mesh, its curves left open (use a "
+                           "sized mode to glue).");
+        cut = false;
       }
       if (cut)
       {

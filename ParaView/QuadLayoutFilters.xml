@@ -165,6 +165,14 @@
         <Documentation>Turn angle in degrees, 0 to 180, above which a curve vertex is a corner
           (0: only combinatorial corners). Default 35.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ExtendDanglingEnds" command="SetExtendDanglingEnds"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Continue every curve that ends inside the surface straight on along its
+          mesh line to the boundary, a singular vertex or another curve, and cut there too (a
+          dangling end cut open is a 360° slit end whose three separatrices all become layout
+          arcs). Default on.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="QuadLayout" />
       </Hints>

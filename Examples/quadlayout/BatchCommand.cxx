@@ -31,12 +31,8 @@ namespace qlcli
 namespace
 {
 const std::vector<std::string> runFlags = { "no-picture" };
-const std::vector<std::string> runValued = { "alpha",
-  "epsilon",
-  "grid",
-  "time-limit",
-  "strategy",
-  "threads" };
+const std::vector<std::string>
+  runValued = { "alpha", "epsilon", "grid", "time-limit", "strategy", "threads", "feature-angle" };
 
 bool isDirectory(const std::string& path)
 {

@@ -5,6 +5,7 @@
 
 #include <iomanip>
 #include <iostream>
+#include <string>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
@@ -36,10 +37,17 @@ JsonObject baseComplexFigures(StagePipeline& pipeline)
   vtkPolyData* validated = pipeline.validator()->GetOutput();
   JsonObject json;
   json.add("input", pipeline.inputName());
-  json.add("vertices", static_cast<long long>(mesh->GetNumberOfPoints()));
+  // With the features cut, the base complex below is the cut mesh's; the mesh figures are the
+  // input's (vtkFeatureCut keeps them with the Input prefix).
+  vtkPolyData* cut = pipeline.cutsFeatures() ? pipeline.featureCut()->GetOutput() : nullptr;
+  const std::string inputLoops = std::string(arrays::InputPrefix) + arrays::NumberOfBoundaryLoops;
+  const std::string inputEuler = std::string(arrays::InputPrefix) + arrays::EulerCharacteristic;
+  json.add("vertices", static_cast<long long>((cut ? validated : mesh)->GetNumberOfPoints()));
   json.add("faces", static_cast<long long>(mesh->GetNumberOfPolys()));
-  json.add("boundary_loops", field(mesh, arrays::NumberOfBoundaryLoops));
-  json.add("euler_characteristic", field(mesh, arrays::EulerCharacteristic));
+  json.add("boundary_loops",
+    cut ? field(cut, inputLoops.c_str()) : field(mesh, arrays::NumberOfBoundaryLoops));
+  json.add("euler_characteristic",
+    cut ? field(cut, inputEuler.c_str()) : field(mesh, arrays::EulerCharacteristic));
   json.add("connected_components", field(validated, arrays::ConnectedComponents));
   json.add("unused_points", field(validated, "NumberOfUnusedPoints"));
   json.add("singularities", field(mesh, arrays::NumberOfSingularities));

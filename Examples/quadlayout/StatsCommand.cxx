@@ -170,9 +170,10 @@ int runBench(int argc, char** argv, int first)
   const Arguments arguments(argc,
     argv,
     first,
-    { "json" },
+    { "json", "cut-features" },
     { "repeat",
       "until",
+      "feature-angle",
       "epsilon",
       "alpha",
       "time-limit",
@@ -192,6 +193,7 @@ int runBench(int argc, char** argv, int first)
   configureMatcher(arguments, pipeline.matcher());
   configureRemesher(arguments, pipeline.remesher());
   configureMemory(arguments, pipeline.graphBuilder());
+  configureFeatures(arguments, pipeline, true);
   std::vector<std::vector<double>> samples;
   std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
   double smoothingShare = 0;         // of the last run

@@ -70,7 +70,7 @@ commands:
       time_limit_seconds, solve_seconds, layout_patches to the keys of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
         [--grid K | --target-edge-length H | --target-faces N] [--time-limit S]
-        [--strategy ...] [--json]
+        [--strategy ...] [--feature-angle DEG] [--cut-features] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh, no
       files) N times (default 10) and report the minimum, median and maximum wall time per
       stage (JSON with --json), the peak memory (getrusage), peak bytes per input quad and
@@ -91,14 +91,18 @@ graph, match, run and bench also take --max-memory MB: the memory budget of the 
 its conflict pairs (default half the physical memory); past it the command stops with exit
 code 1 and says how much was needed, instead of being killed by the system.
 
-stats, graph, match and run also take --feature-angle DEG (default 35, 0 = off): interior edges
-whose faces' normals differ by more than DEG are sharp feature edges, chained into feature
-curves with corners (DESIGN §8); --json reports feature_angle, feature_edges, feature_curves,
-feature_corners and features_cut. graph and match take --cut-features: the mesh is cut open
-along the feature curves first, so that no layout arc crosses one and every curve is made of
-layout arcs. run does not cut yet (the remesh cannot glue the two sides back), but its smoothing
-keeps the curves: points on a curve slide along it only, corners stay, no point crosses one.
-run takes --smoothing-sweeps N (default 30; 0: the unsmoothed placement).
+stats, graph, match, run, bench and batch also take --feature-angle DEG (default 35, 0 = off):
+interior edges whose faces' normals differ by more than DEG are sharp feature edges, chained
+into feature curves with corners (DESIGN §8); --json reports feature_angle, feature_edges,
+feature_curves, feature_corners and features_cut. graph, match and bench take --cut-features:
+the mesh is cut open along the feature curves first (curves ending inside the surface continued
+straight on), so that no layout arc crosses one and every curve is made of layout arcs. run
+does so whenever features are on (but with --grid): the remesh glues the two sides back, both
+sampling each curve at the same points (the input's curve vertices where the counts allow), so
+the creases are rows of output edges; a cut the glue cannot count falls back to the uncut
+layout with a warning, whose smoothing keeps the curves as far as it can. Then stats.json's
+base-complex figures are those of the cut mesh. run takes --smoothing-sweeps N (default 30; 0:
+the unsmoothed placement).
 
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.

@@ -10,6 +10,7 @@
 #include <vtkCellData.h>
 #include <vtkConstrainedMatching.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureCut.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -88,8 +89,12 @@ int main(int argc, char** argv)
   reader->SetFileName(argv[1]);
   vtkNew<vtkQuadMeshValidator> validator;
   validator->SetInputConnection(reader->GetOutputPort());
+  // `run` with its default feature angle (35°) lays out the mesh cut along its feature curves and
+  // the remesher glues the cut back (DESIGN §8): the same chain with vtkFeatureCut.
+  vtkNew<vtkFeatureCut> cut;
+  cut->SetInputConnection(validator->GetOutputPort());
   vtkNew<vtkPortGraphBuilder> graph;
-  graph->SetInputConnection(validator->GetOutputPort());
+  graph->SetInputConnection(cut->GetOutputPort());
   vtkNew<vtkConstrainedMatching> matcher;
   matcher->SetInputConnection(0, graph->GetOutputPort(0));
   matcher->SetGraphConnection(graph->GetOutputPort(1));
