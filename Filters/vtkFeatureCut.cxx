@@ -18,6 +18,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <string>
+
 vtkStandardNewMacro(vtkFeatureCut);
 
 namespace
@@ -67,6 +69,7 @@ void vtkFeatureCut::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "ExtendDanglingEnds: " << this->ExtendDanglingEnds << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -84,8 +87,12 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
     this, input, this->FeatureAngle, this->CornerAngle, features);
   if (!core)
     return 0;
+  // The counts in field data are the detected curves'; the cut follows their continuations too.
+  const ql::FeatureCurves cutCurves = this->ExtendDanglingEnds
+    ? ql::withDanglingEndsExtended(core->mesh, core->geometry.points, features, this->CornerAngle)
+    : features;
   this->UpdateProgress(0.5);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, features);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, cutCurves);
   vtkNew<vtkPolyData> result;
   if (cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0)
     result->ShallowCopy(input); // nothing to cut: exactly the input, so exactly today's layout
@@ -100,6 +107,13 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   vtkFeatureCurveDetection::AddCounts(features, this->FeatureAngle, result->GetFieldData());
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfCutPoints, cut.numberOfAddedVertices);
+  // The uncut mesh's figures, for reports about the input of a layout made on the cut mesh.
+  vtkQuadLayoutFieldData::AddInt(result->GetFieldData(),
+    (std::string(arrays::InputPrefix) + arrays::NumberOfBoundaryLoops).c_str(),
+    static_cast<int>(core->mesh.boundaryLoops().size()));
+  vtkQuadLayoutFieldData::AddInt(result->GetFieldData(),
+    (std::string(arrays::InputPrefix) + arrays::EulerCharacteristic).c_str(),
+    core->mesh.eulerCharacteristic());
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfUncutFeatureEdges, cut.numberOfUncutFeatureEdges);
   output->ShallowCopy(result);

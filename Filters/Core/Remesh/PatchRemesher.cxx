@@ -4,6 +4,7 @@
 #include "Common/UnionFind.h"
 #include "Mesh/FeatureCurves.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/FeatureGlue.h"
 #include "Remesh/FeatureSnapping.h"
 #include "Remesh/PatchParametrisation.h"
 #include "Remesh/SlidingLines.h"
@@ -88,6 +89,7 @@ public:
     , options_(options)
     , uniform_(options.sizing == RemeshSizing::UniformGrid)
     , k_(options.resolution)
+    , glue_(options.glue)
   {
   }
 
@@ -98,7 +100,25 @@ public:
     QL_ASSERT(!uniform_ || k_ >= 1, "the grid resolution K must be at least 1");
     QL_ASSERT(options_.sizing != RemeshSizing::TargetFaceCount || options_.targetFaces > 0,
       "the target face count must be positive");
+    QL_ASSERT(!glue_ || !uniform_, "the uniform grid cannot glue a feature cut");
     findComponentsToRemesh();
+    if (!anySingular_ && glue_)
+    {
+      // Nothing to remesh on the cut mesh: the input itself, uncut.
+      result_.mesh.points = glue_->positions;
+      result_.patchUv.assign(glue_->positions.size(), Vec2::Zero());
+      result_.surfacePoints.assign(glue_->positions.size(), SurfacePoint{});
+      for (Face f = 0; f < glue_->input.numberOfFaces(); ++f)
+        for (int c = 0; c < 4; ++c)
+          result_.surfacePoints[glue_->input.face(f)[c]] = cornerPoint(f, c);
+      for (const auto& q : glue_->input.faces())
+        result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
+      result_.patchOfFace = layout_.patchOfFace;
+      result_.passedThroughFaces = mesh_.numberOfFaces();
+      result_.status = RemeshStatus::PassedThrough;
+      result_.message = "no singular vertex: nothing to optimise, mesh passed through (DESIGN §6)";
+      return std::move(result_);
+    }
     if (!anySingular_)
     {
       result_.mesh.points = positions_;
@@ -127,6 +147,13 @@ public:
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
     sizeArcs();
+    if (!glueFailure_.empty())
+    {
+      RemeshResult failed;
+      failed.status = RemeshStatus::InvalidLayout;
+      failed.message = glueFailure_;
+      return failed;
+    }
     for (int p : patchesFlatFirst())
       if (remeshPatch(p))
       {
@@ -199,13 +226,15 @@ private:
       std::vector<int> ids;
       for (Vertex v : mesh_.face(f))
       {
-        if (vertexOut[v] < 0)
+        // Glued: one point per input vertex, shared with the remeshed side of a curve.
+        int& out = glue_ ? vertexPoint_[glue_->inputVertex[v]] : vertexOut[v];
+        if (out < 0)
         {
           const int c = static_cast<int>(
             std::find(mesh_.face(f).begin(), mesh_.face(f).end(), v) - mesh_.face(f).begin());
-          vertexOut[v] = addPoint(cornerPoint(f, c), Vec2::Zero());
+          out = addPoint(cornerPoint(f, c), Vec2::Zero());
         }
-        ids.push_back(vertexOut[v]);
+        ids.push_back(out);
       }
       result_.mesh.polygons.push_back(std::move(ids));
       result_.patchOfFace.push_back(-1);
@@ -213,8 +242,9 @@ private:
     }
   }
 
-  int addPoint(const SurfacePoint& where, const Vec2& uv)
+  int addPoint(const SurfacePoint& where, const Vec2& uv, bool pinned = false)
   {
+    pinned_.push_back(pinned ? 1 : 0);
     result_.mesh.points.push_back(evaluate(where));
     result_.patchUv.push_back(uv);
     result_.surfacePoints.push_back(where);
@@ -323,6 +353,8 @@ private:
         result_.edgeLength =
           edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(result_.targetFaces)));
       }
+      if (glue_)
+        glueCounts(chords, sized);
       for (int a = 0; a < arcs; ++a)
         if (chords.chordOfArc[a] >= 0)
           segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
@@ -339,6 +371,8 @@ private:
     }
     result_.patchGrid.assign(patches, { 0, 0 });
     result_.segmentsOfArc = segmentsOfArc_;
+    if (glue_ && glueFailure_.empty())
+      presetOppositeSides();
   }
 
   /// Parameters t_m (m = 1..n-1) along the chart segment a→b of the patch being remeshed where
@@ -369,6 +403,31 @@ private:
     return t;
   }
 
+  /// The glue's pieces and their one count per piece (DESIGN §8); the chords' counts follow.
+  void glueCounts(Chords& chords, const std::vector<char>& sized)
+  {
+    vertexPoint_.assign(glue_->positions.size(), -1);
+    try
+    {
+      pieces_ = findGluePieces(mesh_, layout_, *glue_, sized);
+    }
+    catch (const std::runtime_error& e)
+    {
+      glueFailure_ = e.what();
+      return;
+    }
+    if (!solveGlueCounts(pieces_, chords, pieceSegments_, glueFailure_))
+      return;
+    pieceSamples_.assign(pieces_.pieces.size(), {});
+    pieceSampleIds_.assign(pieces_.pieces.size(), {});
+    for (size_t p = 0; p < pieces_.pieces.size(); ++p)
+    {
+      pieceSamples_[p] =
+        samplesOfPiece(pieces_.pieces[p], pieceSegments_[p], glue_->input, glue_->positions);
+      pieceSampleIds_[p].assign(pieceSamples_[p].size(), -1);
+    }
+  }
+
   void smooth()
   {
     std::vector<char> movable(result_.mesh.points.size(), 0);
@@ -380,6 +439,36 @@ private:
       if (result_.patchOfFace[f] < 0)
         for (const int v : result_.mesh.polygons[f])
           movable[v] = 0; // passed-through faces keep their points
+    if (glue_)
+    {
+      // Glued curve points lie on the input's curves (at its vertices where the counts allow):
+      // they stay, so that the crease is kept exactly; the rest smooths on the uncut surface
+      // and never crosses a curve.
+      for (size_t v = 0; v < movable.size(); ++v)
+        if (pinned_[v])
+          movable[v] = 0;
+      // So do the quads along a curve (two corners on it): placed at the input's resolution
+      // they are the input's own quads there, and the crease's dihedral angle is theirs; smoothed,
+      // a crease just above the feature angle fell below it (qm_aquadom_quad's 35.1° edge: 98.6 %
+      // of sharp-edge samples kept instead of 100 %; fandisk 99.8 -> 100 %).
+      for (const auto& q : result_.mesh.polygons)
+      {
+        int pinnedCorners = 0;
+        for (const int v : q)
+          pinnedCorners += pinned_[v];
+        if (pinnedCorners >= 2)
+          for (const int v : q)
+            movable[v] = 0;
+      }
+      result_.smoothing = smoothOnSurface(glue_->input,
+        glue_->positions,
+        result_.mesh,
+        result_.surfacePoints,
+        movable,
+        options_.smoothing,
+        glue_->features.numberOfFeatureEdges > 0 ? &glue_->features : nullptr);
+      return;
+    }
     FeatureCurves features;
     if (options_.featureAngleDegrees > 0 && options_.smoothing.sweeps > 0)
     {
@@ -504,6 +593,20 @@ private:
 
   int nodeVertex(int node, const Vec2& uv)
   {
+    if (nodeVertex_[node] < 0 && glue_ && layout_.nodes[node].vertex != invalidIndex)
+    {
+      // One point per input vertex: the nodes on both sides of a curve are welded.
+      const Vertex input = glue_->inputVertex[layout_.nodes[node].vertex];
+      int& out = vertexPoint_[input];
+      if (out < 0)
+      {
+        const int point = layout_.nodes[node].point;
+        out = addPoint(clamped(layout_.pointFace[point], toVec2(layout_.pointPosition[point])),
+          uv,
+          glue_->onCurve[input] != 0);
+      }
+      nodeVertex_[node] = out;
+    }
     if (nodeVertex_[node] < 0)
     {
       const int point = layout_.nodes[node].point;
@@ -559,7 +662,10 @@ private:
       chart_[at] = corner[i];
     }
     for (int s = 0; s < 4; ++s)
-      sampleSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
+      if (glue_ && !pieces_.ofArc[layout_.halfArcs[cycle[s]].arc].empty())
+        sampleGluedSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
+      else
+        sampleSide(s, layout_.halfArcs[cycle[s]], corner, n1, n2, index, uvOf);
     for (int j = 1; j < n2; ++j)
       for (int i = 1; i < n1; ++i)
       {
@@ -606,7 +712,16 @@ private:
     std::vector<double>& ts = arcSampleT_[half.arc];
     const Vec2 a = corner[s], b = corner[(s + 1) % 4];
     std::vector<double> along;
-    if (!uniform_ && n > 1 && ids.front() < 0)
+    if (!uniform_ && n > 1 && ids.front() < 0 && glue_ && presetArc_[half.arc])
+    {
+      along.resize(n - 1);
+      for (int m = 1; m < n; ++m)
+      {
+        const int sample = half.forward ? m : n - m;
+        along[m - 1] = half.forward ? ts[sample - 1] : 1 - ts[sample - 1];
+      }
+    }
+    else if (!uniform_ && n > 1 && ids.front() < 0)
       along = arcLengthParameters(a, b, n);
     for (int m = 1; m < n; ++m)
     {
@@ -626,12 +741,134 @@ private:
     }
   }
 
+  /// Side s along a boundary arc of the cut mesh (glue): its samples are those of its pieces
+  /// (samplesOfPiece), plus the piece ends inside the arc (nodes of the other side or corners),
+  /// each at its exact place on a mesh edge and shared with the other side of the curve: by input
+  /// vertex when at one, else by piece and sample.
+  template<class Index, class UvOf>
+  void sampleGluedSide(int s,
+    const LayoutHalfArc& half,
+    const Vec2 corner[4],
+    int n1,
+    int n2,
+    const Index& index,
+    const UvOf& uvOf)
+  {
+    static const double cu[4] = { 0, 1, 1, 0 }, cv[4] = { 0, 0, 1, 1 };
+    QL_ASSERT(half.forward, "a boundary arc has only its left half-arc");
+    const int n = s % 2 == 0 ? n1 : n2;
+    const std::vector<Halfedge>& hs = pieces_.halfedgesOfArc[half.arc];
+    const double edges = static_cast<double>(hs.size());
+    const Vec2 a = corner[s], b = corner[(s + 1) % 4];
+    int m = 0;
+    // Sample m of the side at `position` edges from its start; `slot` its shared point id.
+    const auto place = [&](double position, int& slot)
+    {
+      ++m;
+      QL_ASSERT(m < n, "a glued side has more samples than segments");
+      const int i = s == 0 ? m : s == 1 ? n1 : s == 2 ? n1 - m : 0;
+      const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? n2 : n2 - m;
+      const int k = static_cast<int>(std::floor(position));
+      const double fraction = position - k;
+      const Vertex inputVertex = glue_->inputVertex[mesh_.tail(hs[k])];
+      int& id = fraction == 0 ? vertexPoint_[inputVertex] : slot;
+      if (id < 0)
+      {
+        const int c = QuadMesh::cornerOf(hs[k]), d = (c + 1) & 3;
+        const SurfacePoint where{ QuadMesh::faceOf(hs[k]),
+          Vec2(
+            (1 - fraction) * cu[c] + fraction * cu[d], (1 - fraction) * cv[c] + fraction * cv[d]) };
+        id = addPoint(where, uvOf(i, j), fraction == 0 && glue_->onCurve[inputVertex] != 0);
+      }
+      const double t = position / edges;
+      grid_[index(i, j)] = id;
+      chart_[index(i, j)] = (1 - t) * a + t * b;
+    };
+    int unused = -1;
+    for (const auto& [position, slot] : gluedSamples(half.arc))
+      place(position, slot ? *slot : unused);
+    QL_ASSERT(m == n - 1, "a glued side's pieces do not add up to its segment count");
+  }
+
+  /// The samples of a glued arc along its left half-arc: position in edges from its start and
+  /// the piece sample's point slot (null at a piece end, which is an input vertex).
+  std::vector<std::pair<double, int*>> gluedSamples(int arc)
+  {
+    std::vector<std::pair<double, int*>> result;
+    int offset = 0;
+    const auto& ofArc = pieces_.ofArc[arc];
+    for (size_t q = 0; q < ofArc.size(); ++q)
+    {
+      const int piece = ofArc[q].first;
+      const bool forward = ofArc[q].second;
+      const int e = static_cast<int>(pieces_.pieces[piece].halfedges.size());
+      const auto& samples = pieceSamples_[piece];
+      const int count = static_cast<int>(samples.size());
+      for (int i = 0; i < count; ++i)
+      {
+        const int own = forward ? i : count - 1 - i;
+        const double along = samples[own].first + samples[own].second;
+        result.push_back({ offset + (forward ? along : e - along), &pieceSampleIds_[piece][own] });
+      }
+      offset += e;
+      if (q + 1 < ofArc.size())
+        result.push_back({ double(offset), nullptr });
+    }
+    return result;
+  }
+
+  /// The side opposite a glued side in a patch is sampled at the same chart parameters (mirrored),
+  /// not by its own arc length: a glued side follows the input's vertex spacing, and a thin
+  /// strip along a crease (qm_rockerarm: 1 × 82 elements) with its two long sides sampled
+  /// differently shears into inverted quads (52 in rockerarm's placement). The first patch to
+  /// preset an arc wins; an arc already glued keeps its own samples.
+  void presetOppositeSides()
+  {
+    presetArc_.assign(layout_.arcs.size(), 0);
+    for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
+    {
+      if (!remeshPatch(p))
+        continue;
+      const std::vector<int>& cycle = layout_.patches[p].boundaryCycles.front();
+      for (int s = 0; s < 4; ++s)
+      {
+        const int arc = layout_.halfArcs[cycle[s]].arc;
+        const LayoutHalfArc& opposite = layout_.halfArcs[cycle[(s + 2) % 4]];
+        const int n = segmentsOfArc_[arc];
+        if (pieces_.ofArc[arc].empty() || !pieces_.ofArc[opposite.arc].empty() ||
+          presetArc_[opposite.arc] || n < 2 || segmentsOfArc_[opposite.arc] != n)
+          continue;
+        const double edges = static_cast<double>(pieces_.halfedgesOfArc[arc].size());
+        const std::vector<std::pair<double, int*>> samples = gluedSamples(arc);
+        for (int m = 1; m < n; ++m)
+        {
+          // Sample m of the glued side faces sample n - m of the opposite one (sides run
+          // opposite ways round the patch).
+          const double t = 1 - samples[m - 1].first / edges;
+          const int onOpposite = n - m;
+          const int sample = opposite.forward ? onOpposite : n - onOpposite;
+          arcSampleT_[opposite.arc][sample - 1] = opposite.forward ? t : 1 - t;
+        }
+        presetArc_[opposite.arc] = 1;
+      }
+    }
+  }
+
   const QuadMesh& mesh_;
   const std::vector<Vec3>& positions_;
   const Layout& layout_;
   const RemeshOptions& options_;
   const bool uniform_;
   const int k_;
+  const FeatureGlue* glue_;
+  GluePieces pieces_;                                             ///< glue: the curve pieces
+  std::vector<int> pieceSegments_;                                ///< glue: per piece its count
+  std::vector<std::vector<std::pair<int, double>>> pieceSamples_; ///< glue: per piece
+  std::vector<std::vector<int>> pieceSampleIds_; ///< glue: per piece sample its point or -1
+  std::vector<int> vertexPoint_;                 ///< glue: per input vertex its point or -1
+  std::vector<char> pinned_;                     ///< per point: a glued curve point (stays)
+  std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
+  std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<int> segmentsOfArc_;
   std::vector<std::vector<int>> arcSamples_;    ///< per arc: sample point ids, from → to
