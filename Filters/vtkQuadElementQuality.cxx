@@ -7,11 +7,13 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkGenericCell.h>
+#include <vtkIdList.h>
 #include <vtkMath.h>
 #include <vtkMeshQuality.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkQuad.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,11 +31,31 @@ const QuadMeasure measures[] = { &vtkMeshQuality::QuadScaledJacobian,
   &vtkMeshQuality::QuadMinAngle,
   &vtkMeshQuality::QuadArea };
 
-/// Nearest-rank percentile q ∈ [0, 1] of sorted values.
-double percentile(const std::vector<double>& sorted, double q)
+/// Index of the nearest-rank percentile q ∈ [0, 1] among n sorted values.
+size_t percentileRank(size_t n, double q)
 {
-  const size_t n = sorted.size();
-  return sorted[std::min(n - 1, static_cast<size_t>(std::llround(q * double(n - 1))))];
+  return std::min(n - 1, static_cast<size_t>(std::llround(q * double(n - 1))));
+}
+
+/// Minimum, p1, median, p99 and maximum of `v` (reordered): the values a full sort gives at
+/// those ranks, by selection in O(n) (sorting the input's million values per measure was most
+/// of the quality report at 1 M quads, issue 12).
+void orderStatistics(std::vector<double>& v, vtkQuadElementQuality::Summary& summary)
+{
+  const size_t n = v.size();
+  const size_t ranks[3] = {
+    percentileRank(n, 0.01), percentileRank(n, 0.5), percentileRank(n, 0.99)
+  };
+  double* const values[3] = { &summary.p1, &summary.median, &summary.p99 };
+  auto first = v.begin();
+  for (int k = 0; k < 3; ++k) // increasing ranks: each selection works right of the last
+  {
+    std::nth_element(first, v.begin() + ranks[k], v.end());
+    *values[k] = v[ranks[k]];
+    first = v.begin() + ranks[k];
+  }
+  summary.minimum = *std::min_element(v.begin(), v.end());
+  summary.maximum = *std::max_element(v.begin(), v.end());
 }
 } // namespace
 
@@ -62,15 +84,27 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
     columns[m]->SetNumberOfValues(cells);
   }
   Report report;
-  vtkNew<vtkGenericCell> cell;
+  // The measures read only the cell's four points: one vtkQuad refilled per cell, instead of
+  // GetCell's generic cell (a visible share of the quality report at 1 M quads, issue 12).
+  for (size_t m = 0; m < names.size(); ++m)
+    values[m].reserve(cells);
+  vtkNew<vtkQuad> cell;
+  vtkNew<vtkIdList> ids;
+  double point[3];
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    mesh->GetCell(c, cell);
-    const bool quad = cell->GetCellType() == VTK_QUAD ||
-      (cell->GetCellType() == VTK_POLYGON && cell->GetNumberOfPoints() == 4);
+    const int type = mesh->GetCellType(c);
+    mesh->GetCellPoints(c, ids);
+    const bool quad = (type == VTK_QUAD || type == VTK_POLYGON) && ids->GetNumberOfIds() == 4;
+    if (quad)
+      for (int i = 0; i < 4; ++i)
+      {
+        mesh->GetPoint(ids->GetId(i), point);
+        cell->GetPoints()->SetPoint(i, point);
+      }
     for (size_t m = 0; m < names.size(); ++m)
     {
-      const double value = quad ? measures[m](cell->GetRepresentativeCell()) : vtkMath::Nan();
+      const double value = quad ? measures[m](cell) : vtkMath::Nan();
       columns[m]->SetValue(c, value);
       if (quad)
         values[m].push_back(value);
@@ -91,12 +125,7 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
     std::vector<double>& v = values[m];
     if (!v.empty())
     {
-      std::sort(v.begin(), v.end());
-      summary.minimum = v.front();
-      summary.p1 = percentile(v, 0.01);
-      summary.median = percentile(v, 0.5);
-      summary.p99 = percentile(v, 0.99);
-      summary.maximum = v.back();
+      orderStatistics(v, summary);
     }
     report.measures.push_back(summary);
   }

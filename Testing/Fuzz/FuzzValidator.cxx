@@ -128,7 +128,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   (void)report.summary();
   std::string why;
-  if (report.isValid() && !builds(report.repaired, why))
+  const bool repairs = options.repairOrientation || options.dropUnusedPoints;
+  if (report.isValid() && !builds(repairs ? report.repaired : mesh, why))
   {
     qlfuzz::fail("the validator accepts the mesh but QuadMesh rejects it: " + why);
   }

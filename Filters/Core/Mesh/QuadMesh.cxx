@@ -49,14 +49,29 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
 
   // Pair halfedges by sorting them on their undirected edge; a directed edge met twice is an
   // orientation flip or a non-manifold edge, three halfedges on one edge are non-manifold.
-  std::vector<std::tuple<Vertex, Vertex, Halfedge>> keyed;
-  keyed.reserve(opposite_.size());
+  // A counting sort on the low vertex, then each vertex's few halfedges sorted in place: the
+  // order std::sort gives (the keys are distinct), in linear time (issue 12: the sort was most
+  // of this constructor at 1 M quads).
+  std::vector<int> start(static_cast<size_t>(numberOfVertices) + 1, 0);
+  for (Halfedge h = 0; h < numberOfHalfedges(); ++h)
+    ++start[std::min(tail(h), tip(h)) + 1];
+  for (int v = 0; v < numberOfVertices; ++v)
+    start[v + 1] += start[v];
+  std::vector<std::tuple<Vertex, Vertex, Halfedge>> keyed(opposite_.size());
   for (Halfedge h = 0; h < numberOfHalfedges(); ++h)
   {
     const Vertex a = tail(h), b = tip(h);
-    keyed.emplace_back(std::min(a, b), std::max(a, b), h);
+    keyed[start[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), h };
   }
-  std::sort(keyed.begin(), keyed.end());
+  for (int v = 0; v < numberOfVertices; ++v) // bucket v is [start[v - 1], start[v]) now
+  {
+    auto* const first = keyed.data() + (v == 0 ? 0 : start[v - 1]);
+    auto* const last = keyed.data() + start[v];
+    for (auto* k = first + 1; k < last; ++k)
+      for (auto* t = k; t > first && *t < *(t - 1); --t)
+        std::swap(*t, *(t - 1));
+  }
+  std::vector<int>().swap(start);
   numberOfEdges_ = 0;
   for (size_t k = 0; k < keyed.size();)
   {
@@ -65,14 +80,16 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
       std::get<1>(keyed[end]) == std::get<1>(keyed[k]))
       ++end;
     const Vertex a = std::get<0>(keyed[k]), b = std::get<1>(keyed[k]);
-    const std::string edgeName = "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+    // Named only on failure: two strings per edge were a visible share of the constructor.
+    const auto edgeName = [a, b]
+    { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; };
     if (end - k > 2)
-      fail(edgeName + " is shared by " + std::to_string(end - k) + " faces (non-manifold)");
+      fail(edgeName() + " is shared by " + std::to_string(end - k) + " faces (non-manifold)");
     if (end - k == 2)
     {
       const Halfedge h = std::get<2>(keyed[k]), g = std::get<2>(keyed[k + 1]);
       if (tail(h) == tail(g))
-        fail(edgeName + ": faces " + std::to_string(faceOf(h)) + " and " +
+        fail(edgeName() + ": faces " + std::to_string(faceOf(h)) + " and " +
           std::to_string(faceOf(g)) + " have inconsistent orientation");
       opposite_[h] = g;
       opposite_[g] = h;

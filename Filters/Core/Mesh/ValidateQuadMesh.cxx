@@ -106,7 +106,8 @@ bool checkFaceIds(const PolygonMesh& mesh,
   const std::vector<int>& polygon = mesh.polygons[f];
   const int size = static_cast<int>(polygon.size());
   const int numberOfPoints = static_cast<int>(mesh.points.size());
-  const std::string face = "face " + std::to_string(f);
+  // Named only when a problem is found (a string per face showed at 1 M quads).
+  const auto face = [f] { return "face " + std::to_string(f); };
   if (size != 4)
   {
     report.faceValidity[f] |= FaceIsNotQuad;
@@ -114,7 +115,7 @@ bool checkFaceIds(const PolygonMesh& mesh,
       ElementKind::Face,
       f,
       size,
-      face + " has " + std::to_string(size) + " corners, expected 4");
+      face() + " has " + std::to_string(size) + " corners, expected 4");
   }
   bool idsInRange = size >= 3;
   for (int id : polygon)
@@ -126,7 +127,7 @@ bool checkFaceIds(const PolygonMesh& mesh,
         ElementKind::Face,
         f,
         id,
-        face + " uses point id " + std::to_string(id) + ", but there are " +
+        face() + " uses point id " + std::to_string(id) + ", but there are " +
           std::to_string(numberOfPoints) + " points");
     }
     else
@@ -150,7 +151,7 @@ bool checkFaceIds(const PolygonMesh& mesh,
     ElementKind::Face,
     f,
     *repeat,
-    face + " lists point " + std::to_string(*repeat) + " twice");
+    face() + " lists point " + std::to_string(*repeat) + " twice");
   return false;
 }
 
@@ -272,11 +273,27 @@ struct EdgeScan
 
 /// The sides of the usable faces, sorted so that the uses of one edge are adjacent. Corner slots
 /// number the usable faces' corners face by face, in the order of sortedCorners' input.
+/// A counting sort on the low point, then each point's few sides sorted in place: the order of
+/// std::sort (the keys are distinct: a usable face has distinct points, so distinct sides) in
+/// linear time; std::sort of the whole list was the validation's largest cost at 1 M quads.
 std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char>& usable)
 {
-  std::vector<SideUse> sides;
+  const int numberOfFaces = static_cast<int>(mesh.polygons.size());
+  std::vector<int> start(mesh.points.size() + 1, 0);
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    if (!usable[f])
+      continue;
+    const std::vector<int>& polygon = mesh.polygons[f];
+    const int size = static_cast<int>(polygon.size());
+    for (int i = 0; i < size; ++i)
+      ++start[std::min(polygon[i], polygon[(i + 1) % size]) + 1];
+  }
+  for (size_t p = 1; p < start.size(); ++p)
+    start[p] += start[p - 1];
+  std::vector<SideUse> sides(start.back());
   int slot = 0;
-  for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
+  for (int f = 0; f < numberOfFaces; ++f)
   {
     if (!usable[f])
       continue;
@@ -286,12 +303,21 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char
     {
       const int a = polygon[i], b = polygon[(i + 1) % size];
       const int ca = slot + i, cb = slot + (i + 1) % size;
-      sides.push_back(
-        { std::min(a, b), std::max(a, b), f, a < b, a < b ? ca : cb, a < b ? cb : ca });
+      sides[start[std::min(a, b)]++] = {
+        std::min(a, b), std::max(a, b), f, a < b, a < b ? ca : cb, a < b ? cb : ca
+      };
     }
     slot += size;
   }
-  std::sort(sides.begin(), sides.end());
+  // start[p] is now the end of point p's bucket, which begins at start[p - 1] (0 for p = 0).
+  for (size_t p = 0; p + 1 < start.size(); ++p)
+  {
+    SideUse* const first = sides.data() + (p == 0 ? 0 : start[p - 1]);
+    SideUse* const last = sides.data() + start[p];
+    for (SideUse* s = first + 1; s < last; ++s) // insertion sort: a bucket holds a few sides
+      for (SideUse* t = s; t > first && *t < *(t - 1); --t)
+        std::swap(*t, *(t - 1));
+  }
   return sides;
 }
 
@@ -355,7 +381,7 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
   ReportBuilder& problems)
 {
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
-  const std::vector<SideUse> sides = sortedSides(mesh, usable);
+  std::vector<SideUse> sides = sortedSides(mesh, usable);
   EdgeScan scan;
   std::vector<std::tuple<int, int, bool>> manifoldEdges;
   manifoldEdges.reserve(sides.size() / 2);
@@ -395,6 +421,7 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
     }
     k = end;
   }
+  std::vector<SideUse>().swap(sides); // not needed any more: lower the peak
   scan.neighbours = FaceNeighbours::fromEdges(numberOfFaces, manifoldEdges);
   std::vector<int> componentOfFace;
   report.connectedComponents = components.label(componentOfFace);
@@ -411,12 +438,13 @@ void checkFans(const std::vector<std::pair<int, int>>& cornerKeys,
   ValidationReport& report,
   ReportBuilder& problems)
 {
+  std::vector<int> roots; // reused: one vector per point was a million allocations
   for (size_t c = 0; c < cornerKeys.size();)
   {
     size_t end = c + 1;
     while (end < cornerKeys.size() && cornerKeys[end].first == cornerKeys[c].first)
       ++end;
-    std::vector<int> roots;
+    roots.clear();
     for (size_t j = c; j < end; ++j)
       roots.push_back(fans.find(static_cast<int>(j)));
     std::sort(roots.begin(), roots.end());
@@ -599,7 +627,9 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
   ReportBuilder problems(report, options.maximumProblemsPerKind);
   report.faceValidity.assign(mesh.polygons.size(), 0);
   report.degenerateFacesAreErrors = options.degenerateFacesAreErrors;
-  report.repaired = mesh;
+  // A copy of the input only when a repair may change it (80 MB at 1 M quads otherwise).
+  if (options.repairOrientation || options.dropUnusedPoints)
+    report.repaired = mesh;
   if (mesh.points.empty() || mesh.polygons.empty())
   {
     problems.add(ProblemKind::EmptyMesh,

@@ -85,7 +85,9 @@ struct ValidationReport
   int flippedFaces = 0;                    ///< faces flipped by repairOrientation
   int droppedPoints = 0;                   ///< points removed by dropUnusedPoints
   bool degenerateFacesAreErrors = false;   ///< copied from the options
-  PolygonMesh repaired;                    ///< the input with the requested repairs applied
+  /// The input with the requested repairs applied; empty when no repair was asked for
+  /// (repairOrientation and dropUnusedPoints off): the input is then the mesh as validated.
+  PolygonMesh repaired;
   /// Maps repaired point ids to input point ids (identity unless points were dropped).
   std::vector<int> repairedToInputPoint;
 
