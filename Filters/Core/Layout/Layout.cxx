@@ -61,8 +61,9 @@ struct Chord
 struct WorkEdge
 {
   ExactLine support;
-  int side; ///< square side, -1 on a chord
-  int line; ///< chord's line, -1 on a side
+  int side;       ///< square side, -1 on a chord
+  int line;       ///< chord's line, -1 on a side
+  int chord = -1; ///< the chord's index (Layout::chordSupports), -1 on a side
 };
 
 struct WorkPolygon
@@ -74,6 +75,7 @@ struct WorkPolygon
 /// Cuts `polygon` by the chord's line; appends one or two convex pieces to `out`.
 void splitPolygon(const WorkPolygon& polygon,
   const Chord& chord,
+  int chordIndex,
   std::vector<WorkPolygon>& out,
   std::vector<std::pair<int, int>>& overlaps)
 {
@@ -97,7 +99,7 @@ void splitPolygon(const WorkPolygon& polygon,
     out.push_back(polygon);
     return;
   }
-  const WorkEdge chordEdge{ chord.support, -1, chord.line };
+  const WorkEdge chordEdge{ chord.support, -1, chord.line, chordIndex };
   for (const int keep : { 1, -1 })
   {
     WorkPolygon piece;
@@ -206,7 +208,7 @@ bool polygonContains(const Layout& layout, const LayoutPolygon& polygon, const E
 {
   for (int a = 0; a < polygon.numberOfCorners; ++a)
   {
-    const ExactLine& line = layout.corners[polygon.firstCorner + a].support;
+    const ExactLine line = layout.support(polygon.firstCorner + a);
     const int s = sideOfLine(line, p);
     if (s == 0)
       continue;
@@ -241,6 +243,7 @@ public:
     collectPieces();
     cutFaces();
     matchEdges();
+    std::vector<int>().swap(cutLine_); // done with: lower the peak
     labelPatches();
     findNodes();
     buildChains();
@@ -296,6 +299,9 @@ private:
     }
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
       chordStart_[f + 1] += chordStart_[f];
+    layout_.chordSupports.reserve(chords_.size());
+    for (const Chord& chord : chords_)
+      layout_.chordSupports.push_back(chord.support);
   }
 
   // -- Phase 2: every face's square cut into convex polygons.
@@ -317,7 +323,7 @@ private:
       {
         beginPolygon(f);
         for (int i = 0; i < 4; ++i)
-          addCorner(f, squareCorner[i], i, squareSide[i], -1);
+          addCorner(f, squareCorner[i], i, -1, -1);
         continue;
       }
       current.assign(1, WorkPolygon{});
@@ -330,7 +336,7 @@ private:
       {
         next.clear();
         for (const WorkPolygon& polygon : current)
-          splitPolygon(polygon, chords_[k], next, layout_.overlappingLines);
+          splitPolygon(polygon, chords_[k], k, next, layout_.overlappingLines);
         current.swap(next);
       }
       for (const WorkPolygon& polygon : current)
@@ -340,8 +346,8 @@ private:
           addCorner(f,
             polygon.points[i],
             polygon.edges[i].side,
-            polygon.edges[i].support,
-            polygon.edges[i].line);
+            polygon.edges[i].line,
+            polygon.edges[i].chord);
       }
     }
     std::sort(layout_.overlappingLines.begin(), layout_.overlappingLines.end());
@@ -358,14 +364,14 @@ private:
     layout_.polygons.push_back(polygon);
   }
 
-  void addCorner(Face f, const ExactPoint& p, int side, const ExactLine& support, int chordLine)
+  void addCorner(Face f, const ExactPoint& p, int side, int chordLine, int chord)
   {
     LayoutCorner corner;
     corner.point = points_.id(f, p);
     corner.position = p;
     corner.side = side;
     corner.line = side >= 0 ? cutLine_[QuadMesh::halfedge(f, side)] : chordLine;
-    corner.support = support;
+    corner.chord = side >= 0 ? -1 : chord;
     layout_.corners.push_back(corner);
     layout_.polygonOfCorner.push_back(static_cast<int>(layout_.polygons.size()) - 1);
     ++layout_.polygons.back().numberOfCorners;
@@ -579,12 +585,12 @@ private:
     const auto outgoing = [&](int c)
     {
       return directionAlong(
-        corners[c].support, corners[c].position, corners[layout_.nextCorner(c)].position);
+        layout_.support(c), corners[c].position, corners[layout_.nextCorner(c)].position);
     };
     const auto backwards = [&](int c)
     {
       const int p = layout_.previousCorner(c);
-      return directionAlong(corners[p].support, corners[c].position, corners[p].position);
+      return directionAlong(layout_.support(p), corners[c].position, corners[p].position);
     };
     const Direction start = outgoing(first);
     const auto upper = [&](const Direction& d)
@@ -748,6 +754,13 @@ private:
   std::vector<int> nextBoundary_, halfArcOfEdge_;
 };
 } // namespace
+
+//------------------------------------------------------------------------------
+ExactLine Layout::support(int c) const
+{
+  const LayoutCorner& corner = corners[c];
+  return corner.side >= 0 ? squareSide[corner.side] : chordSupports[corner.chord];
+}
 
 //------------------------------------------------------------------------------
 Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)

@@ -100,7 +100,10 @@ struct LayoutCorner
   int line = -1;       ///< selected line the outgoing edge lies on, -1 if none or boundary
   int glued = -1;      ///< the same edge reversed in the polygon it is glued to, or -1
   int across = -1;     ///< the edge reversed on the other side of its line, or -1
-  ExactLine support;   ///< the line the outgoing edge lies on
+  /// For a chord edge (side -1): its line in Layout::chordSupports; -1 on a face side, whose
+  /// line is that side's. Not the line itself in every corner: 24 bytes per corner were a fifth
+  /// of the layout at 1 M quads (issue 12), and nearly every corner is on a side.
+  int chord = -1;
 };
 
 /// The layout arrangement of a set of selected lines (DESIGN §6).
@@ -120,7 +123,11 @@ struct Layout
   std::vector<int> nodeOfPoint;          ///< per point: node index or -1
   /// Pairs of selected lines that share a segment (identical or overlapping pieces).
   std::vector<std::pair<int, int>> overlappingLines;
+  std::vector<ExactLine> chordSupports; ///< the line of each chord (LayoutCorner::chord)
   int numberOfLines = 0;
+
+  /// The line corner c's outgoing edge lies on, in its face's unit square.
+  ExactLine support(int c) const;
 
   int nextCorner(int c) const
   {
