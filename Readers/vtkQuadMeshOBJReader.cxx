@@ -281,11 +281,12 @@ bool OBJParser::Parse(PolygonSoup& soup)
 //------------------------------------------------------------------------------
 bool OBJParser::ParseVertex(PolygonSoup& soup)
 {
-  const std::string name = "vertex " + std::to_string(soup.NumberOfPoints() + 1);
+  // Named only on failure (a string per vertex showed at 1 M quads).
+  const auto name = [&soup] { return "vertex " + std::to_string(soup.NumberOfPoints() + 1); };
   if (this->Tokens.size() < 4)
   {
     return this->Fail(this->StatementLine,
-      name + " has " + std::to_string(this->Tokens.size() - 1) + " coordinates, expected 3");
+      name() + " has " + std::to_string(this->Tokens.size() - 1) + " coordinates, expected 3");
   }
   // A fourth value (w, or the r g b of the vertex-colour extension) is ignored.
   for (std::size_t i = 1; i <= 3; ++i)
@@ -294,7 +295,7 @@ bool OBJParser::ParseVertex(PolygonSoup& soup)
     if (!ParseDouble(this->Tokens[i], value))
     {
       return this->Fail(
-        this->StatementLine, name + ": " + Quote(this->Tokens[i]) + " is not a number");
+        this->StatementLine, name() + ": " + Quote(this->Tokens[i]) + " is not a number");
     }
     soup.Coordinates.push_back(value);
   }

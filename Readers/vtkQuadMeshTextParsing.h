@@ -18,9 +18,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -256,33 +258,85 @@ inline std::string Quote(std::string_view token)
   return quoted + "'";
 }
 
+/// A growing array in malloc'd memory that a VTK array then adopts without a copy. realloc
+/// grows a large block by remapping its pages, where std::vector copies them and touches
+/// fresh ones: at 1 M quads the vector growth and the final copy into VTK arrays were most of
+/// the reader's time after the parse (memmove and page faults, issue 12).
+template<typename T>
+class AdoptableBuffer
+{
+public:
+  AdoptableBuffer() = default;
+  AdoptableBuffer(const AdoptableBuffer&) = delete;
+  AdoptableBuffer& operator=(const AdoptableBuffer&) = delete;
+  ~AdoptableBuffer() { std::free(this->Data); }
+
+  void push_back(T value)
+  {
+    if (this->Size == this->Capacity)
+    {
+      const std::size_t capacity = std::max<std::size_t>(1024, 2 * this->Capacity);
+      T* grown = static_cast<T*>(std::realloc(this->Data, capacity * sizeof(T)));
+      if (!grown)
+      {
+        throw std::bad_alloc();
+      }
+      this->Data = grown;
+      this->Capacity = capacity;
+    }
+    this->Data[this->Size++] = value;
+  }
+  std::size_t size() const { return this->Size; }
+
+  /// Hands the values to `array` (which frees them) and leaves this buffer empty.
+  template<typename Array>
+  void MoveTo(Array* array, int components)
+  {
+    array->SetNumberOfComponents(components);
+    if (this->Size == 0)
+    {
+      array->SetNumberOfTuples(0);
+      return;
+    }
+    T* data = static_cast<T*>(std::realloc(this->Data, this->Size * sizeof(T))); // fit
+    data = data ? data : this->Data;
+    array->SetArray(data, static_cast<vtkIdType>(this->Size), 0, Array::VTK_DATA_ARRAY_FREE);
+    this->Data = nullptr;
+    this->Size = this->Capacity = 0;
+  }
+
+private:
+  T* Data = nullptr;
+  std::size_t Size = 0;
+  std::size_t Capacity = 0;
+};
+
 /// Points (x, y, z interleaved) and polygons (offsets, connectivity) as a reader collects them.
 struct PolygonSoup
 {
-  std::vector<double> Coordinates;
-  std::vector<vtkIdType> Offsets{ 0 };
-  std::vector<vtkIdType> Connectivity;
+  AdoptableBuffer<double> Coordinates;
+  AdoptableBuffer<vtkIdType> Offsets;
+  AdoptableBuffer<vtkIdType> Connectivity;
+
+  PolygonSoup() { this->Offsets.push_back(0); }
 
   vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Coordinates.size() / 3); }
   vtkIdType NumberOfPolygons() const { return static_cast<vtkIdType>(this->Offsets.size() - 1); }
   void EndPolygon() { this->Offsets.push_back(static_cast<vtkIdType>(this->Connectivity.size())); }
 
-  /// Copy into `output`: double-precision points in file order, polygons in file order.
-  void CopyTo(vtkPolyData* output) const
+  /// Moves the arrays into `output` (no copy; the soup is empty afterwards): double-precision
+  /// points in file order, polygons in file order.
+  void CopyTo(vtkPolyData* output)
   {
     vtkNew<vtkDoubleArray> coordinates;
-    coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(this->NumberOfPoints());
-    std::copy(this->Coordinates.begin(), this->Coordinates.end(), coordinates->GetPointer(0));
+    this->Coordinates.MoveTo(coordinates.Get(), 3);
     vtkNew<vtkPoints> points;
     points->SetData(coordinates);
 
     vtkNew<vtkIdTypeArray> offsets;
-    offsets->SetNumberOfTuples(static_cast<vtkIdType>(this->Offsets.size()));
-    std::copy(this->Offsets.begin(), this->Offsets.end(), offsets->GetPointer(0));
+    this->Offsets.MoveTo(offsets.Get(), 1);
     vtkNew<vtkIdTypeArray> connectivity;
-    connectivity->SetNumberOfTuples(static_cast<vtkIdType>(this->Connectivity.size()));
-    std::copy(this->Connectivity.begin(), this->Connectivity.end(), connectivity->GetPointer(0));
+    this->Connectivity.MoveTo(connectivity.Get(), 1);
     vtkNew<vtkCellArray> polygons;
     polygons->SetData(offsets, connectivity);
 
