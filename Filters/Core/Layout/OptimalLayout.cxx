@@ -108,12 +108,20 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
       layoutOf(base);
       return result;
     }
+    // The conflict index (a copy of every piece: ~120 MB at 1 M quads) is not needed while the
+    // per-face layout is built and checked, the stage's memory peak: free it first, rebuild it
+    // only for a no-good round (rare; the same index, so the same solves).
+    problem.conflictsAmong = nullptr;
+    problem.allConflicts = nullptr;
     layoutOf(result.matching.selectedEdges);
     if (result.check.isValid() ||
       onlyBaseComplexProblems(graph, result.check, result.matching.selectedEdges))
       return result;
     if (round == options.maximumNoGoodRounds)
       break;
+    const MatchingProblem rebuilt = makeMatchingProblem(mesh, graph, options.alpha);
+    problem.conflictsAmong = rebuilt.conflictsAmong;
+    problem.allConflicts = rebuilt.allConflicts;
     const auto rows = noGoodRows(graph, result.check, result.matching.selectedEdges);
     problem.noGoods.insert(problem.noGoods.end(), rows.begin(), rows.end());
     result.noGoodRows += static_cast<int>(rows.size());
