@@ -77,7 +77,7 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
   const std::vector<std::string>& names = MeasureNames();
   const vtkIdType cells = mesh->GetNumberOfCells();
   std::vector<vtkNew<vtkDoubleArray>> columns(names.size());
-  std::vector<std::vector<double>> values(names.size());
+  std::vector<char> isQuad(cells, 0);
   for (size_t m = 0; m < names.size(); ++m)
   {
     columns[m]->SetName(names[m].c_str());
@@ -86,8 +86,6 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
   Report report;
   // The measures read only the cell's four points: one vtkQuad refilled per cell, instead of
   // GetCell's generic cell (a visible share of the quality report at 1 M quads, issue 12).
-  for (size_t m = 0; m < names.size(); ++m)
-    values[m].reserve(cells);
   vtkNew<vtkQuad> cell;
   vtkNew<vtkIdList> ids;
   double point[3];
@@ -106,23 +104,27 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
     {
       const double value = quad ? measures[m](cell) : vtkMath::Nan();
       columns[m]->SetValue(c, value);
-      if (quad)
-        values[m].push_back(value);
     }
     if (!quad)
       continue;
+    isQuad[c] = 1;
     ++report.quads;
     const double sj = columns[0]->GetValue(c);
     report.inverted += sj <= 0 ? 1 : 0;
     report.poor += sj < 0.2 ? 1 : 0;
   }
+  std::vector<double> v; // one measure's quad values at a time (not six copies at once)
+  v.reserve(report.quads);
   for (size_t m = 0; m < names.size(); ++m)
   {
+    v.clear();
+    for (vtkIdType c = 0; c < cells; ++c)
+      if (isQuad[c])
+        v.push_back(columns[m]->GetValue(c));
     mesh->GetCellData()->RemoveArray(names[m].c_str());
     mesh->GetCellData()->AddArray(columns[m]);
     Summary summary;
     summary.measure = names[m];
-    std::vector<double>& v = values[m];
     if (!v.empty())
     {
       orderStatistics(v, summary);
