@@ -118,7 +118,16 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
   {
     if (valence_[v] == 0)
       continue;
-    const int reached = static_cast<int>(outgoing(v).size());
+    // outgoing(v) without its vector (one allocation per vertex showed at 1 M quads).
+    int reached = 0;
+    const Halfedge first = someOutgoing_[v];
+    for (Halfedge g = first; g != invalidIndex && reached <= valence_[v];)
+    {
+      ++reached;
+      g = nextOutgoingCcw(g);
+      if (g == first)
+        break;
+    }
     if (reached != valence_[v])
       fail("point " + std::to_string(v) + " is non-manifold: its " + std::to_string(valence_[v]) +
         " faces form more than one fan");
