@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationObjectBaseKey.h>
 #include <vtkNew.h>
@@ -109,12 +110,23 @@ bool vtkQuadMeshConversion::ToPolygonMesh(vtkPolyData* input,
   }
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   mesh.points.resize(numberOfPoints);
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  // Double coordinates (what the readers make) are copied directly; a virtual GetPoint per
+  // point showed at 1 M quads.
+  auto* doubles = input->GetPoints() ? vtkDoubleArray::FastDownCast(input->GetPoints()->GetData())
+                                     : static_cast<vtkDoubleArray*>(nullptr);
+  if (doubles && doubles->GetNumberOfComponents() == 3)
   {
-    double p[3];
-    input->GetPoint(i, p);
-    mesh.points[i] = ql::Vec3(p[0], p[1], p[2]);
+    const double* p = doubles->GetPointer(0);
+    for (vtkIdType i = 0; i < numberOfPoints; ++i, p += 3)
+      mesh.points[i] = ql::Vec3(p[0], p[1], p[2]);
   }
+  else
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      double p[3];
+      input->GetPoint(i, p);
+      mesh.points[i] = ql::Vec3(p[0], p[1], p[2]);
+    }
   vtkCellArray* polys = input->GetPolys();
   if (!polys)
     return true;
