@@ -34,7 +34,8 @@
         reader keeps one point per v line whatever the vt/vn indices (the connectivity
         QuadLayout needs), and one polygon per f line of any size; negative indices and mixed
         index forms work; texture coordinates, normals, groups and materials are ignored.
-        Errors name the file and the line.
+        l lines become line cells marked by the cell array FeatureEdge: feature edges the
+        feature filters keep at any angle. Errors name the file and the line.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
         number_of_elements="1" panel_visibility="never">

@@ -2,11 +2,15 @@
 
 #include "vtkQuadMeshTextParsing.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkErrorCode.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <array>
 #include <sstream>
@@ -66,11 +70,25 @@ bool IsIgnoredKeyword(std::string_view keyword)
   return false;
 }
 
-/// A positive face index beyond the vertices read so far, checked once the file is read.
+/// A positive face or line index beyond the vertices read so far, checked once the file is read.
 struct ForwardReference
 {
   long long Line;
   long long Index;
+  const char* Element = "face";
+};
+
+/// The `l` statements: one polyline per statement, in file order, as offsets and point ids.
+struct LineElements
+{
+  std::vector<vtkIdType> Offsets{ 0 };
+  std::vector<vtkIdType> Connectivity;
+
+  vtkIdType NumberOfLines() const { return static_cast<vtkIdType>(this->Offsets.size() - 1); }
+
+  /// Adds the lines to `output` (after its polygons were set) with the cell array FeatureEdge:
+  /// 1 on the lines, 0 on the polygons, so that the feature stages keep them as feature edges.
+  void CopyTo(vtkPolyData* output) const;
 };
 
 /// Parses one OBJ text; on failure Error holds "<file>, line <n>: <what>".
@@ -85,6 +103,9 @@ public:
   }
 
   bool Parse(PolygonSoup& soup);
+
+  /// The `l` statements read by Parse.
+  LineElements LineCells;
 
   /// Ignored statements, for one warning after a successful read ("" when none).
   std::string IgnoredSummary() const;
@@ -108,6 +129,8 @@ private:
   bool ParseVertex(PolygonSoup& soup);
   bool ParseFace(PolygonSoup& soup);
   bool ParseFaceVertex(std::string_view element, PolygonSoup& soup);
+  bool ParseLine(const PolygonSoup& soup);
+  bool ParseLineVertex(std::string_view element, const PolygonSoup& soup);
 
   std::string FileName;
   LineReader& Lines;
@@ -116,7 +139,6 @@ private:
   long long StatementLine = 0;          ///< first line of the current statement
   std::vector<std::string_view> Tokens; ///< of the current statement, comment removed
   std::vector<ForwardReference> ForwardReferences;
-  long long IgnoredLines = 0;
   long long IgnoredPoints = 0;
   long long UnknownStatements = 0;
   std::string FirstUnknown;
@@ -225,7 +247,10 @@ bool OBJParser::Parse(PolygonSoup& soup)
     }
     else if (keyword == "l")
     {
-      ++this->IgnoredLines;
+      if (!this->ParseLine(soup))
+      {
+        return false;
+      }
     }
     else if (keyword == "p")
     {
@@ -271,8 +296,8 @@ bool OBJParser::Parse(PolygonSoup& soup)
     if (reference.Index > soup.NumberOfPoints())
     {
       return this->Fail(reference.Line,
-        "face uses vertex " + std::to_string(reference.Index) + ", but there are " +
-          std::to_string(soup.NumberOfPoints()) + " vertices");
+        std::string(reference.Element) + " uses vertex " + std::to_string(reference.Index) +
+          ", but there are " + std::to_string(soup.NumberOfPoints()) + " vertices");
     }
   }
   return true;
@@ -384,13 +409,100 @@ bool OBJParser::ParseFaceVertex(std::string_view element, PolygonSoup& soup)
 }
 
 //------------------------------------------------------------------------------
+bool OBJParser::ParseLine(const PolygonSoup& soup)
+{
+  // `l v1 v2 ... vn`: a polyline of n - 1 segments, each meant as a feature edge of the mesh
+  // (whether it is one is checked by the feature stages, which know the mesh's edges).
+  const std::size_t size = this->Tokens.size() - 1;
+  if (size < 2)
+  {
+    return this->Fail(this->StatementLine,
+      "line element has " + std::to_string(size) + " vertices; a line needs at least 2");
+  }
+  for (std::size_t i = 1; i <= size; ++i)
+  {
+    if (!this->ParseLineVertex(this->Tokens[i], soup))
+    {
+      return false;
+    }
+  }
+  this->LineCells.Offsets.push_back(static_cast<vtkIdType>(this->LineCells.Connectivity.size()));
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool OBJParser::ParseLineVertex(std::string_view element, const PolygonSoup& soup)
+{
+  // "i" or "i/t" (a line element has no normals); t must be an integer if present.
+  const std::size_t slash = element.find('/');
+  long long index = 0;
+  long long ignored = 0;
+  const bool wellFormed = slash == std::string_view::npos
+    ? ParseInteger(element, index)
+    : ParseInteger(element.substr(0, slash), index) &&
+      ParseInteger(element.substr(slash + 1), ignored);
+  if (!wellFormed)
+  {
+    return this->Fail(this->StatementLine,
+      "line vertex " + Quote(element) + " is not of the form i or i/t with integer indices");
+  }
+  const long long known = soup.NumberOfPoints();
+  if (index == 0)
+  {
+    return this->Fail(
+      this->StatementLine, "line element uses vertex index 0; OBJ indices start at 1");
+  }
+  if (index < 0)
+  {
+    if (index < -known)
+    {
+      return this->Fail(this->StatementLine,
+        "line element uses relative vertex " + std::to_string(index) + ", but only " +
+          std::to_string(known) + " vertices precede it");
+    }
+    this->LineCells.Connectivity.push_back(static_cast<vtkIdType>(known + index));
+    return true;
+  }
+  if (index > known)
+  {
+    this->ForwardReferences.push_back({ this->StatementLine, index, "line element" });
+  }
+  this->LineCells.Connectivity.push_back(static_cast<vtkIdType>(index - 1));
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void LineElements::CopyTo(vtkPolyData* output) const
+{
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(this->Offsets.size()));
+  std::copy(this->Offsets.begin(), this->Offsets.end(), offsets->GetPointer(0));
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(this->Connectivity.size()));
+  std::copy(this->Connectivity.begin(), this->Connectivity.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> lines;
+  lines->SetData(offsets, connectivity);
+  output->SetLines(lines);
+  // Cell data covers every cell, lines first (VTK numbers verts, lines, then polygons).
+  vtkNew<vtkUnsignedCharArray> marks;
+  marks->SetName("FeatureEdge"); // vtkQuadLayoutArrays::FeatureEdge (Filters, not linked here)
+  marks->SetNumberOfValues(output->GetNumberOfCells());
+  marks->Fill(0);
+  for (vtkIdType line = 0; line < this->NumberOfLines(); ++line)
+  {
+    marks->SetValue(line, 1);
+  }
+  output->GetCellData()->AddArray(marks);
+}
+
+//------------------------------------------------------------------------------
 std::string OBJParser::IgnoredSummary() const
 {
   std::ostringstream summary;
-  if (this->IgnoredLines > 0 || this->IgnoredPoints > 0)
+  if (this->IgnoredPoints > 0)
   {
-    summary << this->FileName << ": ignored " << this->IgnoredLines << " line element(s) ('l') and "
-            << this->IgnoredPoints << " point element(s) ('p'); only faces are read.";
+    summary << this->FileName << ": ignored " << this->IgnoredPoints
+            << " point element(s) ('p'); only faces and line elements are read.";
   }
   if (this->UnknownStatements > 0)
   {
@@ -450,6 +562,10 @@ int vtkQuadMeshOBJReader::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro(<< ignored);
   }
   soup.CopyTo(output);
+  if (parser.LineCells.NumberOfLines() > 0)
+  {
+    parser.LineCells.CopyTo(output);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

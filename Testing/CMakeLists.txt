@@ -58,6 +58,7 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestQuadMeshSource.cxx
   Filters/TestFeatureCurveExtractor.cxx
   Filters/TestFeatureCut.cxx
+  Filters/TestFeatureEdgesFromOBJ.cxx
   Filters/TestSingularityPairRemoval.cxx
   Filters/TestSharedCoreMesh.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)

@@ -4,6 +4,9 @@
 
 #include "vtkQuadMeshOBJReader.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
@@ -144,7 +147,7 @@ TEST(vtkQuadMeshOBJReader, KeepsPolygonsOfEverySize)
   EXPECT_EQ(ql::readertest::polygonsOf(outcome.output), expected);
 }
 
-TEST(vtkQuadMeshOBJReader, IgnoresOtherStatementsAndWarnsOnceAboutLinesAndPoints)
+TEST(vtkQuadMeshOBJReader, IgnoresOtherStatementsAndWarnsOnceAboutPoints)
 {
   ScratchDirectory dir;
   const std::string text = "# exported\nmtllib grid.mtl\no grid\ng part\ns 1\nusemtl red\n" +
@@ -154,9 +157,10 @@ TEST(vtkQuadMeshOBJReader, IgnoresOtherStatementsAndWarnsOnceAboutLinesAndPoints
   ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
   EXPECT_EQ(outcome.output->GetNumberOfPoints(), 11);
   EXPECT_EQ(ql::readertest::polygonsOf(outcome.output), gridQuads);
-  EXPECT_NE(outcome.warnings.find("ignored 2 line element(s) ('l') and 2 point element(s)"),
-    std::string::npos)
+  EXPECT_EQ(outcome.output->GetNumberOfLines(), 2); // the 'l' elements are read
+  EXPECT_NE(outcome.warnings.find("ignored 2 point element(s) ('p')"), std::string::npos)
     << outcome.warnings;
+  EXPECT_EQ(outcome.warnings.find("line element(s) ('l')"), std::string::npos) << outcome.warnings;
   EXPECT_EQ(
     outcome.warnings.find("ignored", outcome.warnings.find("ignored") + 1), std::string::npos)
     << "warned more than once: " << outcome.warnings;
@@ -168,6 +172,56 @@ TEST(vtkQuadMeshOBJReader, NoWarningForAPlainFile)
   const ReadOutcome outcome = read<vtkQuadMeshOBJReader>(dir.write("grid.obj", grid("%")));
   ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
   EXPECT_TRUE(outcome.warnings.empty()) << outcome.warnings;
+  // Without 'l' elements: polygons only, no cell array (as before line elements were read).
+  EXPECT_EQ(outcome.output->GetNumberOfCells(), outcome.output->GetNumberOfPolys());
+  EXPECT_EQ(outcome.output->GetCellData()->GetNumberOfArrays(), 0);
+}
+
+namespace
+{
+/// The point ids of the output's line cells, in order.
+std::vector<Polygon> linesOf(vtkPolyData* data)
+{
+  std::vector<Polygon> lines;
+  vtkCellArray* cells = data->GetLines();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    lines.emplace_back(pts, pts + npts);
+  return lines;
+}
+} // namespace
+
+TEST(vtkQuadMeshOBJReader, LineElementsBecomeFeatureEdgeLines)
+{
+  ScratchDirectory dir;
+  // A polyline along the middle row, a segment with texture indices and relative indices
+  // (-5 and -4 are 5 and 6 after the 9 vertices), one before the faces, one forward reference.
+  const std::string text = "v 0 0 0\nv 1 0 0\nl 1 2\nl 2 3\n" +
+    std::string(gridVertices).substr(16) + "f 1 2 5 4\nf 2 3 6 5\nf 4 5 8 7\nf 5 6 9 8\n" +
+    "l 4 5 6\nl -5/1 -4/2\nl 2/3 5/4 8\n";
+  const ReadOutcome outcome = read<vtkQuadMeshOBJReader>(dir.write("lines.obj", text));
+  ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
+  EXPECT_TRUE(outcome.warnings.empty()) << outcome.warnings;
+  EXPECT_EQ(outcome.output->GetNumberOfPoints(), 9);
+  EXPECT_EQ(ql::readertest::polygonsOf(outcome.output), gridQuads);
+  const std::vector<Polygon> expected = { { 0, 1 }, { 1, 2 }, { 3, 4, 5 }, { 4, 5 }, { 1, 4, 7 } };
+  EXPECT_EQ(linesOf(outcome.output), expected);
+  // FeatureEdge covers every cell: 1 on the lines (cells 0-4), 0 on the polygons (5-8).
+  vtkDataArray* marks = outcome.output->GetCellData()->GetArray("FeatureEdge");
+  ASSERT_NE(marks, nullptr);
+  ASSERT_EQ(marks->GetNumberOfTuples(), 9);
+  for (vtkIdType cell = 0; cell < 9; ++cell)
+    EXPECT_EQ(marks->GetComponent(cell, 0), cell < 5 ? 1 : 0) << "cell " << cell;
+}
+
+TEST(vtkQuadMeshOBJReader, LineElementForwardReferenceIsResolvedAtTheEnd)
+{
+  ScratchDirectory dir;
+  const std::string text = "l 1 2\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  const ReadOutcome outcome = read<vtkQuadMeshOBJReader>(dir.write("forward.obj", text));
+  ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
+  EXPECT_EQ(linesOf(outcome.output), (std::vector<Polygon>{ { 0, 1 } }));
 }
 
 TEST(vtkQuadMeshOBJReader, ForwardReferencesAreResolvedAtTheEnd)
@@ -221,6 +275,20 @@ TEST(vtkQuadMeshOBJReader, ErrorsNameFileAndLine)
     { "slashes.obj", v + "f 1 2/2/2/2 3\n", 10, "face vertex '2/2/2/2'" },
     { "realindex.obj", v + "f 1 2.0 3\n", 10, "face vertex '2.0'" },
     { "noindex.obj", v + "f 1 /2 3\n", 10, "face vertex '/2'" },
+    { "onevertex.obj", v + "f 1 2 5 4\nl 3\n", 11, "line element has 1 vertices; a line needs" },
+    { "emptyline.obj", v + "l\n", 10, "line element has 0 vertices" },
+    { "linezero.obj", v + "l 0 1\n", 10, "line element uses vertex index 0" },
+    { "linebeyond.obj",
+      v + "f 1 2 5 4\nl 1 2\n\nl 2 12\n",
+      13,
+      "line element uses vertex 12, but there are 9 vertices" },
+    { "linerelative.obj",
+      v + "l -1 -10\n",
+      10,
+      "line element uses relative vertex -10, but only 9 vertices precede it" },
+    { "linenormal.obj", v + "l 1 2//1\n", 10, "line vertex '2//1' is not of the form i or i/t" },
+    { "linetexture.obj", v + "l 1/x 2\n", 10, "line vertex '1/x'" },
+    { "linereal.obj", v + "l 1 2.5\n", 10, "line vertex '2.5'" },
   };
   for (const Case& c : cases)
   {

@@ -4,6 +4,8 @@
 
 #include "vtkQuadMeshReader.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
@@ -93,10 +95,24 @@ TEST(vtkQuadMeshReader, ForwardsWarnings)
 {
   ScratchDirectory dir;
   const ReadOutcome outcome =
+    read<vtkQuadMeshReader>(dir.write("points.obj", std::string(quadOBJ) + "p 1 2\n"));
+  expectQuad(outcome);
+  EXPECT_NE(outcome.warnings.find("ignored 2 point element(s)"), std::string::npos)
+    << outcome.warnings;
+}
+
+TEST(vtkQuadMeshReader, PassesOBJLineElementsOnAsFeatureEdgeLines)
+{
+  ScratchDirectory dir;
+  const ReadOutcome outcome =
     read<vtkQuadMeshReader>(dir.write("lines.obj", std::string(quadOBJ) + "l 1 2\n"));
   expectQuad(outcome);
-  EXPECT_NE(outcome.warnings.find("ignored 1 line element(s)"), std::string::npos)
-    << outcome.warnings;
+  EXPECT_TRUE(outcome.warnings.empty()) << outcome.warnings;
+  ASSERT_EQ(outcome.output->GetNumberOfLines(), 1);
+  vtkDataArray* marks = outcome.output->GetCellData()->GetArray("FeatureEdge");
+  ASSERT_NE(marks, nullptr);
+  EXPECT_EQ(marks->GetComponent(0, 0), 1); // the line (lines come before polygons)
+  EXPECT_EQ(marks->GetComponent(1, 0), 0); // the quad
 }
 
 TEST(vtkQuadMeshReader, RefusesSTL)
