@@ -97,9 +97,11 @@ int runRun(int argc, char** argv, int first)
   configureFeatures(arguments, pipeline, false);
   // With features on, the layout is optimised on the mesh cut open along them and the remesh
   // glues the cut back (DESIGN §8), so that the creases become rows of edges; the uniform grid
-  // (one K for every arc) cannot glue, so --grid keeps the uncut layout.
+  // (one K for every arc) cannot glue, so --grid keeps the uncut layout. At --feature-angle 0
+  // the user's feature edges (OBJ `l` lines, FeatureEdge line cells) are still cut; without
+  // them the cut is the input itself, so the result is the uncut one.
   const double featureAngle = arguments.number("feature-angle", 35.0, 0.0, 180.0);
-  if (featureAngle > 0 && !arguments.has("grid"))
+  if (!arguments.has("grid"))
     pipeline.setFeatures(featureAngle, true);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   try

@@ -92,7 +92,9 @@ its conflict pairs (default half the physical memory); past it the command stops
 code 1 and says how much was needed, instead of being killed by the system.
 
 stats, graph, match, run, bench and batch also take --feature-angle DEG (default 35, 0 = off):
-interior edges whose faces' normals differ by more than DEG are sharp feature edges, chained
+interior edges whose faces' normals differ by more than DEG are sharp feature edges, and so are
+the edges the input gives, at any DEG (an OBJ file's l lines, line cells with a nonzero
+FeatureEdge cell array in a VTK file). They are chained
 into feature curves with corners (DESIGN §8); --json reports feature_angle, feature_edges,
 feature_curves, feature_corners and features_cut. graph, match and bench take --cut-features:
 the mesh is cut open along the feature curves first (curves ending inside the surface continued

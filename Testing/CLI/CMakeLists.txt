@@ -150,6 +150,23 @@ quadlayout_cli_test(NoSharpEdgesSameOutput EXIT 0 NEEDS "${shared_real}/${flat}.
   COMMAND "${CMAKE_COMMAND}" -E compare_files "${out}-${flat}-angle35/remeshed.obj"
     "${out}-${flat}-angle0/remeshed.obj")
 set_tests_properties(CLI.NoSharpEdgesSameOutput PROPERTIES FIXTURES_REQUIRED no-sharp-edges)
+# Feature edges given as OBJ `l` lines count at any --feature-angle, 0 included: a 4 × 2 plate
+# folded by 20° (below the default 35°) along the line of OBJ vertices 3, 8, 13.
+set(folded_plate "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2.93969262 0 0.342020143\nv 3.87938524 0 0.684040287\nv 0 1 0\nv 1 1 0\nv 2 1 0\nv 2.93969262 1 0.342020143\nv 3.87938524 1 0.684040287\nv 0 2 0\nv 1 2 0\nv 2 2 0\nv 2.93969262 2 0.342020143\nv 3.87938524 2 0.684040287\nf 1 2 7 6\nf 2 3 8 7\nf 3 4 9 8\nf 4 5 10 9\nf 6 7 12 11\nf 7 8 13 12\nf 8 9 14 13\nf 9 10 15 14\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_crease.obj" "${folded_plate}l 3 8 13\n")
+quadlayout_cli_test(OBJLinesAreFeatureEdges EXIT 0 CLEAN "${out}-plate-crease"
+  COMMAND ${cli} run "${CMAKE_CURRENT_BINARY_DIR}/plate_crease.obj" -o "${out}-plate-crease"
+    --no-picture --feature-angle 0
+  REGEX "feature edges +2[^0-9]" "feature curves +1[^0-9]" "features cut +true"
+  FILES "${out}-plate-crease/remeshed.obj")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_diagonal.obj" "${folded_plate}l 1 7\n")
+quadlayout_cli_test(OBJLineThatIsNoEdge EXIT 1
+  COMMAND ${cli} stats "${CMAKE_CURRENT_BINARY_DIR}/plate_diagonal.obj"
+  REGEX "Line cell 0 of the input is marked as FeatureEdge but its segment from point 0 to point 6 is not an edge")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_short_line.obj" "${folded_plate}l 3\n")
+quadlayout_cli_test(OBJLineWithOneVertex EXIT 1
+  COMMAND ${cli} stats "${CMAKE_CURRENT_BINARY_DIR}/plate_short_line.obj"
+  REGEX "plate_short_line.obj, line 24: line element has 1 vertices")
 quadlayout_cli_test(CutFeaturesNeedsAnAngle EXIT 2 COMMAND ${cli} match --cut-features
   --feature-angle 0 REGEX "--cut-features needs a --feature-angle above 0")
 quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
