@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -100,44 +101,50 @@ std::vector<Component> groupEdgesByComponent(const MatchingProblem& problem,
 }
 
 //------------------------------------------------------------------------------------------------
-/// Each component's oracles. Every pair of a component is known: `conflictsAmong` answers from
-/// its partner lists (the global oracle costs O(mesh) per call, which thousands of small
-/// components multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
+/// A sub-problem's oracles from its own list of every pair. `conflictsAmong` answers from
+/// partner lists (the global oracle costs O(mesh) per call, which thousands of small components
+/// multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
+void attachPairOracles(const std::shared_ptr<ConflictPairs>& pairs, MatchingProblem& sub)
+{
+  auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
+  for (const auto& [e, f] : *pairs)
+  {
+    (*partners)[e].push_back(f);
+    (*partners)[f].push_back(e);
+  }
+  sub.conflictsAmong = [partners](const std::vector<int>& selected)
+  {
+    std::vector<char> isSelected(partners->size(), 0);
+    for (int e : selected)
+    {
+      isSelected[e] = 1;
+    }
+    ConflictPairs found;
+    for (int e : selected)
+    {
+      for (int f : (*partners)[e])
+      {
+        if (f > e && isSelected[f])
+        {
+          found.emplace_back(e, f);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  const std::shared_ptr<const ConflictPairs> all = pairs;
+  sub.allConflicts = [all]() { return *all; };
+}
+
+//------------------------------------------------------------------------------------------------
+/// Each component's oracles (every pair of a component is known).
 void attachOracles(const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
   std::vector<Component>& components)
 {
   for (int c = 0; c < static_cast<int>(components.size()); ++c)
   {
-    MatchingProblem& sub = components[c].problem;
-    auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
-    for (const auto& [e, f] : *localPairs[c])
-    {
-      (*partners)[e].push_back(f);
-      (*partners)[f].push_back(e);
-    }
-    sub.conflictsAmong = [partners](const std::vector<int>& selected)
-    {
-      std::vector<char> isSelected(partners->size(), 0);
-      for (int e : selected)
-      {
-        isSelected[e] = 1;
-      }
-      ConflictPairs found;
-      for (int e : selected)
-      {
-        for (int f : (*partners)[e])
-        {
-          if (f > e && isSelected[f])
-          {
-            found.emplace_back(e, f);
-          }
-        }
-      }
-      std::sort(found.begin(), found.end());
-      return found;
-    };
-    const std::shared_ptr<const ConflictPairs> all = localPairs[c];
-    sub.allConflicts = [all]() { return *all; };
+    attachPairOracles(localPairs[c], components[c].problem);
   }
 }
 
@@ -262,6 +269,232 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   return result;
 }
 
+//------------------------------------------------------------------------------------------------
+/// Adds `part` (a component's result, in its local edge ids) to `total` (global ids).
+void addPart(const Component& component, const MatchingResult& part, MatchingResult& total)
+{
+  for (int i : part.selectedEdges)
+  {
+    total.selectedEdges.push_back(component.edges[i]);
+  }
+  total.objective += part.objective;
+  total.baseComplexObjective += part.baseComplexObjective;
+  total.lowerBound += part.lowerBound;
+  total.conflictRowsUsed += part.conflictRowsUsed;
+  total.conflictPairsFound += part.conflictPairsFound;
+  total.iterations += part.iterations;
+}
+
+//------------------------------------------------------------------------------------------------
+/// Components side by side as one program (their node and edge ids shifted by `edgeOffset`,
+/// filled here): the model CBC gets for the components the trees left open.
+MatchingProblem mergeComponents(const std::vector<Component>& components,
+  const std::vector<int>& which,
+  std::vector<int>& edgeOffset)
+{
+  MatchingProblem merged;
+  auto pairs = std::make_shared<ConflictPairs>();
+  edgeOffset.clear();
+  for (int c : which)
+  {
+    const MatchingProblem& part = components[c].problem;
+    const int nodeOffset = merged.numberOfNodes;
+    const int offset = static_cast<int>(merged.edges.size());
+    edgeOffset.push_back(offset);
+    merged.numberOfNodes += part.numberOfNodes;
+    merged.isVirtualNode.insert(
+      merged.isVirtualNode.end(), part.isVirtualNode.begin(), part.isVirtualNode.end());
+    for (MatchingEdge edge : part.edges)
+    {
+      edge.u += nodeOffset;
+      edge.v += nodeOffset;
+      merged.edges.push_back(edge);
+    }
+    for (const auto& [e, f] : part.allConflicts())
+    {
+      pairs->emplace_back(e + offset, f + offset);
+    }
+    for (std::vector<int> row : part.noGoods)
+    {
+      for (int& e : row)
+      {
+        e += offset;
+      }
+      merged.noGoods.push_back(std::move(row));
+    }
+  }
+  attachPairOracles(pairs, merged);
+  return merged;
+}
+
+//------------------------------------------------------------------------------------------------
+/// The default engine on one thread over many components: each component's tree within its work
+/// budget (treeMatchingBudget), then one CBC solve of every component the trees left open,
+/// merged into one model. One CBC per open component costs its start-up and cut rounds each
+/// time (qm_neptune at ε = 0.05: 31 components, CBC on the whole pair model 3.6× faster), and
+/// one component could eat the time of all that follow; the trees' work budgets make the split
+/// between tree and CBC the same on every run.
+MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
+  const MatchingOptions& options,
+  const detail::Deadline& deadline)
+{
+  const int count = static_cast<int>(components.size());
+  std::vector<MatchingResult> parts(count);
+  std::vector<detail::EdgeFixings> fixings(count);
+  std::vector<int> open;
+  long long pairs = 0;
+  for (int c = 0; c < count; ++c)
+  {
+    // Past the limit, each tree still solves its root and returns B or better with a bound.
+    const MatchingProblem& sub = components[c].problem;
+    parts[c] = detail::solveByBranchAndBound(
+      sub, options, deadline, nullptr, detail::treeMatchingBudget(sub, options), &fixings[c]);
+    if (parts[c].status == SolveStatus::TimeLimit)
+    {
+      open.push_back(c);
+      pairs += static_cast<long long>(sub.allConflicts().size());
+    }
+  }
+  if (!open.empty() && pairs <= options.fallbackMaximumPairs &&
+    deadline.remaining() >= options.fallbackMinimumSeconds)
+  {
+    std::vector<int> offset;
+    const MatchingProblem merged = mergeComponents(components, open, offset);
+    // The trees' results side by side, and their fixings (their bounds are applied below).
+    MatchingResult tree;
+    tree.status = SolveStatus::TimeLimit;
+    detail::EdgeFixings mergedFixings;
+    mergedFixings.allowed.assign(merged.edges.size(), 1);
+    for (int k = 0; k < static_cast<int>(open.size()); ++k)
+    {
+      const MatchingResult& part = parts[open[k]];
+      for (int i : part.selectedEdges)
+      {
+        tree.selectedEdges.push_back(i + offset[k]);
+      }
+      tree.objective += part.objective;
+      tree.baseComplexObjective += part.baseComplexObjective;
+      tree.lowerBound += part.lowerBound;
+      tree.iterations += part.iterations;
+      tree.conflictRowsUsed += part.conflictRowsUsed;
+      tree.conflictPairsFound += part.conflictPairsFound;
+      const detail::EdgeFixings& fixed = fixings[open[k]];
+      if (!fixed.allowed.empty())
+      {
+        std::copy(
+          fixed.allowed.begin(), fixed.allowed.end(), mergedFixings.allowed.begin() + offset[k]);
+      }
+    }
+    tree.message = std::to_string(open.size()) + " components left open by their trees";
+    MatchingResult mip = detail::continueWithCbc(merged, options, deadline, tree, mergedFixings);
+    // CBC's proof covers the edges left allowed only. A solution with a fixed edge in component
+    // k costs at least k's fixing bound plus, for every other open component j, a lower bound on
+    // j: j's share of a proven merged optimum (the program separates, so each share is optimal
+    // among j's allowed edges) or j's fixing bound, whichever is lower; without a proof, j's
+    // tree bound.
+    const int numberOfOpen = static_cast<int>(open.size());
+    std::vector<double> share(numberOfOpen, 0.0), fixedBound(numberOfOpen);
+    for (int k = 0; k < numberOfOpen; ++k)
+    {
+      const int end = k + 1 < numberOfOpen ? offset[k + 1] : static_cast<int>(merged.edges.size());
+      for (int i : mip.selectedEdges)
+      {
+        share[k] += i >= offset[k] && i < end ? merged.edges[i].weight : 0.0;
+      }
+      fixedBound[k] = fixings[open[k]].bound;
+    }
+    const bool proven = mip.status == SolveStatus::Optimal;
+    double regionBound = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < numberOfOpen; ++k)
+    {
+      if (!std::isfinite(fixedBound[k]))
+      {
+        continue;
+      }
+      double others = 0.0;
+      for (int j = 0; j < numberOfOpen; ++j)
+      {
+        others += j == k ? 0.0
+          : proven       ? std::min(share[j], fixedBound[j])
+                         : parts[open[j]].lowerBound;
+      }
+      regionBound = std::min(regionBound, fixedBound[k] + others);
+    }
+    mip.lowerBound = std::min(mip.lowerBound, regionBound);
+    if (proven &&
+      regionBound < mip.objective -
+          std::max(options.relativeGap, 1e-9) * std::max(1.0, std::abs(mip.objective)))
+    {
+      mip.status = SolveStatus::TimeLimit;
+      mip.message = "a region fixed by reduced costs is not covered by the proof; " + mip.message;
+    }
+    // Back to the components: each one's share of the merged selection and of the bound.
+    MatchingResult total;
+    total.status = SolveStatus::Optimal;
+    int optimal = 0;
+    for (int c = 0; c < count; ++c)
+    {
+      if (std::find(open.begin(), open.end(), c) == open.end())
+      {
+        addPart(components[c], parts[c], total);
+        optimal += parts[c].status == SolveStatus::Optimal ? 1 : 0;
+        if (parts[c].status != SolveStatus::Optimal)
+        {
+          total.status = parts[c].status;
+        }
+      }
+    }
+    for (int k = 0; k < static_cast<int>(open.size()); ++k)
+    {
+      const int end = k + 1 < static_cast<int>(open.size()) ? offset[k + 1]
+                                                            : static_cast<int>(merged.edges.size());
+      for (int i : mip.selectedEdges)
+      {
+        if (i >= offset[k] && i < end)
+        {
+          total.selectedEdges.push_back(components[open[k]].edges[i - offset[k]]);
+        }
+      }
+    }
+    total.objective += mip.objective;
+    total.baseComplexObjective += mip.baseComplexObjective;
+    total.lowerBound += mip.lowerBound;
+    total.iterations += mip.iterations;
+    total.conflictRowsUsed += mip.conflictRowsUsed;
+    total.conflictPairsFound += mip.conflictPairsFound;
+    if (mip.status != SolveStatus::Optimal)
+    {
+      total.status = mip.status == SolveStatus::Failed ? SolveStatus::TimeLimit : mip.status;
+    }
+    std::ostringstream message;
+    message << count << " independent components, " << optimal << " proven optimal by their trees, "
+            << open.size() << " then by one CBC model: " << mip.message;
+    total.message = message.str();
+    return total;
+  }
+  MatchingResult total;
+  total.status = SolveStatus::Optimal;
+  int optimal = 0;
+  for (int c = 0; c < count; ++c)
+  {
+    addPart(components[c], parts[c], total);
+    optimal += parts[c].status == SolveStatus::Optimal ? 1 : 0;
+    if (parts[c].status != SolveStatus::Optimal && total.status == SolveStatus::Optimal)
+    {
+      total.status = parts[c].status;
+      total.message = parts[c].message;
+    }
+  }
+  std::ostringstream message;
+  message << count << " independent components, " << optimal << " proven optimal";
+  if (!total.message.empty())
+  {
+    message << "; first one not: " << total.message;
+  }
+  total.message = message.str();
+  return total;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -309,7 +542,13 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& input,
   {
     components = splitIntoComponents(problem);
   }
-  if (!components.empty())
+  const bool treeThenCbc = options.strategy == SolverStrategy::LemonBranchAndBound &&
+    options.cbcFallback && options.threads < 2;
+  if (!components.empty() && treeThenCbc)
+  {
+    result = solveComponentsTreeFirst(components, options, deadline);
+  }
+  else if (!components.empty())
   {
     result = solveByComponents(components, options, deadline);
   }

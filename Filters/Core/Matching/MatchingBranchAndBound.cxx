@@ -751,6 +751,17 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     shared->markRootDone();
   }
   const double conflictFreeBound = bound;
+  const double rootIncumbent = search.incumbent().objective;
+  const bool hopeless = maximumMatchings >= 0 &&
+    rootIncumbent - conflictFreeBound >
+      options.hopelessRootGap * std::max(1.0, std::abs(rootIncumbent));
+  if (hopeless)
+  {
+    // The root dive ended far above the conflict-free bound: the multipliers and the tree would
+    // spend the budget for nothing; CBC takes over at once (MatchingOptions::hopelessRootGap).
+    // The clique rows are still built: their count steers CBC's model.
+    search.setMaximumMatchings(search.solves());
+  }
   if (options.lagrangianBounds && !search.prunable(bound))
   {
     search.buildRows();
@@ -762,6 +773,14 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     search.fixByReducedCosts();
   }
   const double rootSeconds = deadline.elapsed();
+  const double rootGap =
+    (search.incumbent().objective - bound) / std::max(1.0, std::abs(search.incumbent().objective));
+  if (maximumMatchings >= 0 && !hopeless && rootGap > options.poorStartGap)
+  {
+    // Far from a proof: most of the budget would be spent for nothing (MatchingOptions).
+    search.setMaximumMatchings(
+      static_cast<long long>(options.poorRootBudgetShare * static_cast<double>(maximumMatchings)));
+  }
   finished = search.search(bound, bound, nodes);
   if (fixings != nullptr)
   {
@@ -808,7 +827,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
           << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
           << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
           << " clique rows after " << rootSeconds << " s, " << search.fixedCount()
-          << " edges fixed by reduced costs";
+          << " edges fixed by reduced costs; root incumbent " << rootIncumbent;
   result.message = message.str();
   return result;
 }

@@ -197,6 +197,19 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   MipMonitor* monitor = nullptr,
   const EdgeFixings* fixings = nullptr);
 
+/// The tree's share of a one-thread default solve (MatchingOptions::cbcFallback): LEMON
+/// matchings, fewer when each is large.
+long long treeMatchingBudget(const MatchingProblem& problem, const MatchingOptions& options);
+
+/// The one-thread hand-over: CBC on the clique-covered pairs for the rest of the time, from the
+/// tree's selection (`tree`, status TimeLimit) and without the edges `fixings` fixed to 0.
+/// Returns the better selection of both, the better bound, Optimal when CBC proved it.
+MatchingResult continueWithCbc(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  const MatchingResult& tree,
+  const EdgeFixings& fixings);
+
 /// The default engine (LemonBranchAndBound with allConflicts): on two threads the tree and CBC
 /// on the clique-covered pairs side by side, first proof wins; on one thread the tree for a
 /// short share of the time, then CBC for the rest (MatchingOptions::cbcFallback).

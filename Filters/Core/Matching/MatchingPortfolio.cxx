@@ -190,30 +190,53 @@ MatchingResult solveOneAfterTheOther(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline)
 {
-  // The tree's share: a number of matchings, fewer when each is large.
-  const long long byWork = static_cast<long long>(
-    options.branchAndBoundMatchingWork / std::max<std::size_t>(1, problem.edges.size()));
-  const long long budget = std::min(options.branchAndBoundMaximumMatchings, byWork);
   EdgeFixings fixings;
-  MatchingResult first =
-    solveByBranchAndBound(problem, options, deadline, nullptr, budget, &fixings);
+  MatchingResult first = solveByBranchAndBound(
+    problem, options, deadline, nullptr, treeMatchingBudget(problem, options), &fixings);
   if (first.status != SolveStatus::TimeLimit ||
     deadline.remaining() < options.fallbackMinimumSeconds)
   {
     return first;
   }
-  MatchingOptions second = options;
-  second.strategy = SolverStrategy::CbcAllPairs;
-  Incumbent start;
-  start.edges = first.selectedEdges;
-  start.objective = first.objective;
-  // Hands the tree's incumbent to CBC as its start, and the caller's abort to CBC's events.
-  SharedIncumbent shared(problem, start, &deadline);
-  const MatchingResult mip = solveByMip(problem, second, deadline, true, &shared, &fixings);
-  return combine(first, mip, "tree, then CBC");
+  return continueWithCbc(problem, options, deadline, first, fixings);
 }
 
 } // namespace
+
+//------------------------------------------------------------------------------------------------
+long long treeMatchingBudget(const MatchingProblem& problem, const MatchingOptions& options)
+{
+  // A number of matchings, fewer when each is large.
+  const long long byWork = static_cast<long long>(
+    options.branchAndBoundMatchingWork / std::max<std::size_t>(1, problem.edges.size()));
+  return std::min(options.branchAndBoundMaximumMatchings, byWork);
+}
+
+//------------------------------------------------------------------------------------------------
+MatchingResult continueWithCbc(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  const MatchingResult& tree,
+  const EdgeFixings& fixings)
+{
+  MatchingOptions second = options;
+  second.strategy = SolverStrategy::CbcAllPairs;
+  Incumbent start;
+  start.edges = tree.selectedEdges;
+  start.objective = tree.objective;
+  // Hands the tree's incumbent to CBC as its start, and the caller's abort to CBC's events.
+  SharedIncumbent shared(problem, start, &deadline);
+  // A poor start: the plain pair model with CBC's heuristics (MatchingOptions::poorStartGap).
+  const double startGap =
+    (tree.objective - tree.lowerBound) / std::max(1.0, std::abs(tree.objective));
+  // Unless the cliques are large: their LP is then far tighter than the pairs' (torus_f30000 at
+  // ε = 0: 2 223 clique rows for 15 487 pairs, 1.6 s tuned, 11 s on the pair model).
+  const bool largeCliques = tree.conflictRowsUsed > 0 &&
+    tree.conflictRowsUsed <= options.largeCliqueRowShare * tree.conflictPairsFound;
+  const bool cliqueModel = startGap <= options.poorStartGap || largeCliques;
+  const MatchingResult mip = solveByMip(problem, second, deadline, cliqueModel, &shared, &fixings);
+  return combine(tree, mip, "tree, then CBC");
+}
 
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByPortfolio(const MatchingProblem& problem,

@@ -676,6 +676,75 @@ TEST(ConstrainedMatching, IndependentComponentsAddUp)
   }
 }
 
+namespace
+{
+/// Problems side by side as one (ids shifted, every pair known): one component each at least.
+ql::MatchingProblem sideBySide(const std::vector<ql::MatchingProblem>& parts)
+{
+  ql::MatchingProblem all;
+  ql::ConflictPairs pairs;
+  for (const ql::MatchingProblem& part : parts)
+  {
+    const int nodeShift = all.numberOfNodes;
+    const int edgeShift = static_cast<int>(all.edges.size());
+    all.numberOfNodes += part.numberOfNodes;
+    all.isVirtualNode.insert(
+      all.isVirtualNode.end(), part.isVirtualNode.begin(), part.isVirtualNode.end());
+    for (ql::MatchingEdge edge : part.edges)
+    {
+      edge.u += nodeShift;
+      edge.v += nodeShift;
+      all.edges.push_back(edge);
+    }
+    for (const auto& [e, f] : part.allConflicts())
+    {
+      pairs.emplace_back(e + edgeShift, f + edgeShift);
+    }
+  }
+  ql::attachConflicts(all, pairs);
+  return all;
+}
+} // namespace
+
+TEST(ConstrainedMatching, ComponentsLeftOpenByTheirTreesShareOneCbcModel)
+{
+  // Three independent instances; their trees get a few matchings each (a work budget), so some
+  // are left open and go to CBC together as one model, split back afterwards: the optimum and
+  // the bound are the sum of brute force's, on the clique model and on the pair model alike.
+  int merged = 0;
+  for (std::uint32_t seed = 500; seed <= 520; ++seed)
+  {
+    std::vector<ql::MatchingProblem> parts;
+    double expected = 0.0;
+    for (std::uint32_t k = 0; k < 3; ++k)
+    {
+      parts.push_back(ql::makeRandomMatchingProblem(smallOptions(seed + 100 * k)));
+      expected += BruteForce(parts.back()).solve();
+    }
+    const ql::MatchingProblem problem = sideBySide(parts);
+    for (bool pairModel : { false, true })
+    {
+      ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
+      options.branchAndBoundMaximumMatchings = 2;
+      options.poorStartGap = pairModel ? -1.0 : 1e9;
+      options.largeCliqueRowShare = 0.0;
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+      const std::string what = describe(seed, options.strategy, pairModel ? "pairs" : "cliques");
+      expectCertificate(problem, result, what);
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what << result.message;
+      EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
+      EXPECT_NEAR(result.lowerBound, expected, 1e-9) << what << result.message;
+      if (result.message.find("by one CBC model") != std::string::npos)
+      {
+        ++merged;
+        EXPECT_NE(result.message.find(pairModel ? "pair rows" : "clique rows"), std::string::npos)
+          << what << result.message;
+      }
+    }
+  }
+  EXPECT_GT(merged, 0) << "no component reached the shared CBC model";
+}
+
 TEST(ConstrainedMatching, IsDeterministic)
 {
   ql::CrossingSegmentsOptions instance;
