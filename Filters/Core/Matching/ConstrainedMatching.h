@@ -89,21 +89,23 @@ struct MatchingOptions
   long long fallbackMaximumPairs = 2000000;
   /// One thread: no fallback with less time left than this (CBC 2.10.8 overruns short limits).
   double fallbackMinimumSeconds = 2.0;
-  /// One thread: a tree whose root leaves its incumbent more than this far above the Lagrangian
-  /// bound ((incumbent - bound) / incumbent) is far from a proof and its incumbent is a poor MIP
-  /// start. It then keeps only `poorRootBudgetShare` of its matchings, and CBC gets the plain
-  /// model (one row per pair, CBC's default cuts and heuristics, as CbcAllPairs) instead of the
-  /// tuned clique model, whose lack of heuristics only pays from a good start. Measured (CPU s,
-  /// ε = 0.05, start gap; clique tuned -> pairs): quadriflow_gargoyle 11 %, 3.7 (pairs: time
-  /// limit); suzanne_subdiv_f8000 25 %, 3.5 -> 1.6; fandisk_like_f8000 34 %, 1.2 -> 1.0;
-  /// qm_neptune 77 %, 5.0 -> 2.2.
+  /// One thread: a root dive more than this far above the conflict-free bound
+  /// ((incumbent - bound) / incumbent) hands over to CBC at once, before the multipliers
+  /// (fandisk_like_f8000 at ε = 0.05: 48 %; the root's 300 subgradient matchings were 0.6 of
+  /// 0.8 CPU s, CBC on pairs alone takes 0.2 s).
+  double hopelessRootGap = 0.3;
+  /// One thread: a tree whose root leaves its incumbent more than `poorStartGap` above the
+  /// Lagrangian bound is far from a proof and its incumbent is a poor MIP start. It then keeps
+  /// only `poorRootBudgetShare` of its matchings, and CBC gets the plain model (one row per pair,
+  /// CBC's default cuts and heuristics, as CbcAllPairs) instead of the tuned clique model, whose
+  /// lack of heuristics only pays from a good start. Measured (CPU s, ε = 0.05, start gap; clique
+  /// tuned -> pairs): quadriflow_gargoyle 11 %, 3.7 (pairs: time limit); suzanne_subdiv_f8000
+  /// 25 %, 3.5 -> 1.6; fandisk_like_f8000 34 %, 1.2 -> 1.0; qm_neptune 77 %, 5.0 -> 2.2.
   /// Except where the clique cover has at most `largeCliqueRowShare` rows per pair: there the
   /// tuned clique model wins from any start (torus_f30000 at ε = 0: 14 %, 1.6 s tuned against
-  /// 11 s on pairs; the meshes above: 19-28 %, except gargoyle's 14 %).
-  /// One thread: a root dive more than this far above the conflict-free bound hands over to CBC
-  /// at once, before the multipliers (fandisk_like_f8000 at ε = 0.05: 48 %, the root's 300
-  /// subgradient matchings were 0.6 of 0.8 s; CBC on pairs alone takes 0.2 s).
-  double hopelessRootGap = 0.3;
+  /// 11 s on pairs; the meshes above: 19-28 %, gargoyle 14 %).
+  /// With several components, the trees run first, each within its budget, and the components
+  /// they leave open go to one CBC model together.
   double poorStartGap = 0.15;
   double largeCliqueRowShare = 0.16;
   double poorRootBudgetShare = 0.25;
