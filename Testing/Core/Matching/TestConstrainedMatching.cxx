@@ -406,6 +406,32 @@ TEST(ConstrainedMatching, CbcFallbackProvesWhatTheBranchAndBoundLeaves)
   EXPECT_GT(fellBack, 0) << "no instance reached the CBC fallback";
 }
 
+TEST(ConstrainedMatching, HopelessRootHandsOverToCbcAtOnce)
+{
+  // Every root counts as hopeless: no multipliers, no tree nodes, CBC from the root's dive (on
+  // the pair model, the start being poor); still brute force's optimum, proven.
+  int handedOver = 0;
+  for (std::uint32_t seed = 600; seed <= 630; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const double expected = BruteForce(problem).solve();
+    ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
+    options.hopelessRootGap = -1.0;
+    options.decomposeComponents = false;
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    const std::string what = describe(seed, options.strategy, "hopeless root");
+    expectCertificate(problem, result, what);
+    EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what << result.message;
+    EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
+    if (result.message.find("then CBC") != std::string::npos)
+    {
+      ++handedOver;
+      EXPECT_NE(result.message.find("after 0 nodes"), std::string::npos) << what << result.message;
+    }
+  }
+  EXPECT_GT(handedOver, 0) << "no instance was handed over";
+}
+
 TEST(ConstrainedMatching, TwoThreadPortfolioMatchesBruteForce)
 {
   // CBC starts at once beside the tree; whichever proves first, the optimum is brute force's.
