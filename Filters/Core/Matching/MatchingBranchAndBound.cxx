@@ -748,7 +748,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   }
   if (shared != nullptr)
   {
-    shared->markRootDone();
+    shared->markRootDone(bound);
   }
   const double conflictFreeBound = bound;
   const double rootIncumbent = search.incumbent().objective;

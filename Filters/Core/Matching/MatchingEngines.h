@@ -144,8 +144,15 @@ public:
   Incumbent best();
   void requestStop() { stop_ = true; }
   /// The tree's root (relaxation and first dive) is done: its incumbent is a good MIP start.
-  void markRootDone() { rootDone_ = true; }
+  /// `conflictFreeBound`: the root relaxation's value, a lower bound on the optimum.
+  void markRootDone(double conflictFreeBound)
+  {
+    rootBound_ = conflictFreeBound;
+    rootDone_ = true;
+  }
   bool rootDone() const { return rootDone_; }
+  /// The bound given to markRootDone (read after rootDone()).
+  double rootBound() const { return rootBound_; }
   bool stopRequested() override
   {
     return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
@@ -161,6 +168,7 @@ private:
   std::atomic<double> bestObjective_;
   std::atomic<bool> stop_{ false };
   std::atomic<bool> rootDone_{ false };
+  std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
 
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed

@@ -2,6 +2,7 @@
 // CBC on the clique-covered pairs, side by side on two threads (first proof wins, incumbents
 // shared both ways) or one after the other on one thread.
 
+#include "Matching/CliqueCover.h"
 #include "Matching/MatchingCheck.h"
 #include "Matching/MatchingEngines.h"
 
@@ -165,7 +166,20 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
         mip.message = "not started: the tree finished first";
         return;
       }
-      mip = solveByMip(problem, mipOptions, deadline, true, &shared);
+      // A root dive far above the conflict-free bound is a poor start: the pair model with CBC's
+      // heuristics, unless the cliques are large (as on one thread, MatchingOptions).
+      bool cliqueModel = true;
+      if (shared.rootDone())
+      {
+        const double start = shared.best().objective;
+        const double pairs = static_cast<double>(problem.allConflicts().size());
+        const bool poor =
+          start - shared.rootBound() > options.hopelessRootGap * std::max(1.0, std::abs(start));
+        cliqueModel = !poor ||
+          static_cast<double>(coverConflictsByCliques(problem, problem.allConflicts()).size()) <=
+            options.largeCliqueRowShare * pairs;
+      }
+      mip = solveByMip(problem, mipOptions, deadline, cliqueModel, &shared);
       if (mip.status == SolveStatus::Optimal)
       {
         shared.requestStop();
