@@ -144,8 +144,15 @@ public:
   Incumbent best();
   void requestStop() { stop_ = true; }
   /// The tree's root (relaxation and first dive) is done: its incumbent is a good MIP start.
-  void markRootDone() { rootDone_ = true; }
+  /// `conflictFreeBound`: the root relaxation's value, a lower bound on the optimum.
+  void markRootDone(double conflictFreeBound)
+  {
+    rootBound_ = conflictFreeBound;
+    rootDone_ = true;
+  }
   bool rootDone() const { return rootDone_; }
+  /// The bound given to markRootDone (read after rootDone()).
+  double rootBound() const { return rootBound_; }
   bool stopRequested() override
   {
     return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
@@ -161,6 +168,7 @@ private:
   std::atomic<double> bestObjective_;
   std::atomic<bool> stop_{ false };
   std::atomic<bool> rootDone_{ false };
+  std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
 
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
@@ -196,6 +204,19 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   bool cliqueRowsOfAllPairs = false,
   MipMonitor* monitor = nullptr,
   const EdgeFixings* fixings = nullptr);
+
+/// The tree's share of a one-thread default solve (MatchingOptions::cbcFallback): LEMON
+/// matchings, fewer when each is large.
+long long treeMatchingBudget(const MatchingProblem& problem, const MatchingOptions& options);
+
+/// The one-thread hand-over: CBC on the clique-covered pairs for the rest of the time, from the
+/// tree's selection (`tree`, status TimeLimit) and without the edges `fixings` fixed to 0.
+/// Returns the better selection of both, the better bound, Optimal when CBC proved it.
+MatchingResult continueWithCbc(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  const MatchingResult& tree,
+  const EdgeFixings& fixings);
 
 /// The default engine (LemonBranchAndBound with allConflicts): on two threads the tree and CBC
 /// on the clique-covered pairs side by side, first proof wins; on one thread the tree for a
