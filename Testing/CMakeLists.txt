@@ -24,6 +24,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestSurfaceSmoothing.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Common/TestUnionFind.cxx
+  Core/Pairs/TestPairGroups.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)

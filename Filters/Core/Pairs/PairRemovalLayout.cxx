@@ -1,12 +1,14 @@
 #include "Pairs/PairRemovalLayout.h"
 
 #include "Matching/MatchingCheck.h"
+#include "Pairs/PairGroups.h"
 #include "Pairs/PairRemovalProblem.h"
 #include "PortGraph/PortGraphProblem.h"
 
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <iterator>
 #include <set>
 
 namespace ql
@@ -113,8 +115,21 @@ Step solveWithSafetyNet(const QuadMesh& mesh,
   }
 }
 
-/// The greedy choice: closest pair first, kept when its Proposition 1 program (with the pairs
-/// kept so far) is feasible without penalty edges, valid, and dearer by at most the pair weight.
+/// What a removal attempt gave.
+struct Attempt
+{
+  bool accepted = false;         ///< feasible without penalty edges and valid
+  std::vector<int> penaltyNodes; ///< the nodes a penalty edge covers (their partners are gone)
+};
+
+/// The greedy choice (DESIGN §9). A pair often cannot go alone: the ports whose separatrices
+/// ended at it may have no other partner (PairNeighbourhood). So the attempts work on groups:
+/// first every disjoint candidate at once, shrunk by the pairs that leave a port alone; then,
+/// closest first, each remaining candidate grown by the pairs at the ports it leaves alone
+/// (chains of pairs along a chord). A group is kept when its Proposition 1 program (with the
+/// pairs kept so far) is feasible without penalty edges, valid, and dearer by at most the pair
+/// weight per pair of the group. Ports left without any edge are found before a solve (cheap);
+/// the solve's penalty edges find the others.
 void chooseGreedily(const QuadMesh& mesh,
   const PortGraph& graph,
   const OptimalLayoutOptions& options,
@@ -123,6 +138,7 @@ void chooseGreedily(const QuadMesh& mesh,
 {
   const auto start = std::chrono::steady_clock::now();
   const MatchingProblem original = makeMatchingProblem(mesh, graph, options.alpha);
+  const PairNeighbourhood neighbourhood(mesh, graph, original, result.candidates);
   std::vector<std::vector<int>> noGoods; // in G ids, gathered over all solves
   // A removal attempt is a heuristic step: a work budget (the same on every machine) and at most
   // the time limit keep hopeless attempts, whose penalty edges make the gap huge, short.
@@ -149,76 +165,155 @@ void chooseGreedily(const QuadMesh& mesh,
     map.removalEdges = [](const Layout&, int) { return std::vector<int>{}; };
     map.programEdge = [&](int g) { return fixed.edgeOfOriginal[g]; };
     map.hopeless = [&](const std::vector<int>& s) { return usesPenaltyEdge(fixed, s); };
-    step = solveWithSafetyNet(mesh,
-      graph,
-      pairs.empty() ? options : attemptOptions,
-      fixed.problem,
-      map,
-      [&](const std::vector<int>&) { return vertices; });
+    const auto removedVertices = [&](const std::vector<int>&) { return vertices; };
+    step = solveWithSafetyNet(
+      mesh, graph, pairs.empty() ? options : attemptOptions, fixed.problem, map, removedVertices);
     ++result.solves;
     for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
       noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
     program = fixed.problem;
-    return step.valid && !usesPenaltyEdge(fixed, step.programSelection);
+    Attempt outcome;
+    for (const int e : step.programSelection)
+      if (fixed.originalOfEdge[e] < 0)
+        outcome.penaltyNodes.push_back(fixed.problem.edges[e].u);
+    outcome.accepted = step.valid && outcome.penaltyNodes.empty();
+    return outcome;
   };
   Step best;
   MatchingProblem bestProgram;
-  if (!attempt({}, best, bestProgram))
+  if (!attempt({}, best, bestProgram).accepted)
   {
     result.optimal = best.optimal; // as optimiseLayout: B's layout when nothing better is valid
     result.optimal.fellBackToBaseComplex = true;
     result.optimal.message = "no valid layout found; returning B";
     return;
   }
-  // First all disjoint candidates at once, closest first (pairs often only go together: a lone
-  // 3–5 pair left behind may have no matching), then, if that fails, one at a time.
-  std::vector<char> used(mesh.numberOfVertices(), 0);
-  std::vector<int> disjoint;
-  for (int p = 0; p < static_cast<int>(result.candidates.size()); ++p)
+  const auto elapsed = [&]
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  int attempts = 0;
+  const auto outOfAttempts = [&]
   {
-    const SingularityPair& pair = result.candidates[p];
-    if (!used[pair.valence3] && !used[pair.valence5])
-    {
-      disjoint.push_back(p);
-      used[pair.valence3] = used[pair.valence5] = 1;
-    }
-  }
-  const double plainObjective = best.optimal.matching.objective;
+    if (attempts < removal.maximumAttempts && elapsed() <= options.matching.timeLimitSeconds)
+      return false;
+    result.stoppedEarly = true;
+    return true;
+  };
+  const auto merged = [](std::vector<int> a, const std::vector<int>& b)
   {
+    a.insert(a.end(), b.begin(), b.end());
+    std::sort(a.begin(), a.end());
+    return a;
+  };
+  // Tries result.removed + group; keeps it when accepted and cheap enough. Returns the attempt.
+  const auto tryGroup = [&](const std::vector<int>& group)
+  {
+    ++attempts;
     Step step;
     MatchingProblem program;
-    if (attempt(disjoint, step, program) &&
-      step.optimal.matching.objective <= plainObjective + removal.pairWeight * disjoint.size())
+    const std::vector<int> tried = merged(result.removed, group);
+    Attempt outcome = attempt(tried, step, program);
+    if (outcome.accepted &&
+      step.optimal.matching.objective >
+        best.optimal.matching.objective + removal.pairWeight * group.size())
+      outcome.accepted = false;
+    if (outcome.accepted)
     {
       best = std::move(step);
       bestProgram = std::move(program);
-      result.removed = disjoint;
-      disjoint.clear();
+      result.removed = tried;
+    }
+    return outcome;
+  };
+
+  // 1. Every disjoint candidate at once, closest first; the pairs that leave a port alone are
+  // dropped (before the solve for ports without any edge, after it for penalty edges).
+  std::vector<int> group;
+  {
+    std::vector<char> used(mesh.numberOfVertices(), 0);
+    for (int p = 0; p < static_cast<int>(result.candidates.size()); ++p)
+    {
+      const SingularityPair& pair = result.candidates[p];
+      if (!used[pair.valence3] && !used[pair.valence5])
+      {
+        group.push_back(p);
+        used[pair.valence3] = used[pair.valence5] = 1;
+      }
     }
   }
-  std::fill(used.begin(), used.end(), 0);
-  int attempts = 0;
-  for (const int p : disjoint)
+  const auto drop = [&](std::vector<int>& pairs, const std::vector<int>& lonely)
   {
-    const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (attempts++ == removal.maximumAttempts || elapsed > options.matching.timeLimitSeconds)
+    std::vector<int> culprits;
+    for (const int node : lonely)
     {
-      result.stoppedEarly = true;
-      break;
+      const int p = neighbourhood.pairTakingBaseEdge(node, pairs);
+      if (p >= 0)
+        culprits.push_back(p);
     }
-    const SingularityPair& pair = result.candidates[p];
-    std::vector<int> tried = result.removed;
-    tried.push_back(p);
-    Step step;
-    MatchingProblem program;
-    if (!attempt(tried, step, program) ||
-      step.optimal.matching.objective > best.optimal.matching.objective + removal.pairWeight)
+    if (culprits.empty())
+      return false;
+    std::sort(culprits.begin(), culprits.end());
+    std::vector<int> kept;
+    std::set_difference(
+      pairs.begin(), pairs.end(), culprits.begin(), culprits.end(), std::back_inserter(kept));
+    pairs = kept;
+    return true;
+  };
+  std::sort(group.begin(), group.end());
+  while (!group.empty() && !outOfAttempts())
+  {
+    while (!group.empty())
+    {
+      const std::vector<int> orphans = neighbourhood.orphanedPorts(group);
+      if (orphans.empty() || !drop(group, orphans))
+        break;
+    }
+    if (group.empty())
+      break;
+    const Attempt outcome = tryGroup(group);
+    if (outcome.accepted || outcome.penaltyNodes.empty() || !drop(group, outcome.penaltyNodes))
+      break;
+  }
+
+  // 2. Closest first, each candidate not yet taken, grown by the pairs at the ports it leaves
+  // alone until no port is left alone, no pair is there to add, or the group is too large.
+  constexpr int maximumGrowth = 6;
+  std::set<std::vector<int>> triedGroups;
+  for (int p = 0; p < static_cast<int>(result.candidates.size()) && !outOfAttempts(); ++p)
+  {
+    const SingularityPair& candidate = result.candidates[p];
+    bool free = true;
+    for (const int q : result.removed)
+      free = free && candidate.valence3 != result.candidates[q].valence3 &&
+        candidate.valence5 != result.candidates[q].valence5;
+    if (!free)
       continue;
-    best = std::move(step);
-    bestProgram = std::move(program);
-    result.removed = tried;
-    used[pair.valence3] = used[pair.valence5] = 1;
+    group = { p };
+    for (int growth = 0; growth <= maximumGrowth && !outOfAttempts(); ++growth)
+    {
+      const std::vector<int> all = merged(result.removed, group);
+      std::vector<int> lonely = neighbourhood.orphanedPorts(all);
+      if (lonely.empty())
+      {
+        if (!triedGroups.insert(group).second)
+          break;
+        const Attempt outcome = tryGroup(group);
+        if (outcome.accepted)
+          break;
+        lonely = outcome.penaltyNodes;
+      }
+      if (lonely.empty())
+        break; // invalid layout or too dear: growing does not help
+      std::vector<int> added;
+      for (const int node : lonely)
+      {
+        const int q = neighbourhood.pairAtPort(node, merged(all, added));
+        if (q >= 0)
+          added.push_back(q);
+      }
+      if (added.empty())
+        break;
+      group = merged(group, added);
+    }
   }
   std::sort(result.removed.begin(), result.removed.end());
   result.optimal = std::move(best.optimal);

@@ -14,9 +14,12 @@ namespace ql
 /// How the pairs to remove are chosen (DESIGN §9 leaves it open).
 enum class PairChoice
 {
-  /// Closest first: a pair is kept when P1 with it (and the pairs kept before) removed stays
-  /// feasible, its layout is valid and its objective grows by at most the pair weight. One solve
-  /// of P1 per candidate that is disjoint from the kept ones, each with the full LEMON bound.
+  /// Groups of pairs, closest first: every disjoint candidate at once, less the pairs that leave
+  /// a port without partner; then each remaining candidate with the pairs at the ports it leaves
+  /// alone (PairNeighbourhood). A group is kept when P1 with it (and the groups kept before)
+  /// removed stays feasible, its layout is valid and its objective grows by at most the pair
+  /// weight per pair. One solve of P1 per group tried, each with the full LEMON bound; groups
+  /// with a port left without any edge are refused without a solve.
   Greedy,
   /// One solve of P1 with selection variables for every candidate (PairRemovalProblem): the
   /// engines choose the pairs. Optimal in principle, but the matching bound ignores the
@@ -33,7 +36,7 @@ struct PairRemovalOptions
   /// attempt; an attempt that runs out keeps its best solution found, a removal only if that
   /// solution is valid.
   long long attemptMaximumNodes = 200;
-  /// Greedy: at most this many single-pair attempts (after the all-at-once one); the closest
+  /// Greedy: at most this many group attempts (the all-at-once ones included); the closest
   /// pairs come first, so the cut drops the least promising. The whole choice also stops
   /// trying once options.matching.timeLimitSeconds have passed (machine-dependent, like any
   /// time limit; `stoppedEarly` says so).
