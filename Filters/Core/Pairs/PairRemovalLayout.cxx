@@ -1,6 +1,7 @@
 #include "Pairs/PairRemovalLayout.h"
 
 #include "Matching/MatchingCheck.h"
+#include "Matching/MinCostMatching.h"
 #include "Pairs/PairGroups.h"
 #include "Pairs/PairRemovalProblem.h"
 #include "PortGraph/PortGraphProblem.h"
@@ -160,6 +161,26 @@ void chooseGreedily(const QuadMesh& mesh,
     withNoGoods.noGoods = noGoods;
     FixedRemovalProblem fixed = makeFixedRemovalProblem(withNoGoods, chosen);
     const size_t keptRows = fixed.problem.noGoods.size();
+    Attempt outcome;
+    program = fixed.problem;
+    if (!pairs.empty())
+    {
+      // The conflict-free relaxation first, one matching: when even it needs a penalty edge the
+      // removal is infeasible, and its penalty nodes are the ports to grow the group by. Spares
+      // the full solve (up to attemptMaximumNodes matchings) of most hopeless groups.
+      const MinCostMatching relaxation(fixed.problem, options.matching.virtualNodeGadget);
+      std::vector<double> cost;
+      for (const MatchingEdge& edge : fixed.problem.edges)
+        cost.push_back(edge.weight);
+      std::vector<int> selected;
+      double value = 0;
+      if (relaxation.solve(cost, std::vector<char>(cost.size(), 1), selected, value))
+        for (const int e : selected)
+          if (fixed.originalOfEdge[e] < 0)
+            outcome.penaltyNodes.push_back(fixed.problem.edges[e].u);
+      if (!outcome.penaltyNodes.empty())
+        return outcome;
+    }
     ProgramMap map;
     map.toGraph = [&](const std::vector<int>& s) { return originalEdges(fixed, s); };
     map.removalEdges = [](const Layout&, int) { return std::vector<int>{}; };
@@ -172,7 +193,6 @@ void chooseGreedily(const QuadMesh& mesh,
     for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
       noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
     program = fixed.problem;
-    Attempt outcome;
     for (const int e : step.programSelection)
       if (fixed.originalOfEdge[e] < 0)
         outcome.penaltyNodes.push_back(fixed.problem.edges[e].u);
@@ -276,43 +296,51 @@ void chooseGreedily(const QuadMesh& mesh,
 
   // 2. Closest first, each candidate not yet taken, grown by the pairs at the ports it leaves
   // alone until no port is left alone, no pair is there to add, or the group is too large.
-  constexpr int maximumGrowth = 6;
-  std::set<std::vector<int>> triedGroups;
-  for (int p = 0; p < static_cast<int>(result.candidates.size()) && !outOfAttempts(); ++p)
+  // Passes repeat while one keeps a group: a kept group changes which ports are left alone.
+  constexpr int maximumGrowth = 6, maximumPasses = 3;
+  std::set<std::vector<int>> triedGroups; // removed ∪ group, as tried
+  for (int pass = 0, kept = 1; pass < maximumPasses && kept > 0 && !outOfAttempts(); ++pass)
   {
-    const SingularityPair& candidate = result.candidates[p];
-    bool free = true;
-    for (const int q : result.removed)
-      free = free && candidate.valence3 != result.candidates[q].valence3 &&
-        candidate.valence5 != result.candidates[q].valence5;
-    if (!free)
-      continue;
-    group = { p };
-    for (int growth = 0; growth <= maximumGrowth && !outOfAttempts(); ++growth)
+    kept = 0;
+    for (int p = 0; p < static_cast<int>(result.candidates.size()) && !outOfAttempts(); ++p)
     {
-      const std::vector<int> all = merged(result.removed, group);
-      std::vector<int> lonely = neighbourhood.orphanedPorts(all);
-      if (lonely.empty())
+      const SingularityPair& candidate = result.candidates[p];
+      bool free = true;
+      for (const int q : result.removed)
+        free = free && candidate.valence3 != result.candidates[q].valence3 &&
+          candidate.valence5 != result.candidates[q].valence5;
+      if (!free)
+        continue;
+      group = { p };
+      for (int growth = 0; growth <= maximumGrowth && !outOfAttempts(); ++growth)
       {
-        if (!triedGroups.insert(group).second)
+        const std::vector<int> all = merged(result.removed, group);
+        std::vector<int> lonely = neighbourhood.orphanedPorts(all);
+        if (lonely.empty())
+        {
+          if (!triedGroups.insert(all).second)
+            break;
+          const Attempt outcome = tryGroup(group);
+          if (outcome.accepted)
+          {
+            ++kept;
+            break;
+          }
+          lonely = outcome.penaltyNodes;
+        }
+        if (lonely.empty())
+          break; // invalid layout or too dear: growing does not help
+        std::vector<int> added;
+        for (const int node : lonely)
+        {
+          const int q = neighbourhood.pairAtPort(node, merged(all, added));
+          if (q >= 0)
+            added.push_back(q);
+        }
+        if (added.empty())
           break;
-        const Attempt outcome = tryGroup(group);
-        if (outcome.accepted)
-          break;
-        lonely = outcome.penaltyNodes;
+        group = merged(group, added);
       }
-      if (lonely.empty())
-        break; // invalid layout or too dear: growing does not help
-      std::vector<int> added;
-      for (const int node : lonely)
-      {
-        const int q = neighbourhood.pairAtPort(node, merged(all, added));
-        if (q >= 0)
-          added.push_back(q);
-      }
-      if (added.empty())
-        break;
-      group = merged(group, added);
     }
   }
   std::sort(result.removed.begin(), result.removed.end());
