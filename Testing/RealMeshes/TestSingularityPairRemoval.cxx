@@ -11,6 +11,7 @@
 #include "Mesh/ValidateQuadMesh.h"
 #include "Pairs/PairRemovalLayout.h"
 #include "Remesh/PatchRemesher.h"
+#include "Remesh/SurfaceSmoothing.h"
 
 #include <vtkPolyData.h>
 
@@ -93,4 +94,48 @@ TEST(SingularityPairRemoval, QuadriflowAndRealMeshes)
   for (const char* file :
     { "quadriflow/torus_f2000_s0.obj", "quadriflow/torus_f2000_s3.obj", "real/qex_duck_miq8.obj" })
     checkRemoval(shared + "/data/" + file);
+}
+
+TEST(SingularityPairRemoval, UntanglingRepairsTheMappedPatches)
+{
+  // cylinder_f1500: with its pairs removed, the grids of the patches mapped across them are
+  // sheared into folds that the smoothing's own goal does not undo; the untangling moves
+  // (SmoothingOptions::untangle, on in the remesh of a layout with removed pairs) do.
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const ql::PolygonMesh input =
+    ql::test::readMesh(shared + "/data/quadriflow/cylinder_f1500_s0.obj");
+  const ql::QuadMesh mesh = ql::toQuadMesh(input);
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  ql::OptimalLayoutOptions options;
+  options.matching.timeLimitSeconds = 1e9;
+  options.matching.maxNodes = 20000;
+  const ql::PairRemovalLayoutResult removal =
+    ql::optimiseLayoutRemovingPairs(mesh, graph, options, ql::PairRemovalOptions{});
+  ASSERT_GE(removal.removed.size(), 1u);
+  ql::RemeshOptions remeshOptions;
+  for (const auto& [v3, v5] : removal.removedPairs())
+    remeshOptions.removedSingularities.insert(remeshOptions.removedSingularities.end(), { v3, v5 });
+  std::sort(remeshOptions.removedSingularities.begin(), remeshOptions.removedSingularities.end());
+  remeshOptions.smoothing.sweeps = 0; // the grids as sampled
+  const ql::RemeshResult sampled =
+    ql::remeshLayout(mesh, input.points, removal.optimal.layout, remeshOptions);
+  ASSERT_EQ(sampled.status, ql::RemeshStatus::Remeshed) << sampled.message;
+  const long long folded = invertedElements(sampled.mesh);
+  ASSERT_GT(folded, 0) << "the sampled grids are not folded: the test no longer tests";
+  std::vector<char> movable(sampled.mesh.points.size(), 1);
+  const auto smoothed = [&](bool untangle)
+  {
+    ql::PolygonMesh output = sampled.mesh;
+    std::vector<ql::SurfacePoint> where = sampled.surfacePoints;
+    ql::SmoothingOptions smoothing;
+    smoothing.untangle = untangle;
+    const ql::SmoothingResult result =
+      ql::smoothOnSurface(mesh, input.points, output, where, movable, smoothing);
+    EXPECT_GE(result.worstQualityAfter, result.worstQualityBefore);
+    return invertedElements(output);
+  };
+  const long long plain = smoothed(false), untangled = smoothed(true);
+  EXPECT_LT(untangled, plain) << folded << " folded as sampled";
 }

@@ -399,12 +399,14 @@ private:
         movable,
         0.5,
         options_.smoothing.acceptedQuality);
+    SmoothingOptions smoothing = options_.smoothing;
+    smoothing.untangle = smoothing.untangle || !options_.removedSingularities.empty();
     result_.smoothing = smoothOnSurface(mesh_,
       positions_,
       result_.mesh,
       result_.surfacePoints,
       movable,
-      options_.smoothing,
+      smoothing,
       features.numberOfFeatureEdges > 0 ? &features : nullptr);
   }
 

@@ -502,7 +502,9 @@ private:
     if (!acceptable(before, after, bounds))
     {
       mesh_.points[v] = old;
-      return -1;
+      return options_.untangle && interior && before.quality <= untangleQuality
+        ? repairMove(v, before, bounds, scratch)
+        : -1;
     }
     for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
       cached_[stars_.corners[i].first] = scratch[i - stars_.first[v]];
@@ -510,6 +512,63 @@ private:
     if (roles_[v].kind == PointKind::Boundary)
       onBoundary_[v] = slid;
     return (moved - old).norm();
+  }
+
+  /// With SmoothingOptions::untangle, a refused move next to an element of at most this scaled
+  /// Jacobian (inverted) tries the repair moves.
+  static constexpr double untangleQuality = 0.0;
+
+  /// A refused move of an interior point next to a (nearly) inverted element: the
+  /// smoothing goal is no untangler (around a sheared fold, as the grid of a patch mapped across
+  /// a removed singularity pair makes, it inverts a neighbour instead), so the goals of the
+  /// single incident quads (their parallelogram corner a + c − b), at the relaxation and at half
+  /// of it, are tried and the one with the best star quality that the guard accepts is taken;
+  /// unlike other repairs, it may not make the star's aspect ratio worse past its bound
+  /// (unguarded, fandisk_like_f2000's aspect p99 went from 3.8 to 5.9). Returns the distance
+  /// moved, or -1 when none is acceptable.
+  double repairMove(int v,
+    const Figures& before,
+    const Bounds& bounds,
+    std::vector<Figures>& scratch)
+  {
+    const Vec3 old = mesh_.points[v];
+    std::vector<Figures> trial(scratch.size());
+    double bestQuality = before.quality;
+    SurfacePoint bestLanding;
+    Vec3 bestPoint = old;
+    for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+    {
+      const auto& q = quads_[stars_.corners[i].first];
+      const int k = stars_.corners[i].second;
+      const Vec3 goal =
+        mesh_.points[q[(k + 1) % 4]] + mesh_.points[q[(k + 3) % 4]] - mesh_.points[q[(k + 2) % 4]];
+      for (const double fraction : { options_.relaxation, 0.5 * options_.relaxation })
+      {
+        const SurfacePoint landing = projectOntoSurface(input_,
+          positions_,
+          where_[v],
+          old + fraction * (goal - old),
+          64,
+          lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+        mesh_.points[v] = evaluateSurface(input_, positions_, landing);
+        const Figures after = worstAround(v, &trial);
+        if (after.quality > bestQuality && acceptable(before, after, bounds) &&
+          (after.aspectRatio <= before.aspectRatio || after.aspectRatio <= bounds.aspectRatio))
+        {
+          bestQuality = after.quality;
+          bestLanding = landing;
+          bestPoint = mesh_.points[v];
+          scratch = trial;
+        }
+      }
+    }
+    mesh_.points[v] = bestPoint;
+    if (bestQuality <= before.quality)
+      return -1;
+    for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+      cached_[stars_.corners[i].first] = scratch[i - stars_.first[v]];
+    where_[v] = bestLanding;
+    return (bestPoint - old).norm();
   }
 
   const QuadMesh& input_;

@@ -31,6 +31,12 @@ struct SmoothingOptions
   /// A point is tried again only after a point of its faces moved more than this × the mean
   /// edge length; the sweeps stop when none did.
   double convergence = 1e-2;
+  /// A refused move next to an inverted element also tries the parallelogram corner of each
+  /// incident quad (SurfaceSmoothing.cxx, repairMove): the smoothing goal does not untangle the
+  /// sheared grid of a patch mapped across a removed singularity pair (cylinder_f1500 with
+  /// removal: 4 -> 0 inverted elements). Off by default: elsewhere it costs aspect ratio
+  /// (fandisk_like_f2000's aspect p99 3.78 -> 4.04).
+  bool untangle = false;
   /// Threads for the moves of one colour (blocks of points sharing no face); the result does
   /// not depend on it.
   int threads = 2;
