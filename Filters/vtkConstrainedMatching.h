@@ -101,7 +101,7 @@ public:
   ///@}
 
   ///@{
-  /// Largest candidate pair, in grid steps (max(base, offset) of the joining edge). Default 4.
+  /// Largest candidate pair, in grid steps (max(base, offset) of the joining edge). Default 8.
   vtkSetClampMacro(MaximumPairSize, int, 1, 100000);
   vtkGetMacro(MaximumPairSize, int);
   ///@}
@@ -131,7 +131,7 @@ protected:
   int Threads = 1;
   double RelativeGap = 0.0;
   bool RemoveSingularityPairs = false;
-  int MaximumPairSize = 4;
+  int MaximumPairSize = 8;
   double PairWeight = 100.0;
 
 private:

@@ -345,10 +345,10 @@
           off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumPairSize" command="SetMaximumPairSize"
-        number_of_elements="1" default_values="4" panel_visibility="advanced">
+        number_of_elements="1" default_values="8" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>Largest candidate pair in grid steps, 1 to 100000. Default
-          4.</Documentation>
+          8.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PairWeight" command="SetPairWeight" number_of_elements="1"
         default_values="100" panel_visibility="advanced">

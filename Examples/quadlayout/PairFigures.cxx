@@ -49,7 +49,7 @@ void configurePairRemoval(const Arguments& arguments, vtkConstrainedMatching* ma
   if (!remove && (arguments.has("max-pair-size") || arguments.has("pair-weight")))
     throw UsageError("--max-pair-size and --pair-weight need --remove-singularity-pairs");
   matcher->SetRemoveSingularityPairs(remove);
-  matcher->SetMaximumPairSize(arguments.integer("max-pair-size", 4, 1, 100000));
+  matcher->SetMaximumPairSize(arguments.integer("max-pair-size", 8, 1, 100000));
   matcher->SetPairWeight(arguments.number("pair-weight", 100.0, 0.0, 1.0e12));
 }
 

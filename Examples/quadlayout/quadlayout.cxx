@@ -40,7 +40,7 @@ commands:
       ALL_ELEMENTS, node sets BOUNDARY_<l>; --shell-thickness T (input's length unit) adds the
       shell section with a placeholder material. An unknown format is an error (exit 1).
       --remove-singularity-pairs [--max-pair-size S] [--pair-weight W] removes close valence
-      3-5 pairs (joined by a graph edge of at most S grid steps, default 4), closest first,
+      3-5 pairs (joined by a graph edge of at most S grid steps, default 8), closest first,
       while the layout stays valid and the objective grows by at most W (default 100) per
       pair; the pairs end up inside patches, remeshed through a map onto the unit square.
       stats.json adds removable_pairs, removed_singularity_pairs, output_singularities.

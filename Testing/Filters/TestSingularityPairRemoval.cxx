@@ -44,7 +44,7 @@ TEST(vtkConstrainedMatching, PairRemovalPropertiesHaveTheirDefaults)
 {
   vtkNew<vtkConstrainedMatching> matcher;
   EXPECT_FALSE(matcher->GetRemoveSingularityPairs());
-  EXPECT_EQ(matcher->GetMaximumPairSize(), 4);
+  EXPECT_EQ(matcher->GetMaximumPairSize(), 8);
   EXPECT_EQ(matcher->GetPairWeight(), 100.0);
   EXPECT_EQ(matcher->GetNumberOfOutputPorts(), 2);
   matcher->SetMaximumPairSize(0);

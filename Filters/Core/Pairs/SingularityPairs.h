@@ -13,8 +13,11 @@ namespace ql
 struct SingularityPairOptions
 {
   /// Largest rectangle side, in grid steps, of a pair: max(base, offset) of the edge of G that
-  /// joins them. Pairs further apart are rarely removable without a large rerouting.
-  int maximumSize = 4;
+  /// joins them. Pairs further apart are rarely removable without a large rerouting. 8 rather
+  /// than 4: grid steps grow with the resolution (QuadriFlow's f8000 meshes are the f2000 ones
+  /// subdivided, their pairs twice as far apart): suzanne_subdiv_f8000 7 -> 11 pairs removed,
+  /// fandisk_like_f2000 9 -> 13, the QuadriFlow meshes 96 -> 112 of 505 singularities.
+  int maximumSize = 8;
 };
 
 /// A candidate for removal (DESIGN §9): an interior valence-3 and an interior valence-5

@@ -34,7 +34,7 @@ struct SmoothingOptions
   /// A refused move next to an inverted element also tries the parallelogram corner of each
   /// incident quad (SurfaceSmoothing.cxx, repairMove): the smoothing goal does not untangle the
   /// sheared grid of a patch mapped across a removed singularity pair (cylinder_f1500 with
-  /// removal: 4 -> 0 inverted elements). Off by default: elsewhere it costs aspect ratio
+  /// removal: 4 -> 1 inverted elements). Off by default: elsewhere it costs aspect ratio
   /// (fandisk_like_f2000's aspect p99 3.78 -> 4.04).
   bool untangle = false;
   /// Threads for the moves of one colour (blocks of points sharing no face); the result does
