@@ -25,6 +25,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Remesh/TestFeatureGlue.cxx
   Core/Common/TestUnionFind.cxx
+  Core/Pairs/TestPairGroups.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
   Common/MatchingProblemGenerators.cxx)
