@@ -85,6 +85,9 @@ struct MatchingOptions
   bool cbcFallback = true;
   long long branchAndBoundMaximumMatchings = 2000;
   double branchAndBoundMatchingWork = 1e6;
+  /// A negative delay starts CBC at the tree's first dive and lets it start even when the tree
+  /// has finished by then (it is stopped at once): for tests that must see both sides run
+  /// whatever the machine's load.
   double cbcStartDelaySeconds = 0.1;
   long long fallbackMaximumPairs = 2000000;
   /// One thread: no fallback with less time left than this (CBC 2.10.8 overruns short limits).

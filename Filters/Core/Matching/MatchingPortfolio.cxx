@@ -7,6 +7,7 @@
 #include "Matching/MatchingEngines.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -149,17 +150,22 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
   mipOptions.strategy = SolverStrategy::CbcAllPairs;
   mipOptions.threads = 1; // the other core runs the tree
   MatchingResult mip;
+  // A negative delay: CBC always runs, the tree's end does not stop it before it has started
+  // (MatchingOptions::cbcStartDelaySeconds).
+  const bool cbcAlwaysRuns = options.cbcStartDelaySeconds < 0.0;
+  std::atomic<bool> cbcStarted{ false };
   std::thread cbc(
     [&]()
     {
       // Most instances take the tree a few milliseconds: CBC starts only when it is still busy,
       // and from the tree's first dive (a poor start costs CBC seconds of heuristics).
-      const Deadline delay(Deadline::Clock::now(), options.cbcStartDelaySeconds);
+      const Deadline delay(Deadline::Clock::now(), std::max(0.0, options.cbcStartDelaySeconds));
       while (
         (!delay.expired() || !shared.rootDone()) && !shared.stopRequested() && !deadline.expired())
       {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
+      cbcStarted = true;
       if (shared.stopRequested())
       {
         mip.status = SolveStatus::Failed;
@@ -186,6 +192,10 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
       }
     });
   MatchingResult tree = solveByBranchAndBound(problem, options, deadline, &shared);
+  while (cbcAlwaysRuns && !cbcStarted && !deadline.expired())
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   shared.requestStop();
   cbc.join();
   // Each side's selection may be older than the shared best: return the shared best.

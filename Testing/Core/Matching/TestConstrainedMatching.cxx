@@ -442,7 +442,9 @@ TEST(ConstrainedMatching, TwoThreadPortfolioMatchesBruteForce)
     const double expected = BruteForce(problem).solve();
     ql::MatchingOptions options;
     options.threads = 2;
-    options.cbcStartDelaySeconds = 0.0;
+    // CBC starts even where the tree is done first (with 0 it raced the tree: on a loaded
+    // machine the tree finished every instance before CBC's thread looked, 3 runs in 40).
+    options.cbcStartDelaySeconds = -1.0;
     options.decomposeComponents = seed % 2 == 0;
     options.timeLimitSeconds = 30;
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
