@@ -38,6 +38,7 @@ gtest_discover_tests(QuadLayoutCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 6
 # The helpers of the VTK-side suites (toPolyData, readMesh, README tables, surface distance).
 add_library(QuadLayoutVtkTestUtilities STATIC
   Common/FilterTestUtilities.cxx
+  Common/FoldedPlateChecks.cxx
   Common/BaseComplexChecks.cxx
   Common/ElementQuality.cxx
   Common/SurfaceDistance.cxx)

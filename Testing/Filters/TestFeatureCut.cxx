@@ -1,4 +1,5 @@
 #include "FilterTestUtilities.h"
+#include "FoldedPlateChecks.h"
 #include "StageChain.h"
 #include "vtkQuadLayoutArrays.h"
 
@@ -14,9 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -147,39 +146,5 @@ TEST(vtkFeatureCut, SizedRemeshOfTheCutMeshIsGluedBack)
   const ql::PolygonMesh folded = ql::makeFoldedPlate(8, 6, fold, 60);
   vtkSmartPointer<vtkPolyData> plate = ql::test::toPolyData(folded);
   vtkSmartPointer<vtkPolyData> opened = cut(plate, 35);
-  ql::test::StageChain chain(opened);
-  const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
-  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
-  vtkPolyData* remeshed = chain.remesher->GetOutput();
-  const auto onCrease = [&](vtkIdType p)
-  {
-    double x[3];
-    remeshed->GetPoint(p, x);
-    return std::abs(x[0] - fold) < 1e-9 && std::abs(x[2]) < 1e-9;
-  };
-  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
-  for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    remeshed->GetCellPoints(c, npts, pts);
-    ASSERT_EQ(npts, 4);
-    for (int k = 0; k < 4; ++k)
-      ++edges[{ std::min(pts[k], pts[(k + 1) % 4]), std::max(pts[k], pts[(k + 1) % 4]) }];
-  }
-  int creasePoints = 0, creaseEdges = 0;
-  for (vtkIdType p = 0; p < remeshed->GetNumberOfPoints(); ++p)
-    creasePoints += onCrease(p);
-  for (const auto& [edge, faces] : edges)
-    if (onCrease(edge.first) && onCrease(edge.second))
-    {
-      ++creaseEdges;
-      EXPECT_EQ(faces, 2) << "a crease edge is on the boundary: the cut was not glued";
-    }
-  EXPECT_EQ(creasePoints, 7); // the 7 input crease vertices, once each
-  EXPECT_EQ(creaseEdges, 6);
-  // χ of the plate (a disk): V - E + F = 1.
-  EXPECT_EQ(remeshed->GetNumberOfPoints() - static_cast<vtkIdType>(edges.size()) +
-      remeshed->GetNumberOfCells(),
-    1);
+  ql::test::expectFoldedPlateGluedBack(opened, fold, 6);
 }

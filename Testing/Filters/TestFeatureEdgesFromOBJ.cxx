@@ -2,7 +2,7 @@
 // -> vtkFeatureCut -> builder -> matching -> vtkQuadLayoutRemesher keeps a crease that is too
 // flat for the dihedral-angle test, at the default feature angle and with the angle test off.
 #include "FilterTestUtilities.h"
-#include "StageChain.h"
+#include "FoldedPlateChecks.h"
 #include "vtkQuadLayoutArrays.h"
 
 #include "Mesh/MeshGenerators.h"
@@ -18,10 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,46 +95,6 @@ Cut readAndCut(const std::string& path, double angle)
   return cut;
 }
 
-/// Remeshes the cut mesh (sized: the remesher glues the cut back) and checks that the crease is
-/// kept: each of its ny + 1 input vertices is one output point, its ny edges are output edges
-/// with a quad on either side, and the output is one disk (χ = 1).
-void expectCreaseKept(vtkPolyData* opened)
-{
-  ql::test::StageChain chain(opened);
-  const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
-  ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
-  vtkPolyData* remeshed = chain.remesher->GetOutput();
-  const auto onCrease = [&](vtkIdType p)
-  {
-    double x[3];
-    remeshed->GetPoint(p, x);
-    return std::abs(x[0] - fold) < 1e-9 && std::abs(x[2]) < 1e-9;
-  };
-  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
-  for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    remeshed->GetCellPoints(c, npts, pts);
-    ASSERT_EQ(npts, 4);
-    for (int k = 0; k < 4; ++k)
-      ++edges[{ std::min(pts[k], pts[(k + 1) % 4]), std::max(pts[k], pts[(k + 1) % 4]) }];
-  }
-  int creasePoints = 0, creaseEdges = 0;
-  for (vtkIdType p = 0; p < remeshed->GetNumberOfPoints(); ++p)
-    creasePoints += onCrease(p);
-  for (const auto& [edge, faces] : edges)
-    if (onCrease(edge.first) && onCrease(edge.second))
-    {
-      ++creaseEdges;
-      EXPECT_EQ(faces, 2) << "a crease edge is on the boundary: the cut was not glued";
-    }
-  EXPECT_EQ(creasePoints, ny + 1);
-  EXPECT_EQ(creaseEdges, ny);
-  EXPECT_EQ(remeshed->GetNumberOfPoints() - static_cast<vtkIdType>(edges.size()) +
-      remeshed->GetNumberOfCells(),
-    1);
-}
 } // namespace
 
 TEST(FeatureEdgesFromOBJ, AFoldBelowTheFeatureAngleIsNoFeatureWithoutLines)
@@ -170,7 +128,7 @@ TEST(FeatureEdgesFromOBJ, CreaseGivenAsLineIsCutAndGluedBack)
     // crease vertex doubled.
     EXPECT_EQ(ql::test::fieldValue(cut.opened, arrays::NumberOfCutPoints), ny + 1);
     EXPECT_EQ(cut.opened->GetNumberOfPoints(), (nx + 2) * (ny + 1));
-    expectCreaseKept(cut.opened);
+    ql::test::expectFoldedPlateGluedBack(cut.opened, fold, ny);
   }
   std::remove(path.c_str());
 }
