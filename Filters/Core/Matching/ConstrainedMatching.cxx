@@ -226,6 +226,22 @@ std::function<bool(double)> overallProgress(const MatchingOptions& options,
 }
 
 //------------------------------------------------------------------------------------------------
+/// Adds `part` (a component's result, in its local edge ids) to `total` (global ids).
+void addPart(const Component& component, const MatchingResult& part, MatchingResult& total)
+{
+  for (int i : part.selectedEdges)
+  {
+    total.selectedEdges.push_back(component.edges[i]);
+  }
+  total.objective += part.objective;
+  total.baseComplexObjective += part.baseComplexObjective;
+  total.lowerBound += part.lowerBound;
+  total.conflictRowsUsed += part.conflictRowsUsed;
+  total.conflictPairsFound += part.conflictPairsFound;
+  total.iterations += part.iterations;
+}
+
+//------------------------------------------------------------------------------------------------
 /// Solves each component with what is left of the time limit and adds the results up.
 MatchingResult solveByComponents(std::vector<Component>& components,
   const MatchingOptions& options,
@@ -240,16 +256,7 @@ MatchingResult solveByComponents(std::vector<Component>& components,
     sub.timeLimitSeconds = std::max(0.0, deadline.remaining());
     sub.progress = overallProgress(options, deadline);
     const MatchingResult part = solveConstrainedMatching(component.problem, sub);
-    for (int i : part.selectedEdges)
-    {
-      result.selectedEdges.push_back(component.edges[i]);
-    }
-    result.objective += part.objective;
-    result.baseComplexObjective += part.baseComplexObjective;
-    result.lowerBound += part.lowerBound;
-    result.conflictRowsUsed += part.conflictRowsUsed;
-    result.conflictPairsFound += part.conflictPairsFound;
-    result.iterations += part.iterations;
+    addPart(component, part, result);
     optimal += part.status == SolveStatus::Optimal ? 1 : 0;
     if (part.status == SolveStatus::Failed ||
       ((part.status == SolveStatus::TimeLimit || part.status == SolveStatus::Aborted) &&
@@ -267,22 +274,6 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   }
   result.message = message.str();
   return result;
-}
-
-//------------------------------------------------------------------------------------------------
-/// Adds `part` (a component's result, in its local edge ids) to `total` (global ids).
-void addPart(const Component& component, const MatchingResult& part, MatchingResult& total)
-{
-  for (int i : part.selectedEdges)
-  {
-    total.selectedEdges.push_back(component.edges[i]);
-  }
-  total.objective += part.objective;
-  total.baseComplexObjective += part.baseComplexObjective;
-  total.lowerBound += part.lowerBound;
-  total.conflictRowsUsed += part.conflictRowsUsed;
-  total.conflictPairsFound += part.conflictPairsFound;
-  total.iterations += part.iterations;
 }
 
 //------------------------------------------------------------------------------------------------
