@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 #include <utility>
 
 namespace ql
@@ -24,17 +23,36 @@ Stars buildStars(const PolygonMesh& mesh)
   Stars stars;
   stars.faces.assign(mesh.points.size(), {});
   stars.boundary.assign(mesh.points.size(), 0);
-  std::map<std::pair<int, int>, int> directed;
+  // A sorted vector, not a std::map: on a 68 k-quad remesh the map was a third of this step.
+  std::vector<std::pair<int, int>> directed;
+  directed.reserve(4 * mesh.polygons.size());
   for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
     for (int k = 0; k < 4; ++k)
     {
       stars.faces[mesh.polygons[f][k]].push_back(f);
-      ++directed[{ mesh.polygons[f][k], mesh.polygons[f][(k + 1) % 4] }];
+      directed.emplace_back(mesh.polygons[f][k], mesh.polygons[f][(k + 1) % 4]);
     }
-  for (const auto& [edge, count] : directed)
-    if (!directed.count({ edge.second, edge.first }))
-      stars.boundary[edge.first] = stars.boundary[edge.second] = 1;
+  std::sort(directed.begin(), directed.end());
+  for (const auto& [from, to] : directed)
+    if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(to, from)))
+      stars.boundary[from] = stars.boundary[to] = 1;
   return stars;
+}
+
+/// Per input vertex: whether a face around it has a feature halfedge, i.e. whether
+/// nearestCurvePoint can find anything from a face with this corner.
+std::vector<char> nearFeatures(const QuadMesh& input, const SlidingLines& lines)
+{
+  std::vector<char> near(input.numberOfVertices(), 0);
+  for (Face f = 0; f < input.numberOfFaces(); ++f)
+    for (int s = 0; s < 4; ++s)
+      if (lines.isFeatureHalfedge[QuadMesh::halfedge(f, s)])
+      {
+        for (const Vertex v : input.face(f))
+          near[v] = 1;
+        break;
+      }
+  return near;
 }
 
 double worstAround(const PolygonMesh& mesh, const std::vector<int>& faces)
@@ -106,10 +124,14 @@ int snapToFeatureCurves(const QuadMesh& input,
   if (!lines.hasFeatures)
     return 0;
   const Stars stars = buildStars(mesh);
+  const std::vector<char> near = nearFeatures(input, lines);
   int snapped = 0;
   for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v)
   {
-    if (!movable[v] || stars.boundary[v] || stars.faces[v].empty() ||
+    const auto& corners = input.face(where[v].face);
+    const bool nearCurve =
+      std::any_of(corners.begin(), corners.end(), [&](Vertex c) { return near[c] != 0; });
+    if (!nearCurve || !movable[v] || stars.boundary[v] || stars.faces[v].empty() ||
       featurePointOf(input, lines, where[v]).halfedge != invalidIndex ||
       featureVertexAt(input, lines, where[v]) != invalidIndex)
       continue;
