@@ -22,6 +22,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchRemesher.cxx
   Core/Remesh/TestPatchQuality.cxx
   Core/Remesh/TestSurfaceSmoothing.cxx
+  Core/Remesh/TestTangentRelaxation.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestSingularityPairs.cxx

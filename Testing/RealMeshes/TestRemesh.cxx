@@ -39,8 +39,10 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
   // and chords running from wide patches into narrow ones), so at any segment count n(c) the
   // elements of the narrow end are that much smaller or thinner; the smoothing moves nodes and
   // arcs (and its aspect and area guards keep it from trading size and shape away: botijo_miq
-  // 228 -> 11, torus_f2000_s3 147 -> ~120) but cannot widen a sliver chord by several element
-  // widths within its sweeps, a global change it makes only by small local moves; or (area) a
+  // 228 -> 11), and its global steps widen sliver chords by several element widths where a
+  // tangent-plane Laplacian step does not make elements poor (torus_f2000_s3 168 -> 8.4, its
+  // aspect now met), but where it would (it folds elements at the narrow end of a strongly
+  // tapered chord) the step is held back there or refused; or (area) a
   // patch whose chord is shorter than h / 2, so its single element row is small whatever n(c).
   // "inverted":
   // fandisk's one element at scaled Jacobian -0.2 sits in a patch with a chord taper of 253,
@@ -61,13 +63,9 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     // smallest elements are in a 1×1 patch whose shorter chord is h / 2.
     { "suzanne_subdiv_f500_s0.obj", { "area" } },
     { "suzanne_noeyes_f2000_s0.obj", { "area" } },
-    { "torus_f2000_s3.obj", { "area", "aspect" } },
+    { "torus_f2000_s3.obj", { "area" } },
     { "torus_f30000_s0.obj", { "area", "aspect" } },
     { "fandisk_like_f8000_s0.obj", { "area", "aspect" } },
-    // Issue 15: the smoothing keeps its creases, so points no longer move across them to even
-    // out its tapered chords (taper 48 in the patch holding the smallest elements): area p99/p1
-    // 12.6 against a bound of 11.1 (it met the bound, smoothing the creases away).
-    { "fandisk_like_f2000_s0.obj", { "area" } },
     // Its optimal layout (reached when the 3 s limit does not strike) has a patch whose chord
     // taper is reported as 7e299: a near-zero arc length (to be looked into).
     { "suzanne_subdiv_f8000_s0.obj", { "area" } },

@@ -2,6 +2,7 @@
 
 #include "Common/Assert.h"
 #include "Remesh/SlidingLines.h"
+#include "Remesh/TangentRelaxation.h"
 
 #include <Eigen/Geometry>
 
@@ -13,7 +14,6 @@
 
 namespace ql
 {
-
 namespace
 {
 /// Corners of the output mesh around each point, in CSR form: (face, corner index).
@@ -199,19 +199,64 @@ public:
     SmoothingResult result;
     result.worstQualityBefore = result.worstQualityAfter = worstQuality();
     h_ = meanEdgeLength();
-    const double tolerance = options_.convergence * h_;
-    stillMove_ = 0.1 * tolerance;
+    stillMove_ = 0.1 * options_.convergence * h_;
     colourPoints();
-    // Only points whose star changed since their last try are tried again: after the first
-    // sweeps most of a Coons-filled patch is still, and the work goes where points still move.
+    sweep(options_.sweeps, result);
+    // The global steps come after the local sweeps and are taken only where they make the
+    // spread of the smoothed mesh smaller, so they never make it worse than the local sweeps
+    // alone; a refused step would be refused again (same positions, same solve).
+    int taken = 0;
+    while (taken < options_.globalSteps && relaxGlobally(result))
+      ++taken;
+    if (taken > 0 && options_.polishSweeps > 0)
+    {
+      // Local sweeps repair what the global steps left below acceptedQuality, kept only if
+      // they do not widen the spread again (they may trade size for shape within bounds).
+      const std::vector<Vec3> points = mesh_.points;
+      const std::vector<SurfacePoint> where = where_;
+      const std::vector<BoundaryPoint> onBoundary = onBoundary_;
+      const std::vector<Figures> figures = cached_;
+      const SpreadFigures before = spread(cached_);
+      sweep(options_.polishSweeps, result);
+      const SpreadFigures after = spread(cached_);
+      if (after.area > before.area || after.aspectRatio > before.aspectRatio)
+      {
+        mesh_.points = points;
+        where_ = where;
+        onBoundary_ = onBoundary;
+        cached_ = figures;
+      }
+    }
+    result.worstQualityAfter = worstQuality();
+    return result;
+  }
+
+private:
+  /// The figures the guard watches, per face: scaled Jacobian, aspect ratio and the area's
+  /// deviation from the mean element area (max(A / Ā, Ā / A)).
+  struct Figures
+  {
+    double quality = 0, aspectRatio = 0, areaDeviation = 0;
+    double area = 0; ///< for the spread a global step is judged by
+  };
+
+  /// A figure may get worse around a point only while it stays within its bound.
+  struct Bounds
+  {
+    double quality = 0, aspectRatio = 0, areaDeviation = 0;
+  };
+
+  /// Up to `count` Gauss-Seidel sweeps over the moving points. Only points whose star changed
+  /// since their last try are tried again: after the first sweeps most of a Coons-filled patch
+  /// is still, and the work goes where points still move.
+  void sweep(int count, SmoothingResult& result)
+  {
+    const double tolerance = options_.convergence * h_;
     std::vector<char> active(roles_.size(), 1), next(roles_.size(), 0);
     std::vector<int> batch;
-    for (int sweep = 0; sweep < options_.sweeps; ++sweep)
+    for (int pass = 0; pass < count; ++pass)
     {
-      Bounds bounds;
-      bounds.quality = std::max(options_.acceptedQuality, worstQuality());
-      bounds.aspectRatio = options_.acceptedAspectRatio;
-      bounds.areaDeviation = options_.acceptedAreaDeviation;
+      const Bounds bounds = currentBounds();
       long long tried = 0;
       std::fill(next.begin(), next.end(), 0);
       for (const std::vector<int>& colour : colours_)
@@ -228,23 +273,253 @@ public:
       if (tried == 0 || std::find(active.begin(), active.end(), 1) == active.end())
         break;
     }
-    result.worstQualityAfter = worstQuality();
+  }
+
+  Bounds currentBounds() const
+  {
+    Bounds bounds;
+    bounds.quality = std::max(options_.acceptedQuality, worstQuality());
+    bounds.aspectRatio = options_.acceptedAspectRatio;
+    bounds.areaDeviation = options_.acceptedAreaDeviation;
+    return bounds;
+  }
+
+  /// The unit normal of the input surface at v's surface point.
+  Vec3 surfaceNormal(int v) const
+  {
+    const auto& q = input_.face(where_[v].face);
+    const Vec3 &a = positions_[q[0]], &b = positions_[q[1]], &c = positions_[q[2]],
+               &d = positions_[q[3]];
+    const double u = where_[v].uv.x(), w = where_[v].uv.y();
+    const Vec3 du = (1 - w) * (b - a) + w * (c - d);
+    const Vec3 dv = (1 - u) * (d - a) + u * (c - b);
+    const Vec3 normal = du.cross(dv);
+    return normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3::Zero();
+  }
+
+  /// What a global step is judged by: the element area's p99 / p1 and the aspect ratio's p99
+  /// (the figures of issue 10's acceptance).
+  struct SpreadFigures
+  {
+    double area = 0, aspectRatio = 0;
+  };
+
+  static SpreadFigures spread(const std::vector<Figures>& figures)
+  {
+    SpreadFigures result;
+    if (figures.empty())
+      return result;
+    std::vector<double> areas(figures.size()), aspects(figures.size());
+    for (size_t f = 0; f < figures.size(); ++f)
+    {
+      areas[f] = figures[f].area;
+      aspects[f] = figures[f].aspectRatio;
+    }
+    const auto at = [](std::vector<double>& v, double fraction)
+    {
+      const size_t k = std::min(v.size() - 1, static_cast<size_t>(fraction * double(v.size())));
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+      return v[k];
+    };
+    const double low = at(areas, 0.01), high = at(areas, 0.99);
+    result.area = low > 0 ? high / low : std::numeric_limits<double>::max();
+    result.aspectRatio = at(aspects, 0.99);
     return result;
   }
 
-private:
-  /// The figures the guard watches, per face: scaled Jacobian, aspect ratio and the area's
-  /// deviation from the mean element area (max(A / Ā, Ā / A)).
-  struct Figures
+  /// Where v may move in a global step: in its tangent plane (interior), along its line's
+  /// halfedge (boundary loop or feature curve), or not at all.
+  TangentFrame frameOf(int v) const
   {
-    double quality = 0, aspectRatio = 0, areaDeviation = 0;
-  };
+    TangentFrame frame;
+    if (roles_[v].kind == PointKind::Interior)
+    {
+      const Vec3 normal = surfaceNormal(v);
+      if (normal.squaredNorm() == 0)
+        return frame;
+      const Vec3 any = std::abs(normal.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+      frame.first = normal.cross(any).normalized();
+      frame.second = normal.cross(frame.first);
+      frame.directions = 2;
+    }
+    else if (roles_[v].kind == PointKind::Boundary)
+    {
+      const Halfedge h = onBoundary_[v].halfedge;
+      const Vec3 along = positions_[input_.tip(h)] - positions_[input_.tail(h)];
+      if (along.squaredNorm() == 0)
+        return frame;
+      frame.first = along.normalized();
+      frame.directions = 1;
+    }
+    return frame;
+  }
 
-  /// A figure may get worse around a point only while it stays within its bound.
-  struct Bounds
+  /// One global step (SmoothingOptions::globalSteps): every movable point moves at once
+  /// towards its relaxed position (relaxInTangentPlanes), projected onto the surface or slid
+  /// along its line. Its moves are coherent over many elements, so putting single points back
+  /// while their neighbours stay moved would shear the elements between them. So where elements
+  /// fail the guard (below max(globalAcceptedQuality, the mesh's worst) without getting better),
+  /// their corners are held where they were and the move fades in over `ramp` rings of points
+  /// around them; the held set grows until no element fails (a few rounds), at the fractions
+  /// 1, 1/2 and 1/4 of the way. The step is then taken unless it makes the area p99 / p1 or the
+  /// aspect-ratio p99 of the mesh worse. Returns whether a step was taken.
+  bool relaxGlobally(SmoothingResult& result)
   {
-    double quality = 0, aspectRatio = 0, areaDeviation = 0;
-  };
+    constexpr int rounds = 4, ramp = 4;
+    const int n = static_cast<int>(roles_.size());
+    if (neighbours_.first.empty())
+      buildNeighbours();
+    const double quality = std::max(options_.globalAcceptedQuality, worstQuality());
+    const SpreadFigures before = spread(cached_);
+    std::vector<TangentFrame> frames(n);
+    for (int v = 0; v < n; ++v)
+      frames[v] = frameOf(v);
+    const std::vector<Vec3> goal =
+      relaxInTangentPlanes(mesh_.points, edges_, frames, options_.globalDamping);
+    const std::vector<Vec3> old = mesh_.points;
+    const std::vector<SurfacePoint> oldWhere = where_;
+    const std::vector<BoundaryPoint> oldOnBoundary = onBoundary_;
+    std::vector<Figures> trial(cached_.size());
+    std::vector<int> held, rings(n);
+    // Per point the last target and where it landed: a round changes the targets only near the
+    // newly held points, and a projection from the same start to the same target lands at the
+    // same place, so the others are not projected again.
+    std::vector<Vec3> lastTarget(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    std::vector<SurfacePoint> lastWhere(n);
+    std::vector<BoundaryPoint> lastOnBoundary(n);
+    for (double fraction = 1; fraction >= 0.25; fraction /= 2)
+    {
+      held.clear();
+      for (int round = 0; round < rounds; ++round)
+      {
+        ringDistances(held, ramp, rings);
+        // Every point lands independently of the others: on up to SmoothingOptions::threads
+        // threads over contiguous ranges, with the same result.
+        const int threads =
+          n >= 4096 ? std::max(1, std::min(options_.threads, 8)) : 1; // below, not worth it
+        std::vector<long long> movingIn(threads, 0);
+        const auto place = [&](int t)
+        {
+          for (int v = int(long(n) * t / threads); v < int(long(n) * (t + 1) / threads); ++v)
+          {
+            const Vec3 target = old[v] + (fraction * rings[v] / ramp) * (goal[v] - old[v]);
+            if (frames[v].directions == 0 ||
+              (target - old[v]).squaredNorm() <= stillMove_ * stillMove_)
+              continue;
+            ++movingIn[t];
+            if (target != lastTarget[v])
+            {
+              lastTarget[v] = target;
+              if (roles_[v].kind == PointKind::Interior)
+                lastWhere[v] = projectOntoSurface(input_,
+                  positions_,
+                  oldWhere[v],
+                  target,
+                  256,
+                  lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+              else
+              {
+                lastOnBoundary[v] =
+                  slideAlongLine(input_, positions_, walk_, oldOnBoundary[v], target, 256);
+                lastWhere[v] = surfacePointOf(lastOnBoundary[v]);
+              }
+            }
+            where_[v] = lastWhere[v];
+            if (roles_[v].kind != PointKind::Interior)
+              onBoundary_[v] = lastOnBoundary[v];
+            mesh_.points[v] = evaluateSurface(input_, positions_, where_[v]);
+          }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t)
+          pool.emplace_back(place, t);
+        place(0);
+        for (std::thread& thread : pool)
+          thread.join();
+        long long moving = 0;
+        for (const long long m : movingIn)
+          moving += m;
+        const size_t heldBefore = held.size();
+        for (size_t f = 0; f < quads_.size(); ++f)
+        {
+          trial[f] = figures(static_cast<int>(f));
+          if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality))
+          {
+            for (const int w : quads_[f])
+              held.push_back(w);
+          }
+        }
+        const bool passes = moving > 0 && held.size() == heldBefore;
+        const SpreadFigures after = spread(trial);
+        if (passes && after.area <= before.area && after.aspectRatio <= before.aspectRatio)
+        {
+          cached_.swap(trial);
+          result.moves += moving;
+          return true;
+        }
+        mesh_.points = old;
+        where_ = oldWhere;
+        onBoundary_ = oldOnBoundary;
+        if (passes || moving == 0)
+          break; // the spread got worse: holding more points back would not help
+      }
+    }
+    return false;
+  }
+
+  /// The mesh's edges (for the relaxation) and point neighbours (for the rings), once.
+  void buildNeighbours()
+  {
+    for (const auto& q : quads_)
+      for (int k = 0; k < 4; ++k)
+        edges_.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+    const size_t n = roles_.size();
+    neighbours_.first.assign(n + 1, 0);
+    for (const auto& [v, w] : edges_)
+    {
+      ++neighbours_.first[v + 1];
+      ++neighbours_.first[w + 1];
+    }
+    for (size_t v = 0; v < n; ++v)
+      neighbours_.first[v + 1] += neighbours_.first[v];
+    neighbours_.points.resize(neighbours_.first[n]);
+    std::vector<int> fill(neighbours_.first.begin(), neighbours_.first.end() - 1);
+    for (const auto& [v, w] : edges_)
+    {
+      neighbours_.points[fill[v]++] = w;
+      neighbours_.points[fill[w]++] = v;
+    }
+  }
+
+  /// Per point its distance in edges to the nearest point of `sources`, capped at `cap`.
+  void ringDistances(const std::vector<int>& sources, int cap, std::vector<int>& rings) const
+  {
+    std::fill(rings.begin(), rings.end(), cap);
+    std::vector<int> front, next;
+    for (const int v : sources)
+      if (rings[v] > 0)
+      {
+        rings[v] = 0;
+        front.push_back(v);
+      }
+    for (int d = 1; d < cap && !front.empty(); ++d)
+    {
+      next.clear();
+      for (const int v : front)
+        for (int i = neighbours_.first[v]; i < neighbours_.first[v + 1]; ++i)
+        {
+          const int w = neighbours_.points[i];
+          if (rings[w] > d)
+          {
+            rings[w] = d;
+            next.push_back(w);
+          }
+        }
+      front.swap(next);
+    }
+  }
 
   /// Blocks of consecutive points (the remesher numbers them patch by patch, so a block is
   /// mostly one region of the surface): a block's points are moved one after the other, in
@@ -378,7 +653,7 @@ private:
     constexpr double huge = std::numeric_limits<double>::max();
     const double shortest = *std::min_element(length, length + 4);
     if (shortest < std::numeric_limits<double>::min())
-      return { 0.0, huge, huge }; // as quadScaledJacobian
+      return { 0.0, huge, huge, 0.0 }; // as quadScaledJacobian
     Vec3 normal = (e[0] - e[2]).cross(e[1] - e[3]);
     const double norm = normal.norm();
     if (norm > 0)
@@ -391,6 +666,7 @@ private:
     figures.aspectRatio =
       area > 0 ? longest * (length[0] + length[1] + length[2] + length[3]) / (4 * area) : huge;
     figures.areaDeviation = area > 0 ? std::max(area / meanArea_, meanArea_ / area) : huge;
+    figures.area = area;
     return figures;
   }
 
@@ -523,8 +799,13 @@ private:
   LineWalk walk_;                         ///< along lines_
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
-  std::vector<Figures> cached_;           ///< per face: its figures at the current positions
-  std::vector<std::vector<int>> colours_; ///< moving points by block colour, see colourPoints
+  std::vector<Figures> cached_;            ///< per face: its figures at the current positions
+  std::vector<std::vector<int>> colours_;  ///< moving points by block colour, see colourPoints
+  std::vector<std::pair<int, int>> edges_; ///< the mesh's edges (lower id first), for global steps
+  struct
+  {
+    std::vector<int> first, points; ///< CSR: the edge neighbours of every point
+  } neighbours_;
   double meanArea_ = 0;  ///< Ā: the mean element area, the size every element aims at
   double h_ = 0;         ///< the mean edge length
   double stillMove_ = 0; ///< moves shorter than this are not made: a tenth of the tolerance

@@ -31,6 +31,24 @@ struct SmoothingOptions
   /// A point is tried again only after a point of its faces moved more than this × the mean
   /// edge length; the sweeps stop when none did.
   double convergence = 1e-2;
+  /// Global steps after the sweeps (TangentRelaxation.h): an implicit uniform-Laplacian step
+  /// of every movable point in its tangent plane (or along its line), projected onto the
+  /// surface, held back around elements it would make too poor, and taken only when it
+  /// narrows the mesh's spread of areas and aspect ratios. They move arcs several element
+  /// widths, which the local sweeps cannot (a tapered chord, DESIGN §7): torus_f2000_s3's area
+  /// p99 / p1 168 -> 8.4. They stop at the first refused step. 0: none.
+  int globalSteps = 8;
+  /// Damping of those steps, about 1 / (reach in elements)²: 0.1 reaches ~3 elements per step.
+  /// (0.01 and 0.003, farther, are refused more often: on torus_f30000 the area p99 / p1 ends
+  /// at 30 and 49 against 14.6.)
+  double globalDamping = 0.1;
+  /// Local sweeps after the global steps (when one was taken), kept only if they do not widen
+  /// the spread (area p99 / p1, aspect-ratio p99) again.
+  int polishSweeps = 10;
+  /// A global step may lower an element's scaled Jacobian only while it stays at or above
+  /// max(this, the mesh's worst element); it is not taken at all when it makes the area
+  /// p99 / p1 or the aspect-ratio p99 of the mesh worse.
+  double globalAcceptedQuality = 0.35;
   /// Threads for the moves of one colour (blocks of points sharing no face); the result does
   /// not depend on it.
   int threads = 2;
@@ -60,11 +78,12 @@ double quadScaledJacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 /// worsen its aspect ratio or area past their bounds, is not taken. Points are moved by
 /// colour, in blocks of consecutive points that share no face with the other blocks of their
 /// colour, and only while their faces still move (SmoothingOptions::convergence). Connectivity
-/// never changes, so valences, χ and boundary loops are kept. `mesh.points` and `where` are updated
-/// together (points[i] = evaluateSurface(where[i]) for moved points). Deterministic, whatever the
-/// thread count. Cost: O(sweeps × points × faces walked per projection).
-/// With `features` (findFeatureCurves on `input`), the feature curves are kept (DESIGN §8,
-/// SlidingLines.h): a point on a curve slides along it only (towards the midpoint of its two
+/// never changes, so valences, χ and boundary loops are kept. Then the global steps
+/// (SmoothingOptions::globalSteps) and, if one was taken, the polish sweeps. `mesh.points` and
+/// `where` are updated together (points[i] = evaluateSurface(where[i]) for moved points).
+/// Deterministic, whatever the thread count. Cost: O(sweeps × points × faces walked per
+/// projection). With `features` (findFeatureCurves on `input`), the feature curves are kept (DESIGN
+/// §8, SlidingLines.h): a point on a curve slides along it only (towards the midpoint of its two
 /// output neighbours on the same curve, or its interior target when it has not exactly two),
 /// a point at a feature corner stays, and no other point crosses a feature edge. Without feature
 /// edges the result is exactly that of no `features`.

@@ -1,0 +1,40 @@
+#ifndef QL_TANGENT_RELAXATION_H
+#define QL_TANGENT_RELAXATION_H
+
+#include "Mesh/PolygonMesh.h"
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+
+/// The directions a point may move in during a global relaxation step: none (a fixed point),
+/// one (a point sliding along a boundary loop or a feature curve) or two (an interior point, in
+/// the tangent plane of the surface). Unit vectors; two directions are orthogonal.
+struct TangentFrame
+{
+  int directions = 0;
+  Vec3 first = Vec3::Zero(), second = Vec3::Zero();
+};
+
+/// One implicit (backward Euler) step of the uniform graph Laplacian flow restricted to the
+/// frames: the displacements d (d_i = a_i first_i + b_i second_i) minimising
+///   Σ_{edges ij} |p_i + d_i - p_j - d_j|² + damping Σ_i |d_i|²,
+/// returned as p_i + d_i per point (p_i for fixed points). Why a global solve: a tapered chord
+/// (DESIGN §7) needs its arcs to move several element widths, which local Gauss-Seidel moves
+/// towards a neighbourhood mean achieve only in O(width²) sweeps; one solve spreads a thin row's
+/// deficit over a neighbourhood of about 1 / sqrt(damping) elements. The uniform weights make
+/// edge lengths, and so element sizes, even out along every grid line of the mesh. The result is
+/// in the tangent planes, not on the surface: project it. Conjugate gradients with a diagonal
+/// preconditioner (the system is well conditioned for damping of order 0.01 and more);
+/// deterministic. Cost: O(iterations × edges).
+std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
+  const std::vector<std::pair<int, int>>& edges,
+  const std::vector<TangentFrame>& frames,
+  double damping);
+
+} // namespace ql
+
+#endif

@@ -1,0 +1,88 @@
+// The global relaxation step of the smoothing (TangentRelaxation.h): on a flat grid with a
+// fixed square rim its undamped solution is the regular grid, whatever the interior's start;
+// a point with one direction moves along it only; fixed points stay.
+#include "Remesh/TangentRelaxation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+struct Grid
+{
+  std::vector<ql::Vec3> points;
+  std::vector<std::pair<int, int>> edges;
+  std::vector<ql::TangentFrame> frames;
+};
+
+/// An n × n grid of the unit square (points row by row), interior points displaced by a fixed
+/// pattern and free in the plane z = 0, rim points fixed.
+Grid makeGrid(int n)
+{
+  Grid g;
+  const auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+    {
+      const bool rim = i == 0 || j == 0 || i == n || j == n;
+      const double dx = rim ? 0 : 0.3 * std::sin(1.7 * i + 2.3 * j) / n;
+      const double dy = rim ? 0 : 0.3 * std::cos(0.9 * i - 1.3 * j) / n;
+      g.points.emplace_back(double(i) / n + dx, double(j) / n + dy, 0.0);
+      ql::TangentFrame frame;
+      if (!rim)
+      {
+        frame.directions = 2;
+        frame.first = ql::Vec3::UnitX();
+        frame.second = ql::Vec3::UnitY();
+      }
+      g.frames.push_back(frame);
+      if (i < n)
+        g.edges.emplace_back(id(i, j), id(i + 1, j));
+      if (j < n)
+        g.edges.emplace_back(id(i, j), id(i, j + 1));
+    }
+  return g;
+}
+} // namespace
+
+TEST(TangentRelaxation, FlatGridRelaxesToTheRegularGrid)
+{
+  const int n = 8;
+  const Grid g = makeGrid(n);
+  const std::vector<ql::Vec3> relaxed = ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 1e-9);
+  double worst = 0, before = 0;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+    {
+      const ql::Vec3 regular(double(i) / n, double(j) / n, 0.0);
+      worst = std::max(worst, (relaxed[j * (n + 1) + i] - regular).norm());
+      before = std::max(before, (g.points[j * (n + 1) + i] - regular).norm());
+    }
+  EXPECT_GT(before, 0.02) << "the start is not the regular grid";
+  EXPECT_LT(worst, 1e-4) << "a thousandth of the grid spacing";
+}
+
+TEST(TangentRelaxation, DampingShortensTheStepAndFramesConstrainIt)
+{
+  const int n = 8;
+  Grid g = makeGrid(n);
+  const int centre = (n / 2) * (n + 1) + n / 2;
+  g.frames[centre].directions = 1; // this one may only slide along x
+  g.frames[centre].first = ql::Vec3::UnitX();
+  g.frames[centre].second = ql::Vec3::Zero();
+  const std::vector<ql::Vec3> free = ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 1e-9);
+  const std::vector<ql::Vec3> damped = ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 10);
+  EXPECT_DOUBLE_EQ(free[centre].y(), g.points[centre].y());
+  EXPECT_NE(free[centre].x(), g.points[centre].x());
+  double freeMove = 0, dampedMove = 0;
+  for (size_t v = 0; v < g.points.size(); ++v)
+  {
+    EXPECT_EQ(free[v].z(), 0.0);
+    if (g.frames[v].directions == 0)
+      EXPECT_EQ(free[v], g.points[v]) << "fixed point " << v << " moved";
+    freeMove += (free[v] - g.points[v]).norm();
+    dampedMove += (damped[v] - g.points[v]).norm();
+  }
+  EXPECT_LT(dampedMove, 0.5 * freeMove);
+}
