@@ -380,6 +380,8 @@ private:
     const std::vector<SurfacePoint> oldWhere = where_;
     const std::vector<BoundaryPoint> oldOnBoundary = onBoundary_;
     std::vector<Figures> trial(cached_.size());
+    std::vector<char> dirty(cached_.size());
+    std::vector<Vec3> placed; // the positions `trial` holds the figures of; none yet
     std::vector<int> held, rings(n);
     // Per point the last target and where it landed: a round changes the targets only near the
     // newly held points, and a projection from the same start to the same target lands at the
@@ -439,15 +441,23 @@ private:
         long long moving = 0;
         for (const long long m : movingIn)
           moving += m;
+        // The figures of the faces none of whose points landed elsewhere than in the last
+        // round are still those of `trial`.
+        std::fill(dirty.begin(), dirty.end(), char(placed.empty()));
+        if (!placed.empty())
+          for (int v = 0; v < n; ++v)
+            if (mesh_.points[v] != placed[v])
+              for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+                dirty[stars_.corners[i].first] = 1;
+        placed = mesh_.points;
         const size_t heldBefore = held.size();
         for (size_t f = 0; f < quads_.size(); ++f)
         {
-          trial[f] = figures(static_cast<int>(f));
+          if (dirty[f])
+            trial[f] = figures(static_cast<int>(f));
           if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality))
-          {
             for (const int w : quads_[f])
               held.push_back(w);
-          }
         }
         const bool passes = moving > 0 && held.size() == heldBefore;
         const SpreadFigures after = spread(trial);
