@@ -64,7 +64,6 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     { "suzanne_subdiv_f500_s0.obj", { "area" } },
     { "suzanne_noeyes_f2000_s0.obj", { "area" } },
     { "torus_f2000_s3.obj", { "area" } },
-    { "torus_f30000_s0.obj", { "area", "aspect" } },
     { "fandisk_like_f8000_s0.obj", { "area", "aspect" } },
     // Its optimal layout (reached when the 3 s limit does not strike) has a patch whose chord
     // taper is reported as 7e299: a near-zero arc length (to be looked into).

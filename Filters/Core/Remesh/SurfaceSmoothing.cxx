@@ -204,12 +204,15 @@ public:
     sweep(options_.sweeps, result);
     // The global steps come after the local sweeps and are taken only where they make the
     // spread of the smoothed mesh smaller, so they never make it worse than the local sweeps
-    // alone; a refused step would be refused again (same positions, same solve).
-    int taken = 0;
-    while (taken < options_.globalSteps && relaxGlobally(result))
-      ++taken;
-    if (taken > 0 && options_.polishSweeps > 0)
+    // alone; a refused step would be refused again (same positions, same solve), so a cycle
+    // ends there, and only polish sweeps that were kept give the next cycle a new start.
+    for (int cycle = 0; cycle < options_.globalCycles; ++cycle)
     {
+      int taken = 0;
+      while (taken < options_.globalSteps && relaxGlobally(result))
+        ++taken;
+      if (taken == 0 || options_.polishSweeps <= 0)
+        break;
       // Local sweeps repair what the global steps left below acceptedQuality, kept only if
       // they do not widen the spread again (they may trade size for shape within bounds).
       const std::vector<Vec3> points = mesh_.points;
@@ -225,6 +228,7 @@ public:
         where_ = where;
         onBoundary_ = onBoundary;
         cached_ = figures;
+        break;
       }
     }
     result.worstQualityAfter = worstQuality();

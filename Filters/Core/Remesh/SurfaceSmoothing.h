@@ -45,6 +45,9 @@ struct SmoothingOptions
   /// Local sweeps after the global steps (when one was taken), kept only if they do not widen
   /// the spread (area p99 / p1, aspect-ratio p99) again.
   int polishSweeps = 10;
+  /// Rounds of (global steps until one is refused, polish sweeps) at most; a round whose polish
+  /// was not kept, or that took no step, is the last.
+  int globalCycles = 3;
   /// A global step may lower an element's scaled Jacobian only while it stays at or above
   /// max(this, the mesh's worst element); it is not taken at all when it makes the area
   /// p99 / p1 or the aspect-ratio p99 of the mesh worse.
