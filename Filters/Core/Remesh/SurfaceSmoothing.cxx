@@ -464,7 +464,7 @@ private:
               held.push_back(w);
         }
         const bool passes = moving > 0 && held.size() == heldBefore;
-        const SpreadFigures after = spread(trial);
+        const SpreadFigures after = passes ? spread(trial) : SpreadFigures{}; // else not needed
         if (passes && after.area <= before.area && after.aspectRatio <= before.aspectRatio)
         {
           cached_.swap(trial);
