@@ -312,11 +312,12 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char
   // start[p] is now the end of point p's bucket, which begins at start[p - 1] (0 for p = 0).
   for (size_t p = 0; p + 1 < start.size(); ++p)
   {
-    SideUse* const first = sides.data() + (p == 0 ? 0 : start[p - 1]);
-    SideUse* const last = sides.data() + start[p];
-    for (SideUse* s = first + 1; s < last; ++s) // insertion sort: a bucket holds a few sides
-      for (SideUse* t = s; t > first && *t < *(t - 1); --t)
-        std::swap(*t, *(t - 1));
+    const int first = p == 0 ? 0 : start[p - 1], last = start[p];
+    // Insertion sort: a bucket holds a few sides. Indices, not pointers: `first + 1` of an empty
+    // bucket would point past the end (or off a null data() when no face is usable: UB).
+    for (int s = first + 1; s < last; ++s)
+      for (int t = s; t > first && sides[t] < sides[t - 1]; --t)
+        std::swap(sides[t], sides[t - 1]);
   }
   return sides;
 }

@@ -72,6 +72,22 @@ TEST(ValidateQuadMesh, ReportsRepeatedVertexAndDegenerateFace)
   EXPECT_FALSE(report.isValid());
 }
 
+TEST(ValidateQuadMesh, NoUsableFaceIsReported)
+{
+  // Every face repeats a point, so no face takes part in edges: the edge sort has nothing to
+  // sort (FuzzValidator found undefined behaviour there under UBSan: pointer arithmetic on the
+  // empty list's null data()).
+  ql::PolygonMesh mesh;
+  for (int i = 0; i < 4; ++i)
+    mesh.points.emplace_back(i, i % 2, 0);
+  mesh.polygons.push_back({ 0, 1, 1, 2 });
+  mesh.polygons.push_back({ 3, 3, 2, 0 });
+  const auto report = ql::validateQuadMesh(mesh);
+  EXPECT_TRUE(mentions(report, ql::ProblemKind::RepeatedVertex, "face 0 lists point 1 twice"));
+  EXPECT_TRUE(mentions(report, ql::ProblemKind::RepeatedVertex, "face 1 lists point 3 twice"));
+  EXPECT_FALSE(report.isValid());
+}
+
 TEST(ValidateQuadMesh, ReportsNonManifoldEdgeAndVertex)
 {
   // Three quads on edge (0, 1); plus a bow tie at point 9.
