@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace ql
@@ -148,77 +149,157 @@ GluePieces findGluePieces(const QuadMesh& cut,
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+
+/// The count program of solveGlueCounts; `elastic` gives every arc's sum row a slack (cost
+/// 1000 per segment of violation), so that it is always feasible and its violated rows name the
+/// arcs that cannot agree.
+struct GlueProgram
+{
+  std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
+  std::vector<int> pieceColumn, chordColumn;
+  std::vector<std::pair<int, int>> slackOfArc; ///< elastic: per arc (surplus, deficit), or -1
+  std::string error;
+
+  GlueProgram(const GluePieces& pieces, const Chords& chords, bool elastic)
+  {
+    const double infinity = std::numeric_limits<double>::infinity();
+    solver->setThreads(1, true);
+    solver->setTimeLimit(20);
+    solver->setRelativeGap(0);
+    const int numberOfPieces = static_cast<int>(pieces.pieces.size());
+    pieceColumn.assign(numberOfPieces, -1);
+    for (int p = 0; p < numberOfPieces; ++p)
+    {
+      const GluePiece& piece = pieces.pieces[p];
+      const double edges = static_cast<double>(piece.halfedges.size());
+      pieceColumn[p] = piece.atInputVertices ? solver->addColumn(0, edges, edges, true)
+                                             : solver->addColumn(0, 1, infinity, true);
+      if (piece.onCurve && !piece.atInputVertices)
+      {
+        const int deviation = solver->addColumn(2, 0, infinity, false);
+        solver->addRow({ pieceColumn[p], deviation }, { 1, -1 }, -infinity, edges);
+        solver->addRow({ pieceColumn[p], deviation }, { 1, 1 }, edges, infinity);
+      }
+    }
+    chordColumn.assign(chords.segments.size(), -1);
+    slackOfArc.assign(pieces.ofArc.size(), { -1, -1 });
+    for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+    {
+      if (pieces.ofArc[a].empty())
+        continue;
+      const int c = chords.chordOfArc[a];
+      if (c < 0)
+      {
+        error = "boundary arc " + std::to_string(a) + " of a remeshed patch has no chord";
+        return;
+      }
+      if (chordColumn[c] < 0)
+      {
+        const double wanted = chords.segments[c];
+        chordColumn[c] = solver->addColumn(0, 1, infinity, true);
+        const int deviation = solver->addColumn(1, 0, infinity, false);
+        solver->addRow({ chordColumn[c], deviation }, { 1, -1 }, -infinity, wanted);
+        solver->addRow({ chordColumn[c], deviation }, { 1, 1 }, wanted, infinity);
+      }
+      std::vector<int> columns{ chordColumn[c] };
+      std::vector<double> coefficients{ 1 };
+      for (const auto& [piece, forward] : pieces.ofArc[a])
+      {
+        (void)forward;
+        columns.push_back(pieceColumn[piece]);
+        coefficients.push_back(-1);
+      }
+      if (elastic)
+      {
+        slackOfArc[a] = { solver->addColumn(1000, 0, infinity, false),
+          solver->addColumn(1000, 0, infinity, false) };
+        columns.push_back(slackOfArc[a].first);
+        coefficients.push_back(1);
+        columns.push_back(slackOfArc[a].second);
+        coefficients.push_back(-1);
+      }
+      solver->addRow(columns, coefficients, 0, 0);
+    }
+  }
+};
+
+/// "vertex 12 to 40 (9 edges, fixed: its other side is passed through)": a piece on `input`.
+std::string describePiece(const GluePiece& piece, const QuadMesh& input)
+{
+  std::string text = "vertex " + std::to_string(input.tail(piece.halfedges.front())) + " to " +
+    std::to_string(input.tip(piece.halfedges.back())) + " (" +
+    std::to_string(piece.halfedges.size()) + (piece.halfedges.size() == 1 ? " edge" : " edges");
+  if (piece.atInputVertices)
+    text += ", fixed: its other side is passed through";
+  return text + ")";
+}
+
+/// Why the count program is infeasible: the elastic program's violated arcs, each with the
+/// count its chord takes and the sum of its pieces (at most three).
+std::string diagnoseGlue(const GluePieces& pieces, const Chords& chords, const QuadMesh& input)
+{
+  GlueProgram elastic(pieces, chords, true);
+  const MipStatus status = elastic.solver->solve();
+  if (!elastic.error.empty() || (status != MipStatus::Optimal && status != MipStatus::Feasible))
+    return "";
+  const std::vector<double> x = elastic.solver->solution();
+  std::string text;
+  int named = 0;
+  for (size_t a = 0; a < pieces.ofArc.size() && named < 3; ++a)
+  {
+    const auto [surplus, deficit] = elastic.slackOfArc[a];
+    if (surplus < 0 || x[surplus] + x[deficit] < 0.5)
+      continue;
+    const int c = chords.chordOfArc[a];
+    const long long chord = std::llround(x[elastic.chordColumn[c]]);
+    text += named++ ? "; " : ": ";
+    // Row: chord - Σ pieces + surplus - deficit = 0.
+    text += "arc " + std::to_string(a) + " of chord " + std::to_string(c) + " gets " +
+      std::to_string(chord) + " segments from its chord but " +
+      std::to_string(chord + std::llround(x[surplus] - x[deficit])) + " from its pieces";
+    for (const auto& [piece, forward] : pieces.ofArc[a])
+    {
+      (void)forward;
+      text += " [" + describePiece(pieces.pieces[piece], input) + "]";
+    }
+  }
+  return text;
+}
+
+} // namespace
+
 bool solveGlueCounts(const GluePieces& pieces,
+  const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
   std::string& why)
 {
-  const double infinity = std::numeric_limits<double>::infinity();
-  std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
-  solver->setThreads(1, true);
-  solver->setTimeLimit(20);
-  solver->setRelativeGap(0);
-  const int numberOfPieces = static_cast<int>(pieces.pieces.size());
-  std::vector<int> pieceColumn(numberOfPieces);
-  for (int p = 0; p < numberOfPieces; ++p)
+  GlueProgram program(pieces, chords, false);
+  if (!program.error.empty())
   {
-    const GluePiece& piece = pieces.pieces[p];
-    const double edges = static_cast<double>(piece.halfedges.size());
-    pieceColumn[p] = piece.atInputVertices ? solver->addColumn(0, edges, edges, true)
-                                           : solver->addColumn(0, 1, infinity, true);
-    if (piece.onCurve && !piece.atInputVertices)
-    {
-      const int deviation = solver->addColumn(2, 0, infinity, false);
-      solver->addRow({ pieceColumn[p], deviation }, { 1, -1 }, -infinity, edges);
-      solver->addRow({ pieceColumn[p], deviation }, { 1, 1 }, edges, infinity);
-    }
+    why = program.error;
+    return false;
   }
-  const int numberOfChords = static_cast<int>(chords.segments.size());
-  std::vector<int> chordColumn(numberOfChords, -1);
-  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
-  {
-    if (pieces.ofArc[a].empty())
-      continue;
-    const int c = chords.chordOfArc[a];
-    if (c < 0)
-    {
-      why = "boundary arc " + std::to_string(a) + " of a remeshed patch has no chord";
-      return false;
-    }
-    if (chordColumn[c] < 0)
-    {
-      const double wanted = chords.segments[c];
-      chordColumn[c] = solver->addColumn(0, 1, infinity, true);
-      const int deviation = solver->addColumn(1, 0, infinity, false);
-      solver->addRow({ chordColumn[c], deviation }, { 1, -1 }, -infinity, wanted);
-      solver->addRow({ chordColumn[c], deviation }, { 1, 1 }, wanted, infinity);
-    }
-    std::vector<int> columns{ chordColumn[c] };
-    std::vector<double> coefficients{ 1 };
-    for (const auto& [piece, forward] : pieces.ofArc[a])
-    {
-      (void)forward;
-      columns.push_back(pieceColumn[piece]);
-      coefficients.push_back(-1);
-    }
-    solver->addRow(columns, coefficients, 0, 0);
-  }
-  const MipStatus status = solver->solve();
+  const MipStatus status = program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
     why = status == MipStatus::Infeasible
       ? "no segment counts glue the two sides of the feature curves (the cut layout forces "
-        "different counts on one curve piece)"
+        "different counts on one curve piece" +
+        diagnoseGlue(pieces, chords, input) + ")"
       : "the glue's segment counts were not found in time";
     return false;
   }
-  const std::vector<double> x = solver->solution();
+  const std::vector<double> x = program.solver->solution();
+  const int numberOfPieces = static_cast<int>(pieces.pieces.size());
   pieceSegments.assign(numberOfPieces, 0);
   for (int p = 0; p < numberOfPieces; ++p)
-    pieceSegments[p] = static_cast<int>(std::llround(x[pieceColumn[p]]));
-  for (int c = 0; c < numberOfChords; ++c)
-    if (chordColumn[c] >= 0)
-      chords.segments[c] = static_cast<int>(std::llround(x[chordColumn[c]]));
+    pieceSegments[p] = static_cast<int>(std::llround(x[program.pieceColumn[p]]));
+  for (size_t c = 0; c < chords.segments.size(); ++c)
+    if (program.chordColumn[c] >= 0)
+      chords.segments[c] = static_cast<int>(std::llround(x[program.chordColumn[c]]));
   return true;
 }
 

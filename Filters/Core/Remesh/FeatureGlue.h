@@ -73,8 +73,11 @@ GluePieces findGluePieces(const QuadMesh& cut,
 /// that they can be sampled at the input's curve vertices (a resampled curved crease misses the
 /// crease between its samples). A small integer program (CBC). On success, `chords.segments`
 /// holds the new counts and `pieceSegments` one per piece; false (with `why`) when no counts
-/// glue. Cost: one MIP of (chords + pieces) × 2 columns.
+/// glue; then `why` names up to three arcs that cannot agree (by the input vertices of their
+/// pieces on `input`, the uncut mesh), found by a second program whose sums may be violated.
+/// Cost: one MIP of (chords + pieces) × 2 columns (two when infeasible).
 bool solveGlueCounts(const GluePieces& pieces,
+  const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
   std::string& why);

@@ -416,7 +416,7 @@ private:
       glueFailure_ = e.what();
       return;
     }
-    if (!solveGlueCounts(pieces_, chords, pieceSegments_, glueFailure_))
+    if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_))
       return;
     pieceSamples_.assign(pieces_.pieces.size(), {});
     pieceSampleIds_.assign(pieces_.pieces.size(), {});

@@ -185,3 +185,69 @@ TEST(FeatureGlue, GlueOfCutRestoresTheUncutMesh)
   EXPECT_EQ(glue.features.isFeatureHalfedge, features.isFeatureHalfedge);
   EXPECT_THROW(ql::glueOfCut(cut.mesh(), input.points, cut.inputVertex), std::invalid_argument);
 }
+
+namespace
+{
+/// Pieces along the bottom row of a 3 x 1 grid, `edges` per piece from the left, fixed (a side
+/// passed through) or free: the count program reads only their sizes, its diagnosis their ends.
+ql::GluePieces piecesAlongRow(const std::vector<int>& edges, bool fixed)
+{
+  ql::GluePieces pieces;
+  int face = 0;
+  for (const int n : edges)
+  {
+    ql::GluePiece piece;
+    for (int k = 0; k < n; ++k)
+      piece.halfedges.push_back(ql::QuadMesh::halfedge(face++, 0));
+    piece.onCurve = true;
+    piece.atInputVertices = fixed;
+    pieces.pieces.push_back(piece);
+  }
+  return pieces;
+}
+} // namespace
+
+TEST(FeatureGlue, InfeasibleCountsNameTheArcsThatCannotAgree)
+{
+  const ql::QuadMesh mesh = connectivity(ql::makeGrid(3, 1));
+  // Two arcs of one chord on pieces whose other sides are passed through with 2 and 1 edges
+  // (cylinder_f1500_s0: a cap's chord from rim to rim over 10 and 9 edges of the regular tube).
+  ql::GluePieces pieces = piecesAlongRow({ 2, 1 }, true);
+  pieces.ofArc = { { { 0, true } }, { { 1, true } } };
+  ql::Chords chords;
+  chords.chordOfArc = { 0, 0 };
+  chords.segments = { 1 };
+  std::vector<int> pieceSegments;
+  std::string why;
+  EXPECT_FALSE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why));
+  EXPECT_NE(why.find("of chord 0 gets"), std::string::npos) << why;
+  EXPECT_NE(why.find("fixed: its other side is passed through"), std::string::npos) << why;
+  EXPECT_NE(why.find(" segments from its chord but "), std::string::npos) << why;
+
+  // Free pieces, but one arc has a piece more than the other (qex_botijo_quadcover: a chord
+  // that reaches both sides of a curve, one side split at a node the other lacks): that piece
+  // would need 0 segments.
+  pieces = piecesAlongRow({ 2, 1 }, false);
+  pieces.ofArc = { { { 0, true } }, { { 0, true }, { 1, true } } };
+  chords.segments = { 2 };
+  why.clear();
+  EXPECT_FALSE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why));
+  const std::string firstPiece = "vertex " +
+    std::to_string(mesh.tail(ql::QuadMesh::halfedge(0, 0))) + " to " +
+    std::to_string(mesh.tip(ql::QuadMesh::halfedge(1, 0))) + " (2 edges)";
+  EXPECT_NE(why.find("arc 1 of chord 0 gets 2 segments from its chord but 3 from its pieces"),
+    std::string::npos)
+    << why;
+  EXPECT_NE(why.find(firstPiece), std::string::npos) << why;
+  EXPECT_NE(why.find("(1 edge)"), std::string::npos) << why;
+  EXPECT_EQ(why.find("fixed"), std::string::npos) << why;
+
+  // Counts that agree: both arcs get the chord's count, the pieces theirs.
+  pieces = piecesAlongRow({ 2, 1 }, false);
+  pieces.ofArc = { { { 0, true }, { 1, true } }, { { 0, true }, { 1, true } } };
+  chords.segments = { 3 };
+  why.clear();
+  ASSERT_TRUE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why)) << why;
+  EXPECT_EQ(pieceSegments, (std::vector<int>{ 2, 1 }));
+  EXPECT_EQ(chords.segments, (std::vector<int>{ 3 }));
+}
