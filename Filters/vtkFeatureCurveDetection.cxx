@@ -51,11 +51,13 @@ std::shared_ptr<const vtkQuadMeshCore> vtkFeatureCurveDetection::ConvertAndFind(
   vtkPolyData* input,
   double featureAngle,
   double cornerAngle,
-  ql::FeatureCurves& features)
+  ql::FeatureCurves& features,
+  const std::vector<std::array<ql::Vertex, 2>>& excluded)
 {
   std::shared_ptr<const vtkQuadMeshCore> core =
     vtkQuadMeshConversion::SharedCoreOrError(self, input);
-  if (!core || !Find(self, input, core->mesh, core->geometry, featureAngle, cornerAngle, features))
+  if (!core ||
+    !Find(self, input, core->mesh, core->geometry, featureAngle, cornerAngle, features, excluded))
     return nullptr;
   return core;
 }
@@ -67,11 +69,13 @@ bool vtkFeatureCurveDetection::Find(vtkAlgorithm* self,
   const ql::PolygonMesh& geometry,
   double featureAngle,
   double cornerAngle,
-  ql::FeatureCurves& features)
+  ql::FeatureCurves& features,
+  const std::vector<std::array<ql::Vertex, 2>>& excluded)
 {
   ql::FeatureOptions options;
   options.featureAngleDegrees = featureAngle;
   options.cornerAngleDegrees = cornerAngle;
+  options.excludedEdges = excluded;
   std::vector<vtkIdType> cellOfUserEdge;
   collectUserEdges(input, options.userEdges, cellOfUserEdge);
   try

@@ -22,14 +22,16 @@ class QUADLAYOUTFILTERS_EXPORT vtkFeatureCurveDetection
 public:
   /// Feature edges by dihedral angle plus the input's line cells marked by a nonzero
   /// `FeatureEdge` cell array. A marked segment that is no mesh edge is reported through `self`
-  /// (naming the line cell and its points) and gives false.
+  /// (naming the line cell and its points) and gives false. `excluded` edges (point pairs) are
+  /// no feature edges (FeatureOptions::excludedEdges).
   static bool Find(vtkAlgorithm* self,
     vtkPolyData* input,
     const ql::QuadMesh& mesh,
     const ql::PolygonMesh& geometry,
     double featureAngle,
     double cornerAngle,
-    ql::FeatureCurves& features);
+    ql::FeatureCurves& features,
+    const std::vector<std::array<ql::Vertex, 2>>& excluded = {});
   /// The filters' first step: the input's shared core mesh (vtkQuadMeshConversion::
   /// SharedCoreOrError: converted and validated once per input, not again here) and its feature
   /// curves as Find gives them; null, reported through `self`, when either fails.
@@ -37,7 +39,8 @@ public:
     vtkPolyData* input,
     double featureAngle,
     double cornerAngle,
-    ql::FeatureCurves& features);
+    ql::FeatureCurves& features,
+    const std::vector<std::array<ql::Vertex, 2>>& excluded = {});
   /// The field arrays NumberOfFeatureEdges, NumberOfFeatureCurves, NumberOfFeatureCorners,
   /// NumberOfSkippedFeatureEdges and FeatureAngle.
   static void AddCounts(const ql::FeatureCurves& features,

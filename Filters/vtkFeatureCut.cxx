@@ -64,12 +64,35 @@ void buildCutMesh(vtkPolyData* input, const ql::FeatureCut& cut, vtkPolyData* ou
 vtkFeatureCut::vtkFeatureCut() = default;
 
 //------------------------------------------------------------------------------
+void vtkFeatureCut::AddExcludedEdge(vtkIdType a, vtkIdType b)
+{
+  this->ExcludedEdges.push_back({ a, b });
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFeatureCut::RemoveAllExcludedEdges()
+{
+  if (this->ExcludedEdges.empty())
+    return;
+  this->ExcludedEdges.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkFeatureCut::GetNumberOfExcludedEdges() const
+{
+  return static_cast<vtkIdType>(this->ExcludedEdges.size());
+}
+
+//------------------------------------------------------------------------------
 void vtkFeatureCut::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
   os << indent << "ExtendDanglingEnds: " << this->ExtendDanglingEnds << "\n";
+  os << indent << "ExcludedEdges: " << this->ExcludedEdges.size() << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -83,14 +106,30 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // empty in, empty out
 
   ql::FeatureCurves features;
+  std::vector<std::array<ql::Vertex, 2>> excluded;
+  for (const auto& e : this->ExcludedEdges)
+    excluded.push_back({ static_cast<ql::Vertex>(e[0]), static_cast<ql::Vertex>(e[1]) });
   const std::shared_ptr<const vtkQuadMeshCore> core = vtkFeatureCurveDetection::ConvertAndFind(
-    this, input, this->FeatureAngle, this->CornerAngle, features);
+    this, input, this->FeatureAngle, this->CornerAngle, features, excluded);
   if (!core)
     return 0;
   // The counts in field data are the detected curves'; the cut follows their continuations too.
-  const ql::FeatureCurves cutCurves = this->ExtendDanglingEnds
+  ql::FeatureCurves cutCurves = this->ExtendDanglingEnds
     ? ql::withDanglingEndsExtended(core->mesh, core->geometry.points, features, this->CornerAngle)
     : features;
+  if (!excluded.empty() && cutCurves.numberOfFeatureEdges > features.numberOfFeatureEdges)
+  {
+    // An excluded continuation (its glue failed) is not cut either: the curve it continued ends
+    // inside the surface then, a slit end (as without ExtendDanglingEnds).
+    ql::FeatureOptions options;
+    options.featureAngleDegrees = 0;
+    options.cornerAngleDegrees = this->CornerAngle;
+    options.excludedEdges = excluded;
+    for (ql::Halfedge h = 0; h < core->mesh.numberOfHalfedges(); ++h)
+      if (cutCurves.isFeatureHalfedge[h] && h < core->mesh.opposite(h))
+        options.userEdges.push_back({ core->mesh.tail(h), core->mesh.tip(h) });
+    cutCurves = ql::findFeatureCurves(core->mesh, core->geometry.points, options);
+  }
   this->UpdateProgress(0.5);
   const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, cutCurves);
   vtkNew<vtkPolyData> result;

@@ -32,6 +32,9 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
 
+#include <array>
+#include <vector>
+
 class QUADLAYOUTFILTERS_EXPORT vtkFeatureCut : public vtkPolyDataAlgorithm
 {
 public:
@@ -68,6 +71,17 @@ public:
   vtkBooleanMacro(ExtendDanglingEnds, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * Edges (point ids of the input) not to cut whatever their angle or FeatureEdge mark: the
+   * curves a glue could not count (vtkQuadLayoutRemesher::GetUngluedFeatureEdgePoint), which
+   * `quadlayout run` leaves to the smoothing. Pairs that are no feature edge are ignored.
+   */
+  void AddExcludedEdge(vtkIdType a, vtkIdType b);
+  void RemoveAllExcludedEdges();
+  vtkIdType GetNumberOfExcludedEdges() const;
+  ///@}
+
 protected:
   vtkFeatureCut();
   ~vtkFeatureCut() override = default;
@@ -76,6 +90,7 @@ protected:
 
   double FeatureAngle = 35.0;
   double CornerAngle = 35.0;
+  std::vector<std::array<vtkIdType, 2>> ExcludedEdges;
   vtkTypeBool ExtendDanglingEnds = 1;
 
 private:

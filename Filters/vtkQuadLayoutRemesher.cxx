@@ -296,6 +296,7 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
+  this->UngluedFeatureEdges.clear();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* selection = vtkPolyData::GetData(inputVector[1]);
   if (!input || input->GetNumberOfCells() == 0)
@@ -385,6 +386,8 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)
     {
+      for (const auto& e : remeshed.ungluedFeatureEdges)
+        this->UngluedFeatureEdges.push_back({ e[0], e[1] });
       vtkErrorMacro(<< "Remeshing failed: " << remeshed.message);
       return 0;
     }

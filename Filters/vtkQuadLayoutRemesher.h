@@ -64,6 +64,9 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
 
+#include <array>
+#include <vector>
+
 class QUADLAYOUTFILTERS_EXPORT vtkQuadLayoutRemesher : public vtkPolyDataAlgorithm
 {
 public:
@@ -129,6 +132,21 @@ public:
   /// The input mesh labelled by layout patch (output port 2).
   vtkPolyData* GetLabelledInputOutput();
 
+  ///@{
+  /// After an update that failed because the glue of a feature cut has no segment counts: the
+  /// edges (point ids of the uncut mesh, vtkFeatureCut's input) of the feature curves whose
+  /// pieces cannot agree, end 0 or 1 of edge i. Cut without them (vtkFeatureCut::
+  /// AddExcludedEdge), the layout may glue; `quadlayout run` does so. Empty otherwise.
+  vtkIdType GetNumberOfUngluedFeatureEdges() const
+  {
+    return static_cast<vtkIdType>(this->UngluedFeatureEdges.size());
+  }
+  vtkIdType GetUngluedFeatureEdgePoint(vtkIdType i, int end) const
+  {
+    return this->UngluedFeatureEdges[i][end & 1];
+  }
+  ///@}
+
 protected:
   vtkQuadLayoutRemesher();
   ~vtkQuadLayoutRemesher() override = default;
@@ -142,6 +160,7 @@ protected:
   int GridResolution = 9;
   int SmoothingSweeps = 30;
   double FeatureAngle = 35.0;
+  std::vector<std::array<vtkIdType, 2>> UngluedFeatureEdges;
 
 private:
   vtkQuadLayoutRemesher(const vtkQuadLayoutRemesher&) = delete;

@@ -23,6 +23,12 @@ namespace qlcli
 
 namespace
 {
+/// How often run cuts again without the feature curves a glue could not count before it
+/// remeshes the uncut layout (each round optimises the layout once more).
+constexpr int maximumUncutRounds = 4;
+/// Below this share of the input's feature edges still cut, run remeshes the uncut layout.
+constexpr double minimumGluedShare = 0.5;
+
 void writeMesh(vtkPolyData* data, const std::string& path)
 {
   vtkNew<vtkQuadMeshWriter> writer;
@@ -106,7 +112,43 @@ int runRun(int argc, char** argv, int first)
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   try
   {
-    pipeline.runRemesh(epsilon);
+    // A glue without counts names the curves whose pieces cannot agree: cut without them (their
+    // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
+    // When those curves held most of the feature edges, the uncut layout's smoothing keeps
+    // more (cylinder_f1500_s0: its rims' pieces on the passed-through regular tube cannot agree;
+    // cut along the 7 of 94 feature edges left, 11.7 % of the sharp-edge samples are kept,
+    // uncut 19.1 %).
+    const auto cutFeatureEdges = [&pipeline]()
+    {
+      vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
+        vtkQuadLayoutArrays::NumberOfFeatureEdges);
+      return count ? count->GetTuple1(0) : 0.0;
+    };
+    double featureEdges = 0;
+    for (int round = 0;; ++round)
+      try
+      {
+        pipeline.runRemesh(epsilon);
+        if (round > 0 && cutFeatureEdges() < minimumGluedShare * featureEdges)
+          throw InputError("the feature curves that glue hold only " +
+            std::to_string(std::llround(cutFeatureEdges())) + " of the " +
+            std::to_string(std::llround(featureEdges)) + " feature edges");
+        break;
+      }
+      catch (const InputError& e)
+      {
+        vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+        const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
+        if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
+          throw;
+        if (round == 0)
+          featureEdges = cutFeatureEdges();
+        std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
+                  << unglued << " edges of those feature curves" << std::endl;
+        for (vtkIdType i = 0; i < unglued; ++i)
+          pipeline.featureCut()->AddExcludedEdge(
+            remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
+      }
   }
   catch (const InputError& e)
   {

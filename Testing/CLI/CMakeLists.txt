@@ -137,6 +137,30 @@ foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fi
   set_tests_properties(CLI.SharpEdgesKept.${mesh} CLI.QuadcheckFeatures.${mesh} PROPERTIES
     FIXTURES_REQUIRED features-${mesh})
 endforeach ()
+# A glue without counts names the curves whose pieces cannot agree; run cuts again without them
+# instead of giving up the whole cut. qex_botijo_quadcover: a chord reaches both sides of one
+# curve, split on one side only (a piece would need 0 segments); one round more glues the rest,
+# 97 % of the sharp-edge samples kept (the whole mesh uncut: 19 %).
+set(mesh qex_botijo_quadcover)
+set(dir "${out}-${mesh}-recut")
+quadlayout_cli_test(RemeshFeaturesRecut EXIT 0 CLEAN "${dir}" NEEDS "${shared_real}/${mesh}.obj"
+  COMMAND ${cli} run "${shared_real}/${mesh}.obj" -o "${dir}" --no-picture --epsilon 0.05
+    --time-limit 3
+  REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
+    "cutting again without the [0-9]+ edges of those feature curves"
+  REJECT "uncut layout instead"
+  FILES "${dir}/remeshed.obj")
+set_tests_properties(CLI.RemeshFeaturesRecut PROPERTIES FIXTURES_SETUP features-recut)
+quadlayout_cli_test(SharpEdgesKeptRecut EXIT 0 NEEDS "${shared_real}/${mesh}.obj"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${shared_real}/${mesh}.obj"
+    "${dir}/remeshed.obj" --min 0.95
+  REGEX "kept: [0-9]+")
+quadlayout_cli_test(QuadcheckRecut EXIT 0 NEEDS "${quadcheck}" "${shared_real}/${mesh}.obj"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
+    "${dir}/remeshed.obj"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.SharpEdgesKeptRecut CLI.QuadcheckRecut PROPERTIES
+  FIXTURES_REQUIRED features-recut)
 set(flat "quadwild_pattern_patch5")
 foreach (angle IN ITEMS 35 0)
   quadlayout_cli_test(NoSharpEdges.angle${angle} EXIT 0 CLEAN "${out}-${flat}-angle${angle}"

@@ -171,6 +171,25 @@ FeatureCurves findFeatureCurves(const QuadMesh& mesh,
         dihedralAngleDegrees(mesh, points, h) > options.featureAngleDegrees)
         markEdge(mesh, h, result);
   markUserEdges(mesh, options, result);
+  if (!options.excludedEdges.empty())
+  {
+    std::vector<std::pair<Vertex, Vertex>> excluded;
+    for (const auto& e : options.excludedEdges)
+      excluded.push_back({ std::min(e[0], e[1]), std::max(e[0], e[1]) });
+    std::sort(excluded.begin(), excluded.end());
+    for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+    {
+      const std::pair<Vertex, Vertex> key{ std::min(mesh.tail(h), mesh.tip(h)),
+        std::max(mesh.tail(h), mesh.tip(h)) };
+      if (result.isFeatureHalfedge[h] && mesh.opposite(h) > h &&
+        std::binary_search(excluded.begin(), excluded.end(), key))
+      {
+        result.isFeatureHalfedge[h] = 0;
+        result.isFeatureHalfedge[mesh.opposite(h)] = 0;
+        --result.numberOfFeatureEdges;
+      }
+    }
+  }
   if (result.numberOfFeatureEdges == 0)
     return result;
 

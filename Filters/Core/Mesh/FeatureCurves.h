@@ -43,6 +43,10 @@ struct FeatureOptions
   /// ones. Pairs on the mesh boundary are already boundaries and are skipped; a pair that is
   /// no edge of the mesh is an error.
   std::vector<std::array<Vertex, 2>> userEdges;
+  /// Edges (point pairs, either order) that are no feature edges whatever the angle or the
+  /// user says: the curves a glue could not count (run leaves them uncut and tries again).
+  /// Pairs that are no feature edge are ignored.
+  std::vector<std::array<Vertex, 2>> excludedEdges;
 };
 
 /// One feature curve: a maximal chain of feature edges between corners, or a closed loop

@@ -238,7 +238,10 @@ std::string describePiece(const GluePiece& piece, const QuadMesh& input)
 
 /// Why the count program is infeasible: the elastic program's violated arcs, each with the
 /// count its chord takes and the sum of its pieces (at most three).
-std::string diagnoseGlue(const GluePieces& pieces, const Chords& chords, const QuadMesh& input)
+std::string diagnoseGlue(const GluePieces& pieces,
+  const Chords& chords,
+  const QuadMesh& input,
+  std::vector<int>& conflicting)
 {
   GlueProgram elastic(pieces, chords, true);
   const MipStatus status = elastic.solver->solve();
@@ -247,10 +250,17 @@ std::string diagnoseGlue(const GluePieces& pieces, const Chords& chords, const Q
   const std::vector<double> x = elastic.solver->solution();
   std::string text;
   int named = 0;
-  for (size_t a = 0; a < pieces.ofArc.size() && named < 3; ++a)
+  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
   {
     const auto [surplus, deficit] = elastic.slackOfArc[a];
     if (surplus < 0 || x[surplus] + x[deficit] < 0.5)
+      continue;
+    for (const auto& [piece, forward] : pieces.ofArc[a])
+    {
+      (void)forward;
+      conflicting.push_back(piece);
+    }
+    if (named == 3)
       continue;
     const int c = chords.chordOfArc[a];
     const long long chord = std::llround(x[elastic.chordColumn[c]]);
@@ -274,7 +284,8 @@ bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
-  std::string& why)
+  std::string& why,
+  std::vector<int>* conflictingPieces)
 {
   GlueProgram program(pieces, chords, false);
   if (!program.error.empty())
@@ -285,11 +296,16 @@ bool solveGlueCounts(const GluePieces& pieces,
   const MipStatus status = program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
+    std::vector<int> conflicting;
     why = status == MipStatus::Infeasible
       ? "no segment counts glue the two sides of the feature curves (the cut layout forces "
         "different counts on one curve piece" +
-        diagnoseGlue(pieces, chords, input) + ")"
+        diagnoseGlue(pieces, chords, input, conflicting) + ")"
       : "the glue's segment counts were not found in time";
+    std::sort(conflicting.begin(), conflicting.end());
+    conflicting.erase(std::unique(conflicting.begin(), conflicting.end()), conflicting.end());
+    if (conflictingPieces)
+      *conflictingPieces = conflicting;
     return false;
   }
   const std::vector<double> x = program.solver->solution();

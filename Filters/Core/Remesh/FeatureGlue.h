@@ -75,12 +75,14 @@ GluePieces findGluePieces(const QuadMesh& cut,
 /// holds the new counts and `pieceSegments` one per piece; false (with `why`) when no counts
 /// glue; then `why` names up to three arcs that cannot agree (by the input vertices of their
 /// pieces on `input`, the uncut mesh), found by a second program whose sums may be violated.
+/// `conflictingPieces` (when given) gets the pieces of all those arcs, sorted.
 /// Cost: one MIP of (chords + pieces) × 2 columns (two when infeasible).
 bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
-  std::string& why);
+  std::string& why,
+  std::vector<int>* conflictingPieces = nullptr);
 
 /// Where the samples m = 1 .. n-1 of a piece with `n` segments lie along it: (edge index, fraction
 /// in [0, 1)) in the piece's own order; at the input vertices (fraction 0) when n equals its

@@ -152,6 +152,7 @@ public:
       RemeshResult failed;
       failed.status = RemeshStatus::InvalidLayout;
       failed.message = glueFailure_;
+      failed.ungluedFeatureEdges = ungluedFeatureEdges_;
       return failed;
     }
     for (int p : patchesFlatFirst())
@@ -416,8 +417,21 @@ private:
       glueFailure_ = e.what();
       return;
     }
-    if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_))
+    std::vector<int> conflicting;
+    if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting))
+    {
+      // Whole curves: cut along part of a curve, the rest would be a new dangling end.
+      std::vector<char> curve(glue_->features.curves.size(), 0);
+      for (const int p : conflicting)
+        for (const Halfedge h : pieces_.pieces[p].halfedges)
+          if (glue_->features.curveOfHalfedge[h] >= 0)
+            curve[glue_->features.curveOfHalfedge[h]] = 1;
+      for (size_t c = 0; c < curve.size(); ++c)
+        if (curve[c])
+          for (const Halfedge h : glue_->features.curves[c].halfedges)
+            ungluedFeatureEdges_.push_back({ glue_->input.tail(h), glue_->input.tip(h) });
       return;
+    }
     pieceSamples_.assign(pieces_.pieces.size(), {});
     pieceSampleIds_.assign(pieces_.pieces.size(), {});
     for (size_t p = 0; p < pieces_.pieces.size(); ++p)
@@ -866,9 +880,10 @@ private:
   GluePieces pieces_;                                             ///< glue: the curve pieces
   std::vector<int> pieceSegments_;                                ///< glue: per piece its count
   std::vector<std::vector<std::pair<int, double>>> pieceSamples_; ///< glue: per piece
-  std::vector<std::vector<int>> pieceSampleIds_; ///< glue: per piece sample its point or -1
-  std::vector<int> vertexPoint_;                 ///< glue: per input vertex its point or -1
-  std::vector<char> pinned_;                     ///< per point: a glued curve point (stays)
+  std::vector<std::vector<int>> pieceSampleIds_;        ///< glue: per piece sample its point or -1
+  std::vector<int> vertexPoint_;                        ///< glue: per input vertex its point or -1
+  std::vector<std::array<int, 2>> ungluedFeatureEdges_; ///< glue failed: see RemeshResult
+  std::vector<char> pinned_;                            ///< per point: a glued curve point (stays)
   std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

@@ -368,3 +368,28 @@ TEST(FeatureCut, IsolatedFeatureEdgeIsContinuedBothWaysAndCut)
   EXPECT_EQ(featureEdgeSet(mesh, ql::withDanglingEndsExtended(mesh, grid.points, extended)),
     featureEdgeSet(mesh, extended));
 }
+
+TEST(FeatureCurves, ExcludedEdgesAreNoFeatureEdges)
+{
+  // The crease of a 40° fold minus its first two edges (given in either order): one shorter
+  // curve, its new end a dangling end (a corner); excluding edges that are no feature changes
+  // nothing.
+  const int nx = 8, ny = 5, fold = 3;
+  const ql::PolygonMesh plate = ql::makeFoldedPlate(nx, ny, fold, 40.0);
+  const ql::FeatureCurves all = findAndCheck(plate, {});
+  ASSERT_EQ(all.curves.size(), 1u);
+  const std::vector<ql::Vertex>& crease = all.curves[0].vertices;
+  ql::FeatureOptions options;
+  options.excludedEdges = { { crease[0], crease[1] }, { crease[2], crease[1] }, { 0, 1 } };
+  const ql::FeatureCurves rest = findAndCheck(plate, options);
+  ASSERT_EQ(rest.curves.size(), 1u);
+  EXPECT_EQ(rest.numberOfFeatureEdges, ny - 2);
+  EXPECT_FALSE(rest.isCorner[crease[0]]);
+  EXPECT_TRUE(rest.isCorner[crease[2]]);
+  // Excluded user edges are excluded too.
+  options.featureAngleDegrees = 0;
+  options.userEdges = { { crease[0], crease[1] }, { crease[3], crease[4] } };
+  // (one isolated edge left, which the cut could not open: not findAndCheck)
+  EXPECT_EQ(
+    ql::findFeatureCurves(ql::toQuadMesh(plate), plate.points, options).numberOfFeatureEdges, 1);
+}
