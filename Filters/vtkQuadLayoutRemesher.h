@@ -134,8 +134,8 @@ public:
 
   ///@{
   /// After an update that failed because the glue of a feature cut has no segment counts: the
-  /// edges (point ids of the uncut mesh, vtkFeatureCut's input) of the feature curves whose
-  /// pieces cannot agree, end 0 or 1 of edge i. Cut without them (vtkFeatureCut::
+  /// feature edges (point ids of the uncut mesh, vtkFeatureCut's input) of the curve pieces
+  /// that cannot agree, end 0 or 1 of edge i. Cut without them (vtkFeatureCut::
   /// AddExcludedEdge), the layout may glue; `quadlayout run` does so. Empty otherwise.
   vtkIdType GetNumberOfUngluedFeatureEdges() const
   {

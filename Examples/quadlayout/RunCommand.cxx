@@ -112,12 +112,11 @@ int runRun(int argc, char** argv, int first)
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
   try
   {
-    // A glue without counts names the curves whose pieces cannot agree: cut without them (their
+    // A glue without counts names the curve pieces that cannot agree: cut without them (their
     // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
-    // When those curves held most of the feature edges, the uncut layout's smoothing keeps
-    // more (cylinder_f1500_s0: its rims' pieces on the passed-through regular tube cannot agree;
-    // cut along the 7 of 94 feature edges left, 11.7 % of the sharp-edge samples are kept,
-    // uncut 19.1 %).
+    // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
+    // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
+    // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
     const auto cutFeatureEdges = [&pipeline]()
     {
       vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
@@ -144,7 +143,7 @@ int runRun(int argc, char** argv, int first)
         if (round == 0)
           featureEdges = cutFeatureEdges();
         std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
-                  << unglued << " edges of those feature curves" << std::endl;
+                  << unglued << " feature edges of those pieces" << std::endl;
         for (vtkIdType i = 0; i < unglued; ++i)
           pipeline.featureCut()->AddExcludedEdge(
             remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));

@@ -102,7 +102,7 @@ straight on), so that no layout arc crosses one and every curve is made of layou
 does so whenever features are on (but with --grid): the remesh glues the two sides back, both
 sampling each curve at the same points (the input's curve vertices where the counts allow), so
 the creases are rows of output edges; where the glue cannot count the cut, run cuts again
-without the curves it names (up to 4 rounds) and else falls back to the uncut layout with a
+without the curve pieces it names (up to 4 rounds) and else falls back to the uncut layout with a
 warning, whose smoothing keeps the curves as far as it can. Then stats.json's
 base-complex figures are those of the cut mesh. run takes --smoothing-sweeps N (default 30; 0:
 the unsmoothed placement).

@@ -420,15 +420,14 @@ private:
     std::vector<int> conflicting;
     if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting))
     {
-      // Whole curves: cut along part of a curve, the rest would be a new dangling end.
-      std::vector<char> curve(glue_->features.curves.size(), 0);
+      // The pieces' own edges, not their whole curves: the rest of a curve stays cut (its new
+      // ends are slit ends). Whole curves (same session, sharp-edge samples kept):
+      // cylinder_f1500_s0 11.7 % (7 of 94 feature edges left cut: falls back, 19.1 %) against
+      // 65.2 % by pieces, crane_blub_quad 74.1 against 95.7 %, qex_botijo_quadcover 97.1 against
+      // 92.9 %, qm_neptune 98.6 % both.
       for (const int p : conflicting)
         for (const Halfedge h : pieces_.pieces[p].halfedges)
           if (glue_->features.curveOfHalfedge[h] >= 0)
-            curve[glue_->features.curveOfHalfedge[h]] = 1;
-      for (size_t c = 0; c < curve.size(); ++c)
-        if (curve[c])
-          for (const Halfedge h : glue_->features.curves[c].halfedges)
             ungluedFeatureEdges_.push_back({ glue_->input.tail(h), glue_->input.tip(h) });
       return;
     }

@@ -88,8 +88,8 @@ struct RemeshResult
   int remeshedPatches = 0;
   int passedThroughFaces = 0;
   std::string message; ///< why, when status != Remeshed
-  /// Glue whose counts are infeasible: the edges (input point pairs) of every feature curve
-  /// with a piece on an arc that cannot agree; cut without them, the layout may glue.
+  /// Glue whose counts are infeasible: the feature edges (input point pairs) of the pieces on
+  /// the arcs that cannot agree; cut without them, the layout may glue.
   std::vector<std::array<int, 2>> ungluedFeatureEdges;
 };
 
