@@ -152,6 +152,7 @@ public:
       RemeshResult failed;
       failed.status = RemeshStatus::InvalidLayout;
       failed.message = glueFailure_;
+      failed.ungluedFeatureEdges = ungluedFeatureEdges_;
       return failed;
     }
     for (int p : patchesFlatFirst())
@@ -416,8 +417,20 @@ private:
       glueFailure_ = e.what();
       return;
     }
-    if (!solveGlueCounts(pieces_, chords, pieceSegments_, glueFailure_))
+    std::vector<int> conflicting;
+    if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting))
+    {
+      // The pieces' own edges, not their whole curves: the rest of a curve stays cut (its new
+      // ends are slit ends). Whole curves (same session, sharp-edge samples kept):
+      // cylinder_f1500_s0 11.7 % (7 of 94 feature edges left cut: falls back, 19.1 %) against
+      // 65.2 % by pieces, crane_blub_quad 74.1 against 95.7 %, qex_botijo_quadcover 97.1 against
+      // 92.9 %, qm_neptune 98.6 % both.
+      for (const int p : conflicting)
+        for (const Halfedge h : pieces_.pieces[p].halfedges)
+          if (glue_->features.curveOfHalfedge[h] >= 0)
+            ungluedFeatureEdges_.push_back({ glue_->input.tail(h), glue_->input.tip(h) });
       return;
+    }
     pieceSamples_.assign(pieces_.pieces.size(), {});
     pieceSampleIds_.assign(pieces_.pieces.size(), {});
     for (size_t p = 0; p < pieces_.pieces.size(); ++p)
@@ -866,9 +879,10 @@ private:
   GluePieces pieces_;                                             ///< glue: the curve pieces
   std::vector<int> pieceSegments_;                                ///< glue: per piece its count
   std::vector<std::vector<std::pair<int, double>>> pieceSamples_; ///< glue: per piece
-  std::vector<std::vector<int>> pieceSampleIds_; ///< glue: per piece sample its point or -1
-  std::vector<int> vertexPoint_;                 ///< glue: per input vertex its point or -1
-  std::vector<char> pinned_;                     ///< per point: a glued curve point (stays)
+  std::vector<std::vector<int>> pieceSampleIds_;        ///< glue: per piece sample its point or -1
+  std::vector<int> vertexPoint_;                        ///< glue: per input vertex its point or -1
+  std::vector<std::array<int, 2>> ungluedFeatureEdges_; ///< glue failed: see RemeshResult
+  std::vector<char> pinned_;                            ///< per point: a glued curve point (stays)
   std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
