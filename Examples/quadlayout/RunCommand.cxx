@@ -161,6 +161,31 @@ int runRun(int argc, char** argv, int first)
     pipeline.setFeatures(featureAngle, false);
     pipeline.runRemesh(epsilon);
   }
+  // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
+  // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
+  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
+  // fewer; else the glued one is made again (the same cut, hence the same result).
+  const auto inverted = [&pipeline](const std::string& prefix)
+  {
+    return field(pipeline.remesher()->GetOutput(0),
+      (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
+  };
+  if (pipeline.cutsFeatures() && inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  {
+    const long long glued = inverted("");
+    std::cerr << "quadlayout: warning: the glued remesh has " << glued
+              << " inverted elements (the input " << inverted(vtkQuadLayoutArrays::InputPrefix)
+              << "); trying the uncut layout" << std::endl;
+    pipeline.setFeatures(featureAngle, false);
+    pipeline.runRemesh(epsilon);
+    if (inverted("") >= glued)
+    {
+      std::cerr << "quadlayout: warning: the uncut layout has " << inverted("")
+                << " inverted elements; keeping the glued remesh" << std::endl;
+      pipeline.setFeatures(featureAngle, true);
+      pipeline.runRemesh(epsilon);
+    }
+  }
   makeDirectory(directory);
 
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);

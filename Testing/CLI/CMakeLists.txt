@@ -138,14 +138,10 @@ foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fi
     FIXTURES_REQUIRED features-${mesh})
 endforeach ()
 # A glue without counts names the curve pieces that cannot agree; run cuts again without them
-# instead of giving up the whole cut. cylinder_f1500_s0: its regular tube is passed through and
-# forces the caps' rim arcs to its edge counts, which a cap's chord cannot match (10 against 9
-# edges); cut without those pieces, 65 % of the sharp-edge samples are kept (uncut 19 %: not
-# the 99 % of the CAD meshes, the uncut rim pieces are left to the smoothing).
-# qex_botijo_quadcover: a chord reaches both sides of one curve, split on one side only (a piece
-# would need 0 segments); 93 % kept (uncut 19 %).
+# instead of giving up the whole cut. qex_botijo_quadcover: a chord reaches both sides of one
+# curve, split on one side only (a piece would need 0 segments); 93 % kept (uncut 19 %).
 set(recut_dir "${out}-recut")
-foreach (case IN ITEMS "quadriflow/cylinder_f1500_s0|0.6" "real/qex_botijo_quadcover|0.9")
+foreach (case IN ITEMS "real/qex_botijo_quadcover|0.9")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 path)
   list(GET case 1 minimum)
@@ -170,6 +166,19 @@ foreach (case IN ITEMS "quadriflow/cylinder_f1500_s0|0.6" "real/qex_botijo_quadc
   set_tests_properties(CLI.SharpEdgesKeptRecut.${mesh} CLI.QuadcheckRecut.${mesh} PROPERTIES
     FIXTURES_REQUIRED features-recut-${mesh})
 endforeach ()
+# cylinder_f1500_s0: its regular tube is passed through and forces the caps' rim arcs to its
+# edge counts, which a cap's chord cannot match (10 against 9 edges). Cut without those pieces,
+# 65 % of the sharp-edge samples are kept, but the glued rims have 4 inverted elements against
+# the input's 2: run then remeshes the uncut layout (0 inverted), which an analyst's solver takes.
+set(cylinder "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj")
+quadlayout_cli_test(RemeshFeaturesInvertedGuard.cylinder_f1500_s0 EXIT 0
+  CLEAN "${recut_dir}-guard" NEEDS "${cylinder}"
+  COMMAND ${cli} run "${cylinder}" -o "${recut_dir}-guard" --no-picture --epsilon 0.05
+    --time-limit 3
+  REGEX "cutting again without the [0-9]+ feature edges of those pieces"
+    "the glued remesh has [0-9]+ inverted elements .the input [0-9]+.; trying the uncut layout"
+  REJECT "keeping the glued remesh"
+  FILES "${recut_dir}-guard/remeshed.obj")
 set(flat "quadwild_pattern_patch5")
 foreach (angle IN ITEMS 35 0)
   quadlayout_cli_test(NoSharpEdges.angle${angle} EXIT 0 CLEAN "${out}-${flat}-angle${angle}"
