@@ -226,6 +226,18 @@ std::function<bool(double)> overallProgress(const MatchingOptions& options,
 }
 
 //------------------------------------------------------------------------------------------------
+/// Adds the figures of `part` (objectives, bound, counters) to `total`; the selected edges are
+/// the caller's, as their ids differ (a component's local ids, or a merged model's offsets).
+void addFigures(const MatchingResult& part, MatchingResult& total)
+{
+  total.objective += part.objective;
+  total.baseComplexObjective += part.baseComplexObjective;
+  total.lowerBound += part.lowerBound;
+  total.conflictRowsUsed += part.conflictRowsUsed;
+  total.conflictPairsFound += part.conflictPairsFound;
+  total.iterations += part.iterations;
+}
+
 /// Adds `part` (a component's result, in its local edge ids) to `total` (global ids).
 void addPart(const Component& component, const MatchingResult& part, MatchingResult& total)
 {
@@ -233,12 +245,7 @@ void addPart(const Component& component, const MatchingResult& part, MatchingRes
   {
     total.selectedEdges.push_back(component.edges[i]);
   }
-  total.objective += part.objective;
-  total.baseComplexObjective += part.baseComplexObjective;
-  total.lowerBound += part.lowerBound;
-  total.conflictRowsUsed += part.conflictRowsUsed;
-  total.conflictPairsFound += part.conflictPairsFound;
-  total.iterations += part.iterations;
+  addFigures(part, total);
 }
 
 //------------------------------------------------------------------------------------------------
@@ -363,12 +370,7 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
       {
         tree.selectedEdges.push_back(i + offset[k]);
       }
-      tree.objective += part.objective;
-      tree.baseComplexObjective += part.baseComplexObjective;
-      tree.lowerBound += part.lowerBound;
-      tree.iterations += part.iterations;
-      tree.conflictRowsUsed += part.conflictRowsUsed;
-      tree.conflictPairsFound += part.conflictPairsFound;
+      addFigures(part, tree);
       const detail::EdgeFixings& fixed = fixings[open[k]];
       if (!fixed.allowed.empty())
       {
@@ -447,12 +449,7 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
         }
       }
     }
-    total.objective += mip.objective;
-    total.baseComplexObjective += mip.baseComplexObjective;
-    total.lowerBound += mip.lowerBound;
-    total.iterations += mip.iterations;
-    total.conflictRowsUsed += mip.conflictRowsUsed;
-    total.conflictPairsFound += mip.conflictPairsFound;
+    addFigures(mip, total);
     if (mip.status != SolveStatus::Optimal)
     {
       total.status = mip.status == SolveStatus::Failed ? SolveStatus::TimeLimit : mip.status;
