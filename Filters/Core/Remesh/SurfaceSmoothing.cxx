@@ -236,6 +236,18 @@ public:
   }
 
 private:
+  /// `target` projected onto the input surface from `from`, never across a kept feature edge
+  /// (the barrier of SlidingLines): where every interior point of the smoothing lands.
+  SurfacePoint projectInterior(const SurfacePoint& from, const Vec3& target, int iterations) const
+  {
+    return projectOntoSurface(input_,
+      positions_,
+      from,
+      target,
+      iterations,
+      lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+  }
+
   /// The figures the guard watches, per face: scaled Jacobian, aspect ratio and the area's
   /// deviation from the mean element area (max(A / Ā, Ā / A)).
   struct Figures
@@ -417,12 +429,7 @@ private:
             {
               lastTarget[v] = target;
               if (roles_[v].kind == PointKind::Interior)
-                lastWhere[v] = projectOntoSurface(input_,
-                  positions_,
-                  oldWhere[v],
-                  target,
-                  256,
-                  lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+                lastWhere[v] = projectInterior(oldWhere[v], target, 256);
               else
               {
                 lastOnBoundary[v] =
@@ -774,12 +781,7 @@ private:
     SurfacePoint landing;
     BoundaryPoint slid;
     if (interior)
-      landing = projectOntoSurface(input_,
-        positions_,
-        where_[v],
-        target,
-        64,
-        lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+      landing = projectInterior(where_[v], target, 64);
     else
     {
       slid = slideAlongLine(input_, positions_, walk_, onBoundary_[v], target);
@@ -834,12 +836,7 @@ private:
         mesh_.points[q[(k + 1) % 4]] + mesh_.points[q[(k + 3) % 4]] - mesh_.points[q[(k + 2) % 4]];
       for (const double fraction : { options_.relaxation, 0.5 * options_.relaxation })
       {
-        const SurfacePoint landing = projectOntoSurface(input_,
-          positions_,
-          where_[v],
-          old + fraction * (goal - old),
-          64,
-          lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+        const SurfacePoint landing = projectInterior(where_[v], old + fraction * (goal - old), 64);
         mesh_.points[v] = evaluateSurface(input_, positions_, landing);
         const Figures after = worstAround(v, &trial);
         if (after.quality > bestQuality && acceptable(before, after, bounds) &&
