@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 namespace ql
 {
@@ -20,6 +21,20 @@ namespace ql
 namespace
 {
 using Vec2 = Eigen::Vector2d;
+
+/// Grid node (i, j) of the m-th sample of side s of an n1 × n2 patch grid, the sides running
+/// counter-clockwise from corner s to corner s + 1 (side 0 along j = 0, side 1 along i = n1, ...).
+std::pair<int, int> sideSampleNode(int s, int m, int n1, int n2)
+{
+  return { s == 0 ? m
+      : s == 1    ? n1
+      : s == 2    ? n1 - m
+                  : 0,
+    s == 0     ? 0
+      : s == 1 ? m
+      : s == 2 ? n2
+               : n2 - m };
+}
 
 /// chart(p) = rotation^quarterTurns (p) + offset: a face's unit square in a patch's chart.
 struct ChartTransform
@@ -740,8 +755,7 @@ private:
       along = arcLengthParameters(a, b, n);
     for (int m = 1; m < n; ++m)
     {
-      const int i = s == 0 ? m : s == 1 ? n1 : s == 2 ? n1 - m : 0;
-      const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? n2 : n2 - m;
+      const auto [i, j] = sideSampleNode(s, m, n1, n2);
       const int sample = half.forward ? m : n - m;
       int& id = ids[sample - 1];
       if (id < 0)
@@ -781,8 +795,7 @@ private:
     {
       ++m;
       QL_ASSERT(m < n, "a glued side has more samples than segments");
-      const int i = s == 0 ? m : s == 1 ? n1 : s == 2 ? n1 - m : 0;
-      const int j = s == 0 ? 0 : s == 1 ? m : s == 2 ? n2 : n2 - m;
+      const auto [i, j] = sideSampleNode(s, m, n1, n2);
       const int k = static_cast<int>(std::floor(position));
       const double fraction = position - k;
       const Vertex inputVertex = glue_->inputVertex[mesh_.tail(hs[k])];
