@@ -29,6 +29,88 @@ constexpr int maximumUncutRounds = 4;
 /// Below this share of the input's feature edges still cut, run remeshes the uncut layout.
 constexpr double minimumGluedShare = 0.5;
 
+/// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
+/// the fallbacks below), else on the uncut layout.
+void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  try
+  {
+    // A glue without counts names the curve pieces that cannot agree: cut without them (their
+    // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
+    // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
+    // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
+    // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
+    const auto cutFeatureEdges = [&pipeline]()
+    {
+      vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
+        vtkQuadLayoutArrays::NumberOfFeatureEdges);
+      return count ? count->GetTuple1(0) : 0.0;
+    };
+    double featureEdges = 0;
+    for (int round = 0;; ++round)
+      try
+      {
+        pipeline.runRemesh(epsilon);
+        if (round > 0 && cutFeatureEdges() < minimumGluedShare * featureEdges)
+          throw InputError("the feature curves that glue hold only " +
+            std::to_string(std::llround(cutFeatureEdges())) + " of the " +
+            std::to_string(std::llround(featureEdges)) + " feature edges");
+        break;
+      }
+      catch (const InputError& e)
+      {
+        vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+        const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
+        if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
+          throw;
+        if (round == 0)
+          featureEdges = cutFeatureEdges();
+        std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
+                  << unglued << " feature edges of those pieces" << std::endl;
+        for (vtkIdType i = 0; i < unglued; ++i)
+          pipeline.featureCut()->AddExcludedEdge(
+            remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
+      }
+  }
+  catch (const InputError& e)
+  {
+    if (!pipeline.cutsFeatures())
+      throw;
+    // A cut layout the glue cannot read (DESIGN §8 gives no counts for it): the uncut layout,
+    // whose smoothing still keeps the creases as far as it can.
+    std::cerr << "quadlayout: warning: " << e.what()
+              << "; remeshing the uncut layout instead (creases kept by the smoothing only)"
+              << std::endl;
+    pipeline.setFeatures(featureAngle, false);
+    pipeline.runRemesh(epsilon);
+  }
+  // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
+  // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
+  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
+  // fewer; else the glued one is made again (the same cut, hence the same result).
+  const auto inverted = [&pipeline](const std::string& prefix)
+  {
+    return field(pipeline.remesher()->GetOutput(0),
+      (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
+  };
+  if (pipeline.cutsFeatures() && inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  {
+    const long long glued = inverted("");
+    std::cerr << "quadlayout: warning: the glued remesh has " << glued
+              << " inverted elements (the input " << inverted(vtkQuadLayoutArrays::InputPrefix)
+              << "); trying the uncut layout" << std::endl;
+    pipeline.setFeatures(featureAngle, false);
+    pipeline.runRemesh(epsilon);
+    if (inverted("") >= glued)
+    {
+      std::cerr << "quadlayout: warning: the uncut layout has " << inverted("")
+                << " inverted elements; keeping the glued remesh" << std::endl;
+      pipeline.setFeatures(featureAngle, true);
+      pipeline.runRemesh(epsilon);
+    }
+  }
+}
+
 void writeMesh(vtkPolyData* data, const std::string& path)
 {
   vtkNew<vtkQuadMeshWriter> writer;
@@ -110,82 +192,7 @@ int runRun(int argc, char** argv, int first)
   if (!arguments.has("grid"))
     pipeline.setFeatures(featureAngle, true);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
-  try
-  {
-    // A glue without counts names the curve pieces that cannot agree: cut without them (their
-    // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
-    // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
-    // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
-    // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
-    const auto cutFeatureEdges = [&pipeline]()
-    {
-      vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
-        vtkQuadLayoutArrays::NumberOfFeatureEdges);
-      return count ? count->GetTuple1(0) : 0.0;
-    };
-    double featureEdges = 0;
-    for (int round = 0;; ++round)
-      try
-      {
-        pipeline.runRemesh(epsilon);
-        if (round > 0 && cutFeatureEdges() < minimumGluedShare * featureEdges)
-          throw InputError("the feature curves that glue hold only " +
-            std::to_string(std::llround(cutFeatureEdges())) + " of the " +
-            std::to_string(std::llround(featureEdges)) + " feature edges");
-        break;
-      }
-      catch (const InputError& e)
-      {
-        vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-        const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
-        if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
-          throw;
-        if (round == 0)
-          featureEdges = cutFeatureEdges();
-        std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
-                  << unglued << " feature edges of those pieces" << std::endl;
-        for (vtkIdType i = 0; i < unglued; ++i)
-          pipeline.featureCut()->AddExcludedEdge(
-            remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
-      }
-  }
-  catch (const InputError& e)
-  {
-    if (!pipeline.cutsFeatures())
-      throw;
-    // A cut layout the glue cannot read (DESIGN §8 gives no counts for it): the uncut layout,
-    // whose smoothing still keeps the creases as far as it can.
-    std::cerr << "quadlayout: warning: " << e.what()
-              << "; remeshing the uncut layout instead (creases kept by the smoothing only)"
-              << std::endl;
-    pipeline.setFeatures(featureAngle, false);
-    pipeline.runRemesh(epsilon);
-  }
-  // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
-  // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
-  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
-  // fewer; else the glued one is made again (the same cut, hence the same result).
-  const auto inverted = [&pipeline](const std::string& prefix)
-  {
-    return field(pipeline.remesher()->GetOutput(0),
-      (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
-  };
-  if (pipeline.cutsFeatures() && inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
-  {
-    const long long glued = inverted("");
-    std::cerr << "quadlayout: warning: the glued remesh has " << glued
-              << " inverted elements (the input " << inverted(vtkQuadLayoutArrays::InputPrefix)
-              << "); trying the uncut layout" << std::endl;
-    pipeline.setFeatures(featureAngle, false);
-    pipeline.runRemesh(epsilon);
-    if (inverted("") >= glued)
-    {
-      std::cerr << "quadlayout: warning: the uncut layout has " << inverted("")
-                << " inverted elements; keeping the glued remesh" << std::endl;
-      pipeline.setFeatures(featureAngle, true);
-      pipeline.runRemesh(epsilon);
-    }
-  }
+  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
   makeDirectory(directory);
 
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
