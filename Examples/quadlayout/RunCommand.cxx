@@ -33,6 +33,12 @@ constexpr double minimumGluedShare = 0.5;
 /// the fallbacks below), else on the uncut layout.
 void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
+  const auto cutFeatureEdges = [&pipeline]()
+  {
+    vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
+      vtkQuadLayoutArrays::NumberOfFeatureEdges);
+    return count ? count->GetTuple1(0) : 0.0;
+  };
   try
   {
     // A glue without counts names the curve pieces that cannot agree: cut without them (their
@@ -40,12 +46,6 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
     // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
     // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
     // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
-    const auto cutFeatureEdges = [&pipeline]()
-    {
-      vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
-        vtkQuadLayoutArrays::NumberOfFeatureEdges);
-      return count ? count->GetTuple1(0) : 0.0;
-    };
     double featureEdges = 0;
     for (int round = 0;; ++round)
       try
@@ -93,7 +93,9 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
     return field(pipeline.remesher()->GetOutput(0),
       (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
   };
-  if (pipeline.cutsFeatures() && inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  // (A cut with no feature edge is the input itself: its uncut layout is the same one.)
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
   {
     const long long glued = inverted("");
     std::cerr << "quadlayout: warning: the glued remesh has " << glued
