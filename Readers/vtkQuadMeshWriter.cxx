@@ -5,15 +5,21 @@
 #include "vtkQuadMeshFileNames.h"
 #include "vtkQuadMeshOFFWriter.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkQuadMeshWriter);
@@ -34,6 +40,53 @@ bool RunWriter(Writer* writer,
   const int written = writer->Write();
   errorCode = writer->GetErrorCode();
   return written != 0 && !capture->Failed && errorCode == vtkErrorCode::NoError;
+}
+
+/// Whether some tuple's Euclidean norm is not finite, computed here rather than by
+/// GetRange(-1), which would cache the L2_NORM_RANGE key that the writer then writes.
+bool HasInfiniteNorm(vtkDataArray* array)
+{
+  if (!array)
+  {
+    return false;
+  }
+  const int components = array->GetNumberOfComponents();
+  for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+  {
+    double squares = 0.0;
+    for (int c = 0; c < components; ++c)
+    {
+      const double value = array->GetComponent(t, c);
+      squares += value * value;
+    }
+    if (!std::isfinite(squares))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool HasInfiniteNorm(vtkFieldData* arrays)
+{
+  for (int i = 0; arrays && i < arrays->GetNumberOfArrays(); ++i)
+  {
+    if (HasInfiniteNorm(arrays->GetArray(i)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// True when some numeric array of `mesh` has tuples whose Euclidean norm overflows (components
+/// beyond ~1e154). The inline mode writes each array's L2_NORM_RANGE as an <InformationKey>
+/// value, and VTK cannot read an "inf" there back; appended mode writes no such key.
+bool HasInfiniteNorm(vtkPolyData* mesh)
+{
+  return (mesh->GetPoints() && HasInfiniteNorm(mesh->GetPoints()->GetData())) ||
+    HasInfiniteNorm(mesh->GetPointData()) || HasInfiniteNorm(mesh->GetCellData()) ||
+    HasInfiniteNorm(mesh->GetFieldData());
 }
 } // namespace
 
@@ -65,6 +118,20 @@ void vtkQuadMeshWriter::WriteData()
   if (extension == ".vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
+    // Inline (base64 in each DataArray), not the default appended block: with Debian 12's
+    // security update of expat (2.5.0-1+deb12u2 and later, reparse deferral), VTK 9.2 (the
+    // one inside Debian's ParaView) cannot read files with an <AppendedData> section ("not
+    // well-formed (invalid token)"), inline ones it reads. Same size: both are base64 of the
+    // zlib-compressed arrays. The exception is data whose norms overflow (see HasInfiniteNorm):
+    // such a file stays readable only in appended mode.
+    if (HasInfiniteNorm(input))
+    {
+      writer->SetDataModeToAppended();
+    }
+    else
+    {
+      writer->SetDataModeToBinary();
+    }
     written = RunWriter(writer.GetPointer(), input, this->FileName, capture, code);
   }
   else if (extension == ".vtk")

@@ -2,7 +2,8 @@
  * @class   vtkQuadMeshWriter
  * @brief   writes a vtkPolyData in the format its file name's extension names
  *
- * The extension decides, ignoring case: `.vtp` vtkXMLPolyDataWriter (binary, appended),
+ * The extension decides, ignoring case: `.vtp` vtkXMLPolyDataWriter (binary, inline:
+ * readable by ParaView's VTK 9.2 with any Debian 12 expat),
  * `.vtk` vtkPolyDataWriter (legacy, binary, so that coordinates survive exactly), `.obj`
  * vtkOBJWriter (polygons of any size, shortest round-trip coordinates), `.off`
  * vtkQuadMeshOFFWriter. Written with vtkQuadMeshReader in mind: reading the file back gives the

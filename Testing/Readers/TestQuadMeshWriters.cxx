@@ -97,6 +97,39 @@ TEST(vtkQuadMeshWriter, RoundTripsEveryFormatExactly)
   }
 }
 
+TEST(vtkQuadMeshWriter, VtpHasNoAppendedDataSection)
+{
+  // ParaView's VTK 9.2 with Debian 12's updated expat fails on <AppendedData> (see the writer):
+  // every array must be written inline. (awkwardMesh's 1.8e308 overflows its norm, which only
+  // appended mode can write: RoundTripsEveryFormatExactly covers that fallback.)
+  ScratchDirectory dir;
+  vtkNew<vtkPoints> points;
+  for (const double x : { 0.0, 1.0 })
+  {
+    for (const double y : { 0.0, 1.0 })
+    {
+      points->InsertNextPoint(x, y, 0.25);
+    }
+  }
+  const vtkIdType quad[4] = { 0, 2, 3, 1 };
+  vtkNew<vtkCellArray> polygons;
+  polygons->InsertNextCell(4, quad);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polygons);
+  vtkNew<vtkQuadMeshWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(dir.path("mesh.vtp").c_str());
+  ASSERT_EQ(writeWithObserver(writer.GetPointer()).first, 1);
+  const std::string text = contentsOf(dir.path("mesh.vtp"));
+  EXPECT_EQ(text.find("AppendedData"), std::string::npos);
+  EXPECT_EQ(text.find("format=\"appended\""), std::string::npos);
+  EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+  const ReadOutcome outcome = read<vtkQuadMeshReader>(dir.path("mesh.vtp"));
+  ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
+  EXPECT_EQ(ql::readertest::pointsOf(outcome.output), ql::readertest::pointsOf(mesh));
+}
+
 TEST(vtkQuadMeshOFFWriter, WritesHeaderCountsAndPolygonsAsTheyAre)
 {
   ScratchDirectory dir;
