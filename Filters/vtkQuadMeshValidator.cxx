@@ -18,10 +18,13 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedIntArray.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkQuadMeshValidator);
 
@@ -58,6 +61,68 @@ const char* countArrayName(ql::ProblemKind kind)
   return "NumberOfUnknownProblems";
 }
 
+/// The vertex or line cells of `cells` renumbered to the repaired points (`inputToRepaired`,
+/// -1 for a dropped point). A cell that uses a dropped point is left out: its input id goes
+/// to `dropped`, the kept ones' to `keptCells` (offset by `firstCellId` in VTK's numbering).
+vtkSmartPointer<vtkCellArray> renumberCells(vtkCellArray* cells,
+  const std::vector<vtkIdType>& inputToRepaired,
+  vtkIdType firstCellId,
+  std::vector<vtkIdType>& keptCells,
+  std::vector<vtkIdType>& dropped)
+{
+  auto renumbered = vtkSmartPointer<vtkCellArray>::New();
+  vtkIdType cellId = firstCellId;
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  std::vector<vtkIdType> mapped;
+  for (cells->InitTraversal(); cells->GetNextCell(size, ids); ++cellId)
+  {
+    mapped.clear();
+    for (vtkIdType k = 0; k < size; ++k)
+      mapped.push_back(inputToRepaired[ids[k]]);
+    if (std::find(mapped.begin(), mapped.end(), -1) != mapped.end())
+    {
+      dropped.push_back(cellId);
+      continue;
+    }
+    renumbered->InsertNextCell(size, mapped.data());
+    keptCells.push_back(cellId);
+  }
+  return renumbered;
+}
+
+/// Renumbers the input's vertex and line cells (a user's feature edges, say) to the repaired
+/// points, keeping the cell data of the cells that stay aligned: cells on a dropped point (no
+/// polygon uses it) go, with a warning naming them.
+void renumberVertsAndLines(vtkAlgorithm* self,
+  vtkPolyData* input,
+  const ql::ValidationReport& report,
+  vtkPolyData* result)
+{
+  std::vector<vtkIdType> inputToRepaired(input->GetNumberOfPoints(), -1);
+  for (size_t i = 0; i < report.repairedToInputPoint.size(); ++i)
+    inputToRepaired[report.repairedToInputPoint[i]] = static_cast<vtkIdType>(i);
+  std::vector<vtkIdType> keptCells;
+  std::vector<vtkIdType> dropped;
+  result->SetVerts(renumberCells(input->GetVerts(), inputToRepaired, 0, keptCells, dropped));
+  result->SetLines(renumberCells(
+    input->GetLines(), inputToRepaired, input->GetNumberOfVerts(), keptCells, dropped));
+  const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (vtkIdType c = 0; c < input->GetNumberOfPolys(); ++c)
+    keptCells.push_back(firstPolygon + c);
+  if (!dropped.empty())
+    vtkWarningWithObjectMacro(self,
+      << "DropUnusedPoints removes " << dropped.size()
+      << " vertex or line cells on points no polygon uses (first: "
+         "cell "
+      << dropped.front() << ").");
+  vtkNew<vtkCellData> cellData;
+  cellData->CopyAllocate(input->GetCellData(), static_cast<vtkIdType>(keptCells.size()));
+  for (size_t c = 0; c < keptCells.size(); ++c)
+    cellData->CopyData(input->GetCellData(), keptCells[c], static_cast<vtkIdType>(c));
+  result->GetCellData()->ShallowCopy(cellData);
+}
+
 /// Applies the report's flips and dropped points to `result` (a copy of `input`).
 void applyRepairs(vtkAlgorithm* self,
   vtkPolyData* input,
@@ -72,13 +137,7 @@ void applyRepairs(vtkAlgorithm* self,
     return;
   result->SetPoints(repaired->GetPoints());
   if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
-  {
-    vtkWarningWithObjectMacro(
-      self, << "DropUnusedPoints removes the input's vertex and line cells.");
-    result->SetVerts(nullptr);
-    result->SetLines(nullptr);
-    result->GetCellData()->Initialize();
-  }
+    renumberVertsAndLines(self, input, report, result);
   vtkNew<vtkPointData> pointData;
   pointData->CopyAllocate(input->GetPointData(), repaired->GetNumberOfPoints());
   vtkNew<vtkIdTypeArray> original;

@@ -49,7 +49,9 @@ public:
   ///@{
   /**
    * Remove points that no face uses (point data follows, `OriginalPointId` records the input
-   * id). Default off: unused points are reported but do not make a mesh invalid.
+   * id). Vertex and line cells (a user's feature edges) are renumbered with their cell data; one
+   * on a removed point is removed too, with a warning. Default off: unused points are reported
+   * but do not make a mesh invalid.
    */
   vtkSetMacro(DropUnusedPoints, bool);
   vtkGetMacro(DropUnusedPoints, bool);

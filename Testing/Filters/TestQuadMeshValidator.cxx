@@ -8,8 +8,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedIntArray.h>
@@ -88,6 +91,66 @@ TEST(vtkQuadMeshValidator, RepairsOrientationAndDropsUnusedPoints)
   again->Update();
   EXPECT_EQ(ql::test::fieldValue(again->GetOutput(), "NumberOfInconsistentlyOrientedEdges"), 0);
   EXPECT_EQ(ql::test::fieldValue(again->GetOutput(), "NumberOfUnusedPoints"), 0);
+}
+
+TEST(vtkQuadMeshValidator, DroppingUnusedPointsRenumbersLineCells)
+{
+  // A 3 x 3 grid behind an unused first point, so every kept point moves down by one; two
+  // lines with a FeatureEdge cell value: one along the grid's first row, one to the unused point.
+  const ql::PolygonMesh grid = ql::makeGrid(3, 3);
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(100, 100, 100);
+  for (const ql::Vec3& p : grid.points)
+    points->InsertNextPoint(p.x(), p.y(), p.z());
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType row[3] = { 1, 2, 3 };
+  const vtkIdType toUnused[2] = { 4, 0 };
+  lines->InsertNextCell(3, row);
+  lines->InsertNextCell(2, toUnused);
+  vtkNew<vtkCellArray> polygons;
+  for (const auto& polygon : grid.polygons)
+  {
+    std::vector<vtkIdType> ids;
+    for (const int v : polygon)
+      ids.push_back(v + 1);
+    polygons->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(points);
+  input->SetLines(lines);
+  input->SetPolys(polygons);
+  vtkNew<vtkIntArray> feature;
+  feature->SetName("FeatureEdge");
+  feature->InsertNextValue(1);
+  feature->InsertNextValue(2);
+  for (vtkIdType f = 0; f < input->GetNumberOfPolys(); ++f)
+    feature->InsertNextValue(0);
+  input->GetCellData()->AddArray(feature);
+
+  vtkNew<vtkQuadMeshValidator> validator;
+  validator->SetInputData(input);
+  validator->DropUnusedPointsOn();
+  const auto outcome = ql::test::updateAndCollectErrors(validator);
+  EXPECT_TRUE(outcome.filterError.empty());
+  EXPECT_NE(outcome.warning.find("(first: cell 1)"), std::string::npos) << outcome.warning;
+  vtkPolyData* output = validator->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), 16);
+  ASSERT_EQ(output->GetNumberOfLines(), 1);
+  vtkNew<vtkIdList> ids;
+  output->GetCellPoints(0, ids);
+  ASSERT_EQ(ids->GetNumberOfIds(), 3);
+  for (vtkIdType k = 0; k < 3; ++k)
+  {
+    double kept[3];
+    output->GetPoint(ids->GetId(k), kept);
+    EXPECT_EQ(kept[0], grid.points[k].x());
+    EXPECT_EQ(kept[1], grid.points[k].y());
+  }
+  auto* keptFeature = output->GetCellData()->GetArray("FeatureEdge");
+  ASSERT_NE(keptFeature, nullptr);
+  ASSERT_EQ(keptFeature->GetNumberOfTuples(), output->GetNumberOfCells());
+  EXPECT_EQ(keptFeature->GetTuple1(0), 1);
+  EXPECT_EQ(keptFeature->GetTuple1(1), 0);
 }
 
 TEST(vtkQuadMeshValidator, EmptyInputGivesEmptyOutput)
