@@ -83,9 +83,9 @@ std::string meshArgument(const Arguments& arguments)
 void configureFeatures(const Arguments& arguments, StagePipeline& pipeline, bool cutAllowed)
 {
   const double degrees = arguments.number("feature-angle", 35.0, 0.0, 180.0);
+  // At 0 the user's feature edges (OBJ `l` lines, FeatureEdge line cells) are still cut, as
+  // `run` does; without them the cut is the input itself.
   const bool cut = cutAllowed && arguments.has("cut-features");
-  if (cut && degrees == 0.0)
-    throw UsageError("--cut-features needs a --feature-angle above 0");
   pipeline.setFeatures(degrees, cut);
 }
 

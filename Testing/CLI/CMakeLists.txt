@@ -209,8 +209,12 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_short_line.obj" "${folded_plate}l 
 quadlayout_cli_test(OBJLineWithOneVertex EXIT 1
   COMMAND ${cli} stats "${CMAKE_CURRENT_BINARY_DIR}/plate_short_line.obj"
   REGEX "plate_short_line.obj, line 24: line element has 1 vertices")
-quadlayout_cli_test(CutFeaturesNeedsAnAngle EXIT 2 COMMAND ${cli} match --cut-features
-  --feature-angle 0 REGEX "--cut-features needs a --feature-angle above 0")
+# --cut-features at --feature-angle 0 cuts the user's `l` edges alone: the plate's one crease
+# splits its single patch in two (without the cut: one patch, NothingToOptimise either way).
+quadlayout_cli_test(CutFeaturesAtAngleZeroCutsUserEdges EXIT 0
+  COMMAND ${cli} match "${CMAKE_CURRENT_BINARY_DIR}/plate_crease.obj" --cut-features
+    --feature-angle 0
+  REGEX "feature cut \\(s\\)" "layout patches +2[^0-9]")
 quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
   REGEX "--feature-angle expects")
 quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
