@@ -18,9 +18,10 @@ namespace
 namespace arrays = vtkQuadLayoutArrays;
 using Field = vtkQuadLayoutFieldData;
 
-/// The segments of the input's line cells marked by a nonzero `FeatureEdge`, with the cell id
-/// of each (for error messages).
-void collectUserEdges(vtkPolyData* input,
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkFeatureCurveDetection::CollectUserEdges(vtkPolyData* input,
   std::vector<std::array<ql::Vertex, 2>>& edges,
   std::vector<vtkIdType>& cells)
 {
@@ -43,8 +44,6 @@ void collectUserEdges(vtkPolyData* input,
     }
   }
 }
-
-} // namespace
 
 //------------------------------------------------------------------------------
 std::shared_ptr<const vtkQuadMeshCore> vtkFeatureCurveDetection::ConvertAndFind(vtkAlgorithm* self,
@@ -77,7 +76,7 @@ bool vtkFeatureCurveDetection::Find(vtkAlgorithm* self,
   options.cornerAngleDegrees = cornerAngle;
   options.excludedEdges = excluded;
   std::vector<vtkIdType> cellOfUserEdge;
-  collectUserEdges(input, options.userEdges, cellOfUserEdge);
+  CollectUserEdges(input, options.userEdges, cellOfUserEdge);
   try
   {
     features = ql::findFeatureCurves(mesh, geometry.points, options);

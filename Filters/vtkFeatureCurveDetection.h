@@ -5,6 +5,8 @@
 
 #include "Mesh/FeatureCurves.h"
 
+#include <vtkType.h> // for vtkIdType
+
 #include <memory> // for std::shared_ptr
 
 class vtkAlgorithm;
@@ -41,6 +43,11 @@ public:
     double cornerAngle,
     ql::FeatureCurves& features,
     const std::vector<std::array<ql::Vertex, 2>>& excluded = {});
+  /// The segments of the input's line cells marked by a nonzero `FeatureEdge` cell array (the
+  /// user's feature edges, e.g. OBJ `l` lines), with the cell id of each in `cells`.
+  static void CollectUserEdges(vtkPolyData* input,
+    std::vector<std::array<ql::Vertex, 2>>& edges,
+    std::vector<vtkIdType>& cells);
   /// The field arrays NumberOfFeatureEdges, NumberOfFeatureCurves, NumberOfFeatureCorners,
   /// NumberOfSkippedFeatureEdges and FeatureAngle.
   static void AddCounts(const ql::FeatureCurves& features,

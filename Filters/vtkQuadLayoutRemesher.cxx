@@ -1,5 +1,6 @@
 #include "vtkQuadLayoutRemesher.h"
 
+#include "vtkFeatureCurveDetection.h"
 #include "vtkPortGraphPolyData.h"
 #include "vtkQuadElementQuality.h"
 #include "vtkQuadLayoutArrays.h"
@@ -382,6 +383,11 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         glue = std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, geometry.points, inputVertex));
         options.glue = glue.get();
       }
+    }
+    if (!glue) // the user's feature edges (FeatureEdge line cells) are kept like creases
+    {
+      std::vector<vtkIdType> cellOfEdge;
+      vtkFeatureCurveDetection::CollectUserEdges(input, options.userFeatureEdges, cellOfEdge);
     }
     const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)

@@ -456,6 +456,38 @@ private:
     }
   }
 
+  /// The uncut smoothing's feature curves: the dihedral ones of at least
+  /// minimumFeatureCurveElements h, and the user's edges whatever their length (a user who names
+  /// a short crease wants it kept).
+  FeatureCurves featureCurvesToKeep() const
+  {
+    const bool byAngle = options_.featureAngleDegrees > 0;
+    if (options_.smoothing.sweeps <= 0 || (!byAngle && options_.userFeatureEdges.empty()))
+      return {};
+    FeatureOptions featureOptions;
+    featureOptions.featureAngleDegrees = options_.featureAngleDegrees;
+    FeatureCurves byDihedral = byAngle
+      ? withoutShortCurves(mesh_,
+          positions_,
+          findFeatureCurves(mesh_, positions_, featureOptions),
+          options_.minimumFeatureCurveElements * result_.edgeLength)
+      : FeatureCurves{};
+    if (options_.userFeatureEdges.empty())
+      return byDihedral;
+    // The kept dihedral curves' edges and the user's, chained again into curves and corners.
+    featureOptions.featureAngleDegrees = 0;
+    featureOptions.userEdges = options_.userFeatureEdges;
+    for (const FeatureCurve& curve : byDihedral.curves)
+    {
+      const size_t n = curve.vertices.size();
+      for (size_t i = 0; i + 1 < n; ++i)
+        featureOptions.userEdges.push_back({ curve.vertices[i], curve.vertices[i + 1] });
+      if (curve.closed && n > 1)
+        featureOptions.userEdges.push_back({ curve.vertices[n - 1], curve.vertices[0] });
+    }
+    return findFeatureCurves(mesh_, positions_, featureOptions);
+  }
+
   void smooth()
   {
     std::vector<char> movable(result_.mesh.points.size(), 0);
@@ -497,16 +529,7 @@ private:
         glue_->features.numberOfFeatureEdges > 0 ? &glue_->features : nullptr);
       return;
     }
-    FeatureCurves features;
-    if (options_.featureAngleDegrees > 0 && options_.smoothing.sweeps > 0)
-    {
-      FeatureOptions featureOptions;
-      featureOptions.featureAngleDegrees = options_.featureAngleDegrees;
-      features = withoutShortCurves(mesh_,
-        positions_,
-        findFeatureCurves(mesh_, positions_, featureOptions),
-        options_.minimumFeatureCurveElements * result_.edgeLength);
-    }
+    const FeatureCurves features = featureCurvesToKeep();
     if (features.numberOfFeatureEdges > 0 && options_.snapToFeatureCurves)
       snapToFeatureCurves(mesh_,
         positions_,

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct RemeshOptions
   /// crosses a feature edge (DESIGN §8). 0 (or less): off. A mesh without feature edges is
   /// smoothed exactly as with 0.
   double featureAngleDegrees = 35.0;
+  /// The user's feature edges (point pairs of the input, e.g. OBJ `l` lines), kept by the
+  /// smoothing as the dihedral ones are, also at featureAngleDegrees 0 and however short their
+  /// curve. A pair that is no mesh edge throws InvalidFeatureEdgeError. Not used with `glue`.
+  std::vector<std::array<Vertex, 2>> userFeatureEdges;
   /// Feature curves shorter than this many element sizes h are not kept (withoutShortCurves).
   double minimumFeatureCurveElements = 4.0;
   /// Before smoothing, points placed near a kept feature curve move onto it

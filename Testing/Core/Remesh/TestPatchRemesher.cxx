@@ -3,6 +3,7 @@
 // loops and singular valences, lying on the input surface; two runs are identical.
 #include "BaseComplex/BaseComplex.h"
 #include "Layout/LayoutCheck.h"
+#include "Mesh/FeatureCurves.h"
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "Remesh/PatchRemesher.h"
@@ -296,4 +297,46 @@ TEST(PatchRemesher, InvalidLayoutIsRefused)
   EXPECT_EQ(result.status, ql::RemeshStatus::InvalidLayout);
   EXPECT_NE(result.message.find("patch"), std::string::npos);
   EXPECT_TRUE(result.mesh.polygons.empty());
+}
+
+TEST(PatchRemesher, UserFeatureEdgesAreKeptByTheUncutSmoothing)
+{
+  // A line the user names on a flat face of the cube (a weld line, say: no dihedral angle) is
+  // kept at feature angle 0: remesh points near it snap onto it and stay. 5 x 5 per 4 x 4 face
+  // puts no grid column on x = 1 by itself (0.8 and 1.6), so the control has none there.
+  const int k = 4;
+  const ql::PolygonMesh polygons = ql::makeSubdividedCube(k);
+  const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
+  std::vector<std::pair<double, ql::Vertex>> line; // the top face's points on x = 1, by y
+  for (size_t p = 0; p < polygons.points.size(); ++p)
+    if (polygons.points[p].x() == 1 && polygons.points[p].z() == k)
+      line.emplace_back(polygons.points[p].y(), static_cast<ql::Vertex>(p));
+  std::sort(line.begin(), line.end());
+  ASSERT_EQ(line.size(), static_cast<size_t>(k + 1));
+  ql::RemeshOptions options;
+  options.sizing = ql::RemeshSizing::TargetFaceCount;
+  options.targetFaces = 6 * 25;
+  options.featureAngleDegrees = 0;
+  const auto pointsOnTheLine = [&](const ql::RemeshResult& result)
+  {
+    int count = 0;
+    for (const ql::Vec3& p : result.mesh.points)
+      count += std::abs(p.x() - 1) < 1e-9 && std::abs(p.z() - k) < 1e-9;
+    return count;
+  };
+  const ql::Layout layout = layoutOfBaseComplex(mesh);
+  const ql::RemeshResult without = ql::remeshLayout(mesh, polygons.points, layout, options);
+  ASSERT_EQ(without.status, ql::RemeshStatus::Remeshed) << without.message;
+  EXPECT_EQ(pointsOnTheLine(without), 0);
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    options.userFeatureEdges.push_back({ line[i].second, line[i + 1].second });
+  const ql::RemeshResult with = ql::remeshLayout(mesh, polygons.points, layout, options);
+  ASSERT_EQ(with.status, ql::RemeshStatus::Remeshed) << with.message;
+  EXPECT_EQ(with.mesh.polygons.size(), without.mesh.polygons.size());
+  EXPECT_GE(pointsOnTheLine(with), 6); // a whole grid column: 5 segments, 6 points
+  EXPECT_TRUE(ql::validateQuadMesh(with.mesh).isValid());
+  // A pair that is no edge of the mesh is refused, naming it.
+  options.userFeatureEdges.push_back({ line[0].second, line[2].second });
+  EXPECT_THROW(
+    ql::remeshLayout(mesh, polygons.points, layout, options), ql::InvalidFeatureEdgeError);
 }
