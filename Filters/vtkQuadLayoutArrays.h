@@ -94,6 +94,10 @@ constexpr const char* SmoothingSweeps = "SmoothingSweeps";   // field, int
 constexpr const char* PatchGrid = "PatchGrid";               // field, int, 2 comp per patch
 constexpr const char* RemeshSeconds = "RemeshSeconds";       // field, double: meshing
 constexpr const char* SmoothingSeconds = "SmoothingSeconds"; // field, double: smoothing
+// Per sized patch (ChordTaper.h), field, double per patch: the larger of its chords' longest /
+// shortest arc, and its shorter chord's length over h; 0 for patches not sized.
+constexpr const char* PatchChordTaper = "PatchChordTaper";
+constexpr const char* PatchShortestChord = "PatchShortestChord";
 // Element quality (Verdict through vtkMeshQuality): cell arrays of the remeshed mesh and of the
 // labelled input; field arrays `<measure>Statistics` (5 components: Minimum, P1, Median, P99,
 // Maximum) for the output and `Input<measure>Statistics` for the input, and the counts below.

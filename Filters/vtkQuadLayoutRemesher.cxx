@@ -9,6 +9,7 @@
 #include "BaseComplex/TraceSeparatrices.h"
 #include "Layout/Layout.h"
 #include "PortGraph/PortGraphAssembly.h"
+#include "Remesh/ChordTaper.h"
 #include "Remesh/FeatureGlue.h"
 #include "Remesh/PatchQuality.h"
 #include "Remesh/PatchRemesher.h"
@@ -229,6 +230,17 @@ void addLayoutFigures(vtkFieldData* fields,
     grid->SetTypedTuple(static_cast<vtkIdType>(p),
       std::array<int, 2>{ remeshed.patchGrid[p].first, remeshed.patchGrid[p].second }.data());
   fields->AddArray(grid);
+  const std::vector<ql::PatchChords> chords = ql::measureChordTapers(layout, remeshed);
+  vtkNew<vtkDoubleArray> taper, shortest;
+  taper->SetName(arrays::PatchChordTaper);
+  shortest->SetName(arrays::PatchShortestChord);
+  for (const ql::PatchChords& c : chords)
+  {
+    taper->InsertNextValue(c.taper);
+    shortest->InsertNextValue(c.shortestChord);
+  }
+  fields->AddArray(taper);
+  fields->AddArray(shortest);
 }
 
 /// Output 2: the input labelled by layout patch.

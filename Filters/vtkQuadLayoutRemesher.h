@@ -37,8 +37,11 @@
  * one tuple per patch, angles in degrees, measured on the surface) and `AspectRatioStatistics`,
  * `CornerAngleStatistics` (vtkDoubleArray, 3 components: min, max, mean); `SizingMode`,
  * `TargetEdgeLength` (h used), `TargetFaces`, `NumberOfChords`, `SmoothingSweeps`, `PatchGrid`
- * (n1, n2 per patch). Element quality from vtkMeshQuality (Verdict): cell arrays
- * `ScaledJacobian`, `AspectRatio`, `Skew`, `Warpage`, `MinimumAngle`, `Area`; field arrays
+ * (n1, n2 per patch), `PatchChordTaper` and `PatchShortestChord` (per patch: the larger of its
+ * chords' longest / shortest arc, its shorter chord's length over h; 0 when not sized; why its
+ * elements are small or thin, see ChordTaper.h). Element quality from vtkMeshQuality (Verdict):
+ * cell arrays `ScaledJacobian`, `AspectRatio`, `Skew`, `Warpage`, `MinimumAngle`, `Area`; field
+ * arrays
  * `<measure>ElementStatistics` (Minimum, P1, Median, P99, Maximum), `NumberOfInvertedElements`
  * (scaled Jacobian <= 0), `NumberOfPoorElements` (< 0.2), and the same for the input mesh with
  * the prefix `Input`.

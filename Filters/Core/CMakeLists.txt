@@ -38,6 +38,7 @@ add_library(QuadLayoutCore STATIC
   PortGraph/PortGraphProblem.cxx
   PortGraph/RasteriseSeparatrix.cxx
   Remesh/ChordSizing.cxx
+  Remesh/ChordTaper.cxx
   Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
   Remesh/FeatureGlue.cxx

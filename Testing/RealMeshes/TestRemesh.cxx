@@ -14,6 +14,7 @@
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraphProblem.h"
+#include "Remesh/ChordTaper.h"
 #include "Remesh/PatchRemesher.h"
 
 #include <vtkPolyData.h>
@@ -133,35 +134,9 @@ TailPatch tailPatch(const ql::RemeshResult& remeshed, const ql::Layout& layout, 
       most = n;
       tail.patch = patch;
     }
-  std::map<int, std::pair<double, double>> chordRange; // chord -> (shortest, longest arc)
-  for (size_t a = 0; a < remeshed.chordOfArc.size(); ++a)
-    if (remeshed.chordOfArc[a] >= 0)
-    {
-      auto [it, added] = chordRange.emplace(
-        remeshed.chordOfArc[a], std::make_pair(remeshed.arcLength[a], remeshed.arcLength[a]));
-      it->second.first = std::min(it->second.first, remeshed.arcLength[a]);
-      it->second.second = std::max(it->second.second, remeshed.arcLength[a]);
-    }
-  for (const int half : layout.patches[tail.patch].boundaryCycles.front())
-  {
-    const int chord = remeshed.chordOfArc[layout.halfArcs[half].arc];
-    const auto& [shortest, longest] = chordRange[chord];
-    tail.taper = std::max(tail.taper, longest / std::max(shortest, 1e-300));
-  }
-  tail.shortestChord = 1e300;
-  for (const int half : layout.patches[tail.patch].boundaryCycles.front())
-  {
-    const int chord = remeshed.chordOfArc[layout.halfArcs[half].arc];
-    double sum = 0;
-    int count = 0;
-    for (size_t a = 0; a < remeshed.chordOfArc.size(); ++a)
-      if (remeshed.chordOfArc[a] == chord)
-      {
-        sum += remeshed.arcLength[a];
-        ++count;
-      }
-    tail.shortestChord = std::min(tail.shortestChord, sum / count / remeshed.edgeLength);
-  }
+  const ql::PatchChords chords = ql::measureChordTapers(layout, remeshed)[tail.patch];
+  tail.taper = chords.taper;
+  tail.shortestChord = chords.shortestChord;
   return tail;
 }
 
