@@ -8,6 +8,7 @@
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -76,6 +77,36 @@ JsonObject remeshFigures(vtkPolyData* remeshed)
       .add("output", qualityOf(remeshed, ""))
       .add("input", qualityOf(remeshed, arrays::InputPrefix)));
   return json;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces)
+{
+  std::vector<std::string> missed;
+  vtkDataArray* area = statisticsOf(remeshed, "", arrays::Area);
+  vtkDataArray* inputArea = statisticsOf(remeshed, arrays::InputPrefix, arrays::Area);
+  vtkDataArray* aspect = statisticsOf(remeshed, "", arrays::AspectRatio);
+  vtkDataArray* inputAspect = statisticsOf(remeshed, arrays::InputPrefix, arrays::AspectRatio);
+  const long long faces = remeshed->GetNumberOfPolys();
+  if (!area || !inputArea || !aspect || !inputAspect || faces == 0 || inputFaces <= 0)
+    return missed;
+  const std::string input = arrays::InputPrefix;
+  const double poor = double(field(remeshed, arrays::NumberOfPoorElements)) / double(faces);
+  const double inputPoor =
+    double(field(remeshed, (input + arrays::NumberOfPoorElements).c_str())) / double(inputFaces);
+  if (poor > inputPoor + 0.002)
+    missed.push_back("poor");
+  const long long inverted = field(remeshed, arrays::NumberOfInvertedElements);
+  if (inverted > 0 &&
+    inverted > field(remeshed, (input + arrays::NumberOfInvertedElements).c_str()))
+    missed.push_back("inverted");
+  // p99 / p1 (components 3 and 1 of Minimum, P1, Median, P99, Maximum)
+  const auto spread = [](vtkDataArray* a) { return a->GetComponent(0, 3) / a->GetComponent(0, 1); };
+  if (spread(area) > std::max(1.5 * spread(inputArea), 6.0))
+    missed.push_back("area");
+  if (aspect->GetComponent(0, 3) > std::max(1.25 * inputAspect->GetComponent(0, 3), 2.5))
+    missed.push_back("aspect");
+  return missed;
 }
 
 //------------------------------------------------------------------------------

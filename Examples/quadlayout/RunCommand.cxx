@@ -111,6 +111,40 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       pipeline.runRemesh(epsilon);
     }
   }
+  // The same for issue 10's other quality bounds: a glued remesh that misses some where the
+  // uncut layout misses fewer gives way to it. The cut's count program keeps curve pieces near
+  // their edge counts and its chords run between curves, so on a smooth surface whose > 35°
+  // edges are noise (torus_f30000_s0: one tangle of 10 edges around the input's folded quads,
+  // continued by 391 edges around the torus; suzanne_subdiv_f2000/f8000_s0's many short sets)
+  // the cut layout's chords taper and collapse (torus_f30000: area p99/p1 23.9, aspect p99 3.60,
+  // faces -42 %; uncut 4.4, 1.69, +1 %). The CAD meshes meet the bounds glued, so they keep
+  // their cut. (No rule on the curves alone separates the two: rockerarm's real creases have
+  // sets of 1-3 edges at 36-43° whose continuations run 300-900 edges, longer than torus_f30000's.)
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0)
+  {
+    const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
+    const std::vector<std::string> glued =
+      missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces);
+    if (!glued.empty())
+    {
+      std::string names;
+      for (const std::string& name : glued)
+        names += (names.empty() ? "" : ", ") + name;
+      std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds (" << names
+                << "); trying the uncut layout" << std::endl;
+      pipeline.setFeatures(featureAngle, false);
+      pipeline.runRemesh(epsilon);
+      const size_t uncut =
+        missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces).size();
+      if (uncut >= glued.size())
+      {
+        std::cerr << "quadlayout: warning: the uncut layout misses " << uncut
+                  << " of them; keeping the glued remesh" << std::endl;
+        pipeline.setFeatures(featureAngle, true);
+        pipeline.runRemesh(epsilon);
+      }
+    }
+  }
 }
 
 void writeMesh(vtkPolyData* data, const std::string& path)
