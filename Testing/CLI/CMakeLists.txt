@@ -371,3 +371,4 @@ quadlayout_cli_test(QuadcheckRemovedPairs EXIT 0 NEEDS "${quadcheck}"
 set_tests_properties(CLI.QuadcheckRemovedPairs PROPERTIES FIXTURES_REQUIRED remove-pairs)
 quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
   --pair-weight 5 REGEX "need --remove-singularity-pairs")
+include("${CMAKE_CURRENT_SOURCE_DIR}/DefaultPathBounds.cmake")

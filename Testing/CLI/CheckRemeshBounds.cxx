@@ -1,0 +1,270 @@
+// Issue 10's element-quality bounds on the output of `quadlayout run` as users run it (the
+// default path: features cut at 35° and glued back, re-cut rounds, uncut fallback and the
+// inverted-element guard all as the CLI does them), read back from its remeshed.vtp:
+//
+//   CheckRemeshBounds INPUT_MESH RUN_OUTPUT_DIR
+//
+// Bounds against the input: fraction of scaled Jacobian < 0.2 at most the input's + 0.2 %; no
+// scaled Jacobian <= 0 unless the input has as many; area p99/p1 <= max(1.5 × input, 6); aspect
+// ratio p99 <= max(1.25 × input, 2.5); faces within 25 % of the target. A bound a mesh misses is
+// a failure unless `knownLayoutLimits` below names it with its cause, and then the cause must be
+// measured at the patch holding the offending elements (PatchChordTaper, PatchShortestChord,
+// PatchId = -1 for faces kept as the input's): an excuse that no longer has its cause fails.
+// Prints one line per bound with the figures and, for a miss, the patch and its chord figures.
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkQuadMeshReader.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// Why a bound is missed on the default path, per mesh file and bound. Every cause is checked
+/// against the output (see `causeHolds`), so an entry cannot outlive its reason; the figures are
+/// in issue 10's closing note.
+///   taper: the offending elements lie mostly in a patch with a chord whose arcs differ in
+///     length by 4× or more (n(c) is shared along the chord, so the narrow end's elements are that
+///     much smaller or thinner; the smoothing folds them if it widens them) or, for area, a chord
+///     shorter than h / 2 (one element row, small whatever n(c));
+///   kept: mostly in faces kept at the input's resolution (PatchId -1: bands without singular
+///     vertex passed through by the feature glue, DESIGN §8), which the sizing does not touch;
+///   passed: the face count is off because of those kept faces: the sized faces alone are within
+///     25 % of the target (target_faces leaves the kept faces out);
+///   rows: (area) at least half of the smallest 1 % lie in patches with a chord shorter than
+///     1.25 h, a single element row as wide as the chord (n(c) = round(L/h) = 1), so rounding alone
+///     spreads element sizes 0.5-1.5 h per direction on a layout of such chords;
+///   coarse: (faces) the output keeps the input's face count within 10 % while the target is below
+///     3/4 of it: a coarse control mesh whose curve pieces the glue keeps at their edge counts, its
+///     surface area / h² under its face count (faces of very different sizes).
+const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimits()
+{
+  static const std::map<std::string, std::map<std::string, std::string>> limits = {
+    // Both paths miss (uncut by the inverted-element guard): chords tapered 8 and 41.
+    { "quadriflow_gargoyle.obj", { { "area", "taper" }, { "aspect", "taper" } } },
+    // Without sharp edges, so uncut: a chord tapered 27.7 (RealMeshes' TestRemesh excuses it too).
+    { "torus_f2000_s3.obj", { { "area", "taper" } } },
+    // Glued area 7.8 against 6, uncut 11.3 (with aspect 3.9 against 2.5): glued kept; its 1171
+    // faces' smallest 1 % are in 1-row strips (7×1, 1×7, 6×1) of chords 0.8-1.0 h.
+    { "qex_botijo_miq.obj", { { "area", "rows" } } },
+    // Glued: poor and aspect over, so run takes the uncut layout, whose 3 s layout has a chord
+    // with an arc of zero length (taper reported infinite; TestRemesh excuses it, unexplained).
+    { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" }, { "aspect", "taper" } } },
+    // Bands between closed curves kept at the input's resolution (issue 15's rule (2)).
+    { "qm_rockerarm.obj", { { "faces", "passed" } } },
+    { "quadwild_joint.obj", { { "faces", "passed" } } },
+    { "quadwild_joint_fine.obj", { { "faces", "passed" } } },
+    // Catmull-Clark control meshes (588 and 32 faces) whose creases the glue keeps at their edge
+    // counts (uncut: pawn +8 %, the torus has nothing to optimise).
+    { "osd_catmark_pawn.obj", { { "faces", "coarse" } } },
+    { "osd_catmark_torus.obj", { { "faces", "coarse" } } },
+  };
+  return limits;
+}
+
+double field(vtkFieldData* fields, const std::string& name, int component = 0)
+{
+  vtkDataArray* a = fields->GetArray(name.c_str());
+  return a ? a->GetComponent(0, component) : std::nan("");
+}
+
+/// The patch holding most of the cells given, -1 (kept faces) included.
+int majorityPatch(const std::vector<vtkIdType>& cells, vtkDataArray* patchId)
+{
+  std::map<int, int> count;
+  for (const vtkIdType c : cells)
+    ++count[static_cast<int>(patchId->GetTuple1(c))];
+  int best = -1, most = 0;
+  for (const auto& [patch, n] : count)
+    if (n > most)
+    {
+      most = n;
+      best = patch;
+    }
+  return best;
+}
+
+/// The 1 % of cells with the smallest `measure` (largest when `largest`).
+std::vector<vtkIdType> tail(vtkDataArray* measure, bool largest)
+{
+  std::vector<vtkIdType> cells(static_cast<size_t>(measure->GetNumberOfTuples()));
+  std::iota(cells.begin(), cells.end(), 0);
+  const size_t n = std::max<size_t>(1, cells.size() / 100);
+  std::partial_sort(cells.begin(),
+    cells.begin() + static_cast<std::ptrdiff_t>(n),
+    cells.end(),
+    [&](vtkIdType a, vtkIdType b)
+    {
+      const double x = measure->GetTuple1(a), y = measure->GetTuple1(b);
+      return largest ? x > y : x < y;
+    });
+  cells.resize(n);
+  return cells;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc != 3)
+  {
+    std::fprintf(stderr, "usage: CheckRemeshBounds INPUT_MESH RUN_OUTPUT_DIR\n");
+    return 2;
+  }
+  const std::string inputPath = argv[1];
+  const std::string file = inputPath.substr(inputPath.find_last_of('/') + 1);
+  vtkNew<vtkQuadMeshReader> input;
+  input->SetFileName(argv[1]);
+  input->Update();
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(argv[2]) + "/remeshed.vtp").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  vtkFieldData* fields = out->GetFieldData();
+  vtkCellData* cells = out->GetCellData();
+  vtkDataArray* patchId = cells->GetArray("PatchId");
+  vtkDataArray* area = cells->GetArray("Area");
+  vtkDataArray* aspect = cells->GetArray("AspectRatio");
+  vtkDataArray* jacobian = cells->GetArray("ScaledJacobian");
+  vtkDataArray* taper = fields->GetArray("PatchChordTaper");
+  vtkDataArray* shortest = fields->GetArray("PatchShortestChord");
+  const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
+  if (!patchId || !area || !aspect || !jacobian || !taper || !shortest || inputFaces == 0 ||
+    out->GetNumberOfPolys() == 0)
+  {
+    std::printf(
+      "FAILED: %s/remeshed.vtp lacks the remesher's arrays, or a mesh is empty\n", argv[2]);
+    return 1;
+  }
+  if (fields->GetArray("TargetFaces") == nullptr || !(field(fields, "TargetFaces") > 0))
+  {
+    std::printf("PASSED: %s has nothing to optimise (output = input)\n", file.c_str());
+    return 0;
+  }
+
+  const double faces = static_cast<double>(out->GetNumberOfPolys());
+  const double target = field(fields, "TargetFaces");
+  const auto spread = [&](const std::string& prefix)
+  {
+    return field(fields, prefix + "AreaElementStatistics", 3) /
+      field(fields, prefix + "AreaElementStatistics", 1);
+  };
+  const double areaBound = std::max(1.5 * spread("Input"), 6.0);
+  const double aspectBound =
+    std::max(1.25 * field(fields, "InputAspectRatioElementStatistics", 3), 2.5);
+  const double poorIn = field(fields, "InputNumberOfPoorElements") / double(inputFaces);
+  const double poorOut = field(fields, "NumberOfPoorElements") / faces;
+  const double invertedIn = field(fields, "InputNumberOfInvertedElements");
+  const double invertedOut = field(fields, "NumberOfInvertedElements");
+  double kept = 0;
+  for (vtkIdType c = 0; c < patchId->GetNumberOfTuples(); ++c)
+    kept += patchId->GetTuple1(c) < 0;
+
+  const std::vector<vtkIdType> smallest = tail(area, false), thinnest = tail(aspect, true);
+  const std::vector<vtkIdType> worst = tail(jacobian, false);
+  const auto limits = knownLayoutLimits().find(file);
+  int failures = 0;
+  const auto check = [&](const std::string& bound,
+                       bool met,
+                       const std::string& figures,
+                       const std::vector<vtkIdType>& offending)
+  {
+    const bool excused = limits != knownLayoutLimits().end() && limits->second.count(bound);
+    std::string where;
+    bool tapered = false, shortChord = false, keptFaces = false, singleRows = false;
+    if (!offending.empty())
+    {
+      const int p = majorityPatch(offending, patchId);
+      char text[160];
+      if (p < 0)
+        std::snprintf(text, sizeof text, "faces kept at the input's resolution (PatchId -1)");
+      else
+        std::snprintf(text,
+          sizeof text,
+          "patch %d, chord taper %.3g, shorter chord %.2g h",
+          p,
+          taper->GetTuple1(p),
+          shortest->GetTuple1(p));
+      where = text;
+      keptFaces = p < 0;
+      int inRows = 0;
+      for (const vtkIdType c : offending)
+      {
+        const int q = static_cast<int>(patchId->GetTuple1(c));
+        inRows += q >= 0 && shortest->GetTuple1(q) > 0 && shortest->GetTuple1(q) < 1.25;
+      }
+      singleRows = 2 * inRows >= static_cast<int>(offending.size());
+      tapered = p >= 0 && taper->GetTuple1(p) >= 4.0;
+      shortChord = p >= 0 && shortest->GetTuple1(p) > 0 && shortest->GetTuple1(p) < 0.5;
+    }
+    std::printf("[bounds] %s %s: %s %s%s%s\n",
+      file.c_str(),
+      bound.c_str(),
+      figures.c_str(),
+      met         ? "met"
+        : excused ? "MISSED, excused"
+                  : "MISSED",
+      where.empty() || met ? "" : ": mostly in ",
+      met ? "" : where.c_str());
+    if (met)
+    {
+      if (excused)
+        std::printf("[bounds]   (excuse no longer needed on this run's layout)\n");
+      return;
+    }
+    if (!excused)
+    {
+      ++failures;
+      return;
+    }
+    const std::string& cause = limits->second.at(bound);
+    bool holds = false;
+    if (cause == "taper")
+      holds = tapered || (bound == "area" && shortChord);
+    else if (cause == "kept")
+      holds = keptFaces;
+    else if (cause == "passed")
+      holds = kept > 0 && std::abs(faces - kept - target) <= 0.25 * target;
+    else if (cause == "rows")
+      holds = singleRows;
+    else if (cause == "coarse")
+      holds = std::abs(faces - double(inputFaces)) <= 0.1 * double(inputFaces) &&
+        target < 0.75 * double(inputFaces);
+    std::printf("[bounds]   excused by its layout (%s): cause %s\n",
+      cause.c_str(),
+      holds ? "measured" : "NOT FOUND");
+    failures += !holds;
+  };
+  char text[200];
+  std::snprintf(text, sizeof text, "%.3f %% (input %.3f %% + 0.2 %%)", 100 * poorOut, 100 * poorIn);
+  check("poor", poorOut <= poorIn + 0.002, text, worst);
+  std::snprintf(text, sizeof text, "%.0f (input %.0f)", invertedOut, invertedIn);
+  check("inverted", invertedOut == 0 || invertedOut <= invertedIn, text, { worst.front() });
+  std::snprintf(text, sizeof text, "area p99/p1 %.3g (bound %.3g)", spread(""), areaBound);
+  check("area", spread("") <= areaBound, text, smallest);
+  std::snprintf(text,
+    sizeof text,
+    "aspect p99 %.3g (bound %.3g)",
+    field(fields, "AspectRatioElementStatistics", 3),
+    aspectBound);
+  check("aspect", field(fields, "AspectRatioElementStatistics", 3) <= aspectBound, text, thinnest);
+  std::snprintf(text,
+    sizeof text,
+    "%.0f faces, target %.0f (%+.0f %%), %.0f kept at the input's resolution",
+    faces,
+    target,
+    100 * (faces - target) / target,
+    kept);
+  check("faces", std::abs(faces - target) <= 0.25 * target, text, {});
+  std::printf("%s: %s\n", failures ? "FAILED" : "PASSED", file.c_str());
+  return failures ? 1 : 0;
+}

@@ -1,0 +1,36 @@
+# Issue 10's bounds on the default path, on every shared real and QuadriFlow mesh: `run` as users
+# run it (features cut at 35° and glued back, with its re-cut rounds, uncut fallback and
+# inverted-element guard; ε = 0.05 and a 3 s matching limit as in the RealMeshes tests), then
+# quadcheck.py compare and CheckRemeshBounds (the bounds, and the measured cause of every excused
+# miss). The uncut path's bounds are RealMeshes' RemeshSharedMeshes tests.
+add_executable(QuadLayoutCheckRemeshBounds CheckRemeshBounds.cxx)
+target_link_libraries(QuadLayoutCheckRemeshBounds PRIVATE QuadLayout::Readers VTK::CommonCore
+  VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+# Listed, not globbed: without the shared folder the tests skip (or fail), they never vanish.
+set(default_real
+    crane_blub_quad crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
+    qex_botijo_quadcover qex_bunny qex_duck_miq28 qex_duck_miq8 qex_fandisk qm_aquadom_quad
+    qm_olympic qm_rockerarm quadriflow_gargoyle quadwild_joint quadwild_joint_fine
+    quadwild_pattern_patch5)
+set(default_quadriflow
+    cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 half_sphere_f2000_s0
+    suzanne_noeyes_f2000_s0 suzanne_subdiv_f2000_s0 suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0
+    torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
+foreach (set IN ITEMS real quadriflow)
+  foreach (mesh IN LISTS default_${set})
+    set(input "${QUADLAYOUT_SHARED_DIR}/data/${set}/${mesh}.obj")
+    set(dir "${out}-default-${mesh}")
+    quadlayout_cli_test(RemeshDefault.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
+      COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
+      FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
+    set_tests_properties(CLI.RemeshDefault.${mesh} PROPERTIES FIXTURES_SETUP default-${mesh})
+    quadlayout_cli_test(QuadcheckDefault.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
+      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}"
+        "${dir}/remeshed.obj"
+      REGEX "RESULT: PASS")
+    quadlayout_cli_test(BoundsDefault.${mesh} EXIT 0 NEEDS "${input}"
+      COMMAND $<TARGET_FILE:QuadLayoutCheckRemeshBounds> "${input}" "${dir}" REGEX "PASSED")
+    set_tests_properties(CLI.QuadcheckDefault.${mesh} CLI.BoundsDefault.${mesh} PROPERTIES
+      FIXTURES_REQUIRED default-${mesh})
+  endforeach ()
+endforeach ()
