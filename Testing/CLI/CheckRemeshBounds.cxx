@@ -57,8 +57,8 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // Glued area 7.8 against 6, uncut 11.3 (with aspect 3.9 against 2.5): glued kept; its 1171
     // faces' smallest 1 % are in 1-row strips (7×1, 1×7, 6×1) of chords 0.8-1.0 h.
     { "qex_botijo_miq.obj", { { "area", "rows" } } },
-    // Glued: poor and aspect over, so run takes the uncut layout, whose 3 s layout has a chord
-    // with an arc of zero length (taper reported infinite; TestRemesh excuses it, unexplained).
+    // Glued: poor and aspect over, so run takes the uncut layout, which has chords with arcs of
+    // zero length (taper infinite): the input has 35 edges of zero length (coincident points).
     { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" }, { "aspect", "taper" } } },
     // Bands between closed curves kept at the input's resolution (issue 15's rule (2)).
     { "qm_rockerarm.obj", { { "faces", "passed" } } },

@@ -66,8 +66,9 @@ const std::map<std::string, std::set<std::string>>& knownLayoutLimits()
     { "suzanne_noeyes_f2000_s0.obj", { "area" } },
     { "torus_f2000_s3.obj", { "area" } },
     { "fandisk_like_f8000_s0.obj", { "area", "aspect" } },
-    // Its optimal layout (reached when the 3 s limit does not strike) has a patch whose chord
-    // taper is reported as 7e299: a near-zero arc length (to be looked into).
+    // Its optimal layout (reached when the 3 s limit does not strike) has patches whose chord
+    // taper is infinite: the input has 35 edges of zero length (coincident points), and layout
+    // arcs along them have zero length too.
     { "suzanne_subdiv_f8000_s0.obj", { "area" } },
   };
   return limits;
