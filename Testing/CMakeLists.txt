@@ -25,6 +25,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestTangentRelaxation.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Remesh/TestFeatureGlue.cxx
+  Core/Remesh/TestBandGrid.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestPairGroups.cxx
   Core/Pairs/TestSingularityPairs.cxx

@@ -37,6 +37,7 @@ add_library(QuadLayoutCore STATIC
   PortGraph/PortGraphCheck.cxx
   PortGraph/PortGraphProblem.cxx
   PortGraph/RasteriseSeparatrix.cxx
+  Remesh/BandGrid.cxx
   Remesh/ChordSizing.cxx
   Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx

@@ -166,17 +166,40 @@ foreach (case IN ITEMS "real/qex_botijo_quadcover|0.9")
   set_tests_properties(CLI.SharpEdgesKeptRecut.${mesh} CLI.QuadcheckRecut.${mesh} PROPERTIES
     FIXTURES_REQUIRED features-recut-${mesh})
 endforeach ()
-# cylinder_f1500_s0: its regular tube is passed through and forces the caps' rim arcs to its
-# edge counts, which a cap's chord cannot match (10 against 9 edges). Cut without those pieces,
-# 65 % of the sharp-edge samples are kept, but the glued rims have 4 inverted elements against
-# the input's 2: run then remeshes the uncut layout (0 inverted), which an analyst's solver takes.
+# cylinder_f1500_s0: its tube between the rims has no singular vertex. Passed through, it fixed
+# the caps' rim arcs at its edge counts, which a cap's chord could not match (10 against 9
+# edges): cut again, then remeshed uncut by the inverted-element guard (19 % kept). Gridded as a
+# band (BandGrid.h), the cut glues at once. 99 % is not reached: where a cap's chord runs rim to
+# rim over 10 and 9 edges, one rim piece gets fewer segments than edges and its output edges skip
+# input vertices of the circular rim (by its sagitta, over the criterion's 1e-4 × diagonal).
 set(cylinder "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj")
-quadlayout_cli_test(RemeshFeaturesInvertedGuard.cylinder_f1500_s0 EXIT 0
-  CLEAN "${recut_dir}-guard" NEEDS "${cylinder}"
-  COMMAND ${cli} run "${cylinder}" -o "${recut_dir}-guard" --no-picture --epsilon 0.05
+quadlayout_cli_test(RemeshFeaturesBand.cylinder_f1500_s0 EXIT 0
+  CLEAN "${recut_dir}-band" NEEDS "${cylinder}"
+  COMMAND ${cli} run "${cylinder}" -o "${recut_dir}-band" --no-picture --epsilon 0.05
     --time-limit 3
-  REGEX "cutting again without the [0-9]+ feature edges of those pieces"
-    "the glued remesh has [0-9]+ inverted elements .the input [0-9]+.; trying the uncut layout"
+  REJECT "cutting again" "uncut layout"
+  FILES "${recut_dir}-band/remeshed.obj")
+set_tests_properties(CLI.RemeshFeaturesBand.cylinder_f1500_s0 PROPERTIES
+  FIXTURES_SETUP features-band-cylinder)
+quadlayout_cli_test(SharpEdgesKeptBand.cylinder_f1500_s0 EXIT 0 NEEDS "${cylinder}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${cylinder}"
+    "${recut_dir}-band/remeshed.obj" --min 0.94
+  REGEX "kept: [0-9]+")
+quadlayout_cli_test(QuadcheckBand.cylinder_f1500_s0 EXIT 0 NEEDS "${quadcheck}" "${cylinder}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${cylinder}"
+    "${recut_dir}-band/remeshed.obj"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.SharpEdgesKeptBand.cylinder_f1500_s0
+  CLI.QuadcheckBand.cylinder_f1500_s0 PROPERTIES FIXTURES_REQUIRED features-band-cylinder)
+# quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
+# the input kept along its curves): run remeshes the uncut layout (0 inverted), which an
+# analyst's solver takes.
+set(gargoyle "${shared_real}/quadriflow_gargoyle.obj")
+quadlayout_cli_test(RemeshFeaturesInvertedGuard.quadriflow_gargoyle EXIT 0
+  CLEAN "${recut_dir}-guard" NEEDS "${gargoyle}"
+  COMMAND ${cli} run "${gargoyle}" -o "${recut_dir}-guard" --no-picture --epsilon 0.05
+    --time-limit 3
+  REGEX "the glued remesh has [0-9]+ inverted elements .the input [0-9]+.; trying the uncut layout"
   REJECT "keeping the glued remesh"
   FILES "${recut_dir}-guard/remeshed.obj")
 set(flat "quadwild_pattern_patch5")

@@ -1,5 +1,6 @@
 #include "Mesh/MeshGenerators.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -200,6 +201,66 @@ PolygonMesh makeTorusGrid(int nu, int nv, int twist)
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i)
       mesh.polygons.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+  return mesh;
+}
+
+//------------------------------------------------------------------------------
+PolygonMesh makeCappedCylinder(int k, int rows, double height)
+{
+  PolygonMesh mesh;
+  // Cap point (i, j) of the k×k grid: the square point scaled by |p|_inf / |p|_2 onto the disk.
+  const auto capPoint = [&](int i, int j, double z)
+  {
+    const double x = 2.0 * i / k - 1, y = 2.0 * j / k - 1;
+    const double r = std::hypot(x, y), s = r > 0 ? std::max(std::abs(x), std::abs(y)) / r : 0;
+    mesh.points.emplace_back(s * x, s * y, z);
+    return static_cast<int>(mesh.points.size()) - 1;
+  };
+  std::vector<int> cap[2]; // bottom (z = 0), top (z = height): (k + 1)² ids, row-major
+  for (int c = 0; c < 2; ++c)
+    for (int j = 0; j <= k; ++j)
+      for (int i = 0; i <= k; ++i)
+        cap[c].push_back(capPoint(i, j, c * height));
+  const auto capId = [&](int c, int i, int j)
+  { return cap[c][static_cast<size_t>(j) * (k + 1) + i]; };
+  // The caps' boundary vertex b (0 .. 4k - 1), counter-clockwise seen from +z.
+  const auto boundary = [&](int c, int b)
+  {
+    b %= 4 * k;
+    return b < k  ? capId(c, b, 0)
+      : b < 2 * k ? capId(c, k, b - k)
+      : b < 3 * k ? capId(c, 3 * k - b, k)
+                  : capId(c, 0, 4 * k - b);
+  };
+  std::vector<int> side(static_cast<size_t>(4 * k) * (rows + 1));
+  for (int r = 0; r <= rows; ++r)
+    for (int b = 0; b < 4 * k; ++b)
+    {
+      int& id = side[static_cast<size_t>(r) * 4 * k + b];
+      if (r == 0 || r == rows)
+        id = boundary(r == 0 ? 0 : 1, b);
+      else
+      {
+        const Vec3 p = mesh.points[boundary(0, b)]; // a copy: emplace_back may reallocate
+        mesh.points.emplace_back(p.x(), p.y(), height * r / rows);
+        id = static_cast<int>(mesh.points.size()) - 1;
+      }
+    }
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i)
+    {
+      // Top faces +z, bottom faces -z: both outward.
+      mesh.polygons.push_back(
+        { capId(1, i, j), capId(1, i + 1, j), capId(1, i + 1, j + 1), capId(1, i, j + 1) });
+      mesh.polygons.push_back(
+        { capId(0, i, j), capId(0, i, j + 1), capId(0, i + 1, j + 1), capId(0, i + 1, j) });
+    }
+  const auto sideId = [&](int b, int r)
+  { return side[static_cast<size_t>(r) * 4 * k + (b % (4 * k))]; };
+  for (int r = 0; r < rows; ++r)
+    for (int b = 0; b < 4 * k; ++b)
+      mesh.polygons.push_back(
+        { sideId(b, r), sideId(b + 1, r), sideId(b + 1, r + 1), sideId(b, r + 1) });
   return mesh;
 }
 

@@ -53,6 +53,13 @@ PolygonMesh makeFoldedPlate(int nx, int ny, int foldColumn, double foldDegrees);
 /// 1 <= i, i + 2 < nx, 1 <= j, j + 1 < ny (the hexagon is interior).
 PolygonMesh makeGridWithRotatedEdge(int nx, int ny, int i, int j);
 
+/// A closed cylinder of radius 1 and height `height` with flat caps: each cap a k×k grid of the
+/// square [-1, 1]² pressed onto the unit disk (its boundary on the circle, 4k vertices), the side
+/// a 4k × rows grid joining the caps' boundaries. The rims are 90° creases, so cut along its
+/// feature curves the side is a regular annulus (a band without singular vertex) and each cap a
+/// disk with its four valence-1 corners. Preconditions: k >= 1, rows >= 1, height > 0.
+PolygonMesh makeCappedCylinder(int k, int rows, double height);
+
 /// The CLI's default input: a bent rectangular shell plate (like an FEM shell part) with
 /// two rows of staggered rectangular holes whose concave corners create near-miss separatrix
 /// strips. `resolution` scales the number of quads per unit length.

@@ -58,7 +58,8 @@ FeatureGlue glueOfCut(const QuadMesh& cut,
 GluePieces findGluePieces(const QuadMesh& cut,
   const Layout& layout,
   const FeatureGlue& glue,
-  const std::vector<char>& remeshed)
+  const std::vector<char>& remeshed,
+  const std::vector<std::vector<Halfedge>>& loops)
 {
   const QuadMesh& input = glue.input;
   // Pieces end at every node of either side and at every feature corner (curve ends).
@@ -70,8 +71,32 @@ GluePieces findGluePieces(const QuadMesh& cut,
     if (glue.features.isCorner[v])
       split[v] = 1;
 
+  // A loop without any split (a curve between two bands: no layout node on either side) is split
+  // at its smallest input vertex, which both sides of the curve share; then every loop is turned
+  // to start at a piece end, so that no piece wraps around its start.
+  std::vector<std::vector<Halfedge>> turned = loops;
+  for (std::vector<Halfedge>& loop : turned)
+  {
+    const auto splitAt = [&](Halfedge h) { return split[glue.inputVertex[cut.tail(h)]] != 0; };
+    if (std::none_of(loop.begin(), loop.end(), splitAt))
+    {
+      Vertex smallest = glue.inputVertex[cut.tail(loop.front())];
+      for (const Halfedge h : loop)
+        smallest = std::min(smallest, glue.inputVertex[cut.tail(h)]);
+      split[smallest] = 1;
+    }
+  }
+  for (std::vector<Halfedge>& loop : turned)
+    std::rotate(loop.begin(),
+      std::find_if(loop.begin(),
+        loop.end(),
+        [&](Halfedge h) { return split[glue.inputVertex[cut.tail(h)]] != 0; }),
+      loop.end());
+
   const int arcs = static_cast<int>(layout.arcs.size());
   GluePieces result;
+  result.halfedgesOfLoop = turned;
+  result.ofLoop.assign(turned.size(), {});
   result.ofArc.assign(arcs, {});
   result.halfedgesOfArc.assign(arcs, {});
   static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
@@ -100,17 +125,22 @@ GluePieces findGluePieces(const QuadMesh& cut,
   const auto key = [&](Halfedge h)
   { return input.isBoundaryHalfedge(h) ? h : std::min(h, input.opposite(h)); };
   UnionFind classes(input.numberOfHalfedges());
-  for (const auto& hs : result.halfedgesOfArc)
-    for (size_t i = 1; i < hs.size(); ++i)
-      if (!split[input.tail(hs[i])])
-        classes.unite(key(hs[i - 1]), key(hs[i]));
+  for (const auto* sequences : { &result.halfedgesOfArc, &result.halfedgesOfLoop })
+    for (const auto& hs : *sequences)
+      for (size_t i = 1; i < hs.size(); ++i)
+        if (!split[input.tail(hs[i])])
+          classes.unite(key(hs[i - 1]), key(hs[i]));
   std::vector<int> pieceOfClass(input.numberOfHalfedges(), -1);
   std::vector<char> faceRemeshed(input.numberOfFaces(), 0);
   for (Face f = 0; f < input.numberOfFaces(); ++f)
     faceRemeshed[f] = layout.patchOfFace[f] >= 0 && remeshed[layout.patchOfFace[f]];
-  for (int a = 0; a < arcs; ++a)
+  for (const auto& loop : turned)
+    for (const Halfedge h : loop)
+      faceRemeshed[QuadMesh::faceOf(h)] = 1; // a gridded band is remeshed
+  // Cuts the halfedges `hs` of an arc or loop into its pieces, appended to `ofIt`.
+  const auto cutIntoPieces =
+    [&](const std::vector<Halfedge>& hs, std::vector<std::pair<int, bool>>& ofIt)
   {
-    const std::vector<Halfedge>& hs = result.halfedgesOfArc[a];
     for (size_t i = 0; i < hs.size();)
     {
       const int root = classes.find(key(hs[i]));
@@ -131,7 +161,7 @@ GluePieces findGluePieces(const QuadMesh& cut,
               !faceRemeshed[QuadMesh::faceOf(input.opposite(h))]))
             made.atInputVertices = true;
         result.pieces.push_back(std::move(made));
-        result.ofArc[a].push_back({ piece, true });
+        ofIt.push_back({ piece, true });
       }
       else
       {
@@ -140,11 +170,15 @@ GluePieces findGluePieces(const QuadMesh& cut,
           run.front() != input.opposite(seen.halfedges.back()))
           throw std::runtime_error("the two sides of a feature curve piece at input vertex " +
             std::to_string(input.tail(run.front())) + " do not match");
-        result.ofArc[a].push_back({ piece, false });
+        ofIt.push_back({ piece, false });
       }
       i = end;
     }
-  }
+  };
+  for (int a = 0; a < arcs; ++a)
+    cutIntoPieces(result.halfedgesOfArc[a], result.ofArc[a]);
+  for (size_t l = 0; l < turned.size(); ++l)
+    cutIntoPieces(turned[l], result.ofLoop[l]);
   return result;
 }
 
@@ -158,11 +192,14 @@ namespace
 struct GlueProgram
 {
   std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
-  std::vector<int> pieceColumn, chordColumn;
+  std::vector<int> pieceColumn, chordColumn, bandColumn;
   std::vector<std::pair<int, int>> slackOfArc; ///< elastic: per arc (surplus, deficit), or -1
   std::string error;
 
-  GlueProgram(const GluePieces& pieces, const Chords& chords, bool elastic)
+  GlueProgram(const GluePieces& pieces,
+    const Chords& chords,
+    bool elastic,
+    const std::vector<GlueBand>* bands)
   {
     const double infinity = std::numeric_limits<double>::infinity();
     solver->setThreads(1, true);
@@ -178,6 +215,10 @@ struct GlueProgram
                                              : solver->addColumn(0, 1, infinity, true);
       if (piece.onCurve && !piece.atInputVertices)
       {
+        // 2 per segment either way (samplesOfPiece): fewer segments skip input vertices, each
+        // output edge that does cutting the crease's corner; more split input edges, on the crease,
+        // but beside new quads. (1 above took cylinder_f1500_s0 from 94.3 to 97.2 % kept but
+        // qm_aquadom_quad from 100 to 97.3: its 35.1° crease falls below the angle beside them.)
         const int deviation = solver->addColumn(2, 0, infinity, false);
         solver->addRow({ pieceColumn[p], deviation }, { 1, -1 }, -infinity, edges);
         solver->addRow({ pieceColumn[p], deviation }, { 1, 1 }, edges, infinity);
@@ -222,6 +263,32 @@ struct GlueProgram
       }
       solver->addRow(columns, coefficients, 0, 0);
     }
+    // A band's rims: n_around - Σ pieces = 0 on each. Its sizing only breaks ties (0.25 per
+    // segment, below a curve piece's 1 or 2): the neighbours' chords decide, and where they do
+    // not the rims stay at the input's vertices. At a chord's weight it pulled quadwild_joint's
+    // chords down to 1 segment on a 2-edge patch side bent at its node: an inverted quad.
+    // Kept hard in the elastic program too: its rims have equal edge counts, so pieces fixed at
+    // theirs never contradict it, and free pieces can always follow.
+    for (const GlueBand& band : bands ? *bands : std::vector<GlueBand>{})
+    {
+      const double wanted = band.wanted;
+      bandColumn.push_back(solver->addColumn(0, 3, infinity, true));
+      const int deviation = solver->addColumn(0.25, 0, infinity, false);
+      solver->addRow({ bandColumn.back(), deviation }, { 1, -1 }, -infinity, wanted);
+      solver->addRow({ bandColumn.back(), deviation }, { 1, 1 }, wanted, infinity);
+      for (const int loop : band.loops)
+      {
+        std::vector<int> columns{ bandColumn.back() };
+        std::vector<double> coefficients{ 1 };
+        for (const auto& [piece, forward] : pieces.ofLoop[loop])
+        {
+          (void)forward;
+          columns.push_back(pieceColumn[piece]);
+          coefficients.push_back(-1);
+        }
+        solver->addRow(columns, coefficients, 0, 0);
+      }
+    }
   }
 };
 
@@ -241,9 +308,10 @@ std::string describePiece(const GluePiece& piece, const QuadMesh& input)
 std::string diagnoseGlue(const GluePieces& pieces,
   const Chords& chords,
   const QuadMesh& input,
+  const std::vector<GlueBand>* bands,
   std::vector<int>& conflicting)
 {
-  GlueProgram elastic(pieces, chords, true);
+  GlueProgram elastic(pieces, chords, true, bands);
   const MipStatus status = elastic.solver->solve();
   if (!elastic.error.empty() || (status != MipStatus::Optimal && status != MipStatus::Feasible))
     return "";
@@ -285,9 +353,10 @@ bool solveGlueCounts(const GluePieces& pieces,
   Chords& chords,
   std::vector<int>& pieceSegments,
   std::string& why,
-  std::vector<int>* conflictingPieces)
+  std::vector<int>* conflictingPieces,
+  std::vector<GlueBand>* bands)
 {
-  GlueProgram program(pieces, chords, false);
+  GlueProgram program(pieces, chords, false, bands);
   if (!program.error.empty())
   {
     why = program.error;
@@ -300,7 +369,7 @@ bool solveGlueCounts(const GluePieces& pieces,
     why = status == MipStatus::Infeasible
       ? "no segment counts glue the two sides of the feature curves (the cut layout forces "
         "different counts on one curve piece" +
-        diagnoseGlue(pieces, chords, input, conflicting) + ")"
+        diagnoseGlue(pieces, chords, input, bands, conflicting) + ")"
       : "the glue's segment counts were not found in time";
     std::sort(conflicting.begin(), conflicting.end());
     conflicting.erase(std::unique(conflicting.begin(), conflicting.end()), conflicting.end());
@@ -316,6 +385,8 @@ bool solveGlueCounts(const GluePieces& pieces,
   for (size_t c = 0; c < chords.segments.size(); ++c)
     if (program.chordColumn[c] >= 0)
       chords.segments[c] = static_cast<int>(std::llround(x[program.chordColumn[c]]));
+  for (size_t b = 0; bands && b < bands->size(); ++b)
+    (*bands)[b].segments = static_cast<int>(std::llround(x[program.bandColumn[b]]));
   return true;
 }
 
@@ -333,23 +404,50 @@ std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
       samples.push_back({ m, 0.0 });
     return samples;
   }
-  std::vector<double> cumulative(edges + 1, 0.0);
+  std::vector<double> length(edges), cumulative(edges + 1, 0.0);
   for (int k = 0; k < edges; ++k)
-    cumulative[k + 1] = cumulative[k] +
+  {
+    length[k] =
       (positions[mesh.tip(piece.halfedges[k])] - positions[mesh.tail(piece.halfedges[k])]).norm();
-  int k = 0;
+    cumulative[k + 1] = cumulative[k] + length[k];
+  }
+  // The output's curve edges should lie on the input's: a sample between two input vertices
+  // makes an output edge that cuts the corner at the vertex it skips, off a curved crease by its
+  // sagitta (cylinder_f1500_s0's rims resampled by equal arc length kept 69 % of their sharp-edge
+  // samples). So more segments than edges split input edges (each into whole parts, the longest
+  // parts split first), and fewer keep a subset of the input's vertices (the one nearest each
+  // equal arc-length position, in order).
+  if (n > edges)
+  {
+    std::vector<int> parts(edges, 1);
+    for (int extra = n - edges; extra > 0; --extra)
+    {
+      int longest = 0;
+      for (int k = 1; k < edges; ++k)
+        if (length[k] * parts[longest] > length[longest] * parts[k])
+          longest = k;
+      ++parts[longest];
+    }
+    for (int k = 0; k < edges; ++k)
+    {
+      for (int j = 1; j < parts[k]; ++j)
+        samples.push_back({ k, double(j) / parts[k] });
+      if (k + 1 < edges)
+        samples.push_back({ k + 1, 0.0 });
+    }
+    return samples;
+  }
+  int last = 0;
   for (int m = 1; m < n; ++m)
   {
     const double wanted = cumulative[edges] * double(m) / n;
-    while (k + 1 < edges && cumulative[k + 1] <= wanted)
-      ++k;
-    const double span = cumulative[k + 1] - cumulative[k];
-    double fraction = span > 0 ? (wanted - cumulative[k]) / span : 0.0;
-    fraction = std::min(std::max(fraction, 0.0), 1.0);
-    if (fraction > 1 - 1e-12)
-      samples.push_back({ k + 1, 0.0 });
-    else
-      samples.push_back({ k, fraction });
+    // Vertex v in (last, edges - (n - m)) closest to `wanted`: room is left for the rest.
+    int best = last + 1;
+    for (int v = last + 1; v <= edges - (n - m); ++v)
+      if (std::abs(cumulative[v] - wanted) < std::abs(cumulative[best] - wanted))
+        best = v;
+    samples.push_back({ best, 0.0 });
+    last = best;
   }
   return samples;
 }

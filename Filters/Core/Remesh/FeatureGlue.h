@@ -56,15 +56,32 @@ struct GluePieces
   std::vector<std::vector<std::pair<int, bool>>> ofArc;
   /// Per layout arc: its halfedges in order (boundary arcs of remeshed patches only).
   std::vector<std::vector<Halfedge>> halfedgesOfArc;
+  /// Per closed loop given to findGluePieces (a gridded band's rim, BandGrid.h): its pieces in
+  /// order, like ofArc, and its halfedges, turned to start at a piece end.
+  std::vector<std::vector<std::pair<int, bool>>> ofLoop;
+  std::vector<std::vector<Halfedge>> halfedgesOfLoop;
 };
 
 /// Finds the pieces of the boundary arcs of the remeshed patches (`remeshed` per patch) of
-/// `layout` (on the cut mesh). Throws std::runtime_error when an arc's boundary edge is only
-/// partly a polygon edge (a layout the glue cannot read). Cost: O(boundary edges).
+/// `layout` (on the cut mesh) and of the closed boundary `loops` of the cut mesh (halfedges in
+/// boundary order: the rims of gridded bands, whose faces count as remeshed). A loop on which
+/// no piece would end (a curve between two bands) is split at its smallest input vertex, the
+/// same on both sides. Throws std::runtime_error when an arc's boundary edge is only partly a
+/// polygon edge (a layout the glue cannot read). Cost: O(boundary edges).
 GluePieces findGluePieces(const QuadMesh& cut,
   const Layout& layout,
   const FeatureGlue& glue,
-  const std::vector<char>& remeshed);
+  const std::vector<char>& remeshed,
+  const std::vector<std::vector<Halfedge>>& loops = {});
+
+/// A gridded band in the count program: the sums of the pieces on its two rims (loops of
+/// GluePieces) are one count n_around >= 3, wanted near `wanted` (its sizing); `segments` gets it.
+struct GlueBand
+{
+  int loops[2] = { -1, -1 };
+  int wanted = 3;
+  int segments = 0;
+};
 
 /// Segment counts that glue: one count n_p >= 1 per piece, the count of every chord the sum of
 /// its arcs' pieces (each arc), a piece with a passed-through side exactly its edge count.
@@ -75,18 +92,23 @@ GluePieces findGluePieces(const QuadMesh& cut,
 /// holds the new counts and `pieceSegments` one per piece; false (with `why`) when no counts
 /// glue; then `why` names up to three arcs that cannot agree (by the input vertices of their
 /// pieces on `input`, the uncut mesh), found by a second program whose sums may be violated.
-/// `conflictingPieces` (when given) gets the pieces of all those arcs, sorted.
-/// Cost: one MIP of (chords + pieces) × 2 columns (two when infeasible).
+/// `conflictingPieces` (when given) gets the pieces of all those arcs, sorted. `bands` (when
+/// given): each band's rims sum to its n_around, which costs |n_around - wanted| like a chord, so
+/// that the neighbours' chords decide the rim pieces instead of the band's input edges.
+/// Cost: one MIP of (chords + pieces + bands) × 2 columns (two when infeasible).
 bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
   std::string& why,
-  std::vector<int>* conflictingPieces = nullptr);
+  std::vector<int>* conflictingPieces = nullptr,
+  std::vector<GlueBand>* bands = nullptr);
 
 /// Where the samples m = 1 .. n-1 of a piece with `n` segments lie along it: (edge index, fraction
-/// in [0, 1)) in the piece's own order; at the input vertices (fraction 0) when n equals its
-/// edge count, else at equal arc length along the piece's polyline (the input's curve).
+/// in [0, 1)) in the piece's own order, so that the output's edges lie on the input's: at the
+/// input vertices (fraction 0) when n equals its edge count; with more segments at every input
+/// vertex and splitting the input edges into equal parts (longest parts split first); with fewer
+/// at the input vertices nearest to equal arc-length positions. Cost: O(n × edges).
 std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
   int n,
   const QuadMesh& mesh,

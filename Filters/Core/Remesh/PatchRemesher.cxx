@@ -3,6 +3,7 @@
 #include "Common/Assert.h"
 #include "Common/UnionFind.h"
 #include "Mesh/FeatureCurves.h"
+#include "Remesh/BandGrid.h"
 #include "Remesh/ChordSizing.h"
 #include "Remesh/FeatureGlue.h"
 #include "Remesh/FeatureSnapping.h"
@@ -183,6 +184,8 @@ public:
         }
         ++result_.remeshedPatches;
       }
+    for (size_t b = 0; b < bands_.size(); ++b)
+      gridBand(static_cast<int>(b));
     passThroughComponentsWithoutSingularity();
     const auto meshed = std::chrono::steady_clock::now();
     result_.remeshSeconds = std::chrono::duration<double>(meshed - start_).count();
@@ -211,6 +214,46 @@ private:
           componentHasSingular_[componentOfFace_[f]] = 1;
           anySingular_ = true;
         }
+    findBands(n);
+  }
+
+  /// The components without singular vertex that are regular annuli (BandGrid.h), when glued
+  /// and sized: they are remeshed as grids of the sizing instead of passed through at the
+  /// input's resolution, which fixed their rims at the input's edge counts (so the caps of
+  /// cylinder_f1500_s0, whose chords run rim to rim over different edge counts, could not
+  /// glue) and kept thousands of faces off the sizing (qm_rockerarm 3843, joint_fine 6804).
+  /// A mesh without any singular vertex, cut or uncut, is still passed through as it was (the
+  /// cut corners of osd_catmark_torus, a regular 4 × 8 torus, are singular, the torus is not).
+  void findBands(int components)
+  {
+    componentBand_.assign(components, -1);
+    if (!glue_ || uniform_ || !anySingular_)
+      return;
+    const QuadMesh& uncut = glue_->input;
+    bool uncutSingular = false;
+    for (Vertex v = 0; v < uncut.numberOfVertices() && !uncutSingular; ++v)
+      uncutSingular = uncut.isSingular(v);
+    if (!uncutSingular)
+      return;
+    std::vector<int> faces(components, 0);
+    std::vector<Halfedge> boundary(components, invalidIndex);
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+    {
+      ++faces[componentOfFace_[f]];
+      for (int c = 0; c < 4; ++c)
+        if (boundary[componentOfFace_[f]] == invalidIndex &&
+          mesh_.isBoundaryHalfedge(QuadMesh::halfedge(f, c)))
+          boundary[componentOfFace_[f]] = QuadMesh::halfedge(f, c);
+    }
+    for (int c = 0; c < components; ++c)
+    {
+      Band band;
+      if (componentHasSingular_[c] || boundary[c] == invalidIndex ||
+        !findBand(mesh_, positions_, boundary[c], faces[c], band))
+        continue;
+      componentBand_[c] = static_cast<int>(bands_.size());
+      bands_.push_back(std::move(band));
+    }
   }
 
   /// Flat patches first, so that a patch with removed singularities inside (no chart) finds the
@@ -237,7 +280,7 @@ private:
     std::vector<int> vertexOut(mesh_.numberOfVertices(), -1);
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
     {
-      if (componentHasSingular_[componentOfFace_[f]])
+      if (componentHasSingular_[componentOfFace_[f]] || componentBand_[componentOfFace_[f]] >= 0)
         continue;
       std::vector<int> ids;
       for (Vertex v : mesh_.face(f))
@@ -348,16 +391,24 @@ private:
         if (sized[p])
           area += chords.length[chords.firstChordOfPatch[p]] *
             chords.length[chords.secondChordOfPatch[p]];
+      // Gridded bands are sized with the patches' h; the target counts them at that h too.
+      double bandArea = 0;
+      for (const Band& band : bands_)
+        bandArea += band.aroundLength * band.acrossLength;
       if (options_.sizing == RemeshSizing::TargetFaceCount)
       {
-        result_.edgeLength = edgeLengthForFaceCount(chords, sized, options_.targetFaces);
+        // The patches' share of N: the bands take theirs at the same h.
+        const long long patchFaces = bandArea > 0
+          ? std::max(1LL, std::llround(double(options_.targetFaces) * area / (area + bandArea)))
+          : options_.targetFaces;
+        result_.edgeLength = edgeLengthForFaceCount(chords, sized, patchFaces);
         result_.targetFaces = double(options_.targetFaces);
       }
       else if (options_.targetEdgeLength > 0)
       {
         result_.edgeLength = options_.targetEdgeLength;
         sizeChords(chords, result_.edgeLength);
-        result_.targetFaces = area / (result_.edgeLength * result_.edgeLength);
+        result_.targetFaces = (area + bandArea) / (result_.edgeLength * result_.edgeLength);
       }
       else
       {
@@ -365,9 +416,9 @@ private:
         // faces. Rounding n(c) on short chords (L ~ 1.4 h0 gives 1) can miss that count by a
         // third on meshes with many small patches, so h is calibrated to hit it.
         const double h0 = meanInputEdgeLength();
-        result_.targetFaces = area / (h0 * h0);
+        result_.targetFaces = (area + bandArea) / (h0 * h0);
         result_.edgeLength =
-          edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(result_.targetFaces)));
+          edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(area / (h0 * h0))));
       }
       if (glue_)
         glueCounts(chords, sized);
@@ -423,9 +474,22 @@ private:
   void glueCounts(Chords& chords, const std::vector<char>& sized)
   {
     vertexPoint_.assign(glue_->positions.size(), -1);
+    // Each band's two rims are loops of pieces; its n_around is wanted at the sizing.
+    std::vector<std::vector<Halfedge>> loops;
+    glueBands_.assign(bands_.size(), GlueBand{});
+    for (size_t b = 0; b < bands_.size(); ++b)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        glueBands_[b].loops[side] = static_cast<int>(loops.size());
+        loops.push_back(bands_[b].rim[side]);
+      }
+      glueBands_[b].wanted =
+        std::max(3, static_cast<int>(std::lround(bands_[b].aroundLength / result_.edgeLength)));
+    }
     try
     {
-      pieces_ = findGluePieces(mesh_, layout_, *glue_, sized);
+      pieces_ = findGluePieces(mesh_, layout_, *glue_, sized, loops);
     }
     catch (const std::runtime_error& e)
     {
@@ -433,7 +497,8 @@ private:
       return;
     }
     std::vector<int> conflicting;
-    if (!solveGlueCounts(pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting))
+    if (!solveGlueCounts(
+          pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
     {
       // The pieces' own edges, not their whole curves: the rest of a curve stays cut (its new
       // ends are slit ends). Whole curves (same session, sharp-edge samples kept):
@@ -479,15 +544,29 @@ private:
       // they are the input's own quads there, and the crease's dihedral angle is theirs; smoothed,
       // a crease just above the feature angle fell below it (qm_aquadom_quad's 35.1° edge: 98.6 %
       // of sharp-edge samples kept instead of 100 %; fandisk 99.8 -> 100 %).
-      for (const auto& q : result_.mesh.polygons)
+      // But the free corners of a quad inverted as placed stay free: held, it stays inverted (a
+      // patch side bent at a node, sampled more coarsely than the input: quadwild_joint's 1 × 1
+      // patch beside its gridded band, held by its neighbours along the curve), and `run` would
+      // fall back to the uncut layout.
+      const std::vector<char> free = movable;
+      const auto& points = result_.mesh.points;
+      std::vector<char> inverted(result_.mesh.polygons.size(), 0);
+      for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
       {
+        const auto& q = result_.mesh.polygons[f];
+        inverted[f] =
+          quadScaledJacobian(points[q[0]], points[q[1]], points[q[2]], points[q[3]]) <= 0;
         int pinnedCorners = 0;
         for (const int v : q)
           pinnedCorners += pinned_[v];
-        if (pinnedCorners >= 2)
+        if (pinnedCorners >= 2 && !inverted[f])
           for (const int v : q)
             movable[v] = 0;
       }
+      for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
+        if (inverted[f])
+          for (const int v : result_.mesh.polygons[f])
+            movable[v] = free[v];
       result_.smoothing = smoothOnSurface(glue_->input,
         glue_->positions,
         result_.mesh,
@@ -783,7 +862,6 @@ private:
     const Index& index,
     const UvOf& uvOf)
   {
-    static const double cu[4] = { 0, 1, 1, 0 }, cv[4] = { 0, 0, 1, 1 };
     QL_ASSERT(half.forward, "a boundary arc has only its left half-arc");
     const int n = s % 2 == 0 ? n1 : n2;
     const std::vector<Halfedge>& hs = pieces_.halfedgesOfArc[half.arc];
@@ -796,26 +874,39 @@ private:
       ++m;
       QL_ASSERT(m < n, "a glued side has more samples than segments");
       const auto [i, j] = sideSampleNode(s, m, n1, n2);
-      const int k = static_cast<int>(std::floor(position));
-      const double fraction = position - k;
-      const Vertex inputVertex = glue_->inputVertex[mesh_.tail(hs[k])];
-      int& id = fraction == 0 ? vertexPoint_[inputVertex] : slot;
-      if (id < 0)
-      {
-        const int c = QuadMesh::cornerOf(hs[k]), d = (c + 1) & 3;
-        const SurfacePoint where{ QuadMesh::faceOf(hs[k]),
-          Vec2(
-            (1 - fraction) * cu[c] + fraction * cu[d], (1 - fraction) * cv[c] + fraction * cv[d]) };
-        id = addPoint(where, uvOf(i, j), fraction == 0 && glue_->onCurve[inputVertex] != 0);
-      }
       const double t = position / edges;
-      grid_[index(i, j)] = id;
+      grid_[index(i, j)] = gluedPoint(hs, position, slot, uvOf(i, j));
       chart_[index(i, j)] = (1 - t) * a + t * b;
     };
     int unused = -1;
     for (const auto& [position, slot] : gluedSamples(half.arc))
       place(position, slot ? *slot : unused);
     QL_ASSERT(m == n - 1, "a glued side's pieces do not add up to its segment count");
+  }
+
+  /// The point of the glued sample `position` edges along the boundary halfedges `hs`, at its
+  /// exact place on a mesh edge and shared with the other side of the curve: by input vertex
+  /// when at one (pinned when on a curve), else by `slot` (the piece sample's id).
+  int gluedPoint(const std::vector<Halfedge>& hs, double position, int& slot, const Vec2& uv)
+  {
+    static const double cu[4] = { 0, 1, 1, 0 }, cv[4] = { 0, 0, 1, 1 };
+    const int k = static_cast<int>(std::floor(position));
+    const double fraction = position - k;
+    const Vertex inputVertex = glue_->inputVertex[mesh_.tail(hs[k])];
+    int& id = fraction == 0 ? vertexPoint_[inputVertex] : slot;
+    if (id < 0)
+    {
+      const int c = QuadMesh::cornerOf(hs[k]), d = (c + 1) & 3;
+      const SurfacePoint where{ QuadMesh::faceOf(hs[k]),
+        Vec2(
+          (1 - fraction) * cu[c] + fraction * cu[d], (1 - fraction) * cv[c] + fraction * cv[d]) };
+      // Curve samples stay where placed: at an input vertex, or on a curve edge (the part of a
+      // split input edge), where sliding along the curve would cut the corner at a vertex.
+      const bool onCurve = fraction == 0 ? glue_->onCurve[inputVertex] != 0
+                                         : glue_->features.isFeatureHalfedge[hs[k]] != 0;
+      id = addPoint(where, uv, onCurve);
+    }
+    return id;
   }
 
   /// The samples of a glued arc along its left half-arc: position in edges from its start and
@@ -843,6 +934,91 @@ private:
         result.push_back({ double(offset), nullptr });
     }
     return result;
+  }
+
+  /// The samples of a band's rim loop: every piece's start (an input vertex) and its samples,
+  /// by position in edges along the loop's halfedges; Σ pieces' counts = n_around of them.
+  std::vector<std::pair<double, int*>> gluedLoopSamples(int loop)
+  {
+    std::vector<std::pair<double, int*>> result;
+    int offset = 0;
+    for (const auto& [piece, forward] : pieces_.ofLoop[loop])
+    {
+      const int e = static_cast<int>(pieces_.pieces[piece].halfedges.size());
+      const auto& samples = pieceSamples_[piece];
+      const int count = static_cast<int>(samples.size());
+      result.push_back({ double(offset), nullptr });
+      for (int i = 0; i < count; ++i)
+      {
+        const int own = forward ? i : count - 1 - i;
+        const double along = samples[own].first + samples[own].second;
+        result.push_back({ offset + (forward ? along : e - along), &pieceSampleIds_[piece][own] });
+      }
+      offset += e;
+    }
+    return result;
+  }
+
+  /// Band b as an n_around × n_across grid (BandGrid.h): each rim's points are its glued samples
+  /// (welded with the neighbour beyond the curve), rim 0's sample i is joined to rim 1's paired
+  /// sample by a straight line of the band's chart and the n_across - 1 rows between lie on it at
+  /// equal chart steps, located on the input surface through the chart; the usual smoothing
+  /// follows. n_across = round(acrossLength / h), at least 1.
+  void gridBand(int b)
+  {
+    const Band& band = bands_[b];
+    const int n = glueBands_[b].segments;
+    const int nAcross =
+      std::max(1, static_cast<int>(std::lround(band.acrossLength / result_.edgeLength)));
+    const int patch = layout_.patchOfFace[band.faces.front()];
+    // Per rim: (chart u, point id) of its samples, by increasing u.
+    std::vector<std::pair<double, int>> rim[2];
+    for (int side = 0; side < 2; ++side)
+    {
+      const int loop = glueBands_[b].loops[side];
+      const std::vector<Halfedge>& hs = pieces_.halfedgesOfLoop[loop];
+      int unused = -1;
+      for (const auto& [position, slot] : gluedLoopSamples(loop))
+      {
+        const int k = static_cast<int>(std::floor(position));
+        const double u = band.rimU(side, hs[k], position - k);
+        QL_ASSERT(u >= 0, "a band's rim sample is not on its rim");
+        rim[side].push_back({ std::fmod(u, double(band.around)),
+          gluedPoint(hs, position, slot ? *slot : unused, Vec2(u / band.around, side)) });
+      }
+      QL_ASSERT(
+        static_cast<int>(rim[side].size()) == n, "a band's rim does not have n_around samples");
+      std::sort(rim[side].begin(), rim[side].end());
+    }
+    std::vector<double> u0(n), u1(n);
+    for (int i = 0; i < n; ++i)
+    {
+      u0[i] = rim[0][i].first;
+      u1[i] = rim[1][i].first;
+    }
+    int shift = 0;
+    const std::vector<double> paired = pairRimSamples(u0, u1, band.around, shift);
+    std::vector<int> row(static_cast<size_t>(n) * (nAcross + 1), -1);
+    const auto at = [&](int i, int j) { return static_cast<size_t>(j) * n + (i % n); };
+    for (int i = 0; i < n; ++i)
+    {
+      row[at(i, 0)] = rim[0][i].second;
+      row[at(i, nAcross)] = rim[1][(i + shift) % n].second;
+      for (int j = 1; j < nAcross; ++j)
+      {
+        const double t = double(j) / nAcross;
+        row[at(i, j)] = addPoint(
+          band.point((1 - t) * u0[i] + t * paired[i], t * band.across), Vec2(double(i) / n, t));
+      }
+    }
+    for (int j = 0; j < nAcross; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        result_.mesh.polygons.push_back(
+          { row[at(i, j)], row[at(i + 1, j)], row[at(i + 1, j + 1)], row[at(i, j + 1)] });
+        result_.patchOfFace.push_back(patch);
+      }
+    ++result_.griddedBands;
   }
 
   /// The side opposite a glued side in a patch is sampled at the same chart parameters (mirrored),
@@ -889,8 +1065,11 @@ private:
   const bool uniform_;
   const int k_;
   const FeatureGlue* glue_;
-  GluePieces pieces_;                                             ///< glue: the curve pieces
-  std::vector<int> pieceSegments_;                                ///< glue: per piece its count
+  GluePieces pieces_;               ///< glue: the curve pieces
+  std::vector<Band> bands_;         ///< glue: the components remeshed as band grids
+  std::vector<int> componentBand_;  ///< per component: its band, or -1
+  std::vector<GlueBand> glueBands_; ///< per band: its rim loops in pieces_ and n_around
+  std::vector<int> pieceSegments_;  ///< glue: per piece its count
   std::vector<std::vector<std::pair<int, double>>> pieceSamples_; ///< glue: per piece
   std::vector<std::vector<int>> pieceSampleIds_;        ///< glue: per piece sample its point or -1
   std::vector<int> vertexPoint_;                        ///< glue: per input vertex its point or -1

@@ -67,7 +67,8 @@ enum class RemeshStatus
   InvalidLayout  ///< a patch to remesh is not valid (see checkLayout); output left empty
 };
 
-/// The remeshed surface. Faces of components without singular vertex are passed through.
+/// The remeshed surface. Faces of components without singular vertex are passed through, but
+/// for regular annuli of a glued cut (griddedBands, BandGrid.h).
 struct RemeshResult
 {
   RemeshStatus status = RemeshStatus::InvalidLayout;
@@ -86,6 +87,9 @@ struct RemeshResult
   SmoothingResult smoothing;
   double remeshSeconds = 0, smoothingSeconds = 0; ///< wall time of the meshing and smoothing
   int remeshedPatches = 0;
+  /// Glue: components without singular vertex remeshed as band grids (BandGrid.h) instead of
+  /// passed through; their faces have the layout patch of their first input face.
+  int griddedBands = 0;
   int passedThroughFaces = 0;
   std::string message; ///< why, when status != Remeshed
   /// Glue whose counts are infeasible: the feature edges (input point pairs) of the pieces on
@@ -97,7 +101,8 @@ struct RemeshResult
 /// exactly the paper's remesh described below. Sized modes: a patch is an n(c1) × n(c2) grid of
 /// its two chords (ChordSizing.h), arcs are sampled by surface arc length, the interior filled by
 /// Coons interpolation in the flat chart, and the whole mesh is then smoothed on the surface
-/// (SurfaceSmoothing.h); the face count is Σ n(c1) n(c2) + passed-through faces.
+/// (SurfaceSmoothing.h); the face count is Σ n(c1) n(c2) + passed-through faces (+ the glue's
+/// band grids, n_around × n_across each; targetFaces counts them at the sizing).
 /// UniformGrid: develops the patch into
 /// its flat integer-grid chart (a rigid transform per polygon: a quarter-turn rotation plus an
 /// integer translation), maps the unit square's K×K grid bilinearly onto the chart

@@ -14,6 +14,7 @@
 #include "PortGraph/PortGraphProblem.h"
 #include "Remesh/FeatureGlue.h"
 #include "Remesh/PatchRemesher.h"
+#include "Remesh/SurfaceSmoothing.h"
 
 #include <gtest/gtest.h>
 
@@ -71,7 +72,10 @@ struct Glued
 };
 
 /// Cut `input` along its feature curves, optimise the layout on the cut mesh and remesh it glued.
-Glued glueRemesh(const ql::PolygonMesh& input, int sweeps = 30)
+Glued glueRemesh(const ql::PolygonMesh& input,
+  int sweeps = 30,
+  double edgeLength = 0,
+  bool portsExpected = true)
 {
   const ql::QuadMesh mesh = connectivity(input);
   const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
@@ -80,12 +84,14 @@ Glued glueRemesh(const ql::PolygonMesh& input, int sweeps = 30)
   const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
   const ql::OptimalLayoutResult layout =
     ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
-  EXPECT_TRUE(layout.check.isValid()) << layout.message;
+  // Without ports (singular vertices only at boundary corners) the layout is B itself.
+  EXPECT_TRUE(layout.check.isValid() || !portsExpected) << layout.message;
   const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
   EXPECT_EQ(glue.features.numberOfFeatureEdges, features.numberOfFeatureEdges);
   ql::RemeshOptions options;
   options.glue = &glue;
   options.smoothing.sweeps = sweeps;
+  options.targetEdgeLength = edgeLength;
   Glued glued;
   glued.result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
   glued.layoutPatches = static_cast<int>(layout.layout.patches.size());
@@ -170,6 +176,76 @@ TEST(FeatureGlue, NodesOnOneSideOnlySplitTheOtherSidesArc)
   // The raised flange is one patch whose crease side is one arc; the flat flange's layout
   // nodes on the crease split it into several pieces, all sampled at the input's vertices.
   EXPECT_GT(glued.layoutPatches, 2);
+}
+
+TEST(FeatureGlue, TubeBetweenTwoRimsIsGriddedAtTheSizingAndWeldedToItsCaps)
+{
+  // Cut along its two rims, the side of a capped cylinder is an annulus without singular vertex
+  // (no separatrix layout); each cap a disk with 4 corners (valence 1, no ports: B is the
+  // layout), one patch. The side's rows are twice as fine as h = the caps' edge length: passed
+  // through, it kept its 4k × rows quads (768) and fixed the rims at their edges; gridded, it
+  // is n_around × round(height / h), its rims sampled where the caps' chords put them, welded.
+  const int k = 8, rows = 24;
+  const double height = 2.4, h = 0.2; // the caps' edges ~0.2, the side's rows 0.1 apart
+  const ql::PolygonMesh input = ql::makeCappedCylinder(k, rows, height);
+  const Glued glued = glueRemesh(input, 30, h, false);
+  const ql::RemeshResult& result = glued.result;
+  ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
+  EXPECT_EQ(result.griddedBands, 1);
+  EXPECT_EQ(result.passedThroughFaces, 0);
+  const ql::PolygonMesh& output = result.mesh;
+  ASSERT_TRUE(ql::validateQuadMesh(output).isValid()); // pure quad, manifold
+  const ql::QuadMesh in = connectivity(input), out = connectivity(output);
+  EXPECT_EQ(out.eulerCharacteristic(), in.eulerCharacteristic());
+  EXPECT_TRUE(out.boundaryLoops().empty()) << "an open cut edge: a rim not welded to its cap";
+  EXPECT_NEAR(double(output.polygons.size()), result.targetFaces, 0.25 * result.targetFaces);
+  for (const auto& q : output.polygons)
+    EXPECT_GT(ql::quadScaledJacobian(
+                output.points[q[0]], output.points[q[1]], output.points[q[2]], output.points[q[3]]),
+      0);
+
+  // The band's faces (not all corners in one cap's plane): about (2π / h) × (height / h).
+  const auto inCap = [&](int v, double z) { return std::abs(output.points[v].z() - z) < 1e-9; };
+  int bandFaces = 0;
+  for (const auto& q : output.polygons)
+  {
+    bool bottom = true, top = true;
+    for (const int v : q)
+    {
+      bottom = bottom && inCap(v, 0);
+      top = top && inCap(v, height);
+    }
+    bandFaces += bottom || top ? 0 : 1;
+  }
+  const double sized = (2 * M_PI / h) * (height / h);
+  EXPECT_NEAR(bandFaces, sized, 0.25 * sized);
+  // Each rim is a closed row of output edges with as many points on both rims (n_around), at
+  // the caps' sizing rather than the input's 4k edges.
+  const double rimRadius = std::cos(M_PI / (4 * k)) - 1e-9; // the rims are inscribed polygons
+  for (const double z : { 0.0, height })
+  {
+    std::map<int, int> rimNeighbours;
+    for (size_t v = 0; v < output.points.size(); ++v)
+      if (inCap(static_cast<int>(v), z) &&
+        std::hypot(output.points[v].x(), output.points[v].y()) > rimRadius)
+        rimNeighbours[static_cast<int>(v)] = 0;
+    std::set<std::pair<int, int>> edges;
+    for (const auto& q : output.polygons)
+      for (int c = 0; c < 4; ++c)
+      {
+        const int a = q[c], b = q[(c + 1) % 4];
+        if (rimNeighbours.count(a) && rimNeighbours.count(b) &&
+          edges.insert({ std::min(a, b), std::max(a, b) }).second)
+        {
+          ++rimNeighbours[a];
+          ++rimNeighbours[b];
+        }
+      }
+    const double around = 2 * M_PI / h;
+    EXPECT_NEAR(double(rimNeighbours.size()), around, 0.25 * around) << "rim at z = " << z;
+    for (const auto& [v, neighbours] : rimNeighbours)
+      EXPECT_EQ(neighbours, 2) << "rim point " << v << " at z = " << z;
+  }
 }
 
 TEST(FeatureGlue, GlueOfCutRestoresTheUncutMesh)
