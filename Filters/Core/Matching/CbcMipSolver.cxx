@@ -146,6 +146,7 @@ public:
   }
   void setMonitor(MipMonitor* monitor) override { monitor_ = monitor; }
   void setCliqueModelTuning(bool on) override { cliqueTuning_ = on; }
+  void setPreprocessing(bool on) override { preprocess_ = on; }
 
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
@@ -173,12 +174,13 @@ public:
       }
       model.setMIPStart(start);
     }
-    const std::string seconds = std::to_string(timeLimit_);
+    const bool preprocess = preprocess_ && monitor_ != nullptr;
+    // Preprocessed: no limit of CBC's own (setPreprocessing); the monitor stops it.
+    const std::string seconds = std::to_string(preprocess ? 1e9 : timeLimit_);
     const std::string gap = std::to_string(gap_);
     const std::string threads = std::to_string(threads_ + (deterministic_ ? 100 : 0));
-    // CBC 2.10.8 crashes in CglPreProcess::postProcess when the limit strikes inside a
-    // preprocessed search (seen with loaded clique models); our rows need no preprocessing.
-    // Clique tuning: CglProbing trips Clp's assertion lowerValue <= upperValue in
+    // Preprocessing only on request (MipSolver::setPreprocessing: CBC's own limit must then be
+    // off). Clique tuning: CglProbing trips Clp's assertion lowerValue <= upperValue in
     // ClpNonLinearCost (an abort from CbcModel::branchAndBound's computeLargestAway) on the clique
     // model of fandisk_like_f8000 at ε = 0; Gomory cuts and the heuristics cost more than they
     // give once the tree's incumbent is the start.
@@ -187,7 +189,7 @@ public:
       "-log",
       "0",
       "-preprocess",
-      "off",
+      preprocess ? "on" : "off",
       "-timeMode",
       "elapsed",
       "-seconds",
@@ -302,6 +304,7 @@ private:
   bool deterministic_ = true;
   MipMonitor* monitor_ = nullptr;
   bool cliqueTuning_ = false;
+  bool preprocess_ = false;
   std::vector<double> solution_;
   double objective_ = std::numeric_limits<double>::infinity();
   double bound_ = -std::numeric_limits<double>::infinity();

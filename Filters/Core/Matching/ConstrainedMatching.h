@@ -110,6 +110,17 @@ struct MatchingOptions
   /// With several components, the trees run first, each within its budget, and the components
   /// they leave open go to one CBC model together.
   double poorStartGap = 0.15;
+  /// One thread: CBC preprocesses its hand-over model (probing fixes columns and strengthens
+  /// rows into cliques) when it has at most `cbcPreprocessMaximumRows` conflict rows and at least
+  /// `cbcPreprocessMinimumRowShare` rows per conflict pair. Measured (CPU s, one thread, off ->
+  /// on): quadriflow_gargoyle ε = 0.05 (2 370 clique rows for 16 522 pairs) 3.7 -> 2.4,
+  /// suzanne_subdiv_f8000 ε = 0.05 (6 576 pair rows) 1.0 -> 0.5, torus_f30000 ε = 0 (2 223 for
+  /// 15 487) 1.5 -> 1.4; qm_neptune ε = 0.05 (15 055 pair rows) 1.5 -> 1.9, its preprocessing
+  /// alone 1.2 s, hence the cap. Where the cover's cliques are large (few rows per pair) they
+  /// hold what the probing would find, and it only costs: quadriflow_gargoyle ε = 0 (898 rows for
+  /// 75 294 pairs) 0.75 -> 0.91, suzanne_subdiv_f8000 ε = 0 (800 for 42 941) 0.63 -> 0.82.
+  int cbcPreprocessMaximumRows = 10000;
+  double cbcPreprocessMinimumRowShare = 0.05;
   double largeCliqueRowShare = 0.16;
   double poorRootBudgetShare = 0.25;
   /// Progress and abort (STYLE): called about every 0.1 s of solving with the fraction of the

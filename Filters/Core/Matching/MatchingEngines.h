@@ -132,8 +132,8 @@ struct EdgeFixings
 class SharedIncumbent final : public MipMonitor
 {
 public:
-  /// `abortWatch`: a deadline whose progress callback may also stop the search (read from one
-  /// thread only: Deadline is not thread-safe).
+  /// `abortWatch`: a deadline whose expiry or progress callback also stops the search (read from
+  /// one thread only: Deadline is not thread-safe).
   SharedIncumbent(const MatchingProblem& problem,
     const Incumbent& start,
     const Deadline* abortWatch = nullptr);
@@ -155,7 +155,7 @@ public:
   double rootBound() const { return rootBound_; }
   bool stopRequested() override
   {
-    return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
+    return stop_ || (abortWatch_ != nullptr && abortWatch_->expired());
   }
   void solutionFound(const std::vector<double>& values, double objective) override;
   bool betterSolution(double objective, std::vector<double>& values, double& found) override;
@@ -198,12 +198,16 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 /// (CliqueCover.h) instead of one row each: the same integer points, a tighter and smaller LP.
 /// `monitor`: polled by CBC between nodes (see MipMonitor). `fixings`: columns fixed to 0 (their
 /// pairs leave the model); the bound returned is then min(CBC's, fixings->bound).
+/// `monitorStopsAtDeadline`: the monitor stops CBC once `deadline` expires, so CBC may preprocess
+/// a model of at most MatchingOptions::cbcPreprocessMaximumRows conflict rows
+/// (MipSolver::setPreprocessing).
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs = false,
   MipMonitor* monitor = nullptr,
-  const EdgeFixings* fixings = nullptr);
+  const EdgeFixings* fixings = nullptr,
+  bool monitorStopsAtDeadline = false);
 
 /// The tree's share of a one-thread default solve (MatchingOptions::cbcFallback): LEMON
 /// matchings, fewer when each is large.

@@ -129,7 +129,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs,
   MipMonitor* monitor,
-  const EdgeFixings* fixings)
+  const EdgeFixings* fixings,
+  bool monitorStopsAtDeadline)
 {
   MatchingResult result;
   const int numberOfEdges = static_cast<int>(problem.edges.size());
@@ -190,6 +191,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   std::string why = "time or node limit before the MIP finished";
   int rounds = 0;
   int rowsUsed = 0;
+  bool preprocessed = false;
   if (best.objective <= lowerBound)
   {
     // The dive reached the conflict-free bound (always so without edges): nothing for CBC.
@@ -211,6 +213,11 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     solver->setRelativeGap(options.relativeGap);
     solver->setMonitor(monitor);
     solver->setCliqueModelTuning(!(allPairs && !cliqueRowsOfAllPairs));
+    // Preprocessing pays on small models whose cliques are small (MatchingOptions).
+    preprocessed = monitorStopsAtDeadline && monitor != nullptr &&
+      rowsUsed <= options.cbcPreprocessMaximumRows &&
+      rowsUsed >= options.cbcPreprocessMinimumRowShare * static_cast<double>(conflicts.size());
+    solver->setPreprocessing(preprocessed);
     const MipStatus mipStatus = solver->solve();
     if (mipStatus == MipStatus::Failed || mipStatus == MipStatus::Infeasible)
     {
@@ -276,7 +283,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   std::ostringstream message;
   message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
           << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for "
-          << conflicts.size() << " conflict pairs";
+          << conflicts.size() << " conflict pairs" << (preprocessed ? ", preprocessed" : "");
   result.message = message.str();
   return result;
 }

@@ -258,7 +258,9 @@ MatchingResult continueWithCbc(const MatchingProblem& problem,
   const bool largeCliques = tree.conflictRowsUsed > 0 &&
     tree.conflictRowsUsed <= options.largeCliqueRowShare * tree.conflictPairsFound;
   const bool cliqueModel = startGap <= options.poorStartGap || largeCliques;
-  const MatchingResult mip = solveByMip(problem, second, deadline, cliqueModel, &shared, &fixings);
+  // `shared` watches the deadline: CBC may preprocess (MatchingOptions::cbcPreprocessMaximumRows).
+  const MatchingResult mip =
+    solveByMip(problem, second, deadline, cliqueModel, &shared, &fixings, true);
   return combine(tree, mip, "tree, then CBC");
 }
 

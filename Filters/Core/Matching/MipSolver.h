@@ -58,6 +58,13 @@ public:
   /// Tuned for the clique-row model of P1 with a good MIP start: no Gomory cuts and no primal
   /// heuristics (measured on quadriflow_gargoyle at ε = 0.05: 2.5× less CPU to the proof).
   virtual void setCliqueModelTuning(bool on) = 0;
+  /// CBC's preprocessing (probing fixes columns and merges pair rows into cliques) before the
+  /// search. Then the time limit is not passed to CBC: CBC 2.10.8 crashes in
+  /// CglPreProcess::postProcess when its own limit strikes inside a preprocessed search
+  /// (reproduced on qm_neptune at ε = 0.05 with 3-4 s limits); the monitor's stop ends the
+  /// search instead, at its next node, cut pass or heuristic pass. Needs a monitor that stops at
+  /// the deadline; the preprocessing itself is not interruptible.
+  virtual void setPreprocessing(bool on) = 0;
   /// Polled during the search (not owned; may be null).
   virtual void setMonitor(MipMonitor* monitor) = 0;
   virtual MipStatus solve() = 0;

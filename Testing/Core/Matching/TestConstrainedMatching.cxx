@@ -597,6 +597,31 @@ TEST(ConstrainedMatching, TinyTimeLimitNeverWorseThanB)
   }
 }
 
+TEST(ConstrainedMatching, PreprocessedCbcStopsAtTheTimeLimit)
+{
+  // One thread, the tree's budget spent at once, CBC on a preprocessed model that it cannot
+  // prove within the limit: CBC's own limit is off there (CBC 2.10.8 crashes when it strikes
+  // inside a preprocessed search), so only our stop ends it, with the best found and its gap.
+  ql::CrossingSegmentsOptions instance; // as above: no engine proves it within a minute
+  instance.columns = 20;
+  instance.rows = 20;
+  instance.radius = 5.0;
+  instance.coneSlope = 1.4;
+  const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
+  ql::MatchingOptions options;
+  options.threads = 1;
+  options.branchAndBoundMaximumMatchings = 0;
+  options.decomposeComponents = false;
+  options.fallbackMinimumSeconds = 0.5;
+  options.cbcPreprocessMaximumRows = 1 << 30;
+  options.timeLimitSeconds = 1.5;
+  const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+  EXPECT_EQ(result.status, ql::SolveStatus::TimeLimit) << result.message;
+  EXPECT_NE(result.message.find("preprocessed"), std::string::npos) << result.message;
+  expectCertificate(problem, result, result.message);
+  EXPECT_GT(result.gap, 0.0) << result.message;
+}
+
 TEST(ConstrainedMatching, NodeBudgetStopsTheBranchAndBoundWithACertificate)
 {
   // As above: the tree needs far more than 100 nodes. (CBC takes the budget too, but its root
