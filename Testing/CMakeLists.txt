@@ -23,6 +23,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestPatchQuality.cxx
   Core/Remesh/TestSurfaceSmoothing.cxx
   Core/Remesh/TestTangentRelaxation.cxx
+  Core/Remesh/TestWorkerPool.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Remesh/TestFeatureGlue.cxx
   Core/Common/TestUnionFind.cxx

@@ -46,7 +46,8 @@ add_library(QuadLayoutCore STATIC
   Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx
   Remesh/SurfaceSmoothing.cxx
-  Remesh/TangentRelaxation.cxx)
+  Remesh/TangentRelaxation.cxx
+  Remesh/WorkerPool.cxx)
 set_target_properties(QuadLayoutCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(QuadLayoutCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(QuadLayoutCore PUBLIC Eigen3::Eigen PRIVATE PkgConfig::LEMON PkgConfig::CBC)

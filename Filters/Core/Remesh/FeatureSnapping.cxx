@@ -11,32 +11,60 @@ namespace ql
 
 namespace
 {
-/// The faces around every output point, and whether it is on the output's boundary.
+/// The faces around every output point (CSR, in face order), and whether it is on the output's
+/// boundary: an edge v → w is when no face around w has w → v. (A sort of all directed edges and
+/// a binary search per edge, or a vector per point, were most of this step on a 68 k-quad remesh.)
 struct Stars
 {
-  std::vector<std::vector<int>> faces;
+  std::vector<int> first, faces;
   std::vector<char> boundary;
+  int size(int v) const { return first[v + 1] - first[v]; }
 };
 
 Stars buildStars(const PolygonMesh& mesh)
 {
   Stars stars;
-  stars.faces.assign(mesh.points.size(), {});
-  stars.boundary.assign(mesh.points.size(), 0);
-  // A sorted vector, not a std::map: on a 68 k-quad remesh the map was a third of this step.
-  std::vector<std::pair<int, int>> directed;
-  directed.reserve(4 * mesh.polygons.size());
+  const size_t n = mesh.points.size();
+  stars.first.assign(n + 1, 0);
+  stars.boundary.assign(n, 0);
+  for (const auto& q : mesh.polygons)
+    for (const int v : q)
+      ++stars.first[v + 1];
+  for (size_t v = 0; v < n; ++v)
+    stars.first[v + 1] += stars.first[v];
+  stars.faces.resize(stars.first[n]);
+  std::vector<int> fill(stars.first.begin(), stars.first.end() - 1);
   for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
+    for (const int v : mesh.polygons[f])
+      stars.faces[fill[v]++] = f;
+  for (const auto& q : mesh.polygons)
     for (int k = 0; k < 4; ++k)
     {
-      stars.faces[mesh.polygons[f][k]].push_back(f);
-      directed.emplace_back(mesh.polygons[f][k], mesh.polygons[f][(k + 1) % 4]);
+      const int from = q[k], to = q[(k + 1) % 4];
+      bool twin = false;
+      for (int i = stars.first[to]; i < stars.first[to + 1] && !twin; ++i)
+      {
+        const auto& other = mesh.polygons[stars.faces[i]];
+        for (int j = 0; j < 4; ++j)
+          twin = twin || (other[j] == to && other[(j + 1) % 4] == from);
+      }
+      if (!twin)
+        stars.boundary[from] = stars.boundary[to] = 1;
     }
-  std::sort(directed.begin(), directed.end());
-  for (const auto& [from, to] : directed)
-    if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(to, from)))
-      stars.boundary[from] = stars.boundary[to] = 1;
   return stars;
+}
+
+/// The faces of v's star.
+struct StarFaces
+{
+  const int *begin_, *end_;
+  const int* begin() const { return begin_; }
+  const int* end() const { return end_; }
+};
+
+StarFaces starOf(const Stars& stars, int v)
+{
+  return { stars.faces.data() + stars.first[v], stars.faces.data() + stars.first[v + 1] };
 }
 
 /// Per input vertex: whether a face around it has a feature halfedge, i.e. whether
@@ -55,7 +83,7 @@ std::vector<char> nearFeatures(const QuadMesh& input, const SlidingLines& lines)
   return near;
 }
 
-double worstAround(const PolygonMesh& mesh, const std::vector<int>& faces)
+double worstAround(const PolygonMesh& mesh, const StarFaces& faces)
 {
   double worst = std::numeric_limits<double>::max();
   for (const int f : faces)
@@ -67,7 +95,7 @@ double worstAround(const PolygonMesh& mesh, const std::vector<int>& faces)
   return worst;
 }
 
-double shortestEdge(const PolygonMesh& mesh, int v, const std::vector<int>& faces)
+double shortestEdge(const PolygonMesh& mesh, int v, const StarFaces& faces)
 {
   double shortest = std::numeric_limits<double>::max();
   for (const int f : faces)
@@ -131,7 +159,7 @@ int snapToFeatureCurves(const QuadMesh& input,
     const auto& corners = input.face(where[v].face);
     const bool nearCurve =
       std::any_of(corners.begin(), corners.end(), [&](Vertex c) { return near[c] != 0; });
-    if (!nearCurve || !movable[v] || stars.boundary[v] || stars.faces[v].empty() ||
+    if (!nearCurve || !movable[v] || stars.boundary[v] || stars.size(v) == 0 ||
       featurePointOf(input, lines, where[v]).halfedge != invalidIndex ||
       featureVertexAt(input, lines, where[v]) != invalidIndex)
       continue;
@@ -139,13 +167,13 @@ int snapToFeatureCurves(const QuadMesh& input,
     const BoundaryPoint onCurve =
       nearestCurvePoint(input, positions, lines, where[v].face, mesh.points[v], distance);
     if (onCurve.halfedge == invalidIndex ||
-      !(distance < reach * shortestEdge(mesh, v, stars.faces[v])))
+      !(distance < reach * shortestEdge(mesh, v, starOf(stars, v))))
       continue;
-    const double before = worstAround(mesh, stars.faces[v]);
+    const double before = worstAround(mesh, starOf(stars, v));
     const Vec3 old = mesh.points[v];
     const SurfacePoint landing = surfacePointOf(onCurve);
     mesh.points[v] = evaluateSurface(input, positions, landing);
-    const double after = worstAround(mesh, stars.faces[v]);
+    const double after = worstAround(mesh, starOf(stars, v));
     if (after > 0 && after >= std::min(before, acceptedQuality))
     {
       where[v] = landing;

@@ -3,6 +3,7 @@
 #include "Common/Assert.h"
 #include "Remesh/SlidingLines.h"
 #include "Remesh/TangentRelaxation.h"
+#include "Remesh/WorkerPool.h"
 
 #include <Eigen/Geometry>
 
@@ -10,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace ql
 {
@@ -172,7 +172,8 @@ public:
     const std::vector<char>& movable,
     const SmoothingOptions& options,
     const FeatureCurves* features)
-    : input_(input)
+    : pool_(std::max(1, std::min(options.threads, 8)))
+    , input_(input)
     , positions_(positions)
     , mesh_(mesh)
     , where_(where)
@@ -391,7 +392,7 @@ private:
     for (int v = 0; v < n; ++v)
       frames[v] = frameOf(v);
     const std::vector<Vec3> goal =
-      relaxInTangentPlanes(mesh_.points, edges_, frames, options_.globalDamping);
+      relaxInTangentPlanes(mesh_.points, edges_, frames, options_.globalDamping, options_.threads);
     const std::vector<Vec3> old = mesh_.points;
     const std::vector<SurfacePoint> oldWhere = where_;
     const std::vector<BoundaryPoint> oldOnBoundary = onBoundary_;
@@ -413,8 +414,7 @@ private:
         ringDistances(held, ramp, rings);
         // Every point lands independently of the others: on up to SmoothingOptions::threads
         // threads over contiguous ranges, with the same result.
-        const int threads =
-          n >= 4096 ? std::max(1, std::min(options_.threads, 8)) : 1; // below, not worth it
+        const int threads = n >= 4096 ? pool_.threads() : 1; // below, not worth it
         std::vector<long long> movingIn(threads, 0);
         const auto place = [&](int t)
         {
@@ -443,12 +443,7 @@ private:
             mesh_.points[v] = evaluateSurface(input_, positions_, where_[v]);
           }
         };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t)
-          pool.emplace_back(place, t);
-        place(0);
-        for (std::thread& thread : pool)
-          thread.join();
+        pool_.run(threads, place);
         long long moving = 0;
         for (const long long m : movingIn)
           moving += m;
@@ -488,22 +483,36 @@ private:
     return false;
   }
 
-  /// The mesh's edges (for the relaxation) and point neighbours (for the rings), once.
+  /// The mesh's edges (for the relaxation) and point neighbours (for the rings), once. The
+  /// edges in (lower id, higher id) order, each once, as a sort would give them: point by point
+  /// from the stars (a sort of every quad's four edges cost ~20 ms on a 68 k-quad mesh).
   void buildNeighbours()
   {
-    for (const auto& q : quads_)
-      for (int k = 0; k < 4; ++k)
-        edges_.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
-    std::sort(edges_.begin(), edges_.end());
-    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-    const size_t n = roles_.size();
+    const int n = static_cast<int>(roles_.size());
+    std::vector<int> higher;
+    for (int v = 0; v < n; ++v)
+    {
+      higher.clear();
+      for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+      {
+        const auto& q = quads_[stars_.corners[i].first];
+        const int k = stars_.corners[i].second;
+        for (const int w : { q[(k + 1) % 4], q[(k + 3) % 4] })
+          if (w > v)
+            higher.push_back(w);
+      }
+      std::sort(higher.begin(), higher.end());
+      higher.erase(std::unique(higher.begin(), higher.end()), higher.end());
+      for (const int w : higher)
+        edges_.emplace_back(v, w);
+    }
     neighbours_.first.assign(n + 1, 0);
     for (const auto& [v, w] : edges_)
     {
       ++neighbours_.first[v + 1];
       ++neighbours_.first[w + 1];
     }
-    for (size_t v = 0; v < n; ++v)
+    for (int v = 0; v < n; ++v)
       neighbours_.first[v + 1] += neighbours_.first[v];
     neighbours_.points.resize(neighbours_.first[n]);
     std::vector<int> fill(neighbours_.first.begin(), neighbours_.first.end() - 1);
@@ -586,10 +595,11 @@ private:
     SmoothingResult& result,
     std::vector<char>& next)
   {
-    constexpr size_t pointsPerThread = 2048; // below that a thread costs more than it saves
-    const size_t threads = std::max<size_t>(1,
-      std::min<size_t>(
-        static_cast<size_t>(std::max(options_.threads, 1)), batch.size() / pointsPerThread));
+    // Below that a thread costs more than it saves (2048 when every colour started its threads;
+    // then most colours of later sweeps, ~3 k points on garg66k, ran on one thread).
+    constexpr size_t pointsPerThread = 512;
+    const size_t threads = std::max<size_t>(
+      1, std::min<size_t>(static_cast<size_t>(pool_.threads()), batch.size() / pointsPerThread));
     struct Chunk
     {
       std::vector<Figures> scratch;
@@ -627,12 +637,7 @@ private:
         }
       }
     };
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < threads; ++t)
-      pool.emplace_back(work, t);
-    work(0);
-    for (std::thread& thread : pool)
-      thread.join();
+    pool_.run(static_cast<int>(threads), [&](int t) { work(static_cast<size_t>(t)); });
     for (const Chunk& chunk : chunks)
     {
       result.moves += chunk.moves;
@@ -858,6 +863,7 @@ private:
     return (bestPoint - old).norm();
   }
 
+  WorkerPool pool_; ///< the threads of SmoothingOptions::threads (the calling one included)
   const QuadMesh& input_;
   const std::vector<Vec3>& positions_;
   PolygonMesh& mesh_;

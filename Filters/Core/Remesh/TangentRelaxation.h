@@ -29,11 +29,13 @@ struct TangentFrame
 /// edge lengths, and so element sizes, even out along every grid line of the mesh. The result is
 /// in the tangent planes, not on the surface: project it. Conjugate gradients with a diagonal
 /// preconditioner (the system is well conditioned for damping of order 0.01 and more);
-/// deterministic. Cost: O(iterations × edges).
+/// deterministic: the same result on any number of `threads` (the products split by rows).
+/// Cost: O(iterations × edges).
 std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
   const std::vector<std::pair<int, int>>& edges,
   const std::vector<TangentFrame>& frames,
-  double damping);
+  double damping,
+  int threads = 1);
 
 } // namespace ql
 

@@ -86,3 +86,34 @@ TEST(TangentRelaxation, DampingShortensTheStepAndFramesConstrainIt)
   }
   EXPECT_LT(dampedMove, 0.5 * freeMove);
 }
+
+TEST(TangentRelaxation, ThreadsGiveTheResultOfOneBitForBit)
+{
+  // 65² points: enough for the product to split over threads. Every k-th point slides along x
+  // only, so the threads' ranges of unknowns fall at all kinds of offsets (a 2-direction point
+  // whose two unknowns a range boundary split was updated by the wrong thread).
+  for (int every = 3; every < 9; ++every)
+  {
+    Grid g = makeGrid(64);
+    for (size_t v = 0; v < g.frames.size(); v += every)
+      if (g.frames[v].directions == 2)
+      {
+        g.frames[v].directions = 1;
+        g.frames[v].second = ql::Vec3::Zero();
+      }
+    const std::vector<ql::Vec3> one = ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 0.1, 1);
+    for (const int threads : { 2, 3 })
+    {
+      const std::vector<ql::Vec3> many =
+        ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 0.1, threads);
+      ASSERT_EQ(one.size(), many.size());
+      for (size_t v = 0; v < one.size(); ++v)
+        ASSERT_EQ(one[v], many[v])
+          << "point " << v << ", " << threads << " threads, every " << every;
+    }
+    double moved = 0;
+    for (size_t v = 0; v < one.size(); ++v)
+      moved += (one[v] - g.points[v]).norm();
+    EXPECT_GT(moved, 0.1) << "the displaced interior relaxes";
+  }
+}

@@ -1,0 +1,46 @@
+#ifndef QL_WORKER_POOL_H
+#define QL_WORKER_POOL_H
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace ql
+{
+
+/// A few threads kept for the many short parallel sections of the smoothing (a colour of a
+/// sweep, a product of the relaxation's solve): starting a thread per section cost more than
+/// the section's work for small ones, so sections below ~4 k points ran on one thread. `run`
+/// calls job(0 .. parts - 1), part 0 on the calling thread, and returns when all are done; which
+/// thread runs a part does not matter to a job that writes only its own part's data.
+class WorkerPool
+{
+public:
+  /// `threads` in all, the calling thread included (so threads - 1 are started).
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+
+  /// job(0), ..., job(parts - 1); parts <= threads().
+  void run(int parts, const std::function<void(int)>& job);
+
+private:
+  void work(int index);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  const std::function<void(int)>* job_ = nullptr;
+  int parts_ = 0, pending_ = 0;
+  long long generation_ = 0;
+  bool stop_ = false;
+};
+
+} // namespace ql
+
+#endif

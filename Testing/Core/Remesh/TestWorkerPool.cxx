@@ -1,0 +1,34 @@
+// The smoothing's thread pool (WorkerPool.h): every part runs once per call, on any number of
+// parts up to the pool's threads, and a call returns only when all its parts are done.
+#include "Remesh/WorkerPool.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+TEST(WorkerPool, EveryPartRunsOncePerCallAndIsDoneOnReturn)
+{
+  ql::WorkerPool pool(3);
+  EXPECT_EQ(pool.threads(), 3);
+  std::vector<long long> count(3, 0), expected(3, 0);
+  for (int call = 0; call < 3000; ++call)
+  {
+    const int parts = 1 + call % 3;
+    pool.run(parts, [&](int part) { ++count[part]; });
+    for (int part = 0; part < parts; ++part)
+      ++expected[part];
+    // Read right after the call: a part still running, or run twice, shows here.
+    ASSERT_EQ(count, expected) << "call " << call;
+  }
+  EXPECT_EQ(expected[2], 1000);
+}
+
+TEST(WorkerPool, OneThreadRunsOnTheCaller)
+{
+  ql::WorkerPool pool(1);
+  EXPECT_EQ(pool.threads(), 1);
+  int runs = 0;
+  pool.run(1, [&](int part) { runs += part + 1; });
+  pool.run(0, [&](int) { runs += 100; });
+  EXPECT_EQ(runs, 1);
+}
