@@ -94,6 +94,7 @@ constexpr const char* SmoothingSweeps = "SmoothingSweeps";   // field, int
 constexpr const char* PatchGrid = "PatchGrid";               // field, int, 2 comp per patch
 constexpr const char* RemeshSeconds = "RemeshSeconds";       // field, double: meshing
 constexpr const char* SmoothingSeconds = "SmoothingSeconds"; // field, double: smoothing
+constexpr const char* RemeshCpuSeconds = "RemeshCpuSeconds"; // field, double: both, CPU
 // Element quality (Verdict through vtkMeshQuality): cell arrays of the remeshed mesh and of the
 // labelled input; field arrays `<measure>Statistics` (5 components: Minimum, P1, Median, P99,
 // Maximum) for the output and `Input<measure>Statistics` for the input, and the counts below.

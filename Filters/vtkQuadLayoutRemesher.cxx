@@ -223,6 +223,7 @@ void addLayoutFigures(vtkFieldData* fields,
   vtkQuadLayoutFieldData::AddInt(fields, arrays::SmoothingSweeps, remeshed.smoothing.sweeps);
   vtkQuadLayoutFieldData::AddDouble(fields, arrays::RemeshSeconds, remeshed.remeshSeconds);
   vtkQuadLayoutFieldData::AddDouble(fields, arrays::SmoothingSeconds, remeshed.smoothingSeconds);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::RemeshCpuSeconds, remeshed.remeshCpuSeconds);
   auto grid = vtkQuadLayoutFieldData::Named<vtkIntArray>(
     arrays::PatchGrid, 2, static_cast<vtkIdType>(remeshed.patchGrid.size()));
   for (size_t p = 0; p < remeshed.patchGrid.size(); ++p)

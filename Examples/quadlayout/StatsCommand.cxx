@@ -195,8 +195,9 @@ int runBench(int argc, char** argv, int first)
   configureMemory(arguments, pipeline.graphBuilder());
   configureFeatures(arguments, pipeline, true);
   std::vector<std::vector<double>> samples;
-  std::vector<double> remeshPer100k; // remesh + smoothing seconds per 100 000 output quads
-  double smoothingShare = 0;         // of the last run
+  std::vector<double> remeshPer100k;    // remesh + smoothing seconds per 100 000 output quads
+  std::vector<double> remeshCpuPer100k; // the same in CPU seconds (all threads)
+  double smoothingShare = 0;            // of the last run
   std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
   std::vector<long long> stagePeaks; // peak resident bytes at the end of each stage, last run
@@ -241,6 +242,7 @@ int runBench(int argc, char** argv, int first)
       const double meshing = realField(remeshed, arrays::RemeshSeconds);
       const double smoothing = realField(remeshed, arrays::SmoothingSeconds);
       remeshPer100k.push_back(1e5 / quads * (meshing + smoothing));
+      remeshCpuPer100k.push_back(1e5 / quads * realField(remeshed, arrays::RemeshCpuSeconds));
       smoothingShare = meshing + smoothing > 0 ? smoothing / (meshing + smoothing) : 0;
     }
     cpuSamples.back().push_back(cpuTotal);
@@ -273,12 +275,14 @@ int runBench(int argc, char** argv, int first)
   if (!remeshPer100k.empty())
   {
     std::sort(remeshPer100k.begin(), remeshPer100k.end());
+    std::sort(remeshCpuPer100k.begin(), remeshCpuPer100k.end());
     json.add("remeshed_faces",
       static_cast<long long>(pipeline.remesher()->GetOutput()->GetNumberOfPolys()));
     json.add("remesh_and_smoothing_seconds_per_100k_quads",
       JsonObject()
         .add("min", remeshPer100k.front())
         .add("median", remeshPer100k[remeshPer100k.size() / 2])
+        .add("min_cpu", remeshCpuPer100k.front())
         .add("smoothing_share", smoothingShare));
   }
   const long long quads = pipeline.extractor()->GetOutput()->GetNumberOfPolys();
@@ -320,8 +324,8 @@ int runBench(int argc, char** argv, int first)
       std::cout << "  remesh + smoothing per 100 000 output quads (" << std::defaultfloat
                 << pipeline.remesher()->GetOutput()->GetNumberOfPolys() << " quads): " << std::fixed
                 << std::setprecision(4) << remeshPer100k.front() << " / "
-                << remeshPer100k[remeshPer100k.size() / 2] << " s (smoothing "
-                << std::setprecision(0) << 100 * smoothingShare << " %)\n";
+                << remeshPer100k[remeshPer100k.size() / 2] << " s, cpu " << remeshCpuPer100k.front()
+                << " s (smoothing " << std::setprecision(0) << 100 * smoothingShare << " %)\n";
     memory.writeTable(std::cout);
     reference.writeTable(std::cout);
   }

@@ -226,6 +226,10 @@ quadlayout_cli_test(BenchStagesUntilMatch EXIT 0 COMMAND ${cli} bench --json --r
 quadlayout_cli_test(BenchBaseComplexOnly EXIT 0 COMMAND ${cli} bench --repeat 2 --until base-complex
   REGEX "2 runs \\(min / median wall seconds" "base complex +[0-9.]+ / [0-9.]+"
   REJECT "port graph" "matching")
+# Issue 10's speed figure: remesh + smoothing per 100 000 output quads, wall and CPU.
+quadlayout_cli_test(BenchRemeshPer100kQuads EXIT 0 COMMAND ${cli} bench --json --repeat 1 --until run
+  REGEX "\"remeshed_faces\": [1-9]" "\"remesh_and_smoothing_seconds_per_100k_quads\": {"
+    "\"min\": [0-9.e-]+,[^}]*\"min_cpu\": [0-9.e-]+,[^}]*\"smoothing_share\"")
 quadlayout_cli_test(BenchBadUntil EXIT 2 COMMAND ${cli} bench --until remesh REGEX "--until expects")
 quadlayout_cli_test(BenchBadRepeat EXIT 2 COMMAND ${cli} bench --repeat 0 REGEX "--repeat expects")
 foreach (case IN ITEMS "cbc:CbcLazyCliques" "cbc-all-pairs:CbcAllPairs" "lemon:LemonBranchAndBound")

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <tuple>
 #include <utility>
 
@@ -190,6 +191,7 @@ public:
       smooth();
     result_.smoothingSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
+    result_.remeshCpuSeconds = double(std::clock() - startCpu_) / CLOCKS_PER_SEC;
     result_.status = RemeshStatus::Remeshed;
     return std::move(result_);
   }
@@ -899,6 +901,7 @@ private:
   std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  const std::clock_t startCpu_ = std::clock(); ///< the process's CPU time, all threads
   std::vector<int> segmentsOfArc_;
   std::vector<std::vector<int>> arcSamples_;    ///< per arc: sample point ids, from → to
   std::vector<std::vector<double>> arcSampleT_; ///< per arc: chart parameters, from → to

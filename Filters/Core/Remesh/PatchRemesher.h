@@ -85,6 +85,9 @@ struct RemeshResult
   double targetFaces = 0; ///< the face count asked for: N, surface area / h², or patches × K²
   SmoothingResult smoothing;
   double remeshSeconds = 0, smoothingSeconds = 0; ///< wall time of the meshing and smoothing
+  /// CPU time of the process (all its threads) during the meshing and smoothing together: on a
+  /// machine shared with other work the wall time says more about the others.
+  double remeshCpuSeconds = 0;
   int remeshedPatches = 0;
   int passedThroughFaces = 0;
   std::string message; ///< why, when status != Remeshed
