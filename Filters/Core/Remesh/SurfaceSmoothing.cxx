@@ -398,7 +398,6 @@ private:
     const std::vector<BoundaryPoint> oldOnBoundary = onBoundary_;
     std::vector<Figures> trial(cached_.size());
     std::vector<char> dirty(cached_.size());
-    std::vector<Vec3> placed; // the positions `trial` holds the figures of; none yet
     std::vector<int> held, rings(n);
     // Per point the last target and where it landed: a round changes the targets only near the
     // newly held points, and a projection from the same start to the same target lands at the
@@ -406,6 +405,26 @@ private:
     std::vector<Vec3> lastTarget(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
     std::vector<SurfacePoint> lastWhere(n);
     std::vector<BoundaryPoint> lastOnBoundary(n);
+    // Per point whether it is at its last landing (else where it was before the step), and
+    // whether this round moved it: the rounds do not put every point back and place it again,
+    // only those whose place changes, and only their faces are measured again (putting all
+    // back, evaluating all again and comparing all with the last round: torus_f30000 uncut,
+    // 15 steps of ~11 rounds, took ~7 % more CPU).
+    std::vector<char> atLanding(n, 0), changed(n, 0);
+    bool measured = false; // whether `trial` holds the figures of some placement yet
+    const auto putBack = [&](int v)
+    {
+      mesh_.points[v] = old[v];
+      where_[v] = oldWhere[v];
+      onBoundary_[v] = oldOnBoundary[v];
+      atLanding[v] = 0;
+    };
+    const auto allBack = [&]
+    {
+      for (int v = 0; v < n; ++v)
+        if (atLanding[v])
+          putBack(v);
+    };
     for (double fraction = 1; fraction >= 0.25; fraction /= 2)
     {
       held.clear();
@@ -420,10 +439,18 @@ private:
         {
           for (int v = int(long(n) * t / threads); v < int(long(n) * (t + 1) / threads); ++v)
           {
+            changed[v] = 0;
             const Vec3 target = old[v] + (fraction * rings[v] / ramp) * (goal[v] - old[v]);
             if (frames[v].directions == 0 ||
               (target - old[v]).squaredNorm() <= stillMove_ * stillMove_)
+            {
+              if (atLanding[v])
+              {
+                putBack(v);
+                changed[v] = 1;
+              }
               continue;
+            }
             ++movingIn[t];
             if (target != lastTarget[v])
             {
@@ -436,26 +463,30 @@ private:
                   slideAlongLine(input_, positions_, walk_, oldOnBoundary[v], target, 256);
                 lastWhere[v] = surfacePointOf(lastOnBoundary[v]);
               }
+              atLanding[v] = 0; // a new landing
             }
+            if (atLanding[v])
+              continue; // already there
             where_[v] = lastWhere[v];
             if (roles_[v].kind != PointKind::Interior)
               onBoundary_[v] = lastOnBoundary[v];
             mesh_.points[v] = evaluateSurface(input_, positions_, where_[v]);
+            atLanding[v] = changed[v] = 1;
           }
         };
         pool_.run(threads, place);
         long long moving = 0;
         for (const long long m : movingIn)
           moving += m;
-        // The figures of the faces none of whose points landed elsewhere than in the last
-        // round are still those of `trial`.
-        std::fill(dirty.begin(), dirty.end(), char(placed.empty()));
-        if (!placed.empty())
+        // The figures of the faces none of whose points moved since the last round are still
+        // those of `trial`.
+        std::fill(dirty.begin(), dirty.end(), char(!measured));
+        if (measured)
           for (int v = 0; v < n; ++v)
-            if (mesh_.points[v] != placed[v])
+            if (changed[v])
               for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
                 dirty[stars_.corners[i].first] = 1;
-        placed = mesh_.points;
+        measured = true;
         const size_t heldBefore = held.size();
         for (size_t f = 0; f < quads_.size(); ++f)
         {
@@ -473,13 +504,11 @@ private:
           result.moves += moving;
           return true;
         }
-        mesh_.points = old;
-        where_ = oldWhere;
-        onBoundary_ = oldOnBoundary;
         if (passes || moving == 0)
           break; // the spread got worse: holding more points back would not help
       }
     }
+    allBack();
     return false;
   }
 
