@@ -94,6 +94,7 @@ constexpr const char* SmoothingSweeps = "SmoothingSweeps";   // field, int
 constexpr const char* PatchGrid = "PatchGrid";               // field, int, 2 comp per patch
 constexpr const char* RemeshSeconds = "RemeshSeconds";       // field, double: meshing
 constexpr const char* SmoothingSeconds = "SmoothingSeconds"; // field, double: smoothing
+constexpr const char* RemeshCpuSeconds = "RemeshCpuSeconds"; // field, double: both, CPU
 // Per sized patch (ChordTaper.h), field, double per patch: the larger of its chords' longest /
 // shortest arc, and its shorter chord's length over h; 0 for patches not sized.
 constexpr const char* PatchChordTaper = "PatchChordTaper";
