@@ -11,6 +11,7 @@
 // measured at the patch holding the offending elements (PatchChordTaper, PatchShortestChord,
 // PatchId = -1 for faces kept as the input's): an excuse that no longer has its cause fails.
 // Prints one line per bound with the figures and, for a miss, the patch and its chord figures.
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -20,6 +21,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -44,6 +46,10 @@ namespace
 ///   rows: (area) at least half of the smallest 1 % lie in patches with a chord shorter than
 ///     1.25 h, a single element row as wide as the chord (n(c) = round(L/h) = 1), so rounding alone
 ///     spreads element sizes 0.5-1.5 h per direction on a layout of such chords;
+///   curve: (area) at least half of the smallest and largest 1 % together have a corner on one of
+///     the input's sharp edges (dihedral angle > 35°, an endpoint within 1e-4 × the diagonal): the
+///     glue keeps a crease's samples at the input's curve vertices (issue 15), so the elements
+///     along it are sized by the input's curve edges rather than by h;
 ///   coarse: (faces) the output keeps the input's face count within 10 % while the target is below
 ///     3/4 of it: a coarse control mesh whose curve pieces the glue keeps at their edge counts, its
 ///     surface area / h² under its face count (faces of very different sizes).
@@ -60,6 +66,10 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // Glued: poor and aspect over, so run takes the uncut layout, which has chords with arcs of
     // zero length (taper infinite): the input has 35 edges of zero length (coincident points).
     { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" }, { "aspect", "taper" } } },
+    // Glued area 7.08 against 7.02 (the uncut layout misses a bound too, so run keeps the glued
+    // one): 22 of the 36 smallest and largest 1 % lie along the creases, sampled at the input's
+    // curve vertices; with equal arc-length samples on the curves it was 6.6 (kept 99.2 %).
+    { "suzanne_noeyes_f2000_s0.obj", { { "area", "curve" } } },
     // Bands between closed curves kept at the input's resolution (issue 15's rule (2)).
     { "qm_rockerarm.obj", { { "faces", "passed" } } },
     { "quadwild_joint.obj", { { "faces", "passed" } } },
@@ -92,6 +102,80 @@ int majorityPatch(const std::vector<vtkIdType>& cells, vtkDataArray* patchId)
       best = patch;
     }
   return best;
+}
+
+/// The endpoints of `mesh`'s interior edges whose faces' normals differ by more than 35°
+/// (issue 15's criterion, as sharp_edges_kept.py applies it).
+std::vector<std::array<double, 3>> sharpEdgeEnds(vtkPolyData* mesh)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<std::array<double, 3>>> normals;
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polygons = mesh->GetPolys();
+  for (polygons->InitTraversal(); polygons->GetNextCell(size, ids);)
+  {
+    std::array<double, 3> n{ 0, 0, 0 }; // Newell's normal
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double a[3], b[3];
+      mesh->GetPoint(ids[k], a);
+      mesh->GetPoint(ids[(k + 1) % size], b);
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    for (vtkIdType k = 0; k < size; ++k)
+      normals[std::minmax(ids[k], ids[(k + 1) % size])].push_back(n);
+  }
+  std::set<vtkIdType> ends;
+  const double limit = std::cos(35.0 * 3.14159265358979323846 / 180.0);
+  for (const auto& [edge, faceNormals] : normals)
+  {
+    if (faceNormals.size() != 2)
+      continue;
+    const auto& a = faceNormals[0];
+    const auto& b = faceNormals[1];
+    const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    if (na > 0 && nb > 0 && (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb) < limit)
+    {
+      ends.insert(edge.first);
+      ends.insert(edge.second);
+    }
+  }
+  std::vector<std::array<double, 3>> points;
+  for (const vtkIdType v : ends)
+  {
+    std::array<double, 3> x;
+    mesh->GetPoint(v, x.data());
+    points.push_back(x);
+  }
+  return points;
+}
+
+/// How many of `cells` have a corner within `tolerance` of one of `points`.
+int cellsTouching(vtkPolyData* mesh,
+  const std::vector<vtkIdType>& cells,
+  const std::vector<std::array<double, 3>>& points,
+  double tolerance)
+{
+  int touching = 0;
+  for (const vtkIdType c : cells)
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    mesh->GetCellPoints(c, size, ids);
+    bool near = false;
+    for (vtkIdType k = 0; k < size && !near; ++k)
+    {
+      double x[3];
+      mesh->GetPoint(ids[k], x);
+      for (const auto& p : points)
+        near = near || std::hypot(x[0] - p[0], x[1] - p[1], x[2] - p[2]) <= tolerance;
+    }
+    touching += near;
+  }
+  return touching;
 }
 
 /// The 1 % of cells with the smallest `measure` (largest when `largest`).
@@ -236,6 +320,22 @@ int main(int argc, char* argv[])
       holds = kept > 0 && std::abs(faces - kept - target) <= 0.25 * target;
     else if (cause == "rows")
       holds = singleRows;
+    else if (cause == "curve")
+    {
+      std::vector<vtkIdType> extremes = smallest;
+      const std::vector<vtkIdType> largest = tail(area, true);
+      extremes.insert(extremes.end(), largest.begin(), largest.end());
+      double bounds[6];
+      input->GetOutput()->GetBounds(bounds);
+      const double diagonal =
+        std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]);
+      const int along =
+        cellsTouching(out, extremes, sharpEdgeEnds(input->GetOutput()), 1e-4 * diagonal);
+      std::printf("[bounds]   %d of the %zu smallest and largest touch a sharp edge\n",
+        along,
+        extremes.size());
+      holds = bound == "area" && 2 * along >= static_cast<int>(extremes.size());
+    }
     else if (cause == "coarse")
       holds = std::abs(faces - double(inputFaces)) <= 0.1 * double(inputFaces) &&
         target < 0.75 * double(inputFaces);
