@@ -195,12 +195,22 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     options.matching.strategy = toStrategy(this->Strategy);
     options.matching.threads = this->Threads;
     options.matching.relativeGap = this->RelativeGap;
-    // Progress over the solve's share [0.1, 0.9]; AbortExecute (set by an observer of the
+    // Progress over the solve's share [0.1, 0.8]; AbortExecute (set by an observer of the
     // ProgressEvent, e.g. ParaView's or the CLI's Ctrl-C) stops it with the best layout so far.
-    options.matching.progress = [this](double used)
+    // The incumbent and bound go to the observers as ProgressIncumbent/ProgressBound.
+    options.matching.progress = [this](const ql::MatchingProgress& report)
     {
-      this->UpdateProgress(0.1 + 0.8 * used);
+      this->ProgressIncumbent = report.incumbent;
+      this->ProgressBound = report.bound;
+      this->UpdateProgress(0.1 + 0.7 * report.timeUsed);
       return !this->GetAbortExecute();
+    };
+    // The layout's build and check after the solve: [0.8, 0.9], not stopped by an abort (the
+    // best layout found is the output then).
+    options.layoutProgress = [this](double done)
+    {
+      this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
+      this->UpdateProgress(0.8 + 0.1 * done);
     };
     ql::PairRemovalLayoutResult removal;
     if (this->RemoveSingularityPairs)
@@ -213,6 +223,7 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     else
       removal.optimal = ql::optimiseLayout(mesh, graph, options);
     ql::OptimalLayoutResult& result = removal.optimal;
+    this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
     this->UpdateProgress(0.9);
 
     const ql::MatchingResult& m = result.matching;

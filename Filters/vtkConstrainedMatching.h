@@ -45,6 +45,7 @@
 
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
+#include <vtkMath.h> // for the NaN of the progress figures
 
 class QUADLAYOUTFILTERS_EXPORT vtkConstrainedMatching : public vtkPolyDataAlgorithm
 {
@@ -112,6 +113,15 @@ public:
   vtkGetMacro(PairWeight, double);
   ///@}
 
+  ///@{
+  /// During the solve, for observers of the ProgressEvent (the CLI's progress line): the
+  /// objective of the best layout found so far, and a proven lower bound on the optimum, of the
+  /// solve running (with pair removal: the current attempt's). NaN while not known (before the
+  /// first report; a bound while some component has none yet); NaN again after the update.
+  vtkGetMacro(ProgressIncumbent, double);
+  vtkGetMacro(ProgressBound, double);
+  ///@}
+
   /// The candidate pairs (output port 1).
   vtkPolyData* GetPairsOutput() { return this->GetOutput(1); }
 
@@ -133,6 +143,8 @@ protected:
   bool RemoveSingularityPairs = false;
   int MaximumPairSize = 8;
   double PairWeight = 100.0;
+  double ProgressIncumbent = vtkMath::Nan();
+  double ProgressBound = vtkMath::Nan();
 
 private:
   vtkConstrainedMatching(const vtkConstrainedMatching&) = delete;

@@ -79,6 +79,15 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     options.epsilon = this->Epsilon;
     options.memory.bytes = static_cast<std::size_t>(this->MaximumMemory * 1048576.0);
     const ql::TraceSet& traces = core->Traces();
+    this->UpdateProgress(0.1);
+    if (this->GetAbortExecute())
+      return 1;
+    // G takes [0.1, 0.5]; AbortExecute (ParaView's or the CLI's) stops it, empty outputs.
+    options.progress = [this](double done)
+    {
+      this->UpdateProgress(0.1 + 0.4 * done);
+      return !this->GetAbortExecute();
+    };
     const ql::PortGraph graph = ql::buildPortGraph(mesh, traces, options);
     const double graphSeconds = secondsSince(graphStart);
     this->UpdateProgress(0.5);
@@ -89,9 +98,18 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     const auto conflictStart = std::chrono::steady_clock::now();
     ql::ConflictSets conflicts;
     if (this->ComputeConflictCounts || this->OutputConflictPairs)
-      conflicts = ql::enumerateConflicts(mesh, graph, options.memory);
+      conflicts = ql::enumerateConflicts(mesh,
+        graph,
+        options.memory,
+        [this](double done)
+        {
+          this->UpdateProgress(0.5 + 0.3 * done);
+          return !this->GetAbortExecute();
+        });
     const double conflictSeconds = secondsSince(conflictStart);
     this->UpdateProgress(0.8);
+    if (this->GetAbortExecute())
+      return 1;
 
     vtkNew<vtkPolyData> passed, lines;
     passed->ShallowCopy(input);
@@ -138,10 +156,15 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
     std::vector<int> all(graph.edges.size());
     std::iota(all.begin(), all.end(), 0);
     vtkPortGraphPolyData::Write(mesh, geometry, graph, all, lines);
+    this->UpdateProgress(0.95);
     vtkQuadLayoutFieldData::AddDouble(
       lines->GetFieldData(), vtkQuadLayoutArrays::Epsilon, this->Epsilon);
     output->ShallowCopy(passed);
     graphOutput->ShallowCopy(lines);
+  }
+  catch (const ql::OperationAborted&)
+  {
+    return 1; // AbortExecute: empty outputs
   }
   catch (const std::exception& e)
   {

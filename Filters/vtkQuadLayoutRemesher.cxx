@@ -333,6 +333,8 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         std::make_shared<const ql::Layout>(layoutOfSelection(*core, records, nothingToOptimise));
     const ql::Layout& layout = *handed;
     this->UpdateProgress(0.3);
+    if (this->GetAbortExecute())
+      return 1; // empty outputs
     // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
     // components without singular vertex.
     ql::RemeshOptions options = remeshOptions(this);
@@ -383,6 +385,12 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         options.glue = glue.get();
       }
     }
+    // The remesh takes [0.3, 0.7]; AbortExecute (ParaView's or the CLI's) stops it.
+    options.progress = [this](double done)
+    {
+      this->UpdateProgress(0.3 + 0.4 * done);
+      return !this->GetAbortExecute();
+    };
     const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)
     {
@@ -393,19 +401,23 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     }
     if (remeshed.status == ql::RemeshStatus::PassedThrough)
       vtkWarningMacro(<< remeshed.message);
-    this->UpdateProgress(0.8);
+    this->UpdateProgress(0.7);
     vtkNew<vtkPolyData> result, arcs, labelled;
     writeRemeshed(remeshed, result);
+    this->UpdateProgress(0.75);
     vtkFieldData* fields = result->GetFieldData();
     addLayoutFigures(fields, layout, remeshed, nothingToOptimise, selection);
     vtkQuadLayoutFieldData::AddString(fields, arrays::SizingMode, sizingName(this->SizingMode));
     vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, this->GridResolution);
     addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
     writeLabelledInput(input, mesh, layout, labelled);
+    this->UpdateProgress(0.8);
     // Element quality of both, side by side (Verdict through vtkMeshQuality).
     vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
+    this->UpdateProgress(0.85);
     vtkQuadElementQuality::AddToFieldData(
       fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
+    this->UpdateProgress(0.9);
     writeArcs(mesh, geometry, layout, arcs);
     vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
     vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
@@ -416,6 +428,10 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< "The selection does not fit the mesh: " << e.what()
                   << ". Was it computed on this mesh?");
     return 0;
+  }
+  catch (const ql::OperationAborted&)
+  {
+    return 1; // AbortExecute: empty outputs
   }
   catch (const std::exception& e)
   {

@@ -166,13 +166,30 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< "Cannot validate the input: " << why << ".");
     return 0;
   }
+  this->UpdateProgress(0.15);
+  if (this->GetAbortExecute())
+    return 1; // an empty output
   ql::ValidationOptions options;
   options.repairOrientation = this->RepairOrientation;
   options.dropUnusedPoints = this->DropUnusedPoints;
   options.degenerateFacesAreErrors = this->RejectDegenerateFaces;
   options.maximumProblemsPerKind = this->MaximumMessagesPerKind;
-  const ql::ValidationReport report = ql::validateQuadMesh(mesh, options);
-  this->UpdateProgress(0.8);
+  // The checks take [0.15, 0.7]; AbortExecute (ParaView's or the CLI's) stops them.
+  options.progress = [this](double done)
+  {
+    this->UpdateProgress(0.15 + 0.55 * done);
+    return !this->GetAbortExecute();
+  };
+  ql::ValidationReport report;
+  try
+  {
+    report = ql::validateQuadMesh(mesh, options);
+  }
+  catch (const ql::OperationAborted&)
+  {
+    return 1; // an empty output
+  }
+  this->UpdateProgress(0.7);
 
   vtkNew<vtkPolyData> result;
   result->ShallowCopy(input);
@@ -188,6 +205,7 @@ int vtkQuadMeshValidator::RequestData(vtkInformation* vtkNotUsed(request),
                        "remeshed surface interpolates them as they are.");
   addReportFields(report, this->IsValid, result->GetFieldData());
   output->ShallowCopy(result);
+  this->UpdateProgress(0.85);
   // With the default checks and nothing repaired, this was ToCore's validation of these very
   // points and polygons: hand the mesh on as the core the next stages share (issue 12).
   if (this->IsValid && !this->RepairOrientation && !this->DropUnusedPoints &&

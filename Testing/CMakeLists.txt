@@ -63,7 +63,8 @@ add_executable(QuadLayoutFiltersTests
   Filters/TestFeatureCut.cxx
   Filters/TestFeatureEdgesFromOBJ.cxx
   Filters/TestSingularityPairRemoval.cxx
-  Filters/TestSharedCoreMesh.cxx)
+  Filters/TestSharedCoreMesh.cxx
+  Filters/TestFilterProgress.cxx)
 target_link_libraries(QuadLayoutFiltersTests PRIVATE QuadLayoutVtkTestUtilities GTest::gtest_main)
 gtest_discover_tests(QuadLayoutFiltersTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 

@@ -9,8 +9,11 @@
 #include <vtkQuadMeshValidator.h>
 #include <vtkSingularityExtractor.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <sys/resource.h>
@@ -60,8 +63,31 @@ void onInterrupt(int)
   std::signal(SIGINT, SIG_DFL); // a second Ctrl-C ends the program at once
 }
 
+/// The solver's figures for the progress line: " incumbent I, bound L, gap G %", as far as
+/// known (vtkConstrainedMatching's ProgressIncumbent/ProgressBound); empty for other stages.
+std::string solverFigures(vtkObject* caller)
+{
+  auto* matcher = vtkConstrainedMatching::SafeDownCast(caller);
+  if (!matcher || !std::isfinite(matcher->GetProgressIncumbent()))
+    return std::string();
+  const double incumbent = matcher->GetProgressIncumbent();
+  const double bound = matcher->GetProgressBound();
+  std::ostringstream figures;
+  figures << std::setprecision(8) << ", incumbent " << incumbent;
+  if (std::isfinite(bound))
+  {
+    const double gap = std::max(0.0, incumbent - bound) / std::max(1.0, std::abs(incumbent));
+    figures << ", bound " << bound << ", gap " << std::setprecision(3) << 100.0 * gap << " %";
+  }
+  else
+    figures << ", bound not yet known";
+  return figures.str();
+}
+
 /// One progress display per stage on stderr: a line rewritten in place on a terminal (every
-/// 0.2 s), plain lines every 2 s otherwise (logs). Passes a Ctrl-C on as AbortExecute.
+/// 0.2 s), plain lines otherwise (logs): every 2 s, and whenever the solver's incumbent or bound
+/// moved (at most every 0.1 s, the solver's cadence). The matching adds the solver's incumbent,
+/// bound and gap. Passes a Ctrl-C on as AbortExecute.
 class ProgressDisplay : public vtkCommand
 {
 public:
@@ -71,16 +97,20 @@ public:
     if (interrupted)
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
     const auto now = std::chrono::steady_clock::now();
-    if (now - last < std::chrono::milliseconds(terminal ? 200 : 2000))
+    const std::string figures = solverFigures(caller);
+    const bool moved = !terminal && !figures.empty() && figures != shownFigures;
+    if (!moved && now - last < std::chrono::milliseconds(terminal ? 200 : 2000))
       return;
     last = now;
+    shownFigures = figures;
     const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
-    std::cerr << (terminal ? "\r" : "") << "quadlayout: " << stage << " "
-              << static_cast<int>(100 * fraction) << " %"
+    std::cerr << (terminal ? "\r\033[K" : "") << "quadlayout: " << stage << " "
+              << static_cast<int>(100 * fraction) << " %" << figures
               << (interrupted ? " (interrupted: keeping the best layout so far)" : "")
               << (terminal ? "" : "\n") << std::flush;
     shown = true;
   }
+  std::string shownFigures;
   std::string stage;
   bool terminal = isatty(2) != 0;
   bool shown = false;

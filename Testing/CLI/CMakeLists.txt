@@ -371,3 +371,14 @@ quadlayout_cli_test(QuadcheckRemovedPairs EXIT 0 NEEDS "${quadcheck}"
 set_tests_properties(CLI.QuadcheckRemovedPairs PROPERTIES FIXTURES_REQUIRED remove-pairs)
 quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
   --pair-weight 5 REGEX "need --remove-singularity-pairs")
+
+# Progress with stderr not a terminal (here a pipe): plain lines, each on its own line, none
+# rewritten in place ("\r", the clear-line escape "[K"); the matching's lines carry the solver's
+# incumbent, bound and gap (a line whenever they move; the gargoyle's solve improves on B).
+quadlayout_cli_test(RunProgressPlainLines EXIT 0 CLEAN "${out}-progress"
+  NEEDS "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND ${cli} run "${shared_real}/quadriflow_gargoyle.obj" -o "${out}-progress" --grid 3
+    --no-picture
+  REGEX "\nquadlayout: matching [0-9]+ %, incumbent [0-9.e+]+, bound [0-9.e+]+, gap [0-9.e+-]+ %\n"
+    "\nquadlayout: validate done in " "\nquadlayout: matching done in "
+  REJECT "\\[K")

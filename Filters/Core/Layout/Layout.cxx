@@ -230,9 +230,12 @@ bool polygonContains(const Layout& layout, const LayoutPolygon& polygon, const E
 class LayoutBuilder
 {
 public:
-  LayoutBuilder(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)
+  LayoutBuilder(const QuadMesh& mesh,
+    const std::vector<SelectedLine>& lines,
+    const ProgressCallback& progress)
     : mesh_(mesh)
     , lines_(lines)
+    , progress_(progress)
     , points_(mesh, layout_)
   {
     layout_.numberOfLines = static_cast<int>(lines.size());
@@ -241,15 +244,21 @@ public:
   Layout build()
   {
     collectPieces();
+    reportProgress(progress_, 0.1);
     cutFaces();
+    reportProgress(progress_, 0.4);
     matchEdges();
     std::vector<int>().swap(cutLine_); // done with: lower the peak
+    reportProgress(progress_, 0.6);
     labelPatches();
     findNodes();
+    reportProgress(progress_, 0.7);
     buildChains();
     buildArcs();
+    reportProgress(progress_, 0.8);
     buildPatchBoundaries();
     findPatchOfFace();
+    reportProgress(progress_, 1.0);
     return std::move(layout_);
   }
 
@@ -317,8 +326,10 @@ private:
     layout_.corners.reserve(4 * polygons);
     layout_.polygonOfCorner.reserve(4 * polygons);
     std::vector<WorkPolygon> current, next;
+    const ProgressTicker ticker(progress_, mesh_.numberOfFaces(), 0.1, 0.4);
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
     {
+      ticker.tick(f);
       if (chordStart_[f] == chordStart_[f + 1])
       {
         beginPolygon(f);
@@ -744,6 +755,7 @@ private:
 
   const QuadMesh& mesh_;
   const std::vector<SelectedLine>& lines_;
+  const ProgressCallback& progress_;
   Layout layout_;
   PointTable points_;
   std::vector<int> cutLine_;    ///< per halfedge: the selected line along it, or -1
@@ -763,9 +775,11 @@ ExactLine Layout::support(int c) const
 }
 
 //------------------------------------------------------------------------------
-Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines)
+Layout buildLayout(const QuadMesh& mesh,
+  const std::vector<SelectedLine>& lines,
+  const ProgressCallback& progress)
 {
-  return LayoutBuilder(mesh, lines).build();
+  return LayoutBuilder(mesh, lines, progress).build();
 }
 
 } // namespace ql

@@ -1,6 +1,7 @@
 #ifndef QL_LAYOUT_H
 #define QL_LAYOUT_H
 
+#include "Common/Progress.h"
 #include "Layout/SelectedLine.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/ExactGeometry.h"
@@ -146,8 +147,11 @@ struct Layout
 /// selected nor boundary, finds nodes, wedges, arcs and patches and classifies each wedge by
 /// its exact angle. Preconditions: pieces are side pieces covering whole sides or chords
 /// between points of the square's boundary; lines are continuous (asserted where it matters).
-/// Cost: O(F + Σ chords² per face); no floating point.
-Layout buildLayout(const QuadMesh& mesh, const std::vector<SelectedLine>& lines);
+/// Cost: O(F + Σ chords² per face); no floating point. Reports between its phases to
+/// `progress` (OperationAborted when it says stop).
+Layout buildLayout(const QuadMesh& mesh,
+  const std::vector<SelectedLine>& lines,
+  const ProgressCallback& progress = ProgressCallback());
 
 } // namespace ql
 

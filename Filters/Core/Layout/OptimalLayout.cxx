@@ -71,12 +71,24 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
 {
   OptimalLayoutResult result;
   const std::vector<int> base = baseEdges(graph);
+  // The build reports as [0.1, 0.8] of the layout's progress, the check takes the rest.
+  ProgressCallback buildProgress;
+  if (options.layoutProgress)
+    buildProgress = [&options](double done)
+    {
+      options.layoutProgress(0.1 + 0.7 * done);
+      return true;
+    };
   const auto layoutOf = [&](const std::vector<int>& edges)
   {
+    if (options.layoutProgress)
+      options.layoutProgress(0.0);
     result.layout = Layout(); // per face: never two at once
     result.lines = linesOfEdges(graph, edges);
-    result.layout = buildLayout(mesh, result.lines);
+    result.layout = buildLayout(mesh, result.lines, buildProgress);
     result.check = checkLayout(mesh, result.layout);
+    if (options.layoutProgress)
+      options.layoutProgress(1.0);
   };
   // B's layout itself is only returned when nothing is optimised or the safety net falls
   // back; otherwise its patch count is all that is needed, and that is cheap for B's lines.

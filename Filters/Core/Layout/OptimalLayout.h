@@ -19,6 +19,9 @@ struct OptimalLayoutOptions
   MatchingOptions matching; ///< engine, time limit, gap, threads
   /// At most this many re-solves with no-good rows; past it, the layout of B is returned.
   int maximumNoGoodRounds = 20;
+  /// Progress of the layout's build and check after each solve (the solve reports through
+  /// matching.progress). Only reports: the best layout must be built even after an abort.
+  std::function<void(double)> layoutProgress;
 };
 
 /// The optimised layout and how it was found.

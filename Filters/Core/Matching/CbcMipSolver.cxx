@@ -56,6 +56,11 @@ public:
     }
     if (betweenSteps)
     {
+      const double bound = model_->getBestPossibleObjValue();
+      if (std::abs(bound) < 1e300) // CBC's "none yet" is ±COIN_DBL_MAX
+      {
+        monitor_->boundFound(bound);
+      }
       std::vector<double> values;
       double found = 0.0;
       // Each solution is offered once: CBC may decline one (then its objective stays put).

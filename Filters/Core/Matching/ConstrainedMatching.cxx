@@ -210,19 +210,62 @@ std::vector<Component> splitIntoComponents(const MatchingProblem& problem)
 
 //------------------------------------------------------------------------------------------------
 /// The caller's progress callback for an inner solve with its own deadline: it still reports
-/// the fraction of the whole solve's time limit, so that the display does not jump back.
-std::function<bool(double)> overallProgress(const MatchingOptions& options,
-  const detail::Deadline& deadline)
+/// the fraction of the whole solve's time limit, so that the display does not jump back, and the
+/// whole problem's figures: the inner solve's plus `offsetIncumbent`/`offsetBound` (the other
+/// components', Deadline::setOffset).
+std::function<bool(const MatchingProgress&)> overallProgress(const MatchingOptions& options,
+  const detail::Deadline& deadline,
+  double offsetIncumbent,
+  double offsetBound)
 {
   if (!options.progress)
   {
     return {};
   }
-  return [&options, &deadline](double)
+  return [&options, &deadline, offsetIncumbent, offsetBound](const MatchingProgress& inner)
   {
-    return options.progress(
-      std::min(1.0, deadline.elapsed() / std::max(1e-9, options.timeLimitSeconds)));
+    MatchingProgress whole;
+    whole.timeUsed = std::min(1.0, deadline.elapsed() / std::max(1e-9, options.timeLimitSeconds));
+    whole.incumbent = offsetIncumbent + inner.incumbent;
+    whole.bound = offsetBound + inner.bound;
+    return options.progress(whole);
   };
+}
+
+/// B's objective of each component.
+std::vector<double> baseObjectives(const std::vector<Component>& components)
+{
+  std::vector<double> objectives;
+  for (const Component& component : components)
+  {
+    objectives.push_back(matchingWeight(component.problem, baseComplexEdges(component.problem)));
+  }
+  return objectives;
+}
+
+/// Deadline::setOffset's figures for component `c` while the others are solved apart: the
+/// results of those before it, B (`base`, and no bound yet) for those after it.
+void offsetsOf(const std::vector<double>& base,
+  const std::vector<MatchingResult>& parts,
+  int c,
+  double& incumbent,
+  double& bound)
+{
+  incumbent = 0.0;
+  bound = 0.0;
+  for (int j = 0; j < static_cast<int>(base.size()); ++j)
+  {
+    if (j < c)
+    {
+      incumbent += parts[j].objective;
+      bound += parts[j].lowerBound;
+    }
+    else if (j > c)
+    {
+      incumbent += base[j];
+      bound = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
 }
 
 //------------------------------------------------------------------------------------------------
@@ -257,12 +300,24 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   MatchingResult result;
   result.status = SolveStatus::Optimal;
   int optimal = 0;
+  std::vector<MatchingResult> parts;
+  const std::vector<double> base =
+    options.progress ? baseObjectives(components) : std::vector<double>();
   for (Component& component : components)
   {
     MatchingOptions sub = options;
     sub.timeLimitSeconds = std::max(0.0, deadline.remaining());
-    sub.progress = overallProgress(options, deadline);
+    if (options.progress)
+    {
+      double incumbent = 0.0, bound = 0.0;
+      offsetsOf(base, parts, static_cast<int>(parts.size()), incumbent, bound);
+      sub.progress = overallProgress(options, deadline, incumbent, bound);
+    }
     const MatchingResult part = solveConstrainedMatching(component.problem, sub);
+    if (options.progress)
+    {
+      parts.push_back(part);
+    }
     addPart(component, part, result);
     optimal += part.status == SolveStatus::Optimal ? 1 : 0;
     if (part.status == SolveStatus::Failed ||
@@ -341,10 +396,18 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
   std::vector<detail::EdgeFixings> fixings(count);
   std::vector<int> open;
   long long pairs = 0;
+  const std::vector<double> base =
+    options.progress ? baseObjectives(components) : std::vector<double>();
   for (int c = 0; c < count; ++c)
   {
     // Past the limit, each tree still solves its root and returns B or better with a bound.
     const MatchingProblem& sub = components[c].problem;
+    if (options.progress)
+    {
+      double incumbent = 0.0, bound = 0.0;
+      offsetsOf(base, parts, c, incumbent, bound);
+      deadline.setOffset(incumbent, bound);
+    }
     parts[c] = detail::solveByBranchAndBound(
       sub, options, deadline, nullptr, detail::treeMatchingBudget(sub, options), &fixings[c]);
     if (parts[c].status == SolveStatus::TimeLimit)
@@ -379,6 +442,20 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
       }
     }
     tree.message = std::to_string(open.size()) + " components left open by their trees";
+    if (options.progress)
+    {
+      // The progress figures: the closed components' results beside the merged model's.
+      double incumbent = 0.0, bound = 0.0;
+      for (int c = 0; c < count; ++c)
+      {
+        if (std::find(open.begin(), open.end(), c) == open.end())
+        {
+          incumbent += parts[c].objective;
+          bound += parts[c].lowerBound;
+        }
+      }
+      deadline.setOffset(incumbent, bound);
+    }
     MatchingResult mip = detail::continueWithCbc(merged, options, deadline, tree, mergedFixings);
     // CBC's proof covers the edges left allowed only. A solution with a fixed edge in component
     // k costs at least k's fixing bound plus, for every other open component j, a lower bound on

@@ -4,6 +4,7 @@
 #include "Matching/MatchingProblem.h"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,17 @@ enum class VirtualNodeGadget
   /// a perfect matching is two matchings with the same free virtual nodes, so half of the
   /// optimum is the optimum. Doubles the graph, O(V) slack edges.
   Copy,
+};
+
+/// What a progress report of the matching stage carries (MatchingOptions::progress).
+struct MatchingProgress
+{
+  double timeUsed = 0.0; ///< fraction of the time limit used, in [0, 1]
+  /// The best objective found so far (a feasible selection, at most B's); NaN before any.
+  double incumbent = std::numeric_limits<double>::quiet_NaN();
+  /// A proven lower bound on the optimum (<= incumbent); NaN while some part of the problem
+  /// has none yet (with several components: until every one has its root solved).
+  double bound = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Options of the matching stage (DESIGN §5). Weights are already in the problem's edges (α is
@@ -113,10 +125,11 @@ struct MatchingOptions
   double largeCliqueRowShare = 0.16;
   double poorRootBudgetShare = 0.25;
   /// Progress and abort (STYLE): called about every 0.1 s of solving with the fraction of the
-  /// time limit used; returning false stops the solve, which then returns its best selection so
-  /// far (never worse than B) with status Aborted. The default engine's CBC stage stops at its
-  /// next node or cut pass; the CBC strategies (CbcLazyCliques, CbcAllPairs) are not interrupted.
-  std::function<bool(double)> progress;
+  /// time limit used and the incumbent and bound so far (of the whole problem); returning false
+  /// stops the solve, which then returns its best selection so far (never worse than B) with status
+  /// Aborted. The default engine's CBC stage stops at its next node or cut pass; the CBC strategies
+  /// (CbcLazyCliques, CbcAllPairs) are not interrupted.
+  std::function<bool(const MatchingProgress&)> progress;
 };
 
 /// How a solve ended (cf. LEMON's ProblemType).

@@ -476,6 +476,7 @@ private:
     {
       best_.edges = x;
       best_.objective = objective;
+      deadline_.note(objective, -kInfinity);
       if (shared_ != nullptr)
       {
         shared_->offer(best_);
@@ -716,6 +717,7 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
   if (search.root(rootBound))
   {
     rootBound = roundBound(rootBound, search.integral());
+    deadline.note(search.incumbent().objective, rootBound);
   }
   return search.incumbent();
 }
@@ -737,6 +739,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   base.objective = matchingWeight(problem, base.edges);
   search.setIncumbent(base);
   result.baseComplexObjective = base.objective;
+  deadline.note(base.objective, -kInfinity);
 
   double bound = -kInfinity;
   bool finished = false;
@@ -751,6 +754,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     shared->markRootDone(bound);
   }
   const double conflictFreeBound = bound;
+  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
   const double rootIncumbent = search.incumbent().objective;
   const bool hopeless = maximumMatchings >= 0 &&
     rootIncumbent - conflictFreeBound >
@@ -768,6 +772,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     bound = std::max(bound, search.subgradient(bound, 0.2, 300));
   }
   const double lagrangianBound = bound;
+  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
   if (options.reducedCostFixing && !search.prunable(bound))
   {
     search.fixByReducedCosts();
@@ -811,6 +816,7 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
     result.lowerBound =
       roundBound(std::min({ bound, search.fixedBound(), best.objective }), search.integral());
   }
+  deadline.note(result.objective, result.lowerBound);
   result.status = finished ? SolveStatus::Optimal : SolveStatus::TimeLimit;
   // The rows that carried multipliers (clique rows), else the pairs the tree branched on.
   result.conflictRowsUsed = search.numberOfRows() > 0 ? search.numberOfRows() : conflicts.size();

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -26,19 +27,22 @@ namespace detail
 
 /// Wall-clock budget of one solve, and the caller's progress/abort callback
 /// (MatchingOptions::progress): expired() once the time is up or the callback said stop.
+/// The engines note() their incumbent and bound as they improve; the callback gets them with
+/// the time used. note() is thread-safe (the portfolio's two searches share one Deadline).
 class Deadline
 {
 public:
   using Clock = std::chrono::steady_clock;
-  Deadline(Clock::time_point start,
-    double seconds,
-    std::function<bool(double)> progress = std::function<bool(double)>())
+  using Progress = std::function<bool(const MatchingProgress&)>;
+  Deadline(Clock::time_point start, double seconds, Progress progress = Progress())
     : start_(start)
     , seconds_(seconds)
     , progress_(std::move(progress))
     , lastReport_(start - std::chrono::seconds(1)) // ask at the first check
   {
   }
+  Deadline(const Deadline&) = delete;
+  Deadline& operator=(const Deadline&) = delete;
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   double remaining() const { return seconds_ - elapsed(); }
   bool expired() const { return remaining() <= 0.0 || aborted(); }
@@ -52,19 +56,54 @@ public:
     if (now - lastReport_ >= std::chrono::milliseconds(100))
     {
       lastReport_ = now;
-      const double used =
-        seconds_ > 0 ? std::chrono::duration<double>(now - start_).count() / seconds_ : 1.0;
-      aborted_ = !progress_(std::min(1.0, used));
+      MatchingProgress report;
+      report.timeUsed = std::min(
+        1.0, seconds_ > 0 ? std::chrono::duration<double>(now - start_).count() / seconds_ : 1.0);
+      figures(report.incumbent, report.bound);
+      aborted_ = !progress_(report);
     }
     return aborted_;
   }
+  /// A feasible objective and a lower bound of the problem being solved (either may be
+  /// ±infinity: not known); the reports carry the best of each so far.
+  void note(double incumbent, double bound) const
+  {
+    if (!progress_)
+      return;
+    std::lock_guard<std::mutex> lock(figuresMutex_);
+    incumbent_ = std::min(incumbent_, incumbent);
+    bound_ = std::max(bound_, bound);
+  }
+  /// The part of the whole problem solved apart from what note() speaks of (other components:
+  /// their objective and bound; NaN bound while one of them has none). Forgets the notes.
+  void setOffset(double incumbent, double bound) const
+  {
+    std::lock_guard<std::mutex> lock(figuresMutex_);
+    offsetIncumbent_ = incumbent;
+    offsetBound_ = bound;
+    incumbent_ = std::numeric_limits<double>::infinity();
+    bound_ = -std::numeric_limits<double>::infinity();
+  }
 
 private:
+  void figures(double& incumbent, double& bound) const
+  {
+    std::lock_guard<std::mutex> lock(figuresMutex_);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    incumbent = std::isfinite(incumbent_) ? offsetIncumbent_ + incumbent_ : nan;
+    bound = std::isfinite(bound_) ? offsetBound_ + bound_ : nan;
+  }
+
   Clock::time_point start_;
   double seconds_;
-  std::function<bool(double)> progress_;
+  Progress progress_;
   mutable Clock::time_point lastReport_;
   mutable bool aborted_ = false;
+  mutable std::mutex figuresMutex_;
+  mutable double incumbent_ = std::numeric_limits<double>::infinity();
+  mutable double bound_ = -std::numeric_limits<double>::infinity();
+  mutable double offsetIncumbent_ = 0.0;
+  mutable double offsetBound_ = 0.0;
 };
 
 /// The conflict pairs found so far by `conflictsAmong` (the lazy rows of DESIGN §5), each once,
@@ -158,6 +197,15 @@ public:
     return stop_ || (abortWatch_ != nullptr && abortWatch_->aborted());
   }
   void solutionFound(const std::vector<double>& values, double objective) override;
+  /// Passed on to the abort watch's progress figures, capped by capBound's value.
+  void boundFound(double bound) override
+  {
+    if (abortWatch_ != nullptr)
+      abortWatch_->note(std::numeric_limits<double>::infinity(), std::min(bound, boundCap_));
+  }
+  /// The solver's bound covers only its allowed columns: a solution with a fixed one costs at
+  /// least `bound` (EdgeFixings::bound), so the whole problem's bound is the lower of the two.
+  void capBound(double bound) { boundCap_ = bound; }
   bool betterSolution(double objective, std::vector<double>& values, double& found) override;
 
 private:
@@ -168,6 +216,7 @@ private:
   std::atomic<double> bestObjective_;
   std::atomic<bool> stop_{ false };
   std::atomic<bool> rootDone_{ false };
+  double boundCap_ = std::numeric_limits<double>::infinity();
   std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
 

@@ -43,6 +43,10 @@ bool SharedIncumbent::offer(const Incumbent& candidate)
   }
   best_ = candidate;
   bestObjective_ = candidate.objective;
+  if (abortWatch_ != nullptr)
+  {
+    abortWatch_->note(candidate.objective, -std::numeric_limits<double>::infinity());
+  }
   return true;
 }
 
@@ -250,6 +254,8 @@ MatchingResult continueWithCbc(const MatchingProblem& problem,
   start.objective = tree.objective;
   // Hands the tree's incumbent to CBC as its start, and the caller's abort to CBC's events.
   SharedIncumbent shared(problem, start, &deadline);
+  shared.capBound(fixings.bound);
+  deadline.note(tree.objective, tree.lowerBound);
   // A poor start: the plain pair model with CBC's heuristics (MatchingOptions::poorStartGap).
   const double startGap =
     (tree.objective - tree.lowerBound) / std::max(1.0, std::abs(tree.objective));

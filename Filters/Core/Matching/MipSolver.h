@@ -31,6 +31,8 @@ public:
   /// A solution of objective < `objective` found elsewhere, for the solver to adopt (its
   /// values in `values`, its objective in `found`); false when there is none.
   virtual bool betterSolution(double objective, std::vector<double>& values, double& found) = 0;
+  /// The solver's proven lower bound so far (for progress reports; by default ignored).
+  virtual void boundFound(double /*bound*/) {}
 };
 
 /// A small mixed-integer programming interface (STYLE §3), minimisation only: columns, rows

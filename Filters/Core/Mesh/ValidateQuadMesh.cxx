@@ -379,15 +379,19 @@ void reportNonManifoldEdge(const SideUse* first,
 EdgeScan checkEdges(const PolygonMesh& mesh,
   const std::vector<char>& usable,
   ValidationReport& report,
-  ReportBuilder& problems)
+  ReportBuilder& problems,
+  const ProgressCallback& progress)
 {
+  // The validation's longest step: progress between its parts, as [0.3, 0.7] of the whole.
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
   std::vector<SideUse> sides = sortedSides(mesh, usable);
+  reportProgress(progress, 0.4);
   EdgeScan scan;
   std::vector<std::tuple<int, int, bool>> manifoldEdges;
   manifoldEdges.reserve(sides.size() / 2);
   std::vector<int> cornerOfSlot;
   scan.cornerKeys = sortedCorners(mesh, usable, cornerOfSlot);
+  reportProgress(progress, 0.5);
   scan.fans = UnionFind(static_cast<int>(scan.cornerKeys.size()));
   UnionFind components(numberOfFaces);
   for (size_t k = 0; k < sides.size();)
@@ -422,8 +426,10 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
     }
     k = end;
   }
+  reportProgress(progress, 0.6);
   std::vector<SideUse>().swap(sides); // not needed any more: lower the peak
   scan.neighbours = FaceNeighbours::fromEdges(numberOfFaces, manifoldEdges);
+  reportProgress(progress, 0.65);
   std::vector<int> componentOfFace;
   report.connectedComponents = components.label(componentOfFace);
   for (int f = 0; f < numberOfFaces; ++f)
@@ -641,12 +647,19 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
         std::to_string(mesh.polygons.size()) + " faces)");
     return report;
   }
+  // Between the steps (each well under 0.5 s at 1 M quads): progress, and a stop when asked.
+  reportProgress(options.progress, 0.0);
   const std::vector<char> finite = checkPoints(mesh, problems);
+  reportProgress(options.progress, 0.1);
   const FaceScan faces = checkFaces(mesh, finite, options, report, problems);
   reportUnusedPoints(faces.uses, problems);
-  EdgeScan edges = checkEdges(mesh, faces.usable, report, problems);
+  reportProgress(options.progress, 0.3);
+  EdgeScan edges = checkEdges(mesh, faces.usable, report, problems, options.progress);
+  reportProgress(options.progress, 0.7);
   checkFans(edges.cornerKeys, edges.fans, report, problems);
+  reportProgress(options.progress, 0.8);
   const std::vector<int> flip = orientComponents(edges.neighbours, faces.usable, problems);
+  reportProgress(options.progress, 0.9);
   if (options.repairOrientation && report.count(ProblemKind::NonOrientable) == 0)
     applyFlips(flip, report);
   report.repairedToInputPoint.resize(mesh.points.size());

@@ -1,6 +1,7 @@
 #ifndef QL_VALIDATE_QUAD_MESH_H
 #define QL_VALIDATE_QUAD_MESH_H
 
+#include "Common/Progress.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
 
@@ -73,6 +74,8 @@ struct ValidationOptions
   bool degenerateFacesAreErrors = false;
   /// Stop listing problems of one kind after this many (the counts stay exact).
   int maximumProblemsPerKind = 100;
+  /// Progress between the checks; a false from it stops the validation (OperationAborted).
+  ProgressCallback progress;
 };
 
 /// Everything validateQuadMesh found, and the repaired mesh when repairs were asked for.

@@ -224,19 +224,36 @@ ConflictPairs flatConflicts(const QuadMesh& mesh, const PortGraph& graph)
 //------------------------------------------------------------------------------
 ConflictSets enumerateConflicts(const QuadMesh& mesh,
   const PortGraph& graph,
-  const MemoryBudget& memory)
+  const MemoryBudget& memory,
+  const ProgressCallback& progress)
 {
   ConflictSets sets;
-  std::vector<std::vector<std::pair<int, int>>> byFace(mesh.numberOfFaces());
-  for (int id = 0; id < static_cast<int>(graph.edges.size()); ++id)
-    for (int k = 0; k < static_cast<int>(graph.edges[id].pieces.size()); ++k)
-      byFace[graph.edges[id].pieces[k].face].emplace_back(id, k);
-  for (const auto& list : byFace)
-    for (size_t i = 0; i < list.size(); ++i)
-      for (size_t j = i + 1; j < list.size(); ++j)
+  // The pieces (edge, piece) of each face, in (edge, piece) order, by a counting sort into one
+  // array: a vector per face cost 24 bytes per face and a malloc per face with pieces (issue 12).
+  const int numberOfFaces = mesh.numberOfFaces();
+  std::vector<int> first(static_cast<size_t>(numberOfFaces) + 1, 0);
+  for (const PortGraphEdge& edge : graph.edges)
+    for (const SeparatrixPiece& piece : edge.pieces)
+      ++first[piece.face + 1];
+  for (int f = 0; f < numberOfFaces; ++f)
+    first[f + 1] += first[f];
+  std::vector<std::pair<int, int>> byFace(first[numberOfFaces]);
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (int id = 0; id < static_cast<int>(graph.edges.size()); ++id)
+      for (int k = 0; k < static_cast<int>(graph.edges[id].pieces.size()); ++k)
+        byFace[next[graph.edges[id].pieces[k].face]++] = { id, k };
+  }
+  const ProgressTicker ticker(progress, numberOfFaces, 0.0, 0.8);
+  for (int face = 0; face < numberOfFaces; ++face)
+  {
+    ticker.tick(face);
+    const int begin = first[face], end = first[face + 1];
+    for (int i = begin; i < end; ++i)
+      for (int j = i + 1; j < end; ++j)
       {
-        const auto [e, p] = list[i];
-        const auto [f, q] = list[j];
+        const auto [e, p] = byFace[i];
+        const auto [f, q] = byFace[j];
         if (e != f &&
           piecesConflict(graph.edges[e].pieces[p],
             pieceExemptions(mesh, graph, e, p),
@@ -249,6 +266,10 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh,
               "the conflict set (" + std::to_string(sets.disjoint.size()) + " pairs so far)");
         }
       }
+  }
+  std::vector<std::pair<int, int>>().swap(byFace);
+  std::vector<int>().swap(first);
+  reportProgress(progress, 0.8);
   std::vector<std::pair<VertexPassage, int>> passages;
   for (int id = graph.numberOfBaseEdges; id < static_cast<int>(graph.edges.size()); ++id)
     for (const VertexPassage& passage : vertexPassages(mesh, graph, id))
@@ -263,6 +284,7 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh,
     sets.diagonal.end(),
     std::back_inserter(disjointOnly));
   sets.disjoint = std::move(disjointOnly);
+  reportProgress(progress, 0.9);
   sets.flat = flatConflicts(mesh, graph);
   return sets;
 }

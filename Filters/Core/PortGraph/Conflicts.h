@@ -2,6 +2,7 @@
 #define QL_CONFLICTS_H
 
 #include "Common/MemoryBudget.h"
+#include "Common/Progress.h"
 #include "Matching/MatchingProblem.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/PortGraph.h"
@@ -72,10 +73,12 @@ ConflictPairs flatConflicts(const QuadMesh& mesh, const PortGraph& graph);
 
 /// Full enumeration of C_disj, C_diag and C_flat, for statistics and tests: every pair of
 /// pieces in every face. Cost: O(Σ_faces k_f²) for k_f pieces in face f. Throws
-/// MemoryBudgetExceeded when the pairs would need more than `memory`.
+/// MemoryBudgetExceeded when the pairs would need more than `memory`; reports every 65 536
+/// faces to `progress` (OperationAborted when it says stop).
 ConflictSets enumerateConflicts(const QuadMesh& mesh,
   const PortGraph& graph,
-  const MemoryBudget& memory = {});
+  const MemoryBudget& memory = {},
+  const ProgressCallback& progress = ProgressCallback());
 
 /// The lazy query the solver needs (DESIGN §4–5). Built once from a graph; keeps its own copy
 /// of what it needs (no reference to the mesh or graph), so it can outlive both.

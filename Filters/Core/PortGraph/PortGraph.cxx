@@ -295,21 +295,28 @@ PortGraph buildPortGraph(const QuadMesh& mesh,
   const TraceSet& traces,
   const PortGraphOptions& options)
 {
+  // Progress between the steps (each well under 0.5 s at 1 M quads).
+  reportProgress(options.progress, 0.0);
   PortGraph graph = buildBaseComplexGraph(mesh, traces);
   graph.epsilon = options.epsilon;
   PortGraphStatistics& stats = graph.statistics;
+  reportProgress(options.progress, 0.1);
 
   // Discoveries of both ends, merged by (port pair, n, m, side) before the helix rule (§3.5).
   std::vector<Discovery> found = discover(mesh, traces, stats);
   options.memory.charge(found.size() * sizeof(Discovery),
     "the port graph (" + std::to_string(found.size()) + " candidate discoveries)");
+  reportProgress(options.progress, 0.4);
   std::sort(found.begin(),
     found.end(),
     [](const Discovery& a, const Discovery& b)
     { return std::make_tuple(a.key(), a.fromNode) < std::make_tuple(b.key(), b.fromNode); });
+  reportProgress(options.progress, 0.5);
 
-  std::vector<PortGraphEdge> candidates =
-    applyHelixRule(realiseCandidates(mesh, graph, found, options.memory, stats), stats);
+  std::vector<PortGraphEdge> realised =
+    realiseCandidates(mesh, graph, found, options.memory, stats);
+  reportProgress(options.progress, 0.9);
+  std::vector<PortGraphEdge> candidates = applyHelixRule(std::move(realised), stats);
   const std::vector<char> drop = epsilonDrops(candidates, graph.numberOfPorts(), options.epsilon);
   for (size_t c = 0; c < candidates.size(); ++c)
   {

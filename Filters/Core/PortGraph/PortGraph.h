@@ -3,6 +3,7 @@
 
 #include "BaseComplex/TraceSeparatrices.h"
 #include "Common/MemoryBudget.h"
+#include "Common/Progress.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/SeparatrixPiece.h"
 
@@ -20,6 +21,9 @@ struct PortGraphOptions
   /// Limit on the memory of the candidates as they are found and realised; past it
   /// buildPortGraph throws MemoryBudgetExceeded. Default: none.
   MemoryBudget memory;
+  /// Progress between the steps of buildPortGraph; a false from it stops the build
+  /// (OperationAborted).
+  ProgressCallback progress;
 };
 
 /// One edge of G: a separatrix of B or a candidate separatrix (DESIGN §3).

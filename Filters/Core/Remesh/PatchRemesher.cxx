@@ -116,7 +116,9 @@ public:
     QL_ASSERT(options_.sizing != RemeshSizing::TargetFaceCount || options_.targetFaces > 0,
       "the target face count must be positive");
     QL_ASSERT(!glue_ || !uniform_, "the uniform grid cannot glue a feature cut");
+    reportProgress(options_.progress, 0.0);
     findComponentsToRemesh();
+    reportProgress(options_.progress, 0.1);
     if (!anySingular_ && glue_)
     {
       // Nothing to remesh on the cut mesh: the input itself, uncut.
@@ -161,7 +163,9 @@ public:
     nodeVertex_.assign(layout_.nodes.size(), -1);
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
+    reportProgress(options_.progress, 0.2);
     sizeArcs();
+    reportProgress(options_.progress, 0.3);
     if (!glueFailure_.empty())
     {
       RemeshResult failed;
@@ -170,7 +174,13 @@ public:
       failed.ungluedFeatureEdges = ungluedFeatureEdges_;
       return failed;
     }
-    for (int p : patchesFlatFirst())
+    const std::vector<int> order = patchesFlatFirst();
+    const ProgressTicker ticker(
+      options_.progress, static_cast<long long>(order.size()), 0.3, 0.6, 64);
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      const int p = order[i];
+      ticker.tick(static_cast<long long>(i));
       if (remeshPatch(p))
       {
         std::string why;
@@ -183,7 +193,10 @@ public:
         }
         ++result_.remeshedPatches;
       }
+    }
+    reportProgress(options_.progress, 0.6);
     passThroughComponentsWithoutSingularity();
+    reportProgress(options_.progress, 0.7);
     const auto meshed = std::chrono::steady_clock::now();
     result_.remeshSeconds = std::chrono::duration<double>(meshed - start_).count();
     if (!uniform_)

@@ -1,6 +1,7 @@
 #ifndef QL_PATCH_REMESHER_H
 #define QL_PATCH_REMESHER_H
 
+#include "Common/Progress.h"
 #include "Layout/LayoutCheck.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
@@ -57,6 +58,9 @@ struct RemeshOptions
   /// mesh with the glue's curves as barriers, and featureAngleDegrees, minimumFeatureCurveElements
   /// and snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
   const FeatureGlue* glue = nullptr;
+  /// Progress between the steps of remeshLayout (the smoothing reports nothing inside); a
+  /// false from it stops the remesh (OperationAborted).
+  ProgressCallback progress;
 };
 
 /// What remeshLayout did.

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <vector>
+
 namespace
 {
 ql::MatchingProblem hardProblem()
@@ -32,10 +36,10 @@ TEST(MatchingAbort, AbortedSolveKeepsAFeasibleSelectionNoWorseThanB)
     ql::MatchingOptions options;
     options.strategy = strategy;
     options.timeLimitSeconds = 60.0;
-    options.progress = [&calls](double used)
+    options.progress = [&calls](const ql::MatchingProgress& report)
     {
-      EXPECT_GE(used, 0.0);
-      EXPECT_LE(used, 1.0);
+      EXPECT_GE(report.timeUsed, 0.0);
+      EXPECT_LE(report.timeUsed, 1.0);
       return ++calls < 3; // stop at the third report (~0.3 s)
     };
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
@@ -61,7 +65,7 @@ TEST(MatchingAbort, AbortStopsTheDefaultEnginesCbcStage)
   options.timeLimitSeconds = 60.0;
   options.branchAndBoundMaximumMatchings = 0;
   options.decomposeComponents = false; // one Deadline: its callback is asked every 0.1 s
-  options.progress = [&calls](double) { return ++calls < 5; };
+  options.progress = [&calls](const ql::MatchingProgress&) { return ++calls < 5; };
   const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
   SCOPED_TRACE(result.message);
   EXPECT_NE(result.message.find("tree, then CBC"), std::string::npos); // CBC did run
@@ -81,11 +85,73 @@ TEST(MatchingAbort, ProgressThatNeverStopsChangesNothing)
   const ql::MatchingProblem problem = ql::makeCrossingSegmentsProblem(instance);
   ql::MatchingOptions plain;
   ql::MatchingOptions watched;
-  watched.progress = [](double) { return true; };
+  watched.progress = [](const ql::MatchingProgress&) { return true; };
   const ql::MatchingResult a = ql::solveConstrainedMatching(problem, plain);
   const ql::MatchingResult b = ql::solveConstrainedMatching(problem, watched);
   EXPECT_EQ(a.status, ql::SolveStatus::Optimal);
   EXPECT_EQ(b.status, ql::SolveStatus::Optimal);
   EXPECT_EQ(a.selectedEdges, b.selectedEdges);
   EXPECT_DOUBLE_EQ(a.objective, b.objective);
+}
+
+namespace
+{
+/// Checks the figures of every report against B and the final result: each incumbent is a real
+/// selection's objective (at most B's, never below the final objective), each bound at most the
+/// incumbent and the final objective. Returns how many reports carried both.
+int expectHonestFigures(const std::vector<ql::MatchingProgress>& reports,
+  double base,
+  const ql::MatchingResult& result)
+{
+  int withBoth = 0;
+  double previous = std::numeric_limits<double>::infinity();
+  for (const ql::MatchingProgress& report : reports)
+  {
+    if (std::isnan(report.incumbent))
+    {
+      continue;
+    }
+    EXPECT_LE(report.incumbent, base + 1e-9);
+    EXPECT_GE(report.incumbent, result.objective - 1e-9);
+    EXPECT_LE(report.incumbent, previous + 1e-9); // the incumbent only improves
+    previous = report.incumbent;
+    if (!std::isnan(report.bound))
+    {
+      EXPECT_LE(report.bound, report.incumbent + 1e-9);
+      EXPECT_LE(report.bound, result.objective + 1e-9);
+      ++withBoth;
+    }
+  }
+  return withBoth;
+}
+} // namespace
+
+TEST(MatchingAbort, ReportsCarryIncumbentAndBound)
+{
+  // The tree (over the components) and, in the second solve, CBC on one model.
+  const ql::MatchingProblem problem = hardProblem();
+  const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
+  for (bool cbcStage : { false, true })
+  {
+    std::vector<ql::MatchingProgress> reports;
+    ql::MatchingOptions options;
+    options.timeLimitSeconds = 60.0;
+    if (cbcStage)
+    {
+      options.branchAndBoundMaximumMatchings = 0;
+      options.decomposeComponents = false;
+    }
+    options.progress = [&reports](const ql::MatchingProgress& report)
+    {
+      reports.push_back(report);
+      return reports.size() < 8;
+    };
+    const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
+    SCOPED_TRACE(result.message);
+    EXPECT_EQ(result.status, ql::SolveStatus::Aborted);
+    ASSERT_GE(reports.size(), 8u);
+    EXPECT_GE(expectHonestFigures(reports, base, result), 1);
+    // The last report knows a bound: the root is solved long before the eighth report.
+    EXPECT_FALSE(std::isnan(reports.back().bound));
+  }
 }
