@@ -108,6 +108,10 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
     return result;
   }
 
+  // B's patch count and the conflict index take ~0.4 s each at 1 M quads before the solve's
+  // first report: one report between them (no figures yet; an abort stops the solve at once).
+  if (options.matching.progress)
+    options.matching.progress(MatchingProgress());
   MatchingProblem problem = makeMatchingProblem(mesh, graph, options.alpha);
   for (int round = 0;; ++round)
   {
