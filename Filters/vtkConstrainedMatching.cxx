@@ -75,6 +75,7 @@ void addResultFields(const ql::OptimalLayoutResult& result,
 }
 /// The removal's figures on the selection and the candidate pairs as lines (DESIGN §9).
 void addPairs(const ql::PolygonMesh& geometry,
+  const ql::QuadMesh& mesh,
   const ql::PairRemovalLayoutResult& removal,
   vtkFieldData* fields,
   vtkPolyData* pairsOutput)
@@ -91,6 +92,23 @@ void addPairs(const ql::PolygonMesh& geometry,
     removedVertices->InsertNextValue(v5);
   }
   fields->AddArray(removedVertices);
+  // The layout patch whose region holds each removed pair (its grid is mapped across the pair),
+  // so that a remesh's inverted elements can be traced back to the pairs (PatchId of the remesh).
+  vtkNew<vtkIntArray> removedPatches;
+  removedPatches->SetName(arrays::RemovedPairPatches);
+  for (const auto& [v3, v5] : removal.removedPairs())
+    removedPatches->InsertNextValue(
+      removal.optimal.layout.patchOfFace[ql::QuadMesh::faceOf(mesh.outgoing(v3).front())]);
+  fields->AddArray(removedPatches);
+  vtkNew<vtkIntArray> attempts;
+  attempts->SetName(arrays::PairAttempts);
+  for (const int value : { removal.attempts,
+         removal.refusedUnmatched,
+         removal.refusedInvalid,
+         removal.refusedTooDear,
+         static_cast<int>(removal.attemptNodes) })
+    attempts->InsertNextValue(value);
+  fields->AddArray(attempts);
 
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
@@ -148,6 +166,23 @@ void vtkConstrainedMatching::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemoveSingularityPairs: " << this->RemoveSingularityPairs << "\n";
   os << indent << "MaximumPairSize: " << this->MaximumPairSize << "\n";
   os << indent << "PairWeight: " << this->PairWeight << "\n";
+  os << indent << "RefusedPairs: " << this->RefusedPairs.size() << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkConstrainedMatching::AddRefusedPair(vtkIdType valence3, vtkIdType valence5)
+{
+  this->RefusedPairs.emplace_back(valence3, valence5);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkConstrainedMatching::RemoveAllRefusedPairs()
+{
+  if (this->RefusedPairs.empty())
+    return;
+  this->RefusedPairs.clear();
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -208,7 +243,13 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       ql::PairRemovalOptions pairOptions;
       pairOptions.pairs.maximumSize = this->MaximumPairSize;
       pairOptions.pairWeight = this->PairWeight;
+      for (const auto& [v3, v5] : this->RefusedPairs)
+        pairOptions.refused.emplace_back(static_cast<ql::Vertex>(v3), static_cast<ql::Vertex>(v5));
       removal = ql::optimiseLayoutRemovingPairs(mesh, graph, options, pairOptions);
+      if (removal.safetyCapStruck)
+        vtkWarningMacro(<< "The pair choice reached its wall-clock safety cap of "
+                        << pairOptions.safetyCapSeconds << " s after " << removal.attempts
+                        << " attempts: the pairs removed depend on this machine's speed.");
     }
     else
       removal.optimal = ql::optimiseLayout(mesh, graph, options);
@@ -241,7 +282,8 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     addResultFields(
       result, this->Alpha, epsilon, options.matching.strategy, selected->GetFieldData());
     if (this->RemoveSingularityPairs)
-      addPairs(geometry, removal, selected->GetFieldData(), vtkPolyData::GetData(outputVector, 1));
+      addPairs(
+        geometry, mesh, removal, selected->GetFieldData(), vtkPolyData::GetData(outputVector, 1));
     output->ShallowCopy(selected);
     // The remesher needs this very layout: hand it over instead of having it rebuilt.
     vtkQuadMeshConversion::AttachLayout(

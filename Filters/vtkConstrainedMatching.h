@@ -46,6 +46,9 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadLayoutFiltersModule.h"
 
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
+
 class QUADLAYOUTFILTERS_EXPORT vtkConstrainedMatching : public vtkPolyDataAlgorithm
 {
 public:
@@ -112,6 +115,15 @@ public:
   vtkGetMacro(PairWeight, double);
   ///@}
 
+  ///@{
+  /// Pairs never removed, by their point ids (valence 3, valence 5) on input port 0: e.g. the
+  /// pairs whose remeshed region came out with inverted elements (quadlayout run refuses those
+  /// and optimises again). Default none.
+  void AddRefusedPair(vtkIdType valence3, vtkIdType valence5);
+  void RemoveAllRefusedPairs();
+  int GetNumberOfRefusedPairs() const { return static_cast<int>(this->RefusedPairs.size()); }
+  ///@}
+
   /// The candidate pairs (output port 1).
   vtkPolyData* GetPairsOutput() { return this->GetOutput(1); }
 
@@ -133,6 +145,7 @@ protected:
   bool RemoveSingularityPairs = false;
   int MaximumPairSize = 8;
   double PairWeight = 100.0;
+  std::vector<std::pair<vtkIdType, vtkIdType>> RefusedPairs;
 
 private:
   vtkConstrainedMatching(const vtkConstrainedMatching&) = delete;

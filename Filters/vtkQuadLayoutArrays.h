@@ -126,9 +126,14 @@ constexpr const char* NumberOfUncutFeatureEdges = "NumberOfUncutFeatureEdges"; /
 // vertex).
 constexpr const char* RemovablePairs = "RemovablePairs";                   // field, int
 constexpr const char* RemovedSingularityPairs = "RemovedSingularityPairs"; // field, int
-constexpr const char* RemovedSingularities = "RemovedSingularities";       // field, int vertex ids
-constexpr const char* PairSize = "PairSize";                               // cell, int: max(n, m)
-constexpr const char* PairRemoved = "PairRemoved";                         // cell, int 0/1
+// field, int, 5 values: greedy attempts; refused for an unmatched port, an invalid layout, cost;
+// branch-and-bound nodes of the attempts
+constexpr const char* PairAttempts = "PairAttempts";
+constexpr const char* RemovedSingularities = "RemovedSingularities"; // field, int vertex ids
+constexpr const char* RemovedPairPatches =
+  "RemovedPairPatches";                            // field, int: layout patch per removed pair
+constexpr const char* PairSize = "PairSize";       // cell, int: max(n, m)
+constexpr const char* PairRemoved = "PairRemoved"; // cell, int 0/1
 }
 
 #endif

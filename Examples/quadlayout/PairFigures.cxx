@@ -4,7 +4,11 @@
 #include "vtkQuadLayoutArrays.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkMath.h>
 
 #include <algorithm>
 #include <map>
@@ -62,7 +66,73 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
   json.add(
     "removed_singularity_pairs", field(selection, vtkQuadLayoutArrays::RemovedSingularityPairs));
   json.add("output_singularities", countSingularVertices(remeshed));
+  if (vtkDataArray* a = selection->GetFieldData()->GetArray(vtkQuadLayoutArrays::PairAttempts))
+    json.add("pair_attempts",
+      JsonObject()
+        .add("attempts", static_cast<long long>(a->GetTuple1(0)))
+        .add("unmatched_port", static_cast<long long>(a->GetTuple1(1)))
+        .add("invalid_layout", static_cast<long long>(a->GetTuple1(2)))
+        .add("too_dear", static_cast<long long>(a->GetTuple1(3)))
+        .add("nodes", static_cast<long long>(a->GetTuple1(4))));
+  json.add("refused_pairs", static_cast<long long>(matcher->GetNumberOfRefusedPairs()));
   return json;
+}
+
+//------------------------------------------------------------------------------
+int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher, vtkPolyData* remeshed)
+{
+  vtkFieldData* fields = matcher->GetOutput(0)->GetFieldData();
+  vtkDataArray* vertices = fields->GetArray(vtkQuadLayoutArrays::RemovedSingularities);
+  vtkDataArray* patches = fields->GetArray(vtkQuadLayoutArrays::RemovedPairPatches);
+  vtkDataArray* jacobian = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
+  vtkDataArray* patchIds = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::PatchId);
+  if (!vertices || !patches || !jacobian || !patchIds)
+    return 0;
+  vtkPolyData* input = vtkPolyData::SafeDownCast(matcher->GetInput(0));
+  std::vector<char> refused(patches->GetNumberOfTuples(), 0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
+  {
+    if (!(jacobian->GetTuple1(c) <= 0))
+      continue;
+    const int patch = static_cast<int>(patchIds->GetTuple1(c));
+    remeshed->GetCellPoints(c, ids);
+    double centre[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      remeshed->GetPoint(ids->GetId(k), x);
+      for (int i = 0; i < 3; ++i)
+        centre[i] += x[i] / static_cast<double>(ids->GetNumberOfIds());
+    }
+    // Several pairs may share one mapped patch: the nearest one is the likeliest culprit.
+    int nearest = -1;
+    double best = 0;
+    for (vtkIdType p = 0; p < patches->GetNumberOfTuples(); ++p)
+    {
+      if (static_cast<int>(patches->GetTuple1(p)) != patch)
+        continue;
+      double x[3];
+      input->GetPoint(static_cast<vtkIdType>(vertices->GetTuple1(2 * p)), x);
+      const double d = vtkMath::Distance2BetweenPoints(x, centre);
+      if (nearest < 0 || d < best)
+      {
+        nearest = static_cast<int>(p);
+        best = d;
+      }
+    }
+    if (nearest >= 0)
+      refused[nearest] = 1;
+  }
+  int count = 0;
+  for (size_t p = 0; p < refused.size(); ++p)
+    if (refused[p])
+    {
+      matcher->AddRefusedPair(static_cast<vtkIdType>(vertices->GetTuple1(2 * p)),
+        static_cast<vtkIdType>(vertices->GetTuple1(2 * p + 1)));
+      ++count;
+    }
+  return count;
 }
 
 } // namespace qlcli

@@ -18,6 +18,12 @@ void configurePairRemoval(const Arguments& arguments, vtkConstrainedMatching* ma
 /// interior valence != 4, boundary valence != 2, valence = incident faces).
 JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
 
+/// The remesh's feedback to the pair choice (issue 16: a removal must not add elements of scaled
+/// Jacobian <= 0): each inverted element of `remeshed` in a patch whose region holds removed
+/// pairs refuses the removed pair of that patch nearest to it (AddRefusedPair on the matcher).
+/// Returns the number of pairs refused; 0 when no inverted element lies in such a patch.
+int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
+
 } // namespace qlcli
 
 #endif

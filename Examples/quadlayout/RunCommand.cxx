@@ -113,6 +113,54 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   }
 }
 
+/// How often run refuses the pairs of a remesh's inverted elements and optimises again.
+constexpr int maximumRefusalRounds = 4;
+
+/// The remesh with --remove-singularity-pairs (issue 16): a removal must not add elements of
+/// scaled Jacobian <= 0 to the run without it, and only the remesh shows whether the grid mapped
+/// across a pair folds. So the run without removal is remeshed first for its count; while the
+/// remesh with removal has more, the removed pairs in the patches of its inverted elements are
+/// refused and the pairs chosen again (deterministic: the choice is a counted budget). Without
+/// removal, remeshKeepingFeatures alone.
+void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  vtkConstrainedMatching* matcher = pipeline.matcher();
+  if (!matcher->GetRemoveSingularityPairs())
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    return;
+  }
+  const auto inverted = [&pipeline]() {
+    return field(pipeline.remesher()->GetOutput(0), vtkQuadLayoutArrays::NumberOfInvertedElements);
+  };
+  matcher->SetRemoveSingularityPairs(false);
+  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+  const long long without = inverted();
+  matcher->SetRemoveSingularityPairs(true);
+  for (int round = 0;; ++round)
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    if (inverted() <= without)
+      return;
+    const long long with = inverted();
+    const int refused = round == maximumRefusalRounds
+      ? 0
+      : refusePairsOfInvertedElements(matcher, pipeline.remesher()->GetOutput(0));
+    std::cerr << "quadlayout: warning: the remesh with removed pairs has " << with
+              << " inverted elements, without removal " << without;
+    if (refused == 0)
+    {
+      std::cerr << "; none of them lies in a patch mapped across a pair (or the rounds ran out): "
+                   "keeping it"
+                << std::endl;
+      return;
+    }
+    std::cerr << "; refusing the " << refused << " pairs in their patches ("
+              << matcher->GetNumberOfRefusedPairs() << " refused in all) and choosing again"
+              << std::endl;
+  }
+}
+
 void writeMesh(vtkPolyData* data, const std::string& path)
 {
   vtkNew<vtkQuadMeshWriter> writer;
@@ -194,7 +242,7 @@ int runRun(int argc, char** argv, int first)
   if (!arguments.has("grid"))
     pipeline.setFeatures(featureAngle, true);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
-  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+  remeshRemovingPairs(pipeline, featureAngle, epsilon);
   makeDirectory(directory);
 
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);

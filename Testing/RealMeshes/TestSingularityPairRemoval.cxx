@@ -96,6 +96,38 @@ TEST(SingularityPairRemoval, QuadriflowAndRealMeshes)
     checkRemoval(shared + "/data/" + file);
 }
 
+TEST(SingularityPairRemoval, ThePairsDoNotDependOnTheClock)
+{
+  // The greedy's budget is counted work (attempts × nodes), not a wall-clock limit: with a time
+  // limit far below the greedy's own time (suzanne_subdiv_f500: ~3.5 CPU s of attempts) the
+  // same pairs are removed as without any limit. (With the greedy stopped at the time limit,
+  // as before, the short limit removed fewer, and which ones depended on the machine's load.)
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const ql::QuadMesh mesh =
+    ql::toQuadMesh(ql::test::readMesh(shared + "/data/quadriflow/suzanne_subdiv_f500_s0.obj"));
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  ql::OptimalLayoutOptions unlimited;
+  unlimited.matching.timeLimitSeconds = 1e9;
+  unlimited.matching.maxNodes = 20000;
+  ql::OptimalLayoutOptions limited = unlimited;
+  limited.matching.timeLimitSeconds = 1.0; // the plain solve takes ~0.05 s
+  const ql::PairRemovalOptions removal;
+  const ql::PairRemovalLayoutResult a =
+    ql::optimiseLayoutRemovingPairs(mesh, graph, unlimited, removal);
+  const ql::PairRemovalLayoutResult b =
+    ql::optimiseLayoutRemovingPairs(mesh, graph, limited, removal);
+  ASSERT_GE(a.removed.size(), 2u);
+  EXPECT_FALSE(a.safetyCapStruck);
+  if (b.safetyCapStruck ||
+    ql::optimiseLayout(mesh, graph, limited).matching.status != ql::SolveStatus::Optimal)
+    GTEST_SKIP() << "the machine is too loaded for even the plain solve within 1 s";
+  EXPECT_EQ(a.removed, b.removed);
+  EXPECT_EQ(a.attempts, b.attempts);
+  EXPECT_EQ(a.optimal.matching.selectedEdges, b.optimal.matching.selectedEdges);
+}
+
 TEST(SingularityPairRemoval, UntanglingRepairsTheMappedPatches)
 {
   // cylinder_f1500: with its pairs removed, the grids of the patches mapped across them are

@@ -146,6 +146,9 @@ void chooseGreedily(const QuadMesh& mesh,
   OptimalLayoutOptions attemptOptions = options;
   attemptOptions.matching.maxNodes = removal.attemptMaximumNodes;
   attemptOptions.matching.cbcFallback = false; // CBC would take the rest of the time limit
+  // Only the node budget ends an attempt; the clock is the whole choice's safety cap (a solve
+  // that reaches it leaves the cap passed, so outOfAttempts reports it).
+  attemptOptions.matching.timeLimitSeconds = removal.safetyCapSeconds;
   attemptOptions.matching.branchAndBoundMaximumMatchings =
     std::min(options.matching.branchAndBoundMaximumMatchings, removal.attemptMaximumNodes);
   const auto attempt = [&](const std::vector<int>& pairs, Step& step, MatchingProblem& program)
@@ -190,6 +193,8 @@ void chooseGreedily(const QuadMesh& mesh,
     step = solveWithSafetyNet(
       mesh, graph, pairs.empty() ? options : attemptOptions, fixed.problem, map, removedVertices);
     ++result.solves;
+    if (!pairs.empty())
+      result.attemptNodes += std::max(1, step.optimal.matching.iterations);
     for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
       noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
     program = fixed.problem;
@@ -210,13 +215,20 @@ void chooseGreedily(const QuadMesh& mesh,
   }
   const auto elapsed = [&]
   { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  int attempts = 0;
+  int& attempts = result.attempts;
   const auto outOfAttempts = [&]
   {
-    if (attempts < removal.maximumAttempts && elapsed() <= options.matching.timeLimitSeconds)
-      return false;
-    result.stoppedEarly = true;
-    return true;
+    if (attempts >= removal.maximumAttempts || result.attemptNodes >= removal.maximumTotalNodes)
+    {
+      result.stoppedEarly = true;
+      return true;
+    }
+    if (elapsed() > removal.safetyCapSeconds)
+    {
+      result.stoppedEarly = result.safetyCapStruck = true;
+      return true;
+    }
+    return false;
   };
   const auto merged = [](std::vector<int> a, const std::vector<int>& b)
   {
@@ -235,7 +247,12 @@ void chooseGreedily(const QuadMesh& mesh,
     if (outcome.accepted &&
       step.optimal.matching.objective >
         best.optimal.matching.objective + removal.pairWeight * group.size())
+    {
       outcome.accepted = false;
+      ++result.refusedTooDear;
+    }
+    else if (!outcome.accepted)
+      ++(outcome.penaltyNodes.empty() ? result.refusedInvalid : result.refusedUnmatched);
     if (outcome.accepted)
     {
       best = std::move(step);
@@ -433,6 +450,15 @@ PairRemovalLayoutResult optimiseLayoutRemovingPairs(const QuadMesh& mesh,
     base[e] = e;
   const Layout baseLayout = buildLayout(mesh, linesOfEdges(graph, base));
   result.candidates = findSingularityPairs(mesh, graph, removal.pairs);
+  const auto isRefused = [&](const SingularityPair& p)
+  {
+    return std::find(removal.refused.begin(),
+             removal.refused.end(),
+             std::make_pair(p.valence3, p.valence5)) != removal.refused.end();
+  };
+  result.candidates.erase(
+    std::remove_if(result.candidates.begin(), result.candidates.end(), isRefused),
+    result.candidates.end());
   if (graph.numberOfPorts() == 0 || result.candidates.empty())
   {
     result.optimal = optimiseLayout(mesh, graph, options); // nothing to remove

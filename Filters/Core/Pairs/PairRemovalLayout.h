@@ -37,10 +37,22 @@ struct PairRemovalOptions
   /// solution is valid.
   long long attemptMaximumNodes = 200;
   /// Greedy: at most this many group attempts (the all-at-once ones included); the closest
-  /// pairs come first, so the cut drops the least promising. The whole choice also stops
-  /// trying once options.matching.timeLimitSeconds have passed (machine-dependent, like any
-  /// time limit; `stoppedEarly` says so).
+  /// pairs come first, so the cut drops the least promising. Together with the per-attempt
+  /// node budget this is the greedy's whole work budget, counted, so the same input gives the
+  /// same pairs on every machine and at any load (a wall-clock limit did not: fandisk_like_f2000
+  /// gave 12 and 9 pairs in two runs).
   int maximumAttempts = 200;
+  /// Greedy: at most this many branch-and-bound nodes (LEMON matchings) over all attempts; the
+  /// attempts' cost varies 10× between meshes (a node of suzanne_subdiv_f8000 is ~3 ms), so
+  /// this bounds the greedy's time where maximumAttempts alone does not.
+  long long maximumTotalNodes = 8000;
+  /// Greedy: a last-resort wall-clock cap on the whole choice (attempt solves included), far
+  /// above what the work budget takes; when it strikes the result depends on the machine, and
+  /// `safetyCapStruck` says so.
+  double safetyCapSeconds = 1800.0;
+  /// Candidates never removed, as (valence-3, valence-5) vertices: e.g. pairs whose remeshed
+  /// region had inverted elements (refusedPairsOfInvertedElements).
+  std::vector<std::pair<Vertex, Vertex>> refused;
   /// Reward per removed pair, in objective units (w = base + α·offset): the solver removes a
   /// pair when that lowers Σ w_e - W·(removed pairs). 0 removes only pairs whose removal does
   /// not make the layout dearer.
@@ -61,8 +73,14 @@ struct PairRemovalLayoutResult
   /// the certificates (checkMatchingResult(program, programMatching)).
   MatchingProblem program;
   MatchingResult programMatching;
-  int solves = 0;            ///< P1 solves (greedy: one per candidate tried, plus the first)
-  bool stoppedEarly = false; ///< greedy: maximumAttempts or the time limit cut the attempts
+  int solves = 0;               ///< P1 solves (greedy: one per candidate tried, plus the first)
+  bool stoppedEarly = false;    ///< greedy: maximumAttempts or the safety cap cut the attempts
+  bool safetyCapStruck = false; ///< greedy: the wall-clock cap (or a solve's time limit) struck
+  int attempts = 0;             ///< greedy: group attempts made
+  long long attemptNodes = 0;   ///< greedy: branch-and-bound nodes of the attempts, summed
+  /// Greedy: why attempts were refused: a port left without partner (before or by the solve),
+  /// an invalid layout, or an objective dearer than the pair weight allows.
+  int refusedUnmatched = 0, refusedInvalid = 0, refusedTooDear = 0;
   /// The removed pairs as (valence-3, valence-5) vertices, for checkLayout and the remesh.
   std::vector<std::pair<Vertex, Vertex>> removedPairs() const;
 };
@@ -73,7 +91,9 @@ struct PairRemovalLayoutResult
 /// pairs inside; an invalid patch forbids its culprit edges (joint: with the removal edges of the
 /// pairs inside it) and re-solves. With no candidate, the result is optimiseLayout's. Never an
 /// invalid layout that B does not have; the objective Σ w_e - W·removed is never above B's.
-/// Deterministic unless a time limit strikes (each solve has options.matching's limit).
+/// Deterministic unless a time limit strikes: the greedy's attempts are bounded by counted work
+/// (maximumAttempts, maximumTotalNodes), the wall clock only by removal.safetyCapSeconds and
+/// options.matching's limit per solve (`safetyCapStruck` reports either).
 PairRemovalLayoutResult optimiseLayoutRemovingPairs(const QuadMesh& mesh,
   const PortGraph& graph,
   const OptimalLayoutOptions& options,

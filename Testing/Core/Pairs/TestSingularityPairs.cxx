@@ -170,3 +170,24 @@ TEST(SingularityPairs, PairWeightTradesObjective)
     lastRemoved = result.removed.size();
   }
 }
+
+TEST(SingularityPairs, RefusedPairsAreNeitherCandidatesNorRemoved)
+{
+  // The remesh's feedback (quadlayout run) refuses pairs whose region folded: a refused pair is
+  // dropped from the candidates, the others are still tried.
+  const ql::QuadMesh mesh = ql::toQuadMesh(ql::makeGridWithRotatedEdge(n, n, ci, cj));
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  const auto first =
+    ql::optimiseLayoutRemovingPairs(mesh, graph, budgeted(), ql::PairRemovalOptions{});
+  ASSERT_FALSE(first.removed.empty());
+  const auto refused = first.removedPairs().front();
+  ql::PairRemovalOptions removal;
+  removal.refused = { refused };
+  const auto second = ql::optimiseLayoutRemovingPairs(mesh, graph, budgeted(), removal);
+  EXPECT_EQ(second.candidates.size(), first.candidates.size() - 1);
+  EXPECT_FALSE(hasPair(second.candidates, refused.first, refused.second));
+  for (const auto& pair : second.removedPairs())
+    EXPECT_NE(pair, refused);
+  EXPECT_TRUE(second.optimal.check.isValid());
+  EXPECT_EQ(ql::checkMatchingResult(second.program, second.programMatching), "");
+}
