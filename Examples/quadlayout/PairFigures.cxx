@@ -11,6 +11,7 @@
 #include <vtkMath.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 #include <vector>
@@ -79,25 +80,19 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
 }
 
 //------------------------------------------------------------------------------
-int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher, vtkPolyData* remeshed)
+std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed)
 {
-  vtkFieldData* fields = matcher->GetOutput(0)->GetFieldData();
-  vtkDataArray* vertices = fields->GetArray(vtkQuadLayoutArrays::RemovedSingularities);
-  vtkDataArray* patches = fields->GetArray(vtkQuadLayoutArrays::RemovedPairPatches);
+  std::vector<std::array<double, 3>> centres;
   vtkDataArray* jacobian = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
-  vtkDataArray* patchIds = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::PatchId);
-  if (!vertices || !patches || !jacobian || !patchIds)
-    return 0;
-  vtkPolyData* input = vtkPolyData::SafeDownCast(matcher->GetInput(0));
-  std::vector<char> refused(patches->GetNumberOfTuples(), 0);
+  if (!jacobian)
+    return centres;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
   {
     if (!(jacobian->GetTuple1(c) <= 0))
       continue;
-    const int patch = static_cast<int>(patchIds->GetTuple1(c));
     remeshed->GetCellPoints(c, ids);
-    double centre[3] = { 0, 0, 0 };
+    std::array<double, 3> centre = { 0, 0, 0 };
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
       double x[3];
@@ -105,24 +100,75 @@ int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher, vtkPolyData* 
       for (int i = 0; i < 3; ++i)
         centre[i] += x[i] / static_cast<double>(ids->GetNumberOfIds());
     }
-    // Several pairs may share one mapped patch: the nearest one is the likeliest culprit.
+    centres.push_back(centre);
+  }
+  return centres;
+}
+
+//------------------------------------------------------------------------------
+int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
+  vtkPolyData* remeshed,
+  const std::vector<std::array<double, 3>>& invertedWithout)
+{
+  vtkFieldData* fields = matcher->GetOutput(0)->GetFieldData();
+  vtkDataArray* vertices = fields->GetArray(vtkQuadLayoutArrays::RemovedSingularities);
+  vtkDataArray* patches = fields->GetArray(vtkQuadLayoutArrays::RemovedPairPatches);
+  vtkDataArray* jacobian = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
+  vtkDataArray* patchIds = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::PatchId);
+  vtkPolyData* input = vtkPolyData::SafeDownCast(matcher->GetInput(0));
+  if (!vertices || !patches || !jacobian || !patchIds || !input ||
+    patches->GetNumberOfTuples() == 0 || remeshed->GetNumberOfCells() == 0)
+    return 0;
+  // An element counts as new when no inverted element of the run without removal lies within a
+  // few element sizes of it (the layouts differ, so the same fold moves a little).
+  double length = 0;
+  vtkIdType edges = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
+  {
+    remeshed->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k, ++edges)
+    {
+      double a[3], b[3];
+      remeshed->GetPoint(ids->GetId(k), a);
+      remeshed->GetPoint(ids->GetId((k + 1) % ids->GetNumberOfIds()), b);
+      length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    }
+  }
+  const double near = 3.0 * length / static_cast<double>(std::max<vtkIdType>(edges, 1));
+  const std::vector<std::array<double, 3>> with = invertedElementCentres(remeshed);
+  std::vector<char> refused(patches->GetNumberOfTuples(), 0);
+  for (vtkIdType c = 0, k = 0; c < remeshed->GetNumberOfCells(); ++c)
+  {
+    if (!(jacobian->GetTuple1(c) <= 0))
+      continue;
+    const std::array<double, 3>& centre = with[k++];
+    const bool old = std::any_of(invertedWithout.begin(),
+      invertedWithout.end(),
+      [&](const std::array<double, 3>& x)
+      { return vtkMath::Distance2BetweenPoints(x.data(), centre.data()) <= near * near; });
+    if (old)
+      continue;
+    // The removed pair of its own patch (whose grid is mapped across the pair) first, the
+    // nearest of them; else the nearest removed pair at all (its chords changed this patch).
+    const int patch = static_cast<int>(patchIds->GetTuple1(c));
     int nearest = -1;
+    bool nearestInPatch = false;
     double best = 0;
     for (vtkIdType p = 0; p < patches->GetNumberOfTuples(); ++p)
     {
-      if (static_cast<int>(patches->GetTuple1(p)) != patch)
-        continue;
+      const bool inPatch = static_cast<int>(patches->GetTuple1(p)) == patch;
       double x[3];
       input->GetPoint(static_cast<vtkIdType>(vertices->GetTuple1(2 * p)), x);
-      const double d = vtkMath::Distance2BetweenPoints(x, centre);
-      if (nearest < 0 || d < best)
+      const double d = vtkMath::Distance2BetweenPoints(x, centre.data());
+      if (nearest < 0 || (inPatch && !nearestInPatch) || (inPatch == nearestInPatch && d < best))
       {
         nearest = static_cast<int>(p);
+        nearestInPatch = inPatch;
         best = d;
       }
     }
-    if (nearest >= 0)
-      refused[nearest] = 1;
+    refused[nearest] = 1;
   }
   int count = 0;
   for (size_t p = 0; p < refused.size(); ++p)

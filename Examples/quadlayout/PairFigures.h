@@ -7,6 +7,9 @@
 
 #include <vtkPolyData.h>
 
+#include <array>
+#include <vector>
+
 namespace qlcli
 {
 
@@ -18,11 +21,18 @@ void configurePairRemoval(const Arguments& arguments, vtkConstrainedMatching* ma
 /// interior valence != 4, boundary valence != 2, valence = incident faces).
 JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
 
+/// The centres of the elements of scaled Jacobian <= 0 of a remesh (its ScaledJacobian array).
+std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed);
+
 /// The remesh's feedback to the pair choice (issue 16: a removal must not add elements of scaled
-/// Jacobian <= 0): each inverted element of `remeshed` in a patch whose region holds removed
-/// pairs refuses the removed pair of that patch nearest to it (AddRefusedPair on the matcher).
-/// Returns the number of pairs refused; 0 when no inverted element lies in such a patch.
-int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
+/// Jacobian <= 0 to the run without it). Each inverted element of `remeshed` with no inverted
+/// element of the run without removal (`invertedWithout`, its centres) within 3 mean edge
+/// lengths refuses one removed pair (AddRefusedPair on the matcher): the nearest one whose
+/// patch (RemovedPairPatches = the remesh's PatchId) holds the element, else the nearest one.
+/// Returns the number of pairs refused (0: no new inverted element).
+int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
+  vtkPolyData* remeshed,
+  const std::vector<std::array<double, 3>>& invertedWithout);
 
 } // namespace qlcli
 

@@ -369,5 +369,32 @@ quadlayout_cli_test(QuadcheckRemovedPairs EXIT 0 NEEDS "${quadcheck}"
     "${pairs_dir}"
   REGEX "RESULT: PASS")
 set_tests_properties(CLI.QuadcheckRemovedPairs PROPERTIES FIXTURES_REQUIRED remove-pairs)
+# No new inverted elements (issue 16's acceptance) on the meshes where removal used to add some
+# (cylinder 0 -> 1, suzanne_noeyes 1 -> 2, suzanne_subdiv_f8000 50 -> 59 before run refused the
+# pairs whose mapped patches fold): the removed run against the same run without removal, by the
+# independent checker, which also checks the quadcheck invariants.
+foreach (mesh IN ITEMS cylinder_f1500_s0 suzanne_noeyes_f2000_s0 suzanne_subdiv_f8000_s0)
+  set(pairs_mesh "${shared_quadriflow}/${mesh}.obj")
+  foreach (mode IN ITEMS without with)
+    set(removal_flag "")
+    if (mode STREQUAL "with")
+      set(removal_flag "--remove-singularity-pairs")
+    endif ()
+    quadlayout_cli_test(RemovePairsInverted.${mesh}.${mode} EXIT 0
+      CLEAN "${out}-pairs-${mesh}-${mode}" NEEDS "${pairs_mesh}"
+      COMMAND ${cli} run "${pairs_mesh}" -o "${out}-pairs-${mesh}-${mode}" --no-picture
+        --feature-angle 0 ${removal_flag}
+      FILES "${out}-pairs-${mesh}-${mode}/stats.json")
+    set_tests_properties(CLI.RemovePairsInverted.${mesh}.${mode} PROPERTIES
+      FIXTURES_SETUP "pairs-inverted-${mesh}")
+  endforeach ()
+  quadlayout_cli_test(RemovePairsNoNewInverted.${mesh} EXIT 0 NEEDS "${quadcheck}" "${pairs_mesh}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_pair_removal.py"
+      "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" "${pairs_mesh}" "${out}-pairs-${mesh}-with"
+      "${out}-pairs-${mesh}-without"
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.RemovePairsNoNewInverted.${mesh} PROPERTIES
+    FIXTURES_REQUIRED "pairs-inverted-${mesh}")
+endforeach ()
 quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
   --pair-weight 5 REGEX "need --remove-singularity-pairs")

@@ -1,9 +1,11 @@
 """Checks a `quadlayout run --remove-singularity-pairs` output with the team's independent checker
 (quadcheck.py stats, DESIGN §9): the remeshed mesh is pure-quad, manifold and oriented, has the
 input's Euler characteristic and boundary loops, and exactly 2 x removed_singularity_pairs fewer
-singular vertices than the input, as stats.json says (output_singularities).
+singular vertices than the input, as stats.json says (output_singularities). Given the output
+directory of the same run without removal, also that the removal added no element of scaled
+Jacobian <= 0 (issue 16's acceptance; Verdict's count in both stats.json).
 
-usage: check_pair_removal.py PYTHON QUADCHECK INPUT.obj RUN_DIRECTORY"""
+usage: check_pair_removal.py PYTHON QUADCHECK INPUT.obj RUN_DIRECTORY [RUN_WITHOUT_REMOVAL]"""
 import json
 import subprocess
 import sys
@@ -36,6 +38,16 @@ def main():
     if run["output_singularities"] != after["singular_vertices"]:
         problems.append("stats.json output_singularities %d != quadcheck's %d" % (
             run["output_singularities"], after["singular_vertices"]))
+    if len(sys.argv) > 5:
+        with open(sys.argv[5] + "/stats.json") as f:
+            without = json.load(f)
+        if without["removed_singularity_pairs"] != 0:
+            problems.append("the run without removal removed pairs")
+        inverted = run["element_quality"]["output"]["inverted"]
+        inverted_without = without["element_quality"]["output"]["inverted"]
+        if inverted > inverted_without:
+            problems.append("%d elements of scaled Jacobian <= 0, %d without removal" % (
+                inverted, inverted_without))
     if removed < 1 or run["removable_pairs"] < removed:
         problems.append("removed %d of %d candidate pairs" % (removed, run["removable_pairs"]))
     for problem in problems:
