@@ -138,17 +138,28 @@ int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
   const double near = 3.0 * length / static_cast<double>(std::max<vtkIdType>(edges, 1));
   const std::vector<std::array<double, 3>> with = invertedElementCentres(remeshed);
   std::vector<char> refused(patches->GetNumberOfTuples(), 0);
+  std::vector<char> explained(invertedWithout.size(), 0); // one old fold explains one new
   for (vtkIdType c = 0, k = 0; c < remeshed->GetNumberOfCells(); ++c)
   {
     if (!(jacobian->GetTuple1(c) <= 0))
       continue;
     const std::array<double, 3>& centre = with[k++];
-    const bool old = std::any_of(invertedWithout.begin(),
-      invertedWithout.end(),
-      [&](const std::array<double, 3>& x)
-      { return vtkMath::Distance2BetweenPoints(x.data(), centre.data()) <= near * near; });
-    if (old)
+    int old = -1;
+    double oldDistance = near * near;
+    for (size_t i = 0; i < invertedWithout.size(); ++i)
+    {
+      const double d = vtkMath::Distance2BetweenPoints(invertedWithout[i].data(), centre.data());
+      if (!explained[i] && d <= oldDistance)
+      {
+        old = static_cast<int>(i);
+        oldDistance = d;
+      }
+    }
+    if (old >= 0)
+    {
+      explained[old] = 1;
       continue;
+    }
     // The removed pair of its own patch (whose grid is mapped across the pair) first, the
     // nearest of them; else the nearest removed pair at all (its chords changed this patch).
     const int patch = static_cast<int>(patchIds->GetTuple1(c));

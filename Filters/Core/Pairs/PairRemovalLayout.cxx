@@ -314,6 +314,8 @@ void chooseGreedily(const QuadMesh& mesh,
   // 2. Closest first, each candidate not yet taken, grown by the pairs at the ports it leaves
   // alone until no port is left alone, no pair is there to add, or the group is too large.
   // Passes repeat while one keeps a group: a kept group changes which ports are left alone.
+  // Measured: growth 12 and 6 passes remove no more pairs (suzanne_subdiv_f500/f2000,
+  // fandisk_like_f2000); the groups end at ports whose singularity has no free candidate.
   constexpr int maximumGrowth = 6, maximumPasses = 3;
   std::set<std::vector<int>> triedGroups; // removed ∪ group, as tried
   for (int pass = 0, kept = 1; pass < maximumPasses && kept > 0 && !outOfAttempts(); ++pass)
