@@ -138,48 +138,56 @@ int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
   const double near = 3.0 * length / static_cast<double>(std::max<vtkIdType>(edges, 1));
   const std::vector<std::array<double, 3>> with = invertedElementCentres(remeshed);
   std::vector<char> refused(patches->GetNumberOfTuples(), 0);
-  std::vector<char> explained(invertedWithout.size(), 0); // one old fold explains one new
-  for (vtkIdType c = 0, k = 0; c < remeshed->GetNumberOfCells(); ++c)
+  // Two passes: first only the folds far from every old fold; when there is none, each old fold
+  // explains at most one fold (two new folds next to one old one). One pass with the second
+  // rule alone refused more pairs at once and ended worse: suzanne_noeyes_f2000_s0 5 refused in
+  // 4 rounds, 3 inverted against 1, where the first rule refuses 1 and reaches 1.
+  for (int pass = 0; pass < 2 && std::find(refused.begin(), refused.end(), 1) == refused.end();
+       ++pass)
   {
-    if (!(jacobian->GetTuple1(c) <= 0))
-      continue;
-    const std::array<double, 3>& centre = with[k++];
-    int old = -1;
-    double oldDistance = near * near;
-    for (size_t i = 0; i < invertedWithout.size(); ++i)
+    std::vector<char> explained(invertedWithout.size(), 0); // one old fold explains one new
+    for (vtkIdType c = 0, k = 0; c < remeshed->GetNumberOfCells(); ++c)
     {
-      const double d = vtkMath::Distance2BetweenPoints(invertedWithout[i].data(), centre.data());
-      if (!explained[i] && d <= oldDistance)
+      if (!(jacobian->GetTuple1(c) <= 0))
+        continue;
+      const std::array<double, 3>& centre = with[k++];
+      int old = -1;
+      double oldDistance = near * near;
+      for (size_t i = 0; i < invertedWithout.size(); ++i)
       {
-        old = static_cast<int>(i);
-        oldDistance = d;
+        const double d = vtkMath::Distance2BetweenPoints(invertedWithout[i].data(), centre.data());
+        if ((pass == 0 || !explained[i]) && d <= oldDistance)
+        {
+          old = static_cast<int>(i);
+          oldDistance = d;
+        }
       }
-    }
-    if (old >= 0)
-    {
-      explained[old] = 1;
-      continue;
-    }
-    // The removed pair of its own patch (whose grid is mapped across the pair) first, the
-    // nearest of them; else the nearest removed pair at all (its chords changed this patch).
-    const int patch = static_cast<int>(patchIds->GetTuple1(c));
-    int nearest = -1;
-    bool nearestInPatch = false;
-    double best = 0;
-    for (vtkIdType p = 0; p < patches->GetNumberOfTuples(); ++p)
-    {
-      const bool inPatch = static_cast<int>(patches->GetTuple1(p)) == patch;
-      double x[3];
-      input->GetPoint(static_cast<vtkIdType>(vertices->GetTuple1(2 * p)), x);
-      const double d = vtkMath::Distance2BetweenPoints(x, centre.data());
-      if (nearest < 0 || (inPatch && !nearestInPatch) || (inPatch == nearestInPatch && d < best))
+      if (old >= 0)
       {
-        nearest = static_cast<int>(p);
-        nearestInPatch = inPatch;
-        best = d;
+        explained[old] = 1;
+        continue;
       }
+      // The removed pair of its own patch (whose grid is mapped across the pair) first, the
+      // nearest of them; else the nearest removed pair at all (its chords changed this patch).
+      const int patch = static_cast<int>(patchIds->GetTuple1(c));
+      int nearest = -1;
+      bool nearestInPatch = false;
+      double best = 0;
+      for (vtkIdType p = 0; p < patches->GetNumberOfTuples(); ++p)
+      {
+        const bool inPatch = static_cast<int>(patches->GetTuple1(p)) == patch;
+        double x[3];
+        input->GetPoint(static_cast<vtkIdType>(vertices->GetTuple1(2 * p)), x);
+        const double d = vtkMath::Distance2BetweenPoints(x, centre.data());
+        if (nearest < 0 || (inPatch && !nearestInPatch) || (inPatch == nearestInPatch && d < best))
+        {
+          nearest = static_cast<int>(p);
+          nearestInPatch = inPatch;
+          best = d;
+        }
+      }
+      refused[nearest] = 1;
     }
-    refused[nearest] = 1;
   }
   int count = 0;
   for (size_t p = 0; p < refused.size(); ++p)

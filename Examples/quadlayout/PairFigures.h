@@ -25,12 +25,12 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
 std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed);
 
 /// The remesh's feedback to the pair choice (issue 16: a removal must not add elements of scaled
-/// Jacobian <= 0 to the run without it). Each inverted element of `remeshed` (in cell order)
-/// is explained by the nearest inverted element of the run without removal (`invertedWithout`,
-/// its centres) within 3 mean edge lengths that explains no other; one left unexplained (new)
-/// refuses one removed pair (AddRefusedPair on the matcher): the nearest one whose
-/// patch (RemovedPairPatches = the remesh's PatchId) holds the element, else the nearest one.
-/// Returns the number of pairs refused (0: no new inverted element).
+/// Jacobian <= 0 to the run without it). An inverted element of `remeshed` is new when no
+/// inverted element of the run without removal (`invertedWithout`, its centres) lies within 3
+/// mean edge lengths; when none is new, when (in cell order) no such element is left that
+/// explains no other. Each new one refuses one removed pair (AddRefusedPair on the matcher): the
+/// nearest one whose patch (RemovedPairPatches = the remesh's PatchId) holds the element, else the
+/// nearest one. Returns the number of pairs refused (0: no new inverted element).
 int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
   vtkPolyData* remeshed,
   const std::vector<std::array<double, 3>>& invertedWithout);

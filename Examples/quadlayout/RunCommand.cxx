@@ -154,7 +154,11 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
               << " inverted elements, without removal " << without;
     if (refused == 0)
     {
-      std::cerr << "; none of them is new (or the rounds ran out): keeping it" << std::endl;
+      // The rule holds whatever the rounds gave: the layout without removal.
+      std::cerr << "; none of them is new (or the rounds ran out): remeshing without removal"
+                << std::endl;
+      matcher->SetRemoveSingularityPairs(false);
+      remeshKeepingFeatures(pipeline, featureAngle, epsilon);
       return;
     }
     std::cerr << "; refusing the " << refused << " removed pairs nearest to the new ones ("
