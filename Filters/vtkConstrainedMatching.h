@@ -47,6 +47,9 @@
 #include "vtkQuadLayoutFiltersModule.h"
 #include <vtkMath.h> // for the NaN of the progress figures
 
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
+
 class QUADLAYOUTFILTERS_EXPORT vtkConstrainedMatching : public vtkPolyDataAlgorithm
 {
 public:
@@ -122,6 +125,15 @@ public:
   vtkGetMacro(ProgressBound, double);
   ///@}
 
+  ///@{
+  /// Pairs never removed, by their point ids (valence 3, valence 5) on input port 0: e.g. the
+  /// pairs whose remeshed region came out with inverted elements (quadlayout run refuses those
+  /// and optimises again). Default none.
+  void AddRefusedPair(vtkIdType valence3, vtkIdType valence5);
+  void RemoveAllRefusedPairs();
+  int GetNumberOfRefusedPairs() const { return static_cast<int>(this->RefusedPairs.size()); }
+  ///@}
+
   /// The candidate pairs (output port 1).
   vtkPolyData* GetPairsOutput() { return this->GetOutput(1); }
 
@@ -145,6 +157,7 @@ protected:
   double PairWeight = 100.0;
   double ProgressIncumbent = vtkMath::Nan();
   double ProgressBound = vtkMath::Nan();
+  std::vector<std::pair<vtkIdType, vtkIdType>> RefusedPairs;
 
 private:
   vtkConstrainedMatching(const vtkConstrainedMatching&) = delete;

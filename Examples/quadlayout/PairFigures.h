@@ -7,6 +7,9 @@
 
 #include <vtkPolyData.h>
 
+#include <array>
+#include <vector>
+
 namespace qlcli
 {
 
@@ -17,6 +20,20 @@ void configurePairRemoval(const Arguments& arguments, vtkConstrainedMatching* ma
 /// selection; 0 when removal is off) and output_singularities (singular vertices of `remeshed`:
 /// interior valence != 4, boundary valence != 2, valence = incident faces).
 JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* remeshed);
+
+/// The centres of the elements of scaled Jacobian <= 0 of a remesh (its ScaledJacobian array).
+std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed);
+
+/// The remesh's feedback to the pair choice (issue 16: a removal must not add elements of scaled
+/// Jacobian <= 0 to the run without it). An inverted element of `remeshed` is new when no
+/// inverted element of the run without removal (`invertedWithout`, its centres) lies within 3
+/// mean edge lengths; when none is new, when (in cell order) no such element is left that
+/// explains no other. Each new one refuses one removed pair (AddRefusedPair on the matcher): the
+/// nearest one whose patch (RemovedPairPatches = the remesh's PatchId) holds the element, else the
+/// nearest one. Returns the number of pairs refused (0: no new inverted element).
+int refusePairsOfInvertedElements(vtkConstrainedMatching* matcher,
+  vtkPolyData* remeshed,
+  const std::vector<std::array<double, 3>>& invertedWithout);
 
 } // namespace qlcli
 

@@ -147,6 +147,60 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   }
 }
 
+/// How often run refuses the pairs of a remesh's inverted elements and optimises again.
+constexpr int maximumRefusalRounds = 4;
+
+/// The remesh with --remove-singularity-pairs (issue 16): a removal must not add elements of
+/// scaled Jacobian <= 0 to the run without it, and only the remesh shows whether the grid mapped
+/// across a pair folds, or whether the chords a removal changed taper into folds next to it. So
+/// the run without removal is remeshed first for its count and where its folds are; while the
+/// remesh with removal has more, each of its folds far from those refuses the removed pair
+/// nearest to it, and the pairs are chosen again (deterministic: the choice is a counted budget;
+/// suzanne_subdiv_f8000_s0: 58 inverted against 51, one pair refused, 51). Without removal,
+/// remeshKeepingFeatures alone.
+void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  vtkConstrainedMatching* matcher = pipeline.matcher();
+  if (!matcher->GetRemoveSingularityPairs())
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    return;
+  }
+  const auto inverted = [&pipeline]() {
+    return field(pipeline.remesher()->GetOutput(0), vtkQuadLayoutArrays::NumberOfInvertedElements);
+  };
+  matcher->SetRemoveSingularityPairs(false);
+  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+  const long long without = inverted();
+  const std::vector<std::array<double, 3>> invertedWithout =
+    invertedElementCentres(pipeline.remesher()->GetOutput(0));
+  matcher->SetRemoveSingularityPairs(true);
+  for (int round = 0;; ++round)
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    if (inverted() <= without)
+      return;
+    const long long with = inverted();
+    const int refused = round == maximumRefusalRounds
+      ? 0
+      : refusePairsOfInvertedElements(matcher, pipeline.remesher()->GetOutput(0), invertedWithout);
+    std::cerr << "quadlayout: warning: the remesh with removed pairs has " << with
+              << " inverted elements, without removal " << without;
+    if (refused == 0)
+    {
+      // The rule holds whatever the rounds gave: the layout without removal.
+      std::cerr << "; none of them is new (or the rounds ran out): remeshing without removal"
+                << std::endl;
+      matcher->SetRemoveSingularityPairs(false);
+      remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+      return;
+    }
+    std::cerr << "; refusing the " << refused << " removed pairs nearest to the new ones ("
+              << matcher->GetNumberOfRefusedPairs() << " refused in all) and choosing again"
+              << std::endl;
+  }
+}
+
 void writeMesh(vtkPolyData* data, const std::string& path)
 {
   vtkNew<vtkQuadMeshWriter> writer;
@@ -228,7 +282,7 @@ int runRun(int argc, char** argv, int first)
   if (!arguments.has("grid"))
     pipeline.setFeatures(featureAngle, true);
   std::cerr << "quadlayout: input " << pipeline.inputName() << std::endl;
-  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+  remeshRemovingPairs(pipeline, featureAngle, epsilon);
   makeDirectory(directory);
 
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
