@@ -312,6 +312,11 @@ std::string diagnoseGlue(const GluePieces& pieces,
   std::vector<int>& conflicting)
 {
   GlueProgram elastic(pieces, chords, true, bands);
+  // Any solution names arcs that cannot agree; proving the least violation is not needed and
+  // took CBC its whole 20 s on crane_blub_quad and qex_botijo_quadcover (twice per run), where
+  // it stopped depended on the machine's load. A node budget is deterministic: 100 nodes gave
+  // crane_blub the same pieces, the same re-cut and a byte-identical remesh in 2.4 s, not 40 s.
+  elastic.solver->setNodeLimit(100);
   const MipStatus status = elastic.solver->solve();
   if (!elastic.error.empty() || (status != MipStatus::Optimal && status != MipStatus::Feasible))
     return "";
