@@ -35,6 +35,8 @@
 #include <array>
 #include <exception>
 #include <memory>
+#include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkQuadLayoutRemesher);
 
@@ -160,6 +162,57 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.smoothing.sweeps = filter->GetSmoothingSweeps();
   options.featureAngleDegrees = filter->GetFeatureAngle();
   return options;
+}
+
+/// The selection's RemovedSingularities (sorted), checked against the mesh; false with `why`.
+bool readRemovedSingularities(vtkPolyData* selection,
+  const ql::QuadMesh& mesh,
+  std::vector<ql::Vertex>& removed,
+  std::string& why)
+{
+  vtkDataArray* array = selection->GetFieldData()->GetArray(arrays::RemovedSingularities);
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    const long long v = static_cast<long long>(array->GetTuple1(i));
+    if (v < 0 || v >= mesh.numberOfVertices())
+    {
+      why = "RemovedSingularities names point " + std::to_string(v) + ", not a mesh point.";
+      return false;
+    }
+    removed.push_back(static_cast<ql::Vertex>(v));
+  }
+  std::sort(removed.begin(), removed.end());
+  return true;
+}
+
+/// vtkFeatureCut's InputPointId per point of a mesh it cut, left empty when there is none or
+/// the mesh is not cut (every point its own); false with `why` for an id out of range.
+bool readInputVertices(vtkPolyData* input,
+  const ql::QuadMesh& mesh,
+  std::vector<ql::Vertex>& inputVertex,
+  std::string& why)
+{
+  vtkDataArray* inputPoint = input->GetPointData()->GetArray(arrays::InputPointId);
+  if (!inputPoint)
+    return true;
+  inputVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
+  bool cut = false;
+  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    const double id = inputPoint->GetTuple1(v);
+    if (id < 0 || id >= mesh.numberOfVertices())
+    {
+      std::ostringstream text; // as vtkErrorMacro would print the value
+      text << "InputPointId names point " << id << ", not a point of the cut mesh.";
+      why = text.str();
+      return false;
+    }
+    inputVertex[v] = static_cast<ql::Vertex>(id);
+    cut = cut || inputVertex[v] != v;
+  }
+  if (!cut)
+    inputVertex.clear();
+  return true;
 }
 
 /// Output 0 without field data: the remeshed quads with `PatchId` and `PatchUV`.
@@ -353,51 +406,32 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     // components without singular vertex.
     ql::RemeshOptions options = remeshOptions(this);
     // Singularity pairs the matching removed (DESIGN §9) lie inside patches: remeshed by a map.
-    if (vtkDataArray* removed = selection->GetFieldData()->GetArray(arrays::RemovedSingularities))
+    if (!readRemovedSingularities(selection, mesh, options.removedSingularities, why))
     {
-      for (vtkIdType i = 0; i < removed->GetNumberOfTuples(); ++i)
-      {
-        const long long v = static_cast<long long>(removed->GetTuple1(i));
-        if (v < 0 || v >= mesh.numberOfVertices())
-        {
-          vtkErrorMacro(<< "RemovedSingularities names point " << v << ", not a mesh point.");
-          return 0;
-        }
-        options.removedSingularities.push_back(static_cast<ql::Vertex>(v));
-      }
-      std::sort(options.removedSingularities.begin(), options.removedSingularities.end());
+      vtkErrorMacro(<< why);
+      return 0;
     }
     // A mesh cut along its feature curves (vtkFeatureCut's InputPointId) is glued back: the
     // output is a remesh of the uncut surface (DESIGN §8).
-    std::unique_ptr<ql::FeatureGlue> glue;
-    if (vtkDataArray* inputPoint = input->GetPointData()->GetArray(arrays::InputPointId))
+    std::vector<ql::Vertex> inputVertex;
+    if (!readInputVertices(input, mesh, inputVertex, why))
     {
-      std::vector<ql::Vertex> inputVertex(static_cast<size_t>(mesh.numberOfVertices()));
-      bool cut = false;
-      for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-      {
-        const double id = inputPoint->GetTuple1(v);
-        if (id < 0 || id >= mesh.numberOfVertices())
-        {
-          vtkErrorMacro(<< "InputPointId names point " << id << ", not a point of the cut mesh.");
-          return 0;
-        }
-        inputVertex[v] = static_cast<ql::Vertex>(id);
-        cut = cut || inputVertex[v] != v;
-      }
-      if (cut && options.sizing == ql::RemeshSizing::UniformGrid)
-      {
-        // One K for every arc cannot match both sides of a curve: the cut mesh as it is.
-        vtkWarningMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves: "
-                           "the output is a remesh of the cut mesh, its curves left open (use a "
-                           "sized mode to glue).");
-        cut = false;
-      }
-      if (cut)
-      {
-        glue = std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, geometry.points, inputVertex));
-        options.glue = glue.get();
-      }
+      vtkErrorMacro(<< why);
+      return 0;
+    }
+    if (!inputVertex.empty() && options.sizing == ql::RemeshSizing::UniformGrid)
+    {
+      // One K for every arc cannot match both sides of a curve: the cut mesh as it is.
+      vtkWarningMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves: "
+                         "the output is a remesh of the cut mesh, its curves left open (use a "
+                         "sized mode to glue).");
+      inputVertex.clear();
+    }
+    std::unique_ptr<ql::FeatureGlue> glue;
+    if (!inputVertex.empty())
+    {
+      glue = std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, geometry.points, inputVertex));
+      options.glue = glue.get();
     }
     if (!glue) // the user's feature edges (FeatureEdge line cells) are kept like creases
     {
