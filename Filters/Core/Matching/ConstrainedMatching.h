@@ -131,6 +131,8 @@ struct MatchingOptions
   /// alone 1.2 s, hence the cap. Where the cover's cliques are large (few rows per pair) they
   /// hold what the probing would find, and it only costs: quadriflow_gargoyle ε = 0 (898 rows for
   /// 75 294 pairs) 0.75 -> 0.91, suzanne_subdiv_f8000 ε = 0 (800 for 42 941) 0.63 -> 0.82.
+  /// CBC's preprocessing cannot be interrupted: a time limit or an abort waits for it (about
+  /// 0.4 s at suzanne_subdiv_f8000's 6 576 rows; 0 here turns it off).
   int cbcPreprocessMaximumRows = 10000;
   double cbcPreprocessMinimumRowShare = 0.05;
   double largeCliqueRowShare = 0.16;

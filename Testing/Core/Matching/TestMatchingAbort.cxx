@@ -65,6 +65,9 @@ TEST(MatchingAbort, AbortStopsTheDefaultEnginesCbcStage)
   options.timeLimitSeconds = 60.0;
   options.branchAndBoundMaximumMatchings = 0;
   options.decomposeComponents = false; // one Deadline: its callback is asked every 0.1 s
+  // CBC's preprocessing (7 047 rows here) cannot be interrupted, so the abort would wait for it
+  // (4 s, 36 s under AddressSanitizer): this test is about the search, which the monitor stops.
+  options.cbcPreprocessMaximumRows = 0;
   options.progress = [&calls](const ql::MatchingProgress&) { return ++calls < 5; };
   const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
   SCOPED_TRACE(result.message);
