@@ -42,7 +42,7 @@ bool RunWriter(Writer* writer,
   return written != 0 && !capture->Failed && errorCode == vtkErrorCode::NoError;
 }
 
-/// Whether some tuple's Euclidean norm is not finite, computed here rather than by
+/// Whether some tuple's Euclidean norm is infinite, computed here rather than by
 /// GetRange(-1), which would cache the L2_NORM_RANGE key that the writer then writes.
 bool HasInfiniteNorm(vtkDataArray* array)
 {
@@ -59,7 +59,7 @@ bool HasInfiniteNorm(vtkDataArray* array)
       const double value = array->GetComponent(t, c);
       squares += value * value;
     }
-    if (!std::isfinite(squares))
+    if (std::isinf(squares)) // NaN: VTK's ranges skip it, so it writes no unreadable key
     {
       return true;
     }
@@ -80,7 +80,8 @@ bool HasInfiniteNorm(vtkFieldData* arrays)
 }
 
 /// True when some numeric array of `mesh` has tuples whose Euclidean norm overflows (components
-/// beyond ~1e154). The inline mode writes each array's L2_NORM_RANGE as an <InformationKey>
+/// beyond ~1e154, or infinite; NaN entries, as in the per-patch figures of patches without a
+/// shape, do not count). The inline mode writes each array's L2_NORM_RANGE as an <InformationKey>
 /// value, and VTK cannot read an "inf" there back; appended mode writes no such key.
 bool HasInfiniteNorm(vtkPolyData* mesh)
 {

@@ -10,6 +10,7 @@
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -17,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -117,6 +119,13 @@ TEST(vtkQuadMeshWriter, VtpHasNoAppendedDataSection)
   vtkNew<vtkPolyData> mesh;
   mesh->SetPoints(points);
   mesh->SetPolys(polygons);
+  // A field array with NaN (the remesher's per-patch figures of patches without a shape) must
+  // not send the file back to appended mode: VTK's ranges skip NaN.
+  vtkNew<vtkDoubleArray> figures;
+  figures->SetName("PatchAspectRatio");
+  figures->InsertNextValue(std::nan(""));
+  figures->InsertNextValue(1.5);
+  mesh->GetFieldData()->AddArray(figures);
   vtkNew<vtkQuadMeshWriter> writer;
   writer->SetInputData(mesh);
   writer->SetFileName(dir.path("mesh.vtp").c_str());
