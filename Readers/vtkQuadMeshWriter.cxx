@@ -42,8 +42,9 @@ bool RunWriter(Writer* writer,
   return written != 0 && !capture->Failed && errorCode == vtkErrorCode::NoError;
 }
 
-/// Whether some tuple's Euclidean norm is infinite, computed here rather than by
-/// GetRange(-1), which would cache the L2_NORM_RANGE key that the writer then writes.
+/// Whether some tuple of finite components has an Euclidean norm that overflows, computed here
+/// rather than by GetRange(-1), which would cache the L2_NORM_RANGE key that the writer then
+/// writes. Tuples with a NaN or infinite component do not count: VTK's ranges skip them.
 bool HasInfiniteNorm(vtkDataArray* array)
 {
   if (!array)
@@ -54,12 +55,14 @@ bool HasInfiniteNorm(vtkDataArray* array)
   for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
   {
     double squares = 0.0;
+    bool finite = true;
     for (int c = 0; c < components; ++c)
     {
       const double value = array->GetComponent(t, c);
+      finite = finite && std::isfinite(value);
       squares += value * value;
     }
-    if (std::isinf(squares)) // NaN: VTK's ranges skip it, so it writes no unreadable key
+    if (finite && std::isinf(squares))
     {
       return true;
     }
@@ -79,10 +82,11 @@ bool HasInfiniteNorm(vtkFieldData* arrays)
   return false;
 }
 
-/// True when some numeric array of `mesh` has tuples whose Euclidean norm overflows (components
-/// beyond ~1e154, or infinite; NaN entries, as in the per-patch figures of patches without a
-/// shape, do not count). The inline mode writes each array's L2_NORM_RANGE as an <InformationKey>
-/// value, and VTK cannot read an "inf" there back; appended mode writes no such key.
+/// True when some numeric array of `mesh` has tuples whose Euclidean norm overflows (finite
+/// components beyond ~1e154; NaN or infinite entries, as in the per-patch figures of patches
+/// without a shape or the taper of a chord with an arc of zero length, do not count). The inline
+/// mode writes each array's L2_NORM_RANGE as an <InformationKey> value, and VTK cannot read an
+/// "inf" there back; appended mode writes no such key.
 bool HasInfiniteNorm(vtkPolyData* mesh)
 {
   return (mesh->GetPoints() && HasInfiniteNorm(mesh->GetPoints()->GetData())) ||

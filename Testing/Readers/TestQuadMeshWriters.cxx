@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 using ql::readertest::Polygon;
@@ -119,11 +120,13 @@ TEST(vtkQuadMeshWriter, VtpHasNoAppendedDataSection)
   vtkNew<vtkPolyData> mesh;
   mesh->SetPoints(points);
   mesh->SetPolys(polygons);
-  // A field array with NaN (the remesher's per-patch figures of patches without a shape) must
-  // not send the file back to appended mode: VTK's ranges skip NaN.
+  // A field array with NaN or infinity (the remesher's per-patch figures of patches without a
+  // shape, the taper of a chord with an arc of zero length) must not send the file back to
+  // appended mode: VTK's ranges skip them.
   vtkNew<vtkDoubleArray> figures;
-  figures->SetName("PatchAspectRatio");
+  figures->SetName("PatchChordTaper");
   figures->InsertNextValue(std::nan(""));
+  figures->InsertNextValue(std::numeric_limits<double>::infinity());
   figures->InsertNextValue(1.5);
   mesh->GetFieldData()->AddArray(figures);
   vtkNew<vtkQuadMeshWriter> writer;
@@ -137,6 +140,9 @@ TEST(vtkQuadMeshWriter, VtpHasNoAppendedDataSection)
   const ReadOutcome outcome = read<vtkQuadMeshReader>(dir.path("mesh.vtp"));
   ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
   EXPECT_EQ(ql::readertest::pointsOf(outcome.output), ql::readertest::pointsOf(mesh));
+  vtkDataArray* read = outcome.output->GetFieldData()->GetArray("PatchChordTaper");
+  ASSERT_NE(read, nullptr);
+  EXPECT_TRUE(std::isinf(read->GetTuple1(1)));
 }
 
 TEST(vtkQuadMeshOFFWriter, WritesHeaderCountsAndPolygonsAsTheyAre)
