@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sys/stat.h>
 
@@ -28,6 +29,32 @@ namespace
 constexpr int maximumUncutRounds = 4;
 /// Below this share of the input's feature edges still cut, run remeshes the uncut layout.
 constexpr double minimumGluedShare = 0.5;
+
+/// The guards' common step, with the glued remesh in the pipeline `glued` bad (its problem in
+/// words: `gluedProblem`): the uncut layout is remeshed and kept when `badness()` is lower;
+/// else the glued one is made again (the same cut, hence the same result). `uncutProblem` words
+/// the uncut layout's figure for the warning.
+void keepUncutIfBetter(StagePipeline& pipeline,
+  double featureAngle,
+  double epsilon,
+  const std::string& gluedProblem,
+  long long glued,
+  const std::function<long long()>& badness,
+  const std::function<std::string(long long)>& uncutProblem)
+{
+  std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
+            << "; trying the uncut layout" << std::endl;
+  pipeline.setFeatures(featureAngle, false);
+  pipeline.runRemesh(epsilon);
+  const long long uncut = badness();
+  if (uncut >= glued)
+  {
+    std::cerr << "quadlayout: warning: the uncut layout " << uncutProblem(uncut)
+              << "; keeping the glued remesh" << std::endl;
+    pipeline.setFeatures(featureAngle, true);
+    pipeline.runRemesh(epsilon);
+  }
+}
 
 /// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
 /// the fallbacks below), else on the uncut layout.
@@ -87,7 +114,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
   // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
   // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
-  // fewer; else the glued one is made again (the same cut, hence the same result).
+  // fewer.
   const auto inverted = [&pipeline](const std::string& prefix)
   {
     return field(pipeline.remesher()->GetOutput(0),
@@ -98,18 +125,15 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
     inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
   {
     const long long glued = inverted("");
-    std::cerr << "quadlayout: warning: the glued remesh has " << glued
-              << " inverted elements (the input " << inverted(vtkQuadLayoutArrays::InputPrefix)
-              << "); trying the uncut layout" << std::endl;
-    pipeline.setFeatures(featureAngle, false);
-    pipeline.runRemesh(epsilon);
-    if (inverted("") >= glued)
-    {
-      std::cerr << "quadlayout: warning: the uncut layout has " << inverted("")
-                << " inverted elements; keeping the glued remesh" << std::endl;
-      pipeline.setFeatures(featureAngle, true);
-      pipeline.runRemesh(epsilon);
-    }
+    keepUncutIfBetter(
+      pipeline,
+      featureAngle,
+      epsilon,
+      "has " + std::to_string(glued) + " inverted elements (the input " +
+        std::to_string(inverted(vtkQuadLayoutArrays::InputPrefix)) + ")",
+      glued,
+      [&inverted]() { return inverted(""); },
+      [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
   }
   // The same for issue 10's other quality bounds: a glued remesh that misses some where the
   // uncut layout misses fewer gives way to it. The cut's count program keeps curve pieces near
@@ -123,26 +147,22 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   if (pipeline.cutsFeatures() && cutFeatureEdges() > 0)
   {
     const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
-    const std::vector<std::string> glued =
-      missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces);
+    const auto missed = [&pipeline, inputFaces]()
+    { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
+    const std::vector<std::string> glued = missed();
     if (!glued.empty())
     {
       std::string names;
       for (const std::string& name : glued)
         names += (names.empty() ? "" : ", ") + name;
-      std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds (" << names
-                << "); trying the uncut layout" << std::endl;
-      pipeline.setFeatures(featureAngle, false);
-      pipeline.runRemesh(epsilon);
-      const size_t uncut =
-        missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces).size();
-      if (uncut >= glued.size())
-      {
-        std::cerr << "quadlayout: warning: the uncut layout misses " << uncut
-                  << " of them; keeping the glued remesh" << std::endl;
-        pipeline.setFeatures(featureAngle, true);
-        pipeline.runRemesh(epsilon);
-      }
+      keepUncutIfBetter(
+        pipeline,
+        featureAngle,
+        epsilon,
+        "misses the quality bounds (" + names + ")",
+        static_cast<long long>(glued.size()),
+        [&missed]() { return static_cast<long long>(missed().size()); },
+        [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
     }
   }
 }
