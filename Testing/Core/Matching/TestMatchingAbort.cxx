@@ -50,7 +50,8 @@ TEST(MatchingAbort, AbortedSolveKeepsAFeasibleSelectionNoWorseThanB)
     EXPECT_NEAR(result.objective, ql::matchingWeight(problem, result.selectedEdges), 1e-9);
     EXPECT_LE(result.objective, base + 1e-9);
     EXPECT_LE(result.lowerBound, result.objective + 1e-9);
-    EXPECT_LT(result.solveSeconds, 30.0); // far below the 60 s limit: the abort stopped it
+    // Aborted, not TimeLimit: the callback's false stopped it before the 60 s limit (no wall-clock
+    // bound here: at load 17 the solve up to the third report took 43 s of wall time).
   }
 }
 
@@ -77,7 +78,8 @@ TEST(MatchingAbort, AbortStopsTheDefaultEnginesCbcStage)
   EXPECT_EQ(ql::checkMatching(problem, result.selectedEdges), "");
   EXPECT_LE(result.objective, base + 1e-9);
   EXPECT_LE(result.lowerBound, result.objective + 1e-9);
-  EXPECT_LT(result.solveSeconds, 30.0); // far below the 60 s limit: the abort stopped CBC
+  // Aborted, not TimeLimit: the monitor stopped CBC before the 60 s limit (no wall-clock bound,
+  // which a loaded machine breaks).
 }
 
 TEST(MatchingAbort, ProgressThatNeverStopsChangesNothing)
