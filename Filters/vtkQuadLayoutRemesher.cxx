@@ -161,6 +161,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.targetFaces = filter->GetTargetFaces();
   options.smoothing.sweeps = filter->GetSmoothingSweeps();
   options.featureAngleDegrees = filter->GetFeatureAngle();
+  options.keepCurvedCreaseVertices = filter->GetKeepCurvedCreaseVertices();
   return options;
 }
 
@@ -356,6 +357,7 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridResolution: " << this->GridResolution << "\n";
   os << indent << "SmoothingSweeps: " << this->SmoothingSweeps << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "KeepCurvedCreaseVertices: " << this->KeepCurvedCreaseVertices << "\n";
 }
 
 //------------------------------------------------------------------------------

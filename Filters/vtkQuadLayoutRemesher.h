@@ -127,6 +127,18 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /// With a cut input glued back (DESIGN §8): on a curved crease, a curve piece gets fewer
+  /// segments than edges only at a higher cost in the glue's count program and skips its
+  /// straightest vertices (FeatureGlue.h, setPieceCosts), so that its output edges stay on it.
+  /// Off: every piece costs the same either way and keeps the vertices nearest to equal
+  /// arc-length positions (what `quadlayout run` falls back to when the glued remesh misses the
+  /// element-quality bounds: on a curved crease, its vertices cost the chords' sizing). Default on.
+  vtkSetMacro(KeepCurvedCreaseVertices, bool);
+  vtkGetMacro(KeepCurvedCreaseVertices, bool);
+  vtkBooleanMacro(KeepCurvedCreaseVertices, bool);
+  ///@}
+
   /// Connect the selected separatrices (output of vtkConstrainedMatching).
   void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -163,6 +175,7 @@ protected:
   int GridResolution = 9;
   int SmoothingSweeps = 30;
   double FeatureAngle = 35.0;
+  bool KeepCurvedCreaseVertices = true;
   std::vector<std::array<vtkIdType, 2>> UngluedFeatureEdges;
 
 private:

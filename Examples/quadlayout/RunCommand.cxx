@@ -30,6 +30,15 @@ constexpr int maximumUncutRounds = 4;
 /// Below this share of the input's feature edges still cut, run remeshes the uncut layout.
 constexpr double minimumGluedShare = 0.5;
 
+/// "area, aspect"
+std::string joined(const std::vector<std::string>& names)
+{
+  std::string text;
+  for (const std::string& name : names)
+    text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 /// The guards' common step, with the glued remesh in the pipeline `glued` bad (its problem in
 /// words: `gluedProblem`): the uncut layout is remeshed and kept when `badness()` is lower;
 /// else the glued one is made again (the same cut, hence the same result). `uncutProblem` words
@@ -60,6 +69,7 @@ void keepUncutIfBetter(StagePipeline& pipeline,
 /// the fallbacks below), else on the uncut layout.
 void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
+  pipeline.remesher()->KeepCurvedCreaseVerticesOn(); // the quality guard below may turn it off
   const auto cutFeatureEdges = [&pipeline]()
   {
     vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
@@ -139,7 +149,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // uncut layout misses fewer gives way to it. The cut's count program keeps curve pieces near
   // their edge counts and its chords run between curves, so on a smooth surface whose > 35°
   // edges are noise (torus_f30000_s0: one tangle of 10 edges around the input's folded quads,
-  // continued by 391 edges around the torus; suzanne_subdiv_f2000/f8000_s0's many short sets)
+  // continued by 391 edges around the torus; suzanne_subdiv_f8000_s0's many short sets)
   // the cut layout's chords taper and collapse (torus_f30000: area p99/p1 23.9, aspect p99 3.60,
   // faces -42 %; uncut 4.4, 1.69, +1 %). The CAD meshes meet the bounds glued, so they keep
   // their cut. (No rule on the curves alone separates the two: rockerarm's real creases have
@@ -149,12 +159,31 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
     const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
     const auto missed = [&pipeline, inputFaces]()
     { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
-    const std::vector<std::string> glued = missed();
+    std::vector<std::string> glued = missed();
+    // First the glue with curved creases sampled as the chords' sizing asks (today's counts before
+    // issue 15's curved-crease costs): keeping every vertex of a curved crease can push its
+    // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
+    // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
+    vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+    if (!glued.empty() && remesher->GetKeepCurvedCreaseVertices())
+    {
+      std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds ("
+                << joined(glued) << "); trying it with curved creases sampled by the sizing"
+                << std::endl;
+      remesher->KeepCurvedCreaseVerticesOff();
+      pipeline.runRemesh(epsilon);
+      const std::vector<std::string> sized = missed();
+      if (sized.size() < glued.size())
+        glued = sized;
+      else
+      {
+        remesher->KeepCurvedCreaseVerticesOn();
+        pipeline.runRemesh(epsilon);
+      }
+    }
     if (!glued.empty())
     {
-      std::string names;
-      for (const std::string& name : glued)
-        names += (names.empty() ? "" : ", ") + name;
+      const std::string names = joined(glued);
       keepUncutIfBetter(
         pipeline,
         featureAngle,

@@ -139,9 +139,12 @@ foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fi
 endforeach ()
 # A glue without counts names the curve pieces that cannot agree; run cuts again without them
 # instead of giving up the whole cut. qex_botijo_quadcover: a chord reaches both sides of one
-# curve, split on one side only (a piece would need 0 segments); 93 % kept (uncut 19 %).
+# curve, split on one side only (a piece would need 0 segments); 98.5 % kept (uncut 19 %). Then
+# its glued remesh with every vertex of its curved creases kept misses the area bound (7.98
+# against 6.88: its chords pushed above their sizing into a tapered patch), and run takes the
+# glue with the creases sampled by the sizing, which meets it (6.33).
 set(recut_dir "${out}-recut")
-foreach (case IN ITEMS "real/qex_botijo_quadcover|0.9")
+foreach (case IN ITEMS "real/qex_botijo_quadcover|0.98")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 path)
   list(GET case 1 minimum)
@@ -152,7 +155,8 @@ foreach (case IN ITEMS "real/qex_botijo_quadcover|0.9")
     COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
     REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
       "cutting again without the [0-9]+ feature edges of those pieces"
-    REJECT "uncut layout instead"
+      "misses the quality bounds .area.; trying it with curved creases sampled by the sizing"
+    REJECT "uncut layout instead" "trying the uncut layout"
     FILES "${dir}/remeshed.obj")
   set_tests_properties(CLI.RemeshFeaturesRecut.${mesh} PROPERTIES
     FIXTURES_SETUP features-recut-${mesh})
@@ -169,21 +173,22 @@ endforeach ()
 # cylinder_f1500_s0: its tube between the rims has no singular vertex. Passed through, it fixed
 # the caps' rim arcs at its edge counts, which a cap's chord could not match (10 against 9
 # edges): cut again, then remeshed uncut by the inverted-element guard (19 % kept). Gridded as a
-# band (BandGrid.h), the cut glues at once. 99 % is not reached: where a cap's chord runs rim to
-# rim over 10 and 9 edges, one rim piece gets fewer segments than edges and its output edges skip
-# input vertices of the circular rim (by its sagitta, over the criterion's 1e-4 × diagonal).
+# band (BandGrid.h), the cut glues at once. Where a cap's chord runs rim to rim over 10 and 9
+# edges, the circular rims' pieces take the 10 (one edge split in two, on the crease) rather than
+# the 9 (a skipped rim vertex, off the crease by its sagitta: 94.3 % kept so), FeatureGlue.h's
+# setPieceCosts; the glued remesh meets issue 10's bounds, so run keeps it.
 set(cylinder "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj")
 quadlayout_cli_test(RemeshFeaturesBand.cylinder_f1500_s0 EXIT 0
   CLEAN "${recut_dir}-band" NEEDS "${cylinder}"
   COMMAND ${cli} run "${cylinder}" -o "${recut_dir}-band" --no-picture --epsilon 0.05
     --time-limit 3
-  REJECT "cutting again" "uncut layout"
+  REJECT "cutting again" "uncut layout" "misses the quality bounds"
   FILES "${recut_dir}-band/remeshed.obj")
 set_tests_properties(CLI.RemeshFeaturesBand.cylinder_f1500_s0 PROPERTIES
   FIXTURES_SETUP features-band-cylinder)
 quadlayout_cli_test(SharpEdgesKeptBand.cylinder_f1500_s0 EXIT 0 NEEDS "${cylinder}"
   COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${cylinder}"
-    "${recut_dir}-band/remeshed.obj" --min 0.94
+    "${recut_dir}-band/remeshed.obj" --min 0.99
   REGEX "kept: [0-9]+")
 quadlayout_cli_test(QuadcheckBand.cylinder_f1500_s0 EXIT 0 NEEDS "${quadcheck}" "${cylinder}"
   COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${cylinder}"
@@ -191,6 +196,29 @@ quadlayout_cli_test(QuadcheckBand.cylinder_f1500_s0 EXIT 0 NEEDS "${quadcheck}" 
   REGEX "RESULT: PASS")
 set_tests_properties(CLI.SharpEdgesKeptBand.cylinder_f1500_s0
   CLI.QuadcheckBand.cylinder_f1500_s0 PROPERTIES FIXTURES_REQUIRED features-band-cylinder)
+# suzanne_subdiv_f2000_s0, a smooth head whose > 35° edges are many short sets: with its curved
+# creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 25.0
+# against 26.6, aspect 5.50 against 6.06), so run keeps its cut: 97.3 % of the sharp-edge samples
+# kept, where the quality guard took the uncut layout before (7.3 %).
+set(suzanne "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj")
+quadlayout_cli_test(RemeshFeaturesGlued.suzanne_subdiv_f2000_s0 EXIT 0
+  CLEAN "${recut_dir}-suzanne" NEEDS "${suzanne}"
+  COMMAND ${cli} run "${suzanne}" -o "${recut_dir}-suzanne" --no-picture --epsilon 0.05
+    --time-limit 3
+  REJECT "uncut layout" "misses the quality bounds"
+  FILES "${recut_dir}-suzanne/remeshed.obj")
+set_tests_properties(CLI.RemeshFeaturesGlued.suzanne_subdiv_f2000_s0 PROPERTIES
+  FIXTURES_SETUP features-glued-suzanne)
+quadlayout_cli_test(SharpEdgesKeptGlued.suzanne_subdiv_f2000_s0 EXIT 0 NEEDS "${suzanne}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${suzanne}"
+    "${recut_dir}-suzanne/remeshed.obj" --min 0.97
+  REGEX "kept: [0-9]+")
+quadlayout_cli_test(QuadcheckGlued.suzanne_subdiv_f2000_s0 EXIT 0 NEEDS "${quadcheck}" "${suzanne}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${suzanne}"
+    "${recut_dir}-suzanne/remeshed.obj"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.SharpEdgesKeptGlued.suzanne_subdiv_f2000_s0
+  CLI.QuadcheckGlued.suzanne_subdiv_f2000_s0 PROPERTIES FIXTURES_REQUIRED features-glued-suzanne)
 # quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
 # the input kept along its curves): run remeshes the uncut layout (0 inverted), which an
 # analyst's solver takes.

@@ -55,6 +55,112 @@ FeatureGlue glueOfCut(const QuadMesh& cut,
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// A crease is curved where one of its vertices lies farther than this share of the bounding
+/// box's diagonal from the chord of its neighbours (issue 15's criterion keeps a crease sample
+/// within 1e-4 of the diagonal).
+constexpr double curvedCreaseTolerance = 1e-4;
+
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double squared = ab.squaredNorm();
+  const double t = squared > 0 ? std::clamp((p - a).dot(ab) / squared, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+} // namespace
+
+std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfedges,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  double tolerance)
+{
+  const int edges = static_cast<int>(halfedges.size());
+  std::vector<Vec3> p(edges + 1);
+  std::vector<double> along(edges + 1, 0.0);
+  for (int k = 0; k < edges; ++k)
+  {
+    p[k] = positions[mesh.tail(halfedges[k])];
+    p[k + 1] = positions[mesh.tip(halfedges[k])];
+    along[k + 1] = along[k] + (p[k + 1] - p[k]).norm();
+  }
+  // Kept vertices as a doubly linked list; skipping v merges (previous, v) and (v, next).
+  std::vector<int> previous(edges + 1), next(edges + 1);
+  for (int k = 0; k <= edges; ++k)
+  {
+    previous[k] = k - 1;
+    next[k] = k + 1;
+  }
+  std::vector<char> kept(edges + 1, 1);
+  const auto deviation = [&](int v)
+  {
+    double worst = 0;
+    for (int i = previous[v] + 1; i < next[v]; ++i)
+      worst = std::max(worst, distanceToSegment(p[i], p[previous[v]], p[next[v]]));
+    return worst;
+  };
+  // A vertex's deviation changes only when a neighbour is skipped: cached.
+  std::vector<double> cached(edges + 1, 0.0);
+  for (int v = 1; v < edges; ++v)
+    cached[v] = deviation(v);
+  std::vector<std::pair<int, double>> order;
+  for (int round = 1; round < edges; ++round)
+  {
+    int best = -1;
+    double bestDeviation = 0, bestKey = 0;
+    for (int v = 1; v < edges; ++v)
+    {
+      if (!kept[v])
+        continue;
+      const double d = cached[v];
+      // Within the tolerance the shortest merged span first (even element sizes), beyond it
+      // the least deviation; any skip within the tolerance before any beyond it.
+      const double key = d <= tolerance ? along[next[v]] - along[previous[v]] : d;
+      const bool within = d <= tolerance, bestWithin = bestDeviation <= tolerance;
+      if (best < 0 || (within && !bestWithin) || (within == bestWithin && key < bestKey))
+      {
+        best = v;
+        bestDeviation = d;
+        bestKey = key;
+      }
+    }
+    order.push_back({ best, bestDeviation });
+    kept[best] = 0;
+    next[previous[best]] = next[best];
+    previous[next[best]] = previous[best];
+    for (const int v : { previous[best], next[best] })
+      if (v > 0 && v < edges)
+        cached[v] = deviation(v);
+  }
+  return order;
+}
+
+void setPieceCosts(GluePiece& piece,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  double tolerance)
+{
+  const std::vector<Halfedge>& hs = piece.halfedges;
+  piece.curved = false;
+  for (size_t k = 1; k < hs.size() && !piece.curved; ++k)
+    piece.curved = distanceToSegment(positions[mesh.tail(hs[k])],
+                     positions[mesh.tail(hs[k - 1])],
+                     positions[mesh.tip(hs[k])]) > tolerance;
+  piece.skippable = 0;
+  if (piece.curved)
+    for (const auto& [vertex, deviation] : skipOrder(hs, mesh, positions, tolerance))
+    {
+      (void)vertex;
+      if (deviation > tolerance)
+        break;
+      ++piece.skippable;
+    }
+  piece.fewerCost = piece.curved ? 4.0 : 2.0;
+  piece.moreCost = 2.0;
+}
+
+//------------------------------------------------------------------------------
 GluePieces findGluePieces(const QuadMesh& cut,
   const Layout& layout,
   const FeatureGlue& glue,
@@ -62,6 +168,14 @@ GluePieces findGluePieces(const QuadMesh& cut,
   const std::vector<std::vector<Halfedge>>& loops)
 {
   const QuadMesh& input = glue.input;
+  Vec3 lowest = Vec3::Constant(std::numeric_limits<double>::infinity()), highest = -lowest;
+  for (const Vec3& p : glue.positions)
+  {
+    lowest = lowest.cwiseMin(p);
+    highest = highest.cwiseMax(p);
+  }
+  const double tolerance =
+    glue.positions.empty() ? 0.0 : curvedCreaseTolerance * (highest - lowest).norm();
   // Pieces end at every node of either side and at every feature corner (curve ends).
   std::vector<char> split(input.numberOfVertices(), 0);
   for (const LayoutNode& node : layout.nodes)
@@ -95,6 +209,7 @@ GluePieces findGluePieces(const QuadMesh& cut,
 
   const int arcs = static_cast<int>(layout.arcs.size());
   GluePieces result;
+  result.tolerance = tolerance;
   result.halfedgesOfLoop = turned;
   result.ofLoop.assign(turned.size(), {});
   result.ofArc.assign(arcs, {});
@@ -155,6 +270,8 @@ GluePieces findGluePieces(const QuadMesh& cut,
         GluePiece made;
         made.halfedges = run;
         made.onCurve = !input.isBoundaryHalfedge(run.front());
+        if (made.onCurve)
+          setPieceCosts(made, input, glue.positions, tolerance);
         for (const Halfedge h : run)
           if (made.onCurve &&
             (!faceRemeshed[QuadMesh::faceOf(h)] ||
@@ -215,13 +332,23 @@ struct GlueProgram
                                              : solver->addColumn(0, 1, infinity, true);
       if (piece.onCurve && !piece.atInputVertices)
       {
-        // 2 per segment either way (samplesOfPiece): fewer segments skip input vertices, each
-        // output edge that does cutting the crease's corner; more split input edges, on the crease,
-        // but beside new quads. (1 above took cylinder_f1500_s0 from 94.3 to 97.2 % kept but
-        // qm_aquadom_quad from 100 to 97.3: its 35.1° crease falls below the angle beside them.)
-        const int deviation = solver->addColumn(2, 0, infinity, false);
-        solver->addRow({ pieceColumn[p], deviation }, { 1, -1 }, -infinity, edges);
-        solver->addRow({ pieceColumn[p], deviation }, { 1, 1 }, edges, infinity);
+        // Per segment either way (samplesOfPiece, pieceCosts): fewer segments skip input
+        // vertices, each output edge that does cutting the corner of a curved crease; more split
+        // input edges, on the crease, but beside new quads. (1 for more everywhere took
+        // cylinder_f1500_s0 from 94.3 to 97.2 % kept but qm_aquadom_quad from 100 to 97.3: its
+        // 35.1° crease falls below the angle beside them; 4 for fewer on curved creases only:
+        // cylinder 100 %, aquadom 100 %.)
+        // n_p - more + fewer = edges(p); each side its own cost (pieceCosts).
+        // The elastic program only names arcs that cannot agree (its slacks cost 1000), but
+        // under its node budget the costs change which ones its first solution names, and so
+        // what run cuts again: it keeps the symmetric 2 (crane_blub_quad's re-cut with the
+        // curved costs there went another way and fell back uncut, 95.7 -> 10.3 % kept).
+        const int more = solver->addColumn(elastic ? 2 : piece.moreCost, 0, infinity, false);
+        const int fewer = solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false);
+        // The vertices a curved piece can skip within the tolerance cost 2 (skipOrder, which
+        // samplesOfPiece follows: qex_botijo_quadcover's creases have such straight stretches).
+        const int skipped = solver->addColumn(2, 0, elastic ? 0 : piece.skippable, false);
+        solver->addRow({ pieceColumn[p], more, fewer, skipped }, { 1, -1, 1, 1 }, edges, edges);
       }
     }
     chordColumn.assign(chords.segments.size(), -1);
@@ -399,7 +526,8 @@ bool solveGlueCounts(const GluePieces& pieces,
 std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
   int n,
   const QuadMesh& mesh,
-  const std::vector<Vec3>& positions)
+  const std::vector<Vec3>& positions,
+  double tolerance)
 {
   const int edges = static_cast<int>(piece.halfedges.size());
   std::vector<std::pair<int, double>> samples;
@@ -440,6 +568,19 @@ std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
       if (k + 1 < edges)
         samples.push_back({ k + 1, 0.0 });
     }
+    return samples;
+  }
+  if (piece.curved)
+  {
+    // Skip where the crease is straightest (skipOrder), so that the output's edges stay on it.
+    std::vector<char> skipped(edges, 0);
+    const std::vector<std::pair<int, double>> order =
+      skipOrder(piece.halfedges, mesh, positions, tolerance);
+    for (int k = 0; k < edges - n; ++k)
+      skipped[order[k].first] = 1;
+    for (int v = 1; v < edges; ++v)
+      if (!skipped[v])
+        samples.push_back({ v, 0.0 });
     return samples;
   }
   int last = 0;

@@ -46,7 +46,35 @@ struct GluePiece
   std::vector<Halfedge> halfedges; ///< in order, as the first arc that walks it runs
   bool onCurve = false;            ///< feature edges (two sides), else the input's boundary
   bool atInputVertices = false;    ///< a side is passed through: its count is its edge count
+  /// The count program's view of a curve piece's shape (setPieceCosts): curved where one of its
+  /// vertices lies farther than the tolerance from the chord of its two neighbours; then the
+  /// first `skippable` vertices of skipOrder can be skipped within the tolerance.
+  bool curved = false;
+  int skippable = 0;
+  /// Cost per segment below / above its edge count (below: beyond `skippable` when curved).
+  double fewerCost = 2;
+  double moreCost = 2;
 };
+
+/// The order in which fewer segments than edges skip the interior vertices 1 .. edges - 1 of the
+/// curve `halfedges` (its vertex k is the tail of halfedge k), each with its deviation: the
+/// largest distance of an input vertex the merged output edge skips from that edge. Greedy: next
+/// the vertex whose skip stays within `tolerance` and merges the shortest span, else the one of
+/// least deviation (lowest index on ties). Cost: O(edges²).
+std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfedges,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  double tolerance);
+
+/// Sets a curve piece's `curved`, `skippable` and costs for the count program: fewer segments
+/// skip input vertices, which cuts the crease by more than `tolerance` where it is curved: 4 per
+/// segment there beyond the vertices it can skip within the tolerance, else 2 (a straight crease
+/// loses nothing). More segments split input edges: 2, the new quads beside the crease change its
+/// dihedral angle a little, which a crease near the feature angle does not survive.
+void setPieceCosts(GluePiece& piece,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  double tolerance);
 
 struct GluePieces
 {
@@ -60,6 +88,9 @@ struct GluePieces
   /// order, like ofArc, and its halfedges, turned to start at a piece end.
   std::vector<std::vector<std::pair<int, bool>>> ofLoop;
   std::vector<std::vector<Halfedge>> halfedgesOfLoop;
+  /// How far a curve sample may lie off the input's crease (1e-4 of the bounding box diagonal,
+  /// issue 15's criterion): setPieceCosts and samplesOfPiece read it.
+  double tolerance = 0;
 };
 
 /// Finds the pieces of the boundary arcs of the remeshed patches (`remeshed` per patch) of
@@ -85,17 +116,18 @@ struct GlueBand
 
 /// Segment counts that glue: one count n_p >= 1 per piece, the count of every chord the sum of
 /// its arcs' pieces (each arc), a piece with a passed-through side exactly its edge count.
-/// Minimises Σ_c |n_c - chords.segments[c]| + 2 Σ_{curve pieces} |n_p - edges(p)|: the chord
-/// sizing as far as the glue allows, and curve pieces preferably at the input's resolution, so
-/// that they can be sampled at the input's curve vertices (a resampled curved crease misses the
-/// crease between its samples). A small integer program (CBC). On success, `chords.segments`
-/// holds the new counts and `pieceSegments` one per piece; false (with `why`) when no counts
-/// glue; then `why` names up to three arcs that cannot agree (by the input vertices of their
-/// pieces on `input`, the uncut mesh), found by a second program whose sums may be violated.
-/// `conflictingPieces` (when given) gets the pieces of all those arcs, sorted. `bands` (when
-/// given): each band's rims sum to its n_around, which costs |n_around - wanted| like a chord, so
-/// that the neighbours' chords decide the rim pieces instead of the band's input edges.
-/// Cost: one MIP of (chords + pieces + bands) × 2 columns (two when infeasible).
+/// Minimises Σ_c |n_c - chords.segments[c]| + Σ_{curve pieces} cost_p × |n_p - edges(p)|
+/// (cost_p: the piece's fewerCost below its edge count, moreCost above): the chord sizing as far
+/// as the glue allows, and curve pieces preferably at the input's resolution, so that they can be
+/// sampled at the input's curve vertices (a resampled curved crease misses the crease between its
+/// samples), and on a curved crease rather with more segments than fewer. A small integer program
+/// (CBC). On success, `chords.segments` holds the new counts and `pieceSegments` one per piece;
+/// false (with `why`) when no counts glue; then `why` names up to three arcs that cannot agree (by
+/// the input vertices of their pieces on `input`, the uncut mesh), found by a second program whose
+/// sums may be violated. `conflictingPieces` (when given) gets the pieces of all those arcs,
+/// sorted. `bands` (when given): each band's rims sum to its n_around, which costs |n_around -
+/// wanted| like a chord, so that the neighbours' chords decide the rim pieces instead of the band's
+/// input edges. Cost: one MIP of (chords + pieces + bands) × 2 columns (two when infeasible).
 bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,
@@ -108,11 +140,13 @@ bool solveGlueCounts(const GluePieces& pieces,
 /// in [0, 1)) in the piece's own order, so that the output's edges lie on the input's: at the
 /// input vertices (fraction 0) when n equals its edge count; with more segments at every input
 /// vertex and splitting the input edges into equal parts (longest parts split first); with fewer
-/// at the input vertices nearest to equal arc-length positions. Cost: O(n × edges).
+/// at the input vertices nearest to equal arc-length positions, or on a curved piece at those
+/// skipOrder keeps (`tolerance` its argument). Cost: O(n × edges), O(edges²) curved.
 std::vector<std::pair<int, double>> samplesOfPiece(const GluePiece& piece,
   int n,
   const QuadMesh& mesh,
-  const std::vector<Vec3>& positions);
+  const std::vector<Vec3>& positions,
+  double tolerance = 0);
 
 } // namespace ql
 

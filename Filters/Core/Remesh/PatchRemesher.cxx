@@ -505,6 +505,13 @@ private:
     try
     {
       pieces_ = findGluePieces(mesh_, layout_, *glue_, sized, loops);
+      if (!options_.keepCurvedCreaseVertices)
+        for (GluePiece& piece : pieces_.pieces)
+        {
+          piece.curved = false;
+          piece.skippable = 0;
+          piece.fewerCost = piece.moreCost = 2;
+        }
     }
     catch (const std::runtime_error& e)
     {
@@ -530,8 +537,8 @@ private:
     pieceSampleIds_.assign(pieces_.pieces.size(), {});
     for (size_t p = 0; p < pieces_.pieces.size(); ++p)
     {
-      pieceSamples_[p] =
-        samplesOfPiece(pieces_.pieces[p], pieceSegments_[p], glue_->input, glue_->positions);
+      pieceSamples_[p] = samplesOfPiece(
+        pieces_.pieces[p], pieceSegments_[p], glue_->input, glue_->positions, pieces_.tolerance);
       pieceSampleIds_[p].assign(pieceSamples_[p].size(), -1);
     }
   }

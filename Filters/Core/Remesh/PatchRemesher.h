@@ -63,6 +63,10 @@ struct RemeshOptions
   /// mesh with the glue's curves as barriers, and featureAngleDegrees, minimumFeatureCurveElements
   /// and snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
   const FeatureGlue* glue = nullptr;
+  /// With the glue: curved crease pieces cost more below their edge count and skip their
+  /// straightest vertices (setPieceCosts); false: the same cost 2 either way for every piece and
+  /// equal arc-length vertex picking (vtkQuadLayoutRemesher::KeepCurvedCreaseVertices).
+  bool keepCurvedCreaseVertices = true;
   /// Progress between the steps of remeshLayout (the smoothing reports nothing inside); a
   /// false from it stops the remesh (OperationAborted).
   ProgressCallback progress;

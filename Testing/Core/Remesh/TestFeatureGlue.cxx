@@ -327,3 +327,82 @@ TEST(FeatureGlue, InfeasibleCountsNameTheArcsThatCannotAgree)
   EXPECT_EQ(pieceSegments, (std::vector<int>{ 2, 1 }));
   EXPECT_EQ(chords.segments, (std::vector<int>{ 3 }));
 }
+
+TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
+{
+  // The bottom row of a 6 x 1 grid as a crease: straight, skipping a vertex loses nothing; bent
+  // into a circular arc, an output edge that skips a vertex misses it by the sagitta.
+  ql::PolygonMesh grid = ql::makeGrid(6, 1);
+  const ql::QuadMesh mesh = connectivity(grid);
+  ql::GluePiece piece;
+  piece.onCurve = true;
+  for (int f = 0; f < 6; ++f)
+    piece.halfedges.push_back(ql::QuadMesh::halfedge(f, 0));
+  const std::vector<ql::Halfedge>& row = piece.halfedges;
+  for (size_t k = 1; k < row.size(); ++k)
+    ASSERT_EQ(mesh.tail(row[k]), mesh.tip(row[k - 1]));
+  const auto vertex = [&](size_t k)
+  { return k < row.size() ? mesh.tail(row[k]) : mesh.tip(row.back()); };
+  // Straight, with noise far below the tolerance.
+  std::vector<ql::Vec3> points = grid.points;
+  points[vertex(2)].y() += 1e-5;
+  ql::setPieceCosts(piece, mesh, points, 1e-3);
+  EXPECT_FALSE(piece.curved);
+  EXPECT_EQ(piece.fewerCost, 2);
+  EXPECT_EQ(piece.moreCost, 2);
+  // On a circle of radius 4 (0.25 rad per edge) from vertex 0 to 3, then straight on along its
+  // tangent to vertex 6: a skip on the arc cuts about 4 (1 - cos 0.25) = 0.12, on the straight
+  // part nothing, so its vertices 4 and 5 can both be skipped within the tolerance.
+  for (size_t k = 0; k <= 3; ++k)
+    points[vertex(k)] = ql::Vec3(4 * std::sin(0.25 * k), 4 * (1 - std::cos(0.25 * k)), 0);
+  const ql::Vec3 tangent(std::cos(0.75), std::sin(0.75), 0);
+  for (size_t k = 4; k <= 6; ++k)
+    points[vertex(k)] = points[vertex(3)] + (k - 3.0) * 4 * std::sin(0.25) * tangent;
+  ql::setPieceCosts(piece, mesh, points, 1e-3);
+  EXPECT_TRUE(piece.curved);
+  EXPECT_EQ(piece.fewerCost, 4);
+  EXPECT_EQ(piece.skippable, 2);
+  // Fewer segments skip the straight part's vertices first, then the arc's.
+  const std::vector<std::pair<int, double>> order = ql::skipOrder(row, mesh, points, 1e-3);
+  ASSERT_EQ(order.size(), 5u);
+  EXPECT_TRUE(
+    (order[0].first == 4 && order[1].first == 5) || (order[0].first == 5 && order[1].first == 4));
+  EXPECT_LE(order[1].second, 1e-3);
+  EXPECT_GT(order[2].second, 0.05); // a vertex of the arc: about its sagitta
+  const std::vector<std::pair<int, double>> samples =
+    ql::samplesOfPiece(piece, 4, mesh, points, 1e-3);
+  EXPECT_EQ(samples, (std::vector<std::pair<int, double>>{ { 1, 0.0 }, { 2, 0.0 }, { 3, 0.0 } }));
+  // A single edge has no vertex to skip.
+  ql::GluePiece single = piece;
+  single.halfedges = { row[0] };
+  ql::setPieceCosts(single, mesh, points, 1e-3);
+  EXPECT_FALSE(single.curved);
+}
+
+TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
+{
+  // cylinder_f1500_s0: a cap's chord runs rim to rim over 10 and 9 edges of its circular rims.
+  // Both pieces share one count; at 9 the 10-edge piece skips a rim vertex (a sagitta off the
+  // crease), at 10 the 9-edge piece splits an edge in two, which stays on the crease.
+  const ql::QuadMesh mesh = connectivity(ql::makeGrid(19, 1));
+  ql::Chords chords;
+  chords.chordOfArc = { 0, 0 };
+  std::vector<int> pieceSegments;
+  std::string why;
+  for (const bool curved : { true, false })
+  {
+    ql::GluePieces pieces = piecesAlongRow({ 10, 9 }, false);
+    pieces.ofArc = { { { 0, true } }, { { 1, true } } };
+    for (ql::GluePiece& piece : pieces.pieces)
+    {
+      piece.curved = curved;
+      piece.fewerCost = curved ? 4 : 2;
+    }
+    chords.segments = { 9 };
+    ASSERT_TRUE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why)) << why;
+    // Curved: 10 costs a segment above the sizing (1) and one split edge (2) against a skipped
+    // vertex (4); straight: the sizing's 9 and one skipped vertex (2) win.
+    EXPECT_EQ(pieceSegments, (curved ? std::vector<int>{ 10, 10 } : std::vector<int>{ 9, 9 }));
+    EXPECT_EQ(chords.segments, std::vector<int>{ curved ? 10 : 9 });
+  }
+}
