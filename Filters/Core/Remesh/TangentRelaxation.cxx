@@ -38,18 +38,21 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
 
   // Matrix-free: the system is (degree_i + damping) on the diagonal and -T_iᵀ T_j per edge, so
   // an edge's 2×2 block is all a product needs (assembling a sparse matrix cost twice the solve
-  // on a 68 k-quad mesh). Each coupling carries its points' unknowns, so that a product reads
-  // nothing else.
-  struct Coupling
+  // on a 68 k-quad mesh). Stored by rows: per point the blocks of its edges, in edge order and
+  // turned to the point (T_iᵀ T_j for point i, its transpose for point j), so that a product
+  // sums each entry in registers and writes it once. Each entry's terms are those an edge-by-edge
+  // product subtracts, in the same order (edge order; within an edge, the other point's
+  // directions in order), so the result is the same bit for bit; the edge-by-edge product with
+  // its read-modify-writes of both points took 19 % of torus_f30000's run (profile), ~2× this.
+  struct Row
   {
-    int i, j;           ///< first unknowns of the edge's points
-    int iSize, jSize;   ///< their numbers of directions
-    double block[2][2]; ///< T_iᵀ T_j
+    int column;         ///< the other point's first unknown
+    int size;           ///< its number of directions
+    double block[2][2]; ///< block[a][b]: coefficient of its unknown b in this point's unknown a
   };
-  std::vector<Coupling> couplings;
-  couplings.reserve(edges.size());
   std::vector<double> diagonal(n, damping);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  std::vector<int> rowStart(n + 1, 0);
   for (const auto& [i, j] : edges)
   {
     diagonal[i] += 1;
@@ -61,83 +64,61 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
       rhs[first[j] + b] -= direction(frames[j], b).dot(ij);
     if (frames[i].directions == 0 || frames[j].directions == 0)
       continue;
-    Coupling c{
-      first[i], first[j], frames[i].directions, frames[j].directions, { { 0, 0 }, { 0, 0 } }
-    };
-    for (int a = 0; a < frames[i].directions; ++a)
-      for (int b = 0; b < frames[j].directions; ++b)
-        c.block[a][b] = direction(frames[i], a).dot(direction(frames[j], b));
-    couplings.push_back(c);
+    ++rowStart[i + 1];
+    ++rowStart[j + 1];
   }
-  // The product on up to `threads` threads, each owning a contiguous range of unknowns: a thread
-  // runs through the couplings that touch its range in their order and updates only its own
-  // unknowns, so every entry sums the same terms in the same order whatever the thread count.
-  // Below a few thousand points a thread costs more than it saves.
-  const int parts = n >= 4096 ? std::max(1, std::min(threads, 8)) : 1;
-  std::vector<int> partStart(parts + 1);
-  for (int t = 0; t <= parts; ++t)
-    partStart[t] = first[long(n) * t / parts]; // at a point's first unknown: none split
-  std::vector<std::vector<int>> partCouplings(parts > 1 ? parts : 0);
-  for (int c = 0; c < static_cast<int>(couplings.size()) && parts > 1; ++c)
+  for (int i = 0; i < n; ++i)
+    rowStart[i + 1] += rowStart[i];
+  std::vector<Row> rows(rowStart[n]);
   {
-    const auto partOf = [&](int unknown)
+    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
+    for (const auto& [i, j] : edges)
     {
-      return int(
-               std::upper_bound(partStart.begin(), partStart.end(), unknown) - partStart.begin()) -
-        1;
-    };
-    const int pi = partOf(couplings[c].i), pj = partOf(couplings[c].j);
-    partCouplings[pi].push_back(c);
-    if (pj != pi)
-      partCouplings[pj].push_back(c);
+      if (frames[i].directions == 0 || frames[j].directions == 0)
+        continue;
+      Row& ofI = rows[fill[i]++];
+      Row& ofJ = rows[fill[j]++];
+      ofI = { first[j], frames[j].directions, { { 0, 0 }, { 0, 0 } } };
+      ofJ = { first[i], frames[i].directions, { { 0, 0 }, { 0, 0 } } };
+      for (int a = 0; a < frames[i].directions; ++a)
+        for (int b = 0; b < frames[j].directions; ++b)
+          ofI.block[a][b] = ofJ.block[b][a] = direction(frames[i], a).dot(direction(frames[j], b));
+    }
   }
+  // The product on up to `threads` threads, each owning a contiguous range of points: every
+  // entry is the same sum in the same order whatever the thread count. Below a few thousand
+  // points a thread costs more than it saves.
+  const int parts = n >= 4096 ? std::max(1, std::min(threads, 8)) : 1;
   const auto multiplyPart = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y, int part)
   {
-    const int from = partStart[part], to = partStart[part + 1];
-    for (int i = 0; i < n; ++i)
-      for (int u = std::max(first[i], from); u < std::min(first[i + 1], to); ++u)
-        y[u] = diagonal[i] * x[u];
-    // One coupling's terms, a outer and b inner as written out for the 2 × 2 case (most of
-    // them); the order of each entry's terms is what keeps the result bit for bit the same.
-    const auto couple = [&](const Coupling& c, bool ownsI, bool ownsJ)
+    for (int i = int(long(n) * part / parts); i < int(long(n) * (part + 1) / parts); ++i)
     {
-      const double(&m)[2][2] = c.block;
-      if (c.iSize == 2 && c.jSize == 2 && ownsI && ownsJ)
+      const int u = first[i], size = first[i + 1] - u;
+      if (size == 0)
+        continue;
+      double y0 = diagonal[i] * x[u], y1 = size == 2 ? diagonal[i] * x[u + 1] : 0;
+      for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
       {
-        const double xi0 = x[c.i], xi1 = x[c.i + 1], xj0 = x[c.j], xj1 = x[c.j + 1];
-        double yi0 = y[c.i], yi1 = y[c.i + 1], yj0 = y[c.j], yj1 = y[c.j + 1];
-        yi0 -= m[0][0] * xj0;
-        yj0 -= m[0][0] * xi0;
-        yi0 -= m[0][1] * xj1;
-        yj1 -= m[0][1] * xi0;
-        yi1 -= m[1][0] * xj0;
-        yj0 -= m[1][0] * xi1;
-        yi1 -= m[1][1] * xj1;
-        yj1 -= m[1][1] * xi1;
-        y[c.i] = yi0;
-        y[c.i + 1] = yi1;
-        y[c.j] = yj0;
-        y[c.j + 1] = yj1;
-        return;
-      }
-      for (int a = 0; a < c.iSize; ++a)
-        for (int b = 0; b < c.jSize; ++b)
+        const Row& r = rows[k];
+        const double x0 = x[r.column];
+        if (r.size == 2)
         {
-          if (ownsI)
-            y[c.i + a] -= m[a][b] * x[c.j + b];
-          if (ownsJ)
-            y[c.j + b] -= m[a][b] * x[c.i + a];
+          const double x1 = x[r.column + 1];
+          y0 -= r.block[0][0] * x0;
+          y0 -= r.block[0][1] * x1;
+          y1 -= r.block[1][0] * x0;
+          y1 -= r.block[1][1] * x1;
         }
-    };
-    if (parts == 1)
-      for (const Coupling& c : couplings)
-        couple(c, true, true);
-    else
-      for (const int k : partCouplings[part])
-      {
-        const Coupling& c = couplings[k];
-        couple(c, c.i >= from && c.i < to, c.j >= from && c.j < to);
+        else
+        {
+          y0 -= r.block[0][0] * x0;
+          y1 -= r.block[1][0] * x0;
+        }
       }
+      y[u] = y0;
+      if (size == 2)
+        y[u + 1] = y1;
+    }
   };
   WorkerPool pool(parts);
   const auto multiply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y)
@@ -157,9 +138,13 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
   {
     multiply(p, q);
     const double alpha = rz / p.dot(q);
-    d += alpha * p;
-    r -= alpha * q;
-    z = inverseDiagonal.cwiseProduct(r);
+    // d += αp, r -= αq, z = M⁻¹r in one pass (elementwise: the same values as three).
+    for (int u = 0; u < unknowns; ++u)
+    {
+      d[u] += alpha * p[u];
+      r[u] -= alpha * q[u];
+      z[u] = inverseDiagonal[u] * r[u];
+    }
     const double next = r.dot(z);
     p = z + (next / rz) * p;
     rz = next;
