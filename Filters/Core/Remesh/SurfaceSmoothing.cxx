@@ -487,11 +487,19 @@ private:
               for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
                 dirty[stars_.corners[i].first] = 1;
         measured = true;
+        // Every face is measured independently: on the threads of `place`, over face ranges.
+        const int faces = static_cast<int>(quads_.size());
+        pool_.run(threads,
+          [&](int t)
+          {
+            for (int f = int(long(faces) * t / threads); f < int(long(faces) * (t + 1) / threads);
+                 ++f)
+              if (dirty[f])
+                trial[f] = figures(f);
+          });
         const size_t heldBefore = held.size();
         for (size_t f = 0; f < quads_.size(); ++f)
         {
-          if (dirty[f])
-            trial[f] = figures(static_cast<int>(f));
           if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality))
             for (const int w : quads_[f])
               held.push_back(w);
