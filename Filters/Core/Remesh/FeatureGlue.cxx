@@ -188,7 +188,7 @@ namespace
 
 /// The count program of solveGlueCounts; `elastic` gives every arc's sum row a slack (cost
 /// 1000 per segment of violation), so that it is always feasible and its violated rows name the
-/// arcs that cannot agree.
+/// arcs that cannot agree. `integer` false: its LP relaxation (the counts continuous).
 struct GlueProgram
 {
   std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
@@ -199,7 +199,8 @@ struct GlueProgram
   GlueProgram(const GluePieces& pieces,
     const Chords& chords,
     bool elastic,
-    const std::vector<GlueBand>* bands)
+    const std::vector<GlueBand>* bands,
+    bool integer = true)
   {
     const double infinity = std::numeric_limits<double>::infinity();
     solver->setThreads(1, true);
@@ -211,8 +212,8 @@ struct GlueProgram
     {
       const GluePiece& piece = pieces.pieces[p];
       const double edges = static_cast<double>(piece.halfedges.size());
-      pieceColumn[p] = piece.atInputVertices ? solver->addColumn(0, edges, edges, true)
-                                             : solver->addColumn(0, 1, infinity, true);
+      pieceColumn[p] = piece.atInputVertices ? solver->addColumn(0, edges, edges, integer)
+                                             : solver->addColumn(0, 1, infinity, integer);
       if (piece.onCurve && !piece.atInputVertices)
       {
         // 2 per segment either way (samplesOfPiece): fewer segments skip input vertices, each
@@ -239,7 +240,7 @@ struct GlueProgram
       if (chordColumn[c] < 0)
       {
         const double wanted = chords.segments[c];
-        chordColumn[c] = solver->addColumn(0, 1, infinity, true);
+        chordColumn[c] = solver->addColumn(0, 1, infinity, integer);
         const int deviation = solver->addColumn(1, 0, infinity, false);
         solver->addRow({ chordColumn[c], deviation }, { 1, -1 }, -infinity, wanted);
         solver->addRow({ chordColumn[c], deviation }, { 1, 1 }, wanted, infinity);
@@ -272,7 +273,7 @@ struct GlueProgram
     for (const GlueBand& band : bands ? *bands : std::vector<GlueBand>{})
     {
       const double wanted = band.wanted;
-      bandColumn.push_back(solver->addColumn(0, 3, infinity, true));
+      bandColumn.push_back(solver->addColumn(0, 3, infinity, integer));
       const int deviation = solver->addColumn(0.25, 0, infinity, false);
       solver->addRow({ bandColumn.back(), deviation }, { 1, -1 }, -infinity, wanted);
       solver->addRow({ bandColumn.back(), deviation }, { 1, 1 }, wanted, infinity);
@@ -351,6 +352,25 @@ std::string diagnoseGlue(const GluePieces& pieces,
   return text;
 }
 
+/// The counts of a solved program into the pieces, chords and bands.
+bool readGlueCounts(const GlueProgram& program,
+  Chords& chords,
+  std::vector<int>& pieceSegments,
+  std::vector<GlueBand>* bands)
+{
+  const std::vector<double> x = program.solver->solution();
+  const int numberOfPieces = static_cast<int>(program.pieceColumn.size());
+  pieceSegments.assign(numberOfPieces, 0);
+  for (int p = 0; p < numberOfPieces; ++p)
+    pieceSegments[p] = static_cast<int>(std::llround(x[program.pieceColumn[p]]));
+  for (size_t c = 0; c < chords.segments.size(); ++c)
+    if (program.chordColumn[c] >= 0)
+      chords.segments[c] = static_cast<int>(std::llround(x[program.chordColumn[c]]));
+  for (size_t b = 0; bands && b < bands->size(); ++b)
+    (*bands)[b].segments = static_cast<int>(std::llround(x[program.bandColumn[b]]));
+  return true;
+}
+
 } // namespace
 
 bool solveGlueCounts(const GluePieces& pieces,
@@ -361,12 +381,34 @@ bool solveGlueCounts(const GluePieces& pieces,
   std::vector<int>* conflictingPieces,
   std::vector<GlueBand>* bands)
 {
-  GlueProgram program(pieces, chords, false, bands);
-  if (!program.error.empty())
+  // Its LP relaxation first: where its optimum is integral (qm_hedgehog_spikes' 44 584 columns,
+  // qm_scorpion's 14 018) it is the program's, and CBC's search around the same LP cost 4× the
+  // LP alone (hedgehog 1.33 -> 0.32 CPU s, scorpion 0.36 -> 0.10, remeshed.obj byte-identical):
+  // on the cut path the glue was ~99 % of the remesher's time before smoothing. Else (some
+  // count fractional: qex_botijo_miq's 36 of 836) the integer program.
+  std::unique_ptr<GlueProgram> relaxed =
+    std::make_unique<GlueProgram>(pieces, chords, false, bands, false);
+  if (!relaxed->error.empty())
   {
-    why = program.error;
+    why = relaxed->error;
     return false;
   }
+  if (relaxed->solver->solve() == MipStatus::Optimal)
+  {
+    const std::vector<double> x = relaxed->solver->solution();
+    const auto integral = [&](const std::vector<int>& columns)
+    {
+      for (const int c : columns)
+        if (c >= 0 && std::abs(x[c] - std::round(x[c])) > 1e-9)
+          return false;
+      return true;
+    };
+    if (integral(relaxed->pieceColumn) && integral(relaxed->chordColumn) &&
+      integral(relaxed->bandColumn))
+      return readGlueCounts(*relaxed, chords, pieceSegments, bands);
+  }
+  relaxed.reset();
+  GlueProgram program(pieces, chords, false, bands);
   const MipStatus status = program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
@@ -382,17 +424,7 @@ bool solveGlueCounts(const GluePieces& pieces,
       *conflictingPieces = conflicting;
     return false;
   }
-  const std::vector<double> x = program.solver->solution();
-  const int numberOfPieces = static_cast<int>(pieces.pieces.size());
-  pieceSegments.assign(numberOfPieces, 0);
-  for (int p = 0; p < numberOfPieces; ++p)
-    pieceSegments[p] = static_cast<int>(std::llround(x[program.pieceColumn[p]]));
-  for (size_t c = 0; c < chords.segments.size(); ++c)
-    if (program.chordColumn[c] >= 0)
-      chords.segments[c] = static_cast<int>(std::llround(x[program.chordColumn[c]]));
-  for (size_t b = 0; bands && b < bands->size(); ++b)
-    (*bands)[b].segments = static_cast<int>(std::llround(x[program.bandColumn[b]]));
-  return true;
+  return readGlueCounts(program, chords, pieceSegments, bands);
 }
 
 //------------------------------------------------------------------------------
