@@ -409,6 +409,10 @@ bool solveGlueCounts(const GluePieces& pieces,
   }
   relaxed.reset();
   GlueProgram program(pieces, chords, false, bands);
+  // Without probing, Gomory cuts and CBC's primal heuristics: on the small fractional programs
+  // they cost more than they find (fandisk_like_f8000 0.22 -> 0.13 CPU s, suzanne_subdiv_f500
+  // 0.093 -> 0.062, qex_botijo_miq 0.070 -> 0.044; same counts).
+  program.solver->setCliqueModelTuning(true);
   const MipStatus status = program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
