@@ -111,17 +111,23 @@ struct MatchingOptions
   double hopelessRootGap = 0.3;
   /// One thread: a tree whose root leaves its incumbent more than `poorStartGap` above the
   /// Lagrangian bound is far from a proof and its incumbent is a poor MIP start. It then keeps
-  /// only `poorRootBudgetShare` of its matchings, and CBC gets the plain model (one row per pair,
-  /// CBC's default cuts and heuristics, as CbcAllPairs) instead of the tuned clique model, whose
-  /// lack of heuristics only pays from a good start. Measured (CPU s, ε = 0.05, start gap; clique
-  /// tuned -> pairs): quadriflow_gargoyle 11 %, 3.7 (pairs: time limit); suzanne_subdiv_f8000
-  /// 25 %, 3.5 -> 1.6; fandisk_like_f8000 34 %, 1.2 -> 1.0; qm_neptune 77 %, 5.0 -> 2.2.
-  /// Except where the clique cover has at most `largeCliqueRowShare` rows per pair: there the
-  /// tuned clique model wins from any start (torus_f30000 at ε = 0: 14 %, 1.6 s tuned against
-  /// 11 s on pairs; the meshes above: 19-28 %, gargoyle 14 %).
-  /// With several components, the trees run first, each within its budget, and the components
-  /// they leave open go to one CBC model together.
+  /// only `poorRootBudgetShare` of its matchings, and CBC gets CBC's default cuts and heuristics
+  /// (on the clique rows, `poorStartCliqueRows`, else one row per pair as CbcAllPairs) instead of
+  /// the tuned clique model, whose lack of heuristics only pays from a good start. Measured (CPU s,
+  /// ε = 0.05, start gap; clique tuned -> pairs): quadriflow_gargoyle 11 %, 3.7 (pairs: time
+  /// limit); suzanne_subdiv_f8000 25 %, 3.5 -> 1.6; fandisk_like_f8000 34 %, 1.2 -> 1.0; qm_neptune
+  /// 77 %, 5.0 -> 2.2. Except where the clique cover has at most `largeCliqueRowShare` rows per
+  /// pair: there the tuned clique model wins from any start (torus_f30000 at ε = 0: 14 %, 1.6 s
+  /// tuned against 11 s on pairs; the meshes above: 19-28 %, gargoyle 14 %). With several
+  /// components, the trees run first, each within its budget, and the components they leave open go
+  /// to one CBC model together.
   double poorStartGap = 0.15;
+  /// One thread, a poor start (above): the clique rows with CBC's default cuts and heuristics
+  /// (preprocessed under the rules below) instead of one row per pair. Measured (CPU s, ε = 0.05,
+  /// pairs -> clique rows): qm_neptune 1.48 -> 1.20 (4 280 clique rows for 15 055 pairs, the
+  /// preprocessing now under the row cap), suzanne_subdiv_f8000 0.48 -> 0.21, fandisk_like_f8000
+  /// 0.25 -> 0.15; quadriflow_gargoyle (a good start) unchanged.
+  bool poorStartCliqueRows = true;
   /// One thread: CBC preprocesses its hand-over model (probing fixes columns and strengthens
   /// rows into cliques) when it has at most `cbcPreprocessMaximumRows` conflict rows and at least
   /// `cbcPreprocessMinimumRowShare` rows per conflict pair. Measured (CPU s, one thread, off ->

@@ -249,14 +249,16 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
 /// pairs leave the model); the bound returned is then min(CBC's, fixings->bound).
 /// `monitorStopsAtDeadline`: the monitor stops CBC once `deadline` expires, so CBC may preprocess
 /// a model of at most MatchingOptions::cbcPreprocessMaximumRows conflict rows
-/// (MipSolver::setPreprocessing).
+/// (MipSolver::setPreprocessing). `cliqueModelTuning`: clique rows get MipSolver's tuning for a
+/// good start (false: CBC's defaults on them).
 MatchingResult solveByMip(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline,
   bool cliqueRowsOfAllPairs = false,
   MipMonitor* monitor = nullptr,
   const EdgeFixings* fixings = nullptr,
-  bool monitorStopsAtDeadline = false);
+  bool monitorStopsAtDeadline = false,
+  bool cliqueModelTuning = true);
 
 /// The tree's share of a one-thread default solve (MatchingOptions::cbcFallback): LEMON
 /// matchings, fewer when each is large.

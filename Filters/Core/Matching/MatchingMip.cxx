@@ -130,7 +130,8 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   bool cliqueRowsOfAllPairs,
   MipMonitor* monitor,
   const EdgeFixings* fixings,
-  bool monitorStopsAtDeadline)
+  bool monitorStopsAtDeadline,
+  bool cliqueModelTuning)
 {
   MatchingResult result;
   const int numberOfEdges = static_cast<int>(problem.edges.size());
@@ -212,7 +213,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
     solver->setThreads(options.threads, options.deterministic);
     solver->setRelativeGap(options.relativeGap);
     solver->setMonitor(monitor);
-    solver->setCliqueModelTuning(!(allPairs && !cliqueRowsOfAllPairs));
+    solver->setCliqueModelTuning(cliqueModelTuning && !(allPairs && !cliqueRowsOfAllPairs));
     // Preprocessing pays on small models whose cliques are small (MatchingOptions).
     preprocessed = monitorStopsAtDeadline && monitor != nullptr &&
       rowsUsed <= options.cbcPreprocessMaximumRows &&
@@ -282,8 +283,11 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   result.iterations = rounds;
   std::ostringstream message;
   message << (why.empty() ? "optimal" : why) << " after " << rounds << " CBC rounds, " << rowsUsed
-          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows" : " clique rows") << " for "
-          << conflicts.size() << " conflict pairs" << (preprocessed ? ", preprocessed" : "");
+          << (allPairs && !cliqueRowsOfAllPairs ? " pair rows"
+                 : cliqueModelTuning            ? " clique rows"
+                                                : " clique rows with CBC's defaults")
+          << " for " << conflicts.size() << " conflict pairs"
+          << (preprocessed ? ", preprocessed" : "");
   result.message = message.str();
   return result;
 }

@@ -263,10 +263,11 @@ MatchingResult continueWithCbc(const MatchingProblem& problem,
   // ε = 0: 2 223 clique rows for 15 487 pairs, 1.6 s tuned, 11 s on the pair model).
   const bool largeCliques = tree.conflictRowsUsed > 0 &&
     tree.conflictRowsUsed <= options.largeCliqueRowShare * tree.conflictPairsFound;
-  const bool cliqueModel = startGap <= options.poorStartGap || largeCliques;
+  const bool goodStart = startGap <= options.poorStartGap;
+  const bool cliqueModel = goodStart || largeCliques || options.poorStartCliqueRows;
   // `shared` watches the deadline: CBC may preprocess (MatchingOptions::cbcPreprocessMaximumRows).
-  const MatchingResult mip =
-    solveByMip(problem, second, deadline, cliqueModel, &shared, &fixings, true);
+  const MatchingResult mip = solveByMip(
+    problem, second, deadline, cliqueModel, &shared, &fixings, true, goodStart || largeCliques);
   return combine(tree, mip, "tree, then CBC");
 }
 

@@ -763,7 +763,8 @@ TEST(ConstrainedMatching, ComponentsLeftOpenByTheirTreesShareOneCbcModel)
 {
   // Three independent instances; their trees get a few matchings each (a work budget), so some
   // are left open and go to CBC together as one model, split back afterwards: the optimum and
-  // the bound are the sum of brute force's, on the clique model and on the pair model alike.
+  // the bound are the sum of brute force's, on every model CBC may get: the tuned clique rows (a
+  // good start), CBC's defaults on the clique rows (a poor start) or on one row per pair.
   int merged = 0;
   for (std::uint32_t seed = 500; seed <= 520; ++seed)
   {
@@ -775,14 +776,23 @@ TEST(ConstrainedMatching, ComponentsLeftOpenByTheirTreesShareOneCbcModel)
       expected += BruteForce(parts.back()).solve();
     }
     const ql::MatchingProblem problem = sideBySide(parts);
-    for (bool pairModel : { false, true })
+    struct Model
+    {
+      const char* message; ///< how the CBC stage names its rows
+      bool goodStart;
+      bool poorStartCliqueRows;
+    };
+    for (const Model& model : { Model{ "clique rows for", true, true },
+           Model{ "clique rows with CBC's defaults", false, true },
+           Model{ "pair rows", false, false } })
     {
       ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
       options.branchAndBoundMaximumMatchings = 2;
-      options.poorStartGap = pairModel ? -1.0 : 1e9;
+      options.poorStartGap = model.goodStart ? 1e9 : -1.0;
+      options.poorStartCliqueRows = model.poorStartCliqueRows;
       options.largeCliqueRowShare = 0.0;
       const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
-      const std::string what = describe(seed, options.strategy, pairModel ? "pairs" : "cliques");
+      const std::string what = describe(seed, options.strategy, model.message);
       expectCertificate(problem, result, what);
       EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what << result.message;
       EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
@@ -790,8 +800,7 @@ TEST(ConstrainedMatching, ComponentsLeftOpenByTheirTreesShareOneCbcModel)
       if (result.message.find("by one CBC model") != std::string::npos)
       {
         ++merged;
-        EXPECT_NE(result.message.find(pairModel ? "pair rows" : "clique rows"), std::string::npos)
-          << what << result.message;
+        EXPECT_NE(result.message.find(model.message), std::string::npos) << what << result.message;
       }
     }
   }
