@@ -106,7 +106,10 @@ void addPairs(const ql::PolygonMesh& geometry,
          removal.refusedUnmatched,
          removal.refusedInvalid,
          removal.refusedTooDear,
-         static_cast<int>(removal.attemptNodes) })
+         static_cast<int>(removal.attemptNodes),
+         removal.crossingEdges,
+         removal.crossingEdgesSelected,
+         static_cast<int>(removal.nodeBudget) })
     attempts->InsertNextValue(value);
   fields->AddArray(attempts);
 
@@ -282,12 +285,14 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     if (result.fellBackToBaseComplex)
       vtkWarningMacro(<< result.message);
 
+    // With pair removal the selection may hold crossing edges, which only removal.graph has.
+    const ql::PortGraph& selectedFrom = this->RemoveSingularityPairs ? removal.graph : graph;
     vtkNew<vtkPolyData> selected;
-    vtkPortGraphPolyData::Write(mesh, geometry, graph, m.selectedEdges, selected);
+    vtkPortGraphPolyData::Write(mesh, geometry, selectedFrom, m.selectedEdges, selected);
     vtkNew<vtkDoubleArray> weight;
     weight->SetName(arrays::Weight);
     for (const int e : m.selectedEdges)
-      weight->InsertNextValue(graph.edges[e].weight(this->Alpha));
+      weight->InsertNextValue(selectedFrom.edges[e].weight(this->Alpha));
     selected->GetCellData()->AddArray(weight);
 
     addResultFields(

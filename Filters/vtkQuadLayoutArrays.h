@@ -131,8 +131,8 @@ constexpr const char* NumberOfUncutFeatureEdges = "NumberOfUncutFeatureEdges"; /
 // vertex).
 constexpr const char* RemovablePairs = "RemovablePairs";                   // field, int
 constexpr const char* RemovedSingularityPairs = "RemovedSingularityPairs"; // field, int
-// field, int, 5 values: greedy attempts; refused for an unmatched port, an invalid layout, cost;
-// branch-and-bound nodes of the attempts
+// field, int, 8 values: greedy attempts; refused for an unmatched port, an invalid layout, cost;
+// branch-and-bound nodes of the attempts; crossing edges added to G, selected; the node budget
 constexpr const char* PairAttempts = "PairAttempts";
 constexpr const char* RemovedSingularities = "RemovedSingularities"; // field, int vertex ids
 constexpr const char* RemovedPairPatches =

@@ -74,7 +74,10 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
         .add("unmatched_port", static_cast<long long>(a->GetTuple1(1)))
         .add("invalid_layout", static_cast<long long>(a->GetTuple1(2)))
         .add("too_dear", static_cast<long long>(a->GetTuple1(3)))
-        .add("nodes", static_cast<long long>(a->GetTuple1(4))));
+        .add("nodes", static_cast<long long>(a->GetTuple1(4)))
+        .add("node_budget", static_cast<long long>(a->GetTuple1(7)))
+        .add("crossing_edges", static_cast<long long>(a->GetTuple1(5)))
+        .add("crossing_edges_selected", static_cast<long long>(a->GetTuple1(6))));
   json.add("refused_pairs", static_cast<long long>(matcher->GetNumberOfRefusedPairs()));
   return json;
 }

@@ -26,6 +26,7 @@ add_library(QuadLayoutCore STATIC
   Mesh/MeshGenerators.cxx
   Mesh/QuadMesh.cxx
   Mesh/ValidateQuadMesh.cxx
+  Pairs/PairCrossings.cxx
   Pairs/PairGroups.cxx
   Pairs/PairRemovalLayout.cxx
   Pairs/PairRemovalProblem.cxx

@@ -1,6 +1,7 @@
 #include "Pairs/PairGroups.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace ql
 {
@@ -9,7 +10,8 @@ namespace ql
 PairNeighbourhood::PairNeighbourhood(const QuadMesh& mesh,
   const PortGraph& graph,
   const MatchingProblem& original,
-  const std::vector<SingularityPair>& candidates)
+  const std::vector<SingularityPair>& candidates,
+  std::vector<int> pairOfEdge)
   : mesh_(mesh)
   , graph_(graph)
   , original_(original)
@@ -17,6 +19,7 @@ PairNeighbourhood::PairNeighbourhood(const QuadMesh& mesh,
   , edgesAtNode_(original.numberOfNodes)
   , baseEdgeAtNode_(original.numberOfNodes, -1)
   , pairsAtVertex_(mesh.numberOfVertices())
+  , pairOfEdge_(std::move(pairOfEdge))
 {
   for (int e = 0; e < static_cast<int>(original.edges.size()); ++e)
   {
@@ -58,11 +61,16 @@ std::vector<int> PairNeighbourhood::orphanedPorts(const std::vector<int>& pairs)
         touched.push_back(node);
   std::sort(touched.begin(), touched.end());
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  const auto gone = [&](int e)
+  {
+    if (std::binary_search(deletedEdges.begin(), deletedEdges.end(), e))
+      return true;
+    const int crossed = pairOfEdge_.empty() ? -1 : pairOfEdge_[e];
+    return crossed >= 0 && std::find(pairs.begin(), pairs.end(), crossed) == pairs.end();
+  };
   std::vector<int> orphans;
   for (const int node : touched)
-    if (std::all_of(edgesAtNode_[node].begin(),
-          edgesAtNode_[node].end(),
-          [&](int e) { return std::binary_search(deletedEdges.begin(), deletedEdges.end(), e); }))
+    if (std::all_of(edgesAtNode_[node].begin(), edgesAtNode_[node].end(), gone))
       orphans.push_back(node);
   return orphans;
 }

@@ -20,14 +20,18 @@ namespace ql
 class PairNeighbourhood
 {
 public:
+  /// `pairOfEdge` (empty, or per edge of `original`): the candidate whose removal a crossing
+  /// edge needs (addPairCrossings), -1 for G's own edges.
   PairNeighbourhood(const QuadMesh& mesh,
     const PortGraph& graph,
     const MatchingProblem& original,
-    const std::vector<SingularityPair>& candidates);
+    const std::vector<SingularityPair>& candidates,
+    std::vector<int> pairOfEdge = {});
 
   /// The port nodes, neither removed nor virtual, that have no edge left once `pairs`
   /// (candidate indices, disjoint) are removed as Proposition 1 says (edges at the removed
-  /// ports and separating edges deleted). Such a removal is infeasible without a solve. Sorted.
+  /// ports and separating edges deleted; crossing edges of pairs outside `pairs` do not exist).
+  /// Such a removal is infeasible without a solve. Sorted.
   /// Cost: O(Σ degree of the touched nodes).
   std::vector<int> orphanedPorts(const std::vector<int>& pairs) const;
 
@@ -48,6 +52,7 @@ private:
   std::vector<std::vector<int>> edgesAtNode_;
   std::vector<int> baseEdgeAtNode_;
   std::vector<std::vector<int>> pairsAtVertex_; ///< closest first
+  std::vector<int> pairOfEdge_;                 ///< empty, or per edge: its crossing pair or -1
 };
 
 } // namespace ql

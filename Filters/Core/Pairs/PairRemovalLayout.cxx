@@ -2,6 +2,7 @@
 
 #include "Matching/MatchingCheck.h"
 #include "Matching/MinCostMatching.h"
+#include "Pairs/PairCrossings.h"
 #include "Pairs/PairGroups.h"
 #include "Pairs/PairRemovalProblem.h"
 #include "PortGraph/PortGraphProblem.h"
@@ -133,14 +134,25 @@ struct Attempt
 /// the solve's penalty edges find the others.
 void chooseGreedily(const QuadMesh& mesh,
   const PortGraph& graph,
+  const std::vector<int>& pairOfEdge,
   const OptimalLayoutOptions& options,
   const PairRemovalOptions& removal,
   PairRemovalLayoutResult& result)
 {
   const auto start = std::chrono::steady_clock::now();
   const MatchingProblem original = makeMatchingProblem(mesh, graph, options.alpha);
-  const PairNeighbourhood neighbourhood(mesh, graph, original, result.candidates);
+  const PairNeighbourhood neighbourhood(mesh, graph, original, result.candidates, pairOfEdge);
+  std::vector<char> crossing;
+  for (const int p : pairOfEdge)
+    crossing.push_back(p >= 0 ? 1 : 0);
   std::vector<std::vector<int>> noGoods; // in G ids, gathered over all solves
+  // The instance's size without the crossing edges, so that they do not cut the budget.
+  const long long edgesOfG =
+    static_cast<long long>(original.edges.size()) - std::count(crossing.begin(), crossing.end(), 1);
+  result.nodeBudget = std::min(removal.maximumTotalNodes,
+    std::max(removal.attemptMaximumNodes,
+      removal.maximumTotalWork /
+        std::max<long long>(1, static_cast<long long>(original.numberOfNodes) * edgesOfG)));
   // A removal attempt is a heuristic step: a work budget (the same on every machine) and at most
   // the time limit keep hopeless attempts, whose penalty edges make the gap huge, short.
   OptimalLayoutOptions attemptOptions = options;
@@ -162,7 +174,7 @@ void chooseGreedily(const QuadMesh& mesh,
     }
     MatchingProblem withNoGoods = original;
     withNoGoods.noGoods = noGoods;
-    FixedRemovalProblem fixed = makeFixedRemovalProblem(withNoGoods, chosen);
+    FixedRemovalProblem fixed = makeFixedRemovalProblem(withNoGoods, chosen, crossing);
     const size_t keptRows = fixed.problem.noGoods.size();
     Attempt outcome;
     program = fixed.problem;
@@ -218,7 +230,7 @@ void chooseGreedily(const QuadMesh& mesh,
   int& attempts = result.attempts;
   const auto outOfAttempts = [&]
   {
-    if (attempts >= removal.maximumAttempts || result.attemptNodes >= removal.maximumTotalNodes)
+    if (attempts >= removal.maximumAttempts || result.attemptNodes >= result.nodeBudget)
     {
       result.stoppedEarly = true;
       return true;
@@ -461,6 +473,7 @@ PairRemovalLayoutResult optimiseLayoutRemovingPairs(const QuadMesh& mesh,
   result.candidates.erase(
     std::remove_if(result.candidates.begin(), result.candidates.end(), isRefused),
     result.candidates.end());
+  result.graph = graph;
   if (graph.numberOfPorts() == 0 || result.candidates.empty())
   {
     result.optimal = optimiseLayout(mesh, graph, options); // nothing to remove
@@ -471,12 +484,25 @@ PairRemovalLayoutResult optimiseLayoutRemovingPairs(const QuadMesh& mesh,
   if (removal.choice == PairChoice::Joint)
     chooseJointly(mesh, graph, options, removal, result);
   else
-    chooseGreedily(mesh, graph, options, removal, result);
+  {
+    std::vector<int> pairOfEdge;
+    if (removal.crossingEdges)
+    {
+      PairCrossingGraph crossing = addPairCrossings(mesh, graph, result.candidates);
+      result.graph = std::move(crossing.graph);
+      result.crossingEdges =
+        static_cast<int>(result.graph.edges.size()) - crossing.numberOfOriginalEdges;
+      pairOfEdge = std::move(crossing.pairOfEdge);
+    }
+    chooseGreedily(mesh, result.graph, pairOfEdge, options, removal, result);
+    for (const int e : result.optimal.matching.selectedEdges)
+      result.crossingEdgesSelected += !pairOfEdge.empty() && pairOfEdge[e] >= 0;
+  }
   result.optimal.baseComplexPatches = static_cast<int>(baseLayout.patches.size());
   MatchingResult& m = result.optimal.matching;
   m.objective = m.baseComplexObjective = 0;
   for (const int e : m.selectedEdges)
-    m.objective += graph.edges[e].weight(options.alpha);
+    m.objective += result.graph.edges[e].weight(options.alpha);
   for (const int e : base)
     m.baseComplexObjective += graph.edges[e].weight(options.alpha);
   return result;

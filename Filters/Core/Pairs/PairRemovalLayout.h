@@ -46,6 +46,14 @@ struct PairRemovalOptions
   /// attempts' cost varies 10× between meshes (a node of suzanne_subdiv_f8000 is ~3 ms), so
   /// this bounds the greedy's time where maximumAttempts alone does not.
   long long maximumTotalNodes = 8000;
+  /// Greedy: the same budget scaled to the instance, in branch-and-bound nodes × P1's nodes ×
+  /// P1's edges: a node is one weighted matching (LEMON, O(V·E log V)), ~20 ms on
+  /// quadriflow_gargoyle (712 nodes, 3 395 edges) against ~3 ms on suzanne_subdiv_f8000 (384,
+  /// 1 716). The node budget is min(maximumTotalNodes, max(attemptMaximumNodes,
+  /// maximumTotalWork / (V·E))): still counted work, so still the same pairs on every machine.
+  /// 5e9 leaves every QuadriFlow mesh its 8 000 nodes or more than it used (suzanne_subdiv_f8000
+  /// 7 587, it used up to 6 400) and gives gargoyle 2 068.
+  long long maximumTotalWork = 5000000000LL;
   /// Greedy: a last-resort wall-clock cap on the whole choice (attempt solves included), far
   /// above what the work budget takes; when it strikes the result depends on the machine, and
   /// `safetyCapStruck` says so.
@@ -53,6 +61,9 @@ struct PairRemovalOptions
   /// Candidates never removed, as (valence-3, valence-5) vertices: e.g. pairs whose remeshed
   /// region had inverted elements (refusedPairsOfInvertedElements).
   std::vector<std::pair<Vertex, Vertex>> refused;
+  /// Greedy: add the crossing edges of the candidates to G (addPairCrossings): after a pair's
+  /// removal, straight segments past its region join the ports whose separatrices ended at it.
+  bool crossingEdges = true;
   /// Reward per removed pair, in objective units (w = base + α·offset): the solver removes a
   /// pair when that lowers Σ w_e - W·(removed pairs). 0 removes only pairs whose removal does
   /// not make the layout dearer.
@@ -67,6 +78,11 @@ struct PairRemovalLayoutResult
   /// counts -W per removed pair in the joint choice); lines/layout/check those of the selected
   /// edges, the check done with the removed pairs inside (checkLayout's second form).
   OptimalLayoutResult optimal;
+  /// The graph whose edge ids optimal.matching.selectedEdges uses: G, then (greedy with
+  /// crossingEdges) the crossing edges of the candidates.
+  PortGraph graph;
+  int crossingEdges = 0;                   ///< crossing edges added to G (greedy)
+  int crossingEdgesSelected = 0;           ///< of them, in the result's layout
   std::vector<SingularityPair> candidates; ///< every candidate pair, closest first
   std::vector<int> removed;                ///< indices into candidates, sorted, disjoint
   /// The program of the result (with its no-good rows) and its solve, in its own edge ids, for
@@ -78,6 +94,7 @@ struct PairRemovalLayoutResult
   bool safetyCapStruck = false; ///< greedy: the wall-clock cap (or a solve's time limit) struck
   int attempts = 0;             ///< greedy: group attempts made
   long long attemptNodes = 0;   ///< greedy: branch-and-bound nodes of the attempts, summed
+  long long nodeBudget = 0;     ///< greedy: the node budget of this instance (maximumTotalWork)
   /// Greedy: why attempts were refused: a port left without partner (before or by the solve),
   /// an invalid layout, or an objective dearer than the pair weight allows.
   int refusedUnmatched = 0, refusedInvalid = 0, refusedTooDear = 0;

@@ -166,13 +166,19 @@ ConflictPairs translatedConflicts(const ConflictPairs& originalPairs,
 
 //------------------------------------------------------------------------------
 FixedRemovalProblem makeFixedRemovalProblem(const MatchingProblem& original,
-  const std::vector<SingularityPair>& removed)
+  const std::vector<SingularityPair>& removed,
+  const std::vector<char>& crossing)
 {
   FixedRemovalProblem fixed;
   MatchingProblem& problem = fixed.problem;
   problem.numberOfNodes = original.numberOfNodes;
   problem.isVirtualNode = original.isVirtualNode;
   std::vector<char> deleted(original.edges.size(), 0), removedNode(original.numberOfNodes, 0);
+  if (!crossing.empty())
+    deleted = crossing; // a crossing edge only exists while its pair is removed
+  for (const SingularityPair& pair : removed)
+    for (const int e : pair.crossingEdges)
+      deleted[e] = 0;
   for (const SingularityPair& pair : removed)
   {
     for (const int node : pair.portNodes)

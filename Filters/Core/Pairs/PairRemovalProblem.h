@@ -67,9 +67,12 @@ struct FixedRemovalProblem
 /// Builds the problem of `original` (the P1 of the graph the pairs were found on) with the pairs
 /// `removed` (disjoint) taken out. The original no-good rows are kept where none of their edges
 /// was deleted (a row with a deleted edge holds trivially). The conflict callbacks answer the
-/// original conflicts of the kept edges.
+/// original conflicts of the kept edges. `crossing` (empty, or one flag per original edge) marks
+/// the crossing edges of every candidate (addPairCrossings): they are deleted too, except those
+/// of the removed pairs (SingularityPair::crossingEdges).
 FixedRemovalProblem makeFixedRemovalProblem(const MatchingProblem& original,
-  const std::vector<SingularityPair>& removed);
+  const std::vector<SingularityPair>& removed,
+  const std::vector<char>& crossing = {});
 
 /// The original edge ids of `selected` (ids of `fixed`), sorted; penalty edges are left out.
 std::vector<int> originalEdges(const FixedRemovalProblem& fixed, const std::vector<int>& selected);

@@ -28,8 +28,10 @@ bool withinBox(const WidePoint& a, const WidePoint& b, const WidePoint& q)
     q.y <= std::max(a.y, b.y);
 }
 
-/// Whether two pieces of one face meet (closed segments, exact): the pieces' end points are
-/// brought to the product of their denominators.
+} // namespace
+
+//------------------------------------------------------------------------------
+// The pieces' end points are brought to the product of their denominators.
 bool piecesMeet(const SeparatrixPiece& s, const SeparatrixPiece& t)
 {
   const WidePoint a = widen(s.from, t.denominator), b = widen(s.to, t.denominator);
@@ -42,6 +44,8 @@ bool piecesMeet(const SeparatrixPiece& s, const SeparatrixPiece& t)
     (o3 == 0 && withinBox(c, d, a)) || (o4 == 0 && withinBox(c, d, b));
 }
 
+namespace
+{
 /// Per face, the (edge, piece) pairs of every edge of G that crosses it.
 std::vector<std::vector<std::pair<int, int>>> piecesByFace(const QuadMesh& mesh,
   const PortGraph& graph)
@@ -122,13 +126,20 @@ std::vector<SingularityPair> findSingularityPairs(const QuadMesh& mesh,
       return std::make_tuple(a.size(), a.base + a.offset, a.valence3, a.valence5) <
         std::make_tuple(b.size(), b.base + b.offset, b.valence3, b.valence5);
     });
-  if (!pairs.empty())
-  {
-    const auto byFace = piecesByFace(mesh, graph);
-    for (SingularityPair& pair : pairs)
-      pair.separatingEdges = separatingEdges(graph, pair, byFace);
-  }
+  computeSeparatingEdges(mesh, graph, pairs);
   return pairs;
+}
+
+//------------------------------------------------------------------------------
+void computeSeparatingEdges(const QuadMesh& mesh,
+  const PortGraph& graph,
+  std::vector<SingularityPair>& pairs)
+{
+  if (pairs.empty())
+    return;
+  const auto byFace = piecesByFace(mesh, graph);
+  for (SingularityPair& pair : pairs)
+    pair.separatingEdges = separatingEdges(graph, pair, byFace);
 }
 
 } // namespace ql

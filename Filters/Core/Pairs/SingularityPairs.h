@@ -38,6 +38,8 @@ struct SingularityPair
   /// overlap it in some face): selecting one would cut the pair apart (Proposition 1's "edges
   /// separating s3 from s5"). Sorted.
   std::vector<int> separatingEdges;
+  /// Edges that exist only while this pair is removed (addPairCrossings), sorted; empty on G.
+  std::vector<int> crossingEdges;
 };
 
 /// Every candidate pair up to options.maximumSize, one per unordered pair of vertices (its
@@ -47,6 +49,15 @@ struct SingularityPair
 std::vector<SingularityPair> findSingularityPairs(const QuadMesh& mesh,
   const PortGraph& graph,
   const SingularityPairOptions& options = {});
+
+/// Recomputes every pair's separatingEdges against the edges of `graph` (e.g. G with crossing
+/// edges added). Cost: O(Σ pieces of the pairs' faces).
+void computeSeparatingEdges(const QuadMesh& mesh,
+  const PortGraph& graph,
+  std::vector<SingularityPair>& pairs);
+
+/// Whether two pieces of one face meet (closed segments, exact, any families).
+bool piecesMeet(const SeparatrixPiece& s, const SeparatrixPiece& t);
 
 } // namespace ql
 

@@ -1,0 +1,165 @@
+#include "Pairs/PairCrossings.h"
+
+#include "PortGraph/RasteriseSeparatrix.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <set>
+#include <tuple>
+
+namespace ql
+{
+
+namespace
+{
+/// A port of a pair whose B separatrix runs `length` steps to another singularity's port
+/// `farNode`: once the pair is removed, `farNode` has lost its B partner.
+struct FacingPort
+{
+  int farNode = -1;
+  std::int64_t length = 0;
+};
+
+/// The facing ports of `pair` (see addPairCrossings).
+std::vector<FacingPort> facingPorts(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const SingularityPair& pair,
+  const std::vector<int>& baseEdgeOfNode)
+{
+  const auto atPair = [&](int node)
+  { return std::binary_search(pair.portNodes.begin(), pair.portNodes.end(), node); };
+  std::vector<FacingPort> facing;
+  const auto addAround = [&](Vertex v)
+  {
+    for (const Halfedge h : mesh.outgoing(v))
+    {
+      const int node = graph.nodeOfHalfedge[h];
+      const int b = node < 0 ? -1 : baseEdgeOfNode[node];
+      if (b < 0)
+        continue;
+      const PortGraphEdge& edge = graph.edges[b];
+      const int far = edge.nodeA == node ? edge.nodeB : edge.nodeA;
+      if (graph.isVirtualNode(far) || atPair(far))
+        continue; // a boundary end or the joining separatrix: nothing to continue to
+      facing.push_back({ far, edge.base });
+    }
+  };
+  addAround(pair.valence3);
+  addAround(pair.valence5);
+  return facing;
+}
+
+/// Whether any piece of `pieces` meets a piece of `join` in the same face.
+bool meetsJoin(const std::vector<SeparatrixPiece>& pieces, const PortGraphEdge& join)
+{
+  for (const SeparatrixPiece& piece : pieces)
+    for (const SeparatrixPiece& other : join.pieces)
+      if (piece.face == other.face && piecesMeet(piece, other))
+        return true;
+  return false;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+PairCrossingGraph addPairCrossings(const QuadMesh& mesh,
+  const PortGraph& graph,
+  std::vector<SingularityPair>& candidates)
+{
+  PairCrossingGraph result;
+  result.graph = graph;
+  result.numberOfOriginalEdges = static_cast<int>(graph.edges.size());
+  result.pairOfEdge.assign(graph.edges.size(), -1);
+  std::vector<int> baseEdgeOfNode(graph.numberOfNodes(), -1);
+  for (int e = 0; e < graph.numberOfBaseEdges; ++e)
+    baseEdgeOfNode[graph.edges[e].nodeA] = baseEdgeOfNode[graph.edges[e].nodeB] = e;
+  // G's own edges are not added twice (unordered port pair, n, m).
+  std::set<std::tuple<int, int, int, int>> existing;
+  for (const PortGraphEdge& e : graph.edges)
+    existing.emplace(std::min(e.nodeA, e.nodeB), std::max(e.nodeA, e.nodeB), e.base, e.offset);
+  RasterScratch scratch;
+  for (int p = 0; p < static_cast<int>(candidates.size()); ++p)
+  {
+    SingularityPair& pair = candidates[p];
+    const PortGraphEdge& join = graph.edges[pair.edge];
+    const auto atPair = [&](Vertex v) { return v == pair.valence3 || v == pair.valence5; };
+    std::set<std::tuple<int, int, int, int>> added;
+    for (const FacingPort& facing : facingPorts(mesh, graph, pair, baseEdgeOfNode))
+    {
+      const int from = facing.farNode;
+      const Halfedge port = graph.portOfNode[from];
+      // The ratio test of DESIGN §3 from this port as if the pair were gone: segments to
+      // (n, side·m) in its chart, by increasing n, each kept when it ends at a singular vertex
+      // (not the pair's) below the smallest ratio m/n seen so far. Its trace ended at the pair
+      // after `length` steps; a segment past the pair is at most a pair's size longer, and it
+      // passes beside the pair, so its offset is small.
+      const int reach = static_cast<int>(facing.length) + 2 * (pair.size() + 2);
+      const int across = pair.size() + 2;
+      for (const int side : { 1, -1 })
+      {
+        std::int64_t boundOffset = 1, boundBase = 1;
+        bool first = true;
+        for (int n = 1; n <= reach; ++n)
+          for (int m = 1; m <= std::min(n, across); ++m)
+          {
+            const std::int64_t lhs = m * boundBase, rhs = boundOffset * n;
+            if (first ? lhs > rhs : lhs >= rhs)
+              break; // above the bound: so is every larger m
+            RasterResult raster = rasteriseCandidate(mesh, port, side, n, m, invalidIndex, scratch);
+            if (raster.outcome != RasterOutcome::WrongEnd || raster.pieces.empty())
+              continue;
+            const SeparatrixPiece& last = raster.pieces.back();
+            const int corner = cornerAt(last.to, last.denominator);
+            if (corner < 0)
+              continue; // left the chart before (n, m)
+            const Vertex v = mesh.tail(QuadMesh::halfedge(last.face, corner));
+            if (!mesh.isSingular(v) || atPair(v))
+              continue;
+            // A singularity at (n, m): it blocks every segment of a larger ratio.
+            boundOffset = m;
+            boundBase = n;
+            first = false;
+            // Its port on the candidate convention (PortGraph.cxx): the last face lies between
+            // portB and the next port on the candidate's side.
+            Halfedge portB = invalidIndex;
+            for (const Halfedge h : mesh.outgoing(v))
+            {
+              const Halfedge q = side > 0 ? mesh.nextOutgoingCcw(h) : mesh.nextOutgoingCw(h);
+              if (q != invalidIndex && mesh.isPort(h) &&
+                raster.lastFace ==
+                  (side > 0 ? QuadMesh::faceOf(mesh.opposite(q)) : QuadMesh::faceOf(q)))
+                portB = h;
+            }
+            const int to = portB == invalidIndex ? -1 : graph.nodeOfHalfedge[portB];
+            if (to < 0 || to == from)
+              continue;
+            const auto key = std::make_tuple(std::min(from, to), std::max(from, to), n, m);
+            if (existing.count(key) || !added.insert(key).second)
+              continue; // G has it: the pair did not block it
+            if (meetsJoin(raster.pieces, join))
+              continue; // it would cut the pair apart
+            PortGraphEdge e;
+            e.nodeA = from;
+            e.nodeB = to;
+            e.portA = port;
+            e.portB = portB;
+            e.vertexA = mesh.tail(port);
+            e.vertexB = v;
+            e.side = side;
+            e.base = n;
+            e.offset = m;
+            e.isDiagonal = n == m;
+            e.foundFromA = true;
+            e.pieces = std::move(raster.pieces);
+            pair.crossingEdges.push_back(static_cast<int>(result.graph.edges.size()));
+            result.graph.edges.push_back(std::move(e));
+            result.pairOfEdge.push_back(p);
+          }
+      }
+    }
+  }
+  computeSeparatingEdges(mesh, result.graph, candidates);
+  return result;
+}
+
+} // namespace ql
