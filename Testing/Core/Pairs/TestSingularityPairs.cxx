@@ -1,13 +1,18 @@
 #include "Layout/OptimalLayout.h"
+#include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingCheck.h"
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
+#include "Pairs/PairCrossings.h"
+#include "Pairs/PairGroups.h"
 #include "Pairs/PairRemovalLayout.h"
 #include "Pairs/SingularityPairs.h"
+#include "PortGraph/PortGraphProblem.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <set>
 
 namespace
@@ -190,4 +195,157 @@ TEST(SingularityPairs, RefusedPairsAreNeitherCandidatesNorRemoved)
     EXPECT_NE(pair, refused);
   EXPECT_TRUE(second.optimal.check.isValid());
   EXPECT_EQ(ql::checkMatchingResult(second.program, second.programMatching), "");
+}
+
+namespace
+{
+/// The n×n grid with the edge between cells (x, j) and (x + 1, j) rotated for every x of
+/// `columns` (makeGridWithRotatedEdge's construction, hexagons apart): 3–5 pairs along row j.
+ql::PolygonMesh gridWithRotatedEdges(int size, int j, const std::vector<int>& columns)
+{
+  ql::PolygonMesh mesh;
+  const auto id = [&](int x, int y) { return y * (size + 1) + x; };
+  for (int y = 0; y <= size; ++y)
+    for (int x = 0; x <= size; ++x)
+      mesh.points.emplace_back(double(x), double(y), 0.0);
+  const auto rotated = [&](int x)
+  {
+    return std::any_of(columns.begin(), columns.end(), [&](int i) { return x == i || x == i + 1; });
+  };
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x)
+      if (y != j || !rotated(x))
+        mesh.polygons.push_back({ id(x, y), id(x + 1, y), id(x + 1, y + 1), id(x, y + 1) });
+  for (const int i : columns)
+  {
+    mesh.points[id(i + 1, j)].y() -= 0.25;
+    mesh.points[id(i + 1, j + 1)].y() += 0.25;
+    const int a = id(i, j), b = id(i + 1, j), c = id(i + 2, j), d = id(i + 2, j + 1),
+              e = id(i + 1, j + 1), f = id(i, j + 1);
+    mesh.polygons.push_back({ a, b, c, d });
+    mesh.polygons.push_back({ a, d, e, f });
+  }
+  return mesh;
+}
+} // namespace
+
+TEST(SingularityPairs, CrossingEdgesGiveOrphanedPortsAPartner)
+{
+  // Three rotated edges on one row: the separatrices of the outer hexagons' singularities end at
+  // the middle one's. Removing the middle hexagon's two pairs alone leaves the ports facing it
+  // without any edge in G (every candidate from them ended at or was stopped by the removed
+  // pairs); the crossing edges past the removed region give them one.
+  const ql::QuadMesh mesh = ql::toQuadMesh(gridWithRotatedEdges(19, 9, { 2, 8, 14 }));
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  auto candidates = ql::findSingularityPairs(mesh, graph);
+  const auto plainCandidates = candidates;
+  const ql::PairCrossingGraph crossing = ql::addPairCrossings(mesh, graph, candidates);
+  ASSERT_EQ(crossing.numberOfOriginalEdges, static_cast<int>(graph.edges.size()));
+  ASSERT_EQ(crossing.pairOfEdge.size(), crossing.graph.edges.size());
+  ASSERT_GT(crossing.graph.edges.size(), graph.edges.size());
+  expectCandidateInvariants(mesh, crossing.graph, candidates, 8);
+  for (int e = 0; e < static_cast<int>(crossing.graph.edges.size()); ++e)
+  {
+    const int p = crossing.pairOfEdge[e];
+    if (e < crossing.numberOfOriginalEdges)
+    {
+      EXPECT_EQ(p, -1);
+      continue;
+    }
+    ASSERT_GE(p, 0);
+    const ql::SingularityPair& pair = candidates[p];
+    const ql::PortGraphEdge& edge = crossing.graph.edges[e];
+    SCOPED_TRACE("crossing edge " + std::to_string(e));
+    EXPECT_TRUE(std::binary_search(pair.crossingEdges.begin(), pair.crossingEdges.end(), e));
+    // An ordinary candidate: ports at singular vertices other than its pair's, 1 <= m <= n.
+    EXPECT_FALSE(edge.inBaseComplex);
+    EXPECT_GE(edge.offset, 1);
+    EXPECT_LE(edge.offset, edge.base);
+    for (const ql::Vertex v : { edge.vertexA, edge.vertexB })
+    {
+      EXPECT_TRUE(mesh.isSingular(v));
+      EXPECT_NE(v, pair.valence3);
+      EXPECT_NE(v, pair.valence5);
+    }
+    EXPECT_EQ(mesh.tail(edge.portA), edge.vertexA);
+    EXPECT_EQ(mesh.tail(edge.portB), edge.vertexB);
+    // It does not cut its pair apart, and passes through no face twice.
+    EXPECT_FALSE(std::binary_search(pair.separatingEdges.begin(), pair.separatingEdges.end(), e));
+    std::set<ql::Face> faces;
+    for (const ql::SeparatrixPiece& piece : edge.pieces)
+      EXPECT_TRUE(faces.insert(piece.face).second);
+  }
+
+  // The two pairs of the middle hexagon (vertex id = y·20 + x).
+  std::vector<int> middle;
+  for (int p = 0; p < static_cast<int>(candidates.size()); ++p)
+    if (candidates[p].size() == 1 && candidates[p].offset == 0 &&
+      std::abs(candidates[p].valence3 % 20 - 9) <= 1 &&
+      std::abs(candidates[p].valence5 % 20 - 9) <= 1)
+      middle.push_back(p);
+  ASSERT_EQ(middle.size(), 2u);
+  const ql::MatchingProblem plain = ql::makeMatchingProblem(mesh, graph, 0.0);
+  const ql::PairNeighbourhood without(mesh, graph, plain, plainCandidates);
+  EXPECT_FALSE(without.orphanedPorts(middle).empty()) << "G alone would have an edge for them";
+  const ql::MatchingProblem augmented = ql::makeMatchingProblem(mesh, crossing.graph, 0.0);
+  const ql::PairNeighbourhood with(
+    mesh, crossing.graph, augmented, candidates, crossing.pairOfEdge);
+  EXPECT_TRUE(with.orphanedPorts(middle).empty());
+  // Proposition 1 with the middle pairs removed: infeasible on G (a penalty edge), feasible with
+  // the crossing edges, whose layout is valid with the pairs inside.
+  std::vector<ql::SingularityPair> removedPlain, removedCrossing;
+  std::vector<std::pair<ql::Vertex, ql::Vertex>> removedVertices;
+  for (const int p : middle)
+  {
+    removedPlain.push_back(plainCandidates[p]);
+    removedCrossing.push_back(candidates[p]);
+    removedVertices.emplace_back(candidates[p].valence3, candidates[p].valence5);
+  }
+  ql::MatchingOptions solve;
+  solve.timeLimitSeconds = 1e9;
+  solve.maxNodes = 100000;
+  const ql::FixedRemovalProblem onG = ql::makeFixedRemovalProblem(plain, removedPlain);
+  const ql::MatchingResult gResult = ql::solveConstrainedMatching(onG.problem, solve);
+  EXPECT_TRUE(gResult.status == ql::SolveStatus::Infeasible ||
+    ql::usesPenaltyEdge(onG, gResult.selectedEdges));
+  std::vector<char> isCrossing;
+  for (const int p : crossing.pairOfEdge)
+    isCrossing.push_back(p >= 0 ? 1 : 0);
+  const ql::FixedRemovalProblem withCrossing =
+    ql::makeFixedRemovalProblem(augmented, removedCrossing, isCrossing);
+  const ql::MatchingResult cResult = ql::solveConstrainedMatching(withCrossing.problem, solve);
+  ASSERT_EQ(cResult.status, ql::SolveStatus::Optimal) << cResult.message;
+  EXPECT_FALSE(ql::usesPenaltyEdge(withCrossing, cResult.selectedEdges));
+  const std::vector<int> chosen = ql::originalEdges(withCrossing, cResult.selectedEdges);
+  EXPECT_TRUE(std::any_of(
+    chosen.begin(), chosen.end(), [&](int e) { return e >= crossing.numberOfOriginalEdges; }))
+    << "feasible without a crossing edge";
+  for (const int e : chosen)
+    if (e >= crossing.numberOfOriginalEdges)
+      EXPECT_NE(std::find(middle.begin(), middle.end(), crossing.pairOfEdge[e]), middle.end())
+        << "a crossing edge of a pair that is not removed";
+  const ql::Layout layout = ql::buildLayout(mesh, ql::linesOfEdges(crossing.graph, chosen));
+  const ql::LayoutCheck check = ql::checkLayout(mesh, layout, removedVertices);
+  EXPECT_TRUE(check.isValid()) << (check.problems.empty() ? "" : check.problems[0].message);
+  // The greedy with the crossing edges removes at least as many pairs, and a layout that holds
+  // crossing edges holds only those of removed pairs, valid with them inside.
+  ql::PairRemovalOptions options;
+  options.crossingEdges = false;
+  const auto before = ql::optimiseLayoutRemovingPairs(mesh, graph, budgeted(), options);
+  options.crossingEdges = true;
+  const auto after = ql::optimiseLayoutRemovingPairs(mesh, graph, budgeted(), options);
+  EXPECT_EQ(before.crossingEdges, 0);
+  EXPECT_GT(after.crossingEdges, 0);
+  EXPECT_GE(after.removed.size(), before.removed.size());
+  EXPECT_TRUE(after.optimal.check.isValid());
+  EXPECT_EQ(ql::checkMatchingResult(after.program, after.programMatching), "");
+  int selectedCrossing = 0;
+  for (const int e : after.optimal.matching.selectedEdges)
+    if (e >= static_cast<int>(graph.edges.size()))
+    {
+      ++selectedCrossing;
+      const int p = crossing.pairOfEdge[e];
+      EXPECT_TRUE(std::binary_search(after.removed.begin(), after.removed.end(), p));
+    }
+  EXPECT_EQ(selectedCrossing, after.crossingEdgesSelected);
 }
