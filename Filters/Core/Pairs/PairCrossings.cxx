@@ -13,6 +13,9 @@ namespace ql
 
 namespace
 {
+/// Longest B separatrix (grid steps) from a far port to its pair that gets crossing edges.
+constexpr std::int64_t maximumCrossingReach = 100;
+
 /// A port of a pair whose B separatrix runs `length` steps to another singularity's port
 /// `farNode`: once the pair is removed, `farNode` has lost its B partner.
 struct FacingPort
@@ -88,18 +91,24 @@ PairCrossingGraph addPairCrossings(const QuadMesh& mesh,
     {
       const int from = facing.farNode;
       const Halfedge port = graph.portOfNode[from];
-      // The ratio test of DESIGN §3 from this port as if the pair were gone: segments to
-      // (n, side·m) in its chart, by increasing n, each kept when it ends at a singular vertex
-      // (not the pair's) below the smallest ratio m/n seen so far. Its trace ended at the pair
-      // after `length` steps; a segment past the pair is at most a pair's size longer, and it
-      // passes beside the pair, so its offset is small.
-      const int reach = static_cast<int>(facing.length) + 2 * (pair.size() + 2);
+      // The ratio test of DESIGN §3 from this port as if the pair were gone, near the pair:
+      // segments to (n, side·m) in its chart with n from `length` - across to `length` +
+      // 2·across (the pair lies `length` steps ahead; a segment past it is at most a pair's size
+      // longer) and 1 <= m <= across (it passes beside the pair), by increasing n; one that ends
+      // at a singular vertex other than the pair's below the smallest ratio m/n seen so far sets
+      // the bound. Ports further than maximumCrossingReach from the pair get none: their
+      // segment would run within a few steps of a long separatrix for hundreds of steps
+      // (torus_f30000's are 11 389 long, which cost 25 s for nothing).
       const int across = pair.size() + 2;
+      if (facing.length > maximumCrossingReach)
+        continue;
+      const int length = static_cast<int>(facing.length);
+      const int nearest = std::max(1, length - across), reach = length + 2 * across;
       for (const int side : { 1, -1 })
       {
         std::int64_t boundOffset = 1, boundBase = 1;
         bool first = true;
-        for (int n = 1; n <= reach; ++n)
+        for (int n = nearest; n <= reach; ++n)
           for (int m = 1; m <= std::min(n, across); ++m)
           {
             const std::int64_t lhs = m * boundBase, rhs = boundOffset * n;

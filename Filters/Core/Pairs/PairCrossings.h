@@ -30,15 +30,15 @@ struct PairCrossingGraph
 /// each candidate's `crossingEdges`; then recomputes every candidate's separatingEdges on the
 /// augmented graph (a crossing edge of one pair may cut another apart).
 ///
-/// Construction, per pair and per port q whose B separatrix (of length L) ends at the pair: the
-/// ratio test of DESIGN §3 from q on both sides, as if the pair were gone: the segments
-/// (0,0) -> (n, ±m) of q's chart, n <= L + 2·(size + 2), 1 <= m <= min(n, size + 2), are
-/// rasterised (rasteriseCandidate) by increasing n; one that ends at a singular vertex other than
-/// the pair's, below the smallest ratio m/n seen so far, sets the bound and becomes an edge to
-/// that vertex's port on the candidate convention, unless G has that (port pair, n, m) already
-/// (the pair did not block it) or it meets a piece of the pair's joining edge (it would cut the
-/// pair apart). Segments through a pair vertex neither count nor block: the pair is gone.
-/// Deterministic. Cost: O(Σ pairs × ports × reach² × (size + 2)) rasterisation steps.
+/// Construction, per pair and per port q whose B separatrix (of length L <= 100) ends at the
+/// pair: the ratio test of DESIGN §3 from q on both sides, as if the pair were gone, near the
+/// pair: the segments (0,0) -> (n, ±m) of q's chart, L - a <= n <= L + 2a, 1 <= m <= min(n, a)
+/// for a = size + 2, are rasterised (rasteriseCandidate) by increasing n; one that ends at a
+/// singular vertex other than the pair's, below the smallest ratio m/n seen so far, sets the
+/// bound and becomes an edge to that vertex's port on the candidate convention, unless G has
+/// that (port pair, n, m) already (the pair did not block it) or it meets a piece of the pair's
+/// joining edge (it would cut the pair apart). Segments through a pair vertex neither count nor
+/// block: the pair is gone. Deterministic. Cost: O(Σ pairs × ports × a² × (L + 2a)) steps.
 PairCrossingGraph addPairCrossings(const QuadMesh& mesh,
   const PortGraph& graph,
   std::vector<SingularityPair>& candidates);
