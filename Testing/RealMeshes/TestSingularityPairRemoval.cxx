@@ -1,8 +1,9 @@
 // Singularity-pair removal (DESIGN §9) on shared meshes with many close 3–5 pairs: the result
 // is certified, its layout valid with the removed pairs inside, and its remesh a valid quad mesh
 // with the input's χ and boundary loops and exactly 2 × removed fewer singular vertices, with no
-// more inverted elements than the remesh without removal. A representative subset (the run is a
-// P1 solve per tried pair); the closing note of issue 16 has every mesh.
+// more inverted elements than the remesh without removal, and crossing edges only of removed pairs.
+// A representative subset (the run is a P1 solve per tried pair); the closing note of issue 16 has
+// every mesh.
 #include "FilterTestUtilities.h"
 #include "vtkQuadElementQuality.h"
 
@@ -69,6 +70,24 @@ void checkRemoval(const std::string& path)
   EXPECT_TRUE(ql::checkLayout(mesh, optimal.layout, removal.removedPairs()).isValid());
   EXPECT_LE(optimal.matching.objective,
     plain.matching.objective + removalOptions.pairWeight * removal.removed.size() + 1e-9);
+  // Crossing edges (ids past G's) are selected only where their pair is removed.
+  int crossing = 0;
+  for (const int e : optimal.matching.selectedEdges)
+  {
+    ASSERT_LT(e, static_cast<int>(removal.graph.edges.size()));
+    if (e < static_cast<int>(graph.edges.size()))
+      continue;
+    ++crossing;
+    const auto owner = std::find_if(removal.candidates.begin(),
+      removal.candidates.end(),
+      [&](const ql::SingularityPair& p)
+      { return std::binary_search(p.crossingEdges.begin(), p.crossingEdges.end(), e); });
+    ASSERT_NE(owner, removal.candidates.end());
+    EXPECT_TRUE(std::binary_search(removal.removed.begin(),
+      removal.removed.end(),
+      static_cast<int>(owner - removal.candidates.begin())));
+  }
+  EXPECT_EQ(crossing, removal.crossingEdgesSelected);
 
   // The remesh.
   ql::RemeshOptions remeshOptions;
@@ -126,6 +145,8 @@ TEST(SingularityPairRemoval, ThePairsDoNotDependOnTheClock)
   EXPECT_EQ(a.removed, b.removed);
   EXPECT_EQ(a.attempts, b.attempts);
   EXPECT_EQ(a.optimal.matching.selectedEdges, b.optimal.matching.selectedEdges);
+  EXPECT_EQ(a.crossingEdges, b.crossingEdges);
+  EXPECT_EQ(a.nodeBudget, b.nodeBudget);
 }
 
 TEST(SingularityPairRemoval, UntanglingRepairsTheMappedPatches)

@@ -349,3 +349,30 @@ TEST(SingularityPairs, CrossingEdgesGiveOrphanedPortsAPartner)
     }
   EXPECT_EQ(selectedCrossing, after.crossingEdgesSelected);
 }
+
+TEST(SingularityPairs, TheNodeBudgetScalesWithTheInstance)
+{
+  // The greedy's node budget is counted work per instance size: min(maximumTotalNodes,
+  // max(attemptMaximumNodes, maximumTotalWork / (V·E))), never below one attempt's budget, never
+  // above the node cap, growing with the work allowed; the attempts stop once they pass it.
+  const ql::QuadMesh mesh = ql::toQuadMesh(gridWithRotatedEdges(19, 9, { 2, 8, 14 }));
+  const ql::PortGraph graph = ql::buildPortGraph(mesh);
+  long long last = 0;
+  for (const long long work : { 1LL, 1000000LL, 100000000LL, 1LL << 62 })
+  {
+    SCOPED_TRACE(work);
+    ql::PairRemovalOptions removal;
+    removal.maximumTotalWork = work;
+    const auto result = ql::optimiseLayoutRemovingPairs(mesh, graph, budgeted(), removal);
+    EXPECT_GE(result.nodeBudget, removal.attemptMaximumNodes);
+    EXPECT_LE(result.nodeBudget, removal.maximumTotalNodes);
+    EXPECT_GE(result.nodeBudget, last);
+    EXPECT_LT(result.attemptNodes, result.nodeBudget + removal.attemptMaximumNodes);
+    EXPECT_TRUE(result.optimal.check.isValid());
+    if (work == 1)
+      EXPECT_EQ(result.nodeBudget, removal.attemptMaximumNodes);
+    if (work == 1LL << 62)
+      EXPECT_EQ(result.nodeBudget, removal.maximumTotalNodes);
+    last = result.nodeBudget;
+  }
+}
