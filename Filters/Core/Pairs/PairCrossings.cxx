@@ -62,6 +62,57 @@ bool meetsJoin(const std::vector<SeparatrixPiece>& pieces, const PortGraphEdge& 
         return true;
   return false;
 }
+/// The vertex at the end of a walk that reached a face corner, invalidIndex if it did not.
+Vertex endVertex(const QuadMesh& mesh, const RasterResult& raster)
+{
+  if (raster.pieces.empty())
+    return invalidIndex;
+  const SeparatrixPiece& last = raster.pieces.back();
+  const int corner = cornerAt(last.to, last.denominator);
+  return corner < 0 ? invalidIndex : mesh.tail(QuadMesh::halfedge(last.face, corner));
+}
+
+/// The port of v by which a candidate on `side` arrives when its last face is `lastFace` (the
+/// convention of PortGraph.cxx: that face lies between the port and the next one on the
+/// candidate's side), invalidIndex if none.
+Halfedge arrivalPort(const QuadMesh& mesh, Vertex v, int side, Face lastFace)
+{
+  Halfedge port = invalidIndex;
+  for (const Halfedge h : mesh.outgoing(v))
+  {
+    const Halfedge q = side > 0 ? mesh.nextOutgoingCcw(h) : mesh.nextOutgoingCw(h);
+    if (q != invalidIndex && mesh.isPort(h) &&
+      lastFace == (side > 0 ? QuadMesh::faceOf(mesh.opposite(q)) : QuadMesh::faceOf(q)))
+      port = h;
+  }
+  return port;
+}
+
+/// The candidate edge (DESIGN §3) from portA to portB with its realisation.
+PortGraphEdge candidateEdge(const QuadMesh& mesh,
+  const PortGraph& graph,
+  Halfedge portA,
+  Halfedge portB,
+  int side,
+  int base,
+  int offset,
+  std::vector<SeparatrixPiece> pieces)
+{
+  PortGraphEdge e;
+  e.nodeA = graph.nodeOfHalfedge[portA];
+  e.nodeB = graph.nodeOfHalfedge[portB];
+  e.portA = portA;
+  e.portB = portB;
+  e.vertexA = mesh.tail(portA);
+  e.vertexB = mesh.tail(portB);
+  e.side = side;
+  e.base = base;
+  e.offset = offset;
+  e.isDiagonal = base == offset;
+  e.foundFromA = true;
+  e.pieces = std::move(pieces);
+  return e;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -117,28 +168,14 @@ PairCrossingGraph addPairCrossings(const QuadMesh& mesh,
             RasterResult raster = rasteriseCandidate(mesh, port, side, n, m, invalidIndex, scratch);
             if (raster.outcome != RasterOutcome::WrongEnd || raster.pieces.empty())
               continue;
-            const SeparatrixPiece& last = raster.pieces.back();
-            const int corner = cornerAt(last.to, last.denominator);
-            if (corner < 0)
-              continue; // left the chart before (n, m)
-            const Vertex v = mesh.tail(QuadMesh::halfedge(last.face, corner));
-            if (!mesh.isSingular(v) || atPair(v))
+            const Vertex v = endVertex(mesh, raster);
+            if (v == invalidIndex || !mesh.isSingular(v) || atPair(v))
               continue;
             // A singularity at (n, m): it blocks every segment of a larger ratio.
             boundOffset = m;
             boundBase = n;
             first = false;
-            // Its port on the candidate convention (PortGraph.cxx): the last face lies between
-            // portB and the next port on the candidate's side.
-            Halfedge portB = invalidIndex;
-            for (const Halfedge h : mesh.outgoing(v))
-            {
-              const Halfedge q = side > 0 ? mesh.nextOutgoingCcw(h) : mesh.nextOutgoingCw(h);
-              if (q != invalidIndex && mesh.isPort(h) &&
-                raster.lastFace ==
-                  (side > 0 ? QuadMesh::faceOf(mesh.opposite(q)) : QuadMesh::faceOf(q)))
-                portB = h;
-            }
+            const Halfedge portB = arrivalPort(mesh, v, side, raster.lastFace);
             const int to = portB == invalidIndex ? -1 : graph.nodeOfHalfedge[portB];
             if (to < 0 || to == from)
               continue;
@@ -147,21 +184,9 @@ PairCrossingGraph addPairCrossings(const QuadMesh& mesh,
               continue; // G has it: the pair did not block it
             if (meetsJoin(raster.pieces, join))
               continue; // it would cut the pair apart
-            PortGraphEdge e;
-            e.nodeA = from;
-            e.nodeB = to;
-            e.portA = port;
-            e.portB = portB;
-            e.vertexA = mesh.tail(port);
-            e.vertexB = v;
-            e.side = side;
-            e.base = n;
-            e.offset = m;
-            e.isDiagonal = n == m;
-            e.foundFromA = true;
-            e.pieces = std::move(raster.pieces);
             pair.crossingEdges.push_back(static_cast<int>(result.graph.edges.size()));
-            result.graph.edges.push_back(std::move(e));
+            result.graph.edges.push_back(
+              candidateEdge(mesh, graph, port, portB, side, n, m, std::move(raster.pieces)));
             result.pairOfEdge.push_back(p);
           }
       }
