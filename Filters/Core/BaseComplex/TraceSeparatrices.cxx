@@ -9,8 +9,9 @@ namespace ql
 TraceSet traceSeparatrices(const QuadMesh& mesh)
 {
   TraceSet result;
-  result.traceOfPort.assign(mesh.numberOfHalfedges(), -1);
-  result.onHalfedge.assign(mesh.numberOfHalfedges(), TraceStep{});
+  // Dense while tracing (each step checks its halfedge), kept sparse.
+  std::vector<int> traceOfPort(mesh.numberOfHalfedges(), -1);
+  std::vector<TraceStep> onHalfedge(mesh.numberOfHalfedges(), TraceStep{});
   const int maximumLength = mesh.numberOfHalfedges();
 
   for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
@@ -28,7 +29,7 @@ TraceSet traceSeparatrices(const QuadMesh& mesh)
       Halfedge h = port;
       while (true)
       {
-        TraceStep& slot = result.onHalfedge[h];
+        TraceStep& slot = onHalfedge[h];
         QL_ASSERT(slot.trace < 0,
           "two traces run along halfedge " << h << " (traces " << slot.trace << " and " << id
                                            << ")");
@@ -48,17 +49,19 @@ TraceSet traceSeparatrices(const QuadMesh& mesh)
       }
       else
         trace.end = SeparatrixEnd::VirtualBoundary;
-      result.traceOfPort[port] = id;
+      traceOfPort[port] = id;
       result.traces.push_back(std::move(trace));
     }
   }
   for (Trace& trace : result.traces)
     if (trace.end == SeparatrixEnd::Singular)
     {
-      trace.reverseTrace = result.traceOfPort[trace.arrivalPort];
+      trace.reverseTrace = traceOfPort[trace.arrivalPort];
       QL_ASSERT(trace.reverseTrace >= 0,
         "arrival halfedge " << trace.arrivalPort << " of a trace is not a port");
     }
+  result.traceOfPort = SparseHalfedgeMap<int>(traceOfPort, -1);
+  result.onHalfedge = SparseHalfedgeMap<TraceStep>(onHalfedge, TraceStep{});
   return result;
 }
 
@@ -77,12 +80,11 @@ std::vector<char> baseComplexEdges(const QuadMesh& mesh, const TraceSet& traces)
 {
   std::vector<char> inB(mesh.numberOfHalfedges(), 0);
   for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
-  {
     if (mesh.isBoundaryHalfedge(h))
       inB[h] = 1;
-    else if (traces.onHalfedge[h].trace >= 0)
+  for (const auto& [h, step] : traces.onHalfedge.entries())
+    if (!mesh.isBoundaryHalfedge(h))
       inB[h] = inB[mesh.opposite(h)] = 1;
-  }
   return inB;
 }
 

@@ -1,6 +1,7 @@
 #ifndef QL_TRACE_SEPARATRICES_H
 #define QL_TRACE_SEPARATRICES_H
 
+#include "Common/SparseHalfedgeMap.h"
 #include "Mesh/QuadMesh.h"
 
 #include <vector>
@@ -37,14 +38,17 @@ struct TraceStep
 {
   int trace = -1; ///< index into TraceSet::traces, -1 when no trace runs along the halfedge
   int step = 0;   ///< 1-based: the port itself is step 1
+  bool operator==(const TraceStep& o) const { return trace == o.trace && step == o.step; }
 };
 
 /// Every trace from every port, and per halfedge the trace that runs along it.
 struct TraceSet
 {
-  std::vector<Trace> traces;         ///< one per port, in port order (vertex, then CCW)
-  std::vector<int> traceOfPort;      ///< per halfedge: the trace it is the port of, or -1
-  std::vector<TraceStep> onHalfedge; ///< per halfedge (DESIGN §2: at most one trace each)
+  std::vector<Trace> traces; ///< one per port, in port order (vertex, then CCW)
+  /// Per halfedge: the trace it is the port of, or -1. Sparse, as onHalfedge: the traces use few
+  /// of a fine mesh's halfedges.
+  SparseHalfedgeMap<int> traceOfPort;
+  SparseHalfedgeMap<TraceStep> onHalfedge; ///< per halfedge (DESIGN §2: at most one trace each)
 
   /// Traces that are separatrices of B counted once: every trace ending at a virtual node, and
   /// of each pair of mutually reverse traces the one with the smaller index.

@@ -74,9 +74,9 @@ struct PortGraphStatistics
 /// (nodeA, nodeB, base, offset).
 struct PortGraph
 {
-  std::vector<Halfedge> portOfNode;  ///< per port node: its halfedge
-  std::vector<int> nodeOfHalfedge;   ///< per halfedge: its port node, or -1
-  std::vector<int> virtualNodeTrace; ///< per virtual node: the trace that ends there
+  std::vector<Halfedge> portOfNode;      ///< per port node: its halfedge
+  SparseHalfedgeMap<int> nodeOfHalfedge; ///< per halfedge: its port node, or -1
+  std::vector<int> virtualNodeTrace;     ///< per virtual node: the trace that ends there
   std::vector<PortGraphEdge> edges;
   int numberOfBaseEdges = 0; ///< edges[0 .. numberOfBaseEdges) are B
   PortGraphStatistics statistics;
