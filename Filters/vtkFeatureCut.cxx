@@ -133,7 +133,8 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   this->UpdateProgress(0.5);
   const ql::FeatureCut cut = ql::cutAlongFeatureCurves(core->mesh, cutCurves);
   vtkNew<vtkPolyData> result;
-  if (cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0)
+  const bool uncut = cut.numberOfAddedVertices == 0 && features.numberOfFeatureEdges == 0;
+  if (uncut)
     result->ShallowCopy(input); // nothing to cut: exactly the input, so exactly today's layout
   else
     buildCutMesh(input, cut, result);
@@ -156,5 +157,17 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfUncutFeatureEdges, cut.numberOfUncutFeatureEdges);
   output->ShallowCopy(result);
+  // The cut of a valid mesh is valid: its core is handed on, as the validator does, instead of
+  // each next stage converting and validating the cut mesh again. (Uncut, the output shares the
+  // input's points and polygons, hence its core.)
+  if (!uncut)
+    try
+    {
+      vtkQuadMeshConversion::AttachBuiltCore(output, cut.carry(core->geometry.points), cut.mesh());
+    }
+    catch (const ql::InvalidMeshError&)
+    {
+      // Not attached: the next stage converts the cut mesh and reports its problem.
+    }
   return 1;
 }

@@ -246,6 +246,20 @@ void vtkQuadMeshConversion::AttachValidatedCore(vtkPolyData* output, ql::Polygon
 }
 
 //------------------------------------------------------------------------------
+void vtkQuadMeshConversion::AttachBuiltCore(vtkPolyData* output,
+  std::vector<ql::Vec3>&& points,
+  ql::QuadMesh&& mesh)
+{
+  if (!output || !output->GetPoints() || !output->GetPoints()->GetData() ||
+    output->GetNumberOfStrips() > 0)
+    return;
+  auto core = std::make_shared<vtkQuadMeshCore>();
+  core->geometry.points = std::move(points);
+  core->mesh = std::move(mesh);
+  Attach(output, std::move(core));
+}
+
+//------------------------------------------------------------------------------
 void vtkQuadMeshConversion::AttachLayout(vtkPolyData* selection,
   const std::shared_ptr<const vtkQuadMeshCore>& core,
   std::shared_ptr<const ql::Layout> layout)

@@ -95,6 +95,14 @@ public:
   /// so that the next stage does not convert and validate again.
   static void AttachValidatedCore(vtkPolyData* output, ql::PolygonMesh&& geometry);
 
+  /// For a filter that built its output's core mesh itself (vtkFeatureCut: the cut of a valid
+  /// mesh is valid, DESIGN §8): `points` and `mesh` are exactly `output`'s points and polygons,
+  /// as ToCore would make them. Attaches them as SharedCoreOrError would, so that the next stage
+  /// does not convert and validate the mesh again (issue 12: 3.7 s at a million quads).
+  static void AttachBuiltCore(vtkPolyData* output,
+    std::vector<ql::Vec3>&& points,
+    ql::QuadMesh&& mesh);
+
   /// Attaches to the matcher's `selection` the layout it built from it on `core`, so that the
   /// remesher does not rebuild it (issue 12: the layout is per face). Kept while the
   /// selection's points and lines and the core stay the same.
