@@ -44,6 +44,9 @@ void buildCutMesh(vtkPolyData* input, const ql::FeatureCut& cut, vtkPolyData* ou
   output->SetPoints(points);
 
   vtkNew<vtkCellArray> polys;
+  // Exactly sized: grown cell by cell, the arrays kept up to twice their size (33 MB at 1 M).
+  polys->AllocateExact(
+    static_cast<vtkIdType>(cut.faces.size()), 4 * static_cast<vtkIdType>(cut.faces.size()));
   for (const std::array<ql::Vertex, 4>& face : cut.faces)
   {
     const vtkIdType ids[4] = { face[0], face[1], face[2], face[3] };

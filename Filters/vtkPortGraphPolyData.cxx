@@ -49,6 +49,17 @@ void vtkPortGraphPolyData::Write(const ql::QuadMesh& mesh,
   auto diagonal =
     vtkQuadLayoutFieldData::Named<vtkUnsignedCharArray>(vtkQuadLayoutArrays::IsDiagonal);
   const std::vector<ql::PortGraphEdgeRecord> records = ql::portGraphRecords(mesh, graph);
+  // Exactly sized: grown point by point, the arrays kept up to twice their size (a million
+  // quads' graph has two million points, 50 MB of them).
+  vtkIdType numberOfPoints = 0;
+  for (const int id : edges)
+  {
+    const ql::PortGraphEdge& e = graph.edges[id];
+    numberOfPoints +=
+      1 + static_cast<vtkIdType>(e.inBaseComplex ? e.pieces.size() / 2 : e.pieces.size());
+  }
+  points->Allocate(numberOfPoints);
+  lines->AllocateExact(static_cast<vtkIdType>(edges.size()), numberOfPoints);
   std::vector<vtkIdType> ids;
   for (const int id : edges)
   {

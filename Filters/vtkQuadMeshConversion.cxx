@@ -299,6 +299,11 @@ void vtkQuadMeshConversion::ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData*
   for (size_t i = 0; i < mesh.points.size(); ++i)
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
   vtkNew<vtkCellArray> polys;
+  // Exactly sized: grown cell by cell, the arrays kept up to twice their size.
+  vtkIdType corners = 0;
+  for (const auto& polygon : mesh.polygons)
+    corners += static_cast<vtkIdType>(polygon.size());
+  polys->AllocateExact(static_cast<vtkIdType>(mesh.polygons.size()), corners);
   std::vector<vtkIdType> ids;
   for (const auto& polygon : mesh.polygons)
   {

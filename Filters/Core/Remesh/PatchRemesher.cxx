@@ -203,6 +203,7 @@ public:
     reportProgress(options_.progress, 0.7);
     const auto meshed = std::chrono::steady_clock::now();
     result_.remeshSeconds = std::chrono::duration<double>(meshed - start_).count();
+    releaseSpareCapacity();
     if (!uniform_)
       smooth();
     result_.smoothingSeconds =
@@ -213,6 +214,18 @@ public:
   }
 
 private:
+  /// The output grew point by point and face by face, so its vectors hold up to twice their
+  /// size; the smoothing's own arrays come on top (issue 12: ~115 MB of spare capacity at the
+  /// remesh's peak for a million output quads). Values and order are unchanged.
+  void releaseSpareCapacity()
+  {
+    result_.mesh.points.shrink_to_fit();
+    result_.mesh.polygons.shrink_to_fit();
+    result_.patchOfFace.shrink_to_fit();
+    result_.patchUv.shrink_to_fit();
+    result_.surfacePoints.shrink_to_fit();
+  }
+
   // -- Components of faces; those without singular vertex are passed through.
   void findComponentsToRemesh()
   {
