@@ -5,6 +5,8 @@
 
 #include "Mesh/MeshGenerators.h"
 #include "vtkFeatureCut.h"
+#include "vtkQuadMeshConversion.h"
+#include "vtkSingularityExtractor.h"
 
 #include <vtkCellData.h>
 #include <vtkIdTypeArray.h>
@@ -125,6 +127,27 @@ TEST(vtkFeatureCut, NoFeaturesGivesTheInputAndItsLayout)
   // Off on a mesh with creases: the same, too.
   vtkSmartPointer<vtkPolyData> cube = ql::test::toPolyData(ql::makeSubdividedCube(3));
   EXPECT_EQ(cut(cube, 0)->GetNumberOfPoints(), cube->GetNumberOfPoints());
+}
+
+TEST(vtkFeatureCut, HandsOnTheCoreThatToCoreWouldBuild)
+{
+  // The cut attaches its mesh's core (issue 12) instead of leaving the next stage to convert
+  // and validate the cut mesh: it must be exactly the one the conversion gives.
+  vtkSmartPointer<vtkPolyData> cube = ql::test::toPolyData(ql::makeSubdividedCube(3));
+  vtkSmartPointer<vtkPolyData> opened = cut(cube, 35);
+  vtkNew<vtkSingularityExtractor> reporter; // only the error sink of SharedCoreOrError
+  const auto shared = vtkQuadMeshConversion::SharedCoreOrError(reporter, opened);
+  ASSERT_NE(shared, nullptr);
+  ql::PolygonMesh geometry;
+  ql::QuadMesh mesh;
+  std::string why;
+  ASSERT_TRUE(vtkQuadMeshConversion::ToCore(opened, geometry, mesh, why)) << why;
+  EXPECT_EQ(shared->geometry.points, geometry.points);
+  EXPECT_EQ(shared->mesh.faces(), mesh.faces());
+  ASSERT_EQ(shared->mesh.numberOfHalfedges(), mesh.numberOfHalfedges());
+  for (ql::Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
+    EXPECT_EQ(shared->mesh.opposite(h), mesh.opposite(h)) << "halfedge " << h;
+  EXPECT_EQ(shared->mesh.numberOfVertices(), static_cast<int>(opened->GetNumberOfPoints()));
 }
 
 TEST(vtkFeatureCut, CubeFallsApartIntoItsSides)
