@@ -246,6 +246,20 @@ void vtkQuadMeshConversion::AttachValidatedCore(vtkPolyData* output, ql::Polygon
 }
 
 //------------------------------------------------------------------------------
+void vtkQuadMeshConversion::AttachBuiltCore(vtkPolyData* output,
+  std::vector<ql::Vec3>&& points,
+  ql::QuadMesh&& mesh)
+{
+  if (!output || !output->GetPoints() || !output->GetPoints()->GetData() ||
+    output->GetNumberOfStrips() > 0)
+    return;
+  auto core = std::make_shared<vtkQuadMeshCore>();
+  core->geometry.points = std::move(points);
+  core->mesh = std::move(mesh);
+  Attach(output, std::move(core));
+}
+
+//------------------------------------------------------------------------------
 void vtkQuadMeshConversion::AttachLayout(vtkPolyData* selection,
   const std::shared_ptr<const vtkQuadMeshCore>& core,
   std::shared_ptr<const ql::Layout> layout)
@@ -285,6 +299,11 @@ void vtkQuadMeshConversion::ToPolyData(const ql::PolygonMesh& mesh, vtkPolyData*
   for (size_t i = 0; i < mesh.points.size(); ++i)
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
   vtkNew<vtkCellArray> polys;
+  // Exactly sized: grown cell by cell, the arrays kept up to twice their size.
+  vtkIdType corners = 0;
+  for (const auto& polygon : mesh.polygons)
+    corners += static_cast<vtkIdType>(polygon.size());
+  polys->AllocateExact(static_cast<vtkIdType>(mesh.polygons.size()), corners);
   std::vector<vtkIdType> ids;
   for (const auto& polygon : mesh.polygons)
   {
