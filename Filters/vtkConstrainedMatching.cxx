@@ -68,8 +68,10 @@ void addResultFields(const ql::OptimalLayoutResult& result,
   vtkQuadLayoutFieldData::AddInt(fields, arrays::ConflictRowsUsed, m.conflictRowsUsed);
   vtkQuadLayoutFieldData::AddInt(fields, arrays::Iterations, m.iterations);
   vtkQuadLayoutFieldData::AddInt(fields, arrays::NoGoodRounds, result.noGoodRounds);
-  vtkQuadLayoutFieldData::AddInt(
-    fields, arrays::NumberOfLayoutPatches, static_cast<int>(result.layout.patches.size()));
+  vtkQuadLayoutFieldData::AddInt(fields,
+    arrays::NumberOfLayoutPatches,
+    result.layout.polygons.empty() ? result.layoutPatches
+                                   : static_cast<int>(result.layout.patches.size()));
   vtkQuadLayoutFieldData::AddInt(
     fields, arrays::NumberOfBaseComplexPatches, result.baseComplexPatches);
 }
@@ -262,7 +264,12 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
                         << " attempts: the pairs removed depend on this machine's speed.");
     }
     else
+    {
+      // The per-face layout is the remesher's to build (from the selection): the safety net
+      // checks on B's patch grids, so this stage does not grow with subdivision (DESIGN §10).
+      options.perFaceLayout = false;
       removal.optimal = ql::optimiseLayout(mesh, graph, options);
+    }
     ql::OptimalLayoutResult& result = removal.optimal;
     this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
     this->UpdateProgress(0.9);
@@ -296,9 +303,11 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
       addPairs(
         geometry, mesh, removal, selected->GetFieldData(), vtkPolyData::GetData(outputVector, 1));
     output->ShallowCopy(selected);
-    // The remesher needs this very layout: hand it over instead of having it rebuilt.
-    vtkQuadMeshConversion::AttachLayout(
-      output, core, std::make_shared<const ql::Layout>(std::move(result.layout)));
+    // The remesher needs this very layout: hand it over instead of having it rebuilt (when it
+    // was built here: not when checked on B's patch grids).
+    if (!result.layout.polygons.empty())
+      vtkQuadMeshConversion::AttachLayout(
+        output, core, std::make_shared<const ql::Layout>(std::move(result.layout)));
   }
   catch (const ql::PortGraphRecordError& e)
   {

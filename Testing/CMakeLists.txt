@@ -76,6 +76,7 @@ add_executable(QuadLayoutRealMeshTests
   RealMeshes/TestBaseComplex.cxx
   RealMeshes/TestPortGraph.cxx
   RealMeshes/TestLayoutOfBaseComplex.cxx
+  RealMeshes/TestPatchGridLayout.cxx
   RealMeshes/TestOptimalLayout.cxx
   RealMeshes/TestRemesh.cxx
   RealMeshes/TestFeatureLayout.cxx

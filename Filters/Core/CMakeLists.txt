@@ -12,6 +12,7 @@ add_library(QuadLayoutCore STATIC
   Layout/LayoutCheck.cxx
   Layout/OptimalLayout.cxx
   Layout/PatchCount.cxx
+  Layout/PatchGridLayout.cxx
   Layout/SelectedLine.cxx
   Matching/CbcMipSolver.cxx
   Matching/CliqueCover.cxx

@@ -11,45 +11,98 @@ namespace ql
 
 namespace
 {
-/// The four corners of the unit square, corner i of a face (DESIGN §3).
-const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
-/// Side i of the square runs from corner i to corner i + 1.
-const ExactLine squareSide[4] = { { 0, 1, 0 }, { 1, 0, -1 }, { 0, 1, -1 }, { 1, 0, 0 } };
-
-bool onSide(const ExactPoint& p, int side)
+/// A face's rectangle [0, w] × [0, h] in the grid metric: the unit square (w = h = 1) for a
+/// mesh face, a patch's grid for a layout on B's patch grids. Corner i of the face sits at
+/// (0,0), (w,0), (w,h), (0,h); side i runs from corner i to corner i + 1 (DESIGN §3).
+struct Rectangle
 {
-  switch (side)
+  std::int64_t w = 1, h = 1;
+
+  ExactPoint corner(int i) const
   {
-    case 0:
-      return p.y == 0;
-    case 1:
-      return p.x == p.denominator;
-    case 2:
-      return p.y == p.denominator;
-    default:
-      return p.x == 0;
+    switch (i & 3)
+    {
+      case 0:
+        return { 0, 0, 1 };
+      case 1:
+        return { w, 0, 1 };
+      case 2:
+        return { w, h, 1 };
+      default:
+        return { 0, h, 1 };
+    }
   }
-}
+  ExactLine side(int i) const
+  {
+    switch (i & 3)
+    {
+      case 0:
+        return { 0, 1, 0 };
+      case 1:
+        return { 1, 0, -w };
+      case 2:
+        return { 0, 1, -h };
+      default:
+        return { 1, 0, 0 };
+    }
+  }
+  bool onSide(const ExactPoint& p, int side) const
+  {
+    switch (side)
+    {
+      case 0:
+        return p.y == 0;
+      case 1:
+        return p.x == w * p.denominator;
+      case 2:
+        return p.y == h * p.denominator;
+      default:
+        return p.x == 0;
+    }
+  }
+  int cornerIndex(const ExactPoint& p) const
+  {
+    for (int i = 0; i < 4; ++i)
+      if (p == corner(i))
+        return i;
+    return -1;
+  }
+  int sideIndex(const ExactPoint& p) const
+  {
+    for (int s = 0; s < 4; ++s)
+      if (onSide(p, s))
+        return s;
+    return -1;
+  }
+  bool contains(const ExactPoint& p) const
+  {
+    return p.denominator > 0 && p.x >= 0 && p.y >= 0 && p.x <= w * p.denominator &&
+      p.y <= h * p.denominator;
+  }
+  /// Distance from corner `side` along that side to p (on it), times p.denominator.
+  std::int64_t alongSide(const ExactPoint& p, int side) const
+  {
+    const std::int64_t d = p.denominator;
+    switch (side)
+    {
+      case 0:
+        return p.x;
+      case 1:
+        return p.y;
+      case 2:
+        return w * d - p.x;
+      default:
+        return h * d - p.y;
+    }
+  }
+  std::int64_t sideLength(int side) const { return (side & 1) ? h : w; }
+};
 
-int cornerIndex(const ExactPoint& p)
+Rectangle rectangleOf(const std::vector<std::array<int, 2>>& faceSize, Face f)
 {
-  for (int i = 0; i < 4; ++i)
-    if (p == squareCorner[i])
-      return i;
-  return -1;
-}
-
-int sideIndex(const ExactPoint& p)
-{
-  for (int s = 0; s < 4; ++s)
-    if (onSide(p, s))
-      return s;
-  return -1;
-}
-
-bool insideSquare(const ExactPoint& p)
-{
-  return p.denominator > 0 && p.x >= 0 && p.y >= 0 && p.x <= p.denominator && p.y <= p.denominator;
+  if (faceSize.empty())
+    return Rectangle{};
+  return Rectangle{ faceSize[f][0], faceSize[f][1] };
 }
 
 struct Chord
@@ -166,7 +219,8 @@ public:
 
   int id(Face f, const ExactPoint& p)
   {
-    const int corner = cornerIndex(p);
+    const Rectangle rectangle = rectangleOf(layout_.faceSize, f);
+    const int corner = rectangle.cornerIndex(p);
     if (corner >= 0)
     {
       const Vertex v = mesh_.face(f)[corner];
@@ -178,15 +232,15 @@ public:
       return v;
     }
     PointKey key{ 2 * std::int64_t(f) + 1, p.x, p.y, p.denominator };
-    const int side = sideIndex(p);
+    const int side = rectangle.sideIndex(p);
     if (side >= 0)
     {
       const Halfedge h = QuadMesh::halfedge(f, side);
       const Halfedge o = mesh_.opposite(h);
       const std::int64_t d = p.denominator;
-      const std::int64_t t[4] = { p.x, p.y, d - p.x, d - p.y }; // from tail(h), times d
+      const std::int64_t t = rectangle.alongSide(p, side); // from tail(h), times d
       const bool flip = o != invalidIndex && o < h;
-      key = { 2 * std::int64_t(flip ? o : h), flip ? d - t[side] : t[side], 0, d };
+      key = { 2 * std::int64_t(flip ? o : h), flip ? rectangle.sideLength(side) * d - t : t, 0, d };
     }
     const auto [it, inserted] = ids_.emplace(key, static_cast<int>(layout_.pointFace.size()));
     if (inserted)
@@ -232,12 +286,16 @@ class LayoutBuilder
 public:
   LayoutBuilder(const QuadMesh& mesh,
     const std::vector<SelectedLine>& lines,
+    const std::vector<std::array<int, 2>>& faceSize,
     const ProgressCallback& progress)
     : mesh_(mesh)
     , lines_(lines)
     , progress_(progress)
     , points_(mesh, layout_)
   {
+    QL_ASSERT(faceSize.empty() || faceSize.size() == static_cast<size_t>(mesh.numberOfFaces()),
+      "face sizes for " << faceSize.size() << " of " << mesh.numberOfFaces() << " faces");
+    layout_.faceSize = faceSize;
     layout_.numberOfLines = static_cast<int>(lines.size());
   }
 
@@ -273,17 +331,19 @@ private:
       {
         QL_ASSERT(piece.face >= 0 && piece.face < mesh_.numberOfFaces(),
           "line " << l << " has a piece in face " << piece.face << ", out of range");
-        QL_ASSERT(insideSquare(piece.from) && insideSquare(piece.to) && piece.from != piece.to,
-          "line " << l << " has a piece outside face " << piece.face << "'s unit square");
+        const Rectangle rectangle = rectangleOf(layout_.faceSize, piece.face);
+        QL_ASSERT(
+          rectangle.contains(piece.from) && rectangle.contains(piece.to) && piece.from != piece.to,
+          "line " << l << " has a piece outside face " << piece.face << "'s square");
         int side = -1;
         for (int s = 0; s < 4 && side < 0; ++s)
-          if (onSide(piece.from, s) && onSide(piece.to, s))
+          if (rectangle.onSide(piece.from, s) && rectangle.onSide(piece.to, s))
             side = s;
         if (side >= 0)
         {
+          const ExactPoint a = rectangle.corner(side), b = rectangle.corner(side + 1);
           const bool whole =
-            (piece.from == squareCorner[side] && piece.to == squareCorner[(side + 1) & 3]) ||
-            (piece.to == squareCorner[side] && piece.from == squareCorner[(side + 1) & 3]);
+            (piece.from == a && piece.to == b) || (piece.to == a && piece.from == b);
           QL_ASSERT(whole,
             "line " << l << " covers only part of side " << side << " of face " << piece.face);
           const Halfedge h = QuadMesh::halfedge(piece.face, side);
@@ -294,7 +354,7 @@ private:
             cutLine_[o] = l;
           continue;
         }
-        QL_ASSERT(sideIndex(piece.from) >= 0 && sideIndex(piece.to) >= 0,
+        QL_ASSERT(rectangle.sideIndex(piece.from) >= 0 && rectangle.sideIndex(piece.to) >= 0,
           "line " << l << " has a piece ending inside face " << piece.face);
         chords.push_back({ piece.face, Chord{ l, lineThrough(piece.from, piece.to) } });
       }
@@ -330,18 +390,19 @@ private:
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
     {
       ticker.tick(f);
+      const Rectangle rectangle = rectangleOf(layout_.faceSize, f);
       if (chordStart_[f] == chordStart_[f + 1])
       {
         beginPolygon(f);
         for (int i = 0; i < 4; ++i)
-          addCorner(f, squareCorner[i], i, -1, -1);
+          addCorner(f, rectangle.corner(i), i, -1, -1);
         continue;
       }
       current.assign(1, WorkPolygon{});
       for (int i = 0; i < 4; ++i)
       {
-        current[0].points.push_back(squareCorner[i]);
-        current[0].edges.push_back({ squareSide[i], i, -1 });
+        current[0].points.push_back(rectangle.corner(i));
+        current[0].edges.push_back({ rectangle.side(i), i, -1 });
       }
       for (int k = chordStart_[f]; k < chordStart_[f + 1]; ++k)
       {
@@ -745,10 +806,14 @@ private:
   void findPatchOfFace()
   {
     layout_.patchOfFace.assign(mesh_.numberOfFaces(), -1);
-    const ExactPoint centre{ 1, 1, 2 };
     for (const LayoutPolygon& polygon : layout_.polygons)
-      if (layout_.patchOfFace[polygon.face] < 0 && polygonContains(layout_, polygon, centre))
+    {
+      if (layout_.patchOfFace[polygon.face] >= 0)
+        continue;
+      const Rectangle rectangle = rectangleOf(layout_.faceSize, polygon.face);
+      if (polygonContains(layout_, polygon, makeExactPoint(rectangle.w, rectangle.h, 2)))
         layout_.patchOfFace[polygon.face] = polygon.patch;
+    }
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
       QL_ASSERT(layout_.patchOfFace[f] >= 0, "no polygon of face " << f << " holds its centre");
   }
@@ -771,7 +836,9 @@ private:
 ExactLine Layout::support(int c) const
 {
   const LayoutCorner& corner = corners[c];
-  return corner.side >= 0 ? squareSide[corner.side] : chordSupports[corner.chord];
+  if (corner.side < 0)
+    return chordSupports[corner.chord];
+  return rectangleOf(faceSize, polygons[polygonOfCorner[c]].face).side(corner.side);
 }
 
 //------------------------------------------------------------------------------
@@ -779,7 +846,16 @@ Layout buildLayout(const QuadMesh& mesh,
   const std::vector<SelectedLine>& lines,
   const ProgressCallback& progress)
 {
-  return LayoutBuilder(mesh, lines, progress).build();
+  return LayoutBuilder(mesh, lines, {}, progress).build();
+}
+
+//------------------------------------------------------------------------------
+Layout buildLayout(const QuadMesh& mesh,
+  const std::vector<SelectedLine>& lines,
+  const std::vector<std::array<int, 2>>& faceSize,
+  const ProgressCallback& progress)
+{
+  return LayoutBuilder(mesh, lines, faceSize, progress).build();
 }
 
 } // namespace ql

@@ -6,6 +6,7 @@
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/ExactGeometry.h"
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -125,6 +126,9 @@ struct Layout
   /// Pairs of selected lines that share a segment (identical or overlapping pieces).
   std::vector<std::pair<int, int>> overlappingLines;
   std::vector<ExactLine> chordSupports; ///< the line of each chord (LayoutCorner::chord)
+  /// Per face: (width, height) of its rectangle [0, width] × [0, height] in the grid metric,
+  /// for a layout on B's patch grids (buildPatchGridLayout); empty: every face a unit square.
+  std::vector<std::array<int, 2>> faceSize;
   int numberOfLines = 0;
 
   /// The line corner c's outgoing edge lies on, in its face's unit square.
@@ -151,6 +155,15 @@ struct Layout
 /// `progress` (OperationAborted when it says stop).
 Layout buildLayout(const QuadMesh& mesh,
   const std::vector<SelectedLine>& lines,
+  const ProgressCallback& progress = ProgressCallback());
+
+/// The same arrangement on a mesh whose face f is the rectangle [0, w] × [0, h] with
+/// (w, h) = faceSize[f] instead of the unit square (corner i at (0,0), (w,0), (w,h), (0,h));
+/// the two faces of an edge must give it the same length. Pieces are in those coordinates.
+/// This is how the layout is checked on B's patch grids (Layout/PatchGridLayout.h).
+Layout buildLayout(const QuadMesh& mesh,
+  const std::vector<SelectedLine>& lines,
+  const std::vector<std::array<int, 2>>& faceSize,
   const ProgressCallback& progress = ProgressCallback());
 
 } // namespace ql

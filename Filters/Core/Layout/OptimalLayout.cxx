@@ -1,6 +1,7 @@
 #include "Layout/OptimalLayout.h"
 
 #include "Layout/PatchCount.h"
+#include "Layout/PatchGridLayout.h"
 #include "PortGraph/PortGraphProblem.h"
 
 #include <algorithm>
@@ -79,14 +80,36 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
       options.layoutProgress(0.1 + 0.7 * done);
       return true;
     };
+  // The check on B's patch grids when the caller does not need the per-face layout: its
+  // patches, wedges and angles are the per-face ones (the grids are an exact, isometric
+  // reparametrisation of B's patches, whose count does not grow with subdivision).
+  std::unique_ptr<PatchGrids> grids;
+  std::vector<SelectedLine> gridLines;
   const auto layoutOf = [&](const std::vector<int>& edges)
   {
     if (options.layoutProgress)
       options.layoutProgress(0.0);
     result.layout = Layout(); // per face: never two at once
     result.lines = linesOfEdges(graph, edges);
-    result.layout = buildLayout(mesh, result.lines, buildProgress);
-    result.check = checkLayout(mesh, result.layout);
+    result.checkedOnPatchGrids = false;
+    if (!options.perFaceLayout && graph.numberOfPorts() > 0)
+    {
+      if (!grids)
+        grids = std::make_unique<PatchGrids>(makePatchGrids(mesh, graph));
+      if (grids->available && patchGridLines(*grids, graph, edges, gridLines))
+      {
+        const Layout coarse = buildLayout(grids->mesh, gridLines, grids->faceSize, buildProgress);
+        result.check = checkLayout(grids->mesh, coarse);
+        result.layoutPatches = static_cast<int>(coarse.patches.size());
+        result.checkedOnPatchGrids = true;
+      }
+    }
+    if (!result.checkedOnPatchGrids)
+    {
+      result.layout = buildLayout(mesh, result.lines, buildProgress);
+      result.check = checkLayout(mesh, result.layout);
+      result.layoutPatches = static_cast<int>(result.layout.patches.size());
+    }
     if (options.layoutProgress)
       options.layoutProgress(1.0);
   };
@@ -97,7 +120,7 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
   if (result.baseComplexPatches < 0)
   {
     layoutOf(base);
-    result.baseComplexPatches = static_cast<int>(result.layout.patches.size());
+    result.baseComplexPatches = result.layoutPatches;
   }
   if (graph.numberOfPorts() == 0)
   {

@@ -22,19 +22,26 @@ struct OptimalLayoutOptions
   /// Progress of the layout's build and check after each solve (the solve reports through
   /// matching.progress). Only reports: the best layout must be built even after an abort.
   std::function<void(double)> layoutProgress;
+  /// Whether the result carries the per-face layout of its selection. Off, the layout is
+  /// built and checked on B's patch grids wherever B allows it (PatchGridLayout.h, DESIGN
+  /// §10), whose cost does not grow with subdivision, and `layout` stays empty then
+  /// (`layoutPatches` counts its patches): for a caller that builds it later, where needed.
+  bool perFaceLayout = true;
 };
 
 /// The optimised layout and how it was found.
 struct OptimalLayoutResult
 {
-  MatchingResult matching;         ///< the last solve (edges index PortGraph::edges)
-  std::vector<SelectedLine> lines; ///< the selected edges' lines, in matching.selectedEdges order
-  Layout layout;                   ///< their arrangement
-  LayoutCheck check;               ///< its check (valid unless `fellBackToBaseComplex` says why)
-  int baseComplexPatches = 0;      ///< patches of the layout of B
-  int noGoodRounds = 0;            ///< re-solves forced by invalid patches (DESIGN §6)
-  int noGoodRows = 0;              ///< rows added in all
-  bool nothingToOptimise = false;  ///< no port: the mesh is passed through (torus, cylinder)
+  MatchingResult matching;          ///< the last solve (edges index PortGraph::edges)
+  std::vector<SelectedLine> lines;  ///< the selected edges' lines, in matching.selectedEdges order
+  Layout layout;                    ///< their arrangement (empty, see perFaceLayout)
+  int layoutPatches = 0;            ///< patches of that arrangement
+  bool checkedOnPatchGrids = false; ///< the last check ran on B's patch grids
+  LayoutCheck check;                ///< its check (valid unless `fellBackToBaseComplex` says why)
+  int baseComplexPatches = 0;       ///< patches of the layout of B
+  int noGoodRounds = 0;             ///< re-solves forced by invalid patches (DESIGN §6)
+  int noGoodRows = 0;               ///< rows added in all
+  bool nothingToOptimise = false;   ///< no port: the mesh is passed through (torus, cylinder)
   bool fellBackToBaseComplex = false; ///< the safety net gave up: the result is B
   std::string message;                ///< what happened beyond the matching's own message
 };
