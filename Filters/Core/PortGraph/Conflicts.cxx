@@ -294,6 +294,14 @@ ConflictIndex::ConflictIndex(const QuadMesh& mesh, const PortGraph& graph)
 {
   const int numberOfEdges = static_cast<int>(graph.edges.size());
   firstPiece_.reserve(numberOfEdges + 1);
+  // Every piece of G once (~4 M at 1 M quads): reserved, so that growing the copies does not
+  // move them again (memmove and page faults in the matching stage's profile, issue 12).
+  size_t numberOfPieces = 0;
+  for (const PortGraphEdge& edge : graph.edges)
+    numberOfPieces += edge.pieces.size();
+  pieces_.reserve(numberOfPieces);
+  exemptions_.reserve(numberOfPieces);
+  edgeOfPiece_.reserve(numberOfPieces);
   for (int id = 0; id < numberOfEdges; ++id)
   {
     firstPiece_.push_back(static_cast<int>(pieces_.size()));
@@ -335,6 +343,11 @@ ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelect
     int face, family, piece;
   };
   std::vector<Item> items;
+  size_t numberOfItems = 0;
+  for (const int e : selected)
+    if (e >= 0 && e < numberOfEdges())
+      numberOfItems += static_cast<size_t>(firstPiece_[e + 1] - firstPiece_[e]);
+  items.reserve(numberOfItems);
   for (const int e : selected)
   {
     QL_ASSERT(e >= 0 && e < numberOfEdges(), "edge id " << e << " out of range");
