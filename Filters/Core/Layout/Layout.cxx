@@ -217,20 +217,24 @@ public:
     layout_.pointPosition.assign(mesh.numberOfVertices(), ExactPoint{});
   }
 
+  /// The id of corner `corner` of face f, at p: its mesh vertex.
+  int cornerId(Face f, int corner, const ExactPoint& p)
+  {
+    const Vertex v = mesh_.face(f)[corner];
+    if (layout_.pointFace[v] == invalidIndex)
+    {
+      layout_.pointFace[v] = f;
+      layout_.pointPosition[v] = p;
+    }
+    return v;
+  }
+
   int id(Face f, const ExactPoint& p)
   {
     const Rectangle rectangle = rectangleOf(layout_.faceSize, f);
     const int corner = rectangle.cornerIndex(p);
     if (corner >= 0)
-    {
-      const Vertex v = mesh_.face(f)[corner];
-      if (layout_.pointFace[v] == invalidIndex)
-      {
-        layout_.pointFace[v] = f;
-        layout_.pointPosition[v] = p;
-      }
-      return v;
-    }
+      return cornerId(f, corner, p);
     PointKey key{ 2 * std::int64_t(f) + 1, p.x, p.y, p.denominator };
     const int side = rectangle.sideIndex(p);
     if (side >= 0)
@@ -393,9 +397,14 @@ private:
       const Rectangle rectangle = rectangleOf(layout_.faceSize, f);
       if (chordStart_[f] == chordStart_[f + 1])
       {
+        // Most faces (all but those a chord crosses): the square itself, whose corners are the
+        // face's vertices, without looking them up (a third of the build at 1 M quads).
         beginPolygon(f);
         for (int i = 0; i < 4; ++i)
-          addCorner(f, rectangle.corner(i), i, -1, -1);
+        {
+          const ExactPoint p = rectangle.corner(i);
+          pushCorner(f, points_.cornerId(f, i, p), p, i, -1, -1);
+        }
         continue;
       }
       current.assign(1, WorkPolygon{});
@@ -438,8 +447,13 @@ private:
 
   void addCorner(Face f, const ExactPoint& p, int side, int chordLine, int chord)
   {
+    pushCorner(f, points_.id(f, p), p, side, chordLine, chord);
+  }
+
+  void pushCorner(Face f, int point, const ExactPoint& p, int side, int chordLine, int chord)
+  {
     LayoutCorner corner;
-    corner.point = points_.id(f, p);
+    corner.point = point;
     corner.position = p;
     corner.side = side;
     corner.line = side >= 0 ? cutLine_[QuadMesh::halfedge(f, side)] : chordLine;
