@@ -124,7 +124,8 @@ void writeArcs(const ql::QuadMesh& mesh,
 /// no separatrix at all.
 ql::Layout layoutOfSelection(const vtkQuadMeshCore& core,
   const std::vector<ql::PortGraphEdgeRecord>& records,
-  bool& nothingToOptimise)
+  bool& nothingToOptimise,
+  const ql::ProgressCallback& progress)
 {
   const ql::QuadMesh& mesh = core.mesh;
   const ql::TraceSet& traces = core.Traces();
@@ -132,7 +133,7 @@ ql::Layout layoutOfSelection(const vtkQuadMeshCore& core,
   for (const auto& pieces : ql::realiseRecords(mesh, traces, records))
     lines.push_back(ql::selectedLineOfPieces(pieces));
   nothingToOptimise = traces.traces.empty();
-  return ql::buildLayout(mesh, lines);
+  return ql::buildLayout(mesh, lines, progress);
 }
 
 const char* sizingName(int mode)
@@ -396,8 +397,17 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     if (handed)
       nothingToOptimise = core->Traces().traces.empty();
     else
-      handed =
-        std::make_shared<const ql::Layout>(layoutOfSelection(*core, records, nothingToOptimise));
+    {
+      // The matching checked its layout on B's patch grids and left the per-face one to this
+      // filter (issue 12): its build takes [0, 0.3] and stops on AbortExecute.
+      const ql::ProgressCallback progress = [this](double done)
+      {
+        this->UpdateProgress(0.3 * done);
+        return !this->GetAbortExecute();
+      };
+      handed = std::make_shared<const ql::Layout>(
+        layoutOfSelection(*core, records, nothingToOptimise, progress));
+    }
     const ql::Layout& layout = *handed;
     this->UpdateProgress(0.3);
     if (this->GetAbortExecute())
