@@ -25,6 +25,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestTangentRelaxation.cxx
   Core/Remesh/TestWorkerPool.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
+  Core/Remesh/TestSharpEdgeGuard.cxx
   Core/Remesh/TestFeatureGlue.cxx
   Core/Remesh/TestBandGrid.cxx
   Core/Common/TestUnionFind.cxx

@@ -45,6 +45,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/FeatureGlue.cxx
   Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
+  Remesh/SharpEdgeGuard.cxx
   Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx
   Remesh/SurfaceSmoothing.cxx

@@ -56,27 +56,34 @@ namespace
 const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimits()
 {
   static const std::map<std::string, std::map<std::string, std::string>> limits = {
-    // Both paths miss (uncut by the inverted-element guard): chords tapered 8 and 41.
+    // Both paths miss (uncut by the inverted-element guard). The ε = 0.05 layout has chords
+    // tapered 8.1 and 40.9 that n(c), shared along a chord, cannot follow: the smallest 1 % lie
+    // mostly in patch 293 (36 elements, 0.03-0.23 of the mean area, taper 8.1) and in 6-element
+    // strips (295, 1396: taper 40.9), the largest are single elements of 1×1 patches on the 40.9
+    // chord (4.7-7.1 × the mean), the thinnest in those strips; 1753 of its patches, holding all
+    // its 4480 elements, have a chord tapered 4× or more. Whatever the count, that chord's
+    // shortest arc is split into segments 1/41 as long as its longest's (as placed; the
+    // smoothing moves arcs).
     { "quadriflow_gargoyle.obj", { { "area", "taper" }, { "aspect", "taper" } } },
-    // Without sharp edges, so uncut: a chord tapered 27.7 (RealMeshes' TestRemesh excuses it too).
+    // Without sharp edges, so uncut: all its 43 patches (2539 elements) lie on one chord tapered
+    // 27.7; the smallest 1 % in patches 25, 10, 20 (0.18-0.9 of the mean area), the largest in
+    // 16, 8, 0 (1.8-3.3 ×); the global steps took its p99 / p1 from 168 to 8.4 by moving that
+    // chord's
+    // arcs (RealMeshes' TestRemesh excuses it too).
     { "torus_f2000_s3.obj", { { "area", "taper" } } },
-    // Glued area 7.8 against 6, uncut 11.3 (with aspect 3.9 against 2.5): glued kept; its 1171
-    // faces' smallest 1 % are in 1-row strips (7×1, 1×7, 6×1) of chords 0.8-1.0 h.
+    // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
+    // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
+    // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
+    // leaves element sides between 0.4 and 1.5 h, and their products spread the areas.
     { "qex_botijo_miq.obj", { { "area", "rows" } } },
     // Glued: poor and aspect over, so run takes the uncut layout, which has chords with arcs of
-    // zero length (taper infinite): the input has 35 edges of zero length (coincident points).
-    { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" }, { "aspect", "taper" } } },
-    // Glued area 7.08 against 7.02 (the uncut layout misses a bound too, so run keeps the glued
-    // one): 22 of the 36 smallest and largest 1 % lie along the creases, sampled at the input's
-    // curve vertices; with equal arc-length samples on the curves it was 6.6 (kept 99.2 %).
-    { "suzanne_noeyes_f2000_s0.obj", { { "area", "curve" } } },
-    // Bands between closed curves kept at the input's resolution (issue 15's rule (2)).
-    { "qm_rockerarm.obj", { { "faces", "passed" } } },
-    { "quadwild_joint.obj", { { "faces", "passed" } } },
-    { "quadwild_joint_fine.obj", { { "faces", "passed" } } },
-    // Catmull-Clark control meshes (588 and 32 faces) whose creases the glue keeps at their edge
-    // counts (uncut: pawn +8 %, the torus has nothing to optimise).
-    { "osd_catmark_pawn.obj", { { "faces", "coarse" } } },
+    // zero length (taper infinite): the input has 35 edges of zero length (coincident points),
+    // the smallest elements (area 0) are those arcs' segments in patch 389, the largest in 228
+    // (3-3.8 × the mean), both on chords of infinite taper.
+    { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" } } },
+    // A Catmull-Clark control mesh of 32 faces whose creases the glue keeps at their edge
+    // counts: 16 faces kept at the input's resolution, 32 in all against a target of 16 (uncut
+    // it has nothing to optimise).
     { "osd_catmark_torus.obj", { { "faces", "coarse" } } },
   };
   return limits;

@@ -587,39 +587,19 @@ private:
       for (size_t v = 0; v < movable.size(); ++v)
         if (pinned_[v])
           movable[v] = 0;
-      // So do the quads along a curve (two corners on it): placed at the input's resolution
-      // they are the input's own quads there, and the crease's dihedral angle is theirs; smoothed,
-      // a crease just above the feature angle fell below it (qm_aquadom_quad's 35.1° edge: 98.6 %
-      // of sharp-edge samples kept instead of 100 %; fandisk 99.8 -> 100 %).
-      // But the free corners of a quad inverted as placed stay free: held, it stays inverted (a
-      // patch side bent at a node, sampled more coarsely than the input: quadwild_joint's 1 × 1
-      // patch beside its gridded band, held by its neighbours along the curve), and `run` would
-      // fall back to the uncut layout.
-      const std::vector<char> free = movable;
-      const auto& points = result_.mesh.points;
-      std::vector<char> inverted(result_.mesh.polygons.size(), 0);
-      for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
-      {
-        const auto& q = result_.mesh.polygons[f];
-        inverted[f] =
-          quadScaledJacobian(points[q[0]], points[q[1]], points[q[2]], points[q[3]]) <= 0;
-        int pinnedCorners = 0;
-        for (const int v : q)
-          pinnedCorners += pinned_[v];
-        if (pinnedCorners >= 2 && !inverted[f])
-          for (const int v : q)
-            movable[v] = 0;
-      }
-      for (size_t f = 0; f < result_.mesh.polygons.size(); ++f)
-        if (inverted[f])
-          for (const int v : result_.mesh.polygons[f])
-            movable[v] = free[v];
+      // The quads along a curve smooth like the others (held as placed, at the input's curve
+      // vertices, they were suzanne_noeyes_f2000_s0's largest and smallest elements: area
+      // p99 / p1 7.08 against its bound 7.02), but the curve's edges stay sharp: a crease just
+      // above the feature angle could fall below it (qm_aquadom_quad's 35.1° edge: 98.6 % of
+      // sharp-edge samples kept instead of 100 %), hence the guard of SharpEdgeGuard.h.
+      SmoothingOptions smoothing = options_.smoothing;
+      smoothing.sharpEdgeAngle = std::max(0.0, options_.featureAngleDegrees);
       result_.smoothing = smoothOnSurface(glue_->input,
         glue_->positions,
         result_.mesh,
         result_.surfacePoints,
         movable,
-        options_.smoothing,
+        smoothing,
         glue_->features.numberOfFeatureEdges > 0 ? &glue_->features : nullptr);
       return;
     }

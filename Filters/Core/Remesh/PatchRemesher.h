@@ -58,10 +58,11 @@ struct RemeshOptions
   /// layout was optimised on it: glue the two sides of every curve back (DESIGN §8, FeatureGlue.h).
   /// Both sides of a curve piece get one segment count and the same samples, welded into one
   /// point (at the input's curve vertices where the count allows), so the output is a mesh of
-  /// the uncut surface whose feature curves are rows of edges. Those curve points and the quads
-  /// along the curves stay where they are placed during smoothing, the rest smooths on the uncut
-  /// mesh with the glue's curves as barriers, and featureAngleDegrees, minimumFeatureCurveElements
-  /// and snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
+  /// the uncut surface whose feature curves are rows of edges. Those curve points stay where they
+  /// are placed during smoothing, the rest smooths on the uncut mesh with the glue's curves as
+  /// barriers, and the curve edges sharper than featureAngleDegrees stay so (SharpEdgeGuard.h);
+  /// minimumFeatureCurveElements and snapToFeatureCurves are not used. Sized modes only. Not
+  /// owned; null: no glue.
   const FeatureGlue* glue = nullptr;
   /// Progress between the steps of remeshLayout (the smoothing reports nothing inside); a
   /// false from it stops the remesh (OperationAborted).

@@ -1,6 +1,7 @@
 #include "Remesh/SurfaceSmoothing.h"
 
 #include "Common/Assert.h"
+#include "Remesh/SharpEdgeGuard.h"
 #include "Remesh/SlidingLines.h"
 #include "Remesh/TangentRelaxation.h"
 #include "Remesh/WorkerPool.h"
@@ -186,6 +187,7 @@ public:
       quads_.push_back({ q[0], q[1], q[2], q[3] });
     walk_ = lines_.walk();
     roles_ = classifyPoints(input, mesh, stars_, where, movable, lines_, onBoundary_);
+    sharp_ = SharpEdgeGuard(quads_, mesh.points, movable, options.sharpEdgeAngle);
     double area = 0;
     for (size_t f = 0; f < mesh.polygons.size(); ++f)
       area += quadArea(static_cast<int>(f));
@@ -492,7 +494,8 @@ private:
         {
           if (dirty[f])
             trial[f] = figures(static_cast<int>(f));
-          if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality))
+          if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality) ||
+            !sharp_.holds(static_cast<int>(f), quads_, mesh_.points))
             for (const int w : quads_[f])
               held.push_back(w);
         }
@@ -600,11 +603,21 @@ private:
     for (int b = 0; b < blocks; ++b)
     {
       taken.assign(colours_.size() + 1, 0);
+      const auto take = [&](int f)
+      {
+        for (const int w : quads_[f])
+          if (colour[w / blockSize] >= 0 && w / blockSize != b)
+            taken[colour[w / blockSize]] = 1;
+      };
       for (int v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
         for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-          for (const int w : quads_[stars_.corners[i].first])
-            if (colour[w / blockSize] >= 0 && w / blockSize != b)
-              taken[colour[w / blockSize]] = 1;
+        {
+          const int f = stars_.corners[i].first;
+          take(f);
+          // The guard of a sharp edge reads the points of the face across it too.
+          for (const int* g = sharp_.partners(f); g != sharp_.partnersEnd(f); ++g)
+            take(*g);
+        }
       colour[b] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
       if (colour[b] == static_cast<int>(colours_.size()))
         colours_.emplace_back();
@@ -755,6 +768,17 @@ private:
       (after.areaDeviation <= before.areaDeviation || after.areaDeviation <= bounds.areaDeviation);
   }
 
+  /// Whether the sharp edges of v's faces are all kept (SmoothingOptions::sharpEdgeAngle).
+  bool sharpEdgesHold(int v) const
+  {
+    if (sharp_.empty())
+      return true;
+    for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+      if (!sharp_.holds(stars_.corners[i].first, quads_, mesh_.points))
+        return false;
+    return true;
+  }
+
   double worstQuality() const
   {
     double worst = std::numeric_limits<double>::max();
@@ -825,7 +849,7 @@ private:
     mesh_.points[v] = moved;
     scratch.resize(stars_.first[v + 1] - stars_.first[v]);
     const Figures after = worstAround(v, &scratch);
-    if (!acceptable(before, after, bounds))
+    if (!acceptable(before, after, bounds) || !sharpEdgesHold(v))
     {
       mesh_.points[v] = old;
       return options_.untangle && interior && before.quality <= untangleQuality
@@ -873,7 +897,7 @@ private:
         const SurfacePoint landing = projectInterior(where_[v], old + fraction * (goal - old), 64);
         mesh_.points[v] = evaluateSurface(input_, positions_, landing);
         const Figures after = worstAround(v, &trial);
-        if (after.quality > bestQuality && acceptable(before, after, bounds) &&
+        if (after.quality > bestQuality && acceptable(before, after, bounds) && sharpEdgesHold(v) &&
           (after.aspectRatio <= before.aspectRatio || after.aspectRatio <= bounds.aspectRatio))
         {
           bestQuality = after.quality;
@@ -904,7 +928,8 @@ private:
   LineWalk walk_;                         ///< along lines_
   std::vector<PointRole> roles_;
   std::vector<BoundaryPoint> onBoundary_;
-  std::vector<Figures> cached_;            ///< per face: its figures at the current positions
+  SharpEdgeGuard sharp_;        ///< the edges kept sharp (SmoothingOptions::sharpEdgeAngle)
+  std::vector<Figures> cached_; ///< per face: its figures at the current positions
   std::vector<std::vector<int>> colours_;  ///< moving points by block colour, see colourPoints
   std::vector<std::pair<int, int>> edges_; ///< the mesh's edges (lower id first), for global steps
   struct

@@ -25,9 +25,15 @@ struct SmoothingOptions
   /// only while they stay within these bounds, so long runs cannot trade size and shape away
   /// for the scaled Jacobian (unguarded, 300 sweeps took botijo_miq's area p99/p1 from 228 to
   /// 25 700; guarded, 30 sweeps bring it to 11). A move around an element below
-  /// acceptedQuality is a repair: only its scaled Jacobian counts.
+  /// acceptedQuality is a repair: only its scaled Jacobian counts. The area deviation's bound is
+  /// what the smallest elements end at (at 3, botijo_quadcover's p1 was 0.35 of the mean area):
+  /// 3 -> 2.5 took the default path's area p99 / p1 on botijo_quadcover 6.89 -> 6.24 (its bound
+  /// 6.88), suzanne_noeyes 6.82 -> 6.40, the aspect-ratio p99s within 0.02 but gargoyle's 4.72
+  /// -> 4.83; 2 did better on the default path (botijo_quadcover 5.64) but took the uncut
+  /// suzanne_subdiv_f500's aspect p99 to 2.63, 1.5 let torus_f30000's glued remesh (faces
+  /// -42 %) pass the quality guard of `run`.
   double acceptedAspectRatio = 2.0;
-  double acceptedAreaDeviation = 3.0;
+  double acceptedAreaDeviation = 2.5;
   /// A point is tried again only after a point of its faces moved more than this × the mean
   /// edge length; the sweeps stop when none did.
   double convergence = 1e-2;
@@ -58,6 +64,10 @@ struct SmoothingOptions
   /// max(this, the mesh's worst element); it is not taken at all when it makes the area
   /// p99 / p1 or the aspect-ratio p99 of the mesh worse.
   double globalAcceptedQuality = 0.35;
+  /// Edges between two points that stay (`movable` 0: the glue's curve points) whose dihedral
+  /// angle is above this (degrees) as placed are kept sharp (SharpEdgeGuard.h): no move takes
+  /// one below min(its angle as placed, this + 1°). 0: none.
+  double sharpEdgeAngle = 0;
   /// Threads for the moves of one colour (blocks of points sharing no face); the result does
   /// not depend on it.
   int threads = 2;

@@ -1,0 +1,103 @@
+#include "Remesh/SharpEdgeGuard.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace ql
+{
+
+namespace
+{
+Vec3 quadNormal(const std::array<int, 4>& q, const std::vector<Vec3>& points)
+{
+  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double SharpEdgeGuard::dihedralDegrees(const std::array<int, 4>& f,
+  const std::array<int, 4>& g,
+  const std::vector<Vec3>& points)
+{
+  const Vec3 a = quadNormal(f, points), b = quadNormal(g, points);
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * (180.0 / 3.14159265358979323846);
+}
+
+//------------------------------------------------------------------------------
+SharpEdgeGuard::SharpEdgeGuard(const std::vector<std::array<int, 4>>& quads,
+  const std::vector<Vec3>& points,
+  const std::vector<char>& movable,
+  double degrees,
+  double margin)
+{
+  const int faces = static_cast<int>(quads.size());
+  first_.assign(faces + 1, 0);
+  if (!(degrees > 0))
+    return;
+  // The edges between two staying points, as (lower point, higher point, face): the two faces
+  // of an interior edge end up next to each other.
+  std::vector<std::tuple<int, int, int>> staying;
+  for (int f = 0; f < faces; ++f)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = quads[f][k], b = quads[f][(k + 1) % 4];
+      if (!movable[a] && !movable[b])
+        staying.emplace_back(std::min(a, b), std::max(a, b), f);
+    }
+  std::sort(staying.begin(), staying.end());
+  for (size_t i = 0; i + 1 < staying.size(); ++i)
+  {
+    const auto& [a, b, f] = staying[i];
+    const auto& [c, d, g] = staying[i + 1];
+    if (a != c || b != d ||
+      (i + 2 < staying.size() && std::get<0>(staying[i + 2]) == a &&
+        std::get<1>(staying[i + 2]) == b))
+      continue; // a boundary edge, or a non-manifold one: no dihedral angle to keep
+    // Faces of staying points only never change.
+    bool moves = false;
+    for (const int v : quads[f])
+      moves = moves || movable[v];
+    for (const int v : quads[g])
+      moves = moves || movable[v];
+    const double angle = dihedralDegrees(quads[f], quads[g], points);
+    if (moves && angle > degrees)
+    {
+      Edge edge;
+      edge.faces[0] = f;
+      edge.faces[1] = g;
+      edge.bound = std::min(angle, degrees + margin);
+      edges_.push_back(edge);
+      ++first_[f + 1];
+      ++first_[g + 1];
+    }
+    ++i;
+  }
+  for (int f = 0; f < faces; ++f)
+    first_[f + 1] += first_[f];
+  edgeOf_.resize(first_[faces]);
+  partner_.resize(first_[faces]);
+  std::vector<int> fill(first_.begin(), first_.end() - 1);
+  for (int e = 0; e < static_cast<int>(edges_.size()); ++e)
+    for (int side = 0; side < 2; ++side)
+    {
+      const int f = edges_[e].faces[side];
+      edgeOf_[fill[f]] = e;
+      partner_[fill[f]++] = edges_[e].faces[1 - side];
+    }
+}
+
+//------------------------------------------------------------------------------
+bool SharpEdgeGuard::holds(int f,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<Vec3>& points) const
+{
+  for (int i = first_[f]; i < first_[f + 1]; ++i)
+    if (!(dihedralDegrees(quads[f], quads[partner_[i]], points) >= edges_[edgeOf_[i]].bound))
+      return false;
+  return true;
+}
+
+} // namespace ql
