@@ -26,6 +26,7 @@ add_executable(quadlayout
   PipelineFigures.cxx
   RemeshFigures.cxx
   RunCommand.cxx
+  RunRemesh.cxx
   StagePipeline.cxx
   StatsCommand.cxx)
 target_link_libraries(quadlayout PRIVATE QuadLayout::Filters QuadLayout::Readers

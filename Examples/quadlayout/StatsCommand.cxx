@@ -3,6 +3,7 @@
 #include "CommandLine.h"
 #include "JsonWriter.h"
 #include "PipelineFigures.h"
+#include "RunRemesh.h"
 #include "StagePipeline.h"
 #include "vtkQuadLayoutArrays.h"
 
@@ -201,11 +202,21 @@ int runBench(int argc, char** argv, int first)
   std::vector<std::vector<double>> cpuSamples; // per stage, CPU seconds of the process
   std::vector<std::string> stages;
   std::vector<long long> stagePeaks; // peak resident bytes at the end of each stage, last run
+  const double featureAngle = arguments.number("feature-angle", 35.0, 0.0, 180.0);
+  const bool cut = pipeline.cutsFeatures();
   for (int r = 0; r < repeat; ++r)
   {
     pipeline.invalidate();
+    const auto runStart = std::chrono::steady_clock::now();
+    const double runCpuStart = cpuSeconds();
     if (until == "run")
-      pipeline.runRemesh(epsilon);
+    {
+      // What `run` does, rounds and fallbacks included, from the same start every repeat.
+      pipeline.setFeatures(featureAngle, cut);
+      pipeline.featureCut()->RemoveAllExcludedEdges();
+      pipeline.matcher()->RemoveAllRefusedPairs();
+      remeshAsRun(pipeline, featureAngle, epsilon);
+    }
     else if (until == "match")
       pipeline.runMatching(epsilon);
     else if (until == "graph")
@@ -233,6 +244,13 @@ int runBench(int argc, char** argv, int first)
       stages.push_back("total");
       samples.emplace_back();
       cpuSamples.emplace_back();
+    }
+    if (until == "run")
+    {
+      // The stages are those of the last round; the total counts every round (a re-cut
+      // optimises the layout again).
+      total = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+      cpuTotal = cpuSeconds() - runCpuStart;
     }
     samples.back().push_back(total);
     if (until == "run")

@@ -71,8 +71,9 @@ commands:
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
         [--grid K | --target-edge-length H | --target-faces N] [--time-limit S]
         [--strategy ...] [--feature-angle DEG] [--cut-features] [--json]
-      Run the stages up to --until (default graph; run = through layout and remesh, no
-      files) N times (default 10) and report the minimum, median and maximum wall time per
+      Run the stages up to --until (default graph; run = through layout and remesh as run
+      does it, with --cut-features its re-cut rounds, fallback and guards too, no files;
+      total then counts every round) N times (default 10) and report the minimum, median and maximum wall time per
       stage (JSON with --json), the peak memory (getrusage), peak bytes per input quad and
       the CPU seconds; with --until run also remesh + smoothing seconds per 100 000 output
       quads.

@@ -257,6 +257,19 @@ quadlayout_cli_test(BenchBaseComplexOnly EXIT 0 COMMAND ${cli} bench --repeat 2 
 quadlayout_cli_test(BenchRemeshPer100kQuads EXIT 0 COMMAND ${cli} bench --json --repeat 1 --until run
   REGEX "\"remeshed_faces\": [1-9]" "\"remesh_and_smoothing_seconds_per_100k_quads\": {"
     "\"min\": [0-9.e-]+,[^}]*\"min_cpu\": [0-9.e-]+,[^}]*\"smoothing_share\"")
+# bench --until run --cut-features times what run does: where the glue cannot count the first
+# cut (crane_blub_quad: 2 re-cuts, qex_botijo_quadcover: 1), it cuts again in every repeat, as
+# run does, and ends with run's mesh (it used to stop at "no segment counts glue").
+foreach (mesh IN ITEMS crane_blub_quad qex_botijo_quadcover)
+  set(input "${shared_real}/${mesh}.obj")
+  quadlayout_cli_test(BenchRunRecutsAsRun.${mesh} EXIT 0 NEEDS "${input}" CLEAN "${out}-bench-${mesh}"
+    COMMAND ${cli} bench "${input}" --json --repeat 2 --until run --cut-features --epsilon 0.05
+      --time-limit 3
+    REGEX "cutting again without.*cutting again without" "\"remeshed_faces\": [1-9]"
+    COMPARE ${cli} run "${input}" -o "${out}-bench-${mesh}" --no-picture --epsilon 0.05
+      --time-limit 3
+    COMPARE_REGEX "remeshed.faces\"?:? +([0-9]+)")
+endforeach ()
 quadlayout_cli_test(BenchBadUntil EXIT 2 COMMAND ${cli} bench --until remesh REGEX "--until expects")
 quadlayout_cli_test(BenchBadRepeat EXIT 2 COMMAND ${cli} bench --repeat 0 REGEX "--repeat expects")
 foreach (case IN ITEMS "cbc:CbcLazyCliques" "cbc-all-pairs:CbcAllPairs" "lemon:LemonBranchAndBound")

@@ -1,0 +1,227 @@
+#include "RunRemesh.h"
+
+#include "PairFigures.h"
+#include "PipelineFigures.h"
+#include "RemeshFigures.h"
+#include "vtkQuadLayoutArrays.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace qlcli
+{
+
+namespace
+{
+/// How often run cuts again without the feature curves a glue could not count before it
+/// remeshes the uncut layout (each round optimises the layout once more).
+constexpr int maximumUncutRounds = 4;
+/// Below this share of the input's feature edges still cut, run remeshes the uncut layout.
+constexpr double minimumGluedShare = 0.5;
+
+/// The guards' common step, with the glued remesh in the pipeline `glued` bad (its problem in
+/// words: `gluedProblem`): the uncut layout is remeshed and kept when `badness()` is lower;
+/// else the glued one is made again (the same cut, hence the same result). `uncutProblem` words
+/// the uncut layout's figure for the warning.
+void keepUncutIfBetter(StagePipeline& pipeline,
+  double featureAngle,
+  double epsilon,
+  const std::string& gluedProblem,
+  long long glued,
+  const std::function<long long()>& badness,
+  const std::function<std::string(long long)>& uncutProblem)
+{
+  std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
+            << "; trying the uncut layout" << std::endl;
+  pipeline.setFeatures(featureAngle, false);
+  pipeline.runRemesh(epsilon);
+  const long long uncut = badness();
+  if (uncut >= glued)
+  {
+    std::cerr << "quadlayout: warning: the uncut layout " << uncutProblem(uncut)
+              << "; keeping the glued remesh" << std::endl;
+    pipeline.setFeatures(featureAngle, true);
+    pipeline.runRemesh(epsilon);
+  }
+}
+
+/// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
+/// the fallbacks below), else on the uncut layout.
+void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  const auto cutFeatureEdges = [&pipeline]()
+  {
+    vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
+      vtkQuadLayoutArrays::NumberOfFeatureEdges);
+    return count ? count->GetTuple1(0) : 0.0;
+  };
+  try
+  {
+    // A glue without counts names the curve pieces that cannot agree: cut without them (their
+    // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
+    // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
+    // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
+    // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
+    double featureEdges = 0;
+    for (int round = 0;; ++round)
+      try
+      {
+        pipeline.runRemesh(epsilon);
+        if (round > 0 && cutFeatureEdges() < minimumGluedShare * featureEdges)
+          throw InputError("the feature curves that glue hold only " +
+            std::to_string(std::llround(cutFeatureEdges())) + " of the " +
+            std::to_string(std::llround(featureEdges)) + " feature edges");
+        break;
+      }
+      catch (const InputError& e)
+      {
+        vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+        const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
+        if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
+          throw;
+        if (round == 0)
+          featureEdges = cutFeatureEdges();
+        std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
+                  << unglued << " feature edges of those pieces" << std::endl;
+        for (vtkIdType i = 0; i < unglued; ++i)
+          pipeline.featureCut()->AddExcludedEdge(
+            remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
+      }
+  }
+  catch (const InputError& e)
+  {
+    if (!pipeline.cutsFeatures())
+      throw;
+    // A cut layout the glue cannot read (DESIGN §8 gives no counts for it): the uncut layout,
+    // whose smoothing still keeps the creases as far as it can.
+    std::cerr << "quadlayout: warning: " << e.what()
+              << "; remeshing the uncut layout instead (creases kept by the smoothing only)"
+              << std::endl;
+    pipeline.setFeatures(featureAngle, false);
+    pipeline.runRemesh(epsilon);
+  }
+  // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
+  // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
+  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
+  // fewer.
+  const auto inverted = [&pipeline](const std::string& prefix)
+  {
+    return field(pipeline.remesher()->GetOutput(0),
+      (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
+  };
+  // (A cut with no feature edge is the input itself: its uncut layout is the same one.)
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  {
+    const long long glued = inverted("");
+    keepUncutIfBetter(
+      pipeline,
+      featureAngle,
+      epsilon,
+      "has " + std::to_string(glued) + " inverted elements (the input " +
+        std::to_string(inverted(vtkQuadLayoutArrays::InputPrefix)) + ")",
+      glued,
+      [&inverted]() { return inverted(""); },
+      [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
+  }
+  // The same for issue 10's other quality bounds: a glued remesh that misses some where the
+  // uncut layout misses fewer gives way to it. The cut's count program keeps curve pieces near
+  // their edge counts and its chords run between curves, so on a smooth surface whose > 35°
+  // edges are noise (torus_f30000_s0: one tangle of 10 edges around the input's folded quads,
+  // continued by 391 edges around the torus; suzanne_subdiv_f2000/f8000_s0's many short sets)
+  // the cut layout's chords taper and collapse (torus_f30000: area p99/p1 23.9, aspect p99 3.60,
+  // faces -42 %; uncut 4.4, 1.69, +1 %). The CAD meshes meet the bounds glued, so they keep
+  // their cut. (No rule on the curves alone separates the two: rockerarm's real creases have
+  // sets of 1-3 edges at 36-43° whose continuations run 300-900 edges, longer than torus_f30000's.)
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0)
+  {
+    const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
+    const auto missed = [&pipeline, inputFaces]()
+    { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
+    const std::vector<std::string> glued = missed();
+    if (!glued.empty())
+    {
+      std::string names;
+      for (const std::string& name : glued)
+        names += (names.empty() ? "" : ", ") + name;
+      keepUncutIfBetter(
+        pipeline,
+        featureAngle,
+        epsilon,
+        "misses the quality bounds (" + names + ")",
+        static_cast<long long>(glued.size()),
+        [&missed]() { return static_cast<long long>(missed().size()); },
+        [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
+    }
+  }
+}
+
+/// How often run refuses the pairs of a remesh's inverted elements and optimises again.
+constexpr int maximumRefusalRounds = 4;
+
+/// The remesh with --remove-singularity-pairs (issue 16): a removal must not add elements of
+/// scaled Jacobian <= 0 to the run without it, and only the remesh shows whether the grid mapped
+/// across a pair folds, or whether the chords a removal changed taper into folds next to it. So
+/// the run without removal is remeshed first for its count and where its folds are; while the
+/// remesh with removal has more, each of its folds far from those refuses the removed pair
+/// nearest to it, and the pairs are chosen again (deterministic: the choice is a counted budget;
+/// suzanne_subdiv_f8000_s0: 58 inverted against 51, one pair refused, 51). Without removal,
+/// remeshKeepingFeatures alone.
+void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  vtkConstrainedMatching* matcher = pipeline.matcher();
+  if (!matcher->GetRemoveSingularityPairs())
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    return;
+  }
+  const auto inverted = [&pipeline]() {
+    return field(pipeline.remesher()->GetOutput(0), vtkQuadLayoutArrays::NumberOfInvertedElements);
+  };
+  matcher->SetRemoveSingularityPairs(false);
+  remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+  const long long without = inverted();
+  const std::vector<std::array<double, 3>> invertedWithout =
+    invertedElementCentres(pipeline.remesher()->GetOutput(0));
+  matcher->SetRemoveSingularityPairs(true);
+  for (int round = 0;; ++round)
+  {
+    remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+    if (inverted() <= without)
+      return;
+    const long long with = inverted();
+    const int refused = round == maximumRefusalRounds
+      ? 0
+      : refusePairsOfInvertedElements(matcher, pipeline.remesher()->GetOutput(0), invertedWithout);
+    std::cerr << "quadlayout: warning: the remesh with removed pairs has " << with
+              << " inverted elements, without removal " << without;
+    if (refused == 0)
+    {
+      // The rule holds whatever the rounds gave: the layout without removal.
+      std::cerr << "; none of them is new (or the rounds ran out): remeshing without removal"
+                << std::endl;
+      matcher->SetRemoveSingularityPairs(false);
+      remeshKeepingFeatures(pipeline, featureAngle, epsilon);
+      return;
+    }
+    std::cerr << "; refusing the " << refused << " removed pairs nearest to the new ones ("
+              << matcher->GetNumberOfRefusedPairs() << " refused in all) and choosing again"
+              << std::endl;
+  }
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+void remeshAsRun(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  remeshRemovingPairs(pipeline, featureAngle, epsilon);
+}
+
+} // namespace qlcli
