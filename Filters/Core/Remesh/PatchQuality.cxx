@@ -101,7 +101,14 @@ std::vector<PatchQuality> measurePatches(const PolygonMesh& mesh,
     quality.meanCornerAngle = angleSum / 4;
     const double a = quality.sideLengths[0] + quality.sideLengths[2];
     const double b = quality.sideLengths[1] + quality.sideLengths[3];
-    quality.aspectRatio = std::max(a, b) / std::max(std::min(a, b), 1e-300);
+    // A pair of sides of (next to) zero length, as coincident input points make, is reported
+    // as infinite, not as a ratio near 1e300: VTK's ranges skip infinities, while a finite
+    // figure beyond ~1e154 overflows the norms the XML writer computes, which made it write
+    // the .vtp appended (suzanne_subdiv_f8000_s0 with pair removal: 1.5e299), unreadable by
+    // ParaView 9.2 with Debian's updated expat (vtkQuadMeshWriter).
+    const double ratio = std::max(a, b) / std::min(a, b);
+    quality.aspectRatio =
+      ratio <= largestAspectRatio ? ratio : std::numeric_limits<double>::infinity();
     quality.measured = true;
   }
   return result;

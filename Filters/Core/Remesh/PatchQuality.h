@@ -12,10 +12,15 @@ namespace ql
 struct PatchQuality
 {
   double sideLengths[4] = { 0, 0, 0, 0 }; ///< along the patch boundary, corner to corner
-  double aspectRatio = 0; ///< longer pair of opposite sides over the shorter pair, >= 1
+  /// Longer pair of opposite sides over the shorter pair, >= 1; +infinity beyond
+  /// largestAspectRatio (sides of zero length).
+  double aspectRatio = 0;
   double minimumCornerAngle = 0, maximumCornerAngle = 0, meanCornerAngle = 0; ///< degrees
   bool measured = false; ///< false when the patch is not a disk with 4 corners
 };
+
+/// Patch aspect ratios above this are reported as +infinity (PatchQuality::aspectRatio).
+constexpr double largestAspectRatio = 1e150;
 
 /// Minimum, maximum and mean of a quantity over the measured patches.
 struct QualitySummary

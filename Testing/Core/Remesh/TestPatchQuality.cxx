@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace
 {
 int cellOf(const ql::PolygonMesh& mesh, int f, int& i, int& j)
@@ -77,4 +79,24 @@ TEST(PatchQuality, SheardPatchAndSummary)
   EXPECT_NEAR(angle.minimum, 45, 1e-9);
   EXPECT_NEAR(angle.maximum, 135, 1e-9);
   EXPECT_NEAR(angle.mean, 90, 1e-9);
+}
+
+TEST(PatchQuality, SidesOfZeroLengthGiveAnInfiniteAspectRatio)
+{
+  // A 2×1 patch flattened onto its bottom side (its left and right sides of length 0, as
+  // coincident input points make them) and one flattened to 1e-200: infinite, not ~1e300 (a
+  // finite figure whose square overflows made the XML writer fall back to appended data).
+  for (const double height : { 0.0, 1e-200 })
+  {
+    ql::PolygonMesh flat = ql::makeGrid(2, 1);
+    for (ql::Vec3& p : flat.points)
+      p.y() *= height;
+    const std::vector<ql::PatchQuality> q =
+      ql::measurePatches(flat, std::vector<int>(flat.polygons.size(), 0), 1);
+    ASSERT_TRUE(q[0].measured);
+    EXPECT_TRUE(std::isinf(q[0].aspectRatio) && q[0].aspectRatio > 0) << q[0].aspectRatio;
+    ql::QualitySummary aspect, angle;
+    ql::summarisePatches(q, aspect, angle);
+    EXPECT_TRUE(std::isinf(aspect.maximum) && std::isinf(aspect.mean));
+  }
 }
