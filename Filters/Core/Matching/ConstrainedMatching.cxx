@@ -607,8 +607,12 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& input,
   {
     components = splitIntoComponents(problem);
   }
-  const bool treeThenCbc = options.strategy == SolverStrategy::LemonBranchAndBound &&
-    options.cbcFallback && options.threads < 2;
+  // Several components go tree-first on any number of threads: side by side, each component's
+  // tree would race its own CBC, the tree burning the second core and each CBC paying its start-up
+  // (qm_neptune at ε = 0.05, 31 components, two threads: 4.0 CPU s / 12.9 s wall side by side
+  // against 1.6 / 5.5 tree-first; MatchingOptions::threads).
+  const bool treeThenCbc =
+    options.strategy == SolverStrategy::LemonBranchAndBound && options.cbcFallback;
   if (!components.empty() && treeThenCbc)
   {
     result = solveComponentsTreeFirst(components, options, deadline);

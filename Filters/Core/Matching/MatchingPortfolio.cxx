@@ -176,20 +176,28 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
         mip.message = "not started: the tree finished first";
         return;
       }
-      // A root dive far above the conflict-free bound is a poor start: the pair model with CBC's
-      // heuristics, unless the cliques are large (as on one thread, MatchingOptions).
-      bool cliqueModel = true;
+      // A root dive far above the conflict-free bound is a poor start: CBC's cuts and heuristics
+      // (on the clique rows, or one row per pair), unless the cliques are large (as on one
+      // thread, MatchingOptions::poorStartCliqueRows).
+      bool tuned = true;
       if (shared.rootDone())
       {
         const double start = shared.best().objective;
         const double pairs = static_cast<double>(problem.allConflicts().size());
         const bool poor =
           start - shared.rootBound() > options.hopelessRootGap * std::max(1.0, std::abs(start));
-        cliqueModel = !poor ||
+        tuned = !poor ||
           static_cast<double>(coverConflictsByCliques(problem, problem.allConflicts()).size()) <=
             options.largeCliqueRowShare * pairs;
       }
-      mip = solveByMip(problem, mipOptions, deadline, cliqueModel, &shared);
+      mip = solveByMip(problem,
+        mipOptions,
+        deadline,
+        tuned || options.poorStartCliqueRows,
+        &shared,
+        nullptr,
+        false,
+        tuned);
       if (mip.status == SolveStatus::Optimal)
       {
         shared.requestStop();
