@@ -62,9 +62,19 @@ struct MatchingOptions
   /// clock; unlike the clock, a budget stops at the same place on every machine (tests use it).
   long long maxNodes = 0;
   SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
-  /// 1: one search at a time, the same selection every run. 2 or more: the tree and CBC side by
-  /// side (the same objective whenever Optimal; which optimum is returned may vary).
+  /// 1: one search at a time, the same selection every run. 2 or more: the default engine keeps
+  /// the one-thread schedule (the tree within its work budget, then CBC) and CBC's hand-over runs
+  /// on `threads` threads in its deterministic mode, unless `sideBySide`; with `sideBySide` the
+  /// same objective whenever Optimal, but which optimum is returned may vary.
   int threads = 1;
+  /// threads >= 2, a problem in one component: the tree and CBC side by side from the start
+  /// (cbcFallback) instead of one after the other. Off: on this loaded 2-core machine the race
+  /// lost on every hard instance, the tree burning the second core (QuadLayoutCompareEngines
+  /// --threads 2, wall s (CPU s), side by side at load 13.5 -> tree first at load 9.7):
+  /// quadriflow_gargoyle ε = 0 8.6 (2.3) -> 2.9 (1.1), ε = 0.05 24.9 (6.7) -> 6.5 (2.6);
+  /// torus_f30000 ε = 0: a CBC assertion (cutoff in doOneNode) side by side -> 5.5 (2.2).
+  /// Several components always go tree-first.
+  bool sideBySide = false;
   /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
   /// strikes makes a result depend on the machine.
   bool deterministic = true;

@@ -290,8 +290,9 @@ MatchingResult solveByPortfolio(const MatchingProblem& problem,
   {
     return solveByBranchAndBound(problem, options, deadline);
   }
-  return options.threads >= 2 ? solveSideBySide(problem, options, deadline)
-                              : solveOneAfterTheOther(problem, options, deadline);
+  return options.threads >= 2 && options.sideBySide
+    ? solveSideBySide(problem, options, deadline)
+    : solveOneAfterTheOther(problem, options, deadline);
 }
 
 } // namespace detail

@@ -442,6 +442,7 @@ TEST(ConstrainedMatching, TwoThreadPortfolioMatchesBruteForce)
     const double expected = BruteForce(problem).solve();
     ql::MatchingOptions options;
     options.threads = 2;
+    options.sideBySide = true;
     // CBC starts even where the tree is done first (with 0 it raced the tree: on a loaded
     // machine the tree finished every instance before CBC's thread looked, 3 runs in 40).
     options.cbcStartDelaySeconds = -1.0;
@@ -487,6 +488,7 @@ TEST(ConstrainedMatching, TwoThreadsGiveTheOneThreadOptimum)
     one.timeLimitSeconds = 60.0;
     ql::MatchingOptions two = one;
     two.threads = 2;
+    two.sideBySide = seed != 2; // seed 2: the default two-thread schedule, CBC on two threads
     two.cbcStartDelaySeconds = 0.0;
     const ql::MatchingResult a = ql::solveConstrainedMatching(problem, one);
     const ql::MatchingResult b = ql::solveConstrainedMatching(problem, two);
