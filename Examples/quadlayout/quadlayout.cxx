@@ -63,8 +63,8 @@ commands:
       (default 10), within S seconds (default 60; past it the best layout found is kept, with
       status TimeLimit and its gap). lemon (default) is LEMON's matching inside a
       branch-and-bound, joined by CBC on clique rows when the tree needs more than 1000
-      matchings (--threads 2: side by side from the start, first proof wins; same objective,
-      the selection may be another optimum); cbc is COIN-OR CBC with lazily generated clique
+      matchings (--threads 2: CBC on two threads; same objective, the selection may be
+      another optimum); cbc is COIN-OR CBC with lazily generated clique
       rows; cbc-all-pairs puts every conflict pair in the model up front (for comparison).
       --json adds status, objective, base_complex_objective, lower_bound, gap, threads,
       time_limit_seconds, solve_seconds, layout_patches to the keys of graph.

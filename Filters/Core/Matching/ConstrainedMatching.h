@@ -92,9 +92,9 @@ struct MatchingOptions
   bool decomposeComponents = true;
   /// LemonBranchAndBound only, with `allConflicts` and at most `fallbackMaximumPairs` pairs:
   /// CBC joins the tree, on the pairs as the rows of a clique cover (tighter and fewer than
-  /// one row per pair). With threads >= 2 both run side by side from the start (CBC after
+  /// one row per pair). With `sideBySide` and threads >= 2 both run side by side (CBC after
   /// `cbcStartDelaySeconds`, which the easy instances never reach), trade incumbents, and the
-  /// first proof stops the other. With one thread the tree runs alone for at most
+  /// first proof stops the other. Otherwise (any thread count) the tree runs alone for at most
   /// `branchAndBoundMaximumMatchings` LEMON solves and at most `branchAndBoundMatchingWork`
   /// edges summed over its solves (work budgets, not a time: the hand-over point, hence the
   /// selection, is the same on every run and machine), then CBC gets the rest of the time,

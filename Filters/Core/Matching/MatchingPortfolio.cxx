@@ -1,6 +1,7 @@
 // The default engine of P1 (DESIGN §5) when every conflict pair is listed: the LEMON tree and
-// CBC on the clique-covered pairs, side by side on two threads (first proof wins, incumbents
-// shared both ways) or one after the other on one thread.
+// CBC on the clique-covered pairs, one after the other (CBC on MatchingOptions::threads), or side
+// by side on two threads with MatchingOptions::sideBySide (first proof wins, incumbents shared
+// both ways).
 
 #include "Matching/CliqueCover.h"
 #include "Matching/MatchingCheck.h"
