@@ -62,9 +62,19 @@ struct MatchingOptions
   /// clock; unlike the clock, a budget stops at the same place on every machine (tests use it).
   long long maxNodes = 0;
   SolverStrategy strategy = SolverStrategy::LemonBranchAndBound;
-  /// 1: one search at a time, the same selection every run. 2 or more: the tree and CBC side by
-  /// side (the same objective whenever Optimal; which optimum is returned may vary).
+  /// 1: one search at a time, the same selection every run. 2 or more: the default engine keeps
+  /// the one-thread schedule (the tree within its work budget, then CBC) and CBC's hand-over runs
+  /// on `threads` threads in its deterministic mode, unless `sideBySide`; with `sideBySide` the
+  /// same objective whenever Optimal, but which optimum is returned may vary.
   int threads = 1;
+  /// threads >= 2, a problem in one component: the tree and CBC side by side from the start
+  /// (cbcFallback) instead of one after the other. Off: on this loaded 2-core machine the race
+  /// lost on every hard instance, the tree burning the second core (QuadLayoutCompareEngines
+  /// --threads 2, wall s (CPU s), side by side at load 13.5 -> tree first at load 9.7):
+  /// quadriflow_gargoyle ε = 0 8.6 (2.3) -> 2.9 (1.1), ε = 0.05 24.9 (6.7) -> 6.5 (2.6);
+  /// torus_f30000 ε = 0: a CBC assertion (cutoff in doOneNode) side by side -> 5.5 (2.2).
+  /// Several components always go tree-first.
+  bool sideBySide = false;
   /// Same input, same result (CBC: its deterministic parallel mode). Only a time limit that
   /// strikes makes a result depend on the machine.
   bool deterministic = true;
@@ -82,9 +92,9 @@ struct MatchingOptions
   bool decomposeComponents = true;
   /// LemonBranchAndBound only, with `allConflicts` and at most `fallbackMaximumPairs` pairs:
   /// CBC joins the tree, on the pairs as the rows of a clique cover (tighter and fewer than
-  /// one row per pair). With threads >= 2 both run side by side from the start (CBC after
+  /// one row per pair). With `sideBySide` and threads >= 2 both run side by side (CBC after
   /// `cbcStartDelaySeconds`, which the easy instances never reach), trade incumbents, and the
-  /// first proof stops the other. With one thread the tree runs alone for at most
+  /// first proof stops the other. Otherwise (any thread count) the tree runs alone for at most
   /// `branchAndBoundMaximumMatchings` LEMON solves and at most `branchAndBoundMatchingWork`
   /// edges summed over its solves (work budgets, not a time: the hand-over point, hence the
   /// selection, is the same on every run and machine), then CBC gets the rest of the time,

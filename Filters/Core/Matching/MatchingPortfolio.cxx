@@ -1,6 +1,7 @@
 // The default engine of P1 (DESIGN §5) when every conflict pair is listed: the LEMON tree and
-// CBC on the clique-covered pairs, side by side on two threads (first proof wins, incumbents
-// shared both ways) or one after the other on one thread.
+// CBC on the clique-covered pairs, one after the other (CBC on MatchingOptions::threads), or side
+// by side on two threads with MatchingOptions::sideBySide (first proof wins, incumbents shared
+// both ways).
 
 #include "Matching/CliqueCover.h"
 #include "Matching/MatchingCheck.h"
@@ -176,20 +177,28 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
         mip.message = "not started: the tree finished first";
         return;
       }
-      // A root dive far above the conflict-free bound is a poor start: the pair model with CBC's
-      // heuristics, unless the cliques are large (as on one thread, MatchingOptions).
-      bool cliqueModel = true;
+      // A root dive far above the conflict-free bound is a poor start: CBC's cuts and heuristics
+      // (on the clique rows, or one row per pair), unless the cliques are large (as on one
+      // thread, MatchingOptions::poorStartCliqueRows).
+      bool tuned = true;
       if (shared.rootDone())
       {
         const double start = shared.best().objective;
         const double pairs = static_cast<double>(problem.allConflicts().size());
         const bool poor =
           start - shared.rootBound() > options.hopelessRootGap * std::max(1.0, std::abs(start));
-        cliqueModel = !poor ||
+        tuned = !poor ||
           static_cast<double>(coverConflictsByCliques(problem, problem.allConflicts()).size()) <=
             options.largeCliqueRowShare * pairs;
       }
-      mip = solveByMip(problem, mipOptions, deadline, cliqueModel, &shared);
+      mip = solveByMip(problem,
+        mipOptions,
+        deadline,
+        tuned || options.poorStartCliqueRows,
+        &shared,
+        nullptr,
+        false,
+        tuned);
       if (mip.status == SolveStatus::Optimal)
       {
         shared.requestStop();
@@ -282,8 +291,9 @@ MatchingResult solveByPortfolio(const MatchingProblem& problem,
   {
     return solveByBranchAndBound(problem, options, deadline);
   }
-  return options.threads >= 2 ? solveSideBySide(problem, options, deadline)
-                              : solveOneAfterTheOther(problem, options, deadline);
+  return options.threads >= 2 && options.sideBySide
+    ? solveSideBySide(problem, options, deadline)
+    : solveOneAfterTheOther(problem, options, deadline);
 }
 
 } // namespace detail
