@@ -139,12 +139,11 @@ foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fi
 endforeach ()
 # A glue without counts names the curve pieces that cannot agree; run cuts again without them
 # instead of giving up the whole cut. qex_botijo_quadcover: a chord reaches both sides of one
-# curve, split on one side only (a piece would need 0 segments); 98.5 % kept (uncut 19 %). Then
-# its glued remesh with every vertex of its curved creases kept misses the area bound (7.98
-# against 6.88: its chords pushed above their sizing into a tapered patch), and run takes the
-# glue with the creases sampled by the sizing, which meets it (6.33).
+# curve, split on one side only (a piece would need 0 segments); then the glued remesh, with
+# every vertex of its curved creases kept and the quads along them smoothed under the sharp-edge
+# guard, meets issue 10's bounds at once (area p99/p1 6.59 against 6.88; 99.1 % kept, uncut 19 %).
 set(recut_dir "${out}-recut")
-foreach (case IN ITEMS "real/qex_botijo_quadcover|0.98")
+foreach (case IN ITEMS "real/qex_botijo_quadcover|0.99")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 path)
   list(GET case 1 minimum)
@@ -155,8 +154,7 @@ foreach (case IN ITEMS "real/qex_botijo_quadcover|0.98")
     COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
     REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
       "cutting again without the [0-9]+ feature edges of those pieces"
-      "misses the quality bounds .area.; trying it with curved creases sampled by the sizing"
-    REJECT "uncut layout instead" "trying the uncut layout"
+    REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds"
     FILES "${dir}/remeshed.obj")
   set_tests_properties(CLI.RemeshFeaturesRecut.${mesh} PROPERTIES
     FIXTURES_SETUP features-recut-${mesh})
