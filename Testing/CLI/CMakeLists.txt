@@ -143,31 +143,32 @@ endforeach ()
 # every vertex of its curved creases kept and the quads along them smoothed under the sharp-edge
 # guard, meets issue 10's bounds at once (area p99/p1 6.59 against 6.88; 99.1 % kept, uncut 19 %).
 set(recut_dir "${out}-recut")
-foreach (case IN ITEMS "real/qex_botijo_quadcover|0.99")
-  string(REPLACE "|" ";" case "${case}")
-  list(GET case 0 path)
-  list(GET case 1 minimum)
-  get_filename_component(mesh "${path}" NAME)
-  set(input "${QUADLAYOUT_SHARED_DIR}/data/${path}.obj")
-  set(dir "${recut_dir}-${mesh}")
-  quadlayout_cli_test(RemeshFeaturesRecut.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
+# `run` on the default path with features (KIND names the case), then the independent checks of
+# its remeshed.obj: at least MINIMUM of the input's sharp-edge samples kept (sharp_edges_kept.py)
+# and quadcheck's compare. REGEX / REJECT: what run's messages must and must not say.
+function(quadlayout_feature_run_test kind mesh input minimum)
+  cmake_parse_arguments(PARSE_ARGV 4 arg "" "" "REGEX;REJECT")
+  set(dir "${recut_dir}-${kind}-${mesh}")
+  quadlayout_cli_test(RemeshFeatures${kind}.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
     COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
-    REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
-      "cutting again without the [0-9]+ feature edges of those pieces"
-    REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds"
-    FILES "${dir}/remeshed.obj")
-  set_tests_properties(CLI.RemeshFeaturesRecut.${mesh} PROPERTIES
-    FIXTURES_SETUP features-recut-${mesh})
-  quadlayout_cli_test(SharpEdgesKeptRecut.${mesh} EXIT 0 NEEDS "${input}"
+    REGEX ${arg_REGEX} REJECT ${arg_REJECT} FILES "${dir}/remeshed.obj")
+  set_tests_properties(CLI.RemeshFeatures${kind}.${mesh} PROPERTIES
+    FIXTURES_SETUP features-${kind}-${mesh})
+  quadlayout_cli_test(SharpEdgesKept${kind}.${mesh} EXIT 0 NEEDS "${input}"
     COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}" "${dir}/remeshed.obj"
       --min ${minimum}
     REGEX "kept: [0-9]+")
-  quadlayout_cli_test(QuadcheckRecut.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
+  quadlayout_cli_test(Quadcheck${kind}.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
     COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}" "${dir}/remeshed.obj"
     REGEX "RESULT: PASS")
-  set_tests_properties(CLI.SharpEdgesKeptRecut.${mesh} CLI.QuadcheckRecut.${mesh} PROPERTIES
-    FIXTURES_REQUIRED features-recut-${mesh})
-endforeach ()
+  set_tests_properties(CLI.SharpEdgesKept${kind}.${mesh} CLI.Quadcheck${kind}.${mesh} PROPERTIES
+    FIXTURES_REQUIRED features-${kind}-${mesh})
+endfunction ()
+quadlayout_feature_run_test(Recut qex_botijo_quadcover
+  "${QUADLAYOUT_SHARED_DIR}/data/real/qex_botijo_quadcover.obj" 0.99
+  REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
+    "cutting again without the [0-9]+ feature edges of those pieces"
+  REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds")
 # cylinder_f1500_s0: its tube between the rims has no singular vertex. Passed through, it fixed
 # the caps' rim arcs at its edge counts, which a cap's chord could not match (10 against 9
 # edges): cut again, then remeshed uncut by the inverted-element guard (19 % kept). Gridded as a
@@ -175,48 +176,16 @@ endforeach ()
 # edges, the circular rims' pieces take the 10 (one edge split in two, on the crease) rather than
 # the 9 (a skipped rim vertex, off the crease by its sagitta: 94.3 % kept so), FeatureGlue.h's
 # setPieceCosts; the glued remesh meets issue 10's bounds, so run keeps it.
-set(cylinder "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj")
-quadlayout_cli_test(RemeshFeaturesBand.cylinder_f1500_s0 EXIT 0
-  CLEAN "${recut_dir}-band" NEEDS "${cylinder}"
-  COMMAND ${cli} run "${cylinder}" -o "${recut_dir}-band" --no-picture --epsilon 0.05
-    --time-limit 3
-  REJECT "cutting again" "uncut layout" "misses the quality bounds"
-  FILES "${recut_dir}-band/remeshed.obj")
-set_tests_properties(CLI.RemeshFeaturesBand.cylinder_f1500_s0 PROPERTIES
-  FIXTURES_SETUP features-band-cylinder)
-quadlayout_cli_test(SharpEdgesKeptBand.cylinder_f1500_s0 EXIT 0 NEEDS "${cylinder}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${cylinder}"
-    "${recut_dir}-band/remeshed.obj" --min 0.99
-  REGEX "kept: [0-9]+")
-quadlayout_cli_test(QuadcheckBand.cylinder_f1500_s0 EXIT 0 NEEDS "${quadcheck}" "${cylinder}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${cylinder}"
-    "${recut_dir}-band/remeshed.obj"
-  REGEX "RESULT: PASS")
-set_tests_properties(CLI.SharpEdgesKeptBand.cylinder_f1500_s0
-  CLI.QuadcheckBand.cylinder_f1500_s0 PROPERTIES FIXTURES_REQUIRED features-band-cylinder)
+quadlayout_feature_run_test(Band cylinder_f1500_s0
+  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj" 0.99
+  REJECT "cutting again" "uncut layout" "misses the quality bounds")
 # suzanne_subdiv_f2000_s0, a smooth head whose > 35° edges are many short sets: with its curved
 # creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 25.0
 # against 26.6, aspect 5.50 against 6.06), so run keeps its cut: 97.3 % of the sharp-edge samples
 # kept, where the quality guard took the uncut layout before (7.3 %).
-set(suzanne "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj")
-quadlayout_cli_test(RemeshFeaturesGlued.suzanne_subdiv_f2000_s0 EXIT 0
-  CLEAN "${recut_dir}-suzanne" NEEDS "${suzanne}"
-  COMMAND ${cli} run "${suzanne}" -o "${recut_dir}-suzanne" --no-picture --epsilon 0.05
-    --time-limit 3
-  REJECT "uncut layout" "misses the quality bounds"
-  FILES "${recut_dir}-suzanne/remeshed.obj")
-set_tests_properties(CLI.RemeshFeaturesGlued.suzanne_subdiv_f2000_s0 PROPERTIES
-  FIXTURES_SETUP features-glued-suzanne)
-quadlayout_cli_test(SharpEdgesKeptGlued.suzanne_subdiv_f2000_s0 EXIT 0 NEEDS "${suzanne}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${suzanne}"
-    "${recut_dir}-suzanne/remeshed.obj" --min 0.97
-  REGEX "kept: [0-9]+")
-quadlayout_cli_test(QuadcheckGlued.suzanne_subdiv_f2000_s0 EXIT 0 NEEDS "${quadcheck}" "${suzanne}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${suzanne}"
-    "${recut_dir}-suzanne/remeshed.obj"
-  REGEX "RESULT: PASS")
-set_tests_properties(CLI.SharpEdgesKeptGlued.suzanne_subdiv_f2000_s0
-  CLI.QuadcheckGlued.suzanne_subdiv_f2000_s0 PROPERTIES FIXTURES_REQUIRED features-glued-suzanne)
+quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
+  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.97
+  REJECT "uncut layout" "misses the quality bounds")
 # quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
 # the input kept along its curves): run remeshes the uncut layout (0 inverted), which an
 # analyst's solver takes.
