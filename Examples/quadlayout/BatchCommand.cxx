@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <sys/stat.h>
@@ -185,6 +186,16 @@ void runOne(const std::string& mesh, const std::string& folder, const Arguments&
   std::ofstream(folder + "/error.txt") << error << "\n";
 }
 
+/// A number of stats.json as written: `null` (how the writer gives an infinite or NaN figure,
+/// e.g. the aspect ratio of a patch with sides of zero length) stays unknown, NaN, so the summary
+/// writes null again instead of atof's 0.
+double jsonNumber(const std::string& text)
+{
+  if (text.empty() || text == "null")
+    return std::numeric_limits<double>::quiet_NaN();
+  return std::atof(text.c_str());
+}
+
 /// The summary row of one mesh, from its folder: stats.json if complete, else error.txt.
 JsonObject summaryRow(const std::string& mesh, const std::string& folder)
 {
@@ -201,11 +212,11 @@ JsonObject summaryRow(const std::string& mesh, const std::string& folder)
   }
   row.add("status", jsonValue(stats, "status", ""));
   row.add("layout_patches", std::atoll(jsonValue(stats, "layout_patches", "").c_str()));
-  row.add("objective", std::atof(jsonValue(stats, "objective", "").c_str()));
-  row.add("gap", std::atof(jsonValue(stats, "gap", "").c_str()));
-  row.add("aspect_ratio_mean", std::atof(jsonValue(stats, "mean", "patch_aspect_ratio").c_str()));
-  row.add("aspect_ratio_max", std::atof(jsonValue(stats, "max", "patch_aspect_ratio").c_str()));
-  row.add("seconds", std::atof(jsonValue(stats, "total_seconds", "").c_str()));
+  row.add("objective", jsonNumber(jsonValue(stats, "objective", "")));
+  row.add("gap", jsonNumber(jsonValue(stats, "gap", "")));
+  row.add("aspect_ratio_mean", jsonNumber(jsonValue(stats, "mean", "patch_aspect_ratio")));
+  row.add("aspect_ratio_max", jsonNumber(jsonValue(stats, "max", "patch_aspect_ratio")));
+  row.add("seconds", jsonNumber(jsonValue(stats, "total_seconds", "")));
   return row;
 }
 

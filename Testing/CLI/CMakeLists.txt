@@ -375,6 +375,23 @@ if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
   set_tests_properties(CLI.Batch.SerialSummary CLI.Batch.RerunSkipsComplete
     PROPERTIES FIXTURES_REQUIRED batch-serial)
   set_tests_properties(CLI.Batch.RerunSkipsComplete PROPERTIES DEPENDS CLI.Batch.SerialSummary)
+  # stats.json writes an infinite or NaN figure as null (a patch with two sides of zero length
+  # has an infinite aspect ratio): the summary keeps it null, never atof's 0. The complete
+  # output folder is made here, so batch only summarises it.
+  set(batch_null "${out}-batch-null")
+  file(WRITE "${batch_null}/qex_fandisk/stats.json" "{\n  \"status\": \"Optimal\",\n"
+    "  \"layout_patches\": 94,\n  \"objective\": 1,\n  \"gap\": 0,\n"
+    "  \"patch_aspect_ratio\": {\"min\": 1, \"max\": null, \"mean\": 2.5},\n"
+    "  \"total_seconds\": 1\n}\n")
+  file(WRITE "${batch_null}.txt" "${shared_real}/qex_fandisk.obj\n")
+  quadlayout_cli_test(Batch.NullFigureStaysNull EXIT 0
+    COMMAND ${cli} batch "${batch_null}.txt" -o "${batch_null}" --grid 3 --no-picture
+    REGEX "qex_fandisk: complete, skipped" FILES "${batch_null}/summary.json")
+  quadlayout_cli_test(Batch.NullFigureStaysNullSummary EXIT 0 COMMAND "${CMAKE_COMMAND}" -E cat
+    "${batch_null}/summary.json" REGEX "\"aspect_ratio_max\": null" "\"aspect_ratio_mean\": 2.5")
+  set_tests_properties(CLI.Batch.NullFigureStaysNull PROPERTIES FIXTURES_SETUP batch-null)
+  set_tests_properties(CLI.Batch.NullFigureStaysNullSummary PROPERTIES
+    FIXTURES_REQUIRED batch-null)
   find_package(MPI COMPONENTS C QUIET)
   if (MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
     quadlayout_cli_test(Batch.Mpi EXIT 1 CLEAN "${batch_out}-mpi"
