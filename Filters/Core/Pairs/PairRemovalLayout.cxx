@@ -124,37 +124,45 @@ struct Attempt
   std::vector<int> penaltyNodes; ///< the nodes a penalty edge covers (their partners are gone)
 };
 
-/// The greedy choice (DESIGN §9). A pair often cannot go alone: the ports whose separatrices
-/// ended at it may have no other partner (PairNeighbourhood). So the attempts work on groups:
-/// first every disjoint candidate at once, shrunk by the pairs that leave a port alone; then,
-/// closest first, each remaining candidate grown by the pairs at the ports it leaves alone
-/// (chains of pairs along a chord). A group is kept when its Proposition 1 program (with the
-/// pairs kept so far) is feasible without penalty edges, valid, and dearer by at most the pair
-/// weight per pair of the group. Ports left without any edge are found before a solve (cheap);
-/// the solve's penalty edges find the others.
-void chooseGreedily(const QuadMesh& mesh,
-  const PortGraph& graph,
-  const std::vector<int>& pairOfEdge,
-  const OptimalLayoutOptions& options,
-  const PairRemovalOptions& removal,
-  PairRemovalLayoutResult& result)
+/// `a` ∪ `b`, sorted (candidate indices; the groups are disjoint, so no duplicates arise).
+std::vector<int> merged(std::vector<int> a, const std::vector<int>& b)
 {
-  const auto start = std::chrono::steady_clock::now();
-  const MatchingProblem original = makeMatchingProblem(mesh, graph, options.alpha);
-  const PairNeighbourhood neighbourhood(mesh, graph, original, result.candidates, pairOfEdge);
+  a.insert(a.end(), b.begin(), b.end());
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+/// One flag per edge of G: 1 for a crossing edge (addPairCrossings), which exists only while its
+/// pair is removed; empty when the graph has no crossing edges.
+std::vector<char> crossingFlags(const std::vector<int>& pairOfEdge)
+{
   std::vector<char> crossing;
   for (const int p : pairOfEdge)
     crossing.push_back(p >= 0 ? 1 : 0);
-  std::vector<std::vector<int>> noGoods; // in G ids, gathered over all solves
-  // The instance's size without the crossing edges, so that they do not cut the budget.
+  return crossing;
+}
+
+/// The total node budget of the attempts: the work budget divided by the instance's size, kept
+/// between one attempt's nodes and the total cap. The size leaves out the crossing edges, so that
+/// adding them does not cut the budget.
+long long attemptNodeBudget(const MatchingProblem& original,
+  const std::vector<char>& crossing,
+  const PairRemovalOptions& removal)
+{
   const long long edgesOfG =
     static_cast<long long>(original.edges.size()) - std::count(crossing.begin(), crossing.end(), 1);
-  result.nodeBudget = std::min(removal.maximumTotalNodes,
+  return std::min(removal.maximumTotalNodes,
     std::max(removal.attemptMaximumNodes,
       removal.maximumTotalWork /
         std::max<long long>(1, static_cast<long long>(original.numberOfNodes) * edgesOfG)));
-  // A removal attempt is a heuristic step: a work budget (the same on every machine) and at most
-  // the time limit keep hopeless attempts, whose penalty edges make the gap huge, short.
+}
+
+/// The solver options of a removal attempt. An attempt is a heuristic step: a work budget (the
+/// same on every machine) and at most the time limit keep hopeless attempts, whose penalty edges
+/// make the gap huge, short.
+OptimalLayoutOptions attemptOptionsOf(const OptimalLayoutOptions& options,
+  const PairRemovalOptions& removal)
+{
   OptimalLayoutOptions attemptOptions = options;
   attemptOptions.matching.maxNodes = removal.attemptMaximumNodes;
   attemptOptions.matching.cbcFallback = false; // CBC would take the rest of the time limit
@@ -163,7 +171,96 @@ void chooseGreedily(const QuadMesh& mesh,
   attemptOptions.matching.timeLimitSeconds = removal.safetyCapSeconds;
   attemptOptions.matching.branchAndBoundMaximumMatchings =
     std::min(options.matching.branchAndBoundMaximumMatchings, removal.attemptMaximumNodes);
-  const auto attempt = [&](const std::vector<int>& pairs, Step& step, MatchingProblem& program)
+  return attemptOptions;
+}
+
+/// The nodes that the penalty edges of `selection` (program ids of `fixed`) cover: ports whose
+/// partners the removal took away.
+std::vector<int> penaltyNodesOf(const FixedRemovalProblem& fixed, const std::vector<int>& selection)
+{
+  std::vector<int> nodes;
+  for (const int e : selection)
+    if (fixed.originalOfEdge[e] < 0)
+      nodes.push_back(fixed.problem.edges[e].u);
+  return nodes;
+}
+
+/// The penalty nodes of the conflict-free relaxation of `fixed` (one matching): when even it
+/// needs a penalty edge the removal is infeasible, and these are the ports to grow the group by.
+/// Spares the full solve (up to attemptMaximumNodes matchings) of most hopeless groups.
+std::vector<int> relaxationPenaltyNodes(const FixedRemovalProblem& fixed,
+  const OptimalLayoutOptions& options)
+{
+  const MinCostMatching relaxation(fixed.problem, options.matching.virtualNodeGadget);
+  std::vector<double> cost;
+  for (const MatchingEdge& edge : fixed.problem.edges)
+    cost.push_back(edge.weight);
+  std::vector<int> selected;
+  double value = 0;
+  if (!relaxation.solve(cost, std::vector<char>(cost.size(), 1), selected, value))
+    return {};
+  return penaltyNodesOf(fixed, selected);
+}
+
+/// The greedy choice (DESIGN §9). A pair often cannot go alone: the ports whose separatrices
+/// ended at it may have no other partner (PairNeighbourhood). So the attempts work on groups:
+/// first every disjoint candidate at once, shrunk by the pairs that leave a port alone; then,
+/// closest first, each remaining candidate grown by the pairs at the ports it leaves alone
+/// (chains of pairs along a chord). A group is kept when its Proposition 1 program (with the
+/// pairs kept so far) is feasible without penalty edges, valid, and dearer by at most the pair
+/// weight per pair of the group. Ports left without any edge are found before a solve (cheap);
+/// the solve's penalty edges find the others.
+///
+/// One object per choice, so that the steps share the original program, the no-good rows
+/// gathered over all solves and the best layout so far without passing them around.
+class GreedyChoice
+{
+public:
+  GreedyChoice(const QuadMesh& mesh,
+    const PortGraph& graph,
+    const std::vector<int>& pairOfEdge,
+    const OptimalLayoutOptions& options,
+    const PairRemovalOptions& removal,
+    PairRemovalLayoutResult& result)
+    : start(std::chrono::steady_clock::now())
+    , mesh(mesh)
+    , graph(graph)
+    , options(options)
+    , removal(removal)
+    , result(result)
+    , original(makeMatchingProblem(mesh, graph, options.alpha))
+    , neighbourhood(mesh, graph, original, result.candidates, pairOfEdge)
+    , crossing(crossingFlags(pairOfEdge))
+    , attemptOptions(attemptOptionsOf(options, removal))
+  {
+    result.nodeBudget = attemptNodeBudget(original, crossing, removal);
+  }
+
+  /// Chooses result.removed and fills the result with the best layout found.
+  void run()
+  {
+    if (!attempt({}, best, bestProgram).accepted)
+    {
+      result.optimal = best.optimal; // as optimiseLayout: B's layout when nothing better is valid
+      result.optimal.fellBackToBaseComplex = true;
+      result.optimal.message = "no valid layout found; returning B";
+      return;
+    }
+    removeDisjointAtOnce();
+    removeGrownGroups();
+    std::sort(result.removed.begin(), result.removed.end());
+    result.optimal = std::move(best.optimal);
+    result.programMatching = result.optimal.matching;
+    result.optimal.matching.selectedEdges = best.realEdges;
+    result.program = std::move(bestProgram);
+  }
+
+private:
+  /// Solves the program of G with `pairs` removed (and the no-good rows gathered so far). `step`
+  /// and `program` receive the solve and its program; `step` stays untouched when the
+  /// relaxation already shows the removal infeasible. The empty set is B's own program, solved
+  /// with the full options.
+  Attempt attempt(const std::vector<int>& pairs, Step& step, MatchingProblem& program)
   {
     std::vector<SingularityPair> chosen;
     std::vector<std::pair<Vertex, Vertex>> vertices;
@@ -180,57 +277,43 @@ void chooseGreedily(const QuadMesh& mesh,
     program = fixed.problem;
     if (!pairs.empty())
     {
-      // The conflict-free relaxation first, one matching: when even it needs a penalty edge the
-      // removal is infeasible, and its penalty nodes are the ports to grow the group by. Spares
-      // the full solve (up to attemptMaximumNodes matchings) of most hopeless groups.
-      const MinCostMatching relaxation(fixed.problem, options.matching.virtualNodeGadget);
-      std::vector<double> cost;
-      for (const MatchingEdge& edge : fixed.problem.edges)
-        cost.push_back(edge.weight);
-      std::vector<int> selected;
-      double value = 0;
-      if (relaxation.solve(cost, std::vector<char>(cost.size(), 1), selected, value))
-        for (const int e : selected)
-          if (fixed.originalOfEdge[e] < 0)
-            outcome.penaltyNodes.push_back(fixed.problem.edges[e].u);
+      outcome.penaltyNodes = relaxationPenaltyNodes(fixed, options);
       if (!outcome.penaltyNodes.empty())
         return outcome;
     }
+    step = solveFixed(fixed, vertices, pairs.empty() ? options : attemptOptions);
+    ++result.solves;
+    if (!pairs.empty())
+      result.attemptNodes += std::max(1, step.optimal.matching.iterations);
+    // The rows the safety net added hold for every later attempt too (they are in G ids).
+    for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
+      noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
+    program = fixed.problem;
+    outcome.penaltyNodes = penaltyNodesOf(fixed, step.programSelection);
+    outcome.accepted = step.valid && outcome.penaltyNodes.empty();
+    return outcome;
+  }
+
+  /// The safety-net solve of `fixed`, whose removed pairs are `vertices`; a selection with a
+  /// penalty edge stops it at once (no layout fix can make it acceptable).
+  Step solveFixed(FixedRemovalProblem& fixed,
+    const std::vector<std::pair<Vertex, Vertex>>& vertices,
+    const OptimalLayoutOptions& solveOptions) const
+  {
     ProgramMap map;
     map.toGraph = [&](const std::vector<int>& s) { return originalEdges(fixed, s); };
     map.removalEdges = [](const Layout&, int) { return std::vector<int>{}; };
     map.programEdge = [&](int g) { return fixed.edgeOfOriginal[g]; };
     map.hopeless = [&](const std::vector<int>& s) { return usesPenaltyEdge(fixed, s); };
     const auto removedVertices = [&](const std::vector<int>&) { return vertices; };
-    step = solveWithSafetyNet(
-      mesh, graph, pairs.empty() ? options : attemptOptions, fixed.problem, map, removedVertices);
-    ++result.solves;
-    if (!pairs.empty())
-      result.attemptNodes += std::max(1, step.optimal.matching.iterations);
-    for (size_t r = keptRows; r < fixed.problem.noGoods.size(); ++r)
-      noGoods.push_back(originalEdges(fixed, fixed.problem.noGoods[r]));
-    program = fixed.problem;
-    for (const int e : step.programSelection)
-      if (fixed.originalOfEdge[e] < 0)
-        outcome.penaltyNodes.push_back(fixed.problem.edges[e].u);
-    outcome.accepted = step.valid && outcome.penaltyNodes.empty();
-    return outcome;
-  };
-  Step best;
-  MatchingProblem bestProgram;
-  if (!attempt({}, best, bestProgram).accepted)
-  {
-    result.optimal = best.optimal; // as optimiseLayout: B's layout when nothing better is valid
-    result.optimal.fellBackToBaseComplex = true;
-    result.optimal.message = "no valid layout found; returning B";
-    return;
+    return solveWithSafetyNet(mesh, graph, solveOptions, fixed.problem, map, removedVertices);
   }
-  const auto elapsed = [&]
-  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  int& attempts = result.attempts;
-  const auto outOfAttempts = [&]
+
+  /// True (and result.stoppedEarly set) once the attempts, the node budget or the safety cap
+  /// are used up.
+  bool outOfAttempts()
   {
-    if (attempts >= removal.maximumAttempts || result.attemptNodes >= result.nodeBudget)
+    if (result.attempts >= removal.maximumAttempts || result.attemptNodes >= result.nodeBudget)
     {
       result.stoppedEarly = true;
       return true;
@@ -241,30 +324,22 @@ void chooseGreedily(const QuadMesh& mesh,
       return true;
     }
     return false;
-  };
-  const auto merged = [](std::vector<int> a, const std::vector<int>& b)
+  }
+
+  double elapsed() const
   {
-    a.insert(a.end(), b.begin(), b.end());
-    std::sort(a.begin(), a.end());
-    return a;
-  };
-  // Tries result.removed + group; keeps it when accepted and cheap enough. Returns the attempt.
-  const auto tryGroup = [&](const std::vector<int>& group)
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  /// Tries result.removed + group; keeps it when accepted and cheap enough. Returns the attempt.
+  Attempt tryGroup(const std::vector<int>& group)
   {
-    ++attempts;
+    ++result.attempts;
     Step step;
     MatchingProblem program;
     const std::vector<int> tried = merged(result.removed, group);
     Attempt outcome = attempt(tried, step, program);
-    if (outcome.accepted &&
-      step.optimal.matching.objective >
-        best.optimal.matching.objective + removal.pairWeight * group.size())
-    {
-      outcome.accepted = false;
-      ++result.refusedTooDear;
-    }
-    else if (!outcome.accepted)
-      ++(outcome.penaltyNodes.empty() ? result.refusedInvalid : result.refusedUnmatched);
+    refuseOrCount(outcome, step, group.size());
     if (outcome.accepted)
     {
       best = std::move(step);
@@ -272,24 +347,26 @@ void chooseGreedily(const QuadMesh& mesh,
       result.removed = tried;
     }
     return outcome;
-  };
-
-  // 1. Every disjoint candidate at once, closest first; the pairs that leave a port alone are
-  // dropped (before the solve for ports without any edge, after it for penalty edges).
-  std::vector<int> group;
-  {
-    std::vector<char> used(mesh.numberOfVertices(), 0);
-    for (int p = 0; p < static_cast<int>(result.candidates.size()); ++p)
-    {
-      const SingularityPair& pair = result.candidates[p];
-      if (!used[pair.valence3] && !used[pair.valence5])
-      {
-        group.push_back(p);
-        used[pair.valence3] = used[pair.valence5] = 1;
-      }
-    }
   }
-  const auto drop = [&](std::vector<int>& pairs, const std::vector<int>& lonely)
+
+  /// The refusal bookkeeping: an accepted attempt dearer than the best by more than the pair
+  /// weight per pair of the group is refused; every refusal is counted by its reason.
+  void refuseOrCount(Attempt& outcome, const Step& step, size_t groupSize)
+  {
+    if (outcome.accepted &&
+      step.optimal.matching.objective >
+        best.optimal.matching.objective + removal.pairWeight * groupSize)
+    {
+      outcome.accepted = false;
+      ++result.refusedTooDear;
+    }
+    else if (!outcome.accepted)
+      ++(outcome.penaltyNodes.empty() ? result.refusedInvalid : result.refusedUnmatched);
+  }
+
+  /// Drops from `pairs` the pairs that take the base edges of the `lonely` port nodes. False
+  /// when no such pair is in `pairs` (dropping cannot help).
+  bool drop(std::vector<int>& pairs, const std::vector<int>& lonely) const
   {
     std::vector<int> culprits;
     for (const int node : lonely)
@@ -306,79 +383,142 @@ void chooseGreedily(const QuadMesh& mesh,
       pairs.begin(), pairs.end(), culprits.begin(), culprits.end(), std::back_inserter(kept));
     pairs = kept;
     return true;
-  };
-  std::sort(group.begin(), group.end());
-  while (!group.empty() && !outOfAttempts())
-  {
-    while (!group.empty())
-    {
-      const std::vector<int> orphans = neighbourhood.orphanedPorts(group);
-      if (orphans.empty() || !drop(group, orphans))
-        break;
-    }
-    if (group.empty())
-      break;
-    const Attempt outcome = tryGroup(group);
-    if (outcome.accepted || outcome.penaltyNodes.empty() || !drop(group, outcome.penaltyNodes))
-      break;
   }
 
-  // 2. Closest first, each candidate not yet taken, grown by the pairs at the ports it leaves
-  // alone until no port is left alone, no pair is there to add, or the group is too large.
-  // Passes repeat while one keeps a group: a kept group changes which ports are left alone.
-  // Measured: growth 12 and 6 passes remove no more pairs (suzanne_subdiv_f500/f2000,
-  // fandisk_like_f2000); the groups end at ports whose singularity has no free candidate.
-  constexpr int maximumGrowth = 6, maximumPasses = 3;
-  std::set<std::vector<int>> triedGroups; // removed ∪ group, as tried
-  for (int pass = 0, kept = 1; pass < maximumPasses && kept > 0 && !outOfAttempts(); ++pass)
+  /// Every candidate sharing no vertex with a closer one (the candidates come closest first).
+  std::vector<int> disjointCandidates() const
   {
-    kept = 0;
-    for (int p = 0; p < static_cast<int>(result.candidates.size()) && !outOfAttempts(); ++p)
+    std::vector<int> group;
+    std::vector<char> used(mesh.numberOfVertices(), 0);
+    for (int p = 0; p < static_cast<int>(result.candidates.size()); ++p)
     {
-      const SingularityPair& candidate = result.candidates[p];
-      bool free = true;
-      for (const int q : result.removed)
-        free = free && candidate.valence3 != result.candidates[q].valence3 &&
-          candidate.valence5 != result.candidates[q].valence5;
-      if (!free)
-        continue;
-      group = { p };
-      for (int growth = 0; growth <= maximumGrowth && !outOfAttempts(); ++growth)
+      const SingularityPair& pair = result.candidates[p];
+      if (!used[pair.valence3] && !used[pair.valence5])
       {
-        const std::vector<int> all = merged(result.removed, group);
-        std::vector<int> lonely = neighbourhood.orphanedPorts(all);
-        if (lonely.empty())
-        {
-          if (!triedGroups.insert(all).second)
-            break;
-          const Attempt outcome = tryGroup(group);
-          if (outcome.accepted)
-          {
-            ++kept;
-            break;
-          }
-          lonely = outcome.penaltyNodes;
-        }
-        if (lonely.empty())
-          break; // invalid layout or too dear: growing does not help
-        std::vector<int> added;
-        for (const int node : lonely)
-        {
-          const int q = neighbourhood.pairAtPort(node, merged(all, added));
-          if (q >= 0)
-            added.push_back(q);
-        }
-        if (added.empty())
-          break;
-        group = merged(group, added);
+        group.push_back(p);
+        used[pair.valence3] = used[pair.valence5] = 1;
       }
     }
+    return group;
   }
-  std::sort(result.removed.begin(), result.removed.end());
-  result.optimal = std::move(best.optimal);
-  result.programMatching = result.optimal.matching;
-  result.optimal.matching.selectedEdges = best.realEdges;
-  result.program = std::move(bestProgram);
+
+  /// 1. Every disjoint candidate at once, closest first; the pairs that leave a port alone are
+  /// dropped (before the solve for ports without any edge, after it for penalty edges).
+  void removeDisjointAtOnce()
+  {
+    std::vector<int> group = disjointCandidates();
+    std::sort(group.begin(), group.end());
+    while (!group.empty() && !outOfAttempts())
+    {
+      while (!group.empty())
+      {
+        const std::vector<int> orphans = neighbourhood.orphanedPorts(group);
+        if (orphans.empty() || !drop(group, orphans))
+          break;
+      }
+      if (group.empty())
+        break;
+      const Attempt outcome = tryGroup(group);
+      if (outcome.accepted || outcome.penaltyNodes.empty() || !drop(group, outcome.penaltyNodes))
+        break;
+    }
+  }
+
+  /// Whether candidate p shares no vertex of its kind with a removed pair.
+  bool isFree(int p) const
+  {
+    const SingularityPair& candidate = result.candidates[p];
+    bool free = true;
+    for (const int q : result.removed)
+      free = free && candidate.valence3 != result.candidates[q].valence3 &&
+        candidate.valence5 != result.candidates[q].valence5;
+    return free;
+  }
+
+  /// 2. Closest first, each candidate not yet taken, grown by the pairs at the ports it leaves
+  /// alone until no port is left alone, no pair is there to add, or the group is too large.
+  /// Passes repeat while one keeps a group: a kept group changes which ports are left alone.
+  /// Measured: growth 12 and 6 passes remove no more pairs (suzanne_subdiv_f500/f2000,
+  /// fandisk_like_f2000); the groups end at ports whose singularity has no free candidate.
+  void removeGrownGroups()
+  {
+    constexpr int maximumPasses = 3;
+    std::set<std::vector<int>> triedGroups; // removed ∪ group, as tried
+    for (int pass = 0, kept = 1; pass < maximumPasses && kept > 0 && !outOfAttempts(); ++pass)
+    {
+      kept = 0;
+      for (int p = 0; p < static_cast<int>(result.candidates.size()) && !outOfAttempts(); ++p)
+        if (isFree(p) && growAndTry(p, triedGroups))
+          ++kept;
+    }
+  }
+
+  /// Grows the group {p} and tries it after each growth (unless result.removed ∪ group was tried
+  /// before); true when a group was kept.
+  bool growAndTry(int p, std::set<std::vector<int>>& triedGroups)
+  {
+    constexpr int maximumGrowth = 6;
+    std::vector<int> group = { p };
+    for (int growth = 0; growth <= maximumGrowth && !outOfAttempts(); ++growth)
+    {
+      const std::vector<int> all = merged(result.removed, group);
+      std::vector<int> lonely = neighbourhood.orphanedPorts(all);
+      if (lonely.empty())
+      {
+        if (!triedGroups.insert(all).second)
+          return false;
+        const Attempt outcome = tryGroup(group);
+        if (outcome.accepted)
+          return true;
+        lonely = outcome.penaltyNodes;
+      }
+      if (lonely.empty())
+        return false; // invalid layout or too dear: growing does not help
+      const std::vector<int> added = pairsAtPorts(lonely, all);
+      if (added.empty())
+        return false;
+      group = merged(group, added);
+    }
+    return false;
+  }
+
+  /// One free pair per lonely port node (the pair at that port, disjoint from `all` and from
+  /// the pairs added before it), in the order of the nodes.
+  std::vector<int> pairsAtPorts(const std::vector<int>& lonely, const std::vector<int>& all) const
+  {
+    std::vector<int> added;
+    for (const int node : lonely)
+    {
+      const int q = neighbourhood.pairAtPort(node, merged(all, added));
+      if (q >= 0)
+        added.push_back(q);
+    }
+    return added;
+  }
+
+  const std::chrono::steady_clock::time_point start; ///< of the choice, for the safety cap
+  const QuadMesh& mesh;
+  const PortGraph& graph;
+  const OptimalLayoutOptions& options;
+  const PairRemovalOptions& removal;
+  PairRemovalLayoutResult& result;
+  const MatchingProblem original;
+  const PairNeighbourhood neighbourhood;
+  const std::vector<char> crossing;
+  const OptimalLayoutOptions attemptOptions;
+  std::vector<std::vector<int>> noGoods; ///< in G ids, gathered over all solves
+  Step best;                             ///< the best accepted solve so far (B's at first)
+  MatchingProblem bestProgram;           ///< its program
+};
+
+void chooseGreedily(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const std::vector<int>& pairOfEdge,
+  const OptimalLayoutOptions& options,
+  const PairRemovalOptions& removal,
+  PairRemovalLayoutResult& result)
+{
+  GreedyChoice(mesh, graph, pairOfEdge, options, removal, result).run();
 }
 
 /// The joint choice: one program with selection variables for every candidate.
