@@ -18,20 +18,7 @@ struct Rectangle
 {
   std::int64_t w = 1, h = 1;
 
-  ExactPoint corner(int i) const
-  {
-    switch (i & 3)
-    {
-      case 0:
-        return { 0, 0, 1 };
-      case 1:
-        return { w, 0, 1 };
-      case 2:
-        return { w, h, 1 };
-      default:
-        return { 0, h, 1 };
-    }
-  }
+  ExactPoint corner(int i) const { return rectangleCorner(i, w, h); }
   ExactLine side(int i) const
   {
     switch (i & 3)

@@ -257,20 +257,7 @@ bool patchGridLines(const PatchGrids& grids,
     return -1;
   };
   const auto corner = [&](int P, int i) -> ExactPoint
-  {
-    const std::int64_t W = grids.faceSize[P][0], H = grids.faceSize[P][1];
-    switch (i & 3)
-    {
-      case 0:
-        return { 0, 0, 1 };
-      case 1:
-        return { W, 0, 1 };
-      case 2:
-        return { W, H, 1 };
-      default:
-        return { 0, H, 1 };
-    }
-  };
+  { return rectangleCorner(i, grids.faceSize[P][0], grids.faceSize[P][1]); };
   std::vector<Halfedge> sides;
   for (const int e : edges)
   {

@@ -32,6 +32,23 @@ inline bool operator!=(const ExactPoint& a, const ExactPoint& b)
   return !(a == b);
 }
 
+/// Corner i (mod 4) of the rectangle [0, w] × [0, h]: (0,0), (w,0), (w,h), (0,h) — a face's unit
+/// square for w = h = 1, a patch's a×b grid in the layout on B's patch grids (DESIGN §10).
+inline ExactPoint rectangleCorner(int i, std::int64_t w, std::int64_t h)
+{
+  switch (i & 3)
+  {
+    case 0:
+      return { 0, 0, 1 };
+    case 1:
+      return { w, 0, 1 };
+    case 2:
+      return { w, h, 1 };
+    default:
+      return { 0, h, 1 };
+  }
+}
+
 /// The line a·X + b·Y + c·W = 0 in homogeneous coordinates (X, Y, W) = (x, y, denominator),
 /// normalised by the gcd of (a, b, c). Lines through points of denominator ≤ n have
 /// coefficients ≤ 2n².
