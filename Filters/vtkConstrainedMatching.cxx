@@ -191,6 +191,82 @@ void vtkConstrainedMatching::RemoveAllRefusedPairs()
 }
 
 //------------------------------------------------------------------------------
+ql::OptimalLayoutOptions vtkConstrainedMatching::MakeLayoutOptions()
+{
+  ql::OptimalLayoutOptions options;
+  options.alpha = this->Alpha;
+  options.matching.timeLimitSeconds = this->TimeLimit;
+  options.matching.strategy = toStrategy(this->Strategy);
+  options.matching.threads = this->Threads;
+  options.matching.relativeGap = this->RelativeGap;
+  // Progress over the solve's share [0.1, 0.8]; AbortExecute (set by an observer of the
+  // ProgressEvent, e.g. ParaView's or the CLI's Ctrl-C) stops it with the best layout so far.
+  // The incumbent and bound go to the observers as ProgressIncumbent/ProgressBound.
+  options.matching.progress = [this](const ql::MatchingProgress& report)
+  {
+    this->ProgressIncumbent = report.incumbent;
+    this->ProgressBound = report.bound;
+    this->UpdateProgress(0.1 + 0.7 * report.timeUsed);
+    return !this->GetAbortExecute();
+  };
+  // The layout's build and check after the solve: [0.8, 0.9], not stopped by an abort (the
+  // best layout found is the output then).
+  options.layoutProgress = [this](double done)
+  {
+    this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
+    this->UpdateProgress(0.8 + 0.1 * done);
+  };
+  return options;
+}
+
+//------------------------------------------------------------------------------
+ql::PairRemovalLayoutResult vtkConstrainedMatching::Optimise(const ql::QuadMesh& mesh,
+  const ql::PortGraph& graph,
+  ql::OptimalLayoutOptions options)
+{
+  ql::PairRemovalLayoutResult removal;
+  if (!this->RemoveSingularityPairs)
+  {
+    // The per-face layout is the remesher's to build (from the selection): the safety net
+    // checks on B's patch grids, so this stage does not grow with subdivision (DESIGN §10).
+    options.perFaceLayout = false;
+    removal.optimal = ql::optimiseLayout(mesh, graph, options);
+    return removal;
+  }
+  ql::PairRemovalOptions pairOptions;
+  pairOptions.pairs.maximumSize = this->MaximumPairSize;
+  pairOptions.pairWeight = this->PairWeight;
+  for (const auto& [v3, v5] : this->RefusedPairs)
+    pairOptions.refused.emplace_back(static_cast<ql::Vertex>(v3), static_cast<ql::Vertex>(v5));
+  removal = ql::optimiseLayoutRemovingPairs(mesh, graph, options, pairOptions);
+  if (removal.safetyCapStruck)
+    vtkWarningMacro(<< "The pair choice reached its wall-clock safety cap of "
+                    << pairOptions.safetyCapSeconds << " s after " << removal.attempts
+                    << " attempts: the pairs removed depend on this machine's speed.");
+  return removal;
+}
+
+//------------------------------------------------------------------------------
+bool vtkConstrainedMatching::ReportStatus(const ql::OptimalLayoutResult& result)
+{
+  const ql::MatchingResult& m = result.matching;
+  if (m.status == ql::SolveStatus::Failed || m.status == ql::SolveStatus::Infeasible)
+  {
+    vtkErrorMacro(<< "The matching failed: " << m.message);
+    return false;
+  }
+  if (m.status == ql::SolveStatus::TimeLimit)
+    vtkWarningMacro(<< "Time limit of " << this->TimeLimit << " s reached: returning the best "
+                    << "layout found (objective " << m.objective << ", gap " << m.gap << ").");
+  if (m.status == ql::SolveStatus::Aborted)
+    vtkWarningMacro(<< "Aborted: returning the best layout found so far (objective " << m.objective
+                    << ", gap " << m.gap << ").");
+  if (result.fellBackToBaseComplex)
+    vtkWarningMacro(<< result.message);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -229,70 +305,16 @@ int vtkConstrainedMatching::RequestData(vtkInformation* vtkNotUsed(request),
     const ql::PortGraph graph = ql::assemblePortGraph(mesh, traces, records, epsilon);
     this->UpdateProgress(0.1);
 
-    ql::OptimalLayoutOptions options;
-    options.alpha = this->Alpha;
-    options.matching.timeLimitSeconds = this->TimeLimit;
-    options.matching.strategy = toStrategy(this->Strategy);
-    options.matching.threads = this->Threads;
-    options.matching.relativeGap = this->RelativeGap;
-    // Progress over the solve's share [0.1, 0.8]; AbortExecute (set by an observer of the
-    // ProgressEvent, e.g. ParaView's or the CLI's Ctrl-C) stops it with the best layout so far.
-    // The incumbent and bound go to the observers as ProgressIncumbent/ProgressBound.
-    options.matching.progress = [this](const ql::MatchingProgress& report)
-    {
-      this->ProgressIncumbent = report.incumbent;
-      this->ProgressBound = report.bound;
-      this->UpdateProgress(0.1 + 0.7 * report.timeUsed);
-      return !this->GetAbortExecute();
-    };
-    // The layout's build and check after the solve: [0.8, 0.9], not stopped by an abort (the
-    // best layout found is the output then).
-    options.layoutProgress = [this](double done)
-    {
-      this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
-      this->UpdateProgress(0.8 + 0.1 * done);
-    };
-    ql::PairRemovalLayoutResult removal;
-    if (this->RemoveSingularityPairs)
-    {
-      ql::PairRemovalOptions pairOptions;
-      pairOptions.pairs.maximumSize = this->MaximumPairSize;
-      pairOptions.pairWeight = this->PairWeight;
-      for (const auto& [v3, v5] : this->RefusedPairs)
-        pairOptions.refused.emplace_back(static_cast<ql::Vertex>(v3), static_cast<ql::Vertex>(v5));
-      removal = ql::optimiseLayoutRemovingPairs(mesh, graph, options, pairOptions);
-      if (removal.safetyCapStruck)
-        vtkWarningMacro(<< "The pair choice reached its wall-clock safety cap of "
-                        << pairOptions.safetyCapSeconds << " s after " << removal.attempts
-                        << " attempts: the pairs removed depend on this machine's speed.");
-    }
-    else
-    {
-      // The per-face layout is the remesher's to build (from the selection): the safety net
-      // checks on B's patch grids, so this stage does not grow with subdivision (DESIGN §10).
-      options.perFaceLayout = false;
-      removal.optimal = ql::optimiseLayout(mesh, graph, options);
-    }
+    const ql::OptimalLayoutOptions options = this->MakeLayoutOptions();
+    ql::PairRemovalLayoutResult removal = this->Optimise(mesh, graph, options);
     ql::OptimalLayoutResult& result = removal.optimal;
     this->ProgressIncumbent = this->ProgressBound = vtkMath::Nan();
     this->UpdateProgress(0.9);
-
-    const ql::MatchingResult& m = result.matching;
-    if (m.status == ql::SolveStatus::Failed || m.status == ql::SolveStatus::Infeasible)
-    {
-      vtkErrorMacro(<< "The matching failed: " << m.message);
+    if (!this->ReportStatus(result))
       return 0;
-    }
-    if (m.status == ql::SolveStatus::TimeLimit)
-      vtkWarningMacro(<< "Time limit of " << this->TimeLimit << " s reached: returning the best "
-                      << "layout found (objective " << m.objective << ", gap " << m.gap << ").");
-    if (m.status == ql::SolveStatus::Aborted)
-      vtkWarningMacro(<< "Aborted: returning the best layout found so far (objective "
-                      << m.objective << ", gap " << m.gap << ").");
-    if (result.fellBackToBaseComplex)
-      vtkWarningMacro(<< result.message);
 
     // With pair removal the selection may hold crossing edges, which only removal.graph has.
+    const ql::MatchingResult& m = result.matching;
     const ql::PortGraph& selectedFrom = this->RemoveSingularityPairs ? removal.graph : graph;
     vtkNew<vtkPolyData> selected;
     vtkPortGraphPolyData::Write(mesh, geometry, selectedFrom, m.selectedEdges, selected);

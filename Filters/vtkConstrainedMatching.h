@@ -50,6 +50,15 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+namespace ql
+{
+class QuadMesh;
+struct PortGraph;
+struct OptimalLayoutOptions;
+struct OptimalLayoutResult;
+struct PairRemovalLayoutResult;
+}
+
 class QUADLAYOUTFILTERS_EXPORT vtkConstrainedMatching : public vtkPolyDataAlgorithm
 {
 public:
@@ -146,6 +155,17 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The solver's options from this filter's parameters, with progress and abort wired in.
+  ql::OptimalLayoutOptions MakeLayoutOptions();
+  /// The optimal layout, removing singularity pairs when asked (the result's graph then holds
+  /// the crossing edges the selection may use).
+  ql::PairRemovalLayoutResult Optimise(const ql::QuadMesh& mesh,
+    const ql::PortGraph& graph,
+    ql::OptimalLayoutOptions options);
+  /// Warnings for a time limit, an abort or the fallback to B; false (after an error) when the
+  /// matching failed.
+  bool ReportStatus(const ql::OptimalLayoutResult& result);
 
   double Alpha = 10.0;
   double TimeLimit = 60.0;
