@@ -30,6 +30,58 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+struct GraphFigures
+{
+  double epsilon = 0.0;
+  double graphSeconds = 0.0;
+  double conflictSeconds = 0.0;
+  bool conflictsCounted = false;
+};
+
+// The counts ParaView's Information panel and `quadlayout stats` show, as field data.
+void addGraphFields(const ql::QuadMesh& mesh,
+  const ql::PortGraph& graph,
+  const ql::ConflictSets& conflicts,
+  const GraphFigures& figures,
+  vtkFieldData* fields)
+{
+  namespace arrays = vtkQuadLayoutArrays;
+  int singular = 0;
+  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    singular += mesh.isSingular(v) ? 1 : 0;
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfSingularities, singular);
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfGraphNodes, graph.numberOfNodes());
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfBaseComplexEdges, graph.numberOfBaseEdges);
+  if (figures.conflictsCounted)
+  {
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfDisjointConflicts, static_cast<long long>(conflicts.disjoint.size()));
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfDiagonalConflicts, static_cast<long long>(conflicts.diagonal.size()));
+    vtkQuadLayoutFieldData::AddInt(
+      fields, arrays::NumberOfFlatConflicts, static_cast<long long>(conflicts.flat.size()));
+  }
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::Epsilon, figures.epsilon);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::GraphSeconds, figures.graphSeconds);
+  vtkQuadLayoutFieldData::AddDouble(fields, arrays::ConflictSeconds, figures.conflictSeconds);
+}
+
+// Every conflicting pair of edge ids as a 2-component array (OutputConflictPairs).
+void addConflictPairs(const ql::ConflictSets& conflicts, vtkFieldData* fields)
+{
+  vtkNew<vtkIdTypeArray> pairs;
+  pairs->SetName(vtkQuadLayoutArrays::ConflictPairs);
+  pairs->SetNumberOfComponents(2);
+  for (const auto& [e, f] : conflicts.all())
+  {
+    const vtkIdType tuple[2] = { e, f };
+    pairs->InsertNextTypedTuple(tuple);
+  }
+  fields->AddArray(pairs);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -113,45 +165,14 @@ int vtkPortGraphBuilder::RequestData(vtkInformation* vtkNotUsed(request),
 
     vtkNew<vtkPolyData> passed, lines;
     passed->ShallowCopy(input);
-    vtkFieldData* fields = passed->GetFieldData();
-    int singular = 0;
-    for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-      singular += mesh.isSingular(v) ? 1 : 0;
-    vtkQuadLayoutFieldData::AddInt(fields, vtkQuadLayoutArrays::NumberOfSingularities, singular);
-    vtkQuadLayoutFieldData::AddInt(
-      fields, vtkQuadLayoutArrays::NumberOfGraphNodes, graph.numberOfNodes());
-    vtkQuadLayoutFieldData::AddInt(
-      fields, vtkQuadLayoutArrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));
-    vtkQuadLayoutFieldData::AddInt(
-      fields, vtkQuadLayoutArrays::NumberOfBaseComplexEdges, graph.numberOfBaseEdges);
-    if (this->ComputeConflictCounts || this->OutputConflictPairs)
-    {
-      vtkQuadLayoutFieldData::AddInt(fields,
-        vtkQuadLayoutArrays::NumberOfDisjointConflicts,
-        static_cast<long long>(conflicts.disjoint.size()));
-      vtkQuadLayoutFieldData::AddInt(fields,
-        vtkQuadLayoutArrays::NumberOfDiagonalConflicts,
-        static_cast<long long>(conflicts.diagonal.size()));
-      vtkQuadLayoutFieldData::AddInt(fields,
-        vtkQuadLayoutArrays::NumberOfFlatConflicts,
-        static_cast<long long>(conflicts.flat.size()));
-    }
-    vtkQuadLayoutFieldData::AddDouble(fields, vtkQuadLayoutArrays::Epsilon, this->Epsilon);
-    vtkQuadLayoutFieldData::AddDouble(fields, vtkQuadLayoutArrays::GraphSeconds, graphSeconds);
-    vtkQuadLayoutFieldData::AddDouble(
-      fields, vtkQuadLayoutArrays::ConflictSeconds, conflictSeconds);
+    const bool counted = this->ComputeConflictCounts || this->OutputConflictPairs;
+    addGraphFields(mesh,
+      graph,
+      conflicts,
+      { this->Epsilon, graphSeconds, conflictSeconds, counted },
+      passed->GetFieldData());
     if (this->OutputConflictPairs)
-    {
-      vtkNew<vtkIdTypeArray> pairs;
-      pairs->SetName(vtkQuadLayoutArrays::ConflictPairs);
-      pairs->SetNumberOfComponents(2);
-      for (const auto& [e, f] : conflicts.all())
-      {
-        const vtkIdType tuple[2] = { e, f };
-        pairs->InsertNextTypedTuple(tuple);
-      }
-      fields->AddArray(pairs);
-    }
+      addConflictPairs(conflicts, passed->GetFieldData());
 
     std::vector<int> all(graph.edges.size());
     std::iota(all.begin(), all.end(), 0);
