@@ -17,6 +17,7 @@ endif ()
 add_executable(quadlayout
   quadlayout.cxx
   BatchCommand.cxx
+  BenchCommand.cxx
   CommandLine.cxx
   ExportCommand.cxx
   GraphCommand.cxx
