@@ -5,6 +5,7 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h" // vtkQuadMeshCore
 
+#include "BaseComplex/BaseComplex.h"
 #include "Mesh/FeatureCut.h"
 
 #include <vtkCellArray.h>
@@ -157,6 +158,10 @@ int vtkFeatureCut::RequestData(vtkInformation* vtkNotUsed(request),
   vtkQuadLayoutFieldData::AddInt(result->GetFieldData(),
     (std::string(arrays::InputPrefix) + arrays::EulerCharacteristic).c_str(),
     core->mesh.eulerCharacteristic());
+  // Cutting makes the cut's ends and corners boundary vertices, so the cut mesh's singular
+  // vertices are not the input's; reports of the input's singularities read these.
+  vtkQuadLayoutFieldData::AddSingularityCounts(
+    result->GetFieldData(), ql::countSingularities(core->mesh), arrays::InputPrefix);
   vtkQuadLayoutFieldData::AddInt(
     result->GetFieldData(), arrays::NumberOfUncutFeatureEdges, cut.numberOfUncutFeatureEdges);
   output->ShallowCopy(result);

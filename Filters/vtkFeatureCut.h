@@ -17,12 +17,16 @@
  * - point array `InputPointId` (vtkIdTypeArray): the input point each output point copies;
  * - field data as vtkFeatureCurveExtractor's plus `NumberOfCutPoints` (copies added) and
  *   `NumberOfUncutFeatureEdges` (isolated feature edges, one edge between two dangling ends:
- *   there is no point to split, so they stay closed).
+ *   there is no point to split, so they stay closed);
+ * - the uncut input's figures with the prefix `Input`: `InputNumberOfBoundaryLoops`,
+ *   `InputEulerCharacteristic`, `InputNumberOfSingularities`, `InputNumberOfInteriorSingularities`,
+ *   `InputNumberOfBoundarySingularities`, `InputSingularitiesByValence` (the cut turns the
+ *   curves' points into boundary points, so the cut mesh's own counts are not the input's).
  * Without feature edges the output is the input (plus those arrays): the layout is exactly the
  * one of the uncut mesh.
  *
- * The remesher does not glue the two sides of a cut back yet (DESIGN §8's shared counts): a
- * remesh of the output is a mesh with the curves as open seams.
+ * vtkQuadLayoutRemesher glues the two sides of every cut back (DESIGN §8's shared counts per
+ * curve piece), given the cut's `InputPointId`.
  *
  * @sa vtkFeatureCurveExtractor vtkSingularityExtractor
  */

@@ -9,6 +9,10 @@
 #include <string>
 
 class vtkFieldData;
+namespace ql
+{
+struct SingularityCensus;
+}
 
 /**
  * @class vtkQuadLayoutFieldData
@@ -23,6 +27,13 @@ public:
   static void AddDouble(vtkFieldData* fields, const char* name, double value);
   /// Adds a vtkStringArray `name` holding the single value `value`.
   static void AddString(vtkFieldData* fields, const char* name, const std::string& value);
+
+  /// Adds the singular-vertex counts: NumberOfSingularities, NumberOfInteriorSingularities,
+  /// NumberOfBoundarySingularities and the SingularitiesByValence histogram (valence, count;
+  /// interior and boundary together), each name preceded by `prefix`.
+  static void AddSingularityCounts(vtkFieldData* fields,
+    const ql::SingularityCensus& census,
+    const std::string& prefix = "");
 
   /// A new array of type ArrayT named `name` with `components` components and `tuples` tuples.
   template<typename ArrayT>

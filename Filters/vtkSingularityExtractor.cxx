@@ -21,7 +21,6 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <exception>
-#include <map>
 
 vtkStandardNewMacro(vtkSingularityExtractor);
 
@@ -60,24 +59,10 @@ void annotateMesh(vtkPolyData* input,
   output->GetCellData()->AddArray(patchId);
 
   vtkFieldData* fields = output->GetFieldData();
-  int interior = 0, onBoundary = 0;
-  std::map<int, int> byValence;
-  for (const auto& [k, count] : bc.interiorSingularitiesByValence)
-  {
-    interior += count;
-    byValence[k] += count;
-  }
-  for (const auto& [k, count] : bc.boundarySingularitiesByValence)
-  {
-    onBoundary += count;
-    byValence[k] += count;
-  }
-  vtkQuadLayoutFieldData::AddInt(
-    fields, vtkQuadLayoutArrays::NumberOfSingularities, bc.numberOfSingularities);
-  vtkQuadLayoutFieldData::AddInt(
-    fields, vtkQuadLayoutArrays::NumberOfInteriorSingularities, interior);
-  vtkQuadLayoutFieldData::AddInt(
-    fields, vtkQuadLayoutArrays::NumberOfBoundarySingularities, onBoundary);
+  vtkQuadLayoutFieldData::AddSingularityCounts(fields,
+    { bc.interiorSingularitiesByValence,
+      bc.boundarySingularitiesByValence,
+      bc.numberOfSingularities });
   vtkQuadLayoutFieldData::AddInt(
     fields, vtkQuadLayoutArrays::NumberOfSeparatrices, static_cast<int>(bc.separatrices.size()));
   vtkQuadLayoutFieldData::AddInt(
@@ -95,17 +80,6 @@ void annotateMesh(vtkPolyData* input,
     static_cast<int>(mesh.boundaryLoops().size()));
   vtkQuadLayoutFieldData::AddInt(
     fields, vtkQuadLayoutArrays::EulerCharacteristic, mesh.eulerCharacteristic());
-  vtkNew<vtkIntArray> histogram;
-  histogram->SetName(vtkQuadLayoutArrays::SingularitiesByValence);
-  histogram->SetNumberOfComponents(2);
-  histogram->SetComponentName(0, "Valence");
-  histogram->SetComponentName(1, "Count");
-  for (const auto& [k, count] : byValence)
-  {
-    const int tuple[2] = { k, count };
-    histogram->InsertNextTypedTuple(tuple);
-  }
-  fields->AddArray(histogram);
 }
 
 /// Output 1: one vertex cell per singular vertex.

@@ -50,15 +50,23 @@ JsonObject baseComplexFigures(StagePipeline& pipeline)
     cut ? field(cut, inputEuler.c_str()) : field(mesh, arrays::EulerCharacteristic));
   json.add("connected_components", field(validated, arrays::ConnectedComponents));
   json.add("unused_points", field(validated, "NumberOfUnusedPoints"));
-  json.add("singularities", field(mesh, arrays::NumberOfSingularities));
-  json.add("interior_singularities", field(mesh, arrays::NumberOfInteriorSingularities));
-  json.add("boundary_singularities", field(mesh, arrays::NumberOfBoundarySingularities));
+  // The input's singular vertices; on the cut path the base complex (separatrices, traces,
+  // patches below) is the cut mesh's, whose own singularities come apart as cut_mesh_singularities.
+  vtkPolyData* counted = cut ? cut : mesh;
+  const std::string prefix = cut ? arrays::InputPrefix : "";
+  const auto counts = [&](const char* name) { return field(counted, (prefix + name).c_str()); };
+  json.add("singularities", counts(arrays::NumberOfSingularities));
+  json.add("interior_singularities", counts(arrays::NumberOfInteriorSingularities));
+  json.add("boundary_singularities", counts(arrays::NumberOfBoundarySingularities));
   JsonObject byValence;
-  if (vtkDataArray* histogram = mesh->GetFieldData()->GetArray(arrays::SingularitiesByValence))
+  const std::string histogramName = prefix + arrays::SingularitiesByValence;
+  if (vtkDataArray* histogram = counted->GetFieldData()->GetArray(histogramName.c_str()))
     for (vtkIdType i = 0; i < histogram->GetNumberOfTuples(); ++i)
       byValence.add(std::to_string(static_cast<int>(histogram->GetComponent(i, 0))),
         static_cast<long long>(histogram->GetComponent(i, 1)));
   json.add("singularities_by_valence", byValence);
+  if (cut)
+    json.add("cut_mesh_singularities", field(mesh, arrays::NumberOfSingularities));
   json.add("separatrices", field(mesh, arrays::NumberOfSeparatrices));
   json.add("traces", field(mesh, arrays::NumberOfTraces));
   json.add("longest_separatrix", field(mesh, arrays::LongestSeparatrix));

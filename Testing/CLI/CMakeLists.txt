@@ -134,8 +134,14 @@ foreach (mesh IN ITEMS qex_fandisk qm_rockerarm quadwild_joint quadwild_joint_fi
     COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${shared_real}/${mesh}.obj"
       "${dir}/remeshed.obj"
     REGEX "RESULT: PASS")
-  set_tests_properties(CLI.SharpEdgesKept.${mesh} CLI.QuadcheckFeatures.${mesh} PROPERTIES
-    FIXTURES_REQUIRED features-${mesh})
+  # stats.json's figures are the input's (quadcheck's), not the cut mesh's.
+  quadlayout_cli_test(StatsDescribeTheInput.${mesh} EXIT 0 NEEDS "${quadcheck}"
+    "${shared_real}/${mesh}.obj"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_input_figures.py"
+      "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" "${shared_real}/${mesh}.obj" "${dir}"
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.SharpEdgesKept.${mesh} CLI.QuadcheckFeatures.${mesh}
+    CLI.StatsDescribeTheInput.${mesh} PROPERTIES FIXTURES_REQUIRED features-${mesh})
 endforeach ()
 # A glue without counts names the curve pieces that cannot agree; run cuts again without them
 # instead of giving up the whole cut. qex_botijo_quadcover: a chord reaches both sides of one

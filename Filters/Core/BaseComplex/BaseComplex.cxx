@@ -90,6 +90,36 @@ std::pair<int, int> measureGridPatch(const QuadMesh& mesh,
 }
 
 //------------------------------------------------------------------------------
+int SingularityCensus::interior() const
+{
+  int count = 0;
+  for (const auto& [valence, n] : interiorByValence)
+    count += n;
+  return count;
+}
+
+//------------------------------------------------------------------------------
+int SingularityCensus::onBoundary() const
+{
+  return total - interior();
+}
+
+//------------------------------------------------------------------------------
+SingularityCensus countSingularities(const QuadMesh& mesh)
+{
+  SingularityCensus census;
+  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
+    if (mesh.isSingular(v))
+    {
+      ++census.total;
+      auto& histogram =
+        mesh.isBoundaryVertex(v) ? census.boundaryByValence : census.interiorByValence;
+      ++histogram[mesh.valence(v)];
+    }
+  return census;
+}
+
+//------------------------------------------------------------------------------
 BaseComplex extractBaseComplex(const QuadMesh& mesh)
 {
   BaseComplex bc;
@@ -99,14 +129,10 @@ BaseComplex extractBaseComplex(const QuadMesh& mesh)
   for (int t : bc.separatrices)
     bc.longestSeparatrix = std::max(bc.longestSeparatrix, bc.traces.traces[t].length());
 
-  for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    if (mesh.isSingular(v))
-    {
-      ++bc.numberOfSingularities;
-      auto& histogram = mesh.isBoundaryVertex(v) ? bc.boundarySingularitiesByValence
-                                                 : bc.interiorSingularitiesByValence;
-      ++histogram[mesh.valence(v)];
-    }
+  SingularityCensus census = countSingularities(mesh);
+  bc.numberOfSingularities = census.total;
+  bc.interiorSingularitiesByValence = std::move(census.interiorByValence);
+  bc.boundarySingularitiesByValence = std::move(census.boundaryByValence);
 
   UnionFind faces(mesh.numberOfFaces());
   for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)

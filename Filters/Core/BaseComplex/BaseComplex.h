@@ -20,6 +20,19 @@ struct BaseComplexPatch
   bool isGrid() const { return rows > 0; }
 };
 
+/// The singular vertices of a mesh by valence, interior and boundary apart (DESIGN §2).
+struct SingularityCensus
+{
+  std::map<int, int> interiorByValence; ///< valence -> count
+  std::map<int, int> boundaryByValence; ///< valence -> count
+  int total = 0;
+  int interior() const;
+  int onBoundary() const;
+};
+
+/// Counts the singular vertices of `mesh`. Cost: O(V).
+SingularityCensus countSingularities(const QuadMesh& mesh);
+
 /// The base complex B: separatrices, boundary, patches, and the counts the CLI reports.
 struct BaseComplex
 {
