@@ -89,6 +89,12 @@ vtkIdType vtkFeatureCut::GetNumberOfExcludedEdges() const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkFeatureCut::GetExcludedEdgePoint(vtkIdType i, int end) const
+{
+  return this->ExcludedEdges.at(static_cast<size_t>(i))[end ? 1 : 0];
+}
+
+//------------------------------------------------------------------------------
 void vtkFeatureCut::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

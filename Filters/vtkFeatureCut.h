@@ -80,6 +80,8 @@ public:
   void AddExcludedEdge(vtkIdType a, vtkIdType b);
   void RemoveAllExcludedEdges();
   vtkIdType GetNumberOfExcludedEdges() const;
+  /// End 0 or 1 of excluded edge i (0 <= i < GetNumberOfExcludedEdges()).
+  vtkIdType GetExcludedEdgePoint(vtkIdType i, int end) const;
   ///@}
 
 protected:

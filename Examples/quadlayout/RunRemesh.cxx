@@ -5,10 +5,14 @@
 #include "RemeshFigures.h"
 #include "vtkQuadLayoutArrays.h"
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureCut.h>
 #include <vtkFieldData.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <array>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -58,6 +62,74 @@ void keepUncutIfBetter(StagePipeline& pipeline,
     pipeline.setFeatures(featureAngle, true);
     pipeline.runRemesh(epsilon);
   }
+}
+
+/// Excludes from the cut the feature edges of the input's faces with scaled Jacobian <= 0,
+/// remeshes and keeps that when `inverted()` drops; else (or when that cut's glue has no counts)
+/// the cut before is restored and remeshed (the same layout again). Nothing is done, and the
+/// pipeline not touched, when none of those edges is cut.
+void cutAgainWithoutFolds(StagePipeline& pipeline,
+  double epsilon,
+  const std::function<long long()>& inverted)
+{
+  vtkFeatureCut* cut = pipeline.featureCut();
+  vtkDataArray* jacobian =
+    pipeline.remesher()->GetOutput(2)->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
+  vtkPolyData* input = pipeline.validator()->GetOutput();
+  if (!jacobian || jacobian->GetNumberOfTuples() != input->GetNumberOfCells())
+    return;
+  std::vector<std::array<vtkIdType, 2>> before, folds;
+  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
+    before.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
+  long long foldedFaces = 0;
+  for (vtkIdType f = 0; f < jacobian->GetNumberOfTuples(); ++f)
+    if (jacobian->GetTuple1(f) <= 0)
+    {
+      ++foldedFaces;
+      const vtkIdType* ids = nullptr;
+      vtkIdType size = 0;
+      input->GetCellPoints(f, size, ids);
+      for (vtkIdType k = 0; k < size; ++k) // the cut ignores pairs that are no feature edge
+        folds.push_back({ ids[k], ids[(k + 1) % size] });
+    }
+  // Whether that changes the cut, on a copy (the pipeline's cut stays as it is if not).
+  vtkNew<vtkFeatureCut> probe;
+  probe->SetInputData(input);
+  probe->SetFeatureAngle(cut->GetFeatureAngle());
+  probe->SetCornerAngle(cut->GetCornerAngle());
+  probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
+  for (const auto& [a, b] : before)
+    probe->AddExcludedEdge(a, b);
+  for (const auto& [a, b] : folds)
+    probe->AddExcludedEdge(a, b);
+  probe->Update();
+  cut->Update();
+  const long long left = field(cut->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges) -
+    field(probe->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges);
+  if (left <= 0)
+    return;
+  const long long glued = inverted();
+  std::cerr << "quadlayout: warning: the glued remesh has " << glued
+            << " inverted elements; cutting again without the " << left
+            << " feature edges of the input's " << foldedFaces << " inverted faces" << std::endl;
+  for (const auto& [a, b] : folds)
+    cut->AddExcludedEdge(a, b);
+  try
+  {
+    pipeline.runRemesh(epsilon);
+    if (inverted() < glued)
+      return;
+    std::cerr << "quadlayout: warning: that cut has " << inverted()
+              << " inverted elements; back to the first" << std::endl;
+  }
+  catch (const InputError& e)
+  {
+    std::cerr << "quadlayout: warning: " << e.what() << "; back to the first cut" << std::endl;
+  }
+  cut->RemoveAllExcludedEdges();
+  for (const auto& [a, b] : before)
+    cut->AddExcludedEdge(a, b);
+  pipeline.runRemesh(epsilon);
 }
 
 /// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
@@ -126,6 +198,14 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
   };
   // (A cut with no feature edge is the input itself: its uncut layout is the same one.)
+  // The input's own inverted faces are folds whose edges are sharp (quadriflow_gargoyle: 13 of
+  // its 1458 feature edges, at 107-120°); the glue keeps such a fold as the input has it, and
+  // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
+  // input's 5). So first the cut without those edges, left to the smoothing like the curves a
+  // glue cannot count; it is kept when it has fewer inverted elements.
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+    cutAgainWithoutFolds(pipeline, epsilon, [&inverted]() { return inverted(""); });
   if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
     inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
   {

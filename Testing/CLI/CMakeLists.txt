@@ -186,17 +186,15 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
   "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.97
   REJECT "uncut layout" "misses the quality bounds")
-# quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
-# the input kept along its curves): run remeshes the uncut layout (0 inverted), which an
-# analyst's solver takes.
-set(gargoyle "${shared_real}/quadriflow_gargoyle.obj")
-quadlayout_cli_test(RemeshFeaturesInvertedGuard.quadriflow_gargoyle EXIT 0
-  CLEAN "${recut_dir}-guard" NEEDS "${gargoyle}"
-  COMMAND ${cli} run "${gargoyle}" -o "${recut_dir}-guard" --no-picture --epsilon 0.05
-    --time-limit 3
-  REGEX "the glued remesh has [0-9]+ inverted elements .the input [0-9]+.; trying the uncut layout"
-  REJECT "keeping the glued remesh"
-  FILES "${recut_dir}-guard/remeshed.obj")
+# quadriflow_gargoyle, an organic mesh with 1458 edges above 35°: 13 of them are folds around
+# the input's 5 inverted faces (107-120°), which the glue keeps as the input has them and, where
+# a curve edge of one is split, doubles (6 inverted against the input's 5; the uncut layout kept
+# 5.8 % of the sharp-edge samples). Cut again without the folds' edges, the glued remesh has the
+# input's 5 and meets issue 10's bounds (CLI.BoundsDefault.quadriflow_gargoyle, no excuse), so run
+# keeps it: 99.5 % kept.
+quadlayout_feature_run_test(Folds quadriflow_gargoyle "${shared_real}/quadriflow_gargoyle.obj" 0.99
+  REGEX "cutting again without the [0-9]+ feature edges of the input's 5 inverted faces"
+  REJECT "uncut layout" "back to the first" "misses the quality bounds")
 set(flat "quadwild_pattern_patch5")
 foreach (angle IN ITEMS 35 0)
   quadlayout_cli_test(NoSharpEdges.angle${angle} EXIT 0 CLEAN "${out}-${flat}-angle${angle}"

@@ -56,15 +56,6 @@ namespace
 const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimits()
 {
   static const std::map<std::string, std::map<std::string, std::string>> limits = {
-    // Both paths miss (uncut by the inverted-element guard). The ε = 0.05 layout has chords
-    // tapered 8.1 and 40.9 that n(c), shared along a chord, cannot follow: the smallest 1 % lie
-    // mostly in patch 293 (36 elements, 0.03-0.23 of the mean area, taper 8.1) and in 6-element
-    // strips (295, 1396: taper 40.9), the largest are single elements of 1×1 patches on the 40.9
-    // chord (4.7-7.1 × the mean), the thinnest in those strips; 1753 of its patches, holding all
-    // its 4480 elements, have a chord tapered 4× or more. Whatever the count, that chord's
-    // shortest arc is split into segments 1/41 as long as its longest's (as placed; the
-    // smoothing moves arcs).
-    { "quadriflow_gargoyle.obj", { { "area", "taper" }, { "aspect", "taper" } } },
     // Without sharp edges, so uncut: all its 43 patches (2539 elements) lie on one chord tapered
     // 27.7; the smallest 1 % in patches 25, 10, 20 (0.18-0.9 of the mean area), the largest in
     // 16, 8, 0 (1.8-3.3 ×); the global steps took its p99 / p1 from 168 to 8.4 by moving that
