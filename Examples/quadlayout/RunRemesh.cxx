@@ -5,6 +5,7 @@
 #include "RemeshFigures.h"
 #include "vtkQuadLayoutArrays.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFeatureCut.h>
@@ -12,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <iostream>
@@ -271,6 +273,41 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   }
 }
 
+/// Warns of the input's edges of zero length (coincident points joined by an edge, as in
+/// suzanne_subdiv_f8000_s0: 35 boundary triangles written as quads with a repeated point), naming
+/// the first few point pairs. The input stays as it is (quadcheck compares χ, boundary loops and
+/// singular valences, which a weld would change), so the faces on them stay degenerate in the
+/// remesh: copied as they are where the glue passes a crease through them, else chords with an
+/// arc of zero length (PatchChordTaper infinite) whose elements there have no area.
+void warnOfZeroLengthEdges(vtkPolyData* input)
+{
+  std::vector<std::pair<vtkIdType, vtkIdType>> zero;
+  vtkCellArray* polygons = input->GetPolys();
+  const vtkIdType* ids = nullptr;
+  vtkIdType size = 0;
+  for (polygons->InitTraversal(); polygons->GetNextCell(size, ids);)
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      const vtkIdType a = ids[k], b = ids[(k + 1) % size];
+      double x[3], y[3];
+      input->GetPoint(a, x);
+      input->GetPoint(b, y);
+      if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2]) // boundary edges are walked once
+        zero.push_back(std::minmax(a, b));
+    }
+  if (zero.empty())
+    return;
+  std::sort(zero.begin(), zero.end());
+  zero.erase(std::unique(zero.begin(), zero.end()), zero.end());
+  constexpr size_t named = 5;
+  std::cerr << "quadlayout: warning: the input has " << zero.size()
+            << (zero.size() == 1 ? " edge" : " edges") << " of zero length (coincident points";
+  for (size_t i = 0; i < std::min(named, zero.size()); ++i)
+    std::cerr << (i ? ", " : " ") << zero[i].first << " = " << zero[i].second;
+  std::cerr << (zero.size() > named ? ", ..." : "")
+            << "): their faces are degenerate and stay so in the remesh" << std::endl;
+}
+
 /// How often run refuses the pairs of a remesh's inverted elements and optimises again.
 constexpr int maximumRefusalRounds = 4;
 
@@ -331,6 +368,7 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
 void remeshAsRun(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
   remeshRemovingPairs(pipeline, featureAngle, epsilon);
+  warnOfZeroLengthEdges(pipeline.validator()->GetOutput());
 }
 
 } // namespace qlcli

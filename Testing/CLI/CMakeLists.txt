@@ -231,6 +231,17 @@ quadlayout_cli_test(CutFeaturesAtAngleZeroCutsUserEdges EXIT 0
   COMMAND ${cli} match "${CMAKE_CURRENT_BINARY_DIR}/plate_crease.obj" --cut-features
     --feature-angle 0
   REGEX "feature cut \\(s\\)" "layout patches +2[^0-9]")
+# A quad with an edge of zero length (points 1 and 2 of the OBJ coincide, a triangle written as
+# a quad) is valid input: run keeps it (the input's topology is what quadcheck compares) and names
+# the points in a warning, since the faces there stay degenerate in the remesh.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_zero_edge.obj" "v 0 0 0\nv 0 0 0\nv 2 0 0\nv 3 0 0\n"
+  "v 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 1 0\nv 0 2 0\nv 1 2 0\nv 2 2 0\nv 3 2 0\nf 1 2 6 5\nf 2 3 7 6\n"
+  "f 3 4 8 7\nf 5 6 10 9\nf 6 7 11 10\nf 7 8 12 11\n")
+quadlayout_cli_test(ZeroLengthEdgeIsNamed EXIT 0 CLEAN "${out}-zero-edge"
+  COMMAND ${cli} run "${CMAKE_CURRENT_BINARY_DIR}/plate_zero_edge.obj" -o "${out}-zero-edge"
+    --no-picture
+  REGEX "warning: the input has 1 edge of zero length \\(coincident points 0 = 1\\)"
+  FILES "${out}-zero-edge/remeshed.obj")
 quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
   REGEX "--feature-angle expects")
 quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
