@@ -5,10 +5,16 @@
 #include "RemeshFigures.h"
 #include "vtkQuadLayoutArrays.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureCut.h>
 #include <vtkFieldData.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -58,6 +64,74 @@ void keepUncutIfBetter(StagePipeline& pipeline,
     pipeline.setFeatures(featureAngle, true);
     pipeline.runRemesh(epsilon);
   }
+}
+
+/// Excludes from the cut the feature edges of the input's faces with scaled Jacobian <= 0,
+/// remeshes and keeps that when `inverted()` drops; else (or when that cut's glue has no counts)
+/// the cut before is restored and remeshed (the same layout again). Nothing is done, and the
+/// pipeline not touched, when none of those edges is cut.
+void cutAgainWithoutFolds(StagePipeline& pipeline,
+  double epsilon,
+  const std::function<long long()>& inverted)
+{
+  vtkFeatureCut* cut = pipeline.featureCut();
+  vtkDataArray* jacobian =
+    pipeline.remesher()->GetOutput(2)->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
+  vtkPolyData* input = pipeline.validator()->GetOutput();
+  if (!jacobian || jacobian->GetNumberOfTuples() != input->GetNumberOfCells())
+    return;
+  std::vector<std::array<vtkIdType, 2>> before, folds;
+  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
+    before.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
+  long long foldedFaces = 0;
+  for (vtkIdType f = 0; f < jacobian->GetNumberOfTuples(); ++f)
+    if (jacobian->GetTuple1(f) <= 0)
+    {
+      ++foldedFaces;
+      const vtkIdType* ids = nullptr;
+      vtkIdType size = 0;
+      input->GetCellPoints(f, size, ids);
+      for (vtkIdType k = 0; k < size; ++k) // the cut ignores pairs that are no feature edge
+        folds.push_back({ ids[k], ids[(k + 1) % size] });
+    }
+  // Whether that changes the cut, on a copy (the pipeline's cut stays as it is if not).
+  vtkNew<vtkFeatureCut> probe;
+  probe->SetInputData(input);
+  probe->SetFeatureAngle(cut->GetFeatureAngle());
+  probe->SetCornerAngle(cut->GetCornerAngle());
+  probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
+  for (const auto& [a, b] : before)
+    probe->AddExcludedEdge(a, b);
+  for (const auto& [a, b] : folds)
+    probe->AddExcludedEdge(a, b);
+  probe->Update();
+  cut->Update();
+  const long long left = field(cut->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges) -
+    field(probe->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges);
+  if (left <= 0)
+    return;
+  const long long glued = inverted();
+  std::cerr << "quadlayout: warning: the glued remesh has " << glued
+            << " inverted elements; cutting again without the " << left
+            << " feature edges of the input's " << foldedFaces << " inverted faces" << std::endl;
+  for (const auto& [a, b] : folds)
+    cut->AddExcludedEdge(a, b);
+  try
+  {
+    pipeline.runRemesh(epsilon);
+    if (inverted() < glued)
+      return;
+    std::cerr << "quadlayout: warning: that cut has " << inverted()
+              << " inverted elements; back to the first" << std::endl;
+  }
+  catch (const InputError& e)
+  {
+    std::cerr << "quadlayout: warning: " << e.what() << "; back to the first cut" << std::endl;
+  }
+  cut->RemoveAllExcludedEdges();
+  for (const auto& [a, b] : before)
+    cut->AddExcludedEdge(a, b);
+  pipeline.runRemesh(epsilon);
 }
 
 /// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
@@ -126,6 +200,14 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       (prefix + vtkQuadLayoutArrays::NumberOfInvertedElements).c_str());
   };
   // (A cut with no feature edge is the input itself: its uncut layout is the same one.)
+  // The input's own inverted faces are folds whose edges are sharp (quadriflow_gargoyle: 13 of
+  // its 1458 feature edges, at 107-120°); the glue keeps such a fold as the input has it, and
+  // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
+  // input's 5). So first the cut without those edges, left to the smoothing like the curves a
+  // glue cannot count; it is kept when it has fewer inverted elements.
+  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+    cutAgainWithoutFolds(pipeline, epsilon, [&inverted]() { return inverted(""); });
   if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
     inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
   {
@@ -191,6 +273,41 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   }
 }
 
+/// Warns of the input's edges of zero length (coincident points joined by an edge, as in
+/// suzanne_subdiv_f8000_s0: 35 boundary triangles written as quads with a repeated point), naming
+/// the first few point pairs. The input stays as it is (quadcheck compares χ, boundary loops and
+/// singular valences, which a weld would change), so the faces on them stay degenerate in the
+/// remesh: copied as they are where the glue passes a crease through them, else chords with an
+/// arc of zero length (PatchChordTaper infinite) whose elements there have no area.
+void warnOfZeroLengthEdges(vtkPolyData* input)
+{
+  std::vector<std::pair<vtkIdType, vtkIdType>> zero;
+  vtkCellArray* polygons = input->GetPolys();
+  const vtkIdType* ids = nullptr;
+  vtkIdType size = 0;
+  for (polygons->InitTraversal(); polygons->GetNextCell(size, ids);)
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      const vtkIdType a = ids[k], b = ids[(k + 1) % size];
+      double x[3], y[3];
+      input->GetPoint(a, x);
+      input->GetPoint(b, y);
+      if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2]) // boundary edges are walked once
+        zero.push_back(std::minmax(a, b));
+    }
+  if (zero.empty())
+    return;
+  std::sort(zero.begin(), zero.end());
+  zero.erase(std::unique(zero.begin(), zero.end()), zero.end());
+  constexpr size_t named = 5;
+  std::cerr << "quadlayout: warning: the input has " << zero.size()
+            << (zero.size() == 1 ? " edge" : " edges") << " of zero length (coincident points";
+  for (size_t i = 0; i < std::min(named, zero.size()); ++i)
+    std::cerr << (i ? ", " : " ") << zero[i].first << " = " << zero[i].second;
+  std::cerr << (zero.size() > named ? ", ..." : "")
+            << "): their faces are degenerate and stay so in the remesh" << std::endl;
+}
+
 /// How often run refuses the pairs of a remesh's inverted elements and optimises again.
 constexpr int maximumRefusalRounds = 4;
 
@@ -251,6 +368,7 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
 void remeshAsRun(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
   remeshRemovingPairs(pipeline, featureAngle, epsilon);
+  warnOfZeroLengthEdges(pipeline.validator()->GetOutput());
 }
 
 } // namespace qlcli

@@ -192,17 +192,15 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
   "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.97
   REJECT "uncut layout" "misses the quality bounds")
-# quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
-# the input kept along its curves): run remeshes the uncut layout (0 inverted), which an
-# analyst's solver takes.
-set(gargoyle "${shared_real}/quadriflow_gargoyle.obj")
-quadlayout_cli_test(RemeshFeaturesInvertedGuard.quadriflow_gargoyle EXIT 0
-  CLEAN "${recut_dir}-guard" NEEDS "${gargoyle}"
-  COMMAND ${cli} run "${gargoyle}" -o "${recut_dir}-guard" --no-picture --epsilon 0.05
-    --time-limit 3
-  REGEX "the glued remesh has [0-9]+ inverted elements .the input [0-9]+.; trying the uncut layout"
-  REJECT "keeping the glued remesh"
-  FILES "${recut_dir}-guard/remeshed.obj")
+# quadriflow_gargoyle, an organic mesh with 1458 edges above 35°: 13 of them are folds around
+# the input's 5 inverted faces (107-120°), which the glue keeps as the input has them and, where
+# a curve edge of one is split, doubles (6 inverted against the input's 5; the uncut layout kept
+# 5.8 % of the sharp-edge samples). Cut again without the folds' edges, the glued remesh has the
+# input's 5 and meets issue 10's bounds (CLI.BoundsDefault.quadriflow_gargoyle, no excuse), so run
+# keeps it: 99.5 % kept.
+quadlayout_feature_run_test(Folds quadriflow_gargoyle "${shared_real}/quadriflow_gargoyle.obj" 0.99
+  REGEX "cutting again without the [0-9]+ feature edges of the input's 5 inverted faces"
+  REJECT "uncut layout" "back to the first" "misses the quality bounds")
 set(flat "quadwild_pattern_patch5")
 foreach (angle IN ITEMS 35 0)
   quadlayout_cli_test(NoSharpEdges.angle${angle} EXIT 0 CLEAN "${out}-${flat}-angle${angle}"
@@ -239,6 +237,17 @@ quadlayout_cli_test(CutFeaturesAtAngleZeroCutsUserEdges EXIT 0
   COMMAND ${cli} match "${CMAKE_CURRENT_BINARY_DIR}/plate_crease.obj" --cut-features
     --feature-angle 0
   REGEX "feature cut \\(s\\)" "layout patches +2[^0-9]")
+# A quad with an edge of zero length (points 1 and 2 of the OBJ coincide, a triangle written as
+# a quad) is valid input: run keeps it (the input's topology is what quadcheck compares) and names
+# the points in a warning, since the faces there stay degenerate in the remesh.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/plate_zero_edge.obj" "v 0 0 0\nv 0 0 0\nv 2 0 0\nv 3 0 0\n"
+  "v 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 1 0\nv 0 2 0\nv 1 2 0\nv 2 2 0\nv 3 2 0\nf 1 2 6 5\nf 2 3 7 6\n"
+  "f 3 4 8 7\nf 5 6 10 9\nf 6 7 11 10\nf 7 8 12 11\n")
+quadlayout_cli_test(ZeroLengthEdgeIsNamed EXIT 0 CLEAN "${out}-zero-edge"
+  COMMAND ${cli} run "${CMAKE_CURRENT_BINARY_DIR}/plate_zero_edge.obj" -o "${out}-zero-edge"
+    --no-picture
+  REGEX "warning: the input has 1 edge of zero length \\(coincident points 0 = 1\\)"
+  FILES "${out}-zero-edge/remeshed.obj")
 quadlayout_cli_test(FeatureAngleOutOfRange EXIT 2 COMMAND ${cli} stats --feature-angle 200
   REGEX "--feature-angle expects")
 quadlayout_cli_test(TargetFacesAndGridExclude EXIT 2
