@@ -166,8 +166,16 @@ function(quadlayout_feature_run_test kind mesh input minimum)
 endfunction ()
 quadlayout_feature_run_test(Recut qex_botijo_quadcover
   "${QUADLAYOUT_SHARED_DIR}/data/real/qex_botijo_quadcover.obj" 0.99
-  REGEX "no segment counts glue.*arc [0-9]+ of chord [0-9]+ gets [0-9]+ segments from its chord"
+  REGEX "no segment counts glue.*their sums cannot all hold on arc [0-9]+ of chord [0-9]+"
     "cutting again without the [0-9]+ feature edges of those pieces"
+  REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds")
+# crane_blub_quad: its first cut layout cannot glue (chord 44 = p + q beside chord 51 = p on one
+# side of a curve, 44 = 51 = r on the other); run cuts again without the pieces of that conflict
+# alone (FeatureGlue.cxx's leastConflictingArcs), twice, and the glued remesh keeps every
+# sharp-edge sample (100 %; 95.7 % when the elastic program named an 8-edge piece outside the
+# conflict, whose crease the re-cut then dropped).
+quadlayout_feature_run_test(Recut crane_blub_quad "${shared_real}/crane_blub_quad.obj" 0.99
+  REGEX "their sums cannot all hold on arc [0-9]+ of chord [0-9]+"
   REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds")
 # cylinder_f1500_s0: its tube between the rims has no singular vertex. Passed through, it fixed
 # the caps' rim arcs at its edge counts, which a cap's chord could not match (10 against 9

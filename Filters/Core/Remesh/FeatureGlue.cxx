@@ -305,7 +305,8 @@ namespace
 
 /// The count program of solveGlueCounts; `elastic` gives every arc's sum row a slack (cost
 /// 1000 per segment of violation), so that it is always feasible and its violated rows name the
-/// arcs that cannot agree. `integer` false: its LP relaxation (the counts continuous).
+/// arcs that cannot agree. `integer` false: its LP relaxation (the counts continuous). `arcRows`
+/// (when given): only the arcs with a nonzero entry get their sum row.
 struct GlueProgram
 {
   std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
@@ -317,7 +318,8 @@ struct GlueProgram
     const Chords& chords,
     bool elastic,
     const std::vector<GlueBand>* bands,
-    bool integer = true)
+    bool integer = true,
+    const std::vector<char>* arcRows = nullptr)
   {
     const double infinity = std::numeric_limits<double>::infinity();
     solver->setThreads(1, true);
@@ -356,7 +358,7 @@ struct GlueProgram
     slackOfArc.assign(pieces.ofArc.size(), { -1, -1 });
     for (size_t a = 0; a < pieces.ofArc.size(); ++a)
     {
-      if (pieces.ofArc[a].empty())
+      if (pieces.ofArc[a].empty() || (arcRows && !(*arcRows)[a]))
         continue;
       const int c = chords.chordOfArc[a];
       if (c < 0)
@@ -431,14 +433,102 @@ std::string describePiece(const GluePiece& piece, const QuadMesh& input)
   return text + ")";
 }
 
-/// Why the count program is infeasible: the elastic program's violated arcs, each with the
-/// count its chord takes and the sum of its pieces (at most three).
+/// One least set of arcs whose sums cannot all hold, even with the counts continuous: an
+/// irreducible infeasible subset of the arc rows of the LP relaxation (the pieces' bounds and the
+/// bands' rows always held), by the binary additive method (Junker's QuickXplain in its simplest
+/// form): O(k log arcs) LPs for k arcs found. Empty when the relaxation with every row is
+/// feasible (a conflict of integrality alone). Why: the elastic program names the arcs of one
+/// cheap violation, not those of the conflict; on crane_blub_quad it named arc 311 (vertex 59 to
+/// 56, 8 edges) where the conflict is chord 44 = p68 + p69 beside chord 51 = p68 on one side of
+/// a curve and chords 44 = 51 = p84 on the other, so run's re-cut dropped a crease that glued.
+std::vector<int> leastConflictingArcs(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands)
+{
+  std::vector<int> candidates;
+  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+    if (!pieces.ofArc[a].empty())
+      candidates.push_back(static_cast<int>(a));
+  std::vector<char> rows(pieces.ofArc.size(), 0);
+  const auto feasibleWith = [&](const std::vector<int>& found, size_t prefix)
+  {
+    std::fill(rows.begin(), rows.end(), 0);
+    for (const int a : found)
+      rows[a] = 1;
+    for (size_t i = 0; i < prefix; ++i)
+      rows[candidates[i]] = 1;
+    GlueProgram lp(pieces, chords, false, bands, false, &rows);
+    return lp.error.empty() && lp.solver->solve() != MipStatus::Infeasible;
+  };
+  std::vector<int> found;
+  if (feasibleWith(found, candidates.size()))
+    return {};
+  // Invariant: found + candidates is infeasible. The shortest prefix of candidates that keeps it
+  // so ends with an arc of the conflict; the rest of the conflict lies before it.
+  while (!candidates.empty() && feasibleWith(found, 0))
+  {
+    size_t lo = 1, hi = candidates.size();
+    while (lo < hi)
+    {
+      const size_t mid = (lo + hi) / 2;
+      if (feasibleWith(found, mid))
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    found.push_back(candidates[lo - 1]);
+    candidates.resize(lo - 1);
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+/// "arc 3 of chord 1 (its sizing: 4) [vertex ...]": an arc and its pieces; `counts` (when not
+/// empty) replaces the sizing's part.
+std::string describeArc(int a,
+  const std::string& counts,
+  const GluePieces& pieces,
+  const Chords& chords,
+  const QuadMesh& input)
+{
+  const int c = chords.chordOfArc[a];
+  std::string text = "arc " + std::to_string(a) + " of chord " + std::to_string(c) +
+    (counts.empty() ? " (its sizing: " + std::to_string(chords.segments[c]) + ")" : counts);
+  for (const auto& [piece, forward] : pieces.ofArc[a])
+  {
+    (void)forward;
+    text += " [" + describePiece(pieces.pieces[piece], input) + "]";
+  }
+  return text;
+}
+
+/// Why the count program is infeasible: the arcs of a least conflict (leastConflictingArcs),
+/// each with its chord's wanted count and the sum of its pieces' edge counts; else (integrality
+/// alone) the elastic program's violated arcs, each with the count its chord takes and the sum of
+/// its pieces. At most three named; `conflicting` gets the pieces of all of them.
 std::string diagnoseGlue(const GluePieces& pieces,
   const Chords& chords,
   const QuadMesh& input,
   const std::vector<GlueBand>* bands,
   std::vector<int>& conflicting)
 {
+  std::string text;
+  int named = 0;
+  const std::vector<int> least = leastConflictingArcs(pieces, chords, bands);
+  for (const int a : least)
+  {
+    for (const auto& [piece, forward] : pieces.ofArc[a])
+    {
+      (void)forward;
+      conflicting.push_back(piece);
+    }
+    if (named == 3)
+      continue;
+    text += named++ ? "; " : ": their sums cannot all hold on ";
+    text += describeArc(a, "", pieces, chords, input);
+  }
+  if (!least.empty())
+    return text;
   GlueProgram elastic(pieces, chords, true, bands);
   // Any solution names arcs that cannot agree; proving the least violation is not needed and
   // took CBC its whole 20 s on crane_blub_quad and qex_botijo_quadcover (twice per run), where
@@ -449,8 +539,6 @@ std::string diagnoseGlue(const GluePieces& pieces,
   if (!elastic.error.empty() || (status != MipStatus::Optimal && status != MipStatus::Feasible))
     return "";
   const std::vector<double> x = elastic.solver->solution();
-  std::string text;
-  int named = 0;
   for (size_t a = 0; a < pieces.ofArc.size(); ++a)
   {
     const auto [surplus, deficit] = elastic.slackOfArc[a];
@@ -463,18 +551,15 @@ std::string diagnoseGlue(const GluePieces& pieces,
     }
     if (named == 3)
       continue;
-    const int c = chords.chordOfArc[a];
-    const long long chord = std::llround(x[elastic.chordColumn[c]]);
+    const long long chord = std::llround(x[elastic.chordColumn[chords.chordOfArc[a]]]);
     text += named++ ? "; " : ": ";
     // Row: chord - Σ pieces + surplus - deficit = 0.
-    text += "arc " + std::to_string(a) + " of chord " + std::to_string(c) + " gets " +
-      std::to_string(chord) + " segments from its chord but " +
-      std::to_string(chord + std::llround(x[surplus] - x[deficit])) + " from its pieces";
-    for (const auto& [piece, forward] : pieces.ofArc[a])
-    {
-      (void)forward;
-      text += " [" + describePiece(pieces.pieces[piece], input) + "]";
-    }
+    text += describeArc(static_cast<int>(a),
+      " gets " + std::to_string(chord) + " segments from its chord but " +
+        std::to_string(chord + std::llround(x[surplus] - x[deficit])) + " from its pieces",
+      pieces,
+      chords,
+      input);
   }
   return text;
 }

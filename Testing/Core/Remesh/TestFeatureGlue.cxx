@@ -295,10 +295,14 @@ TEST(FeatureGlue, InfeasibleCountsNameTheArcsThatCannotAgree)
   chords.segments = { 1 };
   std::vector<int> pieceSegments;
   std::string why;
-  EXPECT_FALSE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why));
-  EXPECT_NE(why.find("of chord 0 gets"), std::string::npos) << why;
+  std::vector<int> conflicting;
+  EXPECT_FALSE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why, &conflicting));
+  EXPECT_NE(
+    why.find("their sums cannot all hold on arc 0 of chord 0 (its sizing: 1)"), std::string::npos)
+    << why;
+  EXPECT_NE(why.find("; arc 1 of chord 0"), std::string::npos) << why;
   EXPECT_NE(why.find("fixed: its other side is passed through"), std::string::npos) << why;
-  EXPECT_NE(why.find(" segments from its chord but "), std::string::npos) << why;
+  EXPECT_EQ(conflicting, (std::vector<int>{ 0, 1 }));
 
   // Free pieces, but one arc has a piece more than the other (qex_botijo_quadcover: a chord
   // that reaches both sides of a curve, one side split at a node the other lacks): that piece
@@ -311,12 +315,32 @@ TEST(FeatureGlue, InfeasibleCountsNameTheArcsThatCannotAgree)
   const std::string firstPiece = "vertex " +
     std::to_string(mesh.tail(ql::QuadMesh::halfedge(0, 0))) + " to " +
     std::to_string(mesh.tip(ql::QuadMesh::halfedge(1, 0))) + " (2 edges)";
-  EXPECT_NE(why.find("arc 1 of chord 0 gets 2 segments from its chord but 3 from its pieces"),
-    std::string::npos)
+  EXPECT_NE(
+    why.find("arc 1 of chord 0 (its sizing: 2) [" + firstPiece + "] [vertex"), std::string::npos)
     << why;
   EXPECT_NE(why.find(firstPiece), std::string::npos) << why;
   EXPECT_NE(why.find("(1 edge)"), std::string::npos) << why;
   EXPECT_EQ(why.find("fixed"), std::string::npos) << why;
+
+  // The same conflict beside arcs that agree: only the conflict's arcs and pieces are named
+  // (crane_blub_quad: the elastic program under its node budget named an arc outside the
+  // conflict, whose crease run's re-cut then dropped: 95.7 % of sharp-edge samples kept, 100 %
+  // with the conflict's pieces alone). Pieces 2 and 3 (2 and 1 edges) on arcs 2 and 3 of chord 1,
+  // which agree.
+  const ql::QuadMesh wide = connectivity(ql::makeGrid(6, 1));
+  pieces = piecesAlongRow({ 2, 1, 2, 1 }, false);
+  pieces.ofArc = { { { 0, true } },
+    { { 0, true }, { 1, true } },
+    { { 2, true }, { 3, true } },
+    { { 2, true }, { 3, true } } };
+  chords.chordOfArc = { 0, 0, 1, 1 };
+  chords.segments = { 2, 3 };
+  why.clear();
+  std::vector<int> named;
+  EXPECT_FALSE(ql::solveGlueCounts(pieces, wide, chords, pieceSegments, why, &named));
+  EXPECT_EQ(named, (std::vector<int>{ 0, 1 })) << why;
+  EXPECT_EQ(why.find("chord 1"), std::string::npos) << why;
+  chords.chordOfArc = { 0, 0 };
 
   // Counts that agree: both arcs get the chord's count, the pieces theirs.
   pieces = piecesAlongRow({ 2, 1 }, false);
