@@ -17,6 +17,7 @@ add_executable(QuadLayoutCoreTests
   Core/PortGraph/TestExactGeometry.cxx
   Core/Matching/TestConstrainedMatching.cxx
   Core/Matching/TestMatchingAbort.cxx
+  Core/Matching/TestMipSolver.cxx
   Core/Layout/TestLayout.cxx
   Core/Layout/TestOptimalLayout.cxx
   Core/Remesh/TestPatchRemesher.cxx

@@ -1,0 +1,58 @@
+// MipSolver (CbcMipSolver.cxx): a program without integer columns is solved as an LP by Clp alone,
+// and its fractional optimum comes back as it is; the same program with integer columns goes to
+// CBC's search and comes back integral.
+#include "Matching/MipSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace
+{
+/// max x + y (min -x - y) subject to 2x + y <= 2 and x + 2y <= 2, x, y >= 0: the LP optimum is
+/// x = y = 2/3 (objective -4/3), the integer optimum -1 (one of them 1, the other 0).
+std::unique_ptr<ql::MipSolver> twoRowProgram(bool integer)
+{
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  const double infinity = std::numeric_limits<double>::infinity();
+  const int x = solver->addColumn(-1, 0, infinity, integer);
+  const int y = solver->addColumn(-1, 0, infinity, integer);
+  solver->addRow({ x, y }, { 2, 1 }, -infinity, 2);
+  solver->addRow({ x, y }, { 1, 2 }, -infinity, 2);
+  return solver;
+}
+} // namespace
+
+TEST(MipSolver, ProgramWithoutIntegerColumnsGivesItsFractionalLpOptimum)
+{
+  const std::unique_ptr<ql::MipSolver> solver = twoRowProgram(false);
+  ASSERT_EQ(solver->solve(), ql::MipStatus::Optimal);
+  const std::vector<double> x = solver->solution();
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0], 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(x[1], 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(solver->objective(), -4.0 / 3.0, 1e-9);
+  EXPECT_NEAR(solver->bestBound(), -4.0 / 3.0, 1e-9);
+}
+
+TEST(MipSolver, SameProgramWithIntegerColumnsGivesTheIntegerOptimum)
+{
+  const std::unique_ptr<ql::MipSolver> solver = twoRowProgram(true);
+  ASSERT_EQ(solver->solve(), ql::MipStatus::Optimal);
+  const std::vector<double> x = solver->solution();
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0] + x[1], 1.0, 1e-9);
+  EXPECT_NEAR(solver->objective(), -1.0, 1e-9);
+}
+
+TEST(MipSolver, InfeasibleLinearProgramIsReportedInfeasible)
+{
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  const double infinity = std::numeric_limits<double>::infinity();
+  const int x = solver->addColumn(1, 0, 1, false);
+  solver->addRow({ x }, { 1 }, 2, infinity); // x >= 2 but x <= 1
+  EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
+  EXPECT_TRUE(solver->solution().empty());
+}
