@@ -384,134 +384,23 @@ private:
   /// aspect-ratio p99 of the mesh worse. Returns whether a step was taken.
   bool relaxGlobally(SmoothingResult& result)
   {
-    constexpr int rounds = 4, ramp = 4;
-    const int n = static_cast<int>(roles_.size());
-    if (neighbours_.first.empty())
-      buildNeighbours();
+    constexpr int rounds = 4;
+    GlobalTrial trial = startGlobalStep();
     const double quality = std::max(options_.globalAcceptedQuality, worstQuality());
     const SpreadFigures before = spread(cached_);
-    std::vector<TangentFrame> frames(n);
-    for (int v = 0; v < n; ++v)
-      frames[v] = frameOf(v);
-    const std::vector<Vec3> goal =
-      relaxInTangentPlanes(mesh_.points, edges_, frames, options_.globalDamping, options_.threads);
-    const std::vector<Vec3> old = mesh_.points;
-    const std::vector<SurfacePoint> oldWhere = where_;
-    const std::vector<BoundaryPoint> oldOnBoundary = onBoundary_;
-    std::vector<Figures> trial(cached_.size());
-    std::vector<char> dirty(cached_.size());
-    std::vector<int> held, rings(n);
-    // Per point the last target and where it landed: a round changes the targets only near the
-    // newly held points, and a projection from the same start to the same target lands at the
-    // same place, so the others are not projected again.
-    std::vector<Vec3> lastTarget(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-    std::vector<SurfacePoint> lastWhere(n);
-    std::vector<BoundaryPoint> lastOnBoundary(n);
-    // Per point whether it is at its last landing (else where it was before the step), and
-    // whether this round moved it: the rounds do not put every point back and place it again,
-    // only those whose place changes, and only their faces are measured again (putting all
-    // back, evaluating all again and comparing all with the last round: torus_f30000 uncut,
-    // 15 steps of ~11 rounds, took ~7 % more CPU).
-    std::vector<char> atLanding(n, 0), changed(n, 0);
-    bool measured = false; // whether `trial` holds the figures of some placement yet
-    const auto putBack = [&](int v)
-    {
-      mesh_.points[v] = old[v];
-      where_[v] = oldWhere[v];
-      onBoundary_[v] = oldOnBoundary[v];
-      atLanding[v] = 0;
-    };
-    const auto allBack = [&]
-    {
-      for (int v = 0; v < n; ++v)
-        if (atLanding[v])
-          putBack(v);
-    };
     for (double fraction = 1; fraction >= 0.25; fraction /= 2)
     {
-      held.clear();
+      trial.held.clear();
       for (int round = 0; round < rounds; ++round)
       {
-        ringDistances(held, ramp, rings);
-        // Every point lands independently of the others: on up to SmoothingOptions::threads
-        // threads over contiguous ranges, with the same result.
-        const int threads = n >= 4096 ? pool_.threads() : 1; // below, not worth it
-        std::vector<long long> movingIn(threads, 0);
-        const auto place = [&](int t)
-        {
-          for (int v = int(long(n) * t / threads); v < int(long(n) * (t + 1) / threads); ++v)
-          {
-            changed[v] = 0;
-            const Vec3 target = old[v] + (fraction * rings[v] / ramp) * (goal[v] - old[v]);
-            if (frames[v].directions == 0 ||
-              (target - old[v]).squaredNorm() <= stillMove_ * stillMove_)
-            {
-              if (atLanding[v])
-              {
-                putBack(v);
-                changed[v] = 1;
-              }
-              continue;
-            }
-            ++movingIn[t];
-            if (target != lastTarget[v])
-            {
-              lastTarget[v] = target;
-              if (roles_[v].kind == PointKind::Interior)
-                lastWhere[v] = projectInterior(oldWhere[v], target, 256);
-              else
-              {
-                lastOnBoundary[v] =
-                  slideAlongLine(input_, positions_, walk_, oldOnBoundary[v], target, 256);
-                lastWhere[v] = surfacePointOf(lastOnBoundary[v]);
-              }
-              atLanding[v] = 0; // a new landing
-            }
-            if (atLanding[v])
-              continue; // already there
-            where_[v] = lastWhere[v];
-            if (roles_[v].kind != PointKind::Interior)
-              onBoundary_[v] = lastOnBoundary[v];
-            mesh_.points[v] = evaluateSurface(input_, positions_, where_[v]);
-            atLanding[v] = changed[v] = 1;
-          }
-        };
-        pool_.run(threads, place);
-        long long moving = 0;
-        for (const long long m : movingIn)
-          moving += m;
-        // The figures of the faces none of whose points moved since the last round are still
-        // those of `trial`.
-        std::fill(dirty.begin(), dirty.end(), char(!measured));
-        if (measured)
-          for (int v = 0; v < n; ++v)
-            if (changed[v])
-              for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
-                dirty[stars_.corners[i].first] = 1;
-        measured = true;
-        // Every face is measured independently: on the threads of `place`, over face ranges.
-        const int faces = static_cast<int>(quads_.size());
-        pool_.run(threads,
-          [&](int t)
-          {
-            for (int f = int(long(faces) * t / threads); f < int(long(faces) * (t + 1) / threads);
-                 ++f)
-              if (dirty[f])
-                trial[f] = figures(f);
-          });
-        const size_t heldBefore = held.size();
-        for (size_t f = 0; f < quads_.size(); ++f)
-        {
-          if (!(trial[f].quality >= cached_[f].quality || trial[f].quality >= quality) ||
-            !sharp_.holds(static_cast<int>(f), quads_, mesh_.points))
-            for (const int w : quads_[f])
-              held.push_back(w);
-        }
-        const bool passes = moving > 0 && held.size() == heldBefore;
-        const SpreadFigures after = passes ? spread(trial) : SpreadFigures{}; // else not needed
+        const long long moving = placeTrial(trial, fraction, round == 0);
+        measureTrial(trial);
+        const bool failed = holdFailingFaces(trial, quality); // also when nothing moves
+        const bool passes = moving > 0 && !failed;
+        const SpreadFigures after = passes ? spread(trial.figures) : SpreadFigures{};
         if (passes && after.area <= before.area && after.aspectRatio <= before.aspectRatio)
         {
-          cached_.swap(trial);
+          cached_.swap(trial.figures);
           result.moves += moving;
           return true;
         }
@@ -519,8 +408,227 @@ private:
           break; // the spread got worse: holding more points back would not help
       }
     }
-    allBack();
+    for (int v = 0; v < static_cast<int>(roles_.size()); ++v)
+      if (trial.atLanding[v])
+        putBack(trial, v);
     return false;
+  }
+
+  /// The rings over which a global step's move fades in around its held points.
+  static constexpr int ramp = 4;
+
+  /// The trial placements of one global step. The rounds do not put every point back and place
+  /// it again, only those whose place changes, and only their faces are measured and checked
+  /// again (putting all back, evaluating all again and comparing all with the last round:
+  /// torus_f30000 uncut, 15 steps of ~11 rounds, took ~7 % more CPU; visiting every point and
+  /// checking every face in every round: see the commit).
+  struct GlobalTrial
+  {
+    std::vector<TangentFrame> frames;
+    std::vector<Vec3> goal, old;
+    std::vector<SurfacePoint> oldWhere;
+    std::vector<BoundaryPoint> oldOnBoundary;
+    std::vector<Figures> figures; ///< per face, at the trial's positions once `measured`
+    bool measured = false;
+    std::vector<int> held;               ///< corners of the faces that failed (with repeats)
+    std::vector<int> rings, ringsBefore; ///< ringDistances of `held`, now and last round
+    std::vector<char> movingPoint;       ///< whether the point's target is not its old place
+    long long moving = 0;                ///< how many are
+    /// Per point its last target and where it landed: a round changes the targets only near
+    /// the newly held points, and a projection from the same start to the same target lands at
+    /// the same place, so the others are not projected again.
+    std::vector<Vec3> lastTarget;
+    std::vector<SurfacePoint> lastWhere;
+    std::vector<BoundaryPoint> lastOnBoundary;
+    std::vector<char> atLanding;     ///< at its last landing, else where it was before the step
+    std::vector<int> changed;        ///< the points the last placement moved or put back
+    std::vector<int> dirty, checked; ///< faces measured again, faces checked again
+    std::vector<char> faceMark;      ///< scratch, all 0 between uses
+    std::vector<int> failing;        ///< the faces that failed the guard in the last check
+  };
+
+  /// The relaxed goal of every point and the state before the step.
+  GlobalTrial startGlobalStep()
+  {
+    const int n = static_cast<int>(roles_.size());
+    if (neighbours_.first.empty())
+      buildNeighbours();
+    GlobalTrial trial;
+    trial.frames.resize(n);
+    for (int v = 0; v < n; ++v)
+      trial.frames[v] = frameOf(v);
+    trial.goal = relaxInTangentPlanes(
+      mesh_.points, edges_, trial.frames, options_.globalDamping, options_.threads);
+    trial.old = mesh_.points;
+    trial.oldWhere = where_;
+    trial.oldOnBoundary = onBoundary_;
+    trial.figures.resize(cached_.size());
+    trial.faceMark.assign(cached_.size(), 0);
+    trial.rings.assign(n, 0);
+    trial.ringsBefore.assign(n, 0);
+    trial.movingPoint.assign(n, 0);
+    trial.lastTarget.assign(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    trial.lastWhere.resize(n);
+    trial.lastOnBoundary.resize(n);
+    trial.atLanding.assign(n, 0);
+    return trial;
+  }
+
+  void putBack(GlobalTrial& trial, int v)
+  {
+    mesh_.points[v] = trial.old[v];
+    where_[v] = trial.oldWhere[v];
+    onBoundary_[v] = trial.oldOnBoundary[v];
+    trial.atLanding[v] = 0;
+  }
+
+  /// Lets every point move `fraction` of the way to its goal, faded in over `ramp` rings around
+  /// the held points. `everyPoint` (a new fraction): all points are placed; else only those
+  /// whose ring distance changed since the last round (the others' targets are the same).
+  /// Returns how many points move.
+  long long placeTrial(GlobalTrial& trial, double fraction, bool everyPoint)
+  {
+    const int n = static_cast<int>(roles_.size());
+    trial.rings.swap(trial.ringsBefore);
+    ringDistances(trial.held, ramp, trial.rings);
+    std::vector<int> visit;
+    if (!everyPoint)
+      for (int v = 0; v < n; ++v)
+        if (trial.rings[v] != trial.ringsBefore[v])
+          visit.push_back(v);
+    const int count = everyPoint ? n : static_cast<int>(visit.size());
+    // Every point lands independently of the others: on up to SmoothingOptions::threads threads
+    // over contiguous ranges, with the same result.
+    const int threads = count >= 4096 ? pool_.threads() : 1; // below, not worth it
+    std::vector<long long> movingIn(threads, 0);
+    std::vector<std::vector<int>> changedIn(threads);
+    pool_.run(threads,
+      [&](int t)
+      {
+        for (int i = int(long(count) * t / threads); i < int(long(count) * (t + 1) / threads); ++i)
+        {
+          const int v = everyPoint ? i : visit[i];
+          const bool wasMoving = trial.movingPoint[v];
+          const bool placed = placePoint(trial, v, fraction);
+          movingIn[t] += int(trial.movingPoint[v]) - (everyPoint ? 0 : int(wasMoving));
+          if (placed)
+            changedIn[t].push_back(v);
+        }
+      });
+    trial.moving = everyPoint ? 0 : trial.moving;
+    trial.changed.clear();
+    for (int t = 0; t < threads; ++t)
+    {
+      trial.moving += movingIn[t];
+      trial.changed.insert(trial.changed.end(), changedIn[t].begin(), changedIn[t].end());
+    }
+    return trial.moving;
+  }
+
+  /// Places v at `fraction` × rings / ramp of the way to its goal, or back where it was when
+  /// that is as good as still; sets trial.movingPoint[v]. Returns whether its position changed.
+  bool placePoint(GlobalTrial& trial, int v, double fraction)
+  {
+    const Vec3& old = trial.old[v];
+    const Vec3 target = old + (fraction * trial.rings[v] / ramp) * (trial.goal[v] - old);
+    trial.movingPoint[v] =
+      !(trial.frames[v].directions == 0 || (target - old).squaredNorm() <= stillMove_ * stillMove_);
+    if (!trial.movingPoint[v])
+    {
+      if (!trial.atLanding[v])
+        return false;
+      putBack(trial, v);
+      return true;
+    }
+    if (target != trial.lastTarget[v])
+    {
+      trial.lastTarget[v] = target;
+      if (roles_[v].kind == PointKind::Interior)
+        trial.lastWhere[v] = projectInterior(trial.oldWhere[v], target, 256);
+      else
+      {
+        trial.lastOnBoundary[v] =
+          slideAlongLine(input_, positions_, walk_, trial.oldOnBoundary[v], target, 256);
+        trial.lastWhere[v] = surfacePointOf(trial.lastOnBoundary[v]);
+      }
+      trial.atLanding[v] = 0; // a new landing
+    }
+    if (trial.atLanding[v])
+      return false; // already there
+    where_[v] = trial.lastWhere[v];
+    if (roles_[v].kind != PointKind::Interior)
+      onBoundary_[v] = trial.lastOnBoundary[v];
+    mesh_.points[v] = evaluateSurface(input_, positions_, where_[v]);
+    trial.atLanding[v] = 1;
+    return true;
+  }
+
+  /// Measures the faces of the points the last placement changed (all faces the first time):
+  /// every face independently, on the threads of placeTrial, over ranges of trial.dirty.
+  void measureTrial(GlobalTrial& trial)
+  {
+    trial.dirty.clear();
+    if (!trial.measured)
+      for (int f = 0; f < static_cast<int>(quads_.size()); ++f)
+        trial.dirty.push_back(f);
+    else
+      for (const int v : trial.changed)
+        for (int i = stars_.first[v]; i < stars_.first[v + 1]; ++i)
+          markFace(trial, trial.dirty, stars_.corners[i].first);
+    if (trial.measured)
+      for (const int f : trial.dirty)
+        trial.faceMark[f] = 0;
+    trial.measured = true;
+    const int count = static_cast<int>(trial.dirty.size());
+    const int threads = count >= 4096 ? pool_.threads() : 1;
+    pool_.run(threads,
+      [&](int t)
+      {
+        for (int i = int(long(count) * t / threads); i < int(long(count) * (t + 1) / threads); ++i)
+          trial.figures[trial.dirty[i]] = figures(trial.dirty[i]);
+      });
+  }
+
+  /// Appends f to `faces` unless trial.faceMark says it is there already.
+  static void markFace(GlobalTrial& trial, std::vector<int>& faces, int f)
+  {
+    if (!trial.faceMark[f])
+    {
+      trial.faceMark[f] = 1;
+      faces.push_back(f);
+    }
+  }
+
+  /// Holds the corners of every face that fails the guard (worse than it was and below
+  /// `quality`, or a sharp edge of it dropped). Only the faces measured again, the faces across
+  /// their sharp edges and the faces that failed last time are checked: the others' figures and
+  /// points, and their partners' points, are those of the last check, which they passed.
+  /// Returns whether some face failed.
+  bool holdFailingFaces(GlobalTrial& trial, double quality)
+  {
+    std::vector<int>& checked = trial.checked;
+    checked.clear();
+    for (const int f : trial.dirty)
+    {
+      markFace(trial, checked, f);
+      for (const int* g = sharp_.partners(f); g != sharp_.partnersEnd(f); ++g)
+        markFace(trial, checked, *g);
+    }
+    for (const int f : trial.failing)
+      markFace(trial, checked, f);
+    trial.failing.clear();
+    for (const int f : checked)
+    {
+      trial.faceMark[f] = 0;
+      if (!(trial.figures[f].quality >= cached_[f].quality ||
+            trial.figures[f].quality >= quality) ||
+        !sharp_.holds(f, quads_, mesh_.points))
+        trial.failing.push_back(f);
+    }
+    for (const int f : trial.failing)
+      for (const int w : quads_[f])
+        trial.held.push_back(w);
+    return !trial.failing.empty();
   }
 
   /// The mesh's edges (for the relaxation) and point neighbours (for the rings), once. The
