@@ -11,6 +11,8 @@
 // measured at the patch holding the offending elements (PatchChordTaper, PatchShortestChord,
 // PatchId = -1 for faces kept as the input's): an excuse that no longer has its cause fails.
 // Prints one line per bound with the figures and, for a miss, the patch and its chord figures.
+// The run's ε (its stats.json's "epsilon": 0 as the CLI's default, 0.05 in the tests of the
+// reduced port graph) picks the excuses measured at it: the layouts, hence the causes, differ.
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -24,6 +26,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <set>
@@ -53,11 +58,15 @@ namespace
 ///   coarse: (faces) the output keeps the input's face count within 10 % while the target is below
 ///     3/4 of it: a coarse control mesh whose curve pieces the glue keeps at their edge counts, its
 ///     surface area / h² under its face count (faces of very different sizes).
+/// Keyed by mesh file (an excuse at every ε) or by "file@ε" (measured at that ε only).
 const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimits()
 {
   static const std::map<std::string, std::map<std::string, std::string>> limits = {
-    // Both paths miss (uncut by the inverted-element guard). The ε = 0.05 layout has chords
-    // tapered 8.1 and 40.9 that n(c), shared along a chord, cannot follow: the smallest 1 % lie
+    // Both paths miss (uncut by the inverted-element guard), at both ε. At ε = 0 (solved to
+    // optimality) area p99/p1 10.2 and aspect 2.98: the smallest 1 % mostly in patch 490 (chord
+    // taper 124), the thinnest in 374 (taper 20.4). The ε = 0.05 layout (its match stops at the
+    // 3 s limit, so it depends on the load: area 14.6 to 40.3) has chords tapered 8.1 and 40.9
+    // that n(c), shared along a chord, cannot follow: the smallest 1 % lie
     // mostly in patch 293 (36 elements, 0.03-0.23 of the mean area, taper 8.1) and in 6-element
     // strips (295, 1396: taper 40.9), the largest are single elements of 1×1 patches on the 40.9
     // chord (4.7-7.1 × the mean), the thinnest in those strips; 1753 of its patches, holding all
@@ -65,12 +74,27 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // shortest arc is split into segments 1/41 as long as its longest's (as placed; the
     // smoothing moves arcs).
     { "quadriflow_gargoyle.obj", { { "area", "taper" }, { "aspect", "taper" } } },
-    // Without sharp edges, so uncut: all its 43 patches (2539 elements) lie on one chord tapered
-    // 27.7; the smallest 1 % in patches 25, 10, 20 (0.18-0.9 of the mean area), the largest in
-    // 16, 8, 0 (1.8-3.3 ×); the global steps took its p99 / p1 from 168 to 8.4 by moving that
-    // chord's
-    // arcs (RealMeshes' TestRemesh excuses it too).
+    // Without sharp edges, so uncut: at ε = 0.05 all its 43 patches (2539 elements) lie on one
+    // chord tapered 27.7; the smallest 1 % in patches 25, 10, 20 (0.18-0.9 of the mean area), the
+    // largest in 16, 8, 0 (1.8-3.3 ×); the global steps took its p99 / p1 from 168 to 8.4 by
+    // moving that chord's arcs (RealMeshes' TestRemesh excuses it too). At ε = 0: 10.2, the
+    // smallest mostly in patch 17, chord taper 23.8.
     { "torus_f2000_s3.obj", { { "area", "taper" } } },
+    // ε = 0 only (at ε = 0.05 its layout meets every bound: 3.44): uncut, area p99/p1 9.79
+    // against 6, the smallest 1 % mostly in patch 19, on a chord of 108 arcs from 0.15 to 19 h
+    // long (taper 128) that winds round the torus: its n(c) = 5 splits the 0.15 h arcs into
+    // elements of 0.03 h. No count fits both ends; sizing that chord by the element-weighted
+    // geometric mean of its arcs instead of their mean (tried) gives 8.21, still over.
+    { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
+    // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
+    // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
+    // folded quads), runs its chords along those curves (one chord's arcs 0.3-19 h, another's
+    // 1.3-31 h); area p99/p1 34.5 (6), the smallest 1 % mostly in patch 97 (chord taper 23.3),
+    // aspect p99 5.9 (2.5), the thinnest in patch 39 (taper 63.7). The uncut layout at ε = 0 is
+    // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted): the guard keeps the glued.
+    // (Its face count follows the target since the sizing asks again after the glue: -13 %,
+    // was -29 %; sizing by the element-weighted geometric mean: area 21.7, aspect 4.88.)
+    { "torus_f30000_s0.obj@0", { { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
     // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
     // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
@@ -78,8 +102,8 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "qex_botijo_miq.obj", { { "area", "rows" } } },
     // Glued: poor and aspect over, so run takes the uncut layout, which has chords with arcs of
     // zero length (taper infinite): the input has 35 edges of zero length (coincident points),
-    // the smallest elements (area 0) are those arcs' segments in patch 389, the largest in 228
-    // (3-3.8 × the mean), both on chords of infinite taper.
+    // the smallest elements (area 0) are those arcs' segments in patch 389 at ε = 0.05 (262 at
+    // ε = 0, area p99/p1 49), the largest in 228 (3-3.8 × the mean), on chords of infinite taper.
     { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" } } },
     // A Catmull-Clark control mesh of 32 faces whose creases the glue keeps at their edge
     // counts: 16 faces kept at the input's resolution, 32 in all against a target of 16 (uncut
@@ -262,14 +286,34 @@ int main(int argc, char* argv[])
 
   const std::vector<vtkIdType> smallest = tail(area, false), thinnest = tail(aspect, true);
   const std::vector<vtkIdType> worst = tail(jacobian, false);
-  const auto limits = knownLayoutLimits().find(file);
+  // The run's ε from its stats.json ("epsilon": 0.05); an excuse keyed "file@0.05" holds there.
+  std::string epsilon;
+  {
+    std::ifstream stats(std::string(argv[2]) + "/stats.json");
+    const std::string text{ std::istreambuf_iterator<char>(stats),
+      std::istreambuf_iterator<char>() };
+    const size_t key = text.find("\"epsilon\":");
+    if (key == std::string::npos)
+    {
+      std::printf("FAILED: %s/stats.json has no \"epsilon\"\n", argv[2]);
+      return 1;
+    }
+    char number[32];
+    std::snprintf(number, sizeof number, "%g", std::strtod(text.c_str() + key + 10, nullptr));
+    epsilon = number;
+  }
+  std::map<std::string, std::string> limits;
+  for (const std::string& key : { file, file + "@" + epsilon })
+    if (const auto found = knownLayoutLimits().find(key); found != knownLayoutLimits().end())
+      limits.insert(found->second.begin(), found->second.end());
+  std::printf("[bounds] %s at epsilon %s\n", file.c_str(), epsilon.c_str());
   int failures = 0;
   const auto check = [&](const std::string& bound,
                        bool met,
                        const std::string& figures,
                        const std::vector<vtkIdType>& offending)
   {
-    const bool excused = limits != knownLayoutLimits().end() && limits->second.count(bound);
+    const bool excused = limits.count(bound) > 0;
     std::string where;
     bool tapered = false, shortChord = false, keptFaces = false, singleRows = false;
     if (!offending.empty())
@@ -317,7 +361,7 @@ int main(int argc, char* argv[])
       ++failures;
       return;
     }
-    const std::string& cause = limits->second.at(bound);
+    const std::string& cause = limits.at(bound);
     bool holds = false;
     if (cause == "taper")
       holds = tapered || (bound == "area" && shortChord);

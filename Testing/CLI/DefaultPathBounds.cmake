@@ -1,8 +1,15 @@
 # Issue 10's bounds on the default path, on every shared real and QuadriFlow mesh: `run` as users
 # run it (features cut at 35° and glued back, with its re-cut rounds, uncut fallback and
-# inverted-element guard; ε = 0.05 and a 3 s matching limit as in the RealMeshes tests), then
-# quadcheck.py compare and CheckRemeshBounds (the bounds, and the measured cause of every excused
-# miss). The uncut path's bounds are RealMeshes' RemeshSharedMeshes tests.
+# inverted-element guard; the CLI's own ε = 0 and no time limit), then quadcheck.py compare and
+# CheckRemeshBounds (the bounds, and the measured cause of every excused miss). The uncut path's
+# bounds are RealMeshes' RemeshSharedMeshes tests.
+# Every match at ε = 0 is solved to optimality (gargoyle 0.8 s, suzanne_subdiv_f8000 2.1 s),
+# whereas ε = 0.05 with the 3 s limit of the other tests ran out of time on gargoyle (TimeLimit,
+# its layout hence load-dependent: area p99/p1 14.6 or 40.3) and came within 0.8 s of it on
+# suzanne_subdiv_f8000. On 23 of the 28 meshes ε = 0.05 gives the same figures as ε = 0 (its
+# reduction removes nothing the optimum uses), so one run checks both; the tori's layouts differ,
+# so they are checked at ε = 0.05 too (the *Epsilon005 tests below). The slowest run at ε = 0 is
+# torus_f30000_s0 (~15 s idle: its uncut fallback's match, 18 s loaded).
 add_executable(QuadLayoutCheckRemeshBounds CheckRemeshBounds.cxx)
 target_link_libraries(QuadLayoutCheckRemeshBounds PRIVATE QuadLayout::Readers VTK::CommonCore
   VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
@@ -21,7 +28,7 @@ foreach (set IN ITEMS real quadriflow)
     set(input "${QUADLAYOUT_SHARED_DIR}/data/${set}/${mesh}.obj")
     set(dir "${out}-default-${mesh}")
     quadlayout_cli_test(RemeshDefault.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
-      COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
+      COMMAND ${cli} run "${input}" -o "${dir}" --no-picture
       FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
     set_tests_properties(CLI.RemeshDefault.${mesh} PROPERTIES FIXTURES_SETUP default-${mesh})
     quadlayout_cli_test(QuadcheckDefault.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
@@ -33,4 +40,22 @@ foreach (set IN ITEMS real quadriflow)
     set_tests_properties(CLI.QuadcheckDefault.${mesh} CLI.BoundsDefault.${mesh} PROPERTIES
       FIXTURES_REQUIRED default-${mesh})
   endforeach ()
+endforeach ()
+# ε = 0.05 (the reduced port graph, 3 s limit) where its layout differs from ε = 0's: the tori
+# meet the area bound there (torus_f2000_s0 3.44, torus_f30000_s0 4.38 against 6) and miss it at
+# ε = 0 (CheckRemeshBounds' excuses say which patch and taper). Each matches within 0.3 s.
+foreach (mesh IN ITEMS torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
+  set(input "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj")
+  set(dir "${out}-epsilon005-${mesh}")
+  quadlayout_cli_test(RemeshEpsilon005.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
+    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
+    FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
+  set_tests_properties(CLI.RemeshEpsilon005.${mesh} PROPERTIES FIXTURES_SETUP epsilon005-${mesh})
+  quadlayout_cli_test(QuadcheckEpsilon005.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}" "${dir}/remeshed.obj"
+    REGEX "RESULT: PASS")
+  quadlayout_cli_test(BoundsEpsilon005.${mesh} EXIT 0 NEEDS "${input}"
+    COMMAND $<TARGET_FILE:QuadLayoutCheckRemeshBounds> "${input}" "${dir}" REGEX "PASSED")
+  set_tests_properties(CLI.QuadcheckEpsilon005.${mesh} CLI.BoundsEpsilon005.${mesh} PROPERTIES
+    FIXTURES_REQUIRED epsilon005-${mesh})
 endforeach ()

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -419,6 +420,7 @@ private:
         if (sized[p])
           area += chords.length[chords.firstChordOfPatch[p]] *
             chords.length[chords.secondChordOfPatch[p]];
+      long long calibrated = 0; // the patches' face count the sizing aims at (0: h is given)
       // Gridded bands are sized with the patches' h; the target counts them at that h too.
       double bandArea = 0;
       for (const Band& band : bands_)
@@ -431,6 +433,7 @@ private:
           : options_.targetFaces;
         result_.edgeLength = edgeLengthForFaceCount(chords, sized, patchFaces);
         result_.targetFaces = double(options_.targetFaces);
+        calibrated = patchFaces;
       }
       else if (options_.targetEdgeLength > 0)
       {
@@ -445,11 +448,11 @@ private:
         // third on meshes with many small patches, so h is calibrated to hit it.
         const double h0 = meanInputEdgeLength();
         result_.targetFaces = (area + bandArea) / (h0 * h0);
-        result_.edgeLength =
-          edgeLengthForFaceCount(chords, sized, std::max(1LL, std::llround(area / (h0 * h0))));
+        calibrated = std::max(1LL, std::llround(area / (h0 * h0)));
+        result_.edgeLength = edgeLengthForFaceCount(chords, sized, calibrated);
       }
       if (glue_)
-        glueCounts(chords, sized);
+        glueFollowingCount(chords, sized, calibrated);
       for (int a = 0; a < arcs; ++a)
         if (chords.chordOfArc[a] >= 0)
           segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
@@ -496,6 +499,60 @@ private:
       t[m - 1] = std::min(1.0, (i + std::min(1.0, std::max(0.0, fraction))) / samples);
     }
     return t;
+  }
+
+  /// The faces the glued counts give: the sized patches' and the gridded bands' (gridBand).
+  long long gluedFaceCount(const Chords& chords, const std::vector<char>& sized) const
+  {
+    long long faces = sizedFaceCount(chords, sized);
+    for (size_t b = 0; b < bands_.size(); ++b)
+      faces += static_cast<long long>(glueBands_[b].segments) *
+        std::max(1, static_cast<int>(std::lround(bands_[b].acrossLength / result_.edgeLength)));
+    return faces;
+  }
+
+  /// The glue's counts (glueCounts) for a sizing calibrated to `calibrated` patch faces, the
+  /// whole remesh aiming at result_.targetFaces (`calibrated` 0: h is given, glued as sized).
+  /// The glue holds curve pieces near their input edge counts, and where a chord's arcs lie on
+  /// curves of few edges, or on curves split differently on their two sides, it pulls the whole
+  /// chord far below its sizing (torus_f30000_s0 at ε = 0, whose cut layout runs along noise
+  /// creases: chords 12 -> 2, 27 -> 16, 24 -> 15 segments; 27 223 sized faces glued to 19 321,
+  /// -29 % against the target). So while the glued count misses the target by more than
+  /// `tolerance`, the sizing is asked again for its count scaled by the miss: the chords the glue
+  /// does not hold make up for those it holds. A few rounds; the closest is kept (each round is
+  /// deterministic, so the closest is made again when it is not the last).
+  void glueFollowingCount(Chords& chords, const std::vector<char>& sized, long long calibrated)
+  {
+    // Acts only near issue 10's 25 %: within it the glue's counts stay as the curves want them
+    // (qm_rockerarm +17 %, osd_catmark_pawn +11 %: their curve pieces at the input's edges).
+    constexpr double tolerance = 0.2;
+    constexpr int rounds = 4;
+    glueCounts(chords, sized);
+    const double target = result_.targetFaces;
+    if (calibrated <= 0 || !(target > 0))
+      return;
+    long long asked = calibrated, bestAsked = calibrated;
+    double bestMiss = std::numeric_limits<double>::infinity();
+    for (int round = 0; glueFailure_.empty(); ++round)
+    {
+      const long long glued = gluedFaceCount(chords, sized);
+      const double miss = std::abs(double(glued) - target) / target;
+      if (miss < bestMiss)
+      {
+        bestMiss = miss;
+        bestAsked = asked;
+      }
+      if (miss <= tolerance || round + 1 == rounds || glued <= 0)
+        break;
+      asked = std::max(1LL, std::llround(double(asked) * target / double(glued)));
+      result_.edgeLength = edgeLengthForFaceCount(chords, sized, asked);
+      glueCounts(chords, sized);
+    }
+    if (glueFailure_.empty() && bestAsked != asked)
+    {
+      result_.edgeLength = edgeLengthForFaceCount(chords, sized, bestAsked);
+      glueCounts(chords, sized);
+    }
   }
 
   /// The glue's pieces and their one count per piece (DESIGN §8); the chords' counts follow.
