@@ -406,3 +406,31 @@ TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
     EXPECT_EQ(chords.segments, std::vector<int>{ curved ? 10 : 9 });
   }
 }
+
+TEST(FeatureGlue, GluedCountFollowsTheTargetWhereTheCreaseHoldsItsChord)
+{
+  // A folded plate whose quads are 4× longer along the crease than across: the default h (the
+  // mean input edge, ~2.5 across-edges) asks ~1.6 segments per crease edge, but the glue keeps
+  // the crease piece at its 10 edges (2 per segment off it against the chord's 1), and that
+  // chord runs through both flanges. Sized once, the count stays 10 × the across chords: 50
+  // faces against a target of 74 (-33 %); asked again for the missing faces, the across chords
+  // make up for it.
+  ql::PolygonMesh input = ql::makeFoldedPlate(12, 10, 6, foldDegrees);
+  for (ql::Vec3& p : input.points)
+    p = ql::Vec3(p.x(), 4 * p.y(), p.z());
+  const Glued glued = glueRemesh(input, 5, 0, false);
+  const ql::RemeshResult& result = glued.result;
+  ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
+  ASSERT_GT(result.targetFaces, 0);
+  // The crease keeps its input vertices (10 segments): the glue still decides that chord.
+  int creaseEdges = 0;
+  for (const auto& q : result.mesh.polygons)
+    for (int k = 0; k < 4; ++k)
+    {
+      const ql::Vec3& a = result.mesh.points[q[k]];
+      const ql::Vec3& b = result.mesh.points[q[(k + 1) % 4]];
+      creaseEdges += onCrease(a, 6) && onCrease(b, 6);
+    }
+  EXPECT_EQ(creaseEdges, 2 * 10); // each crease edge seen from both flanges
+  EXPECT_NEAR(double(result.mesh.polygons.size()), result.targetFaces, 0.2 * result.targetFaces);
+}
