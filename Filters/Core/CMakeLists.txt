@@ -21,6 +21,7 @@ add_library(QuadLayoutCore STATIC
   Matching/MatchingCheck.cxx
   Matching/MatchingMip.cxx
   Matching/MatchingPortfolio.cxx
+  Matching/MatchingProbing.cxx
   Matching/MinCostMatching.cxx
   Mesh/FeatureCurves.cxx
   Mesh/FeatureCut.cxx

@@ -3,13 +3,16 @@
 // seconds of every repetition, their median, the status, objective and bound. Not run by ctest.
 //   QuadLayoutCompareEngines [--repeat N] [--time-limit S] [--threads N] [--epsilon E]...
 //     [--engine default|default-budget=N|default-preprocess-rows=N|default-poor-pairs|
-//      default-side-by-side|
+//      default-side-by-side|default-no-probing|default-no-root-first|default-before|
 //      cbc-all-pairs|cbc|tree-only|cbc-cliques]... MESH|FOLDER...
 // Without --epsilon: 0 and 0.05; without --engine: default and cbc-all-pairs. default-budget=N is
 // the default engine with N LEMON matchings before the one-thread hand-over to CBC;
 // default-preprocess-rows=N lets CBC preprocess hand-over models of at most N conflict rows;
 // default-poor-pairs hands a poor start to CBC on one row per pair (poorStartCliqueRows off);
-// default-side-by-side races the tree and CBC on one component with --threads 2 (sideBySide).
+// default-side-by-side races the tree and CBC on one component with --threads 2 (sideBySide);
+// default-no-probing skips the probing that removes edges of no feasible selection (probing);
+// default-no-root-first preprocesses at once (rootCutPassesBeforePreprocessing 0);
+// default-before does neither.
 // --crossing CxR:RADIUS:CONE[:SEED] adds a synthetic crossing-segment instance (C×R grid points,
 // MatchingProblemGenerators.h) beyond the shared meshes: 40x40:9.5:1 has ~11 k binaries and
 // ~400 k conflict pairs, 60x60:9.5:1 ~1 M.
@@ -130,6 +133,16 @@ ql::MatchingOptions engineOptions(const std::string& engine, const Settings& set
   }
   else if (engine == "default-poor-pairs")
     options.poorStartCliqueRows = false;
+  else if (engine == "default-no-probing")
+    options.probing = false;
+  else if (engine == "default-no-root-first")
+    options.rootCutPassesBeforePreprocessing = 0;
+  else if (engine == "default-before")
+  {
+    // The default engine before probing and the root-first solve (main on 2026-12-22).
+    options.probing = false;
+    options.rootCutPassesBeforePreprocessing = 0;
+  }
   else if (engine == "default-side-by-side")
     options.sideBySide = true;
   else if (engine.rfind("default-budget=", 0) == 0)

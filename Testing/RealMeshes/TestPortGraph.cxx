@@ -201,3 +201,33 @@ TEST(PortGraphSharedMeshes, CrossingsAtAVertexMakeInvalidLayouts)
   }
   EXPECT_GT(selectedTogether, 0);
 }
+
+TEST(PortGraphSharedMeshes, ProbingAndRootFirstKeepTheOptimum)
+{
+  // suzanne_subdiv_f8000 at ε = 0.05: probing removes about half of the edges, the one component
+  // its tree leaves open goes to CBC's defaults, whose root alone leaves a gap, so the
+  // preprocessed solve follows. The optimum is the one without probing and root-first solve.
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  const ql::QuadMesh mesh = load(shared + "/data/quadriflow/suzanne_subdiv_f8000_s0.obj");
+  ql::PortGraphOptions graphOptions;
+  graphOptions.epsilon = 0.05;
+  const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
+  const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
+  ql::MatchingOptions options;
+  options.timeLimitSeconds = 1e9; // stops on work, not on the clock
+  options.maxNodes = 100000;
+  const ql::MatchingResult probed = ql::solveConstrainedMatching(problem, options);
+  options.probing = false;
+  options.rootCutPassesBeforePreprocessing = 0;
+  const ql::MatchingResult plain = ql::solveConstrainedMatching(problem, options);
+  ASSERT_EQ(probed.status, ql::SolveStatus::Optimal) << probed.message;
+  ASSERT_EQ(plain.status, ql::SolveStatus::Optimal) << plain.message;
+  EXPECT_DOUBLE_EQ(probed.objective, plain.objective);
+  EXPECT_DOUBLE_EQ(probed.lowerBound, plain.lowerBound);
+  EXPECT_NE(probed.message.find("probing removed"), std::string::npos) << probed.message;
+  EXPECT_NE(probed.message.find("root first, then preprocessed"), std::string::npos)
+    << probed.message;
+  EXPECT_EQ(plain.message.find("root first"), std::string::npos) << plain.message;
+}

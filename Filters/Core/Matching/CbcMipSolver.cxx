@@ -152,6 +152,7 @@ public:
   void setMonitor(MipMonitor* monitor) override { monitor_ = monitor; }
   void setCliqueModelTuning(bool on) override { cliqueTuning_ = on; }
   void setPreprocessing(bool on) override { preprocess_ = on; }
+  void setRootOnly(int cutPasses) override { rootCutPasses_ = cutPasses; }
 
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
@@ -212,7 +213,12 @@ public:
     }
     const std::string nodes =
       std::to_string(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max()));
-    if (nodeLimit_ > 0)
+    const std::string passes = std::to_string(rootCutPasses_);
+    if (rootCutPasses_ > 0)
+    {
+      arguments.insert(arguments.end(), { "-passCuts", passes.c_str(), "-maxNodes", "0" });
+    }
+    else if (nodeLimit_ > 0)
     {
       arguments.insert(arguments.end(), { "-maxNodes", nodes.c_str() });
     }
@@ -310,6 +316,7 @@ private:
   MipMonitor* monitor_ = nullptr;
   bool cliqueTuning_ = false;
   bool preprocess_ = false;
+  int rootCutPasses_ = 0;
   std::vector<double> solution_;
   double objective_ = std::numeric_limits<double>::infinity();
   double bound_ = -std::numeric_limits<double>::infinity();

@@ -4,12 +4,14 @@
 #include "Common/UnionFind.h"
 #include "Matching/MatchingCheck.h"
 #include "Matching/MatchingEngines.h"
+#include "Matching/MatchingProbing.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <string>
 
 namespace ql
 {
@@ -47,6 +49,45 @@ const char* toString(SolverStrategy strategy)
   }
   return "Unknown";
 }
+
+namespace detail
+{
+
+//------------------------------------------------------------------------------------------------
+void attachPairOracles(const std::shared_ptr<ConflictPairs>& pairs, MatchingProblem& sub)
+{
+  auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
+  for (const auto& [e, f] : *pairs)
+  {
+    (*partners)[e].push_back(f);
+    (*partners)[f].push_back(e);
+  }
+  sub.conflictsAmong = [partners](const std::vector<int>& selected)
+  {
+    std::vector<char> isSelected(partners->size(), 0);
+    for (int e : selected)
+    {
+      isSelected[e] = 1;
+    }
+    ConflictPairs found;
+    for (int e : selected)
+    {
+      for (int f : (*partners)[e])
+      {
+        if (f > e && isSelected[f])
+        {
+          found.emplace_back(e, f);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  const std::shared_ptr<const ConflictPairs> all = pairs;
+  sub.allConflicts = [all]() { return *all; };
+}
+
+} // namespace detail
 
 namespace
 {
@@ -101,50 +142,13 @@ std::vector<Component> groupEdgesByComponent(const MatchingProblem& problem,
 }
 
 //------------------------------------------------------------------------------------------------
-/// A sub-problem's oracles from its own list of every pair. `conflictsAmong` answers from
-/// partner lists (the global oracle costs O(mesh) per call, which thousands of small components
-/// multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
-void attachPairOracles(const std::shared_ptr<ConflictPairs>& pairs, MatchingProblem& sub)
-{
-  auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
-  for (const auto& [e, f] : *pairs)
-  {
-    (*partners)[e].push_back(f);
-    (*partners)[f].push_back(e);
-  }
-  sub.conflictsAmong = [partners](const std::vector<int>& selected)
-  {
-    std::vector<char> isSelected(partners->size(), 0);
-    for (int e : selected)
-    {
-      isSelected[e] = 1;
-    }
-    ConflictPairs found;
-    for (int e : selected)
-    {
-      for (int f : (*partners)[e])
-      {
-        if (f > e && isSelected[f])
-        {
-          found.emplace_back(e, f);
-        }
-      }
-    }
-    std::sort(found.begin(), found.end());
-    return found;
-  };
-  const std::shared_ptr<const ConflictPairs> all = pairs;
-  sub.allConflicts = [all]() { return *all; };
-}
-
-//------------------------------------------------------------------------------------------------
 /// Each component's oracles (every pair of a component is known).
 void attachOracles(const std::vector<std::shared_ptr<ConflictPairs>>& localPairs,
   std::vector<Component>& components)
 {
   for (int c = 0; c < static_cast<int>(components.size()); ++c)
   {
-    attachPairOracles(localPairs[c], components[c].problem);
+    detail::attachPairOracles(localPairs[c], components[c].problem);
   }
 }
 
@@ -307,6 +311,7 @@ MatchingResult solveByComponents(std::vector<Component>& components,
   {
     MatchingOptions sub = options;
     sub.timeLimitSeconds = std::max(0.0, deadline.remaining());
+    sub.probing = false; // the whole problem was probed
     if (options.progress)
     {
       double incumbent = 0.0, bound = 0.0;
@@ -376,7 +381,7 @@ MatchingProblem mergeComponents(const std::vector<Component>& components,
       merged.noGoods.push_back(std::move(row));
     }
   }
-  attachPairOracles(pairs, merged);
+  detail::attachPairOracles(pairs, merged);
   return merged;
 }
 
@@ -560,6 +565,45 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
   return total;
 }
 
+//------------------------------------------------------------------------------------------------
+/// The engine of `options.strategy` on a checked problem: by components when it separates.
+MatchingResult solveWithEngines(const MatchingProblem& problem,
+  const MatchingOptions& options,
+  const detail::Deadline& deadline)
+{
+  // Separate components are independent programs (not for CbcAllPairs, the one-model
+  // comparison formulation).
+  MatchingResult result;
+  std::vector<Component> components;
+  if (options.decomposeComponents && problem.allConflicts &&
+    options.strategy != SolverStrategy::CbcAllPairs)
+  {
+    components = splitIntoComponents(problem);
+  }
+  // Several components go tree-first on any number of threads: side by side, each component's
+  // tree would race its own CBC, the tree burning the second core and each CBC paying its start-up
+  // (qm_neptune at ε = 0.05, 31 components, two threads: 4.0 CPU s / 12.9 s wall side by side
+  // against 1.6 / 5.5 tree-first; MatchingOptions::threads).
+  const bool treeThenCbc =
+    options.strategy == SolverStrategy::LemonBranchAndBound && options.cbcFallback;
+  if (!components.empty() && treeThenCbc)
+  {
+    result = solveComponentsTreeFirst(components, options, deadline);
+  }
+  else if (!components.empty())
+  {
+    result = solveByComponents(components, options, deadline);
+  }
+  else
+  {
+    result = options.strategy == SolverStrategy::LemonBranchAndBound
+      ? detail::solveByPortfolio(problem, options, deadline)
+      : detail::solveByMip(problem, options, deadline);
+  }
+
+  return result;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -599,33 +643,34 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& input,
     return result;
   }
 
-  // Separate components are independent programs (not for CbcAllPairs, the one-model
-  // comparison formulation).
-  std::vector<Component> components;
-  if (options.decomposeComponents && problem.allConflicts &&
-    options.strategy != SolverStrategy::CbcAllPairs)
+  // Probing (MatchingOptions::probing): the edges in no feasible selection leave the problem.
+  MatchingProblem probed;
+  std::vector<int> keptEdges;
+  int removed = 0;
+  if (options.probing && options.strategy == SolverStrategy::LemonBranchAndBound &&
+    problem.allConflicts)
   {
-    components = splitIntoComponents(problem);
+    const MatchingProbing probing = probeMatchingProblem(problem, problem.allConflicts());
+    removed = probing.impossibleCount;
+    if (removed > 0)
+    {
+      std::vector<char> keep(probing.impossible.size());
+      for (std::size_t e = 0; e < keep.size(); ++e)
+      {
+        keep[e] = probing.impossible[e] ? 0 : 1;
+      }
+      probed = keepEdges(problem, keep, keptEdges);
+    }
   }
-  // Several components go tree-first on any number of threads: side by side, each component's
-  // tree would race its own CBC, the tree burning the second core and each CBC paying its start-up
-  // (qm_neptune at ε = 0.05, 31 components, two threads: 4.0 CPU s / 12.9 s wall side by side
-  // against 1.6 / 5.5 tree-first; MatchingOptions::threads).
-  const bool treeThenCbc =
-    options.strategy == SolverStrategy::LemonBranchAndBound && options.cbcFallback;
-  if (!components.empty() && treeThenCbc)
+  result = solveWithEngines(removed > 0 ? probed : problem, options, deadline);
+  if (removed > 0)
   {
-    result = solveComponentsTreeFirst(components, options, deadline);
-  }
-  else if (!components.empty())
-  {
-    result = solveByComponents(components, options, deadline);
-  }
-  else
-  {
-    result = options.strategy == SolverStrategy::LemonBranchAndBound
-      ? detail::solveByPortfolio(problem, options, deadline)
-      : detail::solveByMip(problem, options, deadline);
+    for (int& e : result.selectedEdges)
+    {
+      e = keptEdges[e];
+    }
+    result.message += "; probing removed " + std::to_string(removed) + " of " +
+      std::to_string(problem.edges.size()) + " edges";
   }
 
   // Certificate of what is returned (DESIGN §5: never worse than B).

@@ -87,6 +87,10 @@ struct MatchingOptions
   /// tree and CBC then work on the rest.
   bool reducedCostFixing = true;
   VirtualNodeGadget virtualNodeGadget = VirtualNodeGadget::Automatic;
+  /// LemonBranchAndBound with `allConflicts`: before any engine, unit propagation of x_e = 1 and
+  /// x_e = 0 on the rows (probeMatchingProblem) removes every edge that lies in no feasible
+  /// selection. Same optimum; a tighter conflict-free bound for the tree, a smaller model for CBC.
+  bool probing = true;
   /// Solve each connected component of (matching graph ∪ conflict graph) on its own and add the
   /// results up (needs `allConflicts`; not done for CbcAllPairs). Same optimum, far smaller trees.
   bool decomposeComponents = true;
@@ -150,6 +154,14 @@ struct MatchingOptions
   /// CBC's preprocessing cannot be interrupted: a time limit or an abort waits for it (about
   /// 0.4 s at suzanne_subdiv_f8000's 6 576 rows; 0 here turns it off).
   int cbcPreprocessMaximumRows = 10000;
+  /// With CBC's defaults (a poor start) and its preprocessing due (above): CBC first solves the
+  /// root alone, without preprocessing and with at most this many cut passes (0: not), and
+  /// preprocesses only when that root leaves a gap. After probing (`probing`) the preprocessing
+  /// finds no fixing; on qm_neptune at ε = 0.05 it costs 0.44 of CBC's 0.8 CPU s while the root
+  /// alone closes the gap in 7 passes (0.36 s); where it pays (suzanne_subdiv_f8000 at ε = 0.05:
+  /// 0.1 s preprocessed against 1.5 without, torus_f30000 at ε = 0: 1.1 against 5.0) the capped
+  /// root costs 0.2-0.5 s more.
+  int rootCutPassesBeforePreprocessing = 10;
   double cbcPreprocessMinimumRowShare = 0.05;
   double largeCliqueRowShare = 0.16;
   double poorRootBudgetShare = 0.25;

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <unordered_set>
 #include <utility>
@@ -219,6 +220,11 @@ private:
   double boundCap_ = std::numeric_limits<double>::infinity();
   std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
+
+/// A sub-problem's oracles from its own list of every pair. `conflictsAmong` answers from
+/// partner lists (the global oracle costs O(mesh) per call, which thousands of small components
+/// multiply: 6 s instead of 0.3 s on qm_hedgehog_spikes).
+void attachPairOracles(const std::shared_ptr<ConflictPairs>& pairs, MatchingProblem& sub);
 
 /// Engine 1: best-first branch-and-bound on LEMON matchings. Precondition: the problem passed
 /// checkMatchingProblem and B passed checkMatching. With `shared`, it trades incumbents with a

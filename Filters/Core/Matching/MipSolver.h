@@ -67,6 +67,9 @@ public:
   /// search instead, at its next node, cut pass or heuristic pass. Needs a monitor that stops at
   /// the deadline; the preprocessing itself is not interruptible.
   virtual void setPreprocessing(bool on) = 0;
+  /// > 0: the root only, its cut loop capped at this many passes, then the root's heuristics and
+  /// no branching (Feasible or NoSolution unless the root closes the gap); 0: the whole search.
+  virtual void setRootOnly(int cutPasses) = 0;
   /// Polled during the search (not owned; may be null).
   virtual void setMonitor(MipMonitor* monitor) = 0;
   virtual MipStatus solve() = 0;

@@ -3,6 +3,7 @@
 #include "Matching/CliqueCover.h"
 #include "Matching/ConstrainedMatching.h"
 #include "Matching/MatchingCheck.h"
+#include "Matching/MatchingProbing.h"
 #include "Matching/MinCostMatching.h"
 #include "MatchingProblemGenerators.h"
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -43,6 +45,9 @@ public:
       }
     }
   }
+
+  /// Called with every feasible selection the search reaches (each once, any order).
+  std::function<void(const std::vector<int>&)> onFeasible;
 
   double solve()
   {
@@ -81,6 +86,10 @@ private:
         }
       }
       best_ = std::min(best_, weight);
+      if (onFeasible)
+      {
+        onFeasible(chosen_);
+      }
       return;
     }
     if (problem_.isVirtualNode[p])
@@ -807,6 +816,118 @@ TEST(ConstrainedMatching, ComponentsLeftOpenByTheirTreesShareOneCbcModel)
     }
   }
   EXPECT_GT(merged, 0) << "no component reached the shared CBC model";
+}
+
+TEST(MatchingProbing, RemovesExactlyWhatNoFeasibleSelectionUses)
+{
+  // A 4-cycle 0-1-3-2 whose two perfect matchings are {a, b} and {c, d}, a and b in conflict:
+  // x_a = 1 excludes b (conflict), c and d (shared nodes) and leaves node 2 without an edge.
+  ql::MatchingProblem square;
+  square.numberOfNodes = 4;
+  square.isVirtualNode.assign(4, 0);
+  square.edges = {
+    { 0, 1, 1.0, false }, { 2, 3, 1.0, false }, { 0, 2, 5.0, true }, { 1, 3, 5.0, true }
+  };
+  const ql::MatchingProbing fixed = ql::probeMatchingProblem(square, { { 0, 1 } });
+  EXPECT_EQ(fixed.impossible, (std::vector<char>{ 1, 1, 0, 0 }));
+  EXPECT_EQ(fixed.necessary, (std::vector<char>{ 0, 0, 1, 1 }));
+  EXPECT_EQ(fixed.impossibleCount, 2);
+
+  // Random instances against every feasible selection brute force reaches: no removed edge is in
+  // any, every necessary edge is in all; the default engine on the probed problem still finds
+  // brute force's optimum, and the same objective as without probing.
+  int removed = 0, necessary = 0;
+  for (std::uint32_t seed = 700; seed <= 820; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    const ql::MatchingProbing probing = ql::probeMatchingProblem(problem, problem.allConflicts());
+    const int numberOfEdges = static_cast<int>(problem.edges.size());
+    std::vector<int> uses(numberOfEdges, 0);
+    int selections = 0;
+    BruteForce brute(problem);
+    brute.onFeasible = [&](const std::vector<int>& chosen)
+    {
+      ++selections;
+      for (int e : chosen)
+      {
+        ++uses[e];
+      }
+    };
+    const double expected = brute.solve();
+    ASSERT_GT(selections, 0) << "seed " << seed;
+    for (int e = 0; e < numberOfEdges; ++e)
+    {
+      if (probing.impossible[e])
+      {
+        EXPECT_EQ(uses[e], 0) << "seed " << seed << ", edge " << e;
+        EXPECT_FALSE(problem.edges[e].inBaseComplex) << "seed " << seed << ", edge " << e;
+      }
+      if (probing.necessary[e])
+      {
+        EXPECT_EQ(uses[e], selections) << "seed " << seed << ", edge " << e;
+      }
+      removed += probing.impossible[e];
+      necessary += probing.necessary[e];
+    }
+    ql::MatchingOptions with, without;
+    without.probing = false;
+    const ql::MatchingResult a = ql::solveConstrainedMatching(problem, with);
+    const ql::MatchingResult b = ql::solveConstrainedMatching(problem, without);
+    expectCertificate(problem, a, describe(seed, with.strategy, "probed"));
+    EXPECT_EQ(a.status, ql::SolveStatus::Optimal) << "seed " << seed << a.message;
+    EXPECT_NEAR(a.objective, expected, 1e-9) << "seed " << seed << a.message;
+    EXPECT_NEAR(b.objective, expected, 1e-9) << "seed " << seed << b.message;
+  }
+  EXPECT_GT(removed, 0) << "probing removed no edge on any instance";
+  EXPECT_GT(necessary, 0) << "probing found no necessary edge on any instance";
+}
+
+TEST(ConstrainedMatching, RootFirstThenPreprocessingProvesTheOptimum)
+{
+  // A poor start hands over to CBC's defaults with its preprocessing due: CBC solves the root
+  // alone first (capped cut passes, no branching) and preprocesses only when that leaves a gap.
+  // The optimum and its bound are the reference's: brute force on small instances, CBC on every
+  // pair on crossing-segment instances. Their roots all close, even after one cut pass; a root
+  // that leaves a gap is PortGraphSharedMeshes.ProbingAndRootFirstKeepTheOptimum's.
+  auto poorStart = [](int passes)
+  {
+    ql::MatchingOptions options = budgeted(ql::SolverStrategy::LemonBranchAndBound);
+    options.branchAndBoundMaximumMatchings = 2;
+    options.decomposeComponents = false;
+    options.probing = false;
+    options.poorStartGap = -1.0;
+    options.largeCliqueRowShare = 0.0;
+    options.cbcPreprocessMinimumRowShare = 0.0;
+    options.rootCutPassesBeforePreprocessing = passes;
+    return options;
+  };
+  int rootOnly = 0;
+  auto check = [&](const ql::MatchingProblem& problem, double expected, const std::string& what)
+  {
+    for (int passes : { 1, 10 })
+    {
+      const ql::MatchingResult result = ql::solveConstrainedMatching(problem, poorStart(passes));
+      expectCertificate(problem, result, what);
+      EXPECT_EQ(result.status, ql::SolveStatus::Optimal) << what << result.message;
+      EXPECT_NEAR(result.objective, expected, 1e-9) << what << result.message;
+      EXPECT_NEAR(result.lowerBound, expected, 1e-9) << what << result.message;
+      rootOnly += result.message.find("root first") != std::string::npos ? 1 : 0;
+    }
+  };
+  for (std::uint32_t seed = 900; seed <= 920; ++seed)
+  {
+    const ql::MatchingProblem problem = ql::makeRandomMatchingProblem(smallOptions(seed));
+    check(problem, BruteForce(problem).solve(), describe(seed, ql::SolverStrategy::CbcAllPairs));
+  }
+  for (std::uint32_t seed = 1; seed <= 2; ++seed)
+  {
+    const ql::MatchingProblem problem = hardCrossingSegments(seed);
+    const ql::MatchingResult reference =
+      ql::solveConstrainedMatching(problem, budgeted(ql::SolverStrategy::CbcAllPairs));
+    ASSERT_EQ(reference.status, ql::SolveStatus::Optimal) << reference.message;
+    check(problem, reference.objective, "crossing segments, seed " + std::to_string(seed));
+  }
+  EXPECT_GT(rootOnly, 0) << "no instance reached the root-first solve";
 }
 
 TEST(ConstrainedMatching, IsDeterministic)
