@@ -625,12 +625,23 @@ TEST(ConstrainedMatching, PreprocessedCbcStopsAtTheTimeLimit)
   options.decomposeComponents = false;
   options.fallbackMinimumSeconds = 0.5;
   options.cbcPreprocessMaximumRows = 1 << 30;
+  // Straight to the preprocessed search: a loaded machine spends the limit in the root-first
+  // solve (stopped by CBC's own limit, which is safe there), which would leave nothing to test.
+  options.rootCutPassesBeforePreprocessing = 0;
   options.timeLimitSeconds = 1.5;
   const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
   EXPECT_EQ(result.status, ql::SolveStatus::TimeLimit) << result.message;
   EXPECT_NE(result.message.find("preprocessed"), std::string::npos) << result.message;
   expectCertificate(problem, result, result.message);
   EXPECT_GT(result.gap, 0.0) << result.message;
+  // With the root-first solve (the default): wherever the limit strikes, the best found and its
+  // gap.
+  options.rootCutPassesBeforePreprocessing = ql::MatchingOptions().rootCutPassesBeforePreprocessing;
+  const ql::MatchingResult rootFirst = ql::solveConstrainedMatching(problem, options);
+  EXPECT_EQ(rootFirst.status, ql::SolveStatus::TimeLimit) << rootFirst.message;
+  EXPECT_NE(rootFirst.message.find("root first"), std::string::npos) << rootFirst.message;
+  expectCertificate(problem, rootFirst, rootFirst.message);
+  EXPECT_GT(rootFirst.gap, 0.0) << rootFirst.message;
 }
 
 TEST(ConstrainedMatching, NodeBudgetStopsTheBranchAndBoundWithACertificate)
