@@ -256,9 +256,9 @@ public:
 
 private:
   //----------------------------------------------------------------------------------------------
-  /// No integer column: the LP alone, by Clp's dual simplex after its presolve, which is what
-  /// CbcMain1 runs for it too (OsiClpSolverInterface::initialSolve), without CBC's copies of the
-  /// model and its driver around it (the glue's LP relaxation of qm_hedgehog_spikes, 44 584
+  /// No integer column: the LP alone, by Clp's dual simplex after its presolve, as CbcMain1
+  /// runs it too (OsiClpSolverInterface::initialSolve), without CBC's copies of the model and
+  /// its driver around it (the glue's LP relaxation of qm_hedgehog_spikes, 44 584
   /// columns: 0.106 -> 0.097 thread CPU s, min of 3; the same solution on every shared mesh).
   MipStatus solveLinearProgram()
   {
@@ -268,7 +268,13 @@ private:
     model.setMaximumWallSeconds(timeLimit_);
     ClpSolve options;
     options.setSolveType(ClpSolve::useDual);
-    options.setPresolveType(ClpSolve::presolveOn);
+    // One presolve pass without the duplicate-row and duplicate-column searches (their sorts
+    // cost more than they save on the glue's programs): the glue's LP of hedgehog 0.091 -> 0.075
+    // thread CPU s, scorpion 0.029 -> 0.021 (min of 4, loaded), the same counts on every shared
+    // mesh.
+    options.setPresolveType(ClpSolve::presolveNumber, 1);
+    options.setDoDuprow(false);
+    options.setDoDupcol(false);
     model.initialSolve(options);
     if (model.isProvenOptimal())
     {

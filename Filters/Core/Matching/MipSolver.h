@@ -79,9 +79,9 @@ public:
 };
 
 /// CBC 2.10 (its solver driver CbcMain1, as the cbc program runs it), silent (log level 0). A
-/// program without integer columns (an LP relaxation) is solved by Clp alone, the same dual
-/// simplex after the same presolve, without CBC around it; the monitor, the MIP start and the node
-/// limit do not apply to it.
+/// program without integer columns (an LP relaxation) is solved by Clp alone (dual simplex after
+/// one light presolve pass), without CBC around it; the monitor, the MIP start and the node limit
+/// do not apply to it.
 std::unique_ptr<MipSolver> makeCbcMipSolver();
 
 } // namespace ql
