@@ -211,7 +211,7 @@ public:
     if (layout_.pointFace[v] == invalidIndex)
     {
       layout_.pointFace[v] = f;
-      layout_.pointPosition[v] = p;
+      layout_.pointPosition.set(v, p);
     }
     return v;
   }
@@ -376,6 +376,17 @@ private:
     layout_.polygons.reserve(polygons);
     layout_.corners.reserve(4 * polygons);
     layout_.polygonOfCorner.reserve(4 * polygons);
+    // Points other than mesh vertices: at most two chord ends on the sides of a face per chord
+    // and a crossing per pair of its chords. Reserved, the per-point tables do not double past
+    // the vertices (29 MB of spare capacity at 1 M quads, issue 12).
+    size_t extraPoints = 0;
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+    {
+      const size_t k = static_cast<size_t>(chordStart_[f + 1] - chordStart_[f]);
+      extraPoints += 2 * k + k * (k - 1) / 2;
+    }
+    layout_.pointFace.reserve(layout_.pointFace.size() + extraPoints);
+    layout_.pointPosition.reserve(layout_.pointPosition.size() + extraPoints);
     std::vector<WorkPolygon> current, next;
     const ProgressTicker ticker(progress_, mesh_.numberOfFaces(), 0.1, 0.4);
     for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
@@ -454,19 +465,26 @@ private:
   void matchEdges()
   {
     auto& corners = layout_.corners;
-    const int numberOfCorners = static_cast<int>(corners.size());
-    // Edges on mesh halfedges, grouped per halfedge (counting sort).
-    std::vector<int> start(mesh_.numberOfHalfedges() + 1, 0);
-    for (int c = 0; c < numberOfCorners; ++c)
-      if (corners[c].side >= 0)
-        ++start[halfedgeOf(c) + 1];
-    for (Halfedge h = 0; h < mesh_.numberOfHalfedges(); ++h)
-      start[h + 1] += start[h];
-    std::vector<int> onHalfedge(start.back());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int c = 0; c < numberOfCorners; ++c)
-      if (corners[c].side >= 0)
-        onHalfedge[fill[halfedgeOf(c)]++] = c;
+    // The polygons of a face are consecutive (cutFaces makes them face by face), so the edges on
+    // a halfedge are found among its face's corners, in corner order: no per-halfedge grouping
+    // (three arrays of a corner or a halfedge each, 51 MB at 1 M quads, issue 12).
+    std::vector<int> firstPolygon(mesh_.numberOfFaces() + 1, 0);
+    for (const LayoutPolygon& polygon : layout_.polygons)
+      ++firstPolygon[polygon.face + 1];
+    for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
+      firstPolygon[f + 1] += firstPolygon[f];
+    std::vector<int> onH, onO;
+    const auto edgesOn = [&](Halfedge h, std::vector<int>& edges)
+    {
+      edges.clear();
+      const Face f = QuadMesh::faceOf(h);
+      const int side = QuadMesh::cornerOf(h);
+      const int first = layout_.polygons[firstPolygon[f]].firstCorner;
+      const LayoutPolygon& lastPolygon = layout_.polygons[firstPolygon[f + 1] - 1];
+      for (int c = first; c < lastPolygon.firstCorner + lastPolygon.numberOfCorners; ++c)
+        if (corners[c].side == side)
+          edges.push_back(c);
+    };
 
     for (Halfedge h = 0; h < mesh_.numberOfHalfedges(); ++h)
     {
@@ -474,21 +492,30 @@ private:
       if (o == invalidIndex || o < h)
         continue;
       const bool cut = cutLine_[h] >= 0;
-      for (int a = start[h]; a < start[h + 1]; ++a)
+      edgesOn(h, onH);
+      edgesOn(o, onO);
+      for (const int e : onH)
       {
-        const int e = onHalfedge[a];
         int twin = -1;
-        for (int b = start[o]; b < start[o + 1] && twin < 0; ++b)
-          if (isReverse(e, onHalfedge[b]))
-            twin = onHalfedge[b];
+        for (size_t b = 0; b < onO.size() && twin < 0; ++b)
+          if (isReverse(e, onO[b]))
+            twin = onO[b];
         QL_ASSERT(twin >= 0,
           "the cuts of the two faces of edge ("
             << mesh_.tail(h) << ", " << mesh_.tip(h)
             << ") do not match: a selected line ends inside the mesh or is discontinuous");
-        (cut ? corners[e].across : corners[e].glued) = twin;
-        (cut ? corners[twin].across : corners[twin].glued) = e;
+        if (cut)
+        {
+          corners.setAcross(e, twin);
+          corners.setAcross(twin, e);
+        }
+        else
+        {
+          corners.setGlued(e, twin);
+          corners.setGlued(twin, e);
+        }
       }
-      QL_ASSERT(start[h + 1] - start[h] == start[o + 1] - start[o],
+      QL_ASSERT(onH.size() == onO.size(),
         "unmatched cut of edge (" << mesh_.tail(h) << ", " << mesh_.tip(h) << ")");
     }
     // Chord edges pair up inside their face.
@@ -509,8 +536,8 @@ private:
           for (int g = e + 1; g < last && corners[e].across < 0; ++g)
             if (corners[g].side < 0 && corners[g].across < 0 && isReverse(e, g))
             {
-              corners[e].across = g;
-              corners[g].across = e;
+              corners.setAcross(e, g);
+              corners.setAcross(g, e);
             }
           QL_ASSERT(corners[e].across >= 0,
             "chord edge without other side in face " << layout_.polygons[p].face);
@@ -600,29 +627,46 @@ private:
   {
     const auto& corners = layout_.corners;
     const int numberOfCorners = static_cast<int>(corners.size());
-    chainOfCorner_.assign(numberOfCorners, -1);
+    // The successor is injective (glued is an involution), so a chain is a path, starting at a
+    // corner whose edge is not glued (first loop), or a cycle (second loop). Only the paths are
+    // kept, with the cycles at a node: a cycle per mesh vertex and a chain id per corner were
+    // 39 MB at 1 M quads (issue 12). Paths are numbered first and in the same order as before.
+    std::vector<char> visited(numberOfCorners, 0);
     const auto successor = [&](int c) { return corners[layout_.previousCorner(c)].glued; };
-    for (int pass = 0; pass < 2; ++pass)
-      for (int c0 = 0; c0 < numberOfCorners; ++c0)
+    const auto walk = [&](int c0)
+    {
+      int c = c0, last = c0, steps = 0;
+      while (true)
       {
-        if (chainOfCorner_[c0] >= 0 || (pass == 0 && corners[c0].glued >= 0))
-          continue;
-        const int id = static_cast<int>(chainFirst_.size());
-        int c = c0, last = c0, steps = 0;
-        while (true)
-        {
-          chainOfCorner_[c] = id;
-          last = c;
-          const int s = successor(c);
-          if (s < 0 || s == c0)
-            break;
-          QL_ASSERT(chainOfCorner_[s] < 0 && ++steps <= numberOfCorners, "corner chains overlap");
-          c = s;
-        }
-        chainFirst_.push_back(c0);
-        chainLast_.push_back(last);
-        chainIsCycle_.push_back(pass == 1);
+        visited[c] = 1;
+        last = c;
+        const int s = successor(c);
+        if (s < 0 || s == c0)
+          break;
+        QL_ASSERT(!visited[s] && ++steps <= numberOfCorners, "corner chains overlap");
+        c = s;
       }
+      return last;
+    };
+    for (int c0 = 0; c0 < numberOfCorners; ++c0)
+      if (!visited[c0] && corners[c0].glued < 0)
+      {
+        chainFirst_.push_back(c0);
+        chainLast_.push_back(walk(c0));
+      }
+    std::vector<int> cyclesAtNodes; // a corner of each
+    for (int c0 = 0; c0 < numberOfCorners; ++c0)
+      if (!visited[c0])
+      {
+        walk(c0);
+        if (layout_.nodeOfPoint[corners[c0].point] >= 0)
+          cyclesAtNodes.push_back(c0);
+      }
+    std::vector<char>().swap(visited);
+    pathEndingAt_.reserve(chainLast_.size());
+    for (size_t k = 0; k < chainLast_.size(); ++k)
+      pathEndingAt_.emplace_back(chainLast_[k], static_cast<int>(k));
+    std::sort(pathEndingAt_.begin(), pathEndingAt_.end());
     wedgeOfChain_.assign(chainFirst_.size(), -1);
     for (size_t k = 0; k < chainFirst_.size(); ++k)
     {
@@ -631,11 +675,6 @@ private:
       if (node < 0)
         continue;
       const int patch = layout_.polygons[layout_.polygonOfCorner[chainFirst_[k]]].patch;
-      if (chainIsCycle_[k])
-      {
-        layout_.patches[patch].innerSingularNodes.push_back(node);
-        continue;
-      }
       LayoutWedge wedge;
       wedge.node = node;
       wedge.patch = patch;
@@ -648,7 +687,27 @@ private:
       layout_.nodes[node].wedges.push_back(wedgeOfChain_[k]);
       layout_.wedges.push_back(wedge);
     }
+    for (const int c : cyclesAtNodes)
+      layout_.patches[layout_.polygons[layout_.polygonOfCorner[c]].patch]
+        .innerSingularNodes.push_back(layout_.nodeOfPoint[corners[c].point]);
   }
+
+  /// The path (chain that is no cycle) whose last corner is c, or -1.
+  int pathEndingAt(int c) const
+  {
+    const auto it =
+      std::lower_bound(pathEndingAt_.begin(), pathEndingAt_.end(), std::make_pair(c, -1));
+    return it != pathEndingAt_.end() && it->first == c ? it->second : -1;
+  }
+
+  /// The index of the unglued edge e in boundaryEdges_ (asserted to be one).
+  size_t boundaryIndex(int e) const
+  {
+    const auto it = std::lower_bound(boundaryEdges_.begin(), boundaryEdges_.end(), e);
+    QL_ASSERT(it != boundaryEdges_.end() && *it == e, "corner " << e << " is glued");
+    return static_cast<size_t>(it - boundaryEdges_.begin());
+  }
+  int halfArcOfEdge(int e) const { return halfArcOfEdge_[boundaryIndex(e)]; }
 
   /// Develops the wedge's corners into the first corner's face and counts the half turns
   /// swept from its first to its last direction (each corner sweeps less than 180°).
@@ -700,33 +759,39 @@ private:
   {
     auto& corners = layout_.corners;
     const int numberOfCorners = static_cast<int>(corners.size());
-    nextBoundary_.assign(numberOfCorners, -1);
-    halfArcOfEdge_.assign(numberOfCorners, -1);
+    // Only the unglued edges (lines and boundary, a few percent of the corners) are on patch
+    // boundaries: their tables are indexed through the sorted list of them, not per corner (two
+    // arrays of a corner each were 34 MB at 1 M quads, issue 12).
     for (int e = 0; e < numberOfCorners; ++e)
       if (corners[e].glued < 0)
-      {
-        const int q = layout_.nextCorner(e);
-        const int chain = chainOfCorner_[q];
-        QL_ASSERT(chainLast_[chain] == q && !chainIsCycle_[chain], "boundary chain broken");
-        nextBoundary_[e] = chainFirst_[chain];
-      }
+        boundaryEdges_.push_back(e);
+    nextBoundary_.assign(boundaryEdges_.size(), -1);
+    halfArcOfEdge_.assign(boundaryEdges_.size(), -1);
+    for (size_t i = 0; i < boundaryEdges_.size(); ++i)
+    {
+      const int chain = pathEndingAt(layout_.nextCorner(boundaryEdges_[i]));
+      QL_ASSERT(chain >= 0, "boundary chain broken");
+      nextBoundary_[i] = chainFirst_[chain];
+    }
     const auto isNodeAt = [&](int c) { return layout_.nodeOfPoint[corners[c].point] >= 0; };
     for (int pass = 0; pass < 2; ++pass)
-      for (int e0 = 0; e0 < numberOfCorners; ++e0)
+      for (size_t i0 = 0; i0 < boundaryEdges_.size(); ++i0)
       {
-        if (corners[e0].glued >= 0 || halfArcOfEdge_[e0] >= 0 || (pass == 0 && !isNodeAt(e0)))
+        const int e0 = boundaryEdges_[i0];
+        if (halfArcOfEdge_[i0] >= 0 || (pass == 0 && !isNodeAt(e0)))
           continue;
         LayoutHalfArc half;
         half.patch = layout_.polygons[layout_.polygonOfCorner[e0]].patch;
         const int id = static_cast<int>(layout_.halfArcs.size());
         for (int e = e0;;)
         {
-          QL_ASSERT(halfArcOfEdge_[e] < 0, "half-arcs overlap");
-          halfArcOfEdge_[e] = id;
+          const size_t i = boundaryIndex(e);
+          QL_ASSERT(halfArcOfEdge_[i] < 0, "half-arcs overlap");
+          halfArcOfEdge_[i] = id;
           half.edges.push_back(e);
           if (isNodeAt(layout_.nextCorner(e)))
             break;
-          e = nextBoundary_[e];
+          e = nextBoundary_[i];
           if (e == e0)
             break; // a closed boundary cycle without node
         }
@@ -747,7 +812,7 @@ private:
       half.forward = true;
       if (corners[first].across >= 0)
       {
-        const int other = halfArcOfEdge_[corners[first].across];
+        const int other = halfArcOfEdge(corners[first].across);
         LayoutHalfArc& back = layout_.halfArcs[other];
         QL_ASSERT(back.arc < 0 && back.edges.back() == corners[first].across &&
             back.edges.size() == half.edges.size(),
@@ -776,8 +841,9 @@ private:
         done[k] = 1;
         cycle.push_back(k);
         const int last = layout_.halfArcs[k].edges.back();
-        const int next = nextBoundary_[last];
-        k = halfArcOfEdge_[next];
+        const size_t i = boundaryIndex(last);
+        const int next = nextBoundary_[i];
+        k = halfArcOfEdge(next);
         if (layout_.nodeOfPoint[corners[next].point] < 0)
           patch.hasNodelessBoundary = true;
       }
@@ -787,7 +853,7 @@ private:
       {
         const int previous = cycle[(i + n - 1) % n];
         const int last = layout_.halfArcs[previous].edges.back();
-        const int wedge = wedgeOfChain_[chainOfCorner_[layout_.nextCorner(last)]];
+        const int wedge = wedgeOfChain_[pathEndingAt(layout_.nextCorner(last))];
         if (wedge >= 0)
           patch.visits.push_back(wedge);
       }
@@ -827,9 +893,10 @@ private:
   std::vector<int> cutLine_;    ///< per halfedge: the selected line along it, or -1
   std::vector<Chord> chords_;   ///< grouped by face
   std::vector<int> chordStart_; ///< per face + 1
-  std::vector<int> chainOfCorner_, chainFirst_, chainLast_, wedgeOfChain_;
-  std::vector<char> chainIsCycle_;
-  std::vector<int> nextBoundary_, halfArcOfEdge_;
+  std::vector<int> chainFirst_, chainLast_, wedgeOfChain_; ///< per path (chain that is no cycle)
+  std::vector<std::pair<int, int>> pathEndingAt_;          ///< (last corner, path), sorted
+  std::vector<int> boundaryEdges_;                         ///< the unglued polygon edges, ascending
+  std::vector<int> nextBoundary_, halfArcOfEdge_; ///< per unglued edge (boundaryEdges_ order)
 };
 } // namespace
 

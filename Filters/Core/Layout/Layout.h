@@ -2,6 +2,7 @@
 #define QL_LAYOUT_H
 
 #include "Common/Progress.h"
+#include "Layout/LayoutCorners.h"
 #include "Layout/SelectedLine.h"
 #include "Mesh/QuadMesh.h"
 #include "PortGraph/ExactGeometry.h"
@@ -93,21 +94,6 @@ struct LayoutPolygon
   int patch = -1;
 };
 
-/// A corner of a polygon, and the polygon edge from it to the next corner.
-struct LayoutCorner
-{
-  int point = -1;      ///< arrangement point id (mesh vertices first: point v is vertex v)
-  ExactPoint position; ///< in the face's unit square
-  int side = -1;       ///< face side (0..3) the outgoing edge lies on, -1 for a chord
-  int line = -1;       ///< selected line the outgoing edge lies on, -1 if none or boundary
-  int glued = -1;      ///< the same edge reversed in the polygon it is glued to, or -1
-  int across = -1;     ///< the edge reversed on the other side of its line, or -1
-  /// For a chord edge (side -1): its line in Layout::chordSupports; -1 on a face side, whose
-  /// line is that side's. Not the line itself in every corner: 24 bytes per corner were a fifth
-  /// of the layout at 1 M quads (issue 12), and nearly every corner is on a side.
-  int chord = -1;
-};
-
 /// The layout arrangement of a set of selected lines (DESIGN §6).
 struct Layout
 {
@@ -117,12 +103,12 @@ struct Layout
   std::vector<LayoutWedge> wedges;
   std::vector<LayoutPatch> patches;
   std::vector<LayoutPolygon> polygons;
-  std::vector<LayoutCorner> corners;
+  LayoutCornerTable corners; ///< read as LayoutCorner values (LayoutCorners.h)
   std::vector<int> polygonOfCorner;
-  std::vector<int> patchOfFace; ///< the patch containing each face's centre (lowest polygon)
-  std::vector<Face> pointFace;  ///< per arrangement point: a face containing it
-  std::vector<ExactPoint> pointPosition; ///< per point: its position in pointFace
-  std::vector<int> nodeOfPoint;          ///< per point: node index or -1
+  std::vector<int> patchOfFace;       ///< the patch containing each face's centre (lowest polygon)
+  std::vector<Face> pointFace;        ///< per arrangement point: a face containing it
+  LayoutPointPositions pointPosition; ///< per point: its position in pointFace
+  std::vector<int> nodeOfPoint;       ///< per point: node index or -1
   /// Pairs of selected lines that share a segment (identical or overlapping pieces).
   std::vector<std::pair<int, int>> overlappingLines;
   std::vector<ExactLine> chordSupports; ///< the line of each chord (LayoutCorner::chord)

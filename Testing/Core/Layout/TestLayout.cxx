@@ -465,3 +465,63 @@ TEST(Layout, EveryCandidateSwappedIntoBaseComplex)
   EXPECT_GT(swaps, 0);
   EXPECT_GT(validSwaps, 0);
 }
+
+// The compact corner and point tables (issue 12) give back exactly what was stored: every field,
+// positions on and off the unit square's corners (a patch grid's rectangle, a chord point, an
+// unnormalised one), side edges and chord edges, and the glue set afterwards.
+TEST(Layout, CornerTableGivesBackEveryField)
+{
+  const std::vector<ql::ExactPoint> positions = { { 0, 0, 1 },
+    { 1, 0, 1 },
+    { 1, 1, 1 },
+    { 0, 1, 1 },
+    { 1, 2, 3 },
+    { 3, 0, 1 },
+    { 3, 2, 1 },
+    { 2, 2, 2 },
+    { 0, 1, 2 } };
+  ql::LayoutCornerTable table;
+  std::vector<ql::LayoutCorner> expected;
+  for (size_t k = 0; k < positions.size(); ++k)
+  {
+    ql::LayoutCorner c;
+    c.point = static_cast<int>(10 + k);
+    c.position = positions[k];
+    c.side = k % 3 == 2 ? -1 : static_cast<int>(k % 4);
+    c.chord = c.side < 0 ? static_cast<int>(k / 3) : -1; // chord 0 too
+    c.line = k % 2 ? -1 : static_cast<int>(k);
+    c.glued = k % 4 == 1 ? static_cast<int>(k + 1) : -1;
+    c.across = k % 4 == 3 ? static_cast<int>(k - 1) : -1;
+    table.push_back(c);
+    expected.push_back(c);
+  }
+  table.setGlued(4, 7);
+  expected[4].glued = 7;
+  table.setAcross(0, 5);
+  expected[0].across = 5;
+  ASSERT_EQ(table.size(), expected.size());
+  for (size_t k = 0; k < expected.size(); ++k)
+  {
+    const ql::LayoutCorner c = table[k];
+    EXPECT_EQ(c.point, expected[k].point) << k;
+    EXPECT_EQ(c.position, expected[k].position) << k;
+    EXPECT_EQ(c.side, expected[k].side) << k;
+    EXPECT_EQ(c.chord, expected[k].chord) << k;
+    EXPECT_EQ(c.line, expected[k].line) << k;
+    EXPECT_EQ(c.glued, expected[k].glued) << k;
+    EXPECT_EQ(c.across, expected[k].across) << k;
+  }
+
+  ql::LayoutPointPositions points;
+  points.assign(3, ql::ExactPoint{});
+  points.set(1, positions[4]);
+  points.set(2, positions[2]);
+  for (const ql::ExactPoint& p : positions)
+    points.push_back(p);
+  ASSERT_EQ(points.size(), 3 + positions.size());
+  EXPECT_EQ(points[0], (ql::ExactPoint{ 0, 0, 1 }));
+  EXPECT_EQ(points[1], positions[4]);
+  EXPECT_EQ(points[2], positions[2]);
+  for (size_t k = 0; k < positions.size(); ++k)
+    EXPECT_EQ(points[3 + k], positions[k]) << k;
+}

@@ -1,0 +1,132 @@
+#ifndef QL_LAYOUT_CORNERS_H
+#define QL_LAYOUT_CORNERS_H
+
+#include "Common/Assert.h"
+#include "PortGraph/ExactGeometry.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace ql
+{
+
+/// A corner of a polygon, and the polygon edge from it to the next corner.
+struct LayoutCorner
+{
+  int point = -1;      ///< arrangement point id (mesh vertices first: point v is vertex v)
+  ExactPoint position; ///< in the face's unit square
+  int side = -1;       ///< face side (0..3) the outgoing edge lies on, -1 for a chord
+  int line = -1;       ///< selected line the outgoing edge lies on, -1 if none or boundary
+  int glued = -1;      ///< the same edge reversed in the polygon it is glued to, or -1
+  int across = -1;     ///< the edge reversed on the other side of its line, or -1
+  /// For a chord edge (side -1): its line in Layout::chordSupports; -1 on a face side, whose
+  /// line is that side's. Not the line itself in every corner: 24 bytes per corner were a fifth
+  /// of the layout at 1 M quads (issue 12), and nearly every corner is on a side.
+  int chord = -1;
+};
+
+/// Exact points stored as one int each when they are a corner of the unit square (nearly all
+/// the points of a per-face layout: 4 bytes instead of 24), others kept apart.
+class CompactExactPoints
+{
+public:
+  /// The code of p: -1 - i for the unit square's corner i, else an index of a kept point.
+  int add(const ExactPoint& p)
+  {
+    const int squareCorner = unitSquareCorner(p);
+    if (squareCorner >= 0)
+      return -1 - squareCorner;
+    others_.push_back(p);
+    return static_cast<int>(others_.size()) - 1;
+  }
+  ExactPoint get(int code) const
+  {
+    return code < 0 ? rectangleCorner(-1 - code, 1, 1) : others_[code];
+  }
+
+private:
+  /// Index 0..3 of p among the unit square's corners, -1 if it is none of them.
+  static int unitSquareCorner(const ExactPoint& p)
+  {
+    if (p.denominator != 1 || (p.x != 0 && p.x != 1) || (p.y != 0 && p.y != 1))
+      return -1;
+    return p.y == 0 ? static_cast<int>(p.x) : 3 - static_cast<int>(p.x);
+  }
+
+  std::vector<ExactPoint> others_;
+};
+
+/// Per arrangement point, its position in Layout::pointFace (read as ExactPoint values).
+class LayoutPointPositions
+{
+public:
+  std::size_t size() const { return codes_.size(); }
+  ExactPoint operator[](std::size_t p) const { return points_.get(codes_[p]); }
+  void reserve(std::size_t n) { codes_.reserve(n); }
+  void assign(std::size_t n, const ExactPoint& p) { codes_.assign(n, points_.add(p)); }
+  void push_back(const ExactPoint& p) { codes_.push_back(points_.add(p)); }
+  void set(std::size_t p, const ExactPoint& position) { codes_[p] = points_.add(position); }
+
+private:
+  std::vector<int> codes_;
+  CompactExactPoints points_;
+};
+
+/// The corners of a layout's polygons, read as LayoutCorner values. Stored in 24 bytes a
+/// corner instead of 56 (issue 12: 4.4 M corners were 249 MB of the layout at 1 M quads): the
+/// side and the chord share one int (a side edge has no chord), and a position that is a
+/// corner of the unit square (the four corners of every face no chord crosses, nearly all
+/// corners) is a code instead of three 64-bit integers; other positions are kept apart.
+class LayoutCornerTable
+{
+public:
+  std::size_t size() const { return stored_.size(); }
+  bool empty() const { return stored_.empty(); }
+
+  LayoutCorner operator[](std::size_t c) const
+  {
+    const Stored& s = stored_[c];
+    LayoutCorner corner;
+    corner.point = s.point;
+    corner.position = positions_.get(s.position);
+    corner.side = s.sideOrChord >= 0 ? s.sideOrChord : -1;
+    corner.chord = s.sideOrChord >= 0 ? -1 : -2 - s.sideOrChord;
+    corner.line = s.line;
+    corner.glued = s.glued;
+    corner.across = s.across;
+    return corner;
+  }
+
+  void reserve(std::size_t n) { stored_.reserve(n); }
+
+  /// Appends a corner. Precondition: a corner on a side (side >= 0) has no chord.
+  void push_back(const LayoutCorner& corner)
+  {
+    QL_ASSERT(corner.side < 0 || corner.chord == -1, "a side edge with a chord");
+    Stored s;
+    s.point = corner.point;
+    s.glued = corner.glued;
+    s.across = corner.across;
+    s.line = corner.line;
+    s.sideOrChord = corner.side >= 0 ? corner.side : -2 - corner.chord;
+    s.position = positions_.add(corner.position);
+    stored_.push_back(s);
+  }
+
+  void setGlued(std::size_t c, int twin) { stored_[c].glued = twin; }
+  void setAcross(std::size_t c, int twin) { stored_[c].across = twin; }
+
+private:
+  struct Stored
+  {
+    int point, glued, across, line;
+    int sideOrChord; ///< the side if >= 0, else -2 - chord
+    int position;    ///< its code in positions_
+  };
+  std::vector<Stored> stored_;
+  CompactExactPoints positions_;
+};
+
+} // namespace ql
+
+#endif
