@@ -90,6 +90,10 @@ RasterResult rasteriseCandidate(const QuadMesh& mesh,
     scratch.lastVisit.assign(mesh.numberOfFaces(), 0);
   const int walk = ++scratch.walk;
   RasterResult result;
+  // The segment from (0, 0) to (n, m) crosses n + m - gcd(n, m) squares, one piece each: reserved,
+  // the pieces are not copied as they grow, and a realised edge keeps no spare capacity (the
+  // graph's pieces were 75 MB at the matching's peak at 1 M quads, a third of it spare; issue 12).
+  result.pieces.reserve(static_cast<size_t>(base) + static_cast<size_t>(offset));
 
   // Work in the reflected chart (x, y') with y' = side·y >= 0: the segment runs from (0,0) to
   // (n, m) through squares (i, j'), which are chart squares (i, j') for side +1 and (i, -1-j')
