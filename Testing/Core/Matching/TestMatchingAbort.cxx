@@ -13,11 +13,14 @@
 
 namespace
 {
-ql::MatchingProblem hardProblem()
+/// Crossing segments on a size × size grid. At 20, CBC all-pairs proves the optimum in ~5 s and
+/// the default engine (probing, then the tree and CBC's root) in ~1 s; at 30 neither does within
+/// a minute (QuadLayoutCompareEngines --crossing 30x30:5:1.4).
+ql::MatchingProblem hardProblem(int size = 20)
 {
-  ql::CrossingSegmentsOptions instance; // no engine proves it within a minute
-  instance.columns = 20;
-  instance.rows = 20;
+  ql::CrossingSegmentsOptions instance;
+  instance.columns = size;
+  instance.rows = size;
   instance.radius = 5.0;
   instance.coneSlope = 1.4;
   return ql::makeCrossingSegmentsProblem(instance);
@@ -26,7 +29,8 @@ ql::MatchingProblem hardProblem()
 
 TEST(MatchingAbort, AbortedSolveKeepsAFeasibleSelectionNoWorseThanB)
 {
-  const ql::MatchingProblem problem = hardProblem();
+  const ql::MatchingProblem problem =
+    hardProblem(30); // the default engine proves the smaller one in ~1 s
   const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
   // The branch-and-bound (the default) asks between nodes; a running CBC solve is not
   // interrupted (MatchingOptions::progress), so CBC is left out of a test that must be quick.
@@ -133,11 +137,12 @@ int expectHonestFigures(const std::vector<ql::MatchingProgress>& reports,
 
 TEST(MatchingAbort, ReportsCarryIncumbentAndBound)
 {
-  // The tree (over the components) and, in the second solve, CBC on one model.
-  const ql::MatchingProblem problem = hardProblem();
-  const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
+  // The default engine (over the components) and, in the second solve, CBC on one model. The
+  // default engine needs the larger instance: it proves the smaller one before its eighth report.
   for (bool cbcStage : { false, true })
   {
+    const ql::MatchingProblem problem = hardProblem(cbcStage ? 20 : 30);
+    const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
     std::vector<ql::MatchingProgress> reports;
     ql::MatchingOptions options;
     options.timeLimitSeconds = 60.0;
