@@ -67,10 +67,14 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
     // leaves element sides between 0.4 and 1.5 h, and their products spread the areas.
     { "qex_botijo_miq.obj", { { "area", "rows" } } },
-    // Glued: poor and aspect over, so run takes the uncut layout, which has chords with arcs of
-    // zero length (taper infinite): the input has 35 edges of zero length (coincident points),
-    // the smallest elements (area 0) are those arcs' segments in patch 389, the largest in 228
-    // (3-3.8 × the mean), both on chords of infinite taper.
+    // Glued (99.6 % of the sharp-edge samples kept) poor 2.34 against 2.25 % and aspect 9.21
+    // against 9.09, so run takes the uncut layout: 107 of the glued remesh's 163 poor elements and
+    // 53 of its 69 thinnest are input faces reproduced at the crease vertices (among them the
+    // input's 35 boundary triangles written as quads, an edge of zero length each: 1×1 patches of
+    // infinite taper), and 46 of the other 48 poor lie next to a poor input face. The uncut
+    // layout has chords with those zero-length arcs (taper infinite): the smallest elements (area
+    // 0) are those arcs' segments in patch 389, the largest in 228 (3-3.8 × the mean), both on
+    // chords of infinite taper.
     { "suzanne_subdiv_f8000_s0.obj", { { "area", "taper" } } },
     // A Catmull-Clark control mesh of 32 faces whose creases the glue keeps at their edge
     // counts: 16 faces kept at the input's resolution, 32 in all against a target of 16 (uncut
