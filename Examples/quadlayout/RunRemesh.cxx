@@ -134,6 +134,57 @@ void cutAgainWithoutFolds(StagePipeline& pipeline,
   pipeline.runRemesh(epsilon);
 }
 
+/// After the inverted-element guard, the same for issue 10's other quality bounds (but the face
+/// count): a glued remesh that misses some where the uncut layout misses fewer gives way to it. The
+/// cut's count program keeps curve pieces near their edge counts and its chords run between curves,
+/// so on a smooth surface whose > 35° edges are noise (torus_f30000_s0: one tangle of 10 edges
+/// around the input's folded quads, continued by 391 edges around the torus;
+/// suzanne_subdiv_f8000_s0's many short sets) the cut layout's chords taper and collapse
+/// (torus_f30000: area p99/p1 23.9, aspect p99 3.60, faces -42 %; uncut 4.4, 1.69, +1 %). The CAD
+/// meshes meet the bounds glued, so they keep their cut. (No rule on the curves alone separates the
+/// two: rockerarm's real creases have sets of 1-3 edges at 36-43° whose continuations run 300-900
+/// edges, longer than torus_f30000's.)
+void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double epsilon)
+{
+  const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
+  const auto missed = [&pipeline, inputFaces]()
+  { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
+  std::vector<std::string> glued = missed();
+  // First the glue with curved creases sampled as the chords' sizing asks (today's counts before
+  // issue 15's curved-crease costs): keeping every vertex of a curved crease can push its
+  // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
+  // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
+  vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+  if (!glued.empty() && remesher->GetKeepCurvedCreaseVertices())
+  {
+    std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds ("
+              << joined(glued) << "); trying it with curved creases sampled by the sizing"
+              << std::endl;
+    remesher->KeepCurvedCreaseVerticesOff();
+    pipeline.runRemesh(epsilon);
+    const std::vector<std::string> sized = missed();
+    if (sized.size() < glued.size())
+      glued = sized;
+    else
+    {
+      remesher->KeepCurvedCreaseVerticesOn();
+      pipeline.runRemesh(epsilon);
+    }
+  }
+  if (!glued.empty())
+  {
+    const std::string names = joined(glued);
+    keepUncutIfBetter(
+      pipeline,
+      featureAngle,
+      epsilon,
+      "misses the quality bounds (" + names + ")",
+      static_cast<long long>(glued.size()),
+      [&missed]() { return static_cast<long long>(missed().size()); },
+      [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
+  }
+}
+
 /// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
 /// the fallbacks below), else on the uncut layout.
 void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
@@ -222,55 +273,8 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       [&inverted]() { return inverted(""); },
       [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
   }
-  // The same for issue 10's other quality bounds: a glued remesh that misses some where the
-  // uncut layout misses fewer gives way to it. The cut's count program keeps curve pieces near
-  // their edge counts and its chords run between curves, so on a smooth surface whose > 35°
-  // edges are noise (torus_f30000_s0: one tangle of 10 edges around the input's folded quads,
-  // continued by 391 edges around the torus; suzanne_subdiv_f8000_s0's many short sets)
-  // the cut layout's chords taper and collapse (torus_f30000: area p99/p1 23.9, aspect p99 3.60,
-  // faces -42 %; uncut 4.4, 1.69, +1 %). The CAD meshes meet the bounds glued, so they keep
-  // their cut. (No rule on the curves alone separates the two: rockerarm's real creases have
-  // sets of 1-3 edges at 36-43° whose continuations run 300-900 edges, longer than torus_f30000's.)
   if (pipeline.cutsFeatures() && cutFeatureEdges() > 0)
-  {
-    const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
-    const auto missed = [&pipeline, inputFaces]()
-    { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
-    std::vector<std::string> glued = missed();
-    // First the glue with curved creases sampled as the chords' sizing asks (today's counts before
-    // issue 15's curved-crease costs): keeping every vertex of a curved crease can push its
-    // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
-    // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
-    vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-    if (!glued.empty() && remesher->GetKeepCurvedCreaseVertices())
-    {
-      std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds ("
-                << joined(glued) << "); trying it with curved creases sampled by the sizing"
-                << std::endl;
-      remesher->KeepCurvedCreaseVerticesOff();
-      pipeline.runRemesh(epsilon);
-      const std::vector<std::string> sized = missed();
-      if (sized.size() < glued.size())
-        glued = sized;
-      else
-      {
-        remesher->KeepCurvedCreaseVerticesOn();
-        pipeline.runRemesh(epsilon);
-      }
-    }
-    if (!glued.empty())
-    {
-      const std::string names = joined(glued);
-      keepUncutIfBetter(
-        pipeline,
-        featureAngle,
-        epsilon,
-        "misses the quality bounds (" + names + ")",
-        static_cast<long long>(glued.size()),
-        [&missed]() { return static_cast<long long>(missed().size()); },
-        [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
-    }
-  }
+    guardQualityBounds(pipeline, featureAngle, epsilon);
 }
 
 /// Warns of the input's edges of zero length (coincident points joined by an edge, as in
