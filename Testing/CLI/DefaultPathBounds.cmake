@@ -34,3 +34,16 @@ foreach (set IN ITEMS real quadriflow)
       FIXTURES_REQUIRED default-${mesh})
   endforeach ()
 endforeach ()
+# Issue 15's criterion on the same default-path runs, where a mesh keeps >= 99 % of its
+# sharp-edge samples and no other test asserts it (the CAD meshes' own runs: RemeshFeatures*).
+# qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved crease pieces
+# (a skip cost 4), 99.0 % at 6 (FeatureGlue.h's setPieceCosts).
+foreach (mesh IN ITEMS qex_bunny)
+  set(input "${shared_real}/${mesh}.obj")
+  quadlayout_cli_test(SharpEdgesKeptDefault.${mesh} EXIT 0 NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
+      "${out}-default-${mesh}/remeshed.obj" --min 0.99
+    REGEX "kept: [0-9]+")
+  set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
+    FIXTURES_REQUIRED default-${mesh})
+endforeach ()

@@ -156,7 +156,7 @@ void setPieceCosts(GluePiece& piece,
         break;
       ++piece.skippable;
     }
-  piece.fewerCost = piece.curved ? 4.0 : 2.0;
+  piece.fewerCost = piece.curved ? 6.0 : 2.0;
   piece.moreCost = 2.0;
 }
 
@@ -340,7 +340,9 @@ struct GlueProgram
         // input edges, on the crease, but beside new quads. (1 for more everywhere took
         // cylinder_f1500_s0 from 94.3 to 97.2 % kept but qm_aquadom_quad from 100 to 97.3: its
         // 35.1° crease falls below the angle beside them; 4 for fewer on curved creases only:
-        // cylinder 100 %, aquadom 100 %.)
+        // cylinder 100 %, aquadom 100 %; 6: qex_bunny 97.4 -> 99.0 %, suzanne_subdiv_f2000_s0
+        // 97.5 -> 97.9 %; 7 and more took qm_neptune's glued remesh to 20 inverted elements
+        // against the input's 17 (13 at 4, 16 at 6), so run fell back uncut: 99.1 -> 25-45 %.)
         // n_p - more + fewer = edges(p); each side its own cost (pieceCosts).
         // The elastic program only names arcs that cannot agree (its slacks cost 1000), but
         // under its node budget the costs change which ones its first solution names, and so

@@ -67,10 +67,12 @@ std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfe
   double tolerance);
 
 /// Sets a curve piece's `curved`, `skippable` and costs for the count program: fewer segments
-/// skip input vertices, which cuts the crease by more than `tolerance` where it is curved: 4 per
-/// segment there beyond the vertices it can skip within the tolerance, else 2 (a straight crease
-/// loses nothing). More segments split input edges: 2, the new quads beside the crease change its
-/// dihedral angle a little, which a crease near the feature angle does not survive.
+/// skip input vertices, which cuts the crease by more than `tolerance` where it is curved: 6 per
+/// segment there beyond the vertices it can skip within the tolerance (each skip loses the
+/// crease's samples around that vertex; at 4 the chords of qex_bunny still took fewer segments
+/// on 13 curved pieces: 97.4 % kept, 99.0 % at 6), else 2 (a straight crease loses nothing). More
+/// segments split input edges: 2, the new quads beside the crease change its dihedral angle a
+/// little, which a crease near the feature angle does not survive.
 void setPieceCosts(GluePiece& piece,
   const QuadMesh& mesh,
   const std::vector<Vec3>& positions,

@@ -384,7 +384,7 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
     points[vertex(k)] = points[vertex(3)] + (k - 3.0) * 4 * std::sin(0.25) * tangent;
   ql::setPieceCosts(piece, mesh, points, 1e-3);
   EXPECT_TRUE(piece.curved);
-  EXPECT_EQ(piece.fewerCost, 4);
+  EXPECT_EQ(piece.fewerCost, 6);
   EXPECT_EQ(piece.skippable, 2);
   // Fewer segments skip the straight part's vertices first, then the arc's.
   const std::vector<std::pair<int, double>> order = ql::skipOrder(row, mesh, points, 1e-3);
@@ -420,12 +420,12 @@ TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
     for (ql::GluePiece& piece : pieces.pieces)
     {
       piece.curved = curved;
-      piece.fewerCost = curved ? 4 : 2;
+      piece.fewerCost = curved ? 6 : 2;
     }
     chords.segments = { 9 };
     ASSERT_TRUE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why)) << why;
     // Curved: 10 costs a segment above the sizing (1) and one split edge (2) against a skipped
-    // vertex (4); straight: the sizing's 9 and one skipped vertex (2) win.
+    // vertex (6); straight: the sizing's 9 and one skipped vertex (2) win.
     EXPECT_EQ(pieceSegments, (curved ? std::vector<int>{ 10, 10 } : std::vector<int>{ 9, 9 }));
     EXPECT_EQ(chords.segments, std::vector<int>{ curved ? 10 : 9 });
   }
