@@ -26,6 +26,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestWorkerPool.cxx
   Core/Remesh/TestFeatureSmoothing.cxx
   Core/Remesh/TestSharpEdgeGuard.cxx
+  Core/Remesh/TestCreaseSharpening.cxx
   Core/Remesh/TestFeatureGlue.cxx
   Core/Remesh/TestBandGrid.cxx
   Core/Common/TestUnionFind.cxx

@@ -48,6 +48,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SharpEdgeGuard.cxx
+  Remesh/CreaseSharpening.cxx
   Remesh/SlidingLines.cxx
   Remesh/SurfacePoint.cxx
   Remesh/SurfaceSmoothing.cxx

@@ -188,11 +188,13 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
   "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/cylinder_f1500_s0.obj" 0.99
   REJECT "cutting again" "uncut layout" "misses the quality bounds")
 # suzanne_subdiv_f2000_s0, a smooth head whose > 35° edges are many short sets: with its curved
-# creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 25.0
-# against 26.6, aspect 5.50 against 6.06), so run keeps its cut: 97.3 % of the sharp-edge samples
-# kept, where the quality guard took the uncut layout before (7.3 %).
+# creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 16.3
+# against 26.6, aspect 5.37 against 6.06), so run keeps its cut: 98.9 % of the sharp-edge samples
+# kept (97.9 % before CreaseSharpening.h), where the quality guard took the uncut layout before
+# (7.3 %). Short of 99 %: 7 samples on crease edges of 35.1-37.5° whose quads have no free point
+# that sharpens them, 4 at vertices the count skips.
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
-  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.97
+  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.985
   REJECT "uncut layout" "misses the quality bounds")
 # quadriflow_gargoyle: the glued remesh has 6 inverted elements against the input's 5 (quads of
 # the input kept along its curves): run remeshes the uncut layout (0 inverted), which an

@@ -5,6 +5,7 @@
 #include "Mesh/FeatureCurves.h"
 #include "Remesh/BandGrid.h"
 #include "Remesh/ChordSizing.h"
+#include "Remesh/CreaseSharpening.h"
 #include "Remesh/FeatureGlue.h"
 #include "Remesh/FeatureSnapping.h"
 #include "Remesh/PatchParametrisation.h"
@@ -621,6 +622,15 @@ private:
         movable,
         smoothing,
         glue_->features.numberOfFeatureEdges > 0 ? &glue_->features : nullptr);
+      // An edge on a crease can still fall below the angle where the quads beside it are shaped
+      // otherwise than the input's: their free points move until it is sharp (CreaseSharpening.h).
+      sharpenCreases(glue_->input,
+        glue_->positions,
+        glue_->features,
+        result_.mesh,
+        result_.surfacePoints,
+        movable,
+        smoothing.sharpEdgeAngle);
       return;
     }
     const FeatureCurves features = featureCurvesToKeep();

@@ -61,8 +61,9 @@ struct RemeshOptions
   /// the uncut surface whose feature curves are rows of edges. Those curve points stay where they
   /// are placed during smoothing, the rest smooths on the uncut mesh with the glue's curves as
   /// barriers, and the curve edges sharper than featureAngleDegrees stay so (SharpEdgeGuard.h);
-  /// minimumFeatureCurveElements and snapToFeatureCurves are not used. Sized modes only. Not
-  /// owned; null: no glue.
+  /// after it, the quads beside a curve edge on an input crease sharper than the angle but not
+  /// sharp in the output move until it is (CreaseSharpening.h); minimumFeatureCurveElements and
+  /// snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
   const FeatureGlue* glue = nullptr;
   /// With the glue: curved crease pieces cost more below their edge count and skip their
   /// straightest vertices (setPieceCosts); false: the same cost 2 either way for every piece and

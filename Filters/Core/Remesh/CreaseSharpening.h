@@ -1,0 +1,53 @@
+#ifndef QL_CREASE_SHARPENING_H
+#define QL_CREASE_SHARPENING_H
+
+#include "Mesh/FeatureCurves.h"
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/QuadMesh.h"
+#include "Remesh/SurfacePoint.h"
+
+#include <vector>
+
+namespace ql
+{
+
+/// What sharpenCreases did.
+struct CreaseSharpening
+{
+  int creaseEdges = 0; ///< output edges on an input crease sharper than the angle
+  int blunt = 0;       ///< of those, below their bound before
+  int sharpened = 0;   ///< of those, at or above it after
+  int moves = 0;       ///< accepted point moves
+};
+
+/// After the glued smoothing (DESIGN §8): an output edge that lies on an input feature edge (both
+/// ends pinned at its two input vertices) whose dihedral angle is above `degrees` should be sharp
+/// too, at or above min(the input's angle, degrees + margin) between the normals of its two
+/// quads (each the cross product of its diagonals, as sharp_edges_kept.py measures). Where the
+/// output's quads beside it are shaped otherwise than the input's, its angle can fall below
+/// (qex_bunny's 36.2° edge: 30.8°; suzanne_subdiv_f2000_s0's 37.3°: 27.6°), though the edge lies
+/// exactly on the crease. The movable points of the quads beside such an edge move on the
+/// surface (never across a feature edge), each to the best of a few trial positions towards its
+/// neighbours, while that reduces the edges' total shortfall below their bounds, lifts no other
+/// crease edge below its bound and keeps every quad it touches valid against its figures before
+/// the pass: scaled Jacobian at least min(its value, `minimumJacobian`), longest over shortest
+/// edge at most max(`aspectGrowth` × its value, `maximumAspect`), area within a factor
+/// `areaFactor` of its area. Only the points of
+/// faces beside a blunt crease edge move: a mesh whose creases are all sharp is left as it is.
+/// Cost: O(output edges log) plus a few trials per blunt edge.
+CreaseSharpening sharpenCreases(const QuadMesh& input,
+  const std::vector<Vec3>& inputPositions,
+  const FeatureCurves& features,
+  PolygonMesh& output,
+  std::vector<SurfacePoint>& surfacePoints,
+  const std::vector<char>& movable,
+  double degrees,
+  double margin = 1.0,
+  double minimumJacobian = 0.5,
+  double maximumAspect = 2.0,
+  double aspectGrowth = 1.25,
+  double areaFactor = 1.5);
+
+} // namespace ql
+
+#endif

@@ -1,0 +1,134 @@
+// sharpenCreases (CreaseSharpening.h) on a ridge whose two sides flatten away from their 40°
+// crease, as in TestSharpEdgeGuard.cxx: an output mesh whose crease points sit at the crease's
+// input vertices but whose quads beside it are wide averages the flatter sides into their normals
+// (the crease edges below 35°, though they lie exactly on the crease). The pass moves the free
+// points of those quads until every crease edge is at 36° or more, the crease points stay and
+// every point stays on the surface; an output whose crease is sharp already is left as it is.
+#include "Remesh/CreaseSharpening.h"
+#include "Remesh/SharpEdgeGuard.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+constexpr double strip = 0.25; // input column width
+constexpr int columns = 24, rows = 16;
+constexpr double slope = 0.389, flattening = 0.1; // height s |x| - c x²: 40° ridge at one strip
+
+struct Ridge
+{
+  std::vector<ql::Vec3> positions;
+  ql::QuadMesh mesh;
+};
+
+/// The input: a grid of planar strips across x in [-3, 3], y in [0, 4].
+Ridge ridge()
+{
+  Ridge r;
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i <= columns; ++i)
+    {
+      const double x = -3 + strip * i;
+      r.positions.emplace_back(x, strip * j, slope * std::abs(x) - flattening * x * x);
+    }
+  std::vector<std::array<ql::Vertex, 4>> faces;
+  const auto id = [](int i, int j) { return j * (columns + 1) + i; };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i)
+      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+  r.mesh = ql::QuadMesh(static_cast<int>(r.positions.size()), faces);
+  return r;
+}
+
+/// The point (x, y) of the ridge as a surface point of its input face.
+ql::SurfacePoint at(double x, double y)
+{
+  const int i = std::min(columns - 1, static_cast<int>(std::floor((x + 3) / strip)));
+  const int j = std::min(rows - 1, static_cast<int>(std::floor(y / strip)));
+  return { j * columns + i, Eigen::Vector2d((x + 3) / strip - i, y / strip - j) };
+}
+
+constexpr int outColumns = 6, outRows = 4, creaseColumn = 3;
+
+struct Remesh
+{
+  ql::PolygonMesh mesh;
+  std::vector<ql::SurfacePoint> where;
+  std::vector<char> movable;
+};
+
+/// Columns at x = -3, -1.5, -w, 0, w, 1.5, 3 (the crease at 0), rows at the input's y = 0, 0.25 ..
+/// 1, so that the crease edges are input edges; the crease points stay.
+Remesh remesh(const Ridge& r, double w)
+{
+  const double xs[outColumns + 1] = { -3, -1.5, -w, 0, w, 1.5, 3 };
+  Remesh m;
+  for (int j = 0; j <= outRows; ++j)
+    for (int i = 0; i <= outColumns; ++i)
+    {
+      m.where.push_back(at(xs[i], strip * j));
+      m.mesh.points.push_back(ql::evaluateSurface(r.mesh, r.positions, m.where.back()));
+      m.movable.push_back(i != creaseColumn);
+    }
+  const auto id = [](int i, int j) { return j * (outColumns + 1) + i; };
+  for (int j = 0; j < outRows; ++j)
+    for (int i = 0; i < outColumns; ++i)
+      m.mesh.polygons.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+  return m;
+}
+
+double smallestCreaseAngle(const Remesh& m)
+{
+  double smallest = 180;
+  for (int j = 0; j < outRows; ++j)
+  {
+    const auto& f = m.mesh.polygons[j * outColumns + creaseColumn - 1];
+    const auto& g = m.mesh.polygons[j * outColumns + creaseColumn];
+    smallest = std::min(smallest,
+      ql::SharpEdgeGuard::dihedralDegrees(
+        { f[0], f[1], f[2], f[3] }, { g[0], g[1], g[2], g[3] }, m.mesh.points));
+  }
+  return smallest;
+}
+} // namespace
+
+TEST(CreaseSharpening, QuadsBesideABluntCreaseEdgeNarrowUntilItIsSharp)
+{
+  const Ridge r = ridge();
+  const ql::FeatureCurves features = ql::findFeatureCurves(r.mesh, r.positions);
+  ASSERT_EQ(features.numberOfFeatureEdges, rows); // the crease at x = 0 alone
+  Remesh m = remesh(r, 0.75);
+  ASSERT_LT(smallestCreaseAngle(m), 35.0) << "wide quads beside the crease should blunt it";
+  const std::vector<ql::Vec3> before = m.mesh.points;
+  const ql::CreaseSharpening result =
+    ql::sharpenCreases(r.mesh, r.positions, features, m.mesh, m.where, m.movable, 35);
+  EXPECT_EQ(result.creaseEdges, outRows);
+  EXPECT_EQ(result.blunt, outRows);
+  EXPECT_EQ(result.sharpened, outRows);
+  EXPECT_GT(result.moves, 0);
+  EXPECT_GE(smallestCreaseAngle(m), 36.0);
+  for (size_t v = 0; v < m.where.size(); ++v)
+  {
+    EXPECT_LT(
+      (m.mesh.points[v] - ql::evaluateSurface(r.mesh, r.positions, m.where[v])).norm(), 1e-12);
+    if (!m.movable[v])
+      EXPECT_EQ(m.mesh.points[v], before[v]); // the crease points stayed
+  }
+}
+
+TEST(CreaseSharpening, ASharpCreaseIsLeftAsItIs)
+{
+  const Ridge r = ridge();
+  const ql::FeatureCurves features = ql::findFeatureCurves(r.mesh, r.positions);
+  Remesh m = remesh(r, 0.25); // the quads beside the crease are the input's columns
+  ASSERT_GT(smallestCreaseAngle(m), 39.5);
+  const std::vector<ql::Vec3> before = m.mesh.points;
+  const ql::CreaseSharpening result =
+    ql::sharpenCreases(r.mesh, r.positions, features, m.mesh, m.where, m.movable, 35);
+  EXPECT_EQ(result.creaseEdges, outRows);
+  EXPECT_EQ(result.blunt, 0);
+  EXPECT_EQ(result.moves, 0);
+  EXPECT_EQ(m.mesh.points, before);
+}
