@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 namespace ql
 {
@@ -69,6 +70,211 @@ struct Crease
   bool blunt = false; ///< below its bound before
 };
 
+/// The output edges between two pinned points that sit on an input feature edge sharper than
+/// `degrees` (bound: min(its angle, degrees + margin)) or are sharper than `degrees` as placed
+/// (bound: min(that angle, degrees + margin), kept as the smoothing's guard keeps it). Counts
+/// the first kind and those below their bound into `result`.
+std::vector<Crease> findCreases(const QuadMesh& input,
+  const std::vector<Vec3>& inputPositions,
+  const FeatureCurves& features,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<Vec3>& points,
+  const std::vector<SurfacePoint>& surfacePoints,
+  const std::vector<char>& movable,
+  double degrees,
+  double margin,
+  CreaseSharpening& result)
+{
+  // The edges between two pinned points, as (lower point, higher point, quad).
+  std::vector<std::tuple<int, int, int>> edges;
+  for (int f = 0; f < static_cast<int>(quads.size()); ++f)
+    for (int c = 0; c < 4; ++c)
+    {
+      const int a = quads[f][c], b = quads[f][(c + 1) & 3];
+      if (!movable[a] && !movable[b])
+        edges.emplace_back(std::min(a, b), std::max(a, b), f);
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<Crease> creases;
+  for (size_t i = 0; i + 1 < edges.size(); ++i)
+  {
+    const auto [a, b, f] = edges[i];
+    if (std::get<0>(edges[i + 1]) != a || std::get<1>(edges[i + 1]) != b ||
+      (i + 2 < edges.size() && std::get<0>(edges[i + 2]) == a && std::get<1>(edges[i + 2]) == b))
+      continue;
+    Crease crease;
+    crease.faces[0] = f;
+    crease.faces[1] = std::get<2>(edges[i + 1]);
+    const double now =
+      SharpEdgeGuard::dihedralDegrees(quads[crease.faces[0]], quads[crease.faces[1]], points);
+    // On an input feature edge sharper than the angle: as sharp as it, up to the margin.
+    double wanted = 0;
+    const Vertex u = inputVertexOf(input, surfacePoints[a]),
+                 v = inputVertexOf(input, surfacePoints[b]);
+    if (u != invalidIndex && v != invalidIndex)
+      for (const Halfedge g : input.outgoing(u))
+        if (input.tip(g) == v && features.isFeatureHalfedge[g])
+          wanted = dihedralAngleDegrees(input, inputPositions, g);
+    if (wanted > degrees)
+    {
+      crease.bound = std::min(wanted, degrees + margin);
+      crease.blunt = now < crease.bound;
+      ++result.creaseEdges;
+      result.blunt += crease.blunt;
+    }
+    else if (now > degrees)
+      crease.bound = std::min(now, degrees + margin); // sharp as placed: stays so (the guard's)
+    else
+      continue;
+    creases.push_back(crease);
+    ++i;
+  }
+  return creases;
+}
+
+/// The allowances of a move against a quad's figures before the pass (sharpenCreases).
+struct Allowances
+{
+  double minimumJacobian, maximumAspect, aspectGrowth, areaFactor;
+
+  bool hold(const QuadFigures& now, const QuadFigures& was) const
+  {
+    return now.jacobian >= std::min(was.jacobian, minimumJacobian) &&
+      now.aspect <= std::max(aspectGrowth * was.aspect, maximumAspect) &&
+      now.area * areaFactor >= was.area && now.area <= areaFactor * was.area;
+  }
+};
+
+/// The moves of sharpenCreases: the creases, per quad its creases, per point its quads, and the
+/// quads' figures before the pass (every move is held to them, so that the moves together spoil
+/// no quad by more than the allowances).
+class CreaseMover
+{
+public:
+  CreaseMover(const QuadMesh& input,
+    const std::vector<Vec3>& inputPositions,
+    const FeatureCurves& features,
+    const std::vector<std::array<int, 4>>& quads,
+    std::vector<Crease> creases,
+    PolygonMesh& output,
+    std::vector<SurfacePoint>& surfacePoints,
+    const Allowances& allowances)
+    : input_(input)
+    , positions_(inputPositions)
+    , quads_(quads)
+    , creases_(std::move(creases))
+    , output_(output)
+    , surfacePoints_(surfacePoints)
+    , allowances_(allowances)
+    , barrier_(features.isFeatureHalfedge.begin(), features.isFeatureHalfedge.end())
+    , creasesOfQuad_(quads.size())
+    , quadsOfPoint_(output.points.size())
+    , original_(quads.size())
+  {
+    for (size_t e = 0; e < creases_.size(); ++e)
+      for (const int f : creases_[e].faces)
+        creasesOfQuad_[f].push_back(static_cast<int>(e));
+    for (size_t f = 0; f < quads.size(); ++f)
+    {
+      for (const int p : quads[f])
+        quadsOfPoint_[p].push_back(static_cast<int>(f));
+      original_[f] = figuresOf(quads[f], output.points);
+    }
+  }
+
+  const std::vector<Crease>& creases() const { return creases_; }
+
+  double shortfall(int e) const
+  {
+    const double angle = SharpEdgeGuard::dihedralDegrees(
+      quads_[creases_[e].faces[0]], quads_[creases_[e].faces[1]], output_.points);
+    return std::max(0.0, creases_[e].bound - angle);
+  }
+
+  /// Moves point p to the best trial position, if any reduces the shortfall of the creases of its
+  /// quads without lifting one below its bound or spoiling a quad. True when it moved.
+  bool improve(int p)
+  {
+    const std::vector<int>& around = quadsOfPoint_[p];
+    std::vector<int> near;
+    for (const int f : around)
+      near.insert(near.end(), creasesOfQuad_[f].begin(), creasesOfQuad_[f].end());
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    std::vector<char> met(near.size());
+    double before = 0;
+    for (size_t k = 0; k < near.size(); ++k)
+    {
+      const double s = shortfall(near[k]);
+      before += s;
+      met[k] = s == 0;
+    }
+    const Vec3 start = output_.points[p];
+    const SurfacePoint startPoint = surfacePoints_[p];
+    double best = before - 1e-6;
+    SurfacePoint bestPoint;
+    bool found = false;
+    for (const int w : neighbours(p))
+      for (const double t : { 0.1, 0.2, 0.3, 0.45 })
+      {
+        const SurfacePoint trial = projectOntoSurface(
+          input_, positions_, startPoint, start + t * (output_.points[w] - start), 64, &barrier_);
+        output_.points[p] = evaluateSurface(input_, positions_, trial);
+        bool valid = true;
+        for (size_t k = 0; k < around.size() && valid; ++k)
+          valid =
+            allowances_.hold(figuresOf(quads_[around[k]], output_.points), original_[around[k]]);
+        double after = 0;
+        for (size_t k = 0; k < near.size() && valid; ++k)
+        {
+          const double s = shortfall(near[k]);
+          valid = !met[k] || s == 0;
+          after += s;
+        }
+        if (valid && after < best)
+        {
+          best = after;
+          bestPoint = trial;
+          found = true;
+        }
+      }
+    output_.points[p] = start;
+    if (!found)
+      return false;
+    surfacePoints_[p] = bestPoint;
+    output_.points[p] = evaluateSurface(input_, positions_, bestPoint);
+    return true;
+  }
+
+private:
+  /// The points p shares an edge with, sorted.
+  std::vector<int> neighbours(int p) const
+  {
+    std::vector<int> result;
+    for (const int f : quadsOfPoint_[p])
+    {
+      const std::array<int, 4>& q = quads_[f];
+      const int c = static_cast<int>(std::find(q.begin(), q.end(), p) - q.begin());
+      result.push_back(q[(c + 1) & 3]);
+      result.push_back(q[(c + 3) & 3]);
+    }
+    std::sort(result.begin(), result.end());
+    result.erase(std::unique(result.begin(), result.end()), result.end());
+    return result;
+  }
+
+  const QuadMesh& input_;
+  const std::vector<Vec3>& positions_;
+  const std::vector<std::array<int, 4>>& quads_;
+  std::vector<Crease> creases_;
+  PolygonMesh& output_;
+  std::vector<SurfacePoint>& surfacePoints_;
+  Allowances allowances_;
+  std::vector<char> barrier_; ///< per input halfedge: a feature edge, never crossed
+  std::vector<std::vector<int>> creasesOfQuad_, quadsOfPoint_;
+  std::vector<QuadFigures> original_;
+};
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -92,162 +298,43 @@ CreaseSharpening sharpenCreases(const QuadMesh& input,
   for (const std::vector<int>& p : output.polygons)
     if (p.size() == 4)
       quads.push_back({ p[0], p[1], p[2], p[3] });
-  const int numberOfQuads = static_cast<int>(quads.size());
-  // The edges between two pinned points, as (lower point, higher point, quad).
-  std::vector<std::tuple<int, int, int>> edges;
-  for (int f = 0; f < numberOfQuads; ++f)
-    for (int c = 0; c < 4; ++c)
-    {
-      const int a = quads[f][c], b = quads[f][(c + 1) & 3];
-      if (!movable[a] && !movable[b])
-        edges.emplace_back(std::min(a, b), std::max(a, b), f);
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<Crease> creases;
-  for (size_t i = 0; i + 1 < edges.size(); ++i)
-  {
-    const auto [a, b, f] = edges[i];
-    if (std::get<0>(edges[i + 1]) != a || std::get<1>(edges[i + 1]) != b ||
-      (i + 2 < edges.size() && std::get<0>(edges[i + 2]) == a && std::get<1>(edges[i + 2]) == b))
-      continue;
-    Crease crease;
-    crease.faces[0] = f;
-    crease.faces[1] = std::get<2>(edges[i + 1]);
-    const double now = SharpEdgeGuard::dihedralDegrees(
-      quads[crease.faces[0]], quads[crease.faces[1]], output.points);
-    // On an input feature edge sharper than the angle: as sharp as it, up to the margin.
-    double wanted = 0;
-    const Vertex u = inputVertexOf(input, surfacePoints[a]),
-                 v = inputVertexOf(input, surfacePoints[b]);
-    if (u != invalidIndex && v != invalidIndex)
-      for (const Halfedge g : input.outgoing(u))
-        if (input.tip(g) == v && features.isFeatureHalfedge[g])
-          wanted = dihedralAngleDegrees(input, inputPositions, g);
-    if (wanted > degrees)
-    {
-      crease.bound = std::min(wanted, degrees + margin);
-      crease.blunt = now < crease.bound;
-      ++result.creaseEdges;
-      result.blunt += crease.blunt;
-    }
-    else if (now > degrees)
-      crease.bound = std::min(now, degrees + margin); // sharp as placed: stays so (the guard's)
-    else
-      continue;
-    creases.push_back(crease);
-    ++i;
-  }
+  std::vector<Crease> creases = findCreases(input,
+    inputPositions,
+    features,
+    quads,
+    output.points,
+    surfacePoints,
+    movable,
+    degrees,
+    margin,
+    result);
   if (result.blunt == 0)
     return result;
-
-  // Per quad its creases; per point its quads (CSR).
-  std::vector<std::vector<int>> creasesOfQuad(numberOfQuads);
-  for (size_t e = 0; e < creases.size(); ++e)
-    for (const int f : creases[e].faces)
-      creasesOfQuad[f].push_back(static_cast<int>(e));
-  std::vector<std::vector<int>> quadsOfPoint(output.points.size());
-  for (int f = 0; f < numberOfQuads; ++f)
-    for (const int p : quads[f])
-      quadsOfPoint[p].push_back(f);
-  std::vector<char> barrier(features.isFeatureHalfedge.begin(), features.isFeatureHalfedge.end());
-  const auto angleOf = [&](int e)
-  {
-    return SharpEdgeGuard::dihedralDegrees(
-      quads[creases[e].faces[0]], quads[creases[e].faces[1]], output.points);
-  };
-  const auto shortfall = [&](int e) { return std::max(0.0, creases[e].bound - angleOf(e)); };
-  // The quads' figures before the pass: every move is held to them, so that the moves together
-  // spoil no quad by more than the allowances.
-  std::vector<QuadFigures> original(numberOfQuads);
-  for (int f = 0; f < numberOfQuads; ++f)
-    original[f] = figuresOf(quads[f], output.points);
-
-  // Moves point p to the best trial position, if any reduces the shortfall of the creases of its
-  // quads without lifting one below its bound or spoiling a quad. True when it moved.
-  const auto improve = [&](int p)
-  {
-    const std::vector<int>& around = quadsOfPoint[p];
-    std::vector<int> near;
-    for (const int f : around)
-      near.insert(near.end(), creasesOfQuad[f].begin(), creasesOfQuad[f].end());
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    std::vector<char> met(near.size());
-    double before = 0;
-    for (size_t k = 0; k < near.size(); ++k)
-    {
-      const double s = shortfall(near[k]);
-      before += s;
-      met[k] = s == 0;
-    }
-    std::vector<int> neighbours;
-    for (const int f : around)
-    {
-      const int c =
-        static_cast<int>(std::find(quads[f].begin(), quads[f].end(), p) - quads[f].begin());
-      neighbours.push_back(quads[f][(c + 1) & 3]);
-      neighbours.push_back(quads[f][(c + 3) & 3]);
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    const Vec3 start = output.points[p];
-    const SurfacePoint startPoint = surfacePoints[p];
-    double best = before - 1e-6;
-    SurfacePoint bestPoint;
-    bool found = false;
-    for (const int w : neighbours)
-      for (const double t : { 0.1, 0.2, 0.3, 0.45 })
-      {
-        const SurfacePoint trial = projectOntoSurface(
-          input, inputPositions, startPoint, start + t * (output.points[w] - start), 64, &barrier);
-        output.points[p] = evaluateSurface(input, inputPositions, trial);
-        bool valid = true;
-        for (size_t k = 0; k < around.size() && valid; ++k)
-        {
-          const QuadFigures now = figuresOf(quads[around[k]], output.points);
-          const QuadFigures& was = original[around[k]];
-          valid = now.jacobian >= std::min(was.jacobian, minimumJacobian) &&
-            now.aspect <= std::max(aspectGrowth * was.aspect, maximumAspect) &&
-            now.area * areaFactor >= was.area && now.area <= areaFactor * was.area;
-        }
-        double after = 0;
-        for (size_t k = 0; k < near.size() && valid; ++k)
-        {
-          const double s = shortfall(near[k]);
-          valid = !met[k] || s == 0;
-          after += s;
-        }
-        if (valid && after < best)
-        {
-          best = after;
-          bestPoint = trial;
-          found = true;
-        }
-      }
-    output.points[p] = start;
-    if (!found)
-      return false;
-    surfacePoints[p] = bestPoint;
-    output.points[p] = evaluateSurface(input, inputPositions, bestPoint);
-    return true;
-  };
-
+  CreaseMover mover(input,
+    inputPositions,
+    features,
+    quads,
+    std::move(creases),
+    output,
+    surfacePoints,
+    { minimumJacobian, maximumAspect, aspectGrowth, areaFactor });
+  const std::vector<Crease>& all = mover.creases();
   for (int round = 0; round < 8; ++round)
   {
     bool moved = false;
-    for (size_t e = 0; e < creases.size(); ++e)
+    for (size_t e = 0; e < all.size(); ++e)
     {
-      if (shortfall(static_cast<int>(e)) == 0)
+      if (mover.shortfall(static_cast<int>(e)) == 0)
         continue;
       std::vector<int> points;
-      for (const int f : creases[e].faces)
+      for (const int f : all[e].faces)
         for (const int p : quads[f])
           if (movable[p])
             points.push_back(p);
       std::sort(points.begin(), points.end());
       points.erase(std::unique(points.begin(), points.end()), points.end());
       for (const int p : points)
-        if (improve(p))
+        if (mover.improve(p))
         {
           ++result.moves;
           moved = true;
@@ -256,8 +343,8 @@ CreaseSharpening sharpenCreases(const QuadMesh& input,
     if (!moved)
       break;
   }
-  for (size_t e = 0; e < creases.size(); ++e)
-    result.sharpened += creases[e].blunt && shortfall(static_cast<int>(e)) == 0;
+  for (size_t e = 0; e < all.size(); ++e)
+    result.sharpened += all[e].blunt && mover.shortfall(static_cast<int>(e)) == 0;
   return result;
 }
 
