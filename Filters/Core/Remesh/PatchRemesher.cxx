@@ -532,7 +532,13 @@ private:
     const double target = result_.targetFaces;
     if (calibrated <= 0 || !(target > 0))
       return;
+    // A glue that holds (nearly) every chord, its creases at their input edge counts, does not
+    // follow the ask: qm_hedgehog_spikes +52 % whatever is asked, 4 glue solves for nothing (its
+    // remesh 1.3 -> 3.1 CPU s per 100 k quads). A round whose glued count moved less than a
+    // quarter of the ask's change ends the rounds.
+    constexpr double minimumResponse = 0.25;
     long long asked = calibrated, bestAsked = calibrated;
+    long long previousAsked = 0, previousGlued = 0;
     double bestMiss = std::numeric_limits<double>::infinity();
     for (int round = 0; glueFailure_.empty(); ++round)
     {
@@ -543,8 +549,13 @@ private:
         bestMiss = miss;
         bestAsked = asked;
       }
-      if (miss <= tolerance || round + 1 == rounds || glued <= 0)
+      const bool followsTheAsk = round == 0 ||
+        std::abs(double(glued - previousGlued)) >=
+          minimumResponse * std::abs(double(asked - previousAsked));
+      if (miss <= tolerance || round + 1 == rounds || glued <= 0 || !followsTheAsk)
         break;
+      previousAsked = asked;
+      previousGlued = glued;
       asked = std::max(1LL, std::llround(double(asked) * target / double(glued)));
       result_.edgeLength = edgeLengthForFaceCount(chords, sized, asked);
       glueCounts(chords, sized);
