@@ -34,7 +34,8 @@ add_executable(QuadLayoutCoreTests
   Core/Pairs/TestPairGroups.cxx
   Core/Pairs/TestSingularityPairs.cxx
   Common/BaseComplexChecks.cxx
-  Common/MatchingProblemGenerators.cxx)
+  Common/MatchingProblemGenerators.cxx
+  Common/RidgeMesh.cxx)
 target_link_libraries(QuadLayoutCoreTests PRIVATE QuadLayoutCore GTest::gtest_main)
 target_compile_definitions(QuadLayoutCoreTests PRIVATE ${shared_dir_definition})
 target_include_directories(QuadLayoutCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common"

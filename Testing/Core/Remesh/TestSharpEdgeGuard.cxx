@@ -8,53 +8,15 @@
 #include "Remesh/SharpEdgeGuard.h"
 #include "Remesh/SurfaceSmoothing.h"
 
+#include "RidgeMesh.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 namespace
 {
-constexpr double strip = 0.25; // input column width
-constexpr int columns = 24, rows = 16;
-constexpr double slope = 0.389, flattening = 0.1; // height s |x| - c x²: 40° ridge at one strip
-
-double height(double x)
-{
-  return slope * std::abs(x) - flattening * x * x;
-}
-
-/// The input: a grid of planar strips across x in [-3, 3], y in [0, 4].
-struct Ridge
-{
-  std::vector<ql::Vec3> positions;
-  ql::QuadMesh mesh;
-};
-
-Ridge ridge()
-{
-  Ridge r;
-  for (int j = 0; j <= rows; ++j)
-    for (int i = 0; i <= columns; ++i)
-    {
-      const double x = -3 + strip * i;
-      r.positions.emplace_back(x, strip * j, height(x));
-    }
-  std::vector<std::array<ql::Vertex, 4>> faces;
-  const auto id = [](int i, int j) { return j * (columns + 1) + i; };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < columns; ++i)
-      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
-  r.mesh = ql::QuadMesh(static_cast<int>(r.positions.size()), faces);
-  return r;
-}
-
-/// The point (x, y) of the ridge as a surface point of its input face.
-ql::SurfacePoint at(double x, double y)
-{
-  const int i = std::min(columns - 1, static_cast<int>(std::floor((x + 3) / strip)));
-  const int j = std::min(rows - 1, static_cast<int>(std::floor(y / strip)));
-  return { j * columns + i, Eigen::Vector2d((x + 3) / strip - i, y / strip - j) };
-}
+using namespace ql::test::ridge;
 
 /// The mesh to smooth: columns at x = -3, -2, -0.25, 0, 0.25, 2, 3 (the crease at 0, its quads
 /// squeezed), rows at y = 0 .. 4; `movable` keeps the crease points (x = 0) where they are, and
