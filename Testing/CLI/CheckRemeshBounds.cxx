@@ -82,6 +82,11 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted): the guard keeps the glued.
     // (Its face count follows the target since the sizing asks again after the glue: -13 %,
     // was -29 %; sizing by the element-weighted geometric mean: area 21.7, aspect 4.88.)
+    // After the merges of this stop that glued remesh has 4 inverted elements (the input 3), so
+    // run cuts again without the fold's 4 feature edges (uncut helper's fold re-cut): 1
+    // inverted, kept, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
+    // 0.25 h short: area p99/p1 752, the smallest mostly in patch 127 (taper 1.77), aspect 4.44,
+    // the thinnest in patch 128 (taper 84.5), faces -15 %; the uncut layout misses 4 bounds.
     { "torus_f30000_s0.obj@0", { { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
     // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
