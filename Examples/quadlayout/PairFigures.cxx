@@ -85,6 +85,14 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
 //------------------------------------------------------------------------------
 std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed)
 {
+  return elementCentresBelow(remeshed, 0.0, true);
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::array<double, 3>> elementCentresBelow(vtkPolyData* remeshed,
+  double jacobianBound,
+  bool inclusive)
+{
   std::vector<std::array<double, 3>> centres;
   vtkDataArray* jacobian = remeshed->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
   if (!jacobian)
@@ -92,7 +100,8 @@ std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed)
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < remeshed->GetNumberOfCells(); ++c)
   {
-    if (!(jacobian->GetTuple1(c) <= 0))
+    const double sj = jacobian->GetTuple1(c);
+    if (!(inclusive ? sj <= jacobianBound : sj < jacobianBound))
       continue;
     remeshed->GetCellPoints(c, ids);
     std::array<double, 3> centre = { 0, 0, 0 };

@@ -23,6 +23,11 @@ JsonObject pairRemovalFigures(vtkConstrainedMatching* matcher, vtkPolyData* reme
 
 /// The centres of the elements of scaled Jacobian <= 0 of a remesh (its ScaledJacobian array).
 std::vector<std::array<double, 3>> invertedElementCentres(vtkPolyData* remeshed);
+/// The centres of the elements whose scaled Jacobian is below `jacobianBound` (or equal to it,
+/// when `inclusive`), in cell order.
+std::vector<std::array<double, 3>> elementCentresBelow(vtkPolyData* remeshed,
+  double jacobianBound,
+  bool inclusive);
 
 /// The remesh's feedback to the pair choice (issue 16: a removal must not add elements of scaled
 /// Jacobian <= 0 to the run without it). An inverted element of `remeshed` is new when no

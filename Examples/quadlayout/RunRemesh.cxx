@@ -10,11 +10,14 @@
 #include <vtkDataArray.h>
 #include <vtkFeatureCut.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkStaticCellLocator.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -66,34 +69,82 @@ void keepUncutIfBetter(StagePipeline& pipeline,
   }
 }
 
-/// Excludes from the cut the feature edges of the input's faces with scaled Jacobian <= 0,
-/// remeshes and keeps that when `inverted()` drops; else (or when that cut's glue has no counts)
-/// the cut before is restored and remeshed (the same layout again). Nothing is done, and the
-/// pipeline not touched, when none of those edges is cut.
-void cutAgainWithoutFolds(StagePipeline& pipeline,
+/// The feature edges the pipeline's cut cuts now.
+double cutFeatureEdges(StagePipeline& pipeline)
+{
+  vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
+    vtkQuadLayoutArrays::NumberOfFeatureEdges);
+  return count ? count->GetTuple1(0) : 0.0;
+}
+
+/// The remesh, cut again without the curve pieces a glue cannot count. A glue without counts
+/// names the curve pieces that cannot agree: cut without them (their creases left to the
+/// smoothing) and optimise again, a few times, before giving up the cut (InputError). When those
+/// pieces held most of the feature edges, the uncut layout's smoothing keeps more
+/// (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges left,
+/// 11.7 % of the sharp-edge samples were kept, uncut 19.1 %), so that gives up too.
+void remeshRecuttingUngluedPieces(StagePipeline& pipeline, double epsilon)
+{
+  double featureEdges = 0;
+  for (int round = 0;; ++round)
+    try
+    {
+      pipeline.runRemesh(epsilon);
+      if (round > 0 && cutFeatureEdges(pipeline) < minimumGluedShare * featureEdges)
+        throw InputError("the feature curves that glue hold only " +
+          std::to_string(std::llround(cutFeatureEdges(pipeline))) + " of the " +
+          std::to_string(std::llround(featureEdges)) + " feature edges");
+      return;
+    }
+    catch (const InputError& e)
+    {
+      vtkQuadLayoutRemesher* remesher = pipeline.remesher();
+      const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
+      if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
+        throw;
+      if (round == 0)
+        featureEdges = cutFeatureEdges(pipeline);
+      std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the " << unglued
+                << " feature edges of those pieces" << std::endl;
+      for (vtkIdType i = 0; i < unglued; ++i)
+        pipeline.featureCut()->AddExcludedEdge(
+          remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
+    }
+}
+
+using PointPair = std::array<vtkIdType, 2>;
+
+/// The point pairs of the input faces `faces` (the cut ignores pairs that are no feature edge).
+std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdType>& faces)
+{
+  std::vector<PointPair> edges;
+  for (const vtkIdType f : faces)
+  {
+    const vtkIdType* ids = nullptr;
+    vtkIdType size = 0;
+    input->GetCellPoints(f, size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+      edges.push_back({ ids[k], ids[(k + 1) % size] });
+  }
+  return edges;
+}
+
+/// Excludes `edges` from the cut too, remeshes and keeps that when `badness()` drops; else (or
+/// when that cut's glue has no counts) the cut before is restored and remeshed (the same layout
+/// again). Nothing is done, and the pipeline not touched, when none of `edges` is cut; `why`
+/// words where the edges come from. True when the new cut is kept.
+bool cutAgainWithout(StagePipeline& pipeline,
   double epsilon,
-  const std::function<long long()>& inverted)
+  const std::vector<PointPair>& edges,
+  const std::string& problem,
+  const std::string& why,
+  const std::function<long long()>& badness)
 {
   vtkFeatureCut* cut = pipeline.featureCut();
-  vtkDataArray* jacobian =
-    pipeline.remesher()->GetOutput(2)->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
   vtkPolyData* input = pipeline.validator()->GetOutput();
-  if (!jacobian || jacobian->GetNumberOfTuples() != input->GetNumberOfCells())
-    return;
-  std::vector<std::array<vtkIdType, 2>> before, folds;
+  std::vector<PointPair> before;
   for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
     before.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
-  long long foldedFaces = 0;
-  for (vtkIdType f = 0; f < jacobian->GetNumberOfTuples(); ++f)
-    if (jacobian->GetTuple1(f) <= 0)
-    {
-      ++foldedFaces;
-      const vtkIdType* ids = nullptr;
-      vtkIdType size = 0;
-      input->GetCellPoints(f, size, ids);
-      for (vtkIdType k = 0; k < size; ++k) // the cut ignores pairs that are no feature edge
-        folds.push_back({ ids[k], ids[(k + 1) % size] });
-    }
   // Whether that changes the cut, on a copy (the pipeline's cut stays as it is if not).
   vtkNew<vtkFeatureCut> probe;
   probe->SetInputData(input);
@@ -102,27 +153,25 @@ void cutAgainWithoutFolds(StagePipeline& pipeline,
   probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
   for (const auto& [a, b] : before)
     probe->AddExcludedEdge(a, b);
-  for (const auto& [a, b] : folds)
+  for (const auto& [a, b] : edges)
     probe->AddExcludedEdge(a, b);
   probe->Update();
   cut->Update();
   const long long left = field(cut->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges) -
     field(probe->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges);
   if (left <= 0)
-    return;
-  const long long glued = inverted();
-  std::cerr << "quadlayout: warning: the glued remesh has " << glued
-            << " inverted elements; cutting again without the " << left
-            << " feature edges of the input's " << foldedFaces << " inverted faces" << std::endl;
-  for (const auto& [a, b] : folds)
+    return false;
+  const long long glued = badness();
+  std::cerr << "quadlayout: warning: the glued remesh " << problem << "; cutting again without the "
+            << left << " feature edges of " << why << std::endl;
+  for (const auto& [a, b] : edges)
     cut->AddExcludedEdge(a, b);
   try
   {
-    pipeline.runRemesh(epsilon);
-    if (inverted() < glued)
-      return;
-    std::cerr << "quadlayout: warning: that cut has " << inverted()
-              << " inverted elements; back to the first" << std::endl;
+    remeshRecuttingUngluedPieces(pipeline, epsilon);
+    if (badness() < glued)
+      return true;
+    std::cerr << "quadlayout: warning: that cut is no better; back to the first" << std::endl;
   }
   catch (const InputError& e)
   {
@@ -132,6 +181,57 @@ void cutAgainWithoutFolds(StagePipeline& pipeline,
   for (const auto& [a, b] : before)
     cut->AddExcludedEdge(a, b);
   pipeline.runRemesh(epsilon);
+  return false;
+}
+
+/// Cuts again without the feature edges of the input's faces with scaled Jacobian <= 0 (see
+/// cutAgainWithout), kept when `inverted()` drops.
+void cutAgainWithoutFolds(StagePipeline& pipeline,
+  double epsilon,
+  const std::function<long long()>& inverted)
+{
+  vtkDataArray* jacobian =
+    pipeline.remesher()->GetOutput(2)->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
+  vtkPolyData* input = pipeline.validator()->GetOutput();
+  if (!jacobian || jacobian->GetNumberOfTuples() != input->GetNumberOfCells())
+    return;
+  std::vector<vtkIdType> folded;
+  for (vtkIdType f = 0; f < jacobian->GetNumberOfTuples(); ++f)
+    if (jacobian->GetTuple1(f) <= 0)
+      folded.push_back(f);
+  cutAgainWithout(pipeline,
+    epsilon,
+    edgesOfFaces(input, folded),
+    "has " + std::to_string(inverted()) + " inverted elements",
+    "the input's " + std::to_string(folded.size()) + " inverted faces",
+    inverted);
+}
+
+/// The input faces nearest to the remesh's poor elements (scaled Jacobian < 0.2, issue 10's
+/// "poor"), found with a cell locator on the input.
+std::vector<vtkIdType> inputFacesAroundPoorElements(StagePipeline& pipeline)
+{
+  vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
+  vtkPolyData* input = pipeline.validator()->GetOutput();
+  const std::vector<std::array<double, 3>> poor = elementCentresBelow(remeshed, 0.2, false);
+  if (poor.empty())
+    return {};
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(input);
+  locator->BuildLocator();
+  std::vector<vtkIdType> faces;
+  for (const std::array<double, 3>& c : poor)
+  {
+    double closest[3], distance2 = 0;
+    vtkIdType cell = -1;
+    int subId = 0;
+    locator->FindClosestPoint(c.data(), closest, cell, subId, distance2);
+    if (cell >= 0)
+      faces.push_back(cell);
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
 }
 
 /// After the inverted-element guard, the same for issue 10's other quality bounds (but the face
@@ -171,6 +271,21 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
       pipeline.runRemesh(epsilon);
     }
   }
+  // Poor elements of the glued remesh where the uncut one has none lie in patches squeezed
+  // between creases (crane_blub_quad at ε = 0: 23 skewed quads, skew 0.97, in two mirrored
+  // patches): cutting again without the creases around them keeps the others glued.
+  if (std::find(glued.begin(), glued.end(), "poor") != glued.end())
+  {
+    vtkPolyData* input = pipeline.validator()->GetOutput();
+    const std::vector<vtkIdType> faces = inputFacesAroundPoorElements(pipeline);
+    if (cutAgainWithout(pipeline,
+          epsilon,
+          edgesOfFaces(input, faces),
+          "misses the quality bounds (" + joined(glued) + ")",
+          "the " + std::to_string(faces.size()) + " input faces around its poor elements",
+          [&missed]() { return static_cast<long long>(missed().size()); }))
+      glued = missed();
+  }
   if (!glued.empty())
   {
     const std::string names = joined(glued);
@@ -190,44 +305,9 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
 void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
   pipeline.remesher()->KeepCurvedCreaseVerticesOn(); // the quality guard below may turn it off
-  const auto cutFeatureEdges = [&pipeline]()
-  {
-    vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
-      vtkQuadLayoutArrays::NumberOfFeatureEdges);
-    return count ? count->GetTuple1(0) : 0.0;
-  };
   try
   {
-    // A glue without counts names the curve pieces that cannot agree: cut without them (their
-    // creases left to the smoothing) and optimise again, a few times, before giving up the cut.
-    // When those pieces held most of the feature edges, the uncut layout's smoothing keeps
-    // more (cylinder_f1500_s0 with whole curves left uncut: cut along the 7 of 94 feature edges
-    // left, 11.7 % of the sharp-edge samples were kept, uncut 19.1 %).
-    double featureEdges = 0;
-    for (int round = 0;; ++round)
-      try
-      {
-        pipeline.runRemesh(epsilon);
-        if (round > 0 && cutFeatureEdges() < minimumGluedShare * featureEdges)
-          throw InputError("the feature curves that glue hold only " +
-            std::to_string(std::llround(cutFeatureEdges())) + " of the " +
-            std::to_string(std::llround(featureEdges)) + " feature edges");
-        break;
-      }
-      catch (const InputError& e)
-      {
-        vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-        const vtkIdType unglued = remesher->GetNumberOfUngluedFeatureEdges();
-        if (!pipeline.cutsFeatures() || unglued == 0 || round == maximumUncutRounds)
-          throw;
-        if (round == 0)
-          featureEdges = cutFeatureEdges();
-        std::cerr << "quadlayout: warning: " << e.what() << "; cutting again without the "
-                  << unglued << " feature edges of those pieces" << std::endl;
-        for (vtkIdType i = 0; i < unglued; ++i)
-          pipeline.featureCut()->AddExcludedEdge(
-            remesher->GetUngluedFeatureEdgePoint(i, 0), remesher->GetUngluedFeatureEdgePoint(i, 1));
-      }
+    remeshRecuttingUngluedPieces(pipeline, epsilon);
   }
   catch (const InputError& e)
   {
@@ -256,10 +336,10 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
   // input's 5). So first the cut without those edges, left to the smoothing like the curves a
   // glue cannot count; it is kept when it has fewer inverted elements.
-  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0 &&
     inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
     cutAgainWithoutFolds(pipeline, epsilon, [&inverted]() { return inverted(""); });
-  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0 &&
+  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0 &&
     inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
   {
     const long long glued = inverted("");
@@ -273,7 +353,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       [&inverted]() { return inverted(""); },
       [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
   }
-  if (pipeline.cutsFeatures() && cutFeatureEdges() > 0)
+  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0)
     guardQualityBounds(pipeline, featureAngle, epsilon);
 }
 

@@ -66,6 +66,18 @@ endforeach ()
 # matching's probing (issue 13) picks another optimum of the same objective (878, 287 patches),
 # on which 1210 of the 1230 samples are kept (98.4 %): below issue 15's 99 %, asserted at 98 % so
 # that it cannot slide further unnoticed (a skip cost of 7 loses qm_neptune's glue).
+# crane_blub_quad at the true defaults (ε = 0): its glued remesh (98.9 % kept) had 23 poor
+# elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
+# two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
+# edges of the input faces nearest to them (17 edges), the glued remesh meets every bound (poor
+# 0.19 %) and keeps 84.0 %: below issue 15's 99 %, asserted at 80 % so that the re-cut is tested.
+set(input "${shared_real}/crane_blub_quad.obj")
+quadlayout_cli_test(SharpEdgesKeptDefault.crane_blub_quad EXIT 0 NEEDS "${input}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
+    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.80
+  REGEX "kept: [0-9]+")
+set_tests_properties(CLI.SharpEdgesKeptDefault.crane_blub_quad PROPERTIES
+  FIXTURES_REQUIRED default-crane_blub_quad)
 foreach (mesh IN ITEMS qex_bunny)
   set(input "${shared_real}/${mesh}.obj")
   quadlayout_cli_test(SharpEdgesKeptDefault.${mesh} EXIT 0 NEEDS "${input}"
