@@ -145,23 +145,24 @@ TEST(MatchingAbort, ReportsCarryIncumbentAndBound)
     const double base = ql::matchingWeight(problem, ql::baseComplexEdges(problem));
     std::vector<ql::MatchingProgress> reports;
     ql::MatchingOptions options;
-    options.timeLimitSeconds = 60.0;
+    options.timeLimitSeconds = 600.0; // the abort below ends it
     if (cbcStage)
     {
       options.branchAndBoundMaximumMatchings = 0;
       options.decomposeComponents = false;
     }
+    // Stops at the first report from the eighth on that knows a bound (how many reports come
+    // before the root is solved depends on the machine: under AddressSanitizer the eight first
+    // ones of the 30 × 30 instance all came before CBC's root).
     options.progress = [&reports](const ql::MatchingProgress& report)
     {
       reports.push_back(report);
-      return reports.size() < 8;
+      return reports.size() < 8 || std::isnan(report.bound) || std::isnan(report.incumbent);
     };
     const ql::MatchingResult result = ql::solveConstrainedMatching(problem, options);
     SCOPED_TRACE(result.message);
     EXPECT_EQ(result.status, ql::SolveStatus::Aborted);
     ASSERT_GE(reports.size(), 8u);
     EXPECT_GE(expectHonestFigures(reports, base, result), 1);
-    // The last report knows a bound: the root is solved long before the eighth report.
-    EXPECT_FALSE(std::isnan(reports.back().bound));
   }
 }
