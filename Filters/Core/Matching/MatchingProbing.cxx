@@ -79,39 +79,19 @@ public:
 
 private:
   /// An ordinary node without a selected edge: none free is a contradiction, one free is taken.
-  bool checkNode(int p)
-  {
-    if (problem_.isVirtualNode[p])
-    {
-      return true;
-    }
-    int free = -1, freeCount = 0;
-    for (int f : incident_[p])
-    {
-      if (value_[f] == 1)
-      {
-        return true;
-      }
-      if (value_[f] == kFree)
-      {
-        free = f;
-        ++freeCount;
-      }
-    }
-    if (freeCount == 1)
-    {
-      queue_.emplace_back(free, 1);
-    }
-    return freeCount > 0;
-  }
+  bool checkNode(int p) { return problem_.isVirtualNode[p] || oneEdgeTakes(incident_[p], 1); }
 
   /// A no-good row with all but one edge selected excludes the last one.
-  bool checkRow(int r)
+  bool checkRow(int r) { return oneEdgeTakes(problem_.noGoods[r], 0); }
+
+  /// A clause over `edges`: satisfied once one of them has `value`; with none free it is a
+  /// contradiction (false), with one free that one gets `value`.
+  bool oneEdgeTakes(const std::vector<int>& edges, signed char value)
   {
     int free = -1, freeCount = 0;
-    for (int f : problem_.noGoods[r])
+    for (int f : edges)
     {
-      if (value_[f] == 0)
+      if (value_[f] == value)
       {
         return true;
       }
@@ -123,7 +103,7 @@ private:
     }
     if (freeCount == 1)
     {
-      queue_.emplace_back(free, 0);
+      queue_.emplace_back(free, value);
     }
     return freeCount > 0;
   }
