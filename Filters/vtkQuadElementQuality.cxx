@@ -111,7 +111,7 @@ vtkQuadElementQuality::Report vtkQuadElementQuality::Measure(vtkPolyData* mesh)
     ++report.quads;
     const double sj = columns[0]->GetValue(c);
     report.inverted += sj <= 0 ? 1 : 0;
-    report.poor += sj < 0.2 ? 1 : 0;
+    report.poor += sj < arrays::PoorScaledJacobian ? 1 : 0;
   }
   std::vector<double> v; // one measure's quad values at a time (not six copies at once)
   v.reserve(report.quads);

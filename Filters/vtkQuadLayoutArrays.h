@@ -110,6 +110,8 @@ constexpr const char* MinimumAngle = "MinimumAngle";     // cell, double, degree
 constexpr const char* Area = "Area";                     // cell, double
 constexpr const char* NumberOfInvertedElements = "NumberOfInvertedElements"; // field: SJ <= 0
 constexpr const char* NumberOfPoorElements = "NumberOfPoorElements";         // field: SJ < 0.2
+// The scaled Jacobian below which an element counts as poor (issue 10's bound on their share).
+constexpr double PoorScaledJacobian = 0.2;
 constexpr const char* InputPrefix = "Input"; // prefix of the input's statistics and counts
 
 // vtkFeatureCurveExtractor (DESIGN §8)

@@ -213,7 +213,8 @@ std::vector<vtkIdType> inputFacesAroundPoorElements(StagePipeline& pipeline)
 {
   vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
   vtkPolyData* input = pipeline.validator()->GetOutput();
-  const std::vector<std::array<double, 3>> poor = elementCentresBelow(remeshed, 0.2, false);
+  const std::vector<std::array<double, 3>> poor =
+    elementCentresBelow(remeshed, vtkQuadLayoutArrays::PoorScaledJacobian, false);
   if (poor.empty())
     return {};
   vtkNew<vtkStaticCellLocator> locator;
@@ -249,6 +250,7 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
   const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
   const auto missed = [&pipeline, inputFaces]()
   { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
+  const auto missedCount = [&missed]() { return static_cast<long long>(missed().size()); };
   std::vector<std::string> glued = missed();
   // First the glue with curved creases sampled as the chords' sizing asks (today's counts before
   // issue 15's curved-crease costs): keeping every vertex of a curved crease can push its
@@ -271,9 +273,9 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
       pipeline.runRemesh(epsilon);
     }
   }
-  // Poor elements of the glued remesh where the uncut one has none lie in patches squeezed
-  // between creases (crane_blub_quad at ε = 0: 23 skewed quads, skew 0.97, in two mirrored
-  // patches): cutting again without the creases around them keeps the others glued.
+  // A glued remesh with too many poor elements may have them in patches squeezed between
+  // creases (crane_blub_quad at ε = 0: 23 skewed quads, skew 0.97, in two mirrored patches):
+  // cutting again without the creases nearest to them keeps the others glued.
   if (std::find(glued.begin(), glued.end(), "poor") != glued.end())
   {
     vtkPolyData* input = pipeline.validator()->GetOutput();
@@ -283,19 +285,18 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
           edgesOfFaces(input, faces),
           "misses the quality bounds (" + joined(glued) + ")",
           "the " + std::to_string(faces.size()) + " input faces around its poor elements",
-          [&missed]() { return static_cast<long long>(missed().size()); }))
+          missedCount))
       glued = missed();
   }
   if (!glued.empty())
   {
     const std::string names = joined(glued);
-    keepUncutIfBetter(
-      pipeline,
+    keepUncutIfBetter(pipeline,
       featureAngle,
       epsilon,
       "misses the quality bounds (" + names + ")",
       static_cast<long long>(glued.size()),
-      [&missed]() { return static_cast<long long>(missed().size()); },
+      missedCount,
       [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
   }
 }
@@ -336,11 +337,13 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
   // input's 5). So first the cut without those edges, left to the smoothing like the curves a
   // glue cannot count; it is kept when it has fewer inverted elements.
-  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0 &&
-    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  const auto stillCut = [&pipeline]()
+  { return pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0; };
+  const auto invertsMore = [&inverted]()
+  { return inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix); };
+  if (stillCut() && invertsMore())
     cutAgainWithoutFolds(pipeline, epsilon, [&inverted]() { return inverted(""); });
-  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0 &&
-    inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix))
+  if (stillCut() && invertsMore())
   {
     const long long glued = inverted("");
     keepUncutIfBetter(
@@ -353,7 +356,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
       [&inverted]() { return inverted(""); },
       [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
   }
-  if (pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0)
+  if (stillCut())
     guardQualityBounds(pipeline, featureAngle, epsilon);
 }
 
