@@ -18,7 +18,6 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sys/resource.h>
 #include <utility>
 
 namespace qlcli
@@ -27,23 +26,6 @@ namespace qlcli
 namespace
 {
 namespace arrays = vtkQuadLayoutArrays;
-
-/// The process's peak resident set so far (getrusage's ru_maxrss is in kB on Linux).
-long long peakMemoryBytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<long long>(usage.ru_maxrss) * 1024;
-}
-
-/// User + system CPU seconds of the process (robust against a loaded machine, unlike wall).
-double cpuSeconds()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -59,7 +41,7 @@ JsonObject memoryFigures(long long quads, long long librariesBytes)
   json.add("peak_memory_bytes", peak);
   json.add("memory_before_input_bytes", librariesBytes);
   json.add("peak_bytes_per_quad", quads > 0 ? static_cast<double>(peak) / quads : 0.0);
-  json.add("cpu_seconds", cpuSeconds());
+  json.add("cpu_seconds", processCpuSeconds());
   return json;
 }
 
@@ -76,10 +58,10 @@ std::pair<double, double> vtkObjReaderSeconds(const std::string& path, int repea
     vtkNew<vtkOBJReader> reader;
     reader->SetFileName(path.c_str());
     const auto start = std::chrono::steady_clock::now();
-    const double cpuStart = cpuSeconds();
+    const double cpuStart = processCpuSeconds();
     reader->Update();
     const double seconds = secondsSince(start);
-    const double cpu = cpuSeconds() - cpuStart;
+    const double cpu = processCpuSeconds() - cpuStart;
     best = r == 0 ? seconds : std::min(best, seconds);
     bestCpu = r == 0 ? cpu : std::min(bestCpu, cpu);
   }
@@ -291,7 +273,7 @@ int runBench(int argc, char** argv, int first)
   for (int r = 0; r < repeat; ++r)
   {
     const auto runStart = std::chrono::steady_clock::now();
-    const double runCpuStart = cpuSeconds();
+    const double runCpuStart = processCpuSeconds();
     runOnce(pipeline, until, featureAngle, cut, epsilon);
     double total = 0, cpuTotal = 0;
     for (const StageTime& time : pipeline.times())
@@ -304,7 +286,7 @@ int runBench(int argc, char** argv, int first)
       // The stages are those of the last round; the total counts every round (a re-cut
       // optimises the layout again).
       total = secondsSince(runStart);
-      cpuTotal = cpuSeconds() - runCpuStart;
+      cpuTotal = processCpuSeconds() - runCpuStart;
       samples.addRemesh(pipeline.remesher()->GetOutput());
     }
     samples.add(pipeline, total, cpuTotal);

@@ -46,14 +46,6 @@ public:
   std::string message;
 };
 
-double processCpuSeconds()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
 /// Set by Ctrl-C during the matching stage: the solve stops and returns its best layout.
 volatile std::sig_atomic_t interrupted = 0;
 
@@ -119,6 +111,23 @@ public:
 } // namespace
 
 //------------------------------------------------------------------------------
+double processCpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+//------------------------------------------------------------------------------
+long long peakMemoryBytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024; // ru_maxrss is in kB on Linux
+}
+
+//------------------------------------------------------------------------------
 StagePipeline::StagePipeline(const std::string& meshPath)
 {
   if (meshPath.empty())
@@ -177,12 +186,7 @@ void StagePipeline::timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::stri
   algorithm->RemoveObserver(tag);
   if (progress_)
     algorithm->RemoveObserver(progressTag);
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  times_.push_back({ stage,
-    seconds,
-    processCpuSeconds() - cpuStart,
-    static_cast<long long>(usage.ru_maxrss) * 1024 });
+  times_.push_back({ stage, seconds, processCpuSeconds() - cpuStart, peakMemoryBytes() });
   if (progress_ && display->shown && display->terminal)
     std::cerr << "\r\033[K"; // clear the progress line
   if (progress_)

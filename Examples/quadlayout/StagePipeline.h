@@ -26,6 +26,11 @@ public:
 };
 
 /// Wall time of one stage.
+/// User + system CPU seconds of the process so far (robust on a loaded machine, unlike wall).
+double processCpuSeconds();
+/// The process's peak resident set so far, in bytes (getrusage).
+long long peakMemoryBytes();
+
 struct StageTime
 {
   std::string stage;
