@@ -23,41 +23,35 @@ set(default_quadriflow
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 half_sphere_f2000_s0
     suzanne_noeyes_f2000_s0 suzanne_subdiv_f2000_s0 suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0
     torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
+# `run` of MESH with the options after INPUT (none: the CLI's defaults) into
+# ${out}-TAG-MESH (fixture TAG-MESH), then quadcheck's compare and issue 10's bounds on its output:
+# tests CLI.{Remesh,Quadcheck,Bounds}KIND.MESH.
+function(quadlayout_bounds_run_test kind tag mesh input)
+  set(dir "${out}-${tag}-${mesh}")
+  quadlayout_cli_test(Remesh${kind}.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
+    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture ${ARGN}
+    FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
+  set_tests_properties(CLI.Remesh${kind}.${mesh} PROPERTIES FIXTURES_SETUP ${tag}-${mesh})
+  quadlayout_cli_test(Quadcheck${kind}.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}" "${dir}/remeshed.obj"
+    REGEX "RESULT: PASS")
+  quadlayout_cli_test(Bounds${kind}.${mesh} EXIT 0 NEEDS "${input}"
+    COMMAND $<TARGET_FILE:QuadLayoutCheckRemeshBounds> "${input}" "${dir}" REGEX "PASSED")
+  set_tests_properties(CLI.Quadcheck${kind}.${mesh} CLI.Bounds${kind}.${mesh} PROPERTIES
+    FIXTURES_REQUIRED ${tag}-${mesh})
+endfunction ()
 foreach (set IN ITEMS real quadriflow)
   foreach (mesh IN LISTS default_${set})
-    set(input "${QUADLAYOUT_SHARED_DIR}/data/${set}/${mesh}.obj")
-    set(dir "${out}-default-${mesh}")
-    quadlayout_cli_test(RemeshDefault.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
-      COMMAND ${cli} run "${input}" -o "${dir}" --no-picture
-      FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
-    set_tests_properties(CLI.RemeshDefault.${mesh} PROPERTIES FIXTURES_SETUP default-${mesh})
-    quadlayout_cli_test(QuadcheckDefault.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
-      COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}"
-        "${dir}/remeshed.obj"
-      REGEX "RESULT: PASS")
-    quadlayout_cli_test(BoundsDefault.${mesh} EXIT 0 NEEDS "${input}"
-      COMMAND $<TARGET_FILE:QuadLayoutCheckRemeshBounds> "${input}" "${dir}" REGEX "PASSED")
-    set_tests_properties(CLI.QuadcheckDefault.${mesh} CLI.BoundsDefault.${mesh} PROPERTIES
-      FIXTURES_REQUIRED default-${mesh})
+    quadlayout_bounds_run_test(Default default ${mesh}
+      "${QUADLAYOUT_SHARED_DIR}/data/${set}/${mesh}.obj")
   endforeach ()
 endforeach ()
 # ε = 0.05 (the reduced port graph, 3 s limit) where its layout differs from ε = 0's: the tori
 # meet the area bound there (torus_f2000_s0 3.44, torus_f30000_s0 4.38 against 6) and miss it at
 # ε = 0 (CheckRemeshBounds' excuses say which patch and taper). Each matches within 0.3 s.
 foreach (mesh IN ITEMS torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
-  set(input "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj")
-  set(dir "${out}-epsilon005-${mesh}")
-  quadlayout_cli_test(RemeshEpsilon005.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
-    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
-    FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
-  set_tests_properties(CLI.RemeshEpsilon005.${mesh} PROPERTIES FIXTURES_SETUP epsilon005-${mesh})
-  quadlayout_cli_test(QuadcheckEpsilon005.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
-    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare "${input}" "${dir}/remeshed.obj"
-    REGEX "RESULT: PASS")
-  quadlayout_cli_test(BoundsEpsilon005.${mesh} EXIT 0 NEEDS "${input}"
-    COMMAND $<TARGET_FILE:QuadLayoutCheckRemeshBounds> "${input}" "${dir}" REGEX "PASSED")
-  set_tests_properties(CLI.QuadcheckEpsilon005.${mesh} CLI.BoundsEpsilon005.${mesh} PROPERTIES
-    FIXTURES_REQUIRED epsilon005-${mesh})
+  quadlayout_bounds_run_test(Epsilon005 epsilon005 ${mesh}
+    "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj" --epsilon 0.05 --time-limit 3)
 endforeach ()
 # Issue 15's criterion on the same default-path runs, where a mesh keeps >= 99 % of its
 # sharp-edge samples and no other test asserts it (the CAD meshes' own runs: RemeshFeatures*).
