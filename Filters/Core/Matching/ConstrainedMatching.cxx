@@ -386,21 +386,27 @@ MatchingProblem mergeComponents(const std::vector<Component>& components,
 }
 
 //------------------------------------------------------------------------------------------------
-/// The default engine on one thread over many components: each component's tree within its work
-/// budget (treeMatchingBudget), then one CBC solve of every component the trees left open,
-/// merged into one model. One CBC per open component costs its start-up and cut rounds each
-/// time (qm_neptune at ε = 0.05: 31 components, CBC on the whole pair model 3.6× faster), and
-/// one component could eat the time of all that follow; the trees' work budgets make the split
-/// between tree and CBC the same on every run.
-MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
+/// The trees' round of solveComponentsTreeFirst: every component's tree result and its
+/// reduced-cost fixings, and the components whose tree stopped at its work budget (open).
+struct TreeRound
+{
+  std::vector<MatchingResult> parts;
+  std::vector<detail::EdgeFixings> fixings;
+  std::vector<int> open;   ///< increasing component ids
+  long long openPairs = 0; ///< conflict pairs of the open components: the merged model's size
+
+  bool isOpen(int c) const { return std::find(open.begin(), open.end(), c) != open.end(); }
+};
+
+/// Each component's tree within its work budget (treeMatchingBudget), in order.
+TreeRound solveTreesWithinBudgets(const std::vector<Component>& components,
   const MatchingOptions& options,
   const detail::Deadline& deadline)
 {
   const int count = static_cast<int>(components.size());
-  std::vector<MatchingResult> parts(count);
-  std::vector<detail::EdgeFixings> fixings(count);
-  std::vector<int> open;
-  long long pairs = 0;
+  TreeRound round;
+  round.parts.resize(count);
+  round.fixings.resize(count);
   const std::vector<double> base =
     options.progress ? baseObjectives(components) : std::vector<double>();
   for (int c = 0; c < count; ++c)
@@ -410,149 +416,187 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
     if (options.progress)
     {
       double incumbent = 0.0, bound = 0.0;
-      offsetsOf(base, parts, c, incumbent, bound);
+      offsetsOf(base, round.parts, c, incumbent, bound);
       deadline.setOffset(incumbent, bound);
     }
-    parts[c] = detail::solveByBranchAndBound(
-      sub, options, deadline, nullptr, detail::treeMatchingBudget(sub, options), &fixings[c]);
-    if (parts[c].status == SolveStatus::TimeLimit)
+    round.parts[c] = detail::solveByBranchAndBound(
+      sub, options, deadline, nullptr, detail::treeMatchingBudget(sub, options), &round.fixings[c]);
+    if (round.parts[c].status == SolveStatus::TimeLimit)
     {
-      open.push_back(c);
-      pairs += static_cast<long long>(sub.allConflicts().size());
+      round.open.push_back(c);
+      round.openPairs += static_cast<long long>(sub.allConflicts().size());
     }
   }
-  if (!open.empty() && pairs <= options.fallbackMaximumPairs &&
-    deadline.remaining() >= options.fallbackMinimumSeconds)
+  return round;
+}
+
+/// The end of open component k's edge ids in the merged model (they start at offset[k]).
+int endOfOpenPart(const std::vector<int>& offset, int k, int numberOfMergedEdges)
+{
+  return k + 1 < static_cast<int>(offset.size()) ? offset[k + 1] : numberOfMergedEdges;
+}
+
+/// The trees' results on the open components side by side in the merged model's edge ids (CBC's
+/// start; the trees' bounds are applied by boundFixedRegions), and their fixings in
+/// `mergedFixings`.
+MatchingResult treesInMergedIds(const TreeRound& round,
+  const std::vector<int>& offset,
+  int numberOfMergedEdges,
+  detail::EdgeFixings& mergedFixings)
+{
+  MatchingResult tree;
+  tree.status = SolveStatus::TimeLimit;
+  mergedFixings.allowed.assign(numberOfMergedEdges, 1);
+  for (int k = 0; k < static_cast<int>(round.open.size()); ++k)
   {
-    std::vector<int> offset;
-    const MatchingProblem merged = mergeComponents(components, open, offset);
-    // The trees' results side by side, and their fixings (their bounds are applied below).
-    MatchingResult tree;
-    tree.status = SolveStatus::TimeLimit;
-    detail::EdgeFixings mergedFixings;
-    mergedFixings.allowed.assign(merged.edges.size(), 1);
-    for (int k = 0; k < static_cast<int>(open.size()); ++k)
+    const MatchingResult& part = round.parts[round.open[k]];
+    for (int i : part.selectedEdges)
     {
-      const MatchingResult& part = parts[open[k]];
-      for (int i : part.selectedEdges)
-      {
-        tree.selectedEdges.push_back(i + offset[k]);
-      }
-      addFigures(part, tree);
-      const detail::EdgeFixings& fixed = fixings[open[k]];
-      if (!fixed.allowed.empty())
-      {
-        std::copy(
-          fixed.allowed.begin(), fixed.allowed.end(), mergedFixings.allowed.begin() + offset[k]);
-      }
+      tree.selectedEdges.push_back(i + offset[k]);
     }
-    tree.message = std::to_string(open.size()) + " components left open by their trees";
-    if (options.progress)
+    addFigures(part, tree);
+    const detail::EdgeFixings& fixed = round.fixings[round.open[k]];
+    if (!fixed.allowed.empty())
     {
-      // The progress figures: the closed components' results beside the merged model's.
-      double incumbent = 0.0, bound = 0.0;
-      for (int c = 0; c < count; ++c)
-      {
-        if (std::find(open.begin(), open.end(), c) == open.end())
-        {
-          incumbent += parts[c].objective;
-          bound += parts[c].lowerBound;
-        }
-      }
-      deadline.setOffset(incumbent, bound);
+      std::copy(
+        fixed.allowed.begin(), fixed.allowed.end(), mergedFixings.allowed.begin() + offset[k]);
     }
-    MatchingResult mip = detail::continueWithCbc(merged, options, deadline, tree, mergedFixings);
-    // CBC's proof covers the edges left allowed only. A solution with a fixed edge in component
-    // k costs at least k's fixing bound plus, for every other open component j, a lower bound on
-    // j: j's share of a proven merged optimum (the program separates, so each share is optimal
-    // among j's allowed edges) or j's fixing bound, whichever is lower; without a proof, j's
-    // tree bound.
-    const int numberOfOpen = static_cast<int>(open.size());
-    std::vector<double> share(numberOfOpen, 0.0), fixedBound(numberOfOpen);
-    for (int k = 0; k < numberOfOpen; ++k)
-    {
-      const int end = k + 1 < numberOfOpen ? offset[k + 1] : static_cast<int>(merged.edges.size());
-      for (int i : mip.selectedEdges)
-      {
-        share[k] += i >= offset[k] && i < end ? merged.edges[i].weight : 0.0;
-      }
-      fixedBound[k] = fixings[open[k]].bound;
-    }
-    const bool proven = mip.status == SolveStatus::Optimal;
-    double regionBound = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < numberOfOpen; ++k)
-    {
-      if (!std::isfinite(fixedBound[k]))
-      {
-        continue;
-      }
-      double others = 0.0;
-      for (int j = 0; j < numberOfOpen; ++j)
-      {
-        others += j == k ? 0.0
-          : proven       ? std::min(share[j], fixedBound[j])
-                         : parts[open[j]].lowerBound;
-      }
-      regionBound = std::min(regionBound, fixedBound[k] + others);
-    }
-    mip.lowerBound = std::min(mip.lowerBound, regionBound);
-    if (proven &&
-      regionBound < mip.objective -
-          std::max(options.relativeGap, 1e-9) * std::max(1.0, std::abs(mip.objective)))
-    {
-      mip.status = SolveStatus::TimeLimit;
-      mip.message = "a region fixed by reduced costs is not covered by the proof; " + mip.message;
-    }
-    // Back to the components: each one's share of the merged selection and of the bound.
-    MatchingResult total;
-    total.status = SolveStatus::Optimal;
-    int optimal = 0;
-    for (int c = 0; c < count; ++c)
-    {
-      if (std::find(open.begin(), open.end(), c) == open.end())
-      {
-        addPart(components[c], parts[c], total);
-        optimal += parts[c].status == SolveStatus::Optimal ? 1 : 0;
-        if (parts[c].status != SolveStatus::Optimal)
-        {
-          total.status = parts[c].status;
-        }
-      }
-    }
-    for (int k = 0; k < static_cast<int>(open.size()); ++k)
-    {
-      const int end = k + 1 < static_cast<int>(open.size()) ? offset[k + 1]
-                                                            : static_cast<int>(merged.edges.size());
-      for (int i : mip.selectedEdges)
-      {
-        if (i >= offset[k] && i < end)
-        {
-          total.selectedEdges.push_back(components[open[k]].edges[i - offset[k]]);
-        }
-      }
-    }
-    addFigures(mip, total);
-    if (mip.status != SolveStatus::Optimal)
-    {
-      total.status = mip.status == SolveStatus::Failed ? SolveStatus::TimeLimit : mip.status;
-    }
-    std::ostringstream message;
-    message << count << " independent components, " << optimal << " proven optimal by their trees, "
-            << open.size() << " then by one CBC model: " << mip.message;
-    total.message = message.str();
-    return total;
   }
+  tree.message = std::to_string(round.open.size()) + " components left open by their trees";
+  return tree;
+}
+
+/// Deadline::setOffset's figures while CBC solves the merged model: the closed components'
+/// results beside the merged model's.
+void offsetByClosedComponents(const TreeRound& round, const detail::Deadline& deadline)
+{
+  double incumbent = 0.0, bound = 0.0;
+  for (int c = 0; c < static_cast<int>(round.parts.size()); ++c)
+  {
+    if (!round.isOpen(c))
+    {
+      incumbent += round.parts[c].objective;
+      bound += round.parts[c].lowerBound;
+    }
+  }
+  deadline.setOffset(incumbent, bound);
+}
+
+/// CBC's proof covers the edges left allowed only. A solution with a fixed edge in component
+/// k costs at least k's fixing bound plus, for every other open component j, a lower bound on
+/// j: j's share of a proven merged optimum (the program separates, so each share is optimal
+/// among j's allowed edges) or j's fixing bound, whichever is lower; without a proof, j's
+/// tree bound. Lowers `mip`'s bound to that and takes back its proof when a fixed region could
+/// hold a better solution.
+void boundFixedRegions(const TreeRound& round,
+  const MatchingProblem& merged,
+  const std::vector<int>& offset,
+  const MatchingOptions& options,
+  MatchingResult& mip)
+{
+  const int numberOfOpen = static_cast<int>(round.open.size());
+  const int numberOfMergedEdges = static_cast<int>(merged.edges.size());
+  std::vector<double> share(numberOfOpen, 0.0), fixedBound(numberOfOpen);
+  for (int k = 0; k < numberOfOpen; ++k)
+  {
+    const int end = endOfOpenPart(offset, k, numberOfMergedEdges);
+    for (int i : mip.selectedEdges)
+    {
+      share[k] += i >= offset[k] && i < end ? merged.edges[i].weight : 0.0;
+    }
+    fixedBound[k] = round.fixings[round.open[k]].bound;
+  }
+  const bool proven = mip.status == SolveStatus::Optimal;
+  double regionBound = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < numberOfOpen; ++k)
+  {
+    if (!std::isfinite(fixedBound[k]))
+    {
+      continue;
+    }
+    double others = 0.0;
+    for (int j = 0; j < numberOfOpen; ++j)
+    {
+      others += j == k ? 0.0
+        : proven       ? std::min(share[j], fixedBound[j])
+                       : round.parts[round.open[j]].lowerBound;
+    }
+    regionBound = std::min(regionBound, fixedBound[k] + others);
+  }
+  mip.lowerBound = std::min(mip.lowerBound, regionBound);
+  if (proven &&
+    regionBound <
+      mip.objective - std::max(options.relativeGap, 1e-9) * std::max(1.0, std::abs(mip.objective)))
+  {
+    mip.status = SolveStatus::TimeLimit;
+    mip.message = "a region fixed by reduced costs is not covered by the proof; " + mip.message;
+  }
+}
+
+/// The whole problem's result from the trees' closed components and CBC's merged solve of the
+/// open ones: each open component gets its share of the merged selection and of the bound.
+MatchingResult backToComponents(const std::vector<Component>& components,
+  const TreeRound& round,
+  const MatchingProblem& merged,
+  const std::vector<int>& offset,
+  const MatchingResult& mip)
+{
+  const int count = static_cast<int>(components.size());
   MatchingResult total;
   total.status = SolveStatus::Optimal;
   int optimal = 0;
   for (int c = 0; c < count; ++c)
   {
-    addPart(components[c], parts[c], total);
-    optimal += parts[c].status == SolveStatus::Optimal ? 1 : 0;
-    if (parts[c].status != SolveStatus::Optimal && total.status == SolveStatus::Optimal)
+    if (!round.isOpen(c))
     {
-      total.status = parts[c].status;
-      total.message = parts[c].message;
+      addPart(components[c], round.parts[c], total);
+      optimal += round.parts[c].status == SolveStatus::Optimal ? 1 : 0;
+      if (round.parts[c].status != SolveStatus::Optimal)
+      {
+        total.status = round.parts[c].status;
+      }
+    }
+  }
+  for (int k = 0; k < static_cast<int>(round.open.size()); ++k)
+  {
+    const int end = endOfOpenPart(offset, k, static_cast<int>(merged.edges.size()));
+    for (int i : mip.selectedEdges)
+    {
+      if (i >= offset[k] && i < end)
+      {
+        total.selectedEdges.push_back(components[round.open[k]].edges[i - offset[k]]);
+      }
+    }
+  }
+  addFigures(mip, total);
+  if (mip.status != SolveStatus::Optimal)
+  {
+    total.status = mip.status == SolveStatus::Failed ? SolveStatus::TimeLimit : mip.status;
+  }
+  std::ostringstream message;
+  message << count << " independent components, " << optimal << " proven optimal by their trees, "
+          << round.open.size() << " then by one CBC model: " << mip.message;
+  total.message = message.str();
+  return total;
+}
+
+/// The whole problem's result when every component's tree result stands (none left open, or
+/// the open ones too large or too late for CBC): their sum, and the first one not optimal.
+MatchingResult addUpTrees(const std::vector<Component>& components, const TreeRound& round)
+{
+  const int count = static_cast<int>(components.size());
+  MatchingResult total;
+  total.status = SolveStatus::Optimal;
+  int optimal = 0;
+  for (int c = 0; c < count; ++c)
+  {
+    const MatchingResult& part = round.parts[c];
+    addPart(components[c], part, total);
+    optimal += part.status == SolveStatus::Optimal ? 1 : 0;
+    if (part.status != SolveStatus::Optimal && total.status == SolveStatus::Optimal)
+    {
+      total.status = part.status;
+      total.message = part.message;
     }
   }
   std::ostringstream message;
@@ -563,6 +607,39 @@ MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
   }
   total.message = message.str();
   return total;
+}
+
+//------------------------------------------------------------------------------------------------
+/// The default engine on one thread over many components: each component's tree within its work
+/// budget (treeMatchingBudget), then one CBC solve of every component the trees left open,
+/// merged into one model. One CBC per open component costs its start-up and cut rounds each
+/// time (qm_neptune at ε = 0.05: 31 components, CBC on the whole pair model 3.6× faster), and
+/// one component could eat the time of all that follow; the trees' work budgets make the split
+/// between tree and CBC the same on every run.
+MatchingResult solveComponentsTreeFirst(std::vector<Component>& components,
+  const MatchingOptions& options,
+  const detail::Deadline& deadline)
+{
+  const TreeRound round = solveTreesWithinBudgets(components, options, deadline);
+  const bool cbcForTheOpen = !round.open.empty() &&
+    round.openPairs <= options.fallbackMaximumPairs &&
+    deadline.remaining() >= options.fallbackMinimumSeconds;
+  if (!cbcForTheOpen)
+  {
+    return addUpTrees(components, round);
+  }
+  std::vector<int> offset;
+  const MatchingProblem merged = mergeComponents(components, round.open, offset);
+  detail::EdgeFixings mergedFixings;
+  const MatchingResult tree =
+    treesInMergedIds(round, offset, static_cast<int>(merged.edges.size()), mergedFixings);
+  if (options.progress)
+  {
+    offsetByClosedComponents(round, deadline);
+  }
+  MatchingResult mip = detail::continueWithCbc(merged, options, deadline, tree, mergedFixings);
+  boundFixedRegions(round, merged, offset, options, mip);
+  return backToComponents(components, round, merged, offset, mip);
 }
 
 //------------------------------------------------------------------------------------------------
