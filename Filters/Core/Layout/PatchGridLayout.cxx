@@ -51,133 +51,190 @@ PatchGrids unavailable(const std::string& why)
   grids.why = why;
   return grids;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-PatchGrids makePatchGrids(const QuadMesh& mesh, const PortGraph& graph)
+/// Why a step of makePatchGrids finds B no conforming layout of grids; nullptr when it does not.
+using WhyNot = const char*;
+
+/// Marks both halfedges of every face side a piece of B runs along.
+WhyNot markBaseComplexSides(const QuadMesh& mesh, const PortGraph& graph, std::vector<char>& cut)
 {
   const int F = mesh.numberOfFaces();
-  std::vector<char> cut(mesh.numberOfHalfedges(), 0);
+  cut.assign(mesh.numberOfHalfedges(), 0);
   for (int e = 0; e < graph.numberOfBaseEdges; ++e)
     for (const SeparatrixPiece& piece : graph.edges[e].pieces)
     {
       const int side = commonSide(piece.from, piece.to, piece.denominator);
       if (side < 0 || piece.face < 0 || piece.face >= F)
-        return unavailable("a piece of B is not on a face side");
+        return "a piece of B is not on a face side";
       const Halfedge h = QuadMesh::halfedge(piece.face, side);
       cut[h] = 1;
       if (mesh.opposite(h) != invalidIndex)
         cut[mesh.opposite(h)] = 1;
     }
+  return nullptr;
+}
 
-  PatchGrids grids;
+/// The grid cells a patch's faces cover before they are moved to the origin.
+struct GridBox
+{
+  int minX = 0, minY = 0, maxX = 1, maxY = 1;
+
+  void add(const std::array<int, 2>& c)
+  {
+    minX = std::min(minX, c[0]);
+    minY = std::min(minY, c[1]);
+    maxX = std::max(maxX, c[0]);
+    maxY = std::max(maxY, c[1]);
+  }
+};
+
+/// Labels patch `patch` from `root` (its placement the identity) and places each of its faces
+/// from its neighbour, walking across uncut edges: side i of f glued to side j of g turns g by
+/// i + 2 - j quarter turns (as the layout's wedge angles). `faces`: the patch's faces in the
+/// order reached.
+WhyNot placePatchFaces(const QuadMesh& mesh,
+  const std::vector<char>& cut,
+  Face root,
+  int patch,
+  PatchGrids& grids,
+  std::vector<Face>& faces,
+  GridBox& box)
+{
+  faces.assign(1, root);
+  grids.patchOfFace[root] = patch;
+  box = GridBox{};
+  for (size_t k = 0; k < faces.size(); ++k)
+  {
+    const Face f = faces[k];
+    const FacePlacement& pf = grids.placement[f];
+    for (int i = 0; i < 4; ++i)
+    {
+      box.add(placedCorner(pf, i));
+      const Halfedge h = QuadMesh::halfedge(f, i);
+      const Halfedge o = mesh.opposite(h);
+      if (o == invalidIndex)
+        continue;
+      const Face g = QuadMesh::faceOf(o);
+      if (cut[h])
+        continue;
+      const int j = QuadMesh::cornerOf(o);
+      FacePlacement pg;
+      pg.rotation = (pf.rotation + i + 2 - j + 8) & 3;
+      const std::array<int, 2> target = placedCorner(pf, i + 1);
+      int cx = unitCorner[j][0], cy = unitCorner[j][1];
+      rotate(pg.rotation, cx, cy);
+      pg.x = target[0] - cx;
+      pg.y = target[1] - cy;
+      if (grids.patchOfFace[g] < 0)
+      {
+        grids.patchOfFace[g] = patch;
+        grids.placement[g] = pg;
+        faces.push_back(g);
+      }
+      else if (grids.patchOfFace[g] != patch)
+        return "a patch of B meets another across an uncut edge";
+      else
+      {
+        const FacePlacement& q = grids.placement[g];
+        if (q.rotation != pg.rotation || q.x != pg.x || q.y != pg.y)
+          return "a patch of B is no planar grid";
+      }
+    }
+  }
+  return nullptr;
+}
+
+/// Brings the patch's faces to [0, W] × [0, H] (W × H: `size`), checks that they tile that
+/// rectangle once and finds the mesh vertex at each of its four corners (counter-clockwise from
+/// the origin).
+WhyNot tileRectangle(const QuadMesh& mesh,
+  const std::vector<Face>& faces,
+  const GridBox& box,
+  PatchGrids& grids,
+  std::array<int, 2>& size,
+  std::array<Vertex, 4>& corners)
+{
+  const long W = box.maxX - box.minX, H = box.maxY - box.minY;
+  if (W * H != static_cast<long>(faces.size()))
+    return "a patch of B is no rectangle";
+  std::vector<char> cell(static_cast<size_t>(W * H), 0);
+  corners = { invalidIndex, invalidIndex, invalidIndex, invalidIndex };
+  const std::array<int, 2> rectangle[4] = {
+    { 0, 0 }, { int(W), 0 }, { int(W), int(H) }, { 0, int(H) }
+  };
+  for (const Face f : faces)
+  {
+    FacePlacement& p = grids.placement[f];
+    p.x -= box.minX;
+    p.y -= box.minY;
+    int lowX = int(W), lowY = int(H);
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::array<int, 2> c = placedCorner(p, k);
+      lowX = std::min(lowX, c[0]);
+      lowY = std::min(lowY, c[1]);
+      for (int r = 0; r < 4; ++r)
+        if (c == rectangle[r])
+        {
+          if (corners[r] != invalidIndex && corners[r] != mesh.face(f)[k])
+            return "a patch of B has two vertices at one corner";
+          corners[r] = mesh.face(f)[k];
+        }
+    }
+    char& used = cell[static_cast<size_t>(lowY) * W + lowX];
+    if (used)
+      return "a patch of B overlaps itself";
+    used = 1;
+  }
+  for (const Vertex v : corners)
+    if (v == invalidIndex)
+      return "a patch of B lacks a corner";
+  size = { int(W), int(H) };
+  return nullptr;
+}
+
+/// Every patch of B as a grid rectangle: patchOfFace, placement and faceSize of `grids`, and
+/// each patch's corner vertices.
+WhyNot placePatches(const QuadMesh& mesh,
+  const std::vector<char>& cut,
+  PatchGrids& grids,
+  std::vector<std::array<Vertex, 4>>& patchCorners)
+{
+  const int F = mesh.numberOfFaces();
   grids.patchOfFace.assign(F, -1);
   grids.placement.assign(F, FacePlacement{});
-  std::vector<std::array<Vertex, 4>> patchCorners;
-  std::vector<Face> queue;
-  std::vector<char> cell;
+  std::vector<Face> faces;
   for (Face root = 0; root < F; ++root)
   {
     if (grids.patchOfFace[root] >= 0)
       continue;
     const int patch = static_cast<int>(grids.faceSize.size());
-    // Walk the patch across uncut edges, placing each face from its neighbour: side i of f
-    // glued to side j of g turns g by i + 2 - j quarter turns (as the layout's wedge angles).
-    queue.assign(1, root);
-    grids.patchOfFace[root] = patch;
-    int minX = 0, minY = 0, maxX = 1, maxY = 1;
-    for (size_t k = 0; k < queue.size(); ++k)
-    {
-      const Face f = queue[k];
-      const FacePlacement& pf = grids.placement[f];
-      for (int i = 0; i < 4; ++i)
-      {
-        const std::array<int, 2> c = placedCorner(pf, i);
-        minX = std::min(minX, c[0]);
-        minY = std::min(minY, c[1]);
-        maxX = std::max(maxX, c[0]);
-        maxY = std::max(maxY, c[1]);
-        const Halfedge h = QuadMesh::halfedge(f, i);
-        const Halfedge o = mesh.opposite(h);
-        if (o == invalidIndex)
-          continue;
-        const Face g = QuadMesh::faceOf(o);
-        if (cut[h])
-          continue;
-        const int j = QuadMesh::cornerOf(o);
-        FacePlacement pg;
-        pg.rotation = (pf.rotation + i + 2 - j + 8) & 3;
-        const std::array<int, 2> target = placedCorner(pf, i + 1);
-        int cx = unitCorner[j][0], cy = unitCorner[j][1];
-        rotate(pg.rotation, cx, cy);
-        pg.x = target[0] - cx;
-        pg.y = target[1] - cy;
-        if (grids.patchOfFace[g] < 0)
-        {
-          grids.patchOfFace[g] = patch;
-          grids.placement[g] = pg;
-          queue.push_back(g);
-        }
-        else if (grids.patchOfFace[g] != patch)
-          return unavailable("a patch of B meets another across an uncut edge");
-        else
-        {
-          const FacePlacement& q = grids.placement[g];
-          if (q.rotation != pg.rotation || q.x != pg.x || q.y != pg.y)
-            return unavailable("a patch of B is no planar grid");
-        }
-      }
-    }
-    // Bring the patch to [0, W] × [0, H] and check that its faces tile that rectangle.
-    const long W = maxX - minX, H = maxY - minY;
-    if (W * H != static_cast<long>(queue.size()))
-      return unavailable("a patch of B is no rectangle");
-    cell.assign(static_cast<size_t>(W * H), 0);
-    std::array<Vertex, 4> corners{ invalidIndex, invalidIndex, invalidIndex, invalidIndex };
-    const std::array<int, 2> rectangle[4] = {
-      { 0, 0 }, { int(W), 0 }, { int(W), int(H) }, { 0, int(H) }
-    };
-    for (const Face f : queue)
-    {
-      FacePlacement& p = grids.placement[f];
-      p.x -= minX;
-      p.y -= minY;
-      int lowX = int(W), lowY = int(H);
-      for (int k = 0; k < 4; ++k)
-      {
-        const std::array<int, 2> c = placedCorner(p, k);
-        lowX = std::min(lowX, c[0]);
-        lowY = std::min(lowY, c[1]);
-        for (int r = 0; r < 4; ++r)
-          if (c == rectangle[r])
-          {
-            if (corners[r] != invalidIndex && corners[r] != mesh.face(f)[k])
-              return unavailable("a patch of B has two vertices at one corner");
-            corners[r] = mesh.face(f)[k];
-          }
-      }
-      char& used = cell[static_cast<size_t>(lowY) * W + lowX];
-      if (used)
-        return unavailable("a patch of B overlaps itself");
-      used = 1;
-    }
-    for (const Vertex v : corners)
-      if (v == invalidIndex)
-        return unavailable("a patch of B lacks a corner");
+    GridBox box;
+    if (const WhyNot why = placePatchFaces(mesh, cut, root, patch, grids, faces, box))
+      return why;
+    std::array<int, 2> size{};
+    std::array<Vertex, 4> corners{};
+    if (const WhyNot why = tileRectangle(mesh, faces, box, grids, size, corners))
+      return why;
     patchCorners.push_back(corners);
-    grids.faceSize.push_back({ int(W), int(H) });
+    grids.faceSize.push_back(size);
   }
-
   for (Halfedge h = 0; h < mesh.numberOfHalfedges(); ++h)
     if (cut[h] && mesh.opposite(h) != invalidIndex &&
       grids.patchOfFace[QuadMesh::faceOf(h)] ==
         grids.patchOfFace[QuadMesh::faceOf(mesh.opposite(h))])
-      return unavailable("a separatrix of B has the same patch on both sides");
+      return "a separatrix of B has the same patch on both sides";
+  return nullptr;
+}
 
-  // The coarse mesh on B's corners, renumbered in order of appearance.
+/// The coarse mesh on B's corners, renumbered in order of appearance; `fineOf`: each coarse
+/// vertex's mesh vertex.
+WhyNot buildCoarseMesh(const QuadMesh& mesh,
+  std::vector<std::array<Vertex, 4>> faces,
+  PatchGrids& grids,
+  std::vector<Vertex>& fineOf)
+{
   std::vector<int> coarseOf(mesh.numberOfVertices(), -1);
-  std::vector<Vertex> fineOf;
-  std::vector<std::array<Vertex, 4>> faces = patchCorners;
   for (auto& face : faces)
     for (Vertex& v : face)
     {
@@ -194,10 +251,18 @@ PatchGrids makePatchGrids(const QuadMesh& mesh, const PortGraph& graph)
   }
   catch (const std::exception&)
   {
-    return unavailable("B's patches do not form a quad mesh (two patch sides on one pair of "
-                       "corners, or a patch with a repeated corner)");
+    return "B's patches do not form a quad mesh (two patch sides on one pair of corners, or a "
+           "patch with a repeated corner)";
   }
-  // The coarse mesh must see the same singularities and the same sides as the fine one.
+  return nullptr;
+}
+
+/// The coarse mesh must see the same singularities and the same sides as the fine one, and its
+/// glued patch sides must have one length.
+WhyNot checkCoarseAgainstFine(const QuadMesh& mesh,
+  const std::vector<Vertex>& fineOf,
+  const PatchGrids& grids)
+{
   int fineSingular = 0, coarseSingular = 0;
   for (Vertex v = 0; v < mesh.numberOfVertices(); ++v)
     fineSingular += mesh.isSingular(v) ? 1 : 0;
@@ -206,13 +271,13 @@ PatchGrids makePatchGrids(const QuadMesh& mesh, const PortGraph& graph)
     const Vertex v = fineOf[c];
     if (grids.mesh.isSingular(c) != mesh.isSingular(v) ||
       grids.mesh.isBoundaryVertex(c) != mesh.isBoundaryVertex(v))
-      return unavailable("a corner of B's patches differs from its vertex");
+      return "a corner of B's patches differs from its vertex";
     coarseSingular += grids.mesh.isSingular(c) ? 1 : 0;
   }
   if (fineSingular != coarseSingular)
-    return unavailable("a singular vertex is no corner of B's patches");
+    return "a singular vertex is no corner of B's patches";
   if (grids.mesh.eulerCharacteristic() != mesh.eulerCharacteristic())
-    return unavailable("B's patches have another Euler characteristic");
+    return "B's patches have another Euler characteristic";
   for (Halfedge H = 0; H < grids.mesh.numberOfHalfedges(); ++H)
   {
     const Halfedge O = grids.mesh.opposite(H);
@@ -220,8 +285,27 @@ PatchGrids makePatchGrids(const QuadMesh& mesh, const PortGraph& graph)
     const int length = grids.faceSize[P][s & 1];
     if (O != invalidIndex &&
       grids.faceSize[QuadMesh::faceOf(O)][QuadMesh::cornerOf(O) & 1] != length)
-      return unavailable("two glued patch sides of B differ in length");
+      return "two glued patch sides of B differ in length";
   }
+  return nullptr;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+PatchGrids makePatchGrids(const QuadMesh& mesh, const PortGraph& graph)
+{
+  std::vector<char> cut;
+  if (const WhyNot why = markBaseComplexSides(mesh, graph, cut))
+    return unavailable(why);
+  PatchGrids grids;
+  std::vector<std::array<Vertex, 4>> patchCorners;
+  if (const WhyNot why = placePatches(mesh, cut, grids, patchCorners))
+    return unavailable(why);
+  std::vector<Vertex> fineOf;
+  if (const WhyNot why = buildCoarseMesh(mesh, std::move(patchCorners), grids, fineOf))
+    return unavailable(why);
+  if (const WhyNot why = checkCoarseAgainstFine(mesh, fineOf, grids))
+    return unavailable(why);
   grids.available = true;
   return grids;
 }
