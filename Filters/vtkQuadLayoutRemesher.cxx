@@ -320,6 +320,128 @@ void writeLabelledInput(vtkPolyData* input,
   labelled->GetCellData()->ShallowCopy(cells);
   labelled->GetCellData()->AddArray(layoutPatch);
 }
+
+/// The layout to remesh: the one the matching attached to the selection, else the per-face
+/// layout of the selected separatrices, built here; `nothingToOptimise` when the mesh has no
+/// separatrix at all.
+std::shared_ptr<const ql::Layout> layoutToRemesh(vtkQuadLayoutRemesher* filter,
+  const vtkQuadMeshCore& core,
+  vtkPolyData* selection,
+  const std::vector<ql::PortGraphEdgeRecord>& records,
+  bool& nothingToOptimise)
+{
+  nothingToOptimise = false;
+  std::shared_ptr<const ql::Layout> handed =
+    vtkQuadMeshConversion::TakeAttachedLayout(selection, core);
+  if (handed)
+  {
+    nothingToOptimise = core.Traces().traces.empty();
+    return handed;
+  }
+  // The matching checked its layout on B's patch grids and left the per-face one to this
+  // filter (issue 12): its build takes [0, 0.3] and stops on AbortExecute.
+  const ql::ProgressCallback progress = [filter](double done)
+  {
+    filter->UpdateProgress(0.3 * done);
+    return !filter->GetAbortExecute();
+  };
+  return std::make_shared<const ql::Layout>(
+    layoutOfSelection(core, records, nothingToOptimise, progress));
+}
+
+/// The remesh options: the filter's parameters and what its inputs carry (the singularity pairs
+/// the matching removed, the glue of a mesh cut along its feature curves into `glue`, else the
+/// user's feature edges), the progress in [0.3, 0.7]. False, with the error reported, when an
+/// input's arrays do not fit the mesh.
+bool remeshOptionsOfInputs(vtkQuadLayoutRemesher* filter,
+  vtkPolyData* input,
+  vtkPolyData* selection,
+  const vtkQuadMeshCore& core,
+  ql::RemeshOptions& options,
+  std::unique_ptr<ql::FeatureGlue>& glue)
+{
+  const ql::QuadMesh& mesh = core.mesh;
+  // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
+  // components without singular vertex.
+  options = remeshOptions(filter);
+  std::string why;
+  // Singularity pairs the matching removed (DESIGN §9) lie inside patches: remeshed by a map.
+  if (!readRemovedSingularities(selection, mesh, options.removedSingularities, why))
+  {
+    vtkErrorWithObjectMacro(filter, << why);
+    return false;
+  }
+  // A mesh cut along its feature curves (vtkFeatureCut's InputPointId) is glued back: the
+  // output is a remesh of the uncut surface (DESIGN §8).
+  std::vector<ql::Vertex> inputVertex;
+  if (!readInputVertices(input, mesh, inputVertex, why))
+  {
+    vtkErrorWithObjectMacro(filter, << why);
+    return false;
+  }
+  if (!inputVertex.empty() && options.sizing == ql::RemeshSizing::UniformGrid)
+  {
+    // One K for every arc cannot match both sides of a curve: the cut mesh as it is.
+    vtkWarningWithObjectMacro(filter,
+      << "The uniform grid cannot glue a mesh cut along its feature curves: "
+         "the output is a remesh of the cut mesh, its curves left open (use a "
+         "sized mode to glue).");
+    inputVertex.clear();
+  }
+  if (!inputVertex.empty())
+  {
+    glue =
+      std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, core.geometry.points, inputVertex));
+    options.glue = glue.get();
+  }
+  if (!glue) // the user's feature edges (FeatureEdge line cells) are kept like creases
+  {
+    std::vector<vtkIdType> cellOfEdge;
+    vtkFeatureCurveDetection::CollectUserEdges(input, options.userFeatureEdges, cellOfEdge);
+  }
+  // The remesh takes [0.3, 0.7]; AbortExecute (ParaView's or the CLI's) stops it.
+  options.progress = [filter](double done)
+  {
+    filter->UpdateProgress(0.3 + 0.4 * done);
+    return !filter->GetAbortExecute();
+  };
+  return true;
+}
+
+/// The three outputs of a remesh, in progress [0.7, 0.9]: 0 the remeshed mesh with the layout's
+/// and the elements' figures (both meshes') in its field data, 1 the layout's arcs, 2 the input
+/// labelled by layout patch.
+void writeOutputs(vtkQuadLayoutRemesher* filter,
+  vtkPolyData* input,
+  vtkPolyData* selection,
+  const vtkQuadMeshCore& core,
+  const ql::Layout& layout,
+  const ql::RemeshResult& remeshed,
+  bool nothingToOptimise,
+  vtkInformationVector* outputVector)
+{
+  vtkNew<vtkPolyData> result, arcs, labelled;
+  writeRemeshed(remeshed, result);
+  filter->UpdateProgress(0.75);
+  vtkFieldData* fields = result->GetFieldData();
+  addLayoutFigures(fields, layout, remeshed, nothingToOptimise, selection);
+  vtkQuadLayoutFieldData::AddString(
+    fields, arrays::SizingMode, sizingName(filter->GetSizingMode()));
+  vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, filter->GetGridResolution());
+  addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
+  writeLabelledInput(input, core.mesh, layout, labelled);
+  filter->UpdateProgress(0.8);
+  // Element quality of both, side by side (Verdict through vtkMeshQuality).
+  vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
+  filter->UpdateProgress(0.85);
+  vtkQuadElementQuality::AddToFieldData(
+    fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
+  filter->UpdateProgress(0.9);
+  writeArcs(core.mesh, core.geometry, layout, arcs);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(labelled);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -380,8 +502,6 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkQuadMeshConversion::SharedCoreOrError(this, input);
   if (!core)
     return 0;
-  const ql::PolygonMesh& geometry = core->geometry;
-  const ql::QuadMesh& mesh = core->mesh;
   std::vector<ql::PortGraphEdgeRecord> records;
   std::vector<int> edgeIds;
   std::string why;
@@ -394,69 +514,18 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     bool nothingToOptimise = false;
-    std::shared_ptr<const ql::Layout> handed =
-      vtkQuadMeshConversion::TakeAttachedLayout(selection, *core);
-    if (handed)
-      nothingToOptimise = core->Traces().traces.empty();
-    else
-    {
-      // The matching checked its layout on B's patch grids and left the per-face one to this
-      // filter (issue 12): its build takes [0, 0.3] and stops on AbortExecute.
-      const ql::ProgressCallback progress = [this](double done)
-      {
-        this->UpdateProgress(0.3 * done);
-        return !this->GetAbortExecute();
-      };
-      handed = std::make_shared<const ql::Layout>(
-        layoutOfSelection(*core, records, nothingToOptimise, progress));
-    }
-    const ql::Layout& layout = *handed;
+    const std::shared_ptr<const ql::Layout> kept =
+      layoutToRemesh(this, *core, selection, records, nothingToOptimise);
+    const ql::Layout& layout = *kept;
     this->UpdateProgress(0.3);
     if (this->GetAbortExecute())
       return 1; // empty outputs
-    // remeshLayout refuses a layout with an invalid patch (naming it) and passes through
-    // components without singular vertex.
-    ql::RemeshOptions options = remeshOptions(this);
-    // Singularity pairs the matching removed (DESIGN §9) lie inside patches: remeshed by a map.
-    if (!readRemovedSingularities(selection, mesh, options.removedSingularities, why))
-    {
-      vtkErrorMacro(<< why);
+    ql::RemeshOptions options;
+    std::unique_ptr<ql::FeatureGlue> glue; // options.glue's, alive through the remesh
+    if (!remeshOptionsOfInputs(this, input, selection, *core, options, glue))
       return 0;
-    }
-    // A mesh cut along its feature curves (vtkFeatureCut's InputPointId) is glued back: the
-    // output is a remesh of the uncut surface (DESIGN §8).
-    std::vector<ql::Vertex> inputVertex;
-    if (!readInputVertices(input, mesh, inputVertex, why))
-    {
-      vtkErrorMacro(<< why);
-      return 0;
-    }
-    if (!inputVertex.empty() && options.sizing == ql::RemeshSizing::UniformGrid)
-    {
-      // One K for every arc cannot match both sides of a curve: the cut mesh as it is.
-      vtkWarningMacro(<< "The uniform grid cannot glue a mesh cut along its feature curves: "
-                         "the output is a remesh of the cut mesh, its curves left open (use a "
-                         "sized mode to glue).");
-      inputVertex.clear();
-    }
-    std::unique_ptr<ql::FeatureGlue> glue;
-    if (!inputVertex.empty())
-    {
-      glue = std::make_unique<ql::FeatureGlue>(ql::glueOfCut(mesh, geometry.points, inputVertex));
-      options.glue = glue.get();
-    }
-    if (!glue) // the user's feature edges (FeatureEdge line cells) are kept like creases
-    {
-      std::vector<vtkIdType> cellOfEdge;
-      vtkFeatureCurveDetection::CollectUserEdges(input, options.userFeatureEdges, cellOfEdge);
-    }
-    // The remesh takes [0.3, 0.7]; AbortExecute (ParaView's or the CLI's) stops it.
-    options.progress = [this](double done)
-    {
-      this->UpdateProgress(0.3 + 0.4 * done);
-      return !this->GetAbortExecute();
-    };
-    const ql::RemeshResult remeshed = ql::remeshLayout(mesh, geometry.points, layout, options);
+    const ql::RemeshResult remeshed =
+      ql::remeshLayout(core->mesh, core->geometry.points, layout, options);
     if (remeshed.status == ql::RemeshStatus::InvalidLayout)
     {
       for (const auto& e : remeshed.ungluedFeatureEdges)
@@ -467,26 +536,7 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     if (remeshed.status == ql::RemeshStatus::PassedThrough)
       vtkWarningMacro(<< remeshed.message);
     this->UpdateProgress(0.7);
-    vtkNew<vtkPolyData> result, arcs, labelled;
-    writeRemeshed(remeshed, result);
-    this->UpdateProgress(0.75);
-    vtkFieldData* fields = result->GetFieldData();
-    addLayoutFigures(fields, layout, remeshed, nothingToOptimise, selection);
-    vtkQuadLayoutFieldData::AddString(fields, arrays::SizingMode, sizingName(this->SizingMode));
-    vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, this->GridResolution);
-    addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
-    writeLabelledInput(input, mesh, layout, labelled);
-    this->UpdateProgress(0.8);
-    // Element quality of both, side by side (Verdict through vtkMeshQuality).
-    vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
-    this->UpdateProgress(0.85);
-    vtkQuadElementQuality::AddToFieldData(
-      fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
-    this->UpdateProgress(0.9);
-    writeArcs(mesh, geometry, layout, arcs);
-    vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
-    vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
-    vtkPolyData::GetData(outputVector, 2)->ShallowCopy(labelled);
+    writeOutputs(this, input, selection, *core, layout, remeshed, nothingToOptimise, outputVector);
   }
   catch (const ql::PortGraphRecordError& e)
   {
