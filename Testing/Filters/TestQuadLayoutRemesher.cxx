@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace arrays = vtkQuadLayoutArrays;
 
@@ -97,7 +98,15 @@ TEST(vtkQuadLayoutRemesher, ShellPlateRemeshKeepsTheTopology)
   vtkPolyData* labelled = chain.remesher->GetLabelledInputOutput();
   auto* layoutPatch = labelled->GetCellData()->GetArray(arrays::LayoutPatchId);
   ASSERT_NE(layoutPatch, nullptr);
-  EXPECT_EQ(layoutPatch->GetRange()[1], patches - 1);
+  // Every input face (the plate has polygons only) lies in a layout patch, and every layout
+  // patch holds input faces.
+  ASSERT_EQ(layoutPatch->GetNumberOfTuples(), input->GetNumberOfCells());
+  std::set<long long> labels;
+  for (vtkIdType f = 0; f < layoutPatch->GetNumberOfTuples(); ++f)
+    labels.insert(static_cast<long long>(layoutPatch->GetTuple1(f)));
+  EXPECT_EQ(*labels.begin(), 0) << "an input face in no layout patch";
+  EXPECT_EQ(*labels.rbegin(), patches - 1);
+  EXPECT_EQ(static_cast<long long>(labels.size()), patches);
 }
 
 TEST(vtkQuadLayoutRemesher, ChangingAlphaRerunsOnlyTheMatchingAndAfter)

@@ -47,6 +47,10 @@ TEST(OptimalLayout, ShellPlateGetsCoarser)
     SCOPED_TRACE(alpha);
     expectCertified(mesh, graph, result, alpha);
     EXPECT_FALSE(result.fellBackToBaseComplex);
+    // Coarser than B, not merely no finer (expectCertified's bound): the plate's holes leave B
+    // patches that the optimum merges, at a lower objective than B's.
+    EXPECT_LT(result.matching.objective, result.matching.baseComplexObjective);
+    EXPECT_LT(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
   }
 }
 

@@ -20,7 +20,9 @@ TEST(WorkerPool, EveryPartRunsOncePerCallAndIsDoneOnReturn)
     // Read right after the call: a part still running, or run twice, shows here.
     ASSERT_EQ(count, expected) << "call " << call;
   }
-  EXPECT_EQ(expected[2], 1000);
+  // The pool's own counts (`expected` is the test's): part 0 ran in every call, part 1 in the
+  // two of three with at least two parts, part 2 in every third.
+  EXPECT_EQ(count, (std::vector<long long>{ 3000, 2000, 1000 }));
 }
 
 TEST(WorkerPool, OneThreadRunsOnTheCaller)
