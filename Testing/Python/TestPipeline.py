@@ -3,7 +3,7 @@
 usage: TestPipeline.py [MESH]
 
 Without MESH: vtkQuadMeshSource (the default input) -> vtkQuadMeshValidator ->
-vtkSingularityExtractor -> vtkPortGraphBuilder -> vtkConstrainedMatching [-> vtkQuadLayoutRemesher].
+vtkSingularityExtractor -> vtkPortGraphBuilder -> vtkConstrainedMatching -> vtkQuadLayoutRemesher.
 With MESH: the same chain behind vtkQuadMeshReader; exits with 77 (ctest's SKIP_RETURN_CODE)
 when the file is absent, e.g. without the team's shared folder.
 """
@@ -116,26 +116,28 @@ def run_chain(source, label):
         "patches": len(patches), "graph_edges": edges, "selected": selected,
         "objective": objective, "base_objective": base_objective}
 
-    if hasattr(quadlayout, "vtkQuadLayoutRemesher"):
-        remesher = quadlayout.vtkQuadLayoutRemesher()
-        remesher.SetInputConnection(0, validator.GetOutputPort())
-        remesher.SetSelectionConnection(matching.GetOutputPort())
-        remesher.SetSizingModeToUniformGrid()  # the K x K grid, asked for explicitly
-        remesher.SetGridResolution(3)
-        update(remesher, "vtkQuadLayoutRemesher")
-        remeshed = remesher.GetOutput(0)
-        layout_patches = int(field(remeshed, "NumberOfLayoutPatches"))
-        if singularities > 0:
-            check(remeshed.GetNumberOfCells() == layout_patches * 9,
-                "the remesh has patches x K^2 quads")
-        require_arrays(remeshed.GetCellData(), ["PatchId"], remeshed.GetNumberOfCells(),
-            "remesher port 0")
-        require_arrays(remeshed.GetPointData(), ["PatchUV"], remeshed.GetNumberOfPoints(),
-            "remesher port 0")
-        require_arrays(remesher.GetLabelledInputOutput().GetCellData(), ["LayoutPatchId"], faces,
-            "remesher port 2")
-        report["layout_patches"] = layout_patches
-        report["remeshed_faces"] = remeshed.GetNumberOfCells()
+    # The remesher is part of the wrapped Filters module (Filters/CMakeLists.txt): its absence
+    # is a failure, not a reason to skip the last stage.
+    check(hasattr(quadlayout, "vtkQuadLayoutRemesher"), "quadlayout has no vtkQuadLayoutRemesher")
+    remesher = quadlayout.vtkQuadLayoutRemesher()
+    remesher.SetInputConnection(0, validator.GetOutputPort())
+    remesher.SetSelectionConnection(matching.GetOutputPort())
+    remesher.SetSizingModeToUniformGrid()  # the K x K grid, asked for explicitly
+    remesher.SetGridResolution(3)
+    update(remesher, "vtkQuadLayoutRemesher")
+    remeshed = remesher.GetOutput(0)
+    layout_patches = int(field(remeshed, "NumberOfLayoutPatches"))
+    if singularities > 0:
+        check(remeshed.GetNumberOfCells() == layout_patches * 9,
+            "the remesh has patches x K^2 quads")
+    require_arrays(remeshed.GetCellData(), ["PatchId"], remeshed.GetNumberOfCells(),
+        "remesher port 0")
+    require_arrays(remeshed.GetPointData(), ["PatchUV"], remeshed.GetNumberOfPoints(),
+        "remesher port 0")
+    require_arrays(remesher.GetLabelledInputOutput().GetCellData(), ["LayoutPatchId"], faces,
+        "remesher port 2")
+    report["layout_patches"] = layout_patches
+    report["remeshed_faces"] = remeshed.GetNumberOfCells()
 
     print("%s: %s" % (label, ", ".join("%s %s" % item for item in report.items())))
     return report
