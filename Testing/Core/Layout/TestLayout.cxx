@@ -168,31 +168,6 @@ TEST(Layout, TorusWithoutSingularityIsOnePatchWithoutCorners)
 
 namespace
 {
-/// The Z shape: a bottom bar [0,4]×[0,2], a middle square [2,4]×[2,4], a top bar [2,6]×[4,6].
-///
-///   6       +-------+-------+         A = (2,2) and B = (4,4) are concave corners (valence 3).
-///           |       |       |         B: the separatrices x = 2 (y 0..2), y = 2 (x 2..4),
-///   4       +-------B-------+            y = 4 (x 2..4), x = 4 (y 4..6): 5 rectangles.
-///           |     / |                 The diagonal A-B replaces y = 2 and y = 4; with x = 2
-///   2 +-----A   /   |                 and x = 4 it leaves 4 patches:
-///     |     | /     |                   [0,2]², (2,0)(4,0)(4,4)(2,2), (2,2)(4,4)(4,6)(2,6),
-///   0 +-----+-------+                   [4,6]×[4,6]; every one has 4 convex corners
-///     0     2       4       6           (at A: 90°, 135°, 45°; at B: 45°, 135°, 90°).
-ql::PolygonMesh zShape()
-{
-  std::vector<std::pair<int, int>> cells;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 2; ++j)
-      cells.emplace_back(i, j);
-  for (int i = 2; i < 4; ++i)
-    for (int j = 2; j < 4; ++j)
-      cells.emplace_back(i, j);
-  for (int i = 2; i < 6; ++i)
-    for (int j = 4; j < 6; ++j)
-      cells.emplace_back(i, j);
-  return ql::makePolyomino(cells);
-}
-
 int nodeAt(const ql::Layout& layout, const ql::PolygonMesh& polygons, double x, double y)
 {
   for (int n = 0; n < static_cast<int>(layout.nodes.size()); ++n)
@@ -215,7 +190,7 @@ bool hasProblem(const ql::LayoutCheck& check, ql::LayoutProblemKind kind)
 
 TEST(Layout, ZShapeBaseComplexHasFiveRectangles)
 {
-  const ql::PolygonMesh polygons = zShape();
+  const ql::PolygonMesh polygons = ql::test::makeZShape();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   EXPECT_EQ(ql::extractBaseComplex(mesh).patches.size(), 5u);
   expectLayoutOfBaseComplexMatches(mesh);
@@ -223,7 +198,7 @@ TEST(Layout, ZShapeBaseComplexHasFiveRectangles)
 
 TEST(Layout, ZShapeDiagonalGivesFourValidPatches)
 {
-  const ql::PolygonMesh polygons = zShape();
+  const ql::PolygonMesh polygons = ql::test::makeZShape();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   const std::vector<ql::SelectedLine> lines{ straightLine(polygons, 2, 2, 4, 4),
     edgeLine(polygons, 2, 2, 2, 0),
@@ -256,7 +231,7 @@ TEST(Layout, ZShapeDiagonalGivesFourValidPatches)
 ///   3 convex corners and a flat visit at A, whose culprits are the two diagonals.
 TEST(Layout, FlatWedgeIsFlaggedWithItsPairOfLines)
 {
-  const ql::PolygonMesh polygons = zShape();
+  const ql::PolygonMesh polygons = ql::test::makeZShape();
   const ql::QuadMesh mesh = ql::toQuadMesh(polygons);
   const std::vector<ql::SelectedLine> lines{ edgeLine(polygons, 4, 4, 4, 6),
     straightLine(polygons, 2, 2, 0, 0),

@@ -221,7 +221,7 @@ TEST(PatchRemesher, TorusWithoutSingularityPassesThrough)
 
 namespace
 {
-/// The Z shape of TestLayout.cxx with the diagonal A(2,2)-B(4,4) and the separatrices x = 2
+/// The Z shape (PolyominoCells.h) with the diagonal A(2,2)-B(4,4) and the separatrices x = 2
 /// (y 0..2) and x = 4 (y 4..6): 4 valid patches, two of them with a diagonal side.
 ///
 ///   6       +-------+-------+
@@ -233,17 +233,7 @@ namespace
 ///   0 +-----+-------+
 ql::PolygonMesh zShape(std::vector<ql::SelectedLine>& lines)
 {
-  std::vector<std::pair<int, int>> cells;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 2; ++j)
-      cells.emplace_back(i, j);
-  for (int i = 2; i < 4; ++i)
-    for (int j = 2; j < 4; ++j)
-      cells.emplace_back(i, j);
-  for (int i = 2; i < 6; ++i)
-    for (int j = 4; j < 6; ++j)
-      cells.emplace_back(i, j);
-  ql::PolygonMesh polygons = ql::makePolyomino(cells);
+  ql::PolygonMesh polygons = ql::test::makeZShape();
   ql::SelectedLine diagonal, left, right;
   diagonal.pieces = { { cellFace(polygons, 2, 2), P(0, 0), P(1, 1) },
     { cellFace(polygons, 3, 3), P(0, 0), P(1, 1) } };
