@@ -722,6 +722,135 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
   return search.incumbent();
 }
 
+namespace
+{
+
+/// What the root of solveByBranchAndBound found, for the result's bound and message.
+struct RootFigures
+{
+  double conflictFreeBound = -kInfinity; ///< the matching relaxation's, before multipliers
+  double lagrangianBound = -kInfinity;   ///< after the subgradient rounds
+  double incumbent = kInfinity;          ///< after the root's dive
+  double seconds = 0.0;
+  bool hopeless = false; ///< the dive ended far above the bound: CBC takes over at once
+};
+
+/// B, the start of every search.
+Incumbent baseComplexIncumbent(const MatchingProblem& problem)
+{
+  Incumbent base;
+  base.edges = baseComplexEdges(problem);
+  base.objective = matchingWeight(problem, base.edges);
+  return base;
+}
+
+/// The root: its relaxation and dive, the Lagrangian multipliers and the reduced-cost fixing,
+/// and the matching budget the tree keeps after it (none when hopeless, a share when far from
+/// a proof). `bound`: the root's lower bound.
+RootFigures solveRoot(BranchAndBound& search,
+  const MatchingOptions& options,
+  const Deadline& deadline,
+  SharedIncumbent* shared,
+  long long maximumMatchings,
+  double& bound)
+{
+  RootFigures root;
+  bound = -kInfinity;
+  if (!search.root(bound))
+  {
+    // B is a perfect matching, so this is a broken invariant of the matching oracle.
+    QL_ASSERT(false, "the conflict-free relaxation is infeasible although B is a matching");
+  }
+  if (shared != nullptr)
+  {
+    shared->markRootDone(bound);
+  }
+  root.conflictFreeBound = bound;
+  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
+  root.incumbent = search.incumbent().objective;
+  root.hopeless = maximumMatchings >= 0 &&
+    root.incumbent - root.conflictFreeBound >
+      options.hopelessRootGap * std::max(1.0, std::abs(root.incumbent));
+  if (root.hopeless)
+  {
+    // The root dive ended far above the conflict-free bound: the multipliers and the tree would
+    // spend the budget for nothing; CBC takes over at once (MatchingOptions::hopelessRootGap).
+    // The clique rows are still built: their count steers CBC's model.
+    search.setMaximumMatchings(search.solves());
+  }
+  if (options.lagrangianBounds && !search.prunable(bound))
+  {
+    search.buildRows();
+    bound = std::max(bound, search.subgradient(bound, 0.2, 300));
+  }
+  root.lagrangianBound = bound;
+  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
+  if (options.reducedCostFixing && !search.prunable(bound))
+  {
+    search.fixByReducedCosts();
+  }
+  root.seconds = deadline.elapsed();
+  const double rootGap =
+    (search.incumbent().objective - bound) / std::max(1.0, std::abs(search.incumbent().objective));
+  if (maximumMatchings >= 0 && !root.hopeless && rootGap > options.poorStartGap)
+  {
+    // Far from a proof: most of the budget would be spent for nothing (MatchingOptions).
+    search.setMaximumMatchings(
+      static_cast<long long>(options.poorRootBudgetShare * static_cast<double>(maximumMatchings)));
+  }
+  return root;
+}
+
+/// The lower bound the tree proves: with `finished`, the objective less the pruning's
+/// relativeGap (but no less than the conflict-free bound); else the open nodes' `bound` and the
+/// bound of the fixed edges' region.
+double treeLowerBound(const BranchAndBound& search,
+  const MatchingOptions& options,
+  const RootFigures& root,
+  bool finished,
+  double bound)
+{
+  const Incumbent& best = search.incumbent();
+  if (!finished)
+  {
+    return roundBound(std::min({ bound, search.fixedBound(), best.objective }), search.integral());
+  }
+  // Pruning allowed `relativeGap`: the bound is then only that close to the objective. A node
+  // pruned when the incumbent was o >= objective had bound >= o - gap·max(1, |o|), which is
+  // >= objective - gap·max(1, |objective|) whatever the signs.
+  const double scale = std::max(1.0, std::abs(best.objective));
+  const double proven = std::max(roundBound(root.conflictFreeBound, search.integral()),
+    best.objective - options.relativeGap * scale);
+  return std::min(proven, best.objective);
+}
+
+/// The result's message: why the tree stopped and its figures.
+std::string treeMessage(const BranchAndBound& search,
+  const MatchingOptions& options,
+  const RootFigures& root,
+  const ConflictStore& conflicts,
+  long long maximumMatchings,
+  bool finished,
+  int nodes)
+{
+  std::ostringstream message;
+  const bool nodeBudgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
+  const bool matchingBudgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
+  message << (finished                 ? "optimal"
+                 : nodeBudgetSpent     ? "node limit"
+                 : matchingBudgetSpent ? "matching budget spent"
+                                       : "time limit")
+          << " after " << nodes << " nodes, " << search.solves() << " matchings, "
+          << conflicts.size() << " conflict pairs found; conflict-free bound "
+          << root.conflictFreeBound << ", Lagrangian bound " << root.lagrangianBound << " on "
+          << search.numberOfRows() << " clique rows after " << root.seconds << " s, "
+          << search.fixedCount() << " edges fixed by reduced costs; root incumbent "
+          << root.incumbent;
+  return message.str();
+}
+
+} // namespace
+
 //------------------------------------------------------------------------------------------------
 MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const MatchingOptions& options,
@@ -734,59 +863,15 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   ConflictStore conflicts(static_cast<int>(problem.edges.size()));
   BranchAndBound search(problem, options, deadline, conflicts, shared);
   search.setMaximumMatchings(maximumMatchings);
-  Incumbent base;
-  base.edges = baseComplexEdges(problem);
-  base.objective = matchingWeight(problem, base.edges);
+  const Incumbent base = baseComplexIncumbent(problem);
   search.setIncumbent(base);
   result.baseComplexObjective = base.objective;
   deadline.note(base.objective, -kInfinity);
 
   double bound = -kInfinity;
-  bool finished = false;
+  const RootFigures root = solveRoot(search, options, deadline, shared, maximumMatchings, bound);
   int nodes = 0;
-  if (!search.root(bound))
-  {
-    // B is a perfect matching, so this is a broken invariant of the matching oracle.
-    QL_ASSERT(false, "the conflict-free relaxation is infeasible although B is a matching");
-  }
-  if (shared != nullptr)
-  {
-    shared->markRootDone(bound);
-  }
-  const double conflictFreeBound = bound;
-  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
-  const double rootIncumbent = search.incumbent().objective;
-  const bool hopeless = maximumMatchings >= 0 &&
-    rootIncumbent - conflictFreeBound >
-      options.hopelessRootGap * std::max(1.0, std::abs(rootIncumbent));
-  if (hopeless)
-  {
-    // The root dive ended far above the conflict-free bound: the multipliers and the tree would
-    // spend the budget for nothing; CBC takes over at once (MatchingOptions::hopelessRootGap).
-    // The clique rows are still built: their count steers CBC's model.
-    search.setMaximumMatchings(search.solves());
-  }
-  if (options.lagrangianBounds && !search.prunable(bound))
-  {
-    search.buildRows();
-    bound = std::max(bound, search.subgradient(bound, 0.2, 300));
-  }
-  const double lagrangianBound = bound;
-  deadline.note(search.incumbent().objective, roundBound(bound, search.integral()));
-  if (options.reducedCostFixing && !search.prunable(bound))
-  {
-    search.fixByReducedCosts();
-  }
-  const double rootSeconds = deadline.elapsed();
-  const double rootGap =
-    (search.incumbent().objective - bound) / std::max(1.0, std::abs(search.incumbent().objective));
-  if (maximumMatchings >= 0 && !hopeless && rootGap > options.poorStartGap)
-  {
-    // Far from a proof: most of the budget would be spent for nothing (MatchingOptions).
-    search.setMaximumMatchings(
-      static_cast<long long>(options.poorRootBudgetShare * static_cast<double>(maximumMatchings)));
-  }
-  finished = search.search(bound, bound, nodes);
+  const bool finished = search.search(bound, bound, nodes);
   if (fixings != nullptr)
   {
     // For the search that takes over: fix again against the tree's final incumbent.
@@ -801,40 +886,14 @@ MatchingResult solveByBranchAndBound(const MatchingProblem& problem,
   const Incumbent& best = search.incumbent();
   result.selectedEdges = best.edges;
   result.objective = best.objective;
-  if (finished)
-  {
-    // Pruning allowed `relativeGap`: the bound is then only that close to the objective. A node
-    // pruned when the incumbent was o >= objective had bound >= o - gap·max(1, |o|), which is
-    // >= objective - gap·max(1, |objective|) whatever the signs.
-    const double scale = std::max(1.0, std::abs(best.objective));
-    result.lowerBound = std::max(roundBound(conflictFreeBound, search.integral()),
-      best.objective - options.relativeGap * scale);
-    result.lowerBound = std::min(result.lowerBound, best.objective);
-  }
-  else
-  {
-    result.lowerBound =
-      roundBound(std::min({ bound, search.fixedBound(), best.objective }), search.integral());
-  }
+  result.lowerBound = treeLowerBound(search, options, root, finished, bound);
   deadline.note(result.objective, result.lowerBound);
   result.status = finished ? SolveStatus::Optimal : SolveStatus::TimeLimit;
   // The rows that carried multipliers (clique rows), else the pairs the tree branched on.
   result.conflictRowsUsed = search.numberOfRows() > 0 ? search.numberOfRows() : conflicts.size();
   result.conflictPairsFound = conflicts.size();
   result.iterations = nodes;
-  std::ostringstream message;
-  const bool nodeBudgetSpent = options.maxNodes > 0 && nodes >= options.maxNodes;
-  const bool matchingBudgetSpent = maximumMatchings >= 0 && search.solves() >= maximumMatchings;
-  message << (finished                 ? "optimal"
-                 : nodeBudgetSpent     ? "node limit"
-                 : matchingBudgetSpent ? "matching budget spent"
-                                       : "time limit")
-          << " after " << nodes << " nodes, " << search.solves() << " matchings, "
-          << conflicts.size() << " conflict pairs found; conflict-free bound " << conflictFreeBound
-          << ", Lagrangian bound " << lagrangianBound << " on " << search.numberOfRows()
-          << " clique rows after " << rootSeconds << " s, " << search.fixedCount()
-          << " edges fixed by reduced costs; root incumbent " << rootIncumbent;
-  result.message = message.str();
+  result.message = treeMessage(search, options, root, conflicts, maximumMatchings, finished, nodes);
   return result;
 }
 
