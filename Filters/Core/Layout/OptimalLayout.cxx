@@ -53,6 +53,85 @@ bool onlyBaseComplexProblems(const PortGraph& graph,
 {
   return noGoodRows(graph, check, selectedEdges).empty();
 }
+
+/// Builds and checks the layout of a selection into an OptimalLayoutResult (lines, layout,
+/// check, layoutPatches, checkedOnPatchGrids). On B's patch grids when the caller does not need
+/// the per-face layout: its patches, wedges and angles are the per-face ones (the grids are an
+/// exact, isometric reparametrisation of B's patches, whose count does not grow with
+/// subdivision); per face where the grids do not apply.
+class SelectionLayout
+{
+public:
+  SelectionLayout(const QuadMesh& mesh, const PortGraph& graph, const OptimalLayoutOptions& options)
+    : mesh_(mesh)
+    , graph_(graph)
+    , options_(options)
+  {
+    // The build reports as [0.1, 0.8] of the layout's progress, the check takes the rest.
+    if (options.layoutProgress)
+      buildProgress_ = [&options](double done)
+      {
+        options.layoutProgress(0.1 + 0.7 * done);
+        return true;
+      };
+  }
+
+  void build(const std::vector<int>& edges, OptimalLayoutResult& result)
+  {
+    if (options_.layoutProgress)
+      options_.layoutProgress(0.0);
+    result.layout = Layout(); // per face: never two at once
+    result.lines = linesOfEdges(graph_, edges);
+    result.checkedOnPatchGrids =
+      !options_.perFaceLayout && graph_.numberOfPorts() > 0 && checkOnPatchGrids(edges, result);
+    if (!result.checkedOnPatchGrids)
+    {
+      result.layout = buildLayout(mesh_, result.lines, buildProgress_);
+      result.check = checkLayout(mesh_, result.layout);
+      result.layoutPatches = static_cast<int>(result.layout.patches.size());
+    }
+    if (options_.layoutProgress)
+      options_.layoutProgress(1.0);
+  }
+
+private:
+  /// False, with `result` untouched, where B is no layout of grids or a line does not fit them.
+  bool checkOnPatchGrids(const std::vector<int>& edges, OptimalLayoutResult& result)
+  {
+    if (!grids_)
+      grids_ = std::make_unique<PatchGrids>(makePatchGrids(mesh_, graph_));
+    if (!grids_->available || !patchGridLines(*grids_, graph_, edges, gridLines_))
+      return false;
+    const Layout coarse = buildLayout(grids_->mesh, gridLines_, grids_->faceSize, buildProgress_);
+    result.check = checkLayout(grids_->mesh, coarse);
+    result.layoutPatches = static_cast<int>(coarse.patches.size());
+    return true;
+  }
+
+  const QuadMesh& mesh_;
+  const PortGraph& graph_;
+  const OptimalLayoutOptions& options_;
+  ProgressCallback buildProgress_;
+  std::unique_ptr<PatchGrids> grids_; ///< built on first use
+  std::vector<SelectedLine> gridLines_;
+};
+
+/// One no-good round: the culprit rows of the invalid patches join `problem`, whose conflict
+/// index (freed while the layout was built) is made again.
+void addNoGoodRows(const QuadMesh& mesh,
+  const PortGraph& graph,
+  const OptimalLayoutOptions& options,
+  OptimalLayoutResult& result,
+  MatchingProblem& problem)
+{
+  const MatchingProblem rebuilt = makeMatchingProblem(mesh, graph, options.alpha);
+  problem.conflictsAmong = rebuilt.conflictsAmong;
+  problem.allConflicts = rebuilt.allConflicts;
+  const auto rows = noGoodRows(graph, result.check, result.matching.selectedEdges);
+  problem.noGoods.insert(problem.noGoods.end(), rows.begin(), rows.end());
+  result.noGoodRows += static_cast<int>(rows.size());
+  ++result.noGoodRounds;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -72,54 +151,14 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
 {
   OptimalLayoutResult result;
   const std::vector<int> base = baseEdges(graph);
-  // The build reports as [0.1, 0.8] of the layout's progress, the check takes the rest.
-  ProgressCallback buildProgress;
-  if (options.layoutProgress)
-    buildProgress = [&options](double done)
-    {
-      options.layoutProgress(0.1 + 0.7 * done);
-      return true;
-    };
-  // The check on B's patch grids when the caller does not need the per-face layout: its
-  // patches, wedges and angles are the per-face ones (the grids are an exact, isometric
-  // reparametrisation of B's patches, whose count does not grow with subdivision).
-  std::unique_ptr<PatchGrids> grids;
-  std::vector<SelectedLine> gridLines;
-  const auto layoutOf = [&](const std::vector<int>& edges)
-  {
-    if (options.layoutProgress)
-      options.layoutProgress(0.0);
-    result.layout = Layout(); // per face: never two at once
-    result.lines = linesOfEdges(graph, edges);
-    result.checkedOnPatchGrids = false;
-    if (!options.perFaceLayout && graph.numberOfPorts() > 0)
-    {
-      if (!grids)
-        grids = std::make_unique<PatchGrids>(makePatchGrids(mesh, graph));
-      if (grids->available && patchGridLines(*grids, graph, edges, gridLines))
-      {
-        const Layout coarse = buildLayout(grids->mesh, gridLines, grids->faceSize, buildProgress);
-        result.check = checkLayout(grids->mesh, coarse);
-        result.layoutPatches = static_cast<int>(coarse.patches.size());
-        result.checkedOnPatchGrids = true;
-      }
-    }
-    if (!result.checkedOnPatchGrids)
-    {
-      result.layout = buildLayout(mesh, result.lines, buildProgress);
-      result.check = checkLayout(mesh, result.layout);
-      result.layoutPatches = static_cast<int>(result.layout.patches.size());
-    }
-    if (options.layoutProgress)
-      options.layoutProgress(1.0);
-  };
+  SelectionLayout layouts(mesh, graph, options);
   // B's layout itself is only returned when nothing is optimised or the safety net falls
   // back; otherwise its patch count is all that is needed, and that is cheap for B's lines.
   result.baseComplexPatches =
     graph.numberOfPorts() == 0 ? -1 : countPatchesOfSideLines(mesh, linesOfEdges(graph, base));
   if (result.baseComplexPatches < 0)
   {
-    layoutOf(base);
+    layouts.build(base, result);
     result.baseComplexPatches = result.layoutPatches;
   }
   if (graph.numberOfPorts() == 0)
@@ -144,7 +183,7 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
     {
       result.message = "the matching failed (" + result.matching.message + "); returning B";
       result.fellBackToBaseComplex = true;
-      layoutOf(base);
+      layouts.build(base, result);
       return result;
     }
     // The conflict index (a copy of every piece: ~120 MB at 1 M quads) is not needed while the
@@ -152,26 +191,20 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
     // only for a no-good round (rare; the same index, so the same solves).
     problem.conflictsAmong = nullptr;
     problem.allConflicts = nullptr;
-    layoutOf(result.matching.selectedEdges);
+    layouts.build(result.matching.selectedEdges, result);
     if (result.check.isValid() ||
       onlyBaseComplexProblems(graph, result.check, result.matching.selectedEdges))
       return result;
     if (round == options.maximumNoGoodRounds)
       break;
-    const MatchingProblem rebuilt = makeMatchingProblem(mesh, graph, options.alpha);
-    problem.conflictsAmong = rebuilt.conflictsAmong;
-    problem.allConflicts = rebuilt.allConflicts;
-    const auto rows = noGoodRows(graph, result.check, result.matching.selectedEdges);
-    problem.noGoods.insert(problem.noGoods.end(), rows.begin(), rows.end());
-    result.noGoodRows += static_cast<int>(rows.size());
-    ++result.noGoodRounds;
+    addNoGoodRows(mesh, graph, options, result, problem);
   }
   result.message = "the layout still had invalid patches after " +
     std::to_string(result.noGoodRounds) + " no-good rounds; returning B";
   result.fellBackToBaseComplex = true;
   result.matching.selectedEdges = base;
   result.matching.objective = result.matching.baseComplexObjective;
-  layoutOf(base);
+  layouts.build(base, result);
   return result;
 }
 
