@@ -52,6 +52,102 @@ void dualSlacks(const Graph& graph,
   }
 }
 
+using Graph = lemon::SmartGraph;
+
+//------------------------------------------------------------------------------------------------
+/// The graph LEMON matches for MinCostMatching::solve: the problem's allowed edges (weight
+/// -cost, LEMON maximises) and the virtual nodes' gadget of zero-weight slack edges, so that its
+/// perfect matchings are the problem's matchings that cover every ordinary node. Real edges come
+/// first: LEMON edge id i < realEdge.size() is problem edge realEdge[i] (of the first copy).
+struct GadgetGraph
+{
+  Graph graph;
+  Graph::EdgeMap<double> weight;
+  std::vector<int> realEdge; ///< LEMON edge id (first copy) -> problem edge id
+  int copies;                ///< 2 for the Copy gadget (the graph twice), else 1
+
+  GadgetGraph(const MatchingProblem& problem,
+    const std::vector<int>& virtualNodes,
+    bool copy,
+    const std::vector<double>& cost,
+    const std::vector<char>& allowed)
+    : weight(graph)
+    , copies(copy ? 2 : 1)
+  {
+    const int n = problem.numberOfNodes;
+    const int numberOfEdges = static_cast<int>(problem.edges.size());
+    const int numberOfVirtual = static_cast<int>(virtualNodes.size());
+    // Clique gadget: one extra slack node when n is odd, joined to every virtual node; then any
+    // set of free virtual nodes (of the parity of n) plus that node has even size and is a
+    // clique.
+    const bool paritySlack = !copy && n % 2 == 1;
+    graph.reserveNode(copies * n + (paritySlack ? 1 : 0));
+    nodes_.reserve(copies * n + 1);
+    for (int i = 0; i < copies * n + (paritySlack ? 1 : 0); ++i)
+    {
+      nodes_.push_back(graph.addNode());
+    }
+    int allowedCount = 0;
+    for (int e = 0; e < numberOfEdges; ++e)
+    {
+      allowedCount += allowed[e] ? 1 : 0;
+    }
+    const int slackCount = copy
+      ? numberOfVirtual
+      : numberOfVirtual * (numberOfVirtual - 1) / 2 + (paritySlack ? numberOfVirtual : 0);
+    graph.reserveEdge(copies * allowedCount + slackCount);
+    realEdge.reserve(allowedCount);
+    addAllowedEdges(problem, cost, allowed, 0, true);
+    if (copy)
+    {
+      addAllowedEdges(problem, cost, allowed, n, false);
+      for (int p : virtualNodes)
+      {
+        weight[graph.addEdge(nodes_[p], nodes_[n + p])] = 0.0;
+      }
+    }
+    else
+    {
+      for (int i = 0; i < numberOfVirtual; ++i)
+      {
+        for (int j = i + 1; j < numberOfVirtual; ++j)
+        {
+          weight[graph.addEdge(nodes_[virtualNodes[i]], nodes_[virtualNodes[j]])] = 0.0;
+        }
+        if (paritySlack)
+        {
+          weight[graph.addEdge(nodes_[virtualNodes[i]], nodes_[n])] = 0.0;
+        }
+      }
+    }
+  }
+
+private:
+  /// The allowed edges between the nodes from `nodeOffset` on (the first copy or the second);
+  /// `recorded`: listed in realEdge.
+  void addAllowedEdges(const MatchingProblem& problem,
+    const std::vector<double>& cost,
+    const std::vector<char>& allowed,
+    int nodeOffset,
+    bool recorded)
+  {
+    for (int e = 0; e < static_cast<int>(problem.edges.size()); ++e)
+    {
+      if (allowed[e])
+      {
+        const MatchingEdge& edge = problem.edges[e];
+        weight[graph.addEdge(nodes_[nodeOffset + edge.u], nodes_[nodeOffset + edge.v])] = -cost[e];
+        if (recorded)
+        {
+          realEdge.push_back(e);
+        }
+      }
+    }
+  }
+
+  std::vector<Graph::Node> nodes_;
+};
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -83,102 +179,41 @@ bool MinCostMatching::solve(const std::vector<double>& cost,
   double& value,
   std::vector<double>* reducedCosts) const
 {
-  using Graph = lemon::SmartGraph;
-  const int n = problem_.numberOfNodes;
   const int numberOfEdges = static_cast<int>(problem_.edges.size());
   QL_ASSERT(static_cast<int>(cost.size()) == numberOfEdges &&
       static_cast<int>(allowed.size()) == numberOfEdges,
     "cost/allowed sized " << cost.size() << "/" << allowed.size() << " for " << numberOfEdges);
-  const bool copy = gadget_ == VirtualNodeGadget::Copy;
-  const int numberOfVirtual = static_cast<int>(virtualNodes_.size());
-  // Clique gadget: one extra slack node when n is odd, joined to every virtual node; then any
-  // set of free virtual nodes (of the parity of n) plus that node has even size and is a clique.
-  const bool paritySlack = !copy && n % 2 == 1;
-  if (n % 2 == 1 && numberOfVirtual == 0)
+  if (problem_.numberOfNodes % 2 == 1 && virtualNodes_.empty())
   {
     return false; // odd number of nodes that all need a partner
   }
-  const int copies = copy ? 2 : 1;
-  Graph graph;
-  graph.reserveNode(copies * n + (paritySlack ? 1 : 0));
-  std::vector<Graph::Node> nodes;
-  nodes.reserve(copies * n + 1);
-  for (int i = 0; i < copies * n + (paritySlack ? 1 : 0); ++i)
-  {
-    nodes.push_back(graph.addNode());
-  }
-  int allowedCount = 0;
-  for (int e = 0; e < numberOfEdges; ++e)
-  {
-    allowedCount += allowed[e] ? 1 : 0;
-  }
-  const int slackCount = copy
-    ? numberOfVirtual
-    : numberOfVirtual * (numberOfVirtual - 1) / 2 + (paritySlack ? numberOfVirtual : 0);
-  graph.reserveEdge(copies * allowedCount + slackCount);
-  Graph::EdgeMap<double> weight(graph);
-  std::vector<int> realEdge; // LEMON edge id (first copy) -> problem edge id
-  realEdge.reserve(allowedCount);
-  // Real edges first, so that LEMON edge id i < allowedCount is realEdge[i] of the first copy.
-  for (int e = 0; e < numberOfEdges; ++e)
-  {
-    if (allowed[e])
-    {
-      const MatchingEdge& edge = problem_.edges[e];
-      const Graph::Edge added = graph.addEdge(nodes[edge.u], nodes[edge.v]);
-      weight[added] = -cost[e];
-      realEdge.push_back(e);
-    }
-  }
-  if (copy)
-  {
-    for (int e = 0; e < numberOfEdges; ++e)
-    {
-      if (allowed[e])
-      {
-        const MatchingEdge& edge = problem_.edges[e];
-        weight[graph.addEdge(nodes[n + edge.u], nodes[n + edge.v])] = -cost[e];
-      }
-    }
-    for (int p : virtualNodes_)
-    {
-      weight[graph.addEdge(nodes[p], nodes[n + p])] = 0.0;
-    }
-  }
-  else
-  {
-    for (int i = 0; i < numberOfVirtual; ++i)
-    {
-      for (int j = i + 1; j < numberOfVirtual; ++j)
-      {
-        weight[graph.addEdge(nodes[virtualNodes_[i]], nodes[virtualNodes_[j]])] = 0.0;
-      }
-      if (paritySlack)
-      {
-        weight[graph.addEdge(nodes[virtualNodes_[i]], nodes[n])] = 0.0;
-      }
-    }
-  }
-
-  lemon::MaxWeightedPerfectMatching<Graph, Graph::EdgeMap<double>> matching(graph, weight);
+  const GadgetGraph lemonGraph(
+    problem_, virtualNodes_, gadget_ == VirtualNodeGadget::Copy, cost, allowed);
+  lemon::MaxWeightedPerfectMatching<Graph, Graph::EdgeMap<double>> matching(
+    lemonGraph.graph, lemonGraph.weight);
   if (!matching.run())
   {
     return false;
   }
   selected.clear();
   value = 0.0;
-  for (int i = 0; i < allowedCount; ++i)
+  for (int i = 0; i < static_cast<int>(lemonGraph.realEdge.size()); ++i)
   {
-    if (matching.matching(graph.edgeFromId(i)))
+    if (matching.matching(lemonGraph.graph.edgeFromId(i)))
     {
-      selected.push_back(realEdge[i]);
-      value += cost[realEdge[i]];
+      selected.push_back(lemonGraph.realEdge[i]);
+      value += cost[lemonGraph.realEdge[i]];
     }
   }
   if (reducedCosts != nullptr)
   {
     reducedCosts->assign(numberOfEdges, 0.0);
-    dualSlacks(graph, matching, weight, realEdge, copy ? 2 : 1, *reducedCosts);
+    dualSlacks(lemonGraph.graph,
+      matching,
+      lemonGraph.weight,
+      lemonGraph.realEdge,
+      lemonGraph.copies,
+      *reducedCosts);
   }
   return true;
 }
