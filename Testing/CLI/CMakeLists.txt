@@ -312,7 +312,9 @@ quadlayout_cli_test(TimeLimitReachesTheSolver EXIT 0 COMMAND ${cli} match --json
 quadlayout_cli_test(TimeLimitOutOfRange EXIT 2 COMMAND ${cli} match --time-limit 0
   REGEX "--time-limit expects")
 # 1 ms on the gargoyle (whose optimum takes the branch-and-bound seconds, DESIGN "Reference
-# results"): the best layout found, status TimeLimit with a positive gap, never worse than B.
+# results"): the best layout found, status TimeLimit with a positive gap. Never worse than B is
+# not readable by a pattern: vtkConstrainedMatching.TimeLimitGivesAWarningAndItsGap checks it on
+# the same mesh and limit.
 quadlayout_cli_test(TimeLimitStrikes EXIT 0 NEEDS "${shared_real}/quadriflow_gargoyle.obj"
   COMMAND ${cli} match "${shared_real}/quadriflow_gargoyle.obj" --json --time-limit 0.001
   REGEX "\"time_limit_seconds\": 0.001" "\"status\": \"TimeLimit\"" "\"gap\": 0\\.[0-9]*[1-9]"
