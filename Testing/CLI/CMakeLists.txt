@@ -379,59 +379,61 @@ quadlayout_cli_test(ExportThicknessNeedsExport EXIT 2
 
 # batch: three good meshes and a bad one from a list; the bad one gets its row (the validator's
 # text naming the face) and never stops the others; a rerun skips the complete ones; under
-# mpirun the meshes are dealt over two ranks and rank 0 writes the same summary.
-if (EXISTS "${shared_real}/bad/crane_spot_control.obj")
-  set(batch_list "${CMAKE_CURRENT_BINARY_DIR}/batch-meshes.txt")
-  file(WRITE "${batch_list}" "# meshes of the batch tests\n${shared_real}/qex_fandisk.obj\n"
-    "${shared_real}/bad/crane_spot_control.obj\n\n${shared_real}/qex_duck_miq8.obj\n"
-    "${shared_real}/qm_aquadom_quad.obj\n")
-  set(summary_rows "qex_fandisk.obj,Optimal,94," "qex_duck_miq8.obj,[A-Za-z]+,131,"
-    "qm_aquadom_quad.obj,[A-Za-z]+,15," "crane_spot_control.obj,Error,.*face [0-9]+ has [35] corners")
-  set(batch_out "${out}-batch")
-  quadlayout_cli_test(Batch.Serial EXIT 1 CLEAN "${batch_out}"
-    COMMAND ${cli} batch "${batch_list}" -o "${batch_out}" --grid 3 --no-picture
-    REGEX "3 of 4 meshes done" "crane_spot_control: failed: .*not a valid quad mesh"
-    FILES "${batch_out}/summary.csv" "${batch_out}/summary.json"
-      "${batch_out}/qex_fandisk/remeshed.obj" "${batch_out}/crane_spot_control/error.txt")
-  quadlayout_cli_test(Batch.SerialSummary EXIT 0 COMMAND "${CMAKE_COMMAND}" -E cat
-    "${batch_out}/summary.csv" REGEX ${summary_rows})
-  quadlayout_cli_test(Batch.RerunSkipsComplete EXIT 1
-    COMMAND ${cli} batch "${batch_list}" -o "${batch_out}" --grid 3 --no-picture
-    REGEX "qex_fandisk: complete, skipped" "3 of 4 meshes done")
-  set_tests_properties(CLI.Batch.Serial PROPERTIES FIXTURES_SETUP batch-serial)
-  set_tests_properties(CLI.Batch.SerialSummary CLI.Batch.RerunSkipsComplete
-    PROPERTIES FIXTURES_REQUIRED batch-serial)
-  set_tests_properties(CLI.Batch.RerunSkipsComplete PROPERTIES DEPENDS CLI.Batch.SerialSummary)
-  # stats.json writes an infinite or NaN figure as null (a patch with two sides of zero length
-  # has an infinite aspect ratio): the summary keeps it null, never atof's 0. The complete
-  # output folder is made here, so batch only summarises it.
-  set(batch_null "${out}-batch-null")
-  file(WRITE "${batch_null}/qex_fandisk/stats.json" "{\n  \"status\": \"Optimal\",\n"
-    "  \"layout_patches\": 94,\n  \"objective\": 1,\n  \"gap\": 0,\n"
-    "  \"patch_aspect_ratio\": {\"min\": 1, \"max\": null, \"mean\": 2.5},\n"
-    "  \"total_seconds\": 1\n}\n")
-  file(WRITE "${batch_null}.txt" "${shared_real}/qex_fandisk.obj\n")
-  quadlayout_cli_test(Batch.NullFigureStaysNull EXIT 0
-    COMMAND ${cli} batch "${batch_null}.txt" -o "${batch_null}" --grid 3 --no-picture
-    REGEX "qex_fandisk: complete, skipped" FILES "${batch_null}/summary.json")
-  quadlayout_cli_test(Batch.NullFigureStaysNullSummary EXIT 0 COMMAND "${CMAKE_COMMAND}" -E cat
-    "${batch_null}/summary.json" REGEX "\"aspect_ratio_max\": null" "\"aspect_ratio_mean\": 2.5")
-  set_tests_properties(CLI.Batch.NullFigureStaysNull PROPERTIES FIXTURES_SETUP batch-null)
-  set_tests_properties(CLI.Batch.NullFigureStaysNullSummary PROPERTIES
-    FIXTURES_REQUIRED batch-null)
-  find_package(MPI COMPONENTS C QUIET)
-  if (MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
-    quadlayout_cli_test(Batch.Mpi EXIT 1 CLEAN "${batch_out}-mpi"
-      COMMAND "${MPIEXEC_EXECUTABLE}" -np 2 --allow-run-as-root --oversubscribe ${cli} batch
-        "${batch_list}" -o "${batch_out}-mpi" --grid 3 --no-picture
-      REGEX "rank 0 \\[1/4\\] qex_fandisk: done" "rank 1 \\[2/4\\] crane_spot_control: failed"
-        "rank 1 \\[4/4\\] qm_aquadom_quad: done" "3 of 4 meshes done"
-      FILES "${batch_out}-mpi/summary.csv" "${batch_out}-mpi/summary.json")
-    quadlayout_cli_test(Batch.MpiSummary EXIT 0 COMMAND "${CMAKE_COMMAND}" -E cat
-      "${batch_out}-mpi/summary.csv" REGEX ${summary_rows})
-    set_tests_properties(CLI.Batch.Mpi PROPERTIES FIXTURES_SETUP batch-mpi)
-    set_tests_properties(CLI.Batch.MpiSummary PROPERTIES FIXTURES_REQUIRED batch-mpi)
-  endif ()
+# mpirun the meshes are dealt over two ranks and rank 0 writes the same summary. Registered
+# whether or not the shared meshes are there (NEEDS: they skip, or fail with
+# QUADLAYOUT_REQUIRE_SHARED_DATA).
+set(batch_list "${CMAKE_CURRENT_BINARY_DIR}/batch-meshes.txt")
+set(batch_needs "${shared_real}/qex_fandisk.obj" "${shared_real}/bad/crane_spot_control.obj"
+  "${shared_real}/qex_duck_miq8.obj" "${shared_real}/qm_aquadom_quad.obj")
+file(WRITE "${batch_list}" "# meshes of the batch tests\n${shared_real}/qex_fandisk.obj\n"
+  "${shared_real}/bad/crane_spot_control.obj\n\n${shared_real}/qex_duck_miq8.obj\n"
+  "${shared_real}/qm_aquadom_quad.obj\n")
+set(summary_rows "qex_fandisk.obj,Optimal,94," "qex_duck_miq8.obj,[A-Za-z]+,131,"
+  "qm_aquadom_quad.obj,[A-Za-z]+,15," "crane_spot_control.obj,Error,.*face [0-9]+ has [35] corners")
+set(batch_out "${out}-batch")
+quadlayout_cli_test(Batch.Serial EXIT 1 NEEDS ${batch_needs} CLEAN "${batch_out}"
+  COMMAND ${cli} batch "${batch_list}" -o "${batch_out}" --grid 3 --no-picture
+  REGEX "3 of 4 meshes done" "crane_spot_control: failed: .*not a valid quad mesh"
+  FILES "${batch_out}/summary.csv" "${batch_out}/summary.json"
+    "${batch_out}/qex_fandisk/remeshed.obj" "${batch_out}/crane_spot_control/error.txt")
+quadlayout_cli_test(Batch.SerialSummary EXIT 0 NEEDS ${batch_needs}
+  COMMAND "${CMAKE_COMMAND}" -E cat "${batch_out}/summary.csv" REGEX ${summary_rows})
+quadlayout_cli_test(Batch.RerunSkipsComplete EXIT 1 NEEDS ${batch_needs}
+  COMMAND ${cli} batch "${batch_list}" -o "${batch_out}" --grid 3 --no-picture
+  REGEX "qex_fandisk: complete, skipped" "3 of 4 meshes done")
+set_tests_properties(CLI.Batch.Serial PROPERTIES FIXTURES_SETUP batch-serial)
+set_tests_properties(CLI.Batch.SerialSummary CLI.Batch.RerunSkipsComplete
+  PROPERTIES FIXTURES_REQUIRED batch-serial)
+set_tests_properties(CLI.Batch.RerunSkipsComplete PROPERTIES DEPENDS CLI.Batch.SerialSummary)
+# stats.json writes an infinite or NaN figure as null (a patch with two sides of zero length
+# has an infinite aspect ratio): the summary keeps it null, never atof's 0. The complete
+# output folder is made here, so batch only summarises it.
+set(batch_null "${out}-batch-null")
+file(WRITE "${batch_null}/qex_fandisk/stats.json" "{\n  \"status\": \"Optimal\",\n"
+  "  \"layout_patches\": 94,\n  \"objective\": 1,\n  \"gap\": 0,\n"
+  "  \"patch_aspect_ratio\": {\"min\": 1, \"max\": null, \"mean\": 2.5},\n"
+  "  \"total_seconds\": 1\n}\n")
+file(WRITE "${batch_null}.txt" "${shared_real}/qex_fandisk.obj\n")
+quadlayout_cli_test(Batch.NullFigureStaysNull EXIT 0 NEEDS ${batch_needs}
+  COMMAND ${cli} batch "${batch_null}.txt" -o "${batch_null}" --grid 3 --no-picture
+  REGEX "qex_fandisk: complete, skipped" FILES "${batch_null}/summary.json")
+quadlayout_cli_test(Batch.NullFigureStaysNullSummary EXIT 0 NEEDS ${batch_needs}
+  COMMAND "${CMAKE_COMMAND}" -E cat "${batch_null}/summary.json" REGEX "\"aspect_ratio_max\": null" "\"aspect_ratio_mean\": 2.5")
+set_tests_properties(CLI.Batch.NullFigureStaysNull PROPERTIES FIXTURES_SETUP batch-null)
+set_tests_properties(CLI.Batch.NullFigureStaysNullSummary PROPERTIES
+  FIXTURES_REQUIRED batch-null)
+find_package(MPI COMPONENTS C QUIET)
+if (MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  quadlayout_cli_test(Batch.Mpi EXIT 1 NEEDS ${batch_needs} CLEAN "${batch_out}-mpi"
+    COMMAND "${MPIEXEC_EXECUTABLE}" -np 2 --allow-run-as-root --oversubscribe ${cli} batch
+      "${batch_list}" -o "${batch_out}-mpi" --grid 3 --no-picture
+    REGEX "rank 0 \\[1/4\\] qex_fandisk: done" "rank 1 \\[2/4\\] crane_spot_control: failed"
+      "rank 1 \\[4/4\\] qm_aquadom_quad: done" "3 of 4 meshes done"
+    FILES "${batch_out}-mpi/summary.csv" "${batch_out}-mpi/summary.json")
+  quadlayout_cli_test(Batch.MpiSummary EXIT 0 NEEDS ${batch_needs}
+    COMMAND "${CMAKE_COMMAND}" -E cat "${batch_out}-mpi/summary.csv" REGEX ${summary_rows})
+  set_tests_properties(CLI.Batch.Mpi PROPERTIES FIXTURES_SETUP batch-mpi)
+  set_tests_properties(CLI.Batch.MpiSummary PROPERTIES FIXTURES_REQUIRED batch-mpi)
 endif ()
 
 # Singularity-pair removal (issue 16, DESIGN §9): the run removes close 3–5 pairs of a QuadriFlow
