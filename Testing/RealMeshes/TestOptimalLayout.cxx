@@ -94,8 +94,13 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     EXPECT_EQ(result.matching.status, ql::SolveStatus::Optimal) << result.matching.message;
     EXPECT_LE(result.matching.objective, result.matching.baseComplexObjective + 1e-9);
     EXPECT_LE(result.matching.lowerBound, result.matching.objective + 1e-9);
+    // No finer than B, not always coarser: B is optimal on some meshes (qex_duck_miq28 and
+    // quadwild_pattern_patch5 in the reference table above keep B's patches).
     EXPECT_LE(static_cast<int>(result.layout.patches.size()), result.baseComplexPatches);
-    EXPECT_TRUE(result.check.isValid() || result.fellBackToBaseComplex) << result.message;
+    // The optimum's own layout, valid: the safety net's fallback to B is not needed on any
+    // shared mesh (it used to be accepted here, which let a fallback pass unseen).
+    EXPECT_TRUE(result.check.isValid()) << result.message;
+    EXPECT_FALSE(result.fellBackToBaseComplex) << result.message;
     EXPECT_EQ(result.noGoodRounds, 0) << "C_flat should make no-good rounds unnecessary";
     const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
     EXPECT_EQ(ql::checkMatchingResult(problem, result.matching), "");
