@@ -9,6 +9,7 @@
 #include "vtkQuadLayoutRemesher.h"
 
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -30,8 +31,22 @@ TEST(vtkOptimalBaseComplex, SameResultAsTheExplicitChain)
   const auto outcome = ql::test::updateAndCollectErrors(whole);
   ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
   vtkPolyData* out = whole->GetOutput(0);
-  EXPECT_EQ(out->GetNumberOfPolys(), chain.remesher->GetOutput(0)->GetNumberOfPolys());
-  EXPECT_EQ(out->GetNumberOfPoints(), chain.remesher->GetOutput(0)->GetNumberOfPoints());
+  vtkPolyData* explicitOut = chain.remesher->GetOutput(0);
+  // The same remesh, not only as many quads: every point and every quad's corners.
+  ASSERT_EQ(out->GetNumberOfPolys(), explicitOut->GetNumberOfPolys());
+  ASSERT_EQ(out->GetNumberOfPoints(), explicitOut->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(out->GetPoint(i)[k], explicitOut->GetPoint(i)[k]) << "point " << i;
+  vtkNew<vtkIdList> corners, explicitCorners;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, corners);
+    explicitOut->GetCellPoints(c, explicitCorners);
+    ASSERT_EQ(corners->GetNumberOfIds(), explicitCorners->GetNumberOfIds()) << "cell " << c;
+    for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+      ASSERT_EQ(corners->GetId(k), explicitCorners->GetId(k)) << "cell " << c;
+  }
   EXPECT_EQ(ql::test::fieldValue(out, arrays::Objective),
     ql::test::fieldValue(chain.matching->GetOutput(), arrays::Objective));
   EXPECT_EQ(ql::test::stringField(out, arrays::Status), "Optimal");
