@@ -131,4 +131,6 @@ TEST(SharpEdgeGuard, WithoutStayingPointsTheGuardChangesNothing)
   options.sharpEdgeAngle = 35;
   ql::smoothOnSurface(r.mesh, r.positions, with.mesh, with.where, with.movable, options, nullptr);
   EXPECT_EQ(with.mesh.points, without.mesh.points);
+  // Not because nothing moved: the smoothing did change the squeezed remesh.
+  EXPECT_NE(without.mesh.points, squeezed(r).mesh.points);
 }
