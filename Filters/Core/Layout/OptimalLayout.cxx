@@ -135,7 +135,10 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
   // first report: one report between them (no figures yet; an abort stops the solve at once).
   if (options.matching.progress)
     options.matching.progress(MatchingProgress());
-  MatchingProblem problem = makeMatchingProblem(mesh, graph, options.alpha);
+  // The problem lives only in this call, within the graph's lifetime: its conflict index reads
+  // the graph's pieces instead of copying them (~70 MB at 1 M quads, issue 12).
+  MatchingProblem problem =
+    makeMatchingProblem(mesh, graph, options.alpha, PieceStorage::ReferenceGraph);
   for (int round = 0;; ++round)
   {
     result.matching = solveConstrainedMatching(problem, options.matching);
@@ -147,7 +150,7 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
       layoutOf(base);
       return result;
     }
-    // The conflict index (a copy of every piece: ~120 MB at 1 M quads) is not needed while the
+    // The conflict index (every piece's exemptions, passages, partners) is not needed while the
     // per-face layout is built and checked, the stage's memory peak: free it first, rebuild it
     // only for a no-good round (rare; the same index, so the same solves).
     problem.conflictsAmong = nullptr;
@@ -158,7 +161,8 @@ OptimalLayoutResult optimiseLayout(const QuadMesh& mesh,
       return result;
     if (round == options.maximumNoGoodRounds)
       break;
-    const MatchingProblem rebuilt = makeMatchingProblem(mesh, graph, options.alpha);
+    const MatchingProblem rebuilt =
+      makeMatchingProblem(mesh, graph, options.alpha, PieceStorage::ReferenceGraph);
     problem.conflictsAmong = rebuilt.conflictsAmong;
     problem.allConflicts = rebuilt.allConflicts;
     const auto rows = noGoodRows(graph, result.check, result.matching.selectedEdges);

@@ -290,29 +290,32 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh,
 }
 
 //------------------------------------------------------------------------------
-ConflictIndex::ConflictIndex(const QuadMesh& mesh, const PortGraph& graph)
+ConflictIndex::ConflictIndex(const QuadMesh& mesh, const PortGraph& graph, PieceStorage storage)
 {
   const int numberOfEdges = static_cast<int>(graph.edges.size());
   firstPiece_.reserve(numberOfEdges + 1);
-  // Every piece of G once (~4 M at 1 M quads): reserved, so that growing the copies does not
-  // move them again (memmove and page faults in the matching stage's profile, issue 12).
   size_t numberOfPieces = 0;
   for (const PortGraphEdge& edge : graph.edges)
     numberOfPieces += edge.pieces.size();
-  pieces_.reserve(numberOfPieces);
+  // Every piece of G once (~1.4 M at 1 M quads): reserved, so that growing the copies does not
+  // move them again (memmove and page faults in the matching stage's profile, issue 12).
+  if (storage == PieceStorage::Copy)
+    ownedPieces_.reserve(numberOfPieces);
   exemptions_.reserve(numberOfPieces);
-  edgeOfPiece_.reserve(numberOfPieces);
   for (int id = 0; id < numberOfEdges; ++id)
   {
-    firstPiece_.push_back(static_cast<int>(pieces_.size()));
-    for (int k = 0; k < static_cast<int>(graph.edges[id].pieces.size()); ++k)
-    {
-      pieces_.push_back(graph.edges[id].pieces[k]);
+    firstPiece_.push_back(static_cast<int>(exemptions_.size()));
+    const std::vector<SeparatrixPiece>& pieces = graph.edges[id].pieces;
+    if (storage == PieceStorage::Copy)
+      ownedPieces_.insert(ownedPieces_.end(), pieces.begin(), pieces.end());
+    for (int k = 0; k < static_cast<int>(pieces.size()); ++k)
       exemptions_.push_back(pieceExemptions(mesh, graph, id, k));
-      edgeOfPiece_.push_back(id);
-    }
   }
-  firstPiece_.push_back(static_cast<int>(pieces_.size()));
+  firstPiece_.push_back(static_cast<int>(exemptions_.size()));
+  piecesOfEdge_.resize(numberOfEdges);
+  for (int id = 0; id < numberOfEdges; ++id)
+    piecesOfEdge_[id] = storage == PieceStorage::Copy ? ownedPieces_.data() + firstPiece_[id]
+                                                      : graph.edges[id].pieces.data();
   passages_.resize(numberOfEdges);
   for (int id = 0; id < numberOfEdges; ++id)
     passages_[id] = vertexPassages(mesh, graph, id);
@@ -340,8 +343,10 @@ ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelect
   // Bucket the selected pieces by (face, family): only pieces in one bucket can meet.
   struct Item
   {
-    int face, family, piece;
+    int face, family, piece, edge; ///< piece: its number (firstPiece_) among all pieces
   };
+  const auto segment = [this](const Item& item) -> const SeparatrixPiece&
+  { return piecesOfEdge_[item.edge][item.piece - firstPiece_[item.edge]]; };
   std::vector<Item> items;
   size_t numberOfItems = 0;
   for (const int e : selected)
@@ -352,7 +357,10 @@ ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelect
   {
     QL_ASSERT(e >= 0 && e < numberOfEdges(), "edge id " << e << " out of range");
     for (int k = firstPiece_[e]; k < firstPiece_[e + 1]; ++k)
-      items.push_back({ pieces_[k].face, pieces_[k].family, k });
+    {
+      const SeparatrixPiece& piece = piecesOfEdge_[e][k - firstPiece_[e]];
+      items.push_back({ piece.face, piece.family, k, e });
+    }
   }
   std::sort(items.begin(),
     items.end(),
@@ -368,10 +376,11 @@ ConflictPairs ConflictIndex::conflictsAmong(const std::vector<int>& sortedSelect
     for (size_t i = begin; i < end; ++i)
       for (size_t j = i + 1; j < end; ++j)
       {
-        const int p = items[i].piece, q = items[j].piece;
-        if (edgeOfPiece_[p] != edgeOfPiece_[q] &&
-          piecesConflict(pieces_[p], exemptions_[p], pieces_[q], exemptions_[q]))
-          result.push_back(ordered(edgeOfPiece_[p], edgeOfPiece_[q]));
+        const Item& p = items[i];
+        const Item& q = items[j];
+        if (p.edge != q.edge &&
+          piecesConflict(segment(p), exemptions_[p.piece], segment(q), exemptions_[q.piece]))
+          result.push_back(ordered(p.edge, q.edge));
       }
     begin = end;
   }

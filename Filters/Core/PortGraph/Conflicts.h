@@ -80,13 +80,27 @@ ConflictSets enumerateConflicts(const QuadMesh& mesh,
   const MemoryBudget& memory = {},
   const ProgressCallback& progress = ProgressCallback());
 
-/// The lazy query the solver needs (DESIGN §4–5). Built once from a graph; keeps its own copy
-/// of what it needs (no reference to the mesh or graph), so it can outlive both.
+/// How a ConflictIndex holds the graph's pieces (SeparatrixPiece, 48 bytes each).
+enum class PieceStorage
+{
+  Copy,          ///< its own copy: the index may outlive the graph
+  ReferenceGraph ///< the graph's own: the graph must outlive the index, unchanged
+};
+
+/// The lazy query the solver needs (DESIGN §4–5). Built once from a graph; never refers to the
+/// mesh; keeps its own copy of the graph's pieces (PieceStorage::Copy, so it can outlive both)
+/// or reads them from the graph (ReferenceGraph: at 1 M quads the copy is ~70 MB of the
+/// matching stage's peak, issue 12).
 class ConflictIndex
 {
 public:
   /// Cost: O(total pieces + C_diag + C_flat), plus the C_diag and C_flat enumerations.
-  ConflictIndex(const QuadMesh& mesh, const PortGraph& graph);
+  ConflictIndex(const QuadMesh& mesh,
+    const PortGraph& graph,
+    PieceStorage storage = PieceStorage::Copy);
+  /// Not copyable: piecesOfEdge_ may point into ownedPieces_.
+  ConflictIndex(const ConflictIndex&) = delete;
+  ConflictIndex& operator=(const ConflictIndex&) = delete;
 
   int numberOfEdges() const { return static_cast<int>(firstPiece_.size()) - 1; }
 
@@ -100,10 +114,10 @@ public:
   ConflictPairs allConflicts() const;
 
 private:
-  std::vector<SeparatrixPiece> pieces_;
-  std::vector<PieceExemptions> exemptions_;
-  std::vector<int> edgeOfPiece_;
-  std::vector<int> firstPiece_; ///< per edge, into pieces_, plus one past the end
+  std::vector<SeparatrixPiece> ownedPieces_;         ///< PieceStorage::Copy: every piece
+  std::vector<const SeparatrixPiece*> piecesOfEdge_; ///< per edge: its first piece
+  std::vector<PieceExemptions> exemptions_;          ///< per piece (numbered by firstPiece_)
+  std::vector<int> firstPiece_; ///< per edge, the number of its first piece, plus the total
   std::vector<std::vector<int>> diagonalAndFlatPartners_; ///< per edge, sorted
   std::vector<std::vector<VertexPassage>> passages_;      ///< per edge (vertexPassages)
 };

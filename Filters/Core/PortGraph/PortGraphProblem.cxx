@@ -27,9 +27,13 @@ MatchingProblem makeMatchingProblem(const PortGraph& graph,
 }
 
 //------------------------------------------------------------------------------
-MatchingProblem makeMatchingProblem(const QuadMesh& mesh, const PortGraph& graph, double alpha)
+MatchingProblem makeMatchingProblem(const QuadMesh& mesh,
+  const PortGraph& graph,
+  double alpha,
+  PieceStorage storage)
 {
-  return makeMatchingProblem(graph, alpha, std::make_shared<const ConflictIndex>(mesh, graph));
+  return makeMatchingProblem(
+    graph, alpha, std::make_shared<const ConflictIndex>(mesh, graph, storage));
 }
 
 } // namespace ql

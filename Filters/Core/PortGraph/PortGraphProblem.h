@@ -18,8 +18,13 @@ MatchingProblem makeMatchingProblem(const PortGraph& graph,
   double alpha,
   std::shared_ptr<const ConflictIndex> conflicts);
 
-/// Convenience: builds the ConflictIndex of `graph` too. Cost: that of ConflictIndex.
-MatchingProblem makeMatchingProblem(const QuadMesh& mesh, const PortGraph& graph, double alpha);
+/// Convenience: builds the ConflictIndex of `graph` too. Cost: that of ConflictIndex. With
+/// PieceStorage::ReferenceGraph the problem's conflict callbacks read `graph`, which must then
+/// outlive them.
+MatchingProblem makeMatchingProblem(const QuadMesh& mesh,
+  const PortGraph& graph,
+  double alpha,
+  PieceStorage storage = PieceStorage::Copy);
 
 } // namespace ql
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -328,8 +329,14 @@ TEST(Conflicts, LazyQueryAgreesWithFullEnumeration)
     SCOPED_TRACE(name);
     const Built b = build(polygons);
     const ConflictPairs all = ql::enumerateConflicts(b.mesh, b.graph).all();
-    const ql::ConflictIndex index(b.mesh, b.graph);
-    EXPECT_EQ(index.allConflicts(), all);
+    // Both storages answer alike: the copy from a graph destroyed before the queries, the
+    // reference from the graph itself.
+    auto copied = std::make_unique<Built>(build(polygons));
+    const ql::ConflictIndex copy(copied->mesh, copied->graph, ql::PieceStorage::Copy);
+    copied.reset();
+    const ql::ConflictIndex reference(b.mesh, b.graph, ql::PieceStorage::ReferenceGraph);
+    EXPECT_EQ(copy.allConflicts(), all);
+    EXPECT_EQ(reference.allConflicts(), all);
     const int numberOfEdges = static_cast<int>(b.graph.edges.size());
     for (int round = 0; round < 30; ++round)
     {
@@ -345,7 +352,8 @@ TEST(Conflicts, LazyQueryAgreesWithFullEnumeration)
       for (const auto& pair : all)
         if (chosen.count(pair.first) && chosen.count(pair.second))
           expected.push_back(pair);
-      EXPECT_EQ(index.conflictsAmong(selected), expected) << "seed " << seed;
+      EXPECT_EQ(copy.conflictsAmong(selected), expected) << "seed " << seed;
+      EXPECT_EQ(reference.conflictsAmong(selected), expected) << "seed " << seed;
     }
   }
 }
