@@ -476,6 +476,10 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, this->GridResolution);
     addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
     writeLabelledInput(input, mesh, layout, labelled);
+    writeArcs(mesh, geometry, layout, arcs);
+    // The per-face layout (~160 MB at 1 M quads) is not needed by the quality measures, which
+    // add theirs on the input's size: freed first, so that the two do not add up (issue 12).
+    handed.reset();
     this->UpdateProgress(0.8);
     // Element quality of both, side by side (Verdict through vtkMeshQuality).
     vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
@@ -483,7 +487,6 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkQuadElementQuality::AddToFieldData(
       fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
     this->UpdateProgress(0.9);
-    writeArcs(mesh, geometry, layout, arcs);
     vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
     vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
     vtkPolyData::GetData(outputVector, 2)->ShallowCopy(labelled);
