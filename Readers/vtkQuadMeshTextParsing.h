@@ -14,6 +14,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTypeInt32Array.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -22,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <new>
 #include <string>
 #include <string_view>
@@ -305,6 +307,35 @@ public:
     this->Size = this->Capacity = 0;
   }
 
+  /// Hands the values to `array` as 32-bit integers (each must fit) and leaves this buffer
+  /// empty. Narrowed in place: value i is read before its four bytes at 4 i are written over
+  /// (4 i <= 8 i), then realloc gives the upper half back; no second block.
+  void MoveNarrowedTo(vtkTypeInt32Array* array)
+  {
+    static_assert(sizeof(T) == 8, "narrows 64-bit values");
+    array->SetNumberOfComponents(1);
+    if (this->Size == 0)
+    {
+      array->SetNumberOfTuples(0);
+      return;
+    }
+    char* bytes = reinterpret_cast<char*>(this->Data);
+    for (std::size_t i = 0; i < this->Size; ++i)
+    {
+      T wide;
+      std::memcpy(&wide, bytes + i * sizeof(T), sizeof(T));
+      const vtkTypeInt32 narrow = static_cast<vtkTypeInt32>(wide);
+      std::memcpy(bytes + i * sizeof(vtkTypeInt32), &narrow, sizeof(vtkTypeInt32));
+    }
+    void* fitted = std::realloc(this->Data, this->Size * sizeof(vtkTypeInt32));
+    array->SetArray(static_cast<vtkTypeInt32*>(fitted ? fitted : static_cast<void*>(this->Data)),
+      static_cast<vtkIdType>(this->Size),
+      0,
+      vtkTypeInt32Array::VTK_DATA_ARRAY_FREE);
+    this->Data = nullptr;
+    this->Size = this->Capacity = 0;
+  }
+
 private:
   T* Data = nullptr;
   std::size_t Size = 0;
@@ -325,20 +356,33 @@ struct PolygonSoup
   void EndPolygon() { this->Offsets.push_back(static_cast<vtkIdType>(this->Connectivity.size())); }
 
   /// Moves the arrays into `output` (no copy; the soup is empty afterwards): double-precision
-  /// points in file order, polygons in file order.
+  /// points in file order, polygons in file order. The polygons in 32-bit storage when every id
+  /// fits (below ~500 M quads): it lives through the whole pipeline, and halving it saves 20 MB
+  /// at 1 M quads (issue 12).
   void CopyTo(vtkPolyData* output)
   {
+    const vtkIdType numberOfPoints = this->NumberOfPoints();
     vtkNew<vtkDoubleArray> coordinates;
     this->Coordinates.MoveTo(coordinates.Get(), 3);
     vtkNew<vtkPoints> points;
     points->SetData(coordinates);
 
-    vtkNew<vtkIdTypeArray> offsets;
-    this->Offsets.MoveTo(offsets.Get(), 1);
-    vtkNew<vtkIdTypeArray> connectivity;
-    this->Connectivity.MoveTo(connectivity.Get(), 1);
     vtkNew<vtkCellArray> polygons;
-    polygons->SetData(offsets, connectivity);
+    const vtkIdType limit = std::numeric_limits<vtkTypeInt32>::max();
+    if (numberOfPoints <= limit && static_cast<vtkIdType>(this->Connectivity.size()) <= limit)
+    {
+      vtkNew<vtkTypeInt32Array> offsets, connectivity;
+      this->Offsets.MoveNarrowedTo(offsets.Get());
+      this->Connectivity.MoveNarrowedTo(connectivity.Get());
+      polygons->SetData(offsets, connectivity);
+    }
+    else
+    {
+      vtkNew<vtkIdTypeArray> offsets, connectivity;
+      this->Offsets.MoveTo(offsets.Get(), 1);
+      this->Connectivity.MoveTo(connectivity.Get(), 1);
+      polygons->SetData(offsets, connectivity);
+    }
 
     output->Initialize();
     output->SetPoints(points);

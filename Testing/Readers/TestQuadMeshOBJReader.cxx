@@ -68,6 +68,8 @@ void expectGrid(const ReadOutcome& outcome)
   ASSERT_TRUE(outcome.succeeded()) << outcome.errors;
   EXPECT_EQ(outcome.output->GetNumberOfPoints(), 9);
   EXPECT_EQ(outcome.output->GetNumberOfPolys(), 4);
+  // Narrowed to 32-bit storage in place (every id fits): the same polygons.
+  EXPECT_FALSE(outcome.output->GetPolys()->IsStorage64Bit());
   EXPECT_EQ(ql::readertest::polygonsOf(outcome.output), gridQuads);
   EXPECT_EQ(ql::readertest::pointsOf(outcome.output)[5], (std::array<double, 3>{ 2, 1, 0 }));
 }

@@ -4,6 +4,7 @@
 
 #include "vtkQuadMeshOFFReader.h"
 
+#include <vtkCellArray.h>
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
@@ -73,7 +74,9 @@ ReadOutcome readOFF(const ScratchDirectory& dir, const std::string& name, const 
 TEST(vtkQuadMeshOFFReader, ReadsCube)
 {
   ScratchDirectory dir;
-  expectCube(readOFF(dir, "cube.off", cube()));
+  const ReadOutcome outcome = readOFF(dir, "cube.off", cube());
+  expectCube(outcome);
+  EXPECT_FALSE(outcome.output->GetPolys()->IsStorage64Bit()); // every id fits in 32 bits
 }
 
 TEST(vtkQuadMeshOFFReader, CountsOnTheHeaderLine)
