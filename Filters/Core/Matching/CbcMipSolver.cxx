@@ -213,6 +213,9 @@ public:
       arguments.insert(
         arguments.end(), { "-probing", "off", "-gomory", "off", "-heuristics", "off" });
     }
+    // CglZeroHalf keeps a cut list of ~76 MB at 1 M quads (the matching stage's largest
+    // allocation, issue 12).
+    arguments.insert(arguments.end(), { "-zeroHalfCuts", "off" });
     if (threads_ > 1)
     {
       arguments.insert(arguments.end(), { "-threads", threads.c_str() });
