@@ -245,6 +245,9 @@ void StagePipeline::runMatching(double epsilon)
 void StagePipeline::runRemesh(double epsilon)
 {
   runMatching(epsilon);
+  // The graph's own output (a point per piece end, ~40 MB at 1 M quads) feeds the matching only:
+  // released before the remesh's memory peak (issue 12); a matching run again rebuilds it.
+  graphBuilder_->GetOutput(1)->ReleaseData();
   timedUpdate(remesher_, "layout and remesh");
 }
 
