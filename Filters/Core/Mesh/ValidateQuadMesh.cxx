@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 namespace ql
 {
@@ -18,18 +19,33 @@ namespace
 {
 constexpr int numberOfProblemKinds = static_cast<int>(ProblemKind::NonFiniteCoordinate) + 1;
 
-/// A polygon side, keyed by its undirected edge.
+/// A polygon side, keyed by its undirected edge. 16 bytes (was 24 with both corner slots: 32 MB
+/// of the validation's peak at 1 M quads, issue 12): the slots follow from the side's index in
+/// its face and the face's first slot (cornerSlot).
 struct SideUse
 {
   int low, high; ///< point ids, low < high
   int face;
-  bool forward;              ///< runs low -> high in the face
-  int lowCorner, highCorner; ///< corner slots (running over the usable faces' corners)
+  int sideAndDirection; ///< 2 · (index i of the side, from corner i to i + 1) + (runs low -> high)
+  bool forward() const { return (sideAndDirection & 1) != 0; }
+  int side() const { return sideAndDirection >> 1; }
   bool operator<(const SideUse& o) const
   {
-    return std::tie(low, high, face, forward) < std::tie(o.low, o.high, o.face, o.forward);
+    return std::make_tuple(low, high, face, forward()) <
+      std::make_tuple(o.low, o.high, o.face, o.forward());
   }
 };
+
+/// Corner slots (running over the usable faces' corners, face by face) of a side's two ends:
+/// the one at its low point and the one at its high point.
+std::pair<int, int> cornerSlots(const SideUse& s,
+  const PolygonMesh& mesh,
+  const std::vector<int>& firstSlot)
+{
+  const int size = static_cast<int>(mesh.polygons[s.face].size());
+  const int from = firstSlot[s.face] + s.side(), to = firstSlot[s.face] + (s.side() + 1) % size;
+  return s.forward() ? std::make_pair(from, to) : std::make_pair(to, from);
+}
 
 class ReportBuilder
 {
@@ -276,7 +292,9 @@ struct EdgeScan
 /// A counting sort on the low point, then each point's few sides sorted in place: the order of
 /// std::sort (the keys are distinct: a usable face has distinct points, so distinct sides) in
 /// linear time; std::sort of the whole list was the validation's largest cost at 1 M quads.
-std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char>& usable)
+std::vector<SideUse> sortedSides(const PolygonMesh& mesh,
+  const std::vector<char>& usable,
+  std::vector<int>& firstSlot)
 {
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
   std::vector<int> start(mesh.points.size() + 1, 0);
@@ -292,6 +310,7 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char
   for (size_t p = 1; p < start.size(); ++p)
     start[p] += start[p - 1];
   std::vector<SideUse> sides(start.back());
+  firstSlot.assign(numberOfFaces, -1);
   int slot = 0;
   for (int f = 0; f < numberOfFaces; ++f)
   {
@@ -299,13 +318,11 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh, const std::vector<char
       continue;
     const std::vector<int>& polygon = mesh.polygons[f];
     const int size = static_cast<int>(polygon.size());
+    firstSlot[f] = slot;
     for (int i = 0; i < size; ++i)
     {
       const int a = polygon[i], b = polygon[(i + 1) % size];
-      const int ca = slot + i, cb = slot + (i + 1) % size;
-      sides[start[std::min(a, b)]++] = {
-        std::min(a, b), std::max(a, b), f, a < b, a < b ? ca : cb, a < b ? cb : ca
-      };
+      sides[start[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), f, 2 * i + (a < b) };
     }
     slot += size;
   }
@@ -384,7 +401,8 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
 {
   // The validation's longest step: progress between its parts, as [0.3, 0.7] of the whole.
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
-  std::vector<SideUse> sides = sortedSides(mesh, usable);
+  std::vector<int> firstSlot;
+  std::vector<SideUse> sides = sortedSides(mesh, usable, firstSlot);
   reportProgress(progress, 0.4);
   EdgeScan scan;
   std::vector<std::tuple<int, int, bool>> manifoldEdges;
@@ -408,9 +426,11 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
       const SideUse& s = sides[k];
       const SideUse& t = sides[k + 1];
       const int a = s.low, b = s.high;
-      scan.fans.unite(cornerOfSlot[s.lowCorner], cornerOfSlot[t.lowCorner]);
-      scan.fans.unite(cornerOfSlot[s.highCorner], cornerOfSlot[t.highCorner]);
-      const bool sameDirection = s.forward == t.forward;
+      const auto [sLow, sHigh] = cornerSlots(s, mesh, firstSlot);
+      const auto [tLow, tHigh] = cornerSlots(t, mesh, firstSlot);
+      scan.fans.unite(cornerOfSlot[sLow], cornerOfSlot[tLow]);
+      scan.fans.unite(cornerOfSlot[sHigh], cornerOfSlot[tHigh]);
+      const bool sameDirection = s.forward() == t.forward();
       manifoldEdges.emplace_back(s.face, t.face, sameDirection);
       if (sameDirection)
       {
@@ -428,6 +448,7 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
   }
   reportProgress(progress, 0.6);
   std::vector<SideUse>().swap(sides); // not needed any more: lower the peak
+  std::vector<int>().swap(firstSlot);
   scan.neighbours = FaceNeighbours::fromEdges(numberOfFaces, manifoldEdges);
   reportProgress(progress, 0.65);
   std::vector<int> componentOfFace;
