@@ -37,6 +37,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkQuadLayoutRemesher);
 
@@ -410,16 +411,17 @@ bool remeshOptionsOfInputs(vtkQuadLayoutRemesher* filter,
 
 /// The three outputs of a remesh, in progress [0.7, 0.9]: 0 the remeshed mesh with the layout's
 /// and the elements' figures (both meshes') in its field data, 1 the layout's arcs, 2 the input
-/// labelled by layout patch.
+/// labelled by layout patch. The layout is freed once the arcs are written.
 void writeOutputs(vtkQuadLayoutRemesher* filter,
   vtkPolyData* input,
   vtkPolyData* selection,
   const vtkQuadMeshCore& core,
-  const ql::Layout& layout,
+  std::shared_ptr<const ql::Layout> handed,
   const ql::RemeshResult& remeshed,
   bool nothingToOptimise,
   vtkInformationVector* outputVector)
 {
+  const ql::Layout& layout = *handed;
   vtkNew<vtkPolyData> result, arcs, labelled;
   writeRemeshed(remeshed, result);
   filter->UpdateProgress(0.75);
@@ -430,6 +432,10 @@ void writeOutputs(vtkQuadLayoutRemesher* filter,
   vtkQuadLayoutFieldData::AddInt(fields, arrays::GridResolution, filter->GetGridResolution());
   addPatchShapes(fields, remeshed, static_cast<int>(layout.patches.size()));
   writeLabelledInput(input, core.mesh, layout, labelled);
+  writeArcs(core.mesh, core.geometry, layout, arcs);
+  // The per-face layout (~160 MB at 1 M quads) is not needed by the quality measures, which
+  // add theirs on the input's size: freed first, so that the two do not add up (issue 12).
+  handed.reset();
   filter->UpdateProgress(0.8);
   // Element quality of both, side by side (Verdict through vtkMeshQuality).
   vtkQuadElementQuality::AddToFieldData(fields, vtkQuadElementQuality::Measure(result), "");
@@ -437,7 +443,6 @@ void writeOutputs(vtkQuadLayoutRemesher* filter,
   vtkQuadElementQuality::AddToFieldData(
     fields, vtkQuadElementQuality::Measure(labelled), arrays::InputPrefix);
   filter->UpdateProgress(0.9);
-  writeArcs(core.mesh, core.geometry, layout, arcs);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(result);
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(arcs);
   vtkPolyData::GetData(outputVector, 2)->ShallowCopy(labelled);
@@ -514,7 +519,7 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     bool nothingToOptimise = false;
-    const std::shared_ptr<const ql::Layout> kept =
+    std::shared_ptr<const ql::Layout> kept =
       layoutToRemesh(this, *core, selection, records, nothingToOptimise);
     const ql::Layout& layout = *kept;
     this->UpdateProgress(0.3);
@@ -536,7 +541,9 @@ int vtkQuadLayoutRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     if (remeshed.status == ql::RemeshStatus::PassedThrough)
       vtkWarningMacro(<< remeshed.message);
     this->UpdateProgress(0.7);
-    writeOutputs(this, input, selection, *core, layout, remeshed, nothingToOptimise, outputVector);
+    // The layout is handed over: writeOutputs frees it as soon as the arcs are written.
+    writeOutputs(
+      this, input, selection, *core, std::move(kept), remeshed, nothingToOptimise, outputVector);
   }
   catch (const ql::PortGraphRecordError& e)
   {
