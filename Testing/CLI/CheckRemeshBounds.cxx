@@ -87,8 +87,10 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // inverted, kept, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
     // 0.25 h short: area p99/p1 752, the smallest mostly in patch 127 (taper 1.77), aspect 4.44,
     // the thinnest in patch 128 (taper 84.5), faces -15 %; the uncut layout misses 4 bounds.
+    // With a crease skip's cost graded by its deviation (FeatureGlue.h's setPieceCosts) the same
+    // layout glues to area p99/p1 510, aspect 4.12, faces -15 %.
     { "torus_f30000_s0.obj@0", { { "area", "taper" }, { "aspect", "taper" } } },
-    // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
+    // Glued 7.11 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
     // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
     // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
     // leaves element sides between 0.4 and 1.5 h, and their products spread the areas.

@@ -53,13 +53,6 @@ foreach (mesh IN ITEMS torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
   quadlayout_bounds_run_test(Epsilon005 epsilon005 ${mesh}
     "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj" --epsilon 0.05 --time-limit 3)
 endforeach ()
-# Issue 15's criterion on the same default-path runs, where a mesh keeps >= 99 % of its
-# sharp-edge samples and no other test asserts it (the CAD meshes' own runs: RemeshFeatures*).
-# qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved crease pieces
-# (a skip cost 4), 99.0 % at 6 (FeatureGlue.h's setPieceCosts) on the layout of 281 patches. The
-# matching's probing (issue 13) picks another optimum of the same objective (878, 287 patches),
-# on which 1210 of the 1230 samples are kept (98.4 %): below issue 15's 99 %, asserted at 98 % so
-# that it cannot slide further unnoticed (a skip cost of 7 loses qm_neptune's glue).
 # crane_blub_quad at the true defaults (ε = 0): its glued remesh (98.9 % kept) had 23 poor
 # elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
 # two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
@@ -72,11 +65,24 @@ quadlayout_cli_test(SharpEdgesKeptDefault.crane_blub_quad EXIT 0 NEEDS "${input}
   REGEX "kept: [0-9]+")
 set_tests_properties(CLI.SharpEdgesKeptDefault.crane_blub_quad PROPERTIES
   FIXTURES_REQUIRED default-crane_blub_quad)
-foreach (mesh IN ITEMS qex_bunny)
-  set(input "${shared_real}/${mesh}.obj")
+# Issue 15's criterion on the same default-path runs, on every mesh with sharp edges that keeps
+# >= 99 % of their samples and no other test asserts it there (the CAD meshes' own runs:
+# RemeshFeatures*). qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved
+# crease pieces (a skip cost 4), 99.0 % at 6 on its layout of 281 patches, 98.4 % on that of 287
+# (the matching's probing, issue 13, picks another optimum of the same objective 878); with a
+# skip's cost graded by how far it cuts the crease (FeatureGlue.h's setPieceCosts) 99.4 %.
+foreach (mesh IN ITEMS osd_catmark_pawn osd_catmark_torus qex_botijo_miq qex_botijo_quadcover
+    qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
+    cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0
+    suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0)
+  if (mesh IN_LIST default_real)
+    set(input "${shared_real}/${mesh}.obj")
+  else ()
+    set(input "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj")
+  endif ()
   quadlayout_cli_test(SharpEdgesKeptDefault.${mesh} EXIT 0 NEEDS "${input}"
     COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-      "${out}-default-${mesh}/remeshed.obj" --min 0.98
+      "${out}-default-${mesh}/remeshed.obj" --min 0.99
     REGEX "kept: [0-9]+")
   set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
     FIXTURES_REQUIRED default-${mesh})

@@ -148,16 +148,23 @@ void setPieceCosts(GluePiece& piece,
                      positions[mesh.tail(hs[k - 1])],
                      positions[mesh.tip(hs[k])]) > tolerance;
   piece.skippable = 0;
-  if (piece.curved)
-    for (const auto& [vertex, deviation] : skipOrder(hs, mesh, positions, tolerance))
-    {
-      (void)vertex;
-      if (deviation > tolerance)
-        break;
-      ++piece.skippable;
-    }
-  piece.fewerCost = piece.curved ? 6.0 : 2.0;
+  piece.skipCosts.clear();
+  piece.fewerCost = 2.0;
   piece.moreCost = 2.0;
+  if (!piece.curved)
+    return;
+  double cost = 0;
+  for (const auto& [vertex, deviation] : skipOrder(hs, mesh, positions, tolerance))
+  {
+    (void)vertex;
+    if (deviation <= tolerance && piece.skipCosts.size() == size_t(piece.skippable))
+      ++piece.skippable;
+    // Tolerances beyond the first (a vertex at 2 tolerances keeps its edges' middles: 4).
+    const double beyond =
+      deviation <= tolerance ? 0.0 : (tolerance > 0 ? deviation / tolerance - 1 : 3.0);
+    cost = std::max(cost, 2.0 + 2.0 * std::clamp(beyond, 0.0, 3.0));
+    piece.skipCosts.push_back(cost);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -349,11 +356,19 @@ struct GlueProgram
         // what run cuts again: it keeps the symmetric 2 (crane_blub_quad's re-cut with the
         // curved costs there went another way and fell back uncut, 95.7 -> 10.3 % kept).
         const int more = solver->addColumn(elastic ? 2 : piece.moreCost, 0, infinity, false);
-        const int fewer = solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false);
-        // The vertices a curved piece can skip within the tolerance cost 2 (skipOrder, which
-        // samplesOfPiece follows: qex_botijo_quadcover's creases have such straight stretches).
-        const int skipped = solver->addColumn(2, 0, elastic ? 0 : piece.skippable, false);
-        solver->addRow({ pieceColumn[p], more, fewer, skipped }, { 1, -1, 1, 1 }, edges, edges);
+        std::vector<int> columns{ pieceColumn[p], more };
+        std::vector<double> coefficients{ 1, -1 };
+        if (elastic || !piece.curved)
+          columns.push_back(solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false));
+        else
+          // One column per vertex a curved piece can skip, each its cost (skipOrder's order,
+          // which samplesOfPiece follows; the costs do not decrease, so the program takes them
+          // in that order): the vertices within the tolerance cost 2 (qex_botijo_quadcover's
+          // creases have such straight stretches), those beyond it more, the farther they are.
+          for (const double cost : piece.skipCosts)
+            columns.push_back(solver->addColumn(cost, 0, 1, false));
+        coefficients.resize(columns.size(), 1);
+        solver->addRow(columns, coefficients, edges, edges);
       }
     }
     chordColumn.assign(chords.segments.size(), -1);

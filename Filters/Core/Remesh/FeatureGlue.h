@@ -51,9 +51,12 @@ struct GluePiece
   /// first `skippable` vertices of skipOrder can be skipped within the tolerance.
   bool curved = false;
   int skippable = 0;
-  /// Cost per segment below / above its edge count (below: beyond `skippable` when curved).
+  /// Cost per segment below / above its edge count (below: on a straight piece).
   double fewerCost = 2;
   double moreCost = 2;
+  /// Curved: the cost of each vertex skipped, in skipOrder's order (non-decreasing, so that the
+  /// count program skips them in that order, as samplesOfPiece does).
+  std::vector<double> skipCosts;
 };
 
 /// The order in which fewer segments than edges skip the interior vertices 1 .. edges - 1 of the
@@ -67,12 +70,16 @@ std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfe
   double tolerance);
 
 /// Sets a curve piece's `curved`, `skippable` and costs for the count program: fewer segments
-/// skip input vertices, which cuts the crease by more than `tolerance` where it is curved: 6 per
-/// segment there beyond the vertices it can skip within the tolerance (each skip loses the
-/// crease's samples around that vertex; at 4 the chords of qex_bunny still took fewer segments
-/// on 13 curved pieces: 97.4 % kept, 99.0 % at 6), else 2 (a straight crease loses nothing). More
-/// segments split input edges: 2, the new quads beside the crease change its dihedral angle a
-/// little, which a crease near the feature angle does not survive.
+/// skip input vertices, which cuts a curved crease by the skip's deviation (skipOrder). A skip
+/// within `tolerance` costs 2 (a straight crease loses nothing); beyond it the merged output edge
+/// misses the skipped vertex's sample, and beyond twice the tolerance the middles of the two
+/// input edges too: 2 + 2 per tolerance of deviation beyond the first, at most 8 (4 tolerances;
+/// skipCosts). One cost of 6 for every skip beyond the tolerance (at 4 the chords of qex_bunny
+/// took fewer segments on 13 curved pieces: 97.4 % kept, 99.0 % at 6 on its layout of 281
+/// patches, 98.4 % on that of 287) spent as much on a vertex just off the crease as on one far
+/// off: graded, qex_bunny keeps 99.4 %. A single cost of 7 or more lost other glues (qm_neptune,
+/// crane_blub_quad at 10). More segments split input edges: 2, the new quads beside the crease
+/// change its dihedral angle a little, which a crease near the feature angle does not survive.
 void setPieceCosts(GluePiece& piece,
   const QuadMesh& mesh,
   const std::vector<Vec3>& positions,

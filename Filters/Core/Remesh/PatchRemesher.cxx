@@ -592,6 +592,7 @@ private:
         {
           piece.curved = false;
           piece.skippable = 0;
+          piece.skipCosts.clear();
           piece.fewerCost = piece.moreCost = 2;
         }
     }

@@ -384,8 +384,10 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
     points[vertex(k)] = points[vertex(3)] + (k - 3.0) * 4 * std::sin(0.25) * tangent;
   ql::setPieceCosts(piece, mesh, points, 1e-3);
   EXPECT_TRUE(piece.curved);
-  EXPECT_EQ(piece.fewerCost, 6);
   EXPECT_EQ(piece.skippable, 2);
+  // Its two straight skips cost 2 each; the arc's (about 0.12 off, 120 tolerances) the most, 8.
+  EXPECT_EQ(piece.skipCosts, (std::vector<double>{ 2, 2, 8, 8, 8 }));
+  EXPECT_TRUE(std::is_sorted(piece.skipCosts.begin(), piece.skipCosts.end()));
   // Fewer segments skip the straight part's vertices first, then the arc's.
   const std::vector<std::pair<int, double>> order = ql::skipOrder(row, mesh, points, 1e-3);
   ASSERT_EQ(order.size(), 5u);
@@ -401,6 +403,17 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
   single.halfedges = { row[0] };
   ql::setPieceCosts(single, mesh, points, 1e-3);
   EXPECT_FALSE(single.curved);
+  // Two edges whose middle vertex lies 2.5 tolerances off their chord: its skip loses that
+  // vertex's sample but keeps the middles of its edges (1.25 off): 2 + 2 × 1.5.
+  ql::GluePiece bent = piece;
+  bent.halfedges = { row[0], row[1] };
+  std::vector<ql::Vec3> flat = grid.points;
+  flat[vertex(1)].y() += 2.5e-3;
+  ql::setPieceCosts(bent, mesh, flat, 1e-3);
+  EXPECT_TRUE(bent.curved);
+  EXPECT_EQ(bent.skippable, 0);
+  ASSERT_EQ(bent.skipCosts.size(), 1u);
+  EXPECT_NEAR(bent.skipCosts[0], 5.0, 1e-9);
 }
 
 TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
@@ -420,12 +433,13 @@ TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
     for (ql::GluePiece& piece : pieces.pieces)
     {
       piece.curved = curved;
-      piece.fewerCost = curved ? 6 : 2;
+      // Curved: every skip far off the crease (setPieceCosts' most, 8).
+      piece.skipCosts.assign(curved ? piece.halfedges.size() - 1 : 0, 8.0);
     }
     chords.segments = { 9 };
     ASSERT_TRUE(ql::solveGlueCounts(pieces, mesh, chords, pieceSegments, why)) << why;
     // Curved: 10 costs a segment above the sizing (1) and one split edge (2) against a skipped
-    // vertex (6); straight: the sizing's 9 and one skipped vertex (2) win.
+    // vertex (8); straight: the sizing's 9 and one skipped vertex (2) win.
     EXPECT_EQ(pieceSegments, (curved ? std::vector<int>{ 10, 10 } : std::vector<int>{ 9, 9 }));
     EXPECT_EQ(chords.segments, std::vector<int>{ curved ? 10 : 9 });
   }
