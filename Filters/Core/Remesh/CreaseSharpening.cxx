@@ -32,6 +32,50 @@ Vertex inputVertexOf(const QuadMesh& input, const SurfacePoint& p)
   return invalidIndex;
 }
 
+/// The halfedge of the side of its face that `p` lies on (within 1e-9 in local coordinates),
+/// or invalidIndex: a point of the glue inside an input edge (where it splits a curve edge).
+Halfedge sideOf(const SurfacePoint& p)
+{
+  constexpr double eps = 1e-9;
+  if (p.face == invalidIndex)
+    return invalidIndex;
+  const double u = p.uv.x(), v = p.uv.y();
+  const int side = std::abs(v) < eps ? 0
+    : std::abs(u - 1) < eps          ? 1
+    : std::abs(v - 1) < eps          ? 2
+    : std::abs(u) < eps              ? 3
+                                     : -1;
+  return side < 0 ? invalidIndex : QuadMesh::halfedge(p.face, side);
+}
+
+/// The input halfedge whose edge both `a` and `b` lie on, each at one of its two vertices or
+/// inside it (either face's side), or invalidIndex.
+Halfedge inputEdgeUnder(const QuadMesh& input, const SurfacePoint& a, const SurfacePoint& b)
+{
+  const Vertex u = inputVertexOf(input, a), v = inputVertexOf(input, b);
+  if (u != invalidIndex && v != invalidIndex)
+  {
+    for (const Halfedge g : input.outgoing(u))
+      if (input.tip(g) == v)
+        return g;
+    return invalidIndex;
+  }
+  const auto ends = [&](Halfedge h)
+  {
+    const Vertex t = input.tail(h), w = input.tip(h);
+    return std::pair<Vertex, Vertex>(std::min(t, w), std::max(t, w));
+  };
+  const auto hasEnd = [&](Halfedge h, Vertex x) { return x == input.tail(h) || x == input.tip(h); };
+  if (u != invalidIndex || v != invalidIndex)
+  {
+    // One at a vertex, the other inside an edge that ends there.
+    const Halfedge h = sideOf(u != invalidIndex ? b : a);
+    return h != invalidIndex && hasEnd(h, u != invalidIndex ? u : v) ? h : invalidIndex;
+  }
+  const Halfedge h = sideOf(a), g = sideOf(b);
+  return h != invalidIndex && g != invalidIndex && ends(h) == ends(g) ? h : invalidIndex;
+}
+
 /// A quad's figures the moves must not spoil.
 struct QuadFigures
 {
@@ -107,14 +151,12 @@ std::vector<Crease> findCreases(const QuadMesh& input,
     crease.faces[1] = std::get<2>(edges[i + 1]);
     const double now =
       SharpEdgeGuard::dihedralDegrees(quads[crease.faces[0]], quads[crease.faces[1]], points);
-    // On an input feature edge sharper than the angle: as sharp as it, up to the margin.
+    // On an input feature edge sharper than the angle (all of it, or a part where the glue
+    // splits it): as sharp as it, up to the margin.
     double wanted = 0;
-    const Vertex u = inputVertexOf(input, surfacePoints[a]),
-                 v = inputVertexOf(input, surfacePoints[b]);
-    if (u != invalidIndex && v != invalidIndex)
-      for (const Halfedge g : input.outgoing(u))
-        if (input.tip(g) == v && features.isFeatureHalfedge[g])
-          wanted = dihedralAngleDegrees(input, inputPositions, g);
+    const Halfedge g = inputEdgeUnder(input, surfacePoints[a], surfacePoints[b]);
+    if (g != invalidIndex && features.isFeatureHalfedge[g])
+      wanted = dihedralAngleDegrees(input, inputPositions, g);
     if (wanted > degrees)
     {
       crease.bound = std::min(wanted, degrees + margin);

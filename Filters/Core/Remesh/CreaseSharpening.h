@@ -21,8 +21,9 @@ struct CreaseSharpening
 };
 
 /// After the glued smoothing (DESIGN §8): an output edge that lies on an input feature edge (both
-/// ends pinned at its two input vertices) whose dihedral angle is above `degrees` should be sharp
-/// too, at or above min(the input's angle, degrees + margin) between the normals of its two
+/// ends pinned at its two input vertices, or at one of them or inside it where the glue splits
+/// it: qex_botijo_quadcover 99.3 -> 99.4 % kept) whose dihedral angle is above `degrees` should be
+/// sharp too, at or above min(the input's angle, degrees + margin) between the normals of its two
 /// quads (each the cross product of its diagonals, as sharp_edges_kept.py measures). Where the
 /// output's quads beside it are shaped otherwise than the input's, its angle can fall below
 /// (qex_bunny's 36.2° edge: 30.8°; suzanne_subdiv_f2000_s0's 37.3°: 27.6°), though the edge lies
