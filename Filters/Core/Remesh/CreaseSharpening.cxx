@@ -323,9 +323,7 @@ private:
 CreaseSharpening sharpenCreases(const QuadMesh& input,
   const std::vector<Vec3>& inputPositions,
   const FeatureCurves& features,
-  PolygonMesh& output,
-  std::vector<SurfacePoint>& surfacePoints,
-  const std::vector<char>& movable,
+  const SurfaceRemesh& remesh,
   double degrees,
   double margin,
   double minimumJacobian,
@@ -333,6 +331,9 @@ CreaseSharpening sharpenCreases(const QuadMesh& input,
   double aspectGrowth,
   double areaFactor)
 {
+  PolygonMesh& output = remesh.mesh;
+  std::vector<SurfacePoint>& surfacePoints = remesh.where;
+  const std::vector<char>& movable = remesh.movable;
   CreaseSharpening result;
   if (!(degrees > 0) || features.numberOfFeatureEdges == 0)
     return result;

@@ -143,14 +143,15 @@ BoundaryPoint nearestCurvePoint(const QuadMesh& input,
 int snapToFeatureCurves(const QuadMesh& input,
   const std::vector<Vec3>& positions,
   const SlidingLines& lines,
-  PolygonMesh& mesh,
-  std::vector<SurfacePoint>& where,
-  const std::vector<char>& movable,
+  const SurfaceRemesh& remesh,
   double reach,
   double acceptedQuality)
 {
   if (!lines.hasFeatures)
     return 0;
+  PolygonMesh& mesh = remesh.mesh;
+  std::vector<SurfacePoint>& where = remesh.where;
+  const std::vector<char>& movable = remesh.movable;
   const Stars stars = buildStars(mesh);
   const std::vector<char> near = nearFeatures(input, lines);
   int snapped = 0;

@@ -19,13 +19,11 @@ namespace ql
 /// order of their ids; returns how many moved. reach 0.5: a point closer to the curve than half
 /// its shortest edge is in the row of the remesh nearest the crease (measured on the shared CAD
 /// meshes: sharp-edge samples kept 18 → 51 % on qm_rockerarm, 52 → 74 % on quadwild_joint_fine,
-/// 0.35 gave 41 and 68 %). `mesh.points` and `where` change together.
+/// 0.35 gave 41 and 68 %). `remesh.mesh.points` and `remesh.where` change together.
 int snapToFeatureCurves(const QuadMesh& input,
   const std::vector<Vec3>& positions,
   const SlidingLines& lines,
-  PolygonMesh& mesh,
-  std::vector<SurfacePoint>& where,
-  const std::vector<char>& movable,
+  const SurfaceRemesh& remesh,
   double reach = 0.5,
   double acceptedQuality = 0.5);
 

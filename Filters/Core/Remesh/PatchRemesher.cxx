@@ -696,9 +696,7 @@ private:
       sharpenCreases(glue_->input,
         glue_->positions,
         glue_->features,
-        result_.mesh,
-        result_.surfacePoints,
-        movable,
+        { result_.mesh, result_.surfacePoints, movable },
         smoothing.sharpEdgeAngle);
       return;
     }
@@ -707,9 +705,7 @@ private:
       snapToFeatureCurves(mesh_,
         positions_,
         buildSlidingLines(mesh_, &features),
-        result_.mesh,
-        result_.surfacePoints,
-        movable,
+        { result_.mesh, result_.surfacePoints, movable },
         0.5,
         options_.smoothing.acceptedQuality);
     SmoothingOptions smoothing = options_.smoothing;

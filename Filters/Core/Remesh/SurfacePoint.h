@@ -22,6 +22,16 @@ struct SurfacePoint
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();
 };
 
+/// A remesh lying on the input surface, as the passes after its placement change it (feature
+/// snapping, crease sharpening): its points and polygons, each point's surface point (the two
+/// change together) and which points may move (the others stay as placed).
+struct SurfaceRemesh
+{
+  PolygonMesh& mesh;
+  std::vector<SurfacePoint>& where;
+  const std::vector<char>& movable;
+};
+
 /// The position of `p` on the bilinear surface of `mesh` with vertex `positions`.
 Vec3 evaluateSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,

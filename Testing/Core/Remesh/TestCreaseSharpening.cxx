@@ -74,7 +74,7 @@ TEST(CreaseSharpening, QuadsBesideABluntCreaseEdgeNarrowUntilItIsSharp)
   ASSERT_LT(smallestCreaseAngle(m), 35.0) << "wide quads beside the crease should blunt it";
   const std::vector<ql::Vec3> before = m.mesh.points;
   const ql::CreaseSharpening result =
-    ql::sharpenCreases(r.mesh, r.positions, features, m.mesh, m.where, m.movable, 35);
+    ql::sharpenCreases(r.mesh, r.positions, features, { m.mesh, m.where, m.movable }, 35);
   EXPECT_EQ(result.creaseEdges, outRows);
   EXPECT_EQ(result.blunt, outRows);
   EXPECT_EQ(result.sharpened, outRows);
@@ -98,7 +98,7 @@ TEST(CreaseSharpening, HalvesOfASplitCreaseEdgeAreSharpenedToo)
   Remesh m = remesh(r, 0.75, true);
   ASSERT_LT(smallestCreaseAngle(m), 35.0);
   const ql::CreaseSharpening result =
-    ql::sharpenCreases(r.mesh, r.positions, features, m.mesh, m.where, m.movable, 35);
+    ql::sharpenCreases(r.mesh, r.positions, features, { m.mesh, m.where, m.movable }, 35);
   EXPECT_EQ(result.creaseEdges, 2 * outRows);
   EXPECT_EQ(result.blunt, 2 * outRows);
   EXPECT_EQ(result.sharpened, 2 * outRows);
@@ -109,7 +109,7 @@ TEST(CreaseSharpening, HalvesOfASplitCreaseEdgeAreSharpenedToo)
   for (char& movable : wide.movable)
     movable = 0;
   EXPECT_EQ(
-    ql::sharpenCreases(r.mesh, r.positions, features, wide.mesh, wide.where, wide.movable, 35)
+    ql::sharpenCreases(r.mesh, r.positions, features, { wide.mesh, wide.where, wide.movable }, 35)
       .creaseEdges,
     2 * outRows);
 }
@@ -122,7 +122,7 @@ TEST(CreaseSharpening, ASharpCreaseIsLeftAsItIs)
   ASSERT_GT(smallestCreaseAngle(m), 39.5);
   const std::vector<ql::Vec3> before = m.mesh.points;
   const ql::CreaseSharpening result =
-    ql::sharpenCreases(r.mesh, r.positions, features, m.mesh, m.where, m.movable, 35);
+    ql::sharpenCreases(r.mesh, r.positions, features, { m.mesh, m.where, m.movable }, 35);
   EXPECT_EQ(result.creaseEdges, outRows);
   EXPECT_EQ(result.blunt, 0);
   EXPECT_EQ(result.moves, 0);

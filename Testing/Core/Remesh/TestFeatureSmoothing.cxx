@@ -210,7 +210,7 @@ TEST(FeatureSmoothing, PointsNearTheCreaseSnapOntoIt)
     }
   const std::vector<ql::Vec3> before = output.points;
   const int snapped = ql::snapToFeatureCurves(
-    mesh, input.points, lines, output, where, std::vector<char>(before.size(), 1), 0.5, 0.0);
+    mesh, input.points, lines, { output, where, std::vector<char>(before.size(), 1) }, 0.5, 0.0);
   EXPECT_EQ(snapped, ny - 1);
   for (size_t v = 0; v < before.size(); ++v)
   {
