@@ -197,8 +197,13 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
 # creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 16.3
 # against 26.6, aspect 5.37 against 6.06), so run keeps its cut: 98.9 % of the sharp-edge samples
 # kept (97.9 % before CreaseSharpening.h), where the quality guard took the uncut layout before
-# (7.3 %). Short of 99 %: 7 samples on crease edges of 35.1-37.5° whose quads have no free point
-# that sharpens them, 4 at vertices the count skips.
+# (7.3 %). Short of 99 % (the default path gives the same remesh): 6 of its 11 lost samples come
+# from one skipped vertex (OBJ vertex 1114, as all numbers here; a curved 5-edge piece at 4
+# segments, 6.5 tolerances off; the count program's integer optimum 152 against 154 with it kept,
+# which would keep 99.3 %): the two crease edges at it and the one beside the output quad that
+# then spans two input faces; 5 on crease edges of 35.1-37.5° still blunt after
+# CreaseSharpening.h (380-529: every point of its quads pinned on curves; 564-565: one free
+# point; 87-119, split in two by the glue: 7.2° short within the pass's quality allowances).
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
   "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.985
   REJECT "uncut layout" "misses the quality bounds")

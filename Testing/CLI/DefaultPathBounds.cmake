@@ -87,3 +87,17 @@ foreach (mesh IN ITEMS osd_catmark_pawn osd_catmark_torus qex_botijo_miq qex_bot
   set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
     FIXTURES_REQUIRED default-${mesh})
 endforeach ()
+# crane_spot_quad: 360 of its 366 samples (98.4 %). The 6 lost lie on two mirrored one-edge
+# creases of 35.03° (OBJ vertices 759-762, 1888-1889) beside an input quad bent by 51° between its
+# triangles: only the normals of the two whole input quads (their diagonals' cross products) are
+# 35.03° apart; any narrower strip of that bilinear quad beside the crease is flatter (at 3/4 of
+# its width 30.8°, at 1/2 26.0°), and the remesh splits it into two rows (31.4° and 32.3° as
+# placed, 3.6° and 2.8° short after CreaseSharpening.h within its allowances; with them loosened
+# to a scaled Jacobian of 0.2, aspect 5 and area ×4 it reaches 35.03°). Asserted at 98 %.
+set(input "${shared_real}/crane_spot_quad.obj")
+quadlayout_cli_test(SharpEdgesKeptDefault.crane_spot_quad EXIT 0 NEEDS "${input}"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
+    "${out}-default-crane_spot_quad/remeshed.obj" --min 0.98
+  REGEX "kept: [0-9]+")
+set_tests_properties(CLI.SharpEdgesKeptDefault.crane_spot_quad PROPERTIES
+  FIXTURES_REQUIRED default-crane_spot_quad)
