@@ -53,18 +53,27 @@ foreach (mesh IN ITEMS torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
   quadlayout_bounds_run_test(Epsilon005 epsilon005 ${mesh}
     "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj" --epsilon 0.05 --time-limit 3)
 endforeach ()
+# Issue 15's criterion on the default-path run of MESH: at least MINIMUM of its input's
+# sharp-edge samples kept (CLI.SharpEdgesKeptDefault.MESH).
+function(quadlayout_default_kept_test mesh minimum)
+  if (mesh IN_LIST default_real)
+    set(input "${shared_real}/${mesh}.obj")
+  else ()
+    set(input "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj")
+  endif ()
+  quadlayout_cli_test(SharpEdgesKeptDefault.${mesh} EXIT 0 NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
+      "${out}-default-${mesh}/remeshed.obj" --min ${minimum}
+    REGEX "kept: [0-9]+")
+  set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
+    FIXTURES_REQUIRED default-${mesh})
+endfunction ()
 # crane_blub_quad at the true defaults (ε = 0): its glued remesh (98.9 % kept) had 23 poor
 # elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
 # two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
 # edges of the input faces nearest to them (17 edges), the glued remesh meets every bound (poor
 # 0.19 %) and keeps 84.0 %: below issue 15's 99 %, asserted at 80 % so that the re-cut is tested.
-set(input "${shared_real}/crane_blub_quad.obj")
-quadlayout_cli_test(SharpEdgesKeptDefault.crane_blub_quad EXIT 0 NEEDS "${input}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.80
-  REGEX "kept: [0-9]+")
-set_tests_properties(CLI.SharpEdgesKeptDefault.crane_blub_quad PROPERTIES
-  FIXTURES_REQUIRED default-crane_blub_quad)
+quadlayout_default_kept_test(crane_blub_quad 0.80)
 # Issue 15's criterion on the same default-path runs, on every mesh with sharp edges that keeps
 # >= 99 % of their samples and no other test asserts it there (the CAD meshes' own runs:
 # RemeshFeatures*). qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved
@@ -75,17 +84,7 @@ foreach (mesh IN ITEMS osd_catmark_pawn osd_catmark_torus qex_botijo_miq qex_bot
     qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0
     suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0)
-  if (mesh IN_LIST default_real)
-    set(input "${shared_real}/${mesh}.obj")
-  else ()
-    set(input "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/${mesh}.obj")
-  endif ()
-  quadlayout_cli_test(SharpEdgesKeptDefault.${mesh} EXIT 0 NEEDS "${input}"
-    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-      "${out}-default-${mesh}/remeshed.obj" --min 0.99
-    REGEX "kept: [0-9]+")
-  set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
-    FIXTURES_REQUIRED default-${mesh})
+  quadlayout_default_kept_test(${mesh} 0.99)
 endforeach ()
 # crane_spot_quad: 360 of its 366 samples (98.4 %). The 6 lost lie on two mirrored one-edge
 # creases of 35.03° (OBJ vertices 759-762, 1888-1889) beside an input quad bent by 51° between its
@@ -94,10 +93,4 @@ endforeach ()
 # its width 30.8°, at 1/2 26.0°), and the remesh splits it into two rows (31.4° and 32.3° as
 # placed, 3.6° and 2.8° short after CreaseSharpening.h within its allowances; with them loosened
 # to a scaled Jacobian of 0.2, aspect 5 and area ×4 it reaches 35.03°). Asserted at 98 %.
-set(input "${shared_real}/crane_spot_quad.obj")
-quadlayout_cli_test(SharpEdgesKeptDefault.crane_spot_quad EXIT 0 NEEDS "${input}"
-  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-    "${out}-default-crane_spot_quad/remeshed.obj" --min 0.98
-  REGEX "kept: [0-9]+")
-set_tests_properties(CLI.SharpEdgesKeptDefault.crane_spot_quad PROPERTIES
-  FIXTURES_REQUIRED default-crane_spot_quad)
+quadlayout_default_kept_test(crane_spot_quad 0.98)

@@ -321,6 +321,42 @@ struct GlueProgram
   std::vector<std::pair<int, int>> slackOfArc; ///< elastic: per arc (surplus, deficit), or -1
   std::string error;
 
+  /// A curve piece's row n_p - more + fewer = edges(p), its deviations from its edge count
+  /// priced per segment (pieceCosts).
+  void addDeviationRow(const GluePiece& piece, int column, bool elastic)
+  {
+    const double infinity = std::numeric_limits<double>::infinity();
+    const double edges = static_cast<double>(piece.halfedges.size());
+    // Per segment either way (samplesOfPiece, pieceCosts): fewer segments skip input
+    // vertices, each output edge that does cutting the corner of a curved crease; more split
+    // input edges, on the crease, but beside new quads. (1 for more everywhere took
+    // cylinder_f1500_s0 from 94.3 to 97.2 % kept but qm_aquadom_quad from 100 to 97.3: its
+    // 35.1° crease falls below the angle beside them; 4 for fewer on curved creases only:
+    // cylinder 100 %, aquadom 100 %; 6: qex_bunny 97.4 -> 99.0 %, suzanne_subdiv_f2000_s0
+    // 97.5 -> 97.9 %; 7 and more took qm_neptune's glued remesh to 20 inverted elements
+    // against the input's 17 (13 at 4, 16 at 6), so run fell back uncut: 99.1 -> 25-45 %.
+    // Now graded by each skip's deviation, 2 to 8 (setPieceCosts): qex_bunny 99.4 %, qm_neptune
+    // glued at ε 0, 99.2 %.) n_p - more + fewer = edges(p); each side its own cost.
+    // The elastic program only names arcs that cannot agree (its slacks cost 1000), but
+    // under its node budget the costs change which ones its first solution names, and so
+    // what run cuts again: it keeps the symmetric 2 (crane_blub_quad's re-cut with the
+    // curved costs there went another way and fell back uncut, 95.7 -> 10.3 % kept).
+    const int more = solver->addColumn(elastic ? 2 : piece.moreCost, 0, infinity, false);
+    std::vector<int> columns{ column, more };
+    std::vector<double> coefficients{ 1, -1 };
+    if (elastic || !piece.curved)
+      columns.push_back(solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false));
+    else
+      // One column per vertex a curved piece can skip, each its cost (skipOrder's order,
+      // which samplesOfPiece follows; the costs do not decrease, so the program takes them
+      // in that order): the vertices within the tolerance cost 2 (qex_botijo_quadcover's
+      // creases have such straight stretches), those beyond it more, the farther they are.
+      for (const double cost : piece.skipCosts)
+        columns.push_back(solver->addColumn(cost, 0, 1, false));
+    coefficients.resize(columns.size(), 1);
+    solver->addRow(columns, coefficients, edges, edges);
+  }
+
   GlueProgram(const GluePieces& pieces,
     const Chords& chords,
     bool elastic,
@@ -341,35 +377,7 @@ struct GlueProgram
       pieceColumn[p] = piece.atInputVertices ? solver->addColumn(0, edges, edges, integer)
                                              : solver->addColumn(0, 1, infinity, integer);
       if (piece.onCurve && !piece.atInputVertices)
-      {
-        // Per segment either way (samplesOfPiece, pieceCosts): fewer segments skip input
-        // vertices, each output edge that does cutting the corner of a curved crease; more split
-        // input edges, on the crease, but beside new quads. (1 for more everywhere took
-        // cylinder_f1500_s0 from 94.3 to 97.2 % kept but qm_aquadom_quad from 100 to 97.3: its
-        // 35.1° crease falls below the angle beside them; 4 for fewer on curved creases only:
-        // cylinder 100 %, aquadom 100 %; 6: qex_bunny 97.4 -> 99.0 %, suzanne_subdiv_f2000_s0
-        // 97.5 -> 97.9 %; 7 and more took qm_neptune's glued remesh to 20 inverted elements
-        // against the input's 17 (13 at 4, 16 at 6), so run fell back uncut: 99.1 -> 25-45 %.)
-        // n_p - more + fewer = edges(p); each side its own cost (pieceCosts).
-        // The elastic program only names arcs that cannot agree (its slacks cost 1000), but
-        // under its node budget the costs change which ones its first solution names, and so
-        // what run cuts again: it keeps the symmetric 2 (crane_blub_quad's re-cut with the
-        // curved costs there went another way and fell back uncut, 95.7 -> 10.3 % kept).
-        const int more = solver->addColumn(elastic ? 2 : piece.moreCost, 0, infinity, false);
-        std::vector<int> columns{ pieceColumn[p], more };
-        std::vector<double> coefficients{ 1, -1 };
-        if (elastic || !piece.curved)
-          columns.push_back(solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false));
-        else
-          // One column per vertex a curved piece can skip, each its cost (skipOrder's order,
-          // which samplesOfPiece follows; the costs do not decrease, so the program takes them
-          // in that order): the vertices within the tolerance cost 2 (qex_botijo_quadcover's
-          // creases have such straight stretches), those beyond it more, the farther they are.
-          for (const double cost : piece.skipCosts)
-            columns.push_back(solver->addColumn(cost, 0, 1, false));
-        coefficients.resize(columns.size(), 1);
-        solver->addRow(columns, coefficients, edges, edges);
-      }
+        addDeviationRow(piece, pieceColumn[p], elastic);
     }
     chordColumn.assign(chords.segments.size(), -1);
     slackOfArc.assign(pieces.ofArc.size(), { -1, -1 });
