@@ -4,6 +4,7 @@
 
 #include "Layout/OptimalLayout.h"
 #include "Matching/MatchingCheck.h"
+#include "Matching/MinCostMatching.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraphProblem.h"
 
@@ -23,7 +24,7 @@ ql::QuadMesh loadMesh(const std::string& path)
 
 struct Reference
 {
-  double baseObjective, bound, optimum;
+  double baseObjective, conflictFreeBound, optimum;
   int basePatches, patches;
 };
 
@@ -37,7 +38,8 @@ ql::OptimalLayoutOptions budgeted()
   return options;
 }
 
-/// DESIGN.md "Reference results" (the independent Python prototype + CBC).
+/// DESIGN.md "Reference results" (the independent Python prototype + CBC): B's objective, the
+/// conflict-free bound, the optimum, B's patches, the optimum's patches.
 const std::map<std::string, Reference> reference = {
   { "qex_duck_miq28.obj", { 32, 32, 32, 16, 16 } },
   { "qex_duck_miq8.obj", { 534, 479, 503, 267, 131 } },
@@ -68,6 +70,17 @@ TEST(OptimalLayoutSharedMeshes, MatchesTheReferencePrototype)
     EXPECT_EQ(static_cast<int>(result.layout.patches.size()), expected.patches);
     const ql::MatchingProblem problem = ql::makeMatchingProblem(mesh, graph, 10.0);
     EXPECT_EQ(ql::checkMatchingResult(problem, result.matching), "");
+    // The conflict-free relaxation (LEMON's matching, no conflict row) against the prototype's
+    // own: the same problem, so the same minimum, and no more than the optimum.
+    std::vector<double> cost;
+    for (const ql::MatchingEdge& edge : problem.edges)
+      cost.push_back(edge.weight);
+    std::vector<int> selected;
+    double conflictFree = 0.0;
+    ASSERT_TRUE(ql::MinCostMatching(problem, ql::VirtualNodeGadget::Automatic)
+                  .solve(cost, std::vector<char>(problem.edges.size(), 1), selected, conflictFree));
+    EXPECT_NEAR(conflictFree, expected.conflictFreeBound, 1e-6);
+    EXPECT_LE(conflictFree, result.matching.objective + 1e-9);
   }
 }
 
@@ -85,9 +98,8 @@ TEST(OptimalLayoutSharedMeshes, EveryRealMeshGivesAValidCoarserLayout)
     ql::PortGraphOptions graphOptions;
     graphOptions.epsilon = 0.05;
     const ql::PortGraph graph = ql::buildPortGraph(mesh, graphOptions);
-    // Proven optimal: under 0.4 s each, except quadriflow_gargoyle, whose many tight conflicts
-    // leave the branch-and-bound a ~9 % gap; its CBC fallback proves it in ~16 s (5 s of
-    // branch-and-bound, then CBC with all 16 468 pairs).
+    // Proven optimal on every mesh within the work budget (no clock: a regression in the exact
+    // solve shows as a TimeLimit status here; speed is the engines benchmark's business).
     const ql::OptimalLayoutResult result = ql::optimiseLayout(mesh, graph, budgeted());
     if (result.nothingToOptimise)
       continue;
