@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -80,33 +81,91 @@ JsonObject remeshFigures(vtkPolyData* remeshed)
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces)
+RemeshGrade gradeRemesh(vtkPolyData* remeshed, long long inputFaces, double featureEdgesCut)
 {
-  std::vector<std::string> missed;
+  RemeshGrade grade;
+  grade.featureEdgesCut = featureEdgesCut;
   vtkDataArray* area = statisticsOf(remeshed, "", arrays::Area);
   vtkDataArray* inputArea = statisticsOf(remeshed, arrays::InputPrefix, arrays::Area);
   vtkDataArray* aspect = statisticsOf(remeshed, "", arrays::AspectRatio);
   vtkDataArray* inputAspect = statisticsOf(remeshed, arrays::InputPrefix, arrays::AspectRatio);
   const long long faces = remeshed->GetNumberOfPolys();
   if (!area || !inputArea || !aspect || !inputAspect || faces == 0 || inputFaces <= 0)
-    return missed;
+    return grade;
+  std::ostringstream text;
+  text << std::setprecision(3);
+  // Each bound: its name, the figure, its allowance and the unit printed.
+  const auto bound =
+    [&grade, &text](
+      const char* name, double figure, double allowance, const char* unit, bool missed)
+  {
+    text << (text.tellp() > 0 ? ", " : "") << name << " " << figure << " (" << allowance << unit
+         << ")";
+    if (!missed)
+      return;
+    grade.missed.push_back(name);
+    grade.miss += std::log(figure / allowance);
+  };
   const std::string input = arrays::InputPrefix;
   const double poor = double(field(remeshed, arrays::NumberOfPoorElements)) / double(faces);
   const double inputPoor =
     double(field(remeshed, (input + arrays::NumberOfPoorElements).c_str())) / double(inputFaces);
-  if (poor > inputPoor + 0.002)
-    missed.push_back("poor");
+  bound("poor", 100 * poor, 100 * (inputPoor + 0.002), " %", poor > inputPoor + 0.002);
   const long long inverted = field(remeshed, arrays::NumberOfInvertedElements);
-  if (inverted > 0 &&
-    inverted > field(remeshed, (input + arrays::NumberOfInvertedElements).c_str()))
-    missed.push_back("inverted");
+  const long long inputInverted =
+    field(remeshed, (input + arrays::NumberOfInvertedElements).c_str());
+  // Counted + 1 on both sides: one inverted element where the input has none is a miss by a
+  // factor 2, one beyond the input's 3 (torus_f30000_s0) by 5 / 4.
+  text << (text.tellp() > 0 ? ", " : "") << "inverted " << inverted << " (" << inputInverted << ")";
+  if (inverted > 0 && inverted > inputInverted)
+  {
+    grade.missed.push_back("inverted");
+    grade.miss += std::log(double(inverted + 1) / double(inputInverted + 1));
+  }
   // p99 / p1 (components 3 and 1 of Minimum, P1, Median, P99, Maximum)
   const auto spread = [](vtkDataArray* a) { return a->GetComponent(0, 3) / a->GetComponent(0, 1); };
-  if (spread(area) > std::max(1.5 * spread(inputArea), 6.0))
-    missed.push_back("area");
-  if (aspect->GetComponent(0, 3) > std::max(1.25 * inputAspect->GetComponent(0, 3), 2.5))
-    missed.push_back("aspect");
-  return missed;
+  const double areaBound = std::max(1.5 * spread(inputArea), 6.0);
+  bound("area", spread(area), areaBound, "", spread(area) > areaBound);
+  const double aspectBound = std::max(1.25 * inputAspect->GetComponent(0, 3), 2.5);
+  bound("aspect",
+    aspect->GetComponent(0, 3),
+    aspectBound,
+    "",
+    aspect->GetComponent(0, 3) > aspectBound);
+  grade.figures = text.str();
+  return grade;
+}
+
+//------------------------------------------------------------------------------
+bool RemeshGrade::betterThan(const RemeshGrade& other) const
+{
+  // (a relative tolerance: the same remesh made again grades the same, bit for bit, but a
+  // figure within 0.1 % of another is no reason to give up glued creases)
+  constexpr double same = 1e-3;
+  if (miss < other.miss - same)
+    return true;
+  if (miss > other.miss + same)
+    return false;
+  return featureEdgesCut > other.featureEdgesCut;
+}
+
+//------------------------------------------------------------------------------
+std::string RemeshGrade::describe() const
+{
+  std::ostringstream text;
+  text << std::setprecision(3) << figures << "; ";
+  if (missed.empty())
+    text << "every bound met";
+  else
+    text << "bounds missed by a factor " << std::exp(miss) << " in all";
+  text << ", " << std::llround(featureEdgesCut) << " feature edges glued";
+  return text.str();
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces)
+{
+  return gradeRemesh(remeshed, inputFaces, 0).missed;
 }
 
 //------------------------------------------------------------------------------

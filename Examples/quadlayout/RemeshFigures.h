@@ -25,6 +25,28 @@ JsonObject remeshFigures(vtkPolyData* remeshed);
 /// `inputFaces`: the input's face count (for its share of poor elements).
 std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces);
 
+/// How far a remesh misses issue 10's element-quality bounds (those of missedQualityBounds), for
+/// choosing between remesh candidates by degree rather than by the number of bounds missed: each
+/// missed bound adds ln(figure / allowance), the factor by which it is missed (area p99/p1 and
+/// aspect p99 against their bounds, the poor share against the input's + 0.2 %, the count of
+/// scaled Jacobian <= 0 + 1 against the input's + 1). Ties (in particular, every bound met) go to
+/// the candidate that glues more of the input's feature edges.
+struct RemeshGrade
+{
+  std::vector<std::string> missed; ///< the missed bounds' names
+  double miss = 0;                 ///< Σ ln(figure / allowance) over them; 0 when all are met
+  double featureEdgesCut = 0;      ///< the candidate's glued feature edges (0 uncut)
+  /// A clearly smaller miss, or the same miss with more feature edges glued.
+  bool betterThan(const RemeshGrade& other) const;
+  /// "poor 0.0673 (0.21 %), inverted 4 (3), area 15.4 (6), aspect 4.5 (2.5); bounds missed by a
+  /// factor 5.75 in all, 10 feature edges glued" (the input's figure or the bound in brackets)
+  std::string describe() const;
+  std::string figures; ///< the text of describe(), less the feature edges
+};
+
+/// The grade of `remeshed` (see RemeshGrade), with `featureEdgesCut` feature edges glued.
+RemeshGrade gradeRemesh(vtkPolyData* remeshed, long long inputFaces, double featureEdgesCut);
+
 /// The element-quality table: one line per measure, input → output.
 void printElementQuality(vtkPolyData* remeshed, std::ostream& out);
 

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,32 +44,6 @@ std::string joined(const std::vector<std::string>& names)
   return text;
 }
 
-/// The guards' common step, with the glued remesh in the pipeline `glued` bad (its problem in
-/// words: `gluedProblem`): the uncut layout is remeshed and kept when `badness()` is lower;
-/// else the glued one is made again (the same cut, hence the same result). `uncutProblem` words
-/// the uncut layout's figure for the warning.
-void keepUncutIfBetter(StagePipeline& pipeline,
-  double featureAngle,
-  double epsilon,
-  const std::string& gluedProblem,
-  long long glued,
-  const std::function<long long()>& badness,
-  const std::function<std::string(long long)>& uncutProblem)
-{
-  std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
-            << "; trying the uncut layout" << std::endl;
-  pipeline.setFeatures(featureAngle, false);
-  pipeline.runRemesh(epsilon);
-  const long long uncut = badness();
-  if (uncut >= glued)
-  {
-    std::cerr << "quadlayout: warning: the uncut layout " << uncutProblem(uncut)
-              << "; keeping the glued remesh" << std::endl;
-    pipeline.setFeatures(featureAngle, true);
-    pipeline.runRemesh(epsilon);
-  }
-}
-
 /// The feature edges the pipeline's cut cuts now.
 double cutFeatureEdges(StagePipeline& pipeline)
 {
@@ -76,6 +51,65 @@ double cutFeatureEdges(StagePipeline& pipeline)
     vtkQuadLayoutArrays::NumberOfFeatureEdges);
   return count ? count->GetTuple1(0) : 0.0;
 }
+
+/// The candidates of run's remesh, graded (RemeshGrade): the one in the pipeline now, and the
+/// uncut layout's once it has been made (it depends on neither the cut nor the glue's options, so
+/// one remesh of it serves every guard below).
+class RemeshCandidates
+{
+public:
+  RemeshCandidates(StagePipeline& pipeline, double featureAngle, double epsilon)
+    : pipeline_(pipeline)
+    , featureAngle_(featureAngle)
+    , epsilon_(epsilon)
+    , inputFaces_(pipeline.remesher()->GetOutput(2)->GetNumberOfPolys())
+  {
+  }
+
+  /// The grade of the remesh in the pipeline now.
+  RemeshGrade grade() const
+  {
+    return gradeRemesh(pipeline_.remesher()->GetOutput(0),
+      inputFaces_,
+      pipeline_.cutsFeatures() ? cutFeatureEdges(pipeline_) : 0.0);
+  }
+
+  /// Prints `name`'s grade (the remesh in the pipeline now), and returns it.
+  RemeshGrade report(const std::string& name) const
+  {
+    const RemeshGrade g = grade();
+    std::cerr << "quadlayout: remesh candidate " << name << ": " << g.describe() << std::endl;
+    return g;
+  }
+
+  /// With the glued remesh in the pipeline bad (its problem in words: `gluedProblem`), the uncut
+  /// layout is remeshed and kept when it grades better; else the glued one is made again (the
+  /// same cut, hence the same result). True when the uncut layout is kept.
+  bool keepUncutIfBetter(const std::string& gluedProblem)
+  {
+    const RemeshGrade glued = grade();
+    if (uncut_ && !uncut_->betterThan(glued))
+      return false; // made before and worse than the glued remesh is now
+    std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
+              << "; trying the uncut layout" << std::endl;
+    pipeline_.setFeatures(featureAngle_, false);
+    pipeline_.runRemesh(epsilon_);
+    uncut_ = report("uncut layout");
+    if (uncut_->betterThan(glued))
+      return true;
+    std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
+              << std::endl;
+    pipeline_.setFeatures(featureAngle_, true);
+    pipeline_.runRemesh(epsilon_);
+    return false;
+  }
+
+private:
+  StagePipeline& pipeline_;
+  double featureAngle_, epsilon_;
+  long long inputFaces_;
+  std::optional<RemeshGrade> uncut_;
+};
 
 /// The remesh, cut again without the curve pieces a glue cannot count. A glue without counts
 /// names the curve pieces that cannot agree: cut without them (their creases left to the
@@ -129,16 +163,17 @@ std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdT
   return edges;
 }
 
-/// Excludes `edges` from the cut too, remeshes and keeps that when `badness()` drops; else (or
-/// when that cut's glue has no counts) the cut before is restored and remeshed (the same layout
-/// again). Nothing is done, and the pipeline not touched, when none of `edges` is cut; `why`
-/// words where the edges come from. True when the new cut is kept.
+/// Excludes `edges` from the cut too, remeshes and keeps that when it grades better (RemeshGrade:
+/// how far the bounds are missed, then the feature edges glued); else (or when that cut's glue has
+/// no counts) the cut before is restored and remeshed (the same layout again). Nothing is done,
+/// and the pipeline not touched, when none of `edges` is cut; `why` words where the edges come
+/// from. True when the new cut is kept.
 bool cutAgainWithout(StagePipeline& pipeline,
+  const RemeshCandidates& candidates,
   double epsilon,
   const std::vector<PointPair>& edges,
   const std::string& problem,
-  const std::string& why,
-  const std::function<long long()>& badness)
+  const std::string& why)
 {
   vtkFeatureCut* cut = pipeline.featureCut();
   vtkPolyData* input = pipeline.validator()->GetOutput();
@@ -161,7 +196,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
     field(probe->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges);
   if (left <= 0)
     return false;
-  const long long glued = badness();
+  const RemeshGrade glued = candidates.grade();
   std::cerr << "quadlayout: warning: the glued remesh " << problem << "; cutting again without the "
             << left << " feature edges of " << why << std::endl;
   for (const auto& [a, b] : edges)
@@ -169,9 +204,9 @@ bool cutAgainWithout(StagePipeline& pipeline,
   try
   {
     remeshRecuttingUngluedPieces(pipeline, epsilon);
-    if (badness() < glued)
+    if (candidates.report("re-cut").betterThan(glued))
       return true;
-    std::cerr << "quadlayout: warning: that cut is no better; back to the first" << std::endl;
+    std::cerr << "quadlayout: warning: that cut grades no better; back to the first" << std::endl;
   }
   catch (const InputError& e)
   {
@@ -185,10 +220,11 @@ bool cutAgainWithout(StagePipeline& pipeline,
 }
 
 /// Cuts again without the feature edges of the input's faces with scaled Jacobian <= 0 (see
-/// cutAgainWithout), kept when `inverted()` drops.
+/// cutAgainWithout), kept when it grades better.
 void cutAgainWithoutFolds(StagePipeline& pipeline,
+  const RemeshCandidates& candidates,
   double epsilon,
-  const std::function<long long()>& inverted)
+  long long inverted)
 {
   vtkDataArray* jacobian =
     pipeline.remesher()->GetOutput(2)->GetCellData()->GetArray(vtkQuadLayoutArrays::ScaledJacobian);
@@ -200,11 +236,11 @@ void cutAgainWithoutFolds(StagePipeline& pipeline,
     if (jacobian->GetTuple1(f) <= 0)
       folded.push_back(f);
   cutAgainWithout(pipeline,
+    candidates,
     epsilon,
     edgesOfFaces(input, folded),
-    "has " + std::to_string(inverted()) + " inverted elements",
-    "the input's " + std::to_string(folded.size()) + " inverted faces",
-    inverted);
+    "has " + std::to_string(inverted) + " inverted elements",
+    "the input's " + std::to_string(folded.size()) + " inverted faces");
 }
 
 /// The input faces nearest to the remesh's poor elements (scaled Jacobian < 0.2, issue 10's
@@ -236,7 +272,8 @@ std::vector<vtkIdType> inputFacesAroundPoorElements(StagePipeline& pipeline)
 }
 
 /// After the inverted-element guard, the same for issue 10's other quality bounds (but the face
-/// count): a glued remesh that misses some where the uncut layout misses fewer gives way to it. The
+/// count): a glued remesh that misses some gives way to the uncut layout where that one grades
+/// better (RemeshGrade: by how much the bounds are missed, not how many). The
 /// cut's count program keeps curve pieces near their edge counts and its chords run between curves,
 /// so on a smooth surface whose > 35° edges are noise (torus_f30000_s0: one tangle of 10 edges
 /// around the input's folded quads, continued by 391 edges around the torus;
@@ -245,27 +282,23 @@ std::vector<vtkIdType> inputFacesAroundPoorElements(StagePipeline& pipeline)
 /// meshes meet the bounds glued, so they keep their cut. (No rule on the curves alone separates the
 /// two: rockerarm's real creases have sets of 1-3 edges at 36-43° whose continuations run 300-900
 /// edges, longer than torus_f30000's.)
-void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double epsilon)
+void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, double epsilon)
 {
-  const long long inputFaces = pipeline.remesher()->GetOutput(2)->GetNumberOfPolys();
-  const auto missed = [&pipeline, inputFaces]()
-  { return missedQualityBounds(pipeline.remesher()->GetOutput(0), inputFaces); };
-  const auto missedCount = [&missed]() { return static_cast<long long>(missed().size()); };
-  std::vector<std::string> glued = missed();
+  RemeshGrade glued = candidates.grade();
   // First the glue with curved creases sampled as the chords' sizing asks (today's counts before
   // issue 15's curved-crease costs): keeping every vertex of a curved crease can push its
   // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
   // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-  if (!glued.empty() && remesher->GetKeepCurvedCreaseVertices())
+  if (!glued.missed.empty() && remesher->GetKeepCurvedCreaseVertices())
   {
     std::cerr << "quadlayout: warning: the glued remesh misses the quality bounds ("
-              << joined(glued) << "); trying it with curved creases sampled by the sizing"
+              << joined(glued.missed) << "); trying it with curved creases sampled by the sizing"
               << std::endl;
     remesher->KeepCurvedCreaseVerticesOff();
     pipeline.runRemesh(epsilon);
-    const std::vector<std::string> sized = missed();
-    if (sized.size() < glued.size())
+    const RemeshGrade sized = candidates.report("curved creases sampled by the sizing");
+    if (sized.betterThan(glued))
       glued = sized;
     else
     {
@@ -276,29 +309,20 @@ void guardQualityBounds(StagePipeline& pipeline, double featureAngle, double eps
   // A glued remesh with too many poor elements may have them in patches squeezed between
   // creases (crane_blub_quad at ε = 0: 23 skewed quads, skew 0.97, in two mirrored patches):
   // cutting again without the creases nearest to them keeps the others glued.
-  if (std::find(glued.begin(), glued.end(), "poor") != glued.end())
+  if (std::find(glued.missed.begin(), glued.missed.end(), "poor") != glued.missed.end())
   {
     vtkPolyData* input = pipeline.validator()->GetOutput();
     const std::vector<vtkIdType> faces = inputFacesAroundPoorElements(pipeline);
     if (cutAgainWithout(pipeline,
+          candidates,
           epsilon,
           edgesOfFaces(input, faces),
-          "misses the quality bounds (" + joined(glued) + ")",
-          "the " + std::to_string(faces.size()) + " input faces around its poor elements",
-          missedCount))
-      glued = missed();
+          "misses the quality bounds (" + joined(glued.missed) + ")",
+          "the " + std::to_string(faces.size()) + " input faces around its poor elements"))
+      glued = candidates.grade();
   }
-  if (!glued.empty())
-  {
-    const std::string names = joined(glued);
-    keepUncutIfBetter(pipeline,
-      featureAngle,
-      epsilon,
-      "misses the quality bounds (" + names + ")",
-      static_cast<long long>(glued.size()),
-      missedCount,
-      [](long long uncut) { return "misses " + std::to_string(uncut) + " of them"; });
-  }
+  if (!glued.missed.empty())
+    candidates.keepUncutIfBetter("misses the quality bounds (" + joined(glued.missed) + ")");
 }
 
 /// The remesh of `run`: on the mesh cut along its features when the pipeline cuts them (with
@@ -324,8 +348,10 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   }
   // A shell solver refuses inverted elements. Where the glued remesh has more elements of scaled
   // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
-  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it has
-  // fewer.
+  // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it grades
+  // better (RemeshGrade, which weighs an extra inverted element against the other bounds: on
+  // torus_f30000_s0 the glued remesh has 4 against the input's 3 with area p99/p1 15.4, the
+  // uncut layout 12 with 8090).
   const auto inverted = [&pipeline](const std::string& prefix)
   {
     return field(pipeline.remesher()->GetOutput(0),
@@ -336,28 +362,24 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // its 1458 feature edges, at 107-120°); the glue keeps such a fold as the input has it, and
   // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
   // input's 5). So first the cut without those edges, left to the smoothing like the curves a
-  // glue cannot count; it is kept when it has fewer inverted elements.
+  // glue cannot count; it is kept when it grades better: not on torus_f30000_s0, whose cut
+  // without its fold's 4 feature edges has 1 inverted element but a chord 0.25 h short (area
+  // p99/p1 752 against 27.2 glued, aspect 4.44 against 5.71: a factor 222 against 12.9 in all).
   const auto stillCut = [&pipeline]()
   { return pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0; };
   const auto invertsMore = [&inverted]()
   { return inverted("") > inverted(vtkQuadLayoutArrays::InputPrefix); };
-  if (stillCut() && invertsMore())
-    cutAgainWithoutFolds(pipeline, epsilon, [&inverted]() { return inverted(""); });
-  if (stillCut() && invertsMore())
-  {
-    const long long glued = inverted("");
-    keepUncutIfBetter(
-      pipeline,
-      featureAngle,
-      epsilon,
-      "has " + std::to_string(glued) + " inverted elements (the input " +
-        std::to_string(inverted(vtkQuadLayoutArrays::InputPrefix)) + ")",
-      glued,
-      [&inverted]() { return inverted(""); },
-      [](long long uncut) { return "has " + std::to_string(uncut) + " inverted elements"; });
-  }
+  RemeshCandidates candidates(pipeline, featureAngle, epsilon);
   if (stillCut())
-    guardQualityBounds(pipeline, featureAngle, epsilon);
+    candidates.report("glued");
+  if (stillCut() && invertsMore())
+    cutAgainWithoutFolds(pipeline, candidates, epsilon, inverted(""));
+  if (stillCut() && invertsMore())
+    candidates.keepUncutIfBetter("has " + std::to_string(inverted("")) +
+      " inverted elements (the input " +
+      std::to_string(inverted(vtkQuadLayoutArrays::InputPrefix)) + ")");
+  if (stillCut())
+    guardQualityBounds(pipeline, candidates, epsilon);
 }
 
 /// Warns of the input's edges of zero length (coincident points joined by an edge, as in

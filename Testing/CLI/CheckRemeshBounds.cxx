@@ -17,6 +17,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkMeshQuality.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkQuadMeshReader.h>
@@ -55,6 +56,9 @@ namespace
 ///     the input's sharp edges (dihedral angle > 35°, an endpoint within 1e-4 × the diagonal): the
 ///     glue keeps a crease's samples at the input's curve vertices (issue 15), so the elements
 ///     along it are sized by the input's curve edges rather than by h;
+///   fold: (inverted) every output element of scaled Jacobian <= 0 has its centre within one mean
+///     input edge length of the centre of an input face of scaled Jacobian <= 0: the remesh
+///     samples the input's own folds, more finely than the input where its elements are smaller;
 ///   coarse: (faces) the output keeps the input's face count within 10 % while the target is below
 ///     3/4 of it: a coarse control mesh whose curve pieces the glue keeps at their edge counts, its
 ///     surface area / h² under its face count (faces of very different sizes).
@@ -76,18 +80,21 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
     // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
     // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
-    // folded quads), runs its chords along those curves (one chord's arcs 0.3-19 h, another's
-    // 1.3-31 h); area p99/p1 34.5 (6), the smallest 1 % mostly in patch 97 (chord taper 23.3),
-    // aspect p99 5.9 (2.5), the thinnest in patch 39 (taper 63.7). The uncut layout at ε = 0 is
-    // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted): the guard keeps the glued.
-    // (Its face count follows the target since the sizing asks again after the glue: -13 %,
-    // was -29 %; sizing by the element-weighted geometric mean: area 21.7, aspect 4.88.)
-    // After the merges of this stop that glued remesh has 4 inverted elements (the input 3), so
-    // run cuts again without the fold's 4 feature edges (uncut helper's fold re-cut): 1
-    // inverted, kept, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
-    // 0.25 h short: area p99/p1 752, the smallest mostly in patch 127 (taper 1.77), aspect 4.44,
-    // the thinnest in patch 128 (taper 84.5), faces -15 %; the uncut layout misses 4 bounds.
-    { "torus_f30000_s0.obj@0", { { "area", "taper" }, { "aspect", "taper" } } },
+    // folded quads), runs its chords along those curves: area p99/p1 15.4 (6), the smallest 1 %
+    // mostly in patch 97 (chord taper 23.3), aspect p99 4.5 (2.5), the thinnest in patch 39
+    // (taper 63.7), faces -18 %; that is with curved creases sampled by the sizing (every crease
+    // vertex kept: 27.2 and 5.71). Its 4 elements of scaled Jacobian <= 0 (the input 3) all lie in
+    // patch 99 within 0.3 input edges of the input's fold of two inverted faces (25715, 25761,
+    // scaled Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples
+    // that fold with elements smaller than the input's. Cut again without the fold's 4 feature
+    // edges it has 1, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
+    // 0.25 h short: area p99/p1 752 (patch 127), aspect 4.44 (patch 128, taper 84.5), faces
+    // -15 %; run's graded comparison (RemeshGrade: ln of the factor by which each bound is
+    // missed, summed) takes the glued one (e^1.75 against e^5.4). The uncut layout at ε = 0 is
+    // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted). (Sizing by the
+    // element-weighted geometric mean: area 21.7, aspect 4.88, tried before the fold re-cut.)
+    { "torus_f30000_s0.obj@0",
+      { { "inverted", "fold" }, { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
     // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
     // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
@@ -205,6 +212,58 @@ int cellsTouching(vtkPolyData* mesh,
     touching += near;
   }
   return touching;
+}
+
+/// The centres of `mesh`'s cells (all of them, or those of scaled Jacobian <= 0 when `folded`).
+std::vector<std::array<double, 3>> cellCentres(vtkPolyData* mesh, bool folded)
+{
+  vtkNew<vtkMeshQuality> quality;
+  quality->SetInputData(mesh);
+  quality->SetQuadQualityMeasureToScaledJacobian();
+  quality->SetTriangleQualityMeasureToScaledJacobian();
+  quality->Update();
+  vtkDataArray* jacobian = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  std::vector<std::array<double, 3>> centres;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    if (folded && jacobian->GetTuple1(c) > 0)
+      continue;
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    mesh->GetCellPoints(c, size, ids);
+    std::array<double, 3> centre{ 0, 0, 0 };
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double x[3];
+      mesh->GetPoint(ids[k], x);
+      for (int i = 0; i < 3; ++i)
+        centre[i] += x[i] / double(size);
+    }
+    centres.push_back(centre);
+  }
+  return centres;
+}
+
+/// The mean length of `mesh`'s cell sides (interior edges counted twice).
+double meanEdgeLength(vtkPolyData* mesh)
+{
+  double sum = 0;
+  long long count = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    mesh->GetCellPoints(c, size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      double x[3], y[3];
+      mesh->GetPoint(ids[k], x);
+      mesh->GetPoint(ids[(k + 1) % size], y);
+      sum += std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]);
+      ++count;
+    }
+  }
+  return count ? sum / double(count) : 0.0;
 }
 
 /// The 1 % of cells with the smallest `measure` (largest when `largest`).
@@ -384,6 +443,25 @@ int main(int argc, char* argv[])
         along,
         extremes.size());
       holds = bound == "area" && 2 * along >= static_cast<int>(extremes.size());
+    }
+    else if (cause == "fold")
+    {
+      const std::vector<std::array<double, 3>> folds = cellCentres(input->GetOutput(), true);
+      const double near = meanEdgeLength(input->GetOutput());
+      int onFolds = 0, inverted = 0;
+      for (const auto& c : cellCentres(out, true))
+      {
+        ++inverted;
+        bool on = false;
+        for (const auto& f : folds)
+          on = on || std::hypot(c[0] - f[0], c[1] - f[1], c[2] - f[2]) <= near;
+        onFolds += on;
+      }
+      std::printf("[bounds]   %d of the %d inverted elements lie on the input's %zu folded faces\n",
+        onFolds,
+        inverted,
+        folds.size());
+      holds = bound == "inverted" && inverted > 0 && onFolds == inverted;
     }
     else if (cause == "coarse")
       holds = std::abs(faces - double(inputFaces)) <= 0.1 * double(inputFaces) &&

@@ -12,7 +12,7 @@
 # torus_f30000_s0 (~15 s idle: its uncut fallback's match, 18 s loaded).
 add_executable(QuadLayoutCheckRemeshBounds CheckRemeshBounds.cxx)
 target_link_libraries(QuadLayoutCheckRemeshBounds PRIVATE QuadLayout::Readers VTK::CommonCore
-  VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+  VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersVerdict VTK::IOXML)
 # Listed, not globbed: without the shared folder the tests skip (or fail), they never vanish.
 set(default_real
     crane_blub_quad crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
@@ -63,12 +63,15 @@ endforeach ()
 # crane_blub_quad at the true defaults (ε = 0): its glued remesh (98.9 % kept) had 23 poor
 # elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
 # two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
-# edges of the input faces nearest to them (17 edges), the glued remesh meets every bound (poor
-# 0.19 %) and keeps 84.0 %: below issue 15's 99 %, asserted at 80 % so that the re-cut is tested.
+# edges of the input faces nearest to them (17 edges), the glued remesh met every bound (poor
+# 0.19 %) and kept 84.0 %. Graded (RemeshGrade), run keeps the remesh with curved creases sampled
+# by the sizing first (21 poor: 0.31 % against 0.33), whose poor elements lie by 10 feature edges
+# only; cut again without those, every bound is met (poor 0.17 %) and 90.3 % kept: below issue
+# 15's 99 %, asserted at 90 % so that the graded choice is tested.
 set(input "${shared_real}/crane_blub_quad.obj")
 quadlayout_cli_test(SharpEdgesKeptDefault.crane_blub_quad EXIT 0 NEEDS "${input}"
   COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.80
+    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.90
   REGEX "kept: [0-9]+")
 set_tests_properties(CLI.SharpEdgesKeptDefault.crane_blub_quad PROPERTIES
   FIXTURES_REQUIRED default-crane_blub_quad)
