@@ -307,8 +307,9 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
     }
   }
   // A glued remesh with too many poor elements may have them in patches squeezed between
-  // creases (crane_blub_quad at ε = 0: 23 skewed quads, skew 0.97, in two mirrored patches):
-  // cutting again without the creases nearest to them keeps the others glued.
+  // creases (crane_blub_quad at ε = 0, while the glue pinned its points on non-sharp curve edges
+  // too: 23 skewed quads, skew 0.97, in two mirrored patches): cutting again without the creases
+  // nearest to them keeps the others glued.
   if (std::find(glued.missed.begin(), glued.missed.end(), "poor") != glued.missed.end())
   {
     vtkPolyData* input = pipeline.validator()->GetOutput();
@@ -350,7 +351,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
   // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it grades
   // better (RemeshGrade, which weighs an extra inverted element against the other bounds: on
-  // torus_f30000_s0 the glued remesh has 4 against the input's 3 with area p99/p1 15.4, the
+  // torus_f30000_s0 the glued remesh has 4 against the input's 3 with area p99/p1 35.5, the
   // uncut layout 12 with 8090).
   const auto inverted = [&pipeline](const std::string& prefix)
   {
@@ -364,7 +365,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // input's 5). So first the cut without those edges, left to the smoothing like the curves a
   // glue cannot count; it is kept when it grades better: not on torus_f30000_s0, whose cut
   // without its fold's 4 feature edges has 1 inverted element but a chord 0.25 h short (area
-  // p99/p1 752 against 27.2 glued, aspect 4.44 against 5.71: a factor 222 against 12.9 in all).
+  // p99/p1 750 against 35.5 glued, aspect 4.44 against 5.93: a factor 222 against 17.5 in all).
   const auto stillCut = [&pipeline]()
   { return pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0; };
   const auto invertsMore = [&inverted]()

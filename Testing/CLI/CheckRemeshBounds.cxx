@@ -80,22 +80,24 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
     // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
     // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
-    // folded quads), runs its chords along those curves: area p99/p1 15.4 (6), the smallest 1 %
-    // mostly in patch 97 (chord taper 23.3), aspect p99 4.5 (2.5), the thinnest in patch 39
+    // folded quads), runs its chords along those curves: area p99/p1 32 (6), the smallest 1 %
+    // mostly in patch 97 (chord taper 23.3), aspect p99 6.07 (2.5), the thinnest in patch 39
     // (taper 63.7), faces -18 %; that is with curved creases sampled by the sizing (every crease
-    // vertex kept: 27.2 and 5.71). Its 4 elements of scaled Jacobian <= 0 (the input 3) all lie in
+    // vertex kept: 35.5 and 5.93; 15.4 and 4.5 while the points on its non-sharp curve edges
+    // were pinned too, which crane_blub_quad's strips could not afford). Its 4 elements of scaled
+    // Jacobian <= 0 (the input 3) all lie in
     // patch 99 within 0.3 input edges of the input's fold of two inverted faces (25715, 25761,
     // scaled Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples
     // that fold with elements smaller than the input's. Cut again without the fold's 4 feature
     // edges it has 1, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
     // 0.25 h short: area p99/p1 752 (patch 127), aspect 4.44 (patch 128, taper 84.5), faces
-    // -15 %; run's graded comparison (RemeshGrade: ln of the factor by which each bound is
-    // missed, summed) takes the glued one (e^1.75 against e^5.4). The uncut layout at ε = 0 is
+    // -15 %; run's graded comparison (RemeshGrade: the factors by which the bounds are missed,
+    // multiplied) takes the glued one (17.5 against 222). The uncut layout at ε = 0 is
     // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted). (Sizing by the
     // element-weighted geometric mean: area 21.7, aspect 4.88, tried before the fold re-cut.)
     { "torus_f30000_s0.obj@0",
       { { "inverted", "fold" }, { "area", "taper" }, { "aspect", "taper" } } },
-    // Glued 7.16 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
+    // Glued 6.39 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
     // 1 % have edges of 0.13-0.5 h, in strips of 1-2 element rows (7×1, 1×7, 5×2, 14×2, 2×13)
     // whose shorter chord is 0.8-1.9 h and tapers 1.7-3.9: a count of 1 or 2 on such a chord
     // leaves element sides between 0.4 and 1.5 h, and their products spread the areas.

@@ -64,14 +64,15 @@ endforeach ()
 # elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
 # two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
 # edges of the input faces nearest to them (17 edges), the glued remesh met every bound (poor
-# 0.19 %) and kept 84.0 %. Graded (RemeshGrade), run keeps the remesh with curved creases sampled
-# by the sizing first (21 poor: 0.31 % against 0.33), whose poor elements lie by 10 feature edges
-# only; cut again without those, every bound is met (poor 0.17 %) and 90.3 % kept: below issue
-# 15's 99 %, asserted at 90 % so that the graded choice is tested.
+# 0.19 %) and kept 84.0 %. Those rows were 1 x 25 strips between a crease and a cut curve over
+# edges below 35°, both sides pinned at the input's vertices; the glue's points on curve edges
+# that are not sharp now slide along their curve, and the glued remesh meets every bound itself
+# (12 poor, 0.17 %): 347 of 351 samples kept (98.9 %; the 4 others are on the 24 feature edges the
+# least-conflict re-cuts leave uncut), asserted at 98.5 %, just below issue 15's 99 %.
 set(input "${shared_real}/crane_blub_quad.obj")
 quadlayout_cli_test(SharpEdgesKeptDefault.crane_blub_quad EXIT 0 NEEDS "${input}"
   COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${sharp_kept}" "${input}"
-    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.90
+    "${out}-default-crane_blub_quad/remeshed.obj" --min 0.985
   REGEX "kept: [0-9]+")
 set_tests_properties(CLI.SharpEdgesKeptDefault.crane_blub_quad PROPERTIES
   FIXTURES_REQUIRED default-crane_blub_quad)
@@ -83,4 +84,17 @@ foreach (mesh IN ITEMS qex_bunny)
     REGEX "kept: [0-9]+")
   set_tests_properties(CLI.SharpEdgesKeptDefault.${mesh} PROPERTIES
     FIXTURES_REQUIRED default-${mesh})
+endforeach ()
+# run's choice between remesh candidates is graded (RemeshGrade): what it keeps grades no worse
+# than any candidate it printed, by the grade recomputed from stats.json. torus_f30000_s0 tries
+# four (glued, cut again without its fold, uncut, curved creases by the sizing), where the count
+# of missed bounds kept the fold's re-cut (1 inverted, but area p99/p1 750: a factor 222 against
+# the glued remesh's 17.5); quadriflow_gargoyle two (its fold's re-cut meets every bound).
+foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
+  get_filename_component(name "${mesh}" NAME)
+  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
+  quadlayout_cli_test(GradedChoice.${name} EXIT 0 CLEAN "${out}-graded-${name}" NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_graded_choice.py"
+      ${cli} "${input}" "${out}-graded-${name}"
+    REGEX "RESULT: PASS")
 endforeach ()

@@ -1017,12 +1017,43 @@ private:
         Vec2(
           (1 - fraction) * cu[c] + fraction * cu[d], (1 - fraction) * cv[c] + fraction * cv[d]) };
       // Curve samples stay where placed: at an input vertex, or on a curve edge (the part of a
-      // split input edge), where sliding along the curve would cut the corner at a vertex.
+      // split input edge), where sliding along the curve would cut the corner at a vertex. But
+      // not on a curve whose edges there are not sharp (a cut curve continued over edges at or
+      // below the feature angle): there no crease is lost, and pinned on both sides of a thin
+      // strip the quads between cannot shear back (crane_blub_quad at ε = 0: 1 × 25 strips
+      // between a crease and such a curve, rungs from vertex i to vertex i + 1, scaled
+      // Jacobian down to 0.04: 23 poor elements, 0.33 % against 0.2 %; sliding, 12).
       const bool onCurve = fraction == 0 ? glue_->onCurve[inputVertex] != 0
                                          : glue_->features.isFeatureHalfedge[hs[k]] != 0;
-      id = addPoint(where, uv, onCurve);
+      const bool sharp = fraction == 0 ? sharpCurveVertex(inputVertex) : sharpCurveEdge(hs[k]);
+      id = addPoint(where, uv, onCurve && sharp);
     }
     return id;
+  }
+
+  /// Whether glued curve halfedge `h` (the cut's halfedge numbering, the glued input's too) is
+  /// sharper than the feature angle; always when the user named feature edges (those stay
+  /// exactly, whatever their angle) or the angle is off.
+  bool sharpCurveEdge(Halfedge h) const
+  {
+    return options_.featureAngleDegrees <= 0 || !options_.userFeatureEdges.empty() ||
+      dihedralAngleDegrees(glue_->input, glue_->positions, h) > options_.featureAngleDegrees;
+  }
+
+  /// Whether glued input vertex `v` is a feature corner or an end of a sharp curve edge.
+  bool sharpCurveVertex(Vertex v)
+  {
+    if (sharpCurveVertex_.empty())
+    {
+      const QuadMesh& glued = glue_->input;
+      sharpCurveVertex_.assign(glued.numberOfVertices(), 0);
+      for (Vertex u = 0; u < glued.numberOfVertices(); ++u)
+        sharpCurveVertex_[u] = glue_->features.isCorner[u];
+      for (Halfedge h = 0; h < glued.numberOfHalfedges(); ++h)
+        if (glue_->features.isFeatureHalfedge[h] && sharpCurveEdge(h))
+          sharpCurveVertex_[glued.tail(h)] = sharpCurveVertex_[glued.tip(h)] = 1;
+    }
+    return sharpCurveVertex_[v] != 0;
   }
 
   /// The samples of a glued arc along its left half-arc: position in edges from its start and
@@ -1191,6 +1222,7 @@ private:
   std::vector<int> vertexPoint_;                        ///< glue: per input vertex its point or -1
   std::vector<std::array<int, 2>> ungluedFeatureEdges_; ///< glue failed: see RemeshResult
   std::vector<char> pinned_;                            ///< per point: a glued curve point (stays)
+  std::vector<char> sharpCurveVertex_; ///< per glued input vertex (sharpCurveVertex), when asked
   std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
