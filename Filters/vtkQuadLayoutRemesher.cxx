@@ -163,6 +163,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.smoothing.sweeps = filter->GetSmoothingSweeps();
   options.featureAngleDegrees = filter->GetFeatureAngle();
   options.keepCurvedCreaseVertices = filter->GetKeepCurvedCreaseVertices();
+  options.pinSmoothCurvePoints = filter->GetPinSmoothCurvePoints();
   return options;
 }
 
@@ -359,6 +360,7 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingSweeps: " << this->SmoothingSweeps << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepCurvedCreaseVertices: " << this->KeepCurvedCreaseVertices << "\n";
+  os << indent << "PinSmoothCurvePoints: " << this->PinSmoothCurvePoints << "\n";
 }
 
 //------------------------------------------------------------------------------

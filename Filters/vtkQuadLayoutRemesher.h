@@ -139,6 +139,19 @@ public:
   vtkBooleanMacro(KeepCurvedCreaseVertices, bool);
   ///@}
 
+  ///@{
+  /// With a cut input glued back: the output points on a feature curve's edges at or below
+  /// FeatureAngle (a cut curve continued over smooth edges, where no crease can be lost) slide
+  /// along the curve during smoothing (off, the default), or stay at the input's curve vertices
+  /// like those on sharp edges (on). Pinned on both sides, a thin strip between such a curve and
+  /// a crease cannot shear back (crane_blub_quad: 23 poor elements pinned, 12 sliding); `quadlayout
+  /// run` tries it on where the glued remesh misses the element-quality bounds (torus_f30000_s0's
+  /// noise curves: area p99/p1 32 sliding, 15.4 pinned). Always pinned with user feature edges.
+  vtkSetMacro(PinSmoothCurvePoints, bool);
+  vtkGetMacro(PinSmoothCurvePoints, bool);
+  vtkBooleanMacro(PinSmoothCurvePoints, bool);
+  ///@}
+
   /// Connect the selected separatrices (output of vtkConstrainedMatching).
   void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -176,6 +189,7 @@ protected:
   int SmoothingSweeps = 30;
   double FeatureAngle = 35.0;
   bool KeepCurvedCreaseVertices = true;
+  bool PinSmoothCurvePoints = false;
   std::vector<std::array<vtkIdType, 2>> UngluedFeatureEdges;
 
 private:

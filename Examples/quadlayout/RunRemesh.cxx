@@ -306,6 +306,22 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
       pipeline.runRemesh(epsilon);
     }
   }
+  // Then the glue's points on smooth curve edges pinned like those on creases: on a smooth
+  // surface whose > 35° edges are noise, sliding along the cut curves continuing them can spread
+  // the areas (torus_f30000_s0: area p99/p1 32 sliding, 15.4 pinned).
+  if (!glued.missed.empty() && !remesher->GetPinSmoothCurvePoints())
+  {
+    remesher->PinSmoothCurvePointsOn();
+    pipeline.runRemesh(epsilon);
+    const RemeshGrade pinned = candidates.report("points on smooth curve edges pinned");
+    if (pinned.betterThan(glued))
+      glued = pinned;
+    else
+    {
+      remesher->PinSmoothCurvePointsOff();
+      pipeline.runRemesh(epsilon);
+    }
+  }
   // A glued remesh with too many poor elements may have them in patches squeezed between
   // creases (crane_blub_quad at ε = 0, while the glue pinned its points on non-sharp curve edges
   // too: 23 skewed quads, skew 0.97, in two mirrored patches): cutting again without the creases
@@ -330,7 +346,9 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
 /// the fallbacks below), else on the uncut layout.
 void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
-  pipeline.remesher()->KeepCurvedCreaseVerticesOn(); // the quality guard below may turn it off
+  // (the quality guard below may turn them off and on)
+  pipeline.remesher()->KeepCurvedCreaseVerticesOn();
+  pipeline.remesher()->PinSmoothCurvePointsOff();
   try
   {
     remeshRecuttingUngluedPieces(pipeline, epsilon);

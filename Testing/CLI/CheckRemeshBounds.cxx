@@ -80,11 +80,11 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
     // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
     // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
-    // folded quads), runs its chords along those curves: area p99/p1 32 (6), the smallest 1 %
-    // mostly in patch 97 (chord taper 23.3), aspect p99 6.07 (2.5), the thinnest in patch 39
-    // (taper 63.7), faces -18 %; that is with curved creases sampled by the sizing (every crease
-    // vertex kept: 35.5 and 5.93; 15.4 and 4.5 while the points on its non-sharp curve edges
-    // were pinned too, which crane_blub_quad's strips could not afford). Its 4 elements of scaled
+    // folded quads), runs its chords along those curves: area p99/p1 15.4 (6), the smallest 1 %
+    // mostly in patch 97 (chord taper 23.3), aspect p99 4.5 (2.5), the thinnest in patch 39
+    // (taper 63.7), faces -18 %; that is with curved creases sampled by the sizing and the points
+    // on its smooth curve edges pinned (run's last two glued candidates; the first glued remesh:
+    // 35.5 and 5.93; curved creases by the sizing alone: 32 and 6.07). Its 4 elements of scaled
     // Jacobian <= 0 (the input 3) all lie in
     // patch 99 within 0.3 input edges of the input's fold of two inverted faces (25715, 25761,
     // scaled Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples

@@ -1033,10 +1033,11 @@ private:
 
   /// Whether glued curve halfedge `h` (the cut's halfedge numbering, the glued input's too) is
   /// sharper than the feature angle; always when the user named feature edges (those stay
-  /// exactly, whatever their angle) or the angle is off.
+  /// exactly, whatever their angle), the angle is off or pinSmoothCurvePoints.
   bool sharpCurveEdge(Halfedge h) const
   {
-    return options_.featureAngleDegrees <= 0 || !options_.userFeatureEdges.empty() ||
+    return options_.pinSmoothCurvePoints || options_.featureAngleDegrees <= 0 ||
+      !options_.userFeatureEdges.empty() ||
       dihedralAngleDegrees(glue_->input, glue_->positions, h) > options_.featureAngleDegrees;
   }
 

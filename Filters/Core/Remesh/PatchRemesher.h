@@ -59,16 +59,22 @@ struct RemeshOptions
   /// Both sides of a curve piece get one segment count and the same samples, welded into one
   /// point (at the input's curve vertices where the count allows), so the output is a mesh of
   /// the uncut surface whose feature curves are rows of edges. Those curve points stay where they
-  /// are placed during smoothing, the rest smooths on the uncut mesh with the glue's curves as
-  /// barriers, and the curve edges sharper than featureAngleDegrees stay so (SharpEdgeGuard.h);
-  /// after it, the quads beside a curve edge on an input crease sharper than the angle but not
-  /// sharp in the output move until it is (CreaseSharpening.h); minimumFeatureCurveElements and
-  /// snapToFeatureCurves are not used. Sized modes only. Not owned; null: no glue.
+  /// are placed during smoothing (those on curve edges at or below featureAngleDegrees slide
+  /// along their curve unless pinSmoothCurvePoints), the rest smooths on the uncut mesh with the
+  /// glue's curves as barriers, and the curve edges sharper than featureAngleDegrees stay so
+  /// (SharpEdgeGuard.h); after it, the quads beside a curve edge on an input crease sharper than
+  /// the angle but not sharp in the output move until it is (CreaseSharpening.h);
+  /// minimumFeatureCurveElements and snapToFeatureCurves are not used. Sized modes only. Not owned;
+  /// null: no glue.
   const FeatureGlue* glue = nullptr;
   /// With the glue: curved crease pieces cost more below their edge count and skip their
   /// straightest vertices (setPieceCosts); false: the same cost 2 either way for every piece and
   /// equal arc-length vertex picking (vtkQuadLayoutRemesher::KeepCurvedCreaseVertices).
   bool keepCurvedCreaseVertices = true;
+  /// With the glue: the points on curve edges at or below featureAngleDegrees (a cut curve
+  /// continued over smooth edges) stay where placed like those on sharp edges; false: they
+  /// slide along their curve (vtkQuadLayoutRemesher::PinSmoothCurvePoints).
+  bool pinSmoothCurvePoints = false;
   /// Progress between the steps of remeshLayout (the smoothing reports nothing inside); a
   /// false from it stops the remesh (OperationAborted).
   ProgressCallback progress;

@@ -458,3 +458,78 @@ TEST(FeatureGlue, GluedCountFollowsTheTargetWhereTheCreaseHoldsItsChord)
   EXPECT_EQ(creaseEdges, 2 * 10); // each crease edge seen from both flanges
   EXPECT_NEAR(double(result.mesh.polygons.size()), result.targetFaces, 0.2 * result.targetFaces);
 }
+
+TEST(FeatureGlue, PointsOnASmoothCutCurveSlideAlongItUnlessPinned)
+{
+  // A folded plate cut along its 60° crease (column 6) and along the smooth line x = 3 of its
+  // flat flange (a cut curve over edges at 0°, as a dangling crease's continuation is), whose
+  // vertices are shifted along it (by up to 0.4 rows, none at the ends, less towards the crease
+  // and the boundary): pinned, its points stay at those vertices; sliding, they move along it
+  // (towards their neighbours' midpoints) and never off it, while the crease's points stay.
+  ql::PolygonMesh input = ql::makeFoldedPlate(12, 10, 6, foldDegrees);
+  for (ql::Vec3& p : input.points)
+    if (p.x() < 6)
+      p = ql::Vec3(
+        p.x(), p.y() + 0.4 * std::sin(M_PI * p.y() / 10) * (1 - std::abs(p.x() - 3) / 3), p.z());
+  const ql::QuadMesh mesh = connectivity(input);
+  ql::FeatureOptions featureOptions;
+  std::set<long> rowsY;
+  for (const auto& q : input.polygons)
+    for (int k = 0; k < 4; ++k)
+    {
+      const ql::Vec3 &a = input.points[q[k]], &b = input.points[q[(k + 1) % 4]];
+      if (std::abs(a.x() - 3) < 1e-9)
+        rowsY.insert(std::lround(a.y() * 1e6)); // the line's input vertices
+      if (std::abs(a.x() - 3) < 1e-9 && std::abs(b.x() - 3) < 1e-9 && a.y() < b.y())
+        featureOptions.userEdges.push_back({ q[k], q[(k + 1) % 4] });
+    }
+  ASSERT_EQ(featureOptions.userEdges.size(), 10u);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points, featureOptions);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  const ql::QuadMesh cutMesh = cut.mesh();
+  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
+  const ql::OptimalLayoutResult layout =
+    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
+  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+  const auto remesh = [&](bool pinned)
+  {
+    ql::RemeshOptions options;
+    options.glue = &glue;
+    options.featureAngleDegrees = 35;
+    options.pinSmoothCurvePoints = pinned;
+    return ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+  };
+  // The output points on the line x = 3, and how many of them lie at an input vertex's y.
+  const auto onLine = [&rowsY](const ql::RemeshResult& result, int& atInputVertex)
+  {
+    int points = 0;
+    atInputVertex = 0;
+    for (const ql::Vec3& p : result.mesh.points)
+      if (std::abs(p.x() - 3) < 1e-9 && std::abs(p.z()) < 1e-9)
+      {
+        ++points;
+        atInputVertex += rowsY.count(std::lround(p.y() * 1e6)) > 0;
+      }
+    return points;
+  };
+  int pinnedPoints = 0;
+  for (const bool pinned : { true, false }) // pinned first
+  {
+    SCOPED_TRACE(pinned ? "pinned" : "sliding");
+    const ql::RemeshResult result = remesh(pinned);
+    Glued glued;
+    glued.result = result;
+    expectGluedPlate(input, glued, 6); // the crease stays at its input vertices either way
+    int atInputVertex = 0;
+    const int points = onLine(result, atInputVertex);
+    // Points on a curve slide along it only: as many stay on the line as were pinned there.
+    EXPECT_GT(points, 2);
+    if (pinned)
+      pinnedPoints = points;
+    EXPECT_EQ(points, pinnedPoints);
+    if (pinned)
+      EXPECT_EQ(atInputVertex, points) << "a pinned point moved off its input vertex";
+    else
+      EXPECT_LT(atInputVertex, points) << "no point on the smooth curve slid";
+  }
+}
