@@ -164,6 +164,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.smoothing.sweeps = filter->GetSmoothingSweeps();
   options.featureAngleDegrees = filter->GetFeatureAngle();
   options.keepCurvedCreaseVertices = filter->GetKeepCurvedCreaseVertices();
+  options.pinSmoothCurvePoints = filter->GetPinSmoothCurvePoints();
   return options;
 }
 
@@ -486,6 +487,7 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingSweeps: " << this->SmoothingSweeps << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepCurvedCreaseVertices: " << this->KeepCurvedCreaseVertices << "\n";
+  os << indent << "PinSmoothCurvePoints: " << this->PinSmoothCurvePoints << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -12,7 +12,7 @@
 # torus_f30000_s0 (~15 s idle: its uncut fallback's match, 18 s loaded).
 add_executable(QuadLayoutCheckRemeshBounds CheckRemeshBounds.cxx)
 target_link_libraries(QuadLayoutCheckRemeshBounds PRIVATE QuadLayout::Readers VTK::CommonCore
-  VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+  VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersVerdict VTK::IOXML)
 # Listed, not globbed: without the shared folder the tests skip (or fail), they never vanish.
 set(default_real
     crane_blub_quad crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
@@ -71,9 +71,13 @@ endfunction ()
 # crane_blub_quad at the true defaults (ε = 0): its glued remesh (98.9 % kept) had 23 poor
 # elements (scaled Jacobian < 0.2: 0.33 % against the input's 0 + 0.2 %), rows of skewed quads in
 # two mirrored patches, so run took the uncut layout (10.8 % kept). Cut again without the feature
-# edges of the input faces nearest to them (17 edges), the glued remesh meets every bound (poor
-# 0.19 %) and keeps 84.0 %: below issue 15's 99 %, asserted at 80 % so that the re-cut is tested.
-quadlayout_default_kept_test(crane_blub_quad 0.80)
+# edges of the input faces nearest to them (17 edges), the glued remesh met every bound (poor
+# 0.19 %) and kept 84.0 %. Those rows were 1 x 25 strips between a crease and a cut curve over
+# edges below 35°, both sides pinned at the input's vertices; the glue's points on curve edges
+# that are not sharp now slide along their curve, and the glued remesh meets every bound itself
+# (12 poor, 0.17 %): 347 of 351 samples kept (98.9 %; the 4 others are on the 24 feature edges the
+# least-conflict re-cuts leave uncut), asserted at 98.5 %, just below issue 15's 99 %.
+quadlayout_default_kept_test(crane_blub_quad 0.985)
 # Issue 15's criterion on the same default-path runs, on every mesh with sharp edges that keeps
 # >= 99 % of their samples and no other test asserts it there (the CAD meshes' own runs:
 # RemeshFeatures*). qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved
@@ -94,3 +98,17 @@ endforeach ()
 # placed, 3.6° and 2.8° short after CreaseSharpening.h within its allowances; with them loosened
 # to a scaled Jacobian of 0.2, aspect 5 and area ×4 it reaches 35.03°). Asserted at 98 %.
 quadlayout_default_kept_test(crane_spot_quad 0.98)
+# run's choice between remesh candidates is graded (RemeshGrade): what it keeps grades no worse
+# than any candidate it printed, by the grade recomputed from stats.json. torus_f30000_s0 tries
+# five (glued, cut again without its fold, uncut, curved creases by the sizing, points on smooth
+# curve edges pinned: factors 17.5, 222, 63 800, 16.2, 5.76), where the count
+# of missed bounds kept the fold's re-cut (1 inverted, but area p99/p1 750: a factor 222 against
+# the glued remesh's 17.5); quadriflow_gargoyle two (its fold's re-cut meets every bound).
+foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
+  get_filename_component(name "${mesh}" NAME)
+  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
+  quadlayout_cli_test(GradedChoice.${name} EXIT 0 CLEAN "${out}-graded-${name}" NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_graded_choice.py"
+      ${cli} "${input}" "${out}-graded-${name}"
+    REGEX "RESULT: PASS")
+endforeach ()
