@@ -520,8 +520,8 @@ private:
   /// creases: chords 12 -> 2, 27 -> 16, 24 -> 15 segments; 27 223 sized faces glued to 19 321,
   /// -29 % against the target). So while the glued count misses the target by more than
   /// `tolerance`, the sizing is asked again for its count scaled by the miss: the chords the glue
-  /// does not hold make up for those it holds. A few rounds; the closest is kept (each round is
-  /// deterministic, so the closest is made again when it is not the last).
+  /// does not hold make up for those it holds. A few rounds; the closest is kept: its state is
+  /// saved (GlueRound), not solved again (qm_hedgehog_spikes: 3 glue solves -> 2).
   void glueFollowingCount(Chords& chords, const std::vector<char>& sized, long long calibrated)
   {
     // Acts only near issue 10's 25 %: within it the glue's counts stay as the curves want them
@@ -540,6 +540,7 @@ private:
     long long asked = calibrated, bestAsked = calibrated;
     long long previousAsked = 0, previousGlued = 0;
     double bestMiss = std::numeric_limits<double>::infinity();
+    GlueRound best;
     for (int round = 0; glueFailure_.empty(); ++round)
     {
       const long long glued = gluedFaceCount(chords, sized);
@@ -548,6 +549,7 @@ private:
       {
         bestMiss = miss;
         bestAsked = asked;
+        best = saveGlueRound(chords);
       }
       const bool followsTheAsk = round == 0 ||
         std::abs(double(glued - previousGlued)) >=
@@ -561,10 +563,36 @@ private:
       glueCounts(chords, sized);
     }
     if (glueFailure_.empty() && bestAsked != asked)
-    {
-      result_.edgeLength = edgeLengthForFaceCount(chords, sized, bestAsked);
-      glueCounts(chords, sized);
-    }
+      restoreGlueRound(std::move(best), chords);
+  }
+
+  /// What one round of glueCounts leaves for the remesh (with the chords' counts and h); the
+  /// rest it writes (vertexPoint_, the pieces) is the same in every round that does not fail.
+  struct GlueRound
+  {
+    Chords chords;
+    double edgeLength = 0;
+    std::vector<GlueBand> bands;
+    std::vector<int> pieceSegments;
+    std::vector<std::vector<std::pair<int, double>>> pieceSamples;
+    std::vector<std::vector<int>> pieceSampleIds;
+  };
+
+  GlueRound saveGlueRound(const Chords& chords) const
+  {
+    return {
+      chords, result_.edgeLength, glueBands_, pieceSegments_, pieceSamples_, pieceSampleIds_
+    };
+  }
+
+  void restoreGlueRound(GlueRound&& round, Chords& chords)
+  {
+    chords = std::move(round.chords);
+    result_.edgeLength = round.edgeLength;
+    glueBands_ = std::move(round.bands);
+    pieceSegments_ = std::move(round.pieceSegments);
+    pieceSamples_ = std::move(round.pieceSamples);
+    pieceSampleIds_ = std::move(round.pieceSampleIds);
   }
 
   /// The glue's pieces and their one count per piece (DESIGN §8); the chords' counts follow.
