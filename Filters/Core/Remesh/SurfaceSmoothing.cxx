@@ -174,6 +174,7 @@ public:
     const SmoothingOptions& options,
     const FeatureCurves* features)
     : pool_(std::max(1, std::min(options.threads, 8)))
+    , relaxer_(options.threads)
     , input_(input)
     , positions_(positions)
     , mesh_(mesh)
@@ -457,8 +458,7 @@ private:
     trial.frames.resize(n);
     for (int v = 0; v < n; ++v)
       trial.frames[v] = frameOf(v);
-    trial.goal = relaxInTangentPlanes(
-      mesh_.points, edges_, trial.frames, options_.globalDamping, options_.threads);
+    trial.goal = relaxer_.relax(mesh_.points, edges_, trial.frames, options_.globalDamping);
     trial.old = mesh_.points;
     trial.oldWhere = where_;
     trial.oldOnBoundary = onBoundary_;
@@ -1032,7 +1032,8 @@ private:
     return (bestPoint - old).norm();
   }
 
-  WorkerPool pool_; ///< the threads of SmoothingOptions::threads (the calling one included)
+  WorkerPool pool_;        ///< the threads of SmoothingOptions::threads (the calling one included)
+  TangentRelaxer relaxer_; ///< the global steps' solves, its arrays kept from step to step
   const QuadMesh& input_;
   const std::vector<Vec3>& positions_;
   PolygonMesh& mesh_;

@@ -16,120 +16,202 @@ Vec3 direction(const TangentFrame& frame, int k)
 {
   return k == 0 ? frame.first : frame.second;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
-  const std::vector<std::pair<int, int>>& edges,
-  const std::vector<TangentFrame>& frames,
-  double damping,
-  int threads)
+/// The system of relaxInTangentPlanes, matrix-free: (degree_i + damping) on the diagonal and
+/// -T_iᵀ T_j per edge, so an edge's 2×2 block is all a product needs (assembling a sparse matrix
+/// cost twice the solve on a 68 k-quad mesh). Stored by rows: per point the blocks of its edges,
+/// in edge order and turned to the point (T_iᵀ T_j for point i, its transpose for point j), so
+/// that a product sums each entry in registers and writes it once. Each entry's terms are those
+/// an edge-by-edge product subtracts, in the same order (edge order; within an edge, the other
+/// point's directions in order), so the result is the same bit for bit; the edge-by-edge product
+/// with its read-modify-writes of both points took 19 % of torus_f30000's run (profile), ~2×
+/// this.
+class TangentSystem
 {
-  QL_ASSERT(frames.size() == points.size(), "one tangent frame per point expected");
-  QL_ASSERT(damping > 0, "the damping must be positive");
-  const int n = static_cast<int>(points.size());
-  std::vector<int> first(n + 1, 0); // unknowns of point i: first[i] .. first[i + 1] - 1
-  for (int i = 0; i < n; ++i)
-    first[i + 1] = first[i] + frames[i].directions;
-  const int unknowns = first[n];
-  std::vector<Vec3> result = points;
-  if (unknowns == 0)
-    return result;
+public:
+  /// The system at `points`; its arrays are reused from the last call (same sizes: no
+  /// allocation).
+  void assemble(const std::vector<Vec3>& points,
+    const std::vector<std::pair<int, int>>& edges,
+    const std::vector<TangentFrame>& frames,
+    double damping)
+  {
+    n_ = static_cast<int>(points.size());
+    first_.assign(n_ + 1, 0);
+    for (int i = 0; i < n_; ++i)
+      first_[i + 1] = first_[i] + frames[i].directions;
+    diagonal_.assign(n_, damping);
+    rhs_.setZero(first_[n_]);
+    countRows(points, edges, frames);
+    fillRows(edges, frames);
+  }
 
-  // Matrix-free: the system is (degree_i + damping) on the diagonal and -T_iᵀ T_j per edge, so
-  // an edge's 2×2 block is all a product needs (assembling a sparse matrix cost twice the solve
-  // on a 68 k-quad mesh). Stored by rows: per point the blocks of its edges, in edge order and
-  // turned to the point (T_iᵀ T_j for point i, its transpose for point j), so that a product
-  // sums each entry in registers and writes it once. Each entry's terms are those an edge-by-edge
-  // product subtracts, in the same order (edge order; within an edge, the other point's
-  // directions in order), so the result is the same bit for bit; the edge-by-edge product with
-  // its read-modify-writes of both points took 19 % of torus_f30000's run (profile), ~2× this.
+  int unknowns() const { return first_[n_]; }
+  int firstUnknown(int i) const { return first_[i]; }
+  const Eigen::VectorXd& rhs() const { return rhs_; }
+
+  /// Per unknown 1 / its diagonal entry: the preconditioner.
+  void inverseDiagonal(Eigen::VectorXd& inverse) const
+  {
+    inverse.resize(unknowns());
+    for (int i = 0; i < n_; ++i)
+      for (int u = first_[i]; u < first_[i + 1]; ++u)
+        inverse[u] = 1 / diagonal_[i];
+  }
+
+  /// y = A x over the points of `part` of `parts` (contiguous ranges, so that every entry is
+  /// the same sum in the same order whatever the number of parts). Two points at a time: their
+  /// sums are independent chains of subtractions, which the core overlaps (one point's chain
+  /// alone waits on each subtraction's latency: the product was 14 % of quadwild_joint_fine's
+  /// uncut run); each entry's terms stay in their order, so the result is the same.
+  void multiply(const double* x, double* y, int part, int parts) const
+  {
+    const int from = int(long(n_) * part / parts), to = int(long(n_) * (part + 1) / parts);
+    int i = from;
+    for (; i + 1 < to; i += 2)
+    {
+      double a0, a1, b0, b1;
+      startEntry(i, x, a0, a1);
+      startEntry(i + 1, x, b0, b1);
+      int ka = rowStart_[i], kb = rowStart_[i + 1];
+      const int endA = rowStart_[i + 1], endB = rowStart_[i + 2];
+      for (; ka < endA && kb < endB; ++ka, ++kb)
+      {
+        subtractRow(rows_[ka], x, a0, a1);
+        subtractRow(rows_[kb], x, b0, b1);
+      }
+      for (; ka < endA; ++ka)
+        subtractRow(rows_[ka], x, a0, a1);
+      for (; kb < endB; ++kb)
+        subtractRow(rows_[kb], x, b0, b1);
+      storeEntry(i, a0, a1, y);
+      storeEntry(i + 1, b0, b1, y);
+    }
+    if (i < to)
+    {
+      double a0, a1;
+      startEntry(i, x, a0, a1);
+      for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
+        subtractRow(rows_[k], x, a0, a1);
+      storeEntry(i, a0, a1, y);
+    }
+  }
+
+private:
   struct Row
   {
     int column;         ///< the other point's first unknown
     int size;           ///< its number of directions
     double block[2][2]; ///< block[a][b]: coefficient of its unknown b in this point's unknown a
   };
-  std::vector<double> diagonal(n, damping);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
-  std::vector<int> rowStart(n + 1, 0);
-  for (const auto& [i, j] : edges)
+
+  /// The diagonal, the right-hand side -L p in the frames, and the rows per point.
+  void countRows(const std::vector<Vec3>& points,
+    const std::vector<std::pair<int, int>>& edges,
+    const std::vector<TangentFrame>& frames)
   {
-    diagonal[i] += 1;
-    diagonal[j] += 1;
-    const Vec3 ij = points[j] - points[i];
-    for (int a = 0; a < frames[i].directions; ++a)
-      rhs[first[i] + a] += direction(frames[i], a).dot(ij);
-    for (int b = 0; b < frames[j].directions; ++b)
-      rhs[first[j] + b] -= direction(frames[j], b).dot(ij);
-    if (frames[i].directions == 0 || frames[j].directions == 0)
-      continue;
-    ++rowStart[i + 1];
-    ++rowStart[j + 1];
+    rowStart_.assign(n_ + 1, 0);
+    for (const auto& [i, j] : edges)
+    {
+      diagonal_[i] += 1;
+      diagonal_[j] += 1;
+      const Vec3 ij = points[j] - points[i];
+      for (int a = 0; a < frames[i].directions; ++a)
+        rhs_[first_[i] + a] += direction(frames[i], a).dot(ij);
+      for (int b = 0; b < frames[j].directions; ++b)
+        rhs_[first_[j] + b] -= direction(frames[j], b).dot(ij);
+      if (frames[i].directions == 0 || frames[j].directions == 0)
+        continue;
+      ++rowStart_[i + 1];
+      ++rowStart_[j + 1];
+    }
+    for (int i = 0; i < n_; ++i)
+      rowStart_[i + 1] += rowStart_[i];
   }
-  for (int i = 0; i < n; ++i)
-    rowStart[i + 1] += rowStart[i];
-  std::vector<Row> rows(rowStart[n]);
+
+  void fillRows(const std::vector<std::pair<int, int>>& edges,
+    const std::vector<TangentFrame>& frames)
   {
-    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
+    rows_.resize(rowStart_[n_]); // every row is written below
+    fill_.assign(rowStart_.begin(), rowStart_.end() - 1);
+    std::vector<int>& fill = fill_;
     for (const auto& [i, j] : edges)
     {
       if (frames[i].directions == 0 || frames[j].directions == 0)
         continue;
-      Row& ofI = rows[fill[i]++];
-      Row& ofJ = rows[fill[j]++];
-      ofI = { first[j], frames[j].directions, { { 0, 0 }, { 0, 0 } } };
-      ofJ = { first[i], frames[i].directions, { { 0, 0 }, { 0, 0 } } };
+      Row& ofI = rows_[fill[i]++];
+      Row& ofJ = rows_[fill[j]++];
+      ofI = { first_[j], frames[j].directions, { { 0, 0 }, { 0, 0 } } };
+      ofJ = { first_[i], frames[i].directions, { { 0, 0 }, { 0, 0 } } };
       for (int a = 0; a < frames[i].directions; ++a)
         for (int b = 0; b < frames[j].directions; ++b)
           ofI.block[a][b] = ofJ.block[b][a] = direction(frames[i], a).dot(direction(frames[j], b));
     }
   }
-  // The product on up to `threads` threads, each owning a contiguous range of points: every
-  // entry is the same sum in the same order whatever the thread count. Below a few thousand
-  // points a thread costs more than it saves.
-  const int parts = n >= 4096 ? std::max(1, std::min(threads, 8)) : 1;
-  const auto multiplyPart = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y, int part)
+
+  void startEntry(int i, const double* x, double& y0, double& y1) const
   {
-    for (int i = int(long(n) * part / parts); i < int(long(n) * (part + 1) / parts); ++i)
+    const int u = first_[i], size = first_[i + 1] - u;
+    y0 = size > 0 ? diagonal_[i] * x[u] : 0;
+    y1 = size == 2 ? diagonal_[i] * x[u + 1] : 0;
+  }
+
+  static void subtractRow(const Row& r, const double* x, double& y0, double& y1)
+  {
+    const double x0 = x[r.column];
+    if (r.size == 2)
     {
-      const int u = first[i], size = first[i + 1] - u;
-      if (size == 0)
-        continue;
-      double y0 = diagonal[i] * x[u], y1 = size == 2 ? diagonal[i] * x[u + 1] : 0;
-      for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
-      {
-        const Row& r = rows[k];
-        const double x0 = x[r.column];
-        if (r.size == 2)
-        {
-          const double x1 = x[r.column + 1];
-          y0 -= r.block[0][0] * x0;
-          y0 -= r.block[0][1] * x1;
-          y1 -= r.block[1][0] * x0;
-          y1 -= r.block[1][1] * x1;
-        }
-        else
-        {
-          y0 -= r.block[0][0] * x0;
-          y1 -= r.block[1][0] * x0;
-        }
-      }
-      y[u] = y0;
-      if (size == 2)
-        y[u + 1] = y1;
+      const double x1 = x[r.column + 1];
+      y0 -= r.block[0][0] * x0;
+      y0 -= r.block[0][1] * x1;
+      y1 -= r.block[1][0] * x0;
+      y1 -= r.block[1][1] * x1;
     }
-  };
-  WorkerPool pool(parts);
+    else
+    {
+      y0 -= r.block[0][0] * x0;
+      y1 -= r.block[1][0] * x0;
+    }
+  }
+
+  void storeEntry(int i, double y0, double y1, double* y) const
+  {
+    const int u = first_[i], size = first_[i + 1] - u;
+    if (size > 0)
+      y[u] = y0;
+    if (size == 2)
+      y[u + 1] = y1;
+  }
+
+  int n_ = 0;
+  std::vector<int> first_; ///< unknowns of point i: first_[i] .. first_[i + 1] - 1
+  std::vector<double> diagonal_;
+  Eigen::VectorXd rhs_;
+  std::vector<int> rowStart_, fill_;
+  std::vector<Row> rows_;
+};
+
+/// The solver's vectors, kept between solves.
+struct SolverVectors
+{
+  Eigen::VectorXd d, r, z, p, q, inverseDiagonal;
+};
+
+/// Conjugate gradients on `system`, preconditioned by the diagonal, from d = 0, to a residual of
+/// 1e-4 of the right-hand side's: far below a visible fraction of an element. The products on
+/// the `parts` threads of `pool`, each owning a contiguous range of points. The solution in v.d.
+void conjugateGradients(const TangentSystem& system, WorkerPool& pool, int parts, SolverVectors& v)
+{
+  const int unknowns = system.unknowns();
   const auto multiply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y)
-  { pool.run(parts, [&](int part) { multiplyPart(x, y, part); }); };
-  Eigen::VectorXd inverseDiagonal(unknowns);
-  for (int i = 0; i < n; ++i)
-    for (int a = 0; a < frames[i].directions; ++a)
-      inverseDiagonal[first[i] + a] = 1 / diagonal[i];
-  // Conjugate gradients, preconditioned by the diagonal, from d = 0, to a residual of 1e-4 of
-  // the right-hand side's: far below a visible fraction of an element.
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(unknowns), r = rhs, z, p, q(unknowns);
+  { pool.run(parts, [&](int part) { system.multiply(x.data(), y.data(), part, parts); }); };
+  system.inverseDiagonal(v.inverseDiagonal);
+  const Eigen::VectorXd& inverseDiagonal = v.inverseDiagonal;
+  const Eigen::VectorXd& rhs = system.rhs();
+  Eigen::VectorXd &d = v.d, &r = v.r, &z = v.z, &p = v.p, &q = v.q;
+  d.setZero(unknowns);
+  r = rhs;
+  q.resize(unknowns);
   z = inverseDiagonal.cwiseProduct(r);
   p = z;
   double rz = r.dot(z);
@@ -149,10 +231,64 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
     p = z + (next / rz) * p;
     rz = next;
   }
-  for (int i = 0; i < n; ++i)
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+struct TangentRelaxer::Workspace
+{
+  explicit Workspace(int threads)
+    : threads(std::max(1, std::min(threads, 8)))
+    , pool(this->threads)
+  {
+  }
+
+  const int threads;
+  WorkerPool pool;
+  TangentSystem system;
+  SolverVectors vectors;
+};
+
+//------------------------------------------------------------------------------
+TangentRelaxer::TangentRelaxer(int threads)
+  : workspace_(std::make_unique<Workspace>(threads))
+{
+}
+
+//------------------------------------------------------------------------------
+TangentRelaxer::~TangentRelaxer() = default;
+
+//------------------------------------------------------------------------------
+std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
+  const std::vector<std::pair<int, int>>& edges,
+  const std::vector<TangentFrame>& frames,
+  double damping)
+{
+  QL_ASSERT(frames.size() == points.size(), "one tangent frame per point expected");
+  QL_ASSERT(damping > 0, "the damping must be positive");
+  std::vector<Vec3> result = points;
+  TangentSystem& system = workspace_->system;
+  system.assemble(points, edges, frames, damping);
+  if (system.unknowns() == 0)
+    return result;
+  // Below a few thousand points a thread costs more than it saves.
+  const int parts = points.size() >= 4096 ? workspace_->threads : 1;
+  conjugateGradients(system, workspace_->pool, parts, workspace_->vectors);
+  const Eigen::VectorXd& d = workspace_->vectors.d;
+  for (size_t i = 0; i < points.size(); ++i)
     for (int a = 0; a < frames[i].directions; ++a)
-      result[i] += d[first[i] + a] * direction(frames[i], a);
+      result[i] += d[system.firstUnknown(static_cast<int>(i)) + a] * direction(frames[i], a);
   return result;
+}
+
+//------------------------------------------------------------------------------
+std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
+  const std::vector<std::pair<int, int>>& edges,
+  const std::vector<TangentFrame>& frames,
+  double damping,
+  int threads)
+{
+  return TangentRelaxer(points.size() >= 4096 ? threads : 1).relax(points, edges, frames, damping);
 }
 
 } // namespace ql

@@ -4,6 +4,7 @@
 #include "Mesh/PolygonMesh.h"
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -36,6 +37,28 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
   const std::vector<TangentFrame>& frames,
   double damping,
   int threads = 1);
+
+/// relaxInTangentPlanes for a caller that solves many times on one mesh (the global steps of
+/// the smoothing): its system's rows, the solver's vectors and its threads are kept from one
+/// solve to the next instead of allocated, page-faulted in and freed each time (on a 25 k-point
+/// grid ~20 % of a solve's CPU time went to zero-filling fresh rows). The same results.
+class TangentRelaxer
+{
+public:
+  explicit TangentRelaxer(int threads = 1);
+  ~TangentRelaxer();
+  TangentRelaxer(const TangentRelaxer&) = delete;
+  TangentRelaxer& operator=(const TangentRelaxer&) = delete;
+
+  std::vector<Vec3> relax(const std::vector<Vec3>& points,
+    const std::vector<std::pair<int, int>>& edges,
+    const std::vector<TangentFrame>& frames,
+    double damping);
+
+private:
+  struct Workspace;
+  std::unique_ptr<Workspace> workspace_;
+};
 
 } // namespace ql
 
