@@ -34,16 +34,18 @@ public:
   void assemble(const std::vector<Vec3>& points,
     const std::vector<std::pair<int, int>>& edges,
     const std::vector<TangentFrame>& frames,
-    double damping)
+    double damping,
+    int storedBlocksBelow)
   {
     n_ = static_cast<int>(points.size());
+    frames_ = &frames;
     first_.assign(n_ + 1, 0);
     for (int i = 0; i < n_; ++i)
       first_[i + 1] = first_[i] + frames[i].directions;
     diagonal_.assign(n_, damping);
     rhs_.setZero(first_[n_]);
     countRows(points, edges, frames);
-    fillRows(edges, frames);
+    fillRows(edges, frames, storedBlocksBelow);
   }
 
   int unknowns() const { return first_[n_]; }
@@ -60,11 +62,22 @@ public:
   }
 
   /// y = A x over the points of `part` of `parts` (contiguous ranges, so that every entry is
-  /// the same sum in the same order whatever the number of parts). Two points at a time: their
-  /// sums are independent chains of subtractions, which the core overlaps (one point's chain
-  /// alone waits on each subtraction's latency: the product was 14 % of quadwild_joint_fine's
-  /// uncut run); each entry's terms stay in their order, so the result is the same.
+  /// the same sum in the same order whatever the number of parts).
   void multiply(const double* x, double* y, int part, int parts) const
+  {
+    if (blocks_.empty())
+      multiplyRange<false>(x, y, part, parts);
+    else
+      multiplyRange<true>(x, y, part, parts);
+  }
+
+private:
+  /// Two points at a time: their sums are independent chains of subtractions, which the core
+  /// overlaps (one point's chain alone waits on each subtraction's latency: the product was 14 %
+  /// of quadwild_joint_fine's uncut run); each entry's terms stay in their order, so the result
+  /// is the same.
+  template<bool Stored>
+  void multiplyRange(const double* x, double* y, int part, int parts) const
   {
     const int from = int(long(n_) * part / parts), to = int(long(n_) * (part + 1) / parts);
     int i = from;
@@ -75,15 +88,16 @@ public:
       startEntry(i + 1, x, b0, b1);
       int ka = rowStart_[i], kb = rowStart_[i + 1];
       const int endA = rowStart_[i + 1], endB = rowStart_[i + 2];
+      const TangentFrame &fa = (*frames_)[i], &fb = (*frames_)[i + 1];
       for (; ka < endA && kb < endB; ++ka, ++kb)
       {
-        subtractRow(rows_[ka], x, a0, a1);
-        subtractRow(rows_[kb], x, b0, b1);
+        subtractRow<Stored>(fa, ka, x, a0, a1);
+        subtractRow<Stored>(fb, kb, x, b0, b1);
       }
       for (; ka < endA; ++ka)
-        subtractRow(rows_[ka], x, a0, a1);
+        subtractRow<Stored>(fa, ka, x, a0, a1);
       for (; kb < endB; ++kb)
-        subtractRow(rows_[kb], x, b0, b1);
+        subtractRow<Stored>(fb, kb, x, b0, b1);
       storeEntry(i, a0, a1, y);
       storeEntry(i + 1, b0, b1, y);
     }
@@ -92,19 +106,12 @@ public:
       double a0, a1;
       startEntry(i, x, a0, a1);
       for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
-        subtractRow(rows_[k], x, a0, a1);
+        subtractRow<Stored>((*frames_)[i], k, x, a0, a1);
       storeEntry(i, a0, a1, y);
     }
   }
 
 private:
-  struct Row
-  {
-    int column;         ///< the other point's first unknown
-    int size;           ///< its number of directions
-    double block[2][2]; ///< block[a][b]: coefficient of its unknown b in this point's unknown a
-  };
-
   /// The diagonal, the right-hand side -L p in the frames, and the rows per point.
   void countRows(const std::vector<Vec3>& points,
     const std::vector<std::pair<int, int>>& edges,
@@ -129,23 +136,33 @@ private:
       rowStart_[i + 1] += rowStart_[i];
   }
 
+  /// Per point its edge neighbours with directions, in edge order (the order of each entry's
+  /// terms), and below storedBlocksBelow points their blocks T_iᵀ T_j (turned to the point).
   void fillRows(const std::vector<std::pair<int, int>>& edges,
-    const std::vector<TangentFrame>& frames)
+    const std::vector<TangentFrame>& frames,
+    int storedBlocksBelow)
   {
-    rows_.resize(rowStart_[n_]); // every row is written below
+    neighbours_.resize(rowStart_[n_]); // every row is written below
+    const bool stored = n_ < storedBlocksBelow;
+    blocks_.resize(stored ? rowStart_[n_] : 0);
+    if (!stored)
+      blocks_.shrink_to_fit();
     fill_.assign(rowStart_.begin(), rowStart_.end() - 1);
-    std::vector<int>& fill = fill_;
     for (const auto& [i, j] : edges)
     {
       if (frames[i].directions == 0 || frames[j].directions == 0)
         continue;
-      Row& ofI = rows_[fill[i]++];
-      Row& ofJ = rows_[fill[j]++];
-      ofI = { first_[j], frames[j].directions, { { 0, 0 }, { 0, 0 } } };
-      ofJ = { first_[i], frames[i].directions, { { 0, 0 }, { 0, 0 } } };
+      const int ofI = fill_[i]++, ofJ = fill_[j]++;
+      neighbours_[ofI] = j;
+      neighbours_[ofJ] = i;
+      if (!stored)
+        continue;
+      Block& blockOfI = blocks_[ofI];
+      Block& blockOfJ = blocks_[ofJ];
+      blockOfI = blockOfJ = { { { 0, 0 }, { 0, 0 } } };
       for (int a = 0; a < frames[i].directions; ++a)
         for (int b = 0; b < frames[j].directions; ++b)
-          ofI.block[a][b] = ofJ.block[b][a] = direction(frames[i], a).dot(direction(frames[j], b));
+          blockOfI[a][b] = blockOfJ[b][a] = direction(frames[i], a).dot(direction(frames[j], b));
     }
   }
 
@@ -156,21 +173,43 @@ private:
     y1 = size == 2 ? diagonal_[i] * x[u + 1] : 0;
   }
 
-  static void subtractRow(const Row& r, const double* x, double& y0, double& y1)
+  /// The terms of row k (neighbour j) in point i's entries: its block T_iᵀ T_j, stored or
+  /// computed here (a dot product's value does not depend on which side it is taken from, so
+  /// these are the values an assembled block holds).
+  template<bool Stored>
+  void subtractRow(const TangentFrame& fi, int k, const double* x, double& y0, double& y1) const
   {
-    const double x0 = x[r.column];
-    if (r.size == 2)
+    const int j = neighbours_[k];
+    const TangentFrame& fj = (*frames_)[j];
+    const double x0 = x[first_[j]];
+    if (fj.directions == 2)
     {
-      const double x1 = x[r.column + 1];
-      y0 -= r.block[0][0] * x0;
-      y0 -= r.block[0][1] * x1;
-      y1 -= r.block[1][0] * x0;
-      y1 -= r.block[1][1] * x1;
+      const double x1 = x[first_[j] + 1];
+      if constexpr (Stored)
+      {
+        const Block& block = blocks_[k];
+        y0 -= block[0][0] * x0;
+        y0 -= block[0][1] * x1;
+        y1 -= block[1][0] * x0;
+        y1 -= block[1][1] * x1;
+      }
+      else
+      {
+        y0 -= fi.first.dot(fj.first) * x0;
+        y0 -= fi.first.dot(fj.second) * x1;
+        y1 -= fi.second.dot(fj.first) * x0;
+        y1 -= fi.second.dot(fj.second) * x1;
+      }
+    }
+    else if constexpr (Stored)
+    {
+      y0 -= blocks_[k][0][0] * x0;
+      y1 -= blocks_[k][1][0] * x0;
     }
     else
     {
-      y0 -= r.block[0][0] * x0;
-      y1 -= r.block[1][0] * x0;
+      y0 -= fi.first.dot(fj.first) * x0;
+      y1 -= fi.second.dot(fj.first) * x0;
     }
   }
 
@@ -187,8 +226,16 @@ private:
   std::vector<int> first_; ///< unknowns of point i: first_[i] .. first_[i + 1] - 1
   std::vector<double> diagonal_;
   Eigen::VectorXd rhs_;
+  const std::vector<TangentFrame>* frames_ = nullptr; ///< the caller's, during a solve
   std::vector<int> rowStart_, fill_;
-  std::vector<Row> rows_;
+  std::vector<int> neighbours_; ///< per point (from rowStart_) its neighbours with directions
+  /// block[a][b]: the coefficient of the neighbour's unknown b in this point's unknown a.
+  using Block = std::array<std::array<double, 2>, 2>;
+  /// Per row its block, below TangentRelaxer's storedBlocksBelow points; above, the blocks are
+  /// computed in each product from the frames: the rows' 32 bytes are then memory traffic that
+  /// costs more than four dot products (1 M points: 1.36 -> 1.01 CPU s per solve, 122 k: 0.135 ->
+  /// 0.113; at 62 k stored is faster, 0.177 against 0.204), and 134 MB at a million points.
+  std::vector<Block> blocks_;
 };
 
 /// The solver's vectors, kept between solves.
@@ -237,21 +284,22 @@ void conjugateGradients(const TangentSystem& system, WorkerPool& pool, int parts
 //------------------------------------------------------------------------------
 struct TangentRelaxer::Workspace
 {
-  explicit Workspace(int threads)
+  Workspace(int threads, int storedBlocksBelow)
     : threads(std::max(1, std::min(threads, 8)))
+    , storedBlocksBelow(storedBlocksBelow)
     , pool(this->threads)
   {
   }
 
-  const int threads;
+  const int threads, storedBlocksBelow;
   WorkerPool pool;
   TangentSystem system;
   SolverVectors vectors;
 };
 
 //------------------------------------------------------------------------------
-TangentRelaxer::TangentRelaxer(int threads)
-  : workspace_(std::make_unique<Workspace>(threads))
+TangentRelaxer::TangentRelaxer(int threads, int storedBlocksBelow)
+  : workspace_(std::make_unique<Workspace>(threads, storedBlocksBelow))
 {
 }
 
@@ -268,7 +316,7 @@ std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
   QL_ASSERT(damping > 0, "the damping must be positive");
   std::vector<Vec3> result = points;
   TangentSystem& system = workspace_->system;
-  system.assemble(points, edges, frames, damping);
+  system.assemble(points, edges, frames, damping, workspace_->storedBlocksBelow);
   if (system.unknowns() == 0)
     return result;
   // Below a few thousand points a thread costs more than it saves.
@@ -278,6 +326,14 @@ std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
   for (size_t i = 0; i < points.size(); ++i)
     for (int a = 0; a < frames[i].directions; ++a)
       result[i] += d[system.firstUnknown(static_cast<int>(i)) + a] * direction(frames[i], a);
+  // A large system is not kept: the caller's arrays of the step come on top of it (kept, the
+  // smoothing of garg1m, 1 M quads, peaked 208 MB higher), and filling its arrays again costs
+  // little beside its solve there.
+  if (static_cast<int>(points.size()) >= workspace_->storedBlocksBelow)
+  {
+    system = TangentSystem();
+    workspace_->vectors = SolverVectors();
+  }
   return result;
 }
 

@@ -41,11 +41,18 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
 /// relaxInTangentPlanes for a caller that solves many times on one mesh (the global steps of
 /// the smoothing): its system's rows, the solver's vectors and its threads are kept from one
 /// solve to the next instead of allocated, page-faulted in and freed each time (on a 25 k-point
-/// grid ~20 % of a solve's CPU time went to zero-filling fresh rows). The same results.
+/// grid ~20 % of a solve's CPU time went to zero-filling fresh rows), below
+/// `storedBlocksBelow` points (above, a kept system would add to the caller's peak memory).
+/// The same results.
 class TangentRelaxer
 {
 public:
-  explicit TangentRelaxer(int threads = 1);
+  /// Below `storedBlocksBelow` points the system's 2×2 blocks are stored per edge end (32 bytes,
+  /// read faster than computed while they fit the caches); from there on they are computed in
+  /// each product from the frames (134 MB less at a million points, and faster: the product is
+  /// memory-bound there). The results are the same bit for bit either way.
+  static constexpr int defaultStoredBlocksBelow = 100000;
+  explicit TangentRelaxer(int threads = 1, int storedBlocksBelow = defaultStoredBlocksBelow);
   ~TangentRelaxer();
   TangentRelaxer(const TangentRelaxer&) = delete;
   TangentRelaxer& operator=(const TangentRelaxer&) = delete;

@@ -3,6 +3,7 @@
 // a point with one direction moves along it only; fixed points stay.
 #include "Remesh/TangentRelaxation.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,5 +116,54 @@ TEST(TangentRelaxation, ThreadsGiveTheResultOfOneBitForBit)
     for (size_t v = 0; v < one.size(); ++v)
       moved += (one[v] - g.points[v]).norm();
     EXPECT_GT(moved, 0.1) << "the displaced interior relaxes";
+  }
+}
+
+TEST(TangentRelaxation, ComputedBlocksAndKeptArraysGiveTheStoredResultBitForBit)
+{
+  // Tilted frames of every kind (two directions, one, none), so that the blocks T_iᵀ T_j are
+  // not 0 or 1: TangentRelaxer computes them in each product from 100 000 points on and stores
+  // them below; one relaxer solving twice reuses its arrays. All must give relaxInTangentPlanes'
+  // bits.
+  Grid g = makeGrid(48);
+  for (size_t v = 0; v < g.frames.size(); ++v)
+  {
+    ql::TangentFrame& frame = g.frames[v];
+    if (frame.directions == 0)
+      continue;
+    const double a = 0.37 * double(v), b = 0.11 * double(v % 7);
+    const ql::Vec3 normal =
+      ql::Vec3(std::sin(b) * std::cos(a), std::sin(b) * std::sin(a), std::cos(b)).normalized();
+    frame.first = normal.cross(ql::Vec3::UnitY()).normalized();
+    frame.second = normal.cross(frame.first);
+    if (v % 5 == 0)
+    {
+      frame.directions = 1;
+      frame.second = ql::Vec3::Zero();
+    }
+  }
+  const std::vector<ql::Vec3> stored = ql::relaxInTangentPlanes(g.points, g.edges, g.frames, 0.1);
+  double moved = 0;
+  for (size_t v = 0; v < stored.size(); ++v)
+    moved += (stored[v] - g.points[v]).norm();
+  EXPECT_GT(moved, 0.1) << "the displaced interior relaxes";
+  for (const int threads : { 1, 2 })
+  {
+    ql::TangentRelaxer computing(threads, 0);
+    ql::TangentRelaxer storing(threads);
+    const std::vector<ql::Vec3> other = g.points;
+    for (int solve = 0; solve < 2; ++solve)
+    {
+      // A different system in between, so that the second solve reuses arrays it overwrote.
+      const std::vector<ql::Vec3> computed = computing.relax(g.points, g.edges, g.frames, 0.1);
+      const std::vector<ql::Vec3> again = storing.relax(g.points, g.edges, g.frames, 0.1);
+      for (size_t v = 0; v < stored.size(); ++v)
+      {
+        ASSERT_EQ(stored[v], computed[v]) << "point " << v << ", solve " << solve;
+        ASSERT_EQ(stored[v], again[v]) << "point " << v << ", solve " << solve;
+      }
+      computing.relax(stored, g.edges, g.frames, 0.5);
+      storing.relax(stored, g.edges, g.frames, 0.5);
+    }
   }
 }
