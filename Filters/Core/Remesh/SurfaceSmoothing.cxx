@@ -425,7 +425,7 @@ private:
   /// checking every face in every round: see the commit).
   struct GlobalTrial
   {
-    std::vector<TangentFrame> frames;
+    std::vector<char> fixed; ///< per point: no direction to move in (TangentFrame)
     std::vector<Vec3> goal, old;
     std::vector<SurfacePoint> oldWhere;
     std::vector<BoundaryPoint> oldOnBoundary;
@@ -455,10 +455,16 @@ private:
     if (neighbours_.first.empty())
       buildNeighbours();
     GlobalTrial trial;
-    trial.frames.resize(n);
-    for (int v = 0; v < n; ++v)
-      trial.frames[v] = frameOf(v);
-    trial.goal = relaxer_.relax(mesh_.points, edges_, trial.frames, options_.globalDamping);
+    {
+      // The frames (56 bytes a point) only for the solve: the trial's arrays come after it.
+      std::vector<TangentFrame> frames(n);
+      for (int v = 0; v < n; ++v)
+        frames[v] = frameOf(v);
+      trial.goal = relaxer_.relax(mesh_.points, edges_, frames, options_.globalDamping);
+      trial.fixed.resize(n);
+      for (int v = 0; v < n; ++v)
+        trial.fixed[v] = frames[v].directions == 0 ? 1 : 0;
+    }
     trial.old = mesh_.points;
     trial.oldWhere = where_;
     trial.oldOnBoundary = onBoundary_;
@@ -532,7 +538,7 @@ private:
     const Vec3& old = trial.old[v];
     const Vec3 target = old + (fraction * trial.rings[v] / ramp) * (trial.goal[v] - old);
     trial.movingPoint[v] =
-      !(trial.frames[v].directions == 0 || (target - old).squaredNorm() <= stillMove_ * stillMove_);
+      !(trial.fixed[v] || (target - old).squaredNorm() <= stillMove_ * stillMove_);
     if (!trial.movingPoint[v])
     {
       if (!trial.atLanding[v])
