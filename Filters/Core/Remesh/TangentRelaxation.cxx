@@ -65,7 +65,7 @@ public:
   /// the same sum in the same order whatever the number of parts).
   void multiply(const double* x, double* y, int part, int parts) const
   {
-    if (blocks_.empty())
+    if (rows_.empty())
       multiplyRange<false>(x, y, part, parts);
     else
       multiplyRange<true>(x, y, part, parts);
@@ -136,33 +136,36 @@ private:
       rowStart_[i + 1] += rowStart_[i];
   }
 
-  /// Per point its edge neighbours with directions, in edge order (the order of each entry's
-  /// terms), and below storedBlocksBelow points their blocks T_iᵀ T_j (turned to the point).
+  /// Per point its rows, one per edge neighbour with directions, in edge order (the order of
+  /// each entry's terms): below `storedBlocksBelow` points with their blocks T_iᵀ T_j (turned to
+  /// the point), from there on the neighbour alone.
   void fillRows(const std::vector<std::pair<int, int>>& edges,
     const std::vector<TangentFrame>& frames,
     int storedBlocksBelow)
   {
-    neighbours_.resize(rowStart_[n_]); // every row is written below
     const bool stored = n_ < storedBlocksBelow;
-    blocks_.resize(stored ? rowStart_[n_] : 0);
-    if (!stored)
-      blocks_.shrink_to_fit();
+    rows_.resize(stored ? rowStart_[n_] : 0); // every row is written below
+    neighbours_.resize(stored ? 0 : rowStart_[n_]);
     fill_.assign(rowStart_.begin(), rowStart_.end() - 1);
     for (const auto& [i, j] : edges)
     {
       if (frames[i].directions == 0 || frames[j].directions == 0)
         continue;
       const int ofI = fill_[i]++, ofJ = fill_[j]++;
-      neighbours_[ofI] = j;
-      neighbours_[ofJ] = i;
       if (!stored)
+      {
+        neighbours_[ofI] = j;
+        neighbours_[ofJ] = i;
         continue;
-      Block& blockOfI = blocks_[ofI];
-      Block& blockOfJ = blocks_[ofJ];
-      blockOfI = blockOfJ = { { { 0, 0 }, { 0, 0 } } };
+      }
+      Row& rowOfI = rows_[ofI];
+      Row& rowOfJ = rows_[ofJ];
+      rowOfI = { first_[j], frames[j].directions, { { 0, 0 }, { 0, 0 } } };
+      rowOfJ = { first_[i], frames[i].directions, { { 0, 0 }, { 0, 0 } } };
       for (int a = 0; a < frames[i].directions; ++a)
         for (int b = 0; b < frames[j].directions; ++b)
-          blockOfI[a][b] = blockOfJ[b][a] = direction(frames[i], a).dot(direction(frames[j], b));
+          rowOfI.block[a][b] = rowOfJ.block[b][a] =
+            direction(frames[i], a).dot(direction(frames[j], b));
     }
   }
 
@@ -173,43 +176,48 @@ private:
     y1 = size == 2 ? diagonal_[i] * x[u + 1] : 0;
   }
 
-  /// The terms of row k (neighbour j) in point i's entries: its block T_iᵀ T_j, stored or
-  /// computed here (a dot product's value does not depend on which side it is taken from, so
-  /// these are the values an assembled block holds).
+  /// The terms of row k in point i's entries: its block T_iᵀ T_j, stored or computed here from
+  /// the frames (a dot product's value does not depend on which side it is taken from, so these
+  /// are the values a stored block holds).
   template<bool Stored>
   void subtractRow(const TangentFrame& fi, int k, const double* x, double& y0, double& y1) const
   {
-    const int j = neighbours_[k];
-    const TangentFrame& fj = (*frames_)[j];
-    const double x0 = x[first_[j]];
-    if (fj.directions == 2)
+    if constexpr (Stored)
     {
-      const double x1 = x[first_[j] + 1];
-      if constexpr (Stored)
+      const Row& r = rows_[k];
+      const double x0 = x[r.column];
+      if (r.size == 2)
       {
-        const Block& block = blocks_[k];
-        y0 -= block[0][0] * x0;
-        y0 -= block[0][1] * x1;
-        y1 -= block[1][0] * x0;
-        y1 -= block[1][1] * x1;
+        const double x1 = x[r.column + 1];
+        y0 -= r.block[0][0] * x0;
+        y0 -= r.block[0][1] * x1;
+        y1 -= r.block[1][0] * x0;
+        y1 -= r.block[1][1] * x1;
       }
       else
       {
+        y0 -= r.block[0][0] * x0;
+        y1 -= r.block[1][0] * x0;
+      }
+    }
+    else
+    {
+      const int j = neighbours_[k];
+      const TangentFrame& fj = (*frames_)[j];
+      const double x0 = x[first_[j]];
+      if (fj.directions == 2)
+      {
+        const double x1 = x[first_[j] + 1];
         y0 -= fi.first.dot(fj.first) * x0;
         y0 -= fi.first.dot(fj.second) * x1;
         y1 -= fi.second.dot(fj.first) * x0;
         y1 -= fi.second.dot(fj.second) * x1;
       }
-    }
-    else if constexpr (Stored)
-    {
-      y0 -= blocks_[k][0][0] * x0;
-      y1 -= blocks_[k][1][0] * x0;
-    }
-    else
-    {
-      y0 -= fi.first.dot(fj.first) * x0;
-      y1 -= fi.second.dot(fj.first) * x0;
+      else
+      {
+        y0 -= fi.first.dot(fj.first) * x0;
+        y1 -= fi.second.dot(fj.first) * x0;
+      }
     }
   }
 
@@ -228,14 +236,20 @@ private:
   Eigen::VectorXd rhs_;
   const std::vector<TangentFrame>* frames_ = nullptr; ///< the caller's, during a solve
   std::vector<int> rowStart_, fill_;
-  std::vector<int> neighbours_; ///< per point (from rowStart_) its neighbours with directions
-  /// block[a][b]: the coefficient of the neighbour's unknown b in this point's unknown a.
-  using Block = std::array<std::array<double, 2>, 2>;
-  /// Per row its block, below TangentRelaxer's storedBlocksBelow points; above, the blocks are
-  /// computed in each product from the frames: the rows' 32 bytes are then memory traffic that
-  /// costs more than four dot products (1 M points: 1.36 -> 1.01 CPU s per solve, 122 k: 0.135 ->
-  /// 0.113; at 62 k stored is faster, 0.177 against 0.204), and 134 MB at a million points.
-  std::vector<Block> blocks_;
+  /// A stored row (below TangentRelaxer's storedBlocksBelow points). From there on the rows are
+  /// the neighbours alone and the blocks are computed in each product from the frames: the
+  /// rows' 40 bytes are then memory traffic that costs more than four dot products (1 M points:
+  /// 1.42 -> 0.97 CPU s per solve, 122 k: 0.135 -> 0.113; at 62 k stored is faster, 0.177
+  /// against 0.204), and 168 MB at a million points. (Blocks in their own array beside the
+  /// neighbours, 36 bytes a row, made quadwild_joint_fine's uncut smoothing ~5 % slower.)
+  struct Row
+  {
+    int column;         ///< the other point's first unknown
+    int size;           ///< its number of directions
+    double block[2][2]; ///< block[a][b]: coefficient of its unknown b in this point's unknown a
+  };
+  std::vector<Row> rows_;
+  std::vector<int> neighbours_; ///< per row its point, when the rows are not stored
 };
 
 /// The solver's vectors, kept between solves.
