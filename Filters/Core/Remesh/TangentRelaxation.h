@@ -47,9 +47,9 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
 class TangentRelaxer
 {
 public:
-  /// Below `storedBlocksBelow` points the system's 2×2 blocks are stored per edge end (32 bytes,
-  /// read faster than computed while they fit the caches); from there on they are computed in
-  /// each product from the frames (134 MB less at a million points, and faster: the product is
+  /// Below `storedBlocksBelow` points the system's 2×2 blocks are stored per edge end (40-byte
+  /// rows, read faster than computed while they fit the caches); from there on they are computed in
+  /// each product from the frames (150 MB less at a million points, and faster: the product is
   /// memory-bound there). The results are the same bit for bit either way.
   static constexpr int defaultStoredBlocksBelow = 100000;
   explicit TangentRelaxer(int threads = 1, int storedBlocksBelow = defaultStoredBlocksBelow);
