@@ -549,13 +549,17 @@ private:
       {
         bestMiss = miss;
         bestAsked = asked;
-        best = saveGlueRound(chords);
       }
       const bool followsTheAsk = round == 0 ||
         std::abs(double(glued - previousGlued)) >=
           minimumResponse * std::abs(double(asked - previousAsked));
       if (miss <= tolerance || round + 1 == rounds || glued <= 0 || !followsTheAsk)
         break;
+      // Saved only when the next round overwrites it: a copy in every round made
+      // suzanne_subdiv_f500_s0's one-round remesh ~5 ms (25 %) slower, cause not pinned down
+      // (more page faults and brk calls in its profile).
+      if (bestAsked == asked)
+        best = saveGlueRound(chords);
       previousAsked = asked;
       previousGlued = glued;
       asked = std::max(1LL, std::llround(double(asked) * target / double(glued)));
