@@ -301,12 +301,23 @@ struct TangentRelaxer::Workspace
   Workspace(int threads, int storedBlocksBelow)
     : threads(std::max(1, std::min(threads, 8)))
     , storedBlocksBelow(storedBlocksBelow)
-    , pool(this->threads)
   {
   }
 
+  /// The pool for `parts` threads: the calling thread alone, or the threads started at the
+  /// first solve that splits its products (a small mesh's smoothing starts none).
+  WorkerPool& poolFor(int parts)
+  {
+    if (parts <= 1)
+      return alone;
+    if (!pool)
+      pool = std::make_unique<WorkerPool>(threads);
+    return *pool;
+  }
+
   const int threads, storedBlocksBelow;
-  WorkerPool pool;
+  WorkerPool alone{ 1 };
+  std::unique_ptr<WorkerPool> pool;
   TangentSystem system;
   SolverVectors vectors;
 };
@@ -335,7 +346,7 @@ std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
     return result;
   // Below a few thousand points a thread costs more than it saves.
   const int parts = points.size() >= 4096 ? workspace_->threads : 1;
-  conjugateGradients(system, workspace_->pool, parts, workspace_->vectors);
+  conjugateGradients(system, workspace_->poolFor(parts), parts, workspace_->vectors);
   const Eigen::VectorXd& d = workspace_->vectors.d;
   for (size_t i = 0; i < points.size(); ++i)
     for (int a = 0; a < frames[i].directions; ++a)
