@@ -166,7 +166,8 @@ public:
     for (size_t s = 0; s < stages.size(); ++s)
       out << "  " << std::left << std::setw(19) << stages[s] << std::fixed << std::setprecision(4)
           << wallSpread[s].min << " / " << wallSpread[s].median << "  cpu " << cpuSpread[s].min
-          << (s < peaks.size() ? "  peak " + std::to_string(peaks[s] >> 20) + " MB" : std::string())
+          << (s < peaks.size() ? "  peak " + std::to_string(peaks[s] >> 20) + " MiB"
+                               : std::string())
           << "\n";
     if (hasRemesh())
       out << "  remesh + smoothing per 100 000 output quads (" << remeshedFaces
