@@ -4,6 +4,7 @@
 #include "Common/Assert.h"
 #include "PortGraph/ExactGeometry.h"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -72,11 +73,15 @@ private:
   CompactExactPoints points_;
 };
 
-/// The corners of a layout's polygons, read as LayoutCorner values. Stored in 24 bytes a
-/// corner instead of 56 (issue 12: 4.4 M corners were 249 MB of the layout at 1 M quads): the
-/// side and the chord share one int (a side edge has no chord), and a position that is a
-/// corner of the unit square (the four corners of every face no chord crosses, nearly all
-/// corners) is a code instead of three 64-bit integers; other positions are kept apart.
+/// The corners of a layout's polygons, read as LayoutCorner values. Stored in 16 bytes a
+/// corner instead of 56 (issue 12: 4.2 M corners were 249 MB of the layout at 1 M quads, then
+/// 101 MB at 24 bytes):
+/// - glued and across share one twin: an edge on a line (line >= 0: a cut mesh edge or a
+///   chord) has only an across-twin, any other edge only a glued one (buildLayout's matchEdges);
+/// - a side edge's side and position share one int, and a position that is a corner of the
+///   unit square (the four corners of every face no chord crosses, nearly all corners) is a
+///   code instead of three 64-bit integers; other positions are kept apart;
+/// - a chord edge (a few per chord, rare) keeps its chord and position in a side table.
 class LayoutCornerTable
 {
 public:
@@ -88,42 +93,77 @@ public:
     const Stored& s = stored_[c];
     LayoutCorner corner;
     corner.point = s.point;
-    corner.position = positions_.get(s.position);
-    corner.side = s.sideOrChord >= 0 ? s.sideOrChord : -1;
-    corner.chord = s.sideOrChord >= 0 ? -1 : -2 - s.sideOrChord;
+    if (s.where >= 0)
+    {
+      corner.side = s.where & 3;
+      corner.position = positions_.get((s.where >> 2) - squareCodes);
+    }
+    else
+    {
+      const std::array<int, 2>& chordCorner = chordCorners_[-1 - s.where];
+      corner.chord = chordCorner[0];
+      corner.position = positions_.get(chordCorner[1]);
+    }
     corner.line = s.line;
-    corner.glued = s.glued;
-    corner.across = s.across;
+    corner.glued = s.line < 0 ? s.twin : -1;
+    corner.across = s.line >= 0 ? s.twin : -1;
     return corner;
   }
 
   void reserve(std::size_t n) { stored_.reserve(n); }
 
-  /// Appends a corner. Precondition: a corner on a side (side >= 0) has no chord.
+  /// Appends a corner. Preconditions: a corner on a side (side 0..3) has no chord, a chord
+  /// corner (side -1) has a chord >= 0, and only an edge on a line (line >= 0) has an
+  /// across-twin, only one on none a glued twin.
   void push_back(const LayoutCorner& corner)
   {
-    QL_ASSERT(corner.side < 0 || corner.chord == -1, "a side edge with a chord");
+    QL_ASSERT(corner.side < 4 && (corner.side < 0 ? corner.chord >= 0 : corner.chord == -1),
+      "a corner needs a side 0..3 or a chord, not both: side " << corner.side << ", chord "
+                                                               << corner.chord);
+    QL_ASSERT(corner.line >= 0 ? corner.glued < 0 : corner.across < 0,
+      "a glued edge on a line or an across-twin off any line");
     Stored s;
     s.point = corner.point;
-    s.glued = corner.glued;
-    s.across = corner.across;
+    s.twin = corner.line >= 0 ? corner.across : corner.glued;
     s.line = corner.line;
-    s.sideOrChord = corner.side >= 0 ? corner.side : -2 - corner.chord;
-    s.position = positions_.add(corner.position);
+    const int position = positions_.add(corner.position);
+    if (corner.side >= 0)
+    {
+      QL_ASSERT(position < (1 << 29) - squareCodes, "too many corner positions off the square");
+      s.where = corner.side | ((position + squareCodes) << 2);
+    }
+    else
+    {
+      s.where = -1 - static_cast<int>(chordCorners_.size());
+      chordCorners_.push_back({ corner.chord, position });
+    }
     stored_.push_back(s);
   }
 
-  void setGlued(std::size_t c, int twin) { stored_[c].glued = twin; }
-  void setAcross(std::size_t c, int twin) { stored_[c].across = twin; }
+  void setGlued(std::size_t c, int twin)
+  {
+    QL_ASSERT(stored_[c].line < 0, "corner " << c << " on a line glued");
+    stored_[c].twin = twin;
+  }
+  void setAcross(std::size_t c, int twin)
+  {
+    QL_ASSERT(stored_[c].line >= 0, "corner " << c << " off any line with an across-twin");
+    stored_[c].twin = twin;
+  }
 
 private:
+  /// Position codes start at -squareCodes (CompactExactPoints: -1 - square corner).
+  static constexpr int squareCodes = 4;
   struct Stored
   {
-    int point, glued, across, line;
-    int sideOrChord; ///< the side if >= 0, else -2 - chord
-    int position;    ///< its code in positions_
+    int point;
+    int twin; ///< the glued twin if line < 0, else the across-twin; -1 for none
+    int line;
+    int where; ///< >= 0: side | (position code + squareCodes) << 2; else -1 - chordCorners_ index
   };
+  static_assert(sizeof(Stored) == 16, "a corner is 16 bytes (issue 12)");
   std::vector<Stored> stored_;
+  std::vector<std::array<int, 2>> chordCorners_; ///< (chord, position code) of chord corners
   CompactExactPoints positions_;
 };
 

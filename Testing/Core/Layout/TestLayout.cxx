@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 using ql::test::cellFace;
 using ql::test::P;
@@ -443,7 +444,9 @@ TEST(Layout, EveryCandidateSwappedIntoBaseComplex)
 
 // The compact corner and point tables (issue 12) give back exactly what was stored: every field,
 // positions on and off the unit square's corners (a patch grid's rectangle, a chord point, an
-// unnormalised one), side edges and chord edges, and the glue set afterwards.
+// unnormalised one), side edges and chord edges, and the glue set afterwards. Glued and across
+// twins share one field (an edge on a line has only an across-twin, any other only a glued one):
+// the table refuses a corner that breaks that rather than give back the wrong twin.
 TEST(Layout, CornerTableGivesBackEveryField)
 {
   const std::vector<ql::ExactPoint> positions = { { 0, 0, 1 },
@@ -466,14 +469,19 @@ TEST(Layout, CornerTableGivesBackEveryField)
     c.chord = c.side < 0 ? static_cast<int>(k / 3) : -1; // chord 0 too
     c.line = k % 2 ? -1 : static_cast<int>(k);
     c.glued = k % 4 == 1 ? static_cast<int>(k + 1) : -1;
-    c.across = k % 4 == 3 ? static_cast<int>(k - 1) : -1;
+    c.across = k % 4 == 2 ? static_cast<int>(k - 1) : -1;
     table.push_back(c);
     expected.push_back(c);
   }
-  table.setGlued(4, 7);
-  expected[4].glued = 7;
+  table.setGlued(5, 7);
+  expected[5].glued = 7;
   table.setAcross(0, 5);
   expected[0].across = 5;
+  EXPECT_THROW(table.setGlued(4, 7), std::logic_error);  // corner 4 is on line 4
+  EXPECT_THROW(table.setAcross(5, 0), std::logic_error); // corner 5 is on no line
+  ql::LayoutCorner gluedOnALine = expected[0];
+  gluedOnALine.glued = 3;
+  EXPECT_THROW(table.push_back(gluedOnALine), std::logic_error);
   ASSERT_EQ(table.size(), expected.size());
   for (size_t k = 0; k < expected.size(); ++k)
   {
