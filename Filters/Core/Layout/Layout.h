@@ -103,8 +103,8 @@ struct Layout
   std::vector<LayoutWedge> wedges;
   std::vector<LayoutPatch> patches;
   std::vector<LayoutPolygon> polygons;
-  LayoutCornerTable corners; ///< read as LayoutCorner values (LayoutCorners.h)
-  std::vector<int> polygonOfCorner;
+  LayoutCornerTable corners;          ///< read as LayoutCorner values (LayoutCorners.h)
+  PolygonOfCorner polygonOfCorner;    ///< per corner: its polygon (LayoutCorners.h)
   std::vector<int> patchOfFace;       ///< the patch containing each face's centre (lowest polygon)
   std::vector<Face> pointFace;        ///< per arrangement point: a face containing it
   LayoutPointPositions pointPosition; ///< per point: its position in pointFace

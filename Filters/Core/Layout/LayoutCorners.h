@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace ql
@@ -165,6 +166,54 @@ private:
   std::vector<Stored> stored_;
   std::vector<std::array<int, 2>> chordCorners_; ///< (chord, position code) of chord corners
   CompactExactPoints positions_;
+};
+
+/// Per corner, the index of its polygon (Layout::polygonOfCorner), as one bit a corner instead
+/// of an int (issue 12: 17 MB at 1 M quads). The polygons' corners are consecutive and the
+/// polygons in order, so a corner's polygon is the number of polygon starts up to it, less one:
+/// a bit marks each polygon's first corner, and a count per 64 corners makes the rank O(1).
+class PolygonOfCorner
+{
+public:
+  std::size_t size() const { return size_; }
+
+  /// The polygon of corner c.
+  int operator[](std::size_t c) const
+  {
+    const std::uint64_t upToC = words_[c >> 6] & (~std::uint64_t(0) >> (63 - (c & 63)));
+    return startsBefore_[c >> 6] + __builtin_popcountll(upToC) - 1;
+  }
+
+  void reserve(std::size_t corners)
+  {
+    words_.reserve(corners / 64 + 1);
+    startsBefore_.reserve(corners / 64 + 1);
+  }
+
+  /// Appends the next corner, of `polygon`: the last corner's polygon or the one after it (a
+  /// polygon has at least one corner; the first corner starts polygon 0).
+  void push_back(int polygon)
+  {
+    QL_ASSERT(polygon == polygons_ - 1 || polygon == polygons_,
+      "corner " << size_ << " of polygon " << polygon << " after polygon " << polygons_ - 1);
+    if ((size_ & 63) == 0)
+    {
+      words_.push_back(0);
+      startsBefore_.push_back(polygons_);
+    }
+    if (polygon == polygons_)
+    {
+      words_.back() |= std::uint64_t(1) << (size_ & 63);
+      ++polygons_;
+    }
+    ++size_;
+  }
+
+private:
+  std::vector<std::uint64_t> words_; ///< bit c % 64 of word c / 64: corner c starts a polygon
+  std::vector<int> startsBefore_;    ///< per word: polygons started before its first corner
+  std::size_t size_ = 0;
+  int polygons_ = 0;
 };
 
 } // namespace ql

@@ -508,3 +508,25 @@ TEST(Layout, CornerTableGivesBackEveryField)
   for (size_t k = 0; k < positions.size(); ++k)
     EXPECT_EQ(points[3 + k], positions[k]) << k;
 }
+
+// The one-bit-a-corner polygon index (issue 12) gives every corner's polygon, for polygons of
+// 3 to 70 corners straddling its 64-corner words, and refuses a polygon without a corner.
+TEST(Layout, PolygonOfCornerGivesEveryCornersPolygon)
+{
+  ql::PolygonOfCorner index;
+  std::vector<int> expected;
+  for (int p = 0; p < 200; ++p)
+  {
+    const int corners = p % 17 == 5 ? 70 : 3 + (p * 7) % 5;
+    for (int k = 0; k < corners; ++k)
+    {
+      index.push_back(p);
+      expected.push_back(p);
+    }
+  }
+  ASSERT_EQ(index.size(), expected.size());
+  for (size_t c = 0; c < expected.size(); ++c)
+    ASSERT_EQ(index[c], expected[c]) << "corner " << c;
+  EXPECT_THROW(index.push_back(201), std::logic_error); // polygon 200 would have no corner
+  EXPECT_THROW(index.push_back(198), std::logic_error); // polygon 198 is finished
+}
