@@ -283,8 +283,12 @@ struct FaceNeighbours
 struct EdgeScan
 {
   FaceNeighbours neighbours;
-  std::vector<std::pair<int, int>> cornerKeys; ///< (point, face) of every usable corner, sorted
-  UnionFind fans{ 0 }; ///< over cornerKeys: corners joined across manifold edges
+  /// The usable corners grouped by point: point p's corner slots (see sortedSides) are
+  /// slotsByPoint[pointStart[p] .. pointStart[p + 1]), faces ascending. Slots, not (point, face)
+  /// pairs and no slot-to-pair map: 8 bytes a corner less (34 MB at 1 M quads, issue 12).
+  std::vector<int> pointStart, slotsByPoint;
+  std::vector<int> firstSlot; ///< per face: its first corner slot, -1 for an unusable face
+  UnionFind fans{ 0 };        ///< over corner slots: corners joined across manifold edges
 };
 
 /// The sides of the usable faces, sorted so that the uses of one edge are adjacent. Corner slots
@@ -339,15 +343,12 @@ std::vector<SideUse> sortedSides(const PolygonMesh& mesh,
   return sides;
 }
 
-/// (point, face) of every usable corner, sorted, by a counting sort over the points (faces are
-/// visited in order, so each point's faces come out sorted): the same list as std::sort would
-/// give, in linear time. `cornerOfSlot` maps a corner slot (see sortedSides) to its index in it;
-/// the profile at 1 M quads showed the binary searches that did this before.
-std::vector<std::pair<int, int>> sortedCorners(const PolygonMesh& mesh,
-  const std::vector<char>& usable,
-  std::vector<int>& cornerOfSlot)
+/// The usable corners' slots grouped by point (EdgeScan::pointStart, slotsByPoint) by a counting
+/// sort over the points: faces are visited in order, so each point's faces come out ascending.
+void cornersByPoint(const PolygonMesh& mesh, const std::vector<char>& usable, EdgeScan& scan)
 {
-  std::vector<int> start(mesh.points.size() + 1, 0);
+  std::vector<int>& start = scan.pointStart;
+  start.assign(mesh.points.size() + 1, 0);
   int slots = 0;
   for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
     if (usable[f])
@@ -358,18 +359,13 @@ std::vector<std::pair<int, int>> sortedCorners(const PolygonMesh& mesh,
       }
   for (size_t p = 1; p < start.size(); ++p)
     start[p] += start[p - 1];
-  std::vector<std::pair<int, int>> corners(slots);
-  cornerOfSlot.resize(slots);
+  scan.slotsByPoint.resize(slots);
+  std::vector<int> next(start.begin(), start.end() - 1);
   int slot = 0;
   for (int f = 0; f < static_cast<int>(mesh.polygons.size()); ++f)
     if (usable[f])
       for (int id : mesh.polygons[f])
-      {
-        const int at = start[id]++;
-        corners[at] = { id, f };
-        cornerOfSlot[slot++] = at;
-      }
-  return corners;
+        scan.slotsByPoint[next[id]++] = slot++;
 }
 
 /// Reports an edge used by more than two faces.
@@ -401,16 +397,15 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
 {
   // The validation's longest step: progress between its parts, as [0.3, 0.7] of the whole.
   const int numberOfFaces = static_cast<int>(mesh.polygons.size());
-  std::vector<int> firstSlot;
+  EdgeScan scan;
+  std::vector<int>& firstSlot = scan.firstSlot;
   std::vector<SideUse> sides = sortedSides(mesh, usable, firstSlot);
   reportProgress(progress, 0.4);
-  EdgeScan scan;
   std::vector<std::tuple<int, int, bool>> manifoldEdges;
   manifoldEdges.reserve(sides.size() / 2);
-  std::vector<int> cornerOfSlot;
-  scan.cornerKeys = sortedCorners(mesh, usable, cornerOfSlot);
+  cornersByPoint(mesh, usable, scan);
   reportProgress(progress, 0.5);
-  scan.fans = UnionFind(static_cast<int>(scan.cornerKeys.size()));
+  scan.fans = UnionFind(static_cast<int>(scan.slotsByPoint.size()));
   UnionFind components(numberOfFaces);
   for (size_t k = 0; k < sides.size();)
   {
@@ -428,8 +423,8 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
       const int a = s.low, b = s.high;
       const auto [sLow, sHigh] = cornerSlots(s, mesh, firstSlot);
       const auto [tLow, tHigh] = cornerSlots(t, mesh, firstSlot);
-      scan.fans.unite(cornerOfSlot[sLow], cornerOfSlot[tLow]);
-      scan.fans.unite(cornerOfSlot[sHigh], cornerOfSlot[tHigh]);
+      scan.fans.unite(sLow, tLow);
+      scan.fans.unite(sHigh, tHigh);
       const bool sameDirection = s.forward() == t.forward();
       manifoldEdges.emplace_back(s.face, t.face, sameDirection);
       if (sameDirection)
@@ -448,7 +443,6 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
   }
   reportProgress(progress, 0.6);
   std::vector<SideUse>().swap(sides); // not needed any more: lower the peak
-  std::vector<int>().swap(firstSlot);
   scan.neighbours = FaceNeighbours::fromEdges(numberOfFaces, manifoldEdges);
   reportProgress(progress, 0.65);
   std::vector<int> componentOfFace;
@@ -461,27 +455,36 @@ EdgeScan checkEdges(const PolygonMesh& mesh,
 }
 
 /// Fans: a manifold point has one fan of faces.
-void checkFans(const std::vector<std::pair<int, int>>& cornerKeys,
-  UnionFind& fans,
+void checkFans(const PolygonMesh& mesh,
+  EdgeScan& scan,
   ValidationReport& report,
   ReportBuilder& problems)
 {
   std::vector<int> roots; // reused: one vector per point was a million allocations
-  for (size_t c = 0; c < cornerKeys.size();)
+  std::vector<int> faceOfSlot;
+  const std::vector<int>& slots = scan.slotsByPoint;
+  for (int p = 0; p + 1 < static_cast<int>(scan.pointStart.size()); ++p)
   {
-    size_t end = c + 1;
-    while (end < cornerKeys.size() && cornerKeys[end].first == cornerKeys[c].first)
-      ++end;
+    const int first = scan.pointStart[p], end = scan.pointStart[p + 1];
+    if (first == end)
+      continue;
     roots.clear();
-    for (size_t j = c; j < end; ++j)
-      roots.push_back(fans.find(static_cast<int>(j)));
+    for (int j = first; j < end; ++j)
+      roots.push_back(scan.fans.find(slots[j]));
     std::sort(roots.begin(), roots.end());
     const int fanCount = static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
     if (fanCount > 1)
     {
-      const int p = cornerKeys[c].first;
-      for (size_t j = c; j < end; ++j)
-        report.faceValidity[cornerKeys[j].second] |= FaceHasNonManifoldVertex;
+      if (faceOfSlot.empty()) // a bad mesh only: the faces of the slots, once
+      {
+        faceOfSlot.resize(slots.size());
+        for (int f = 0; f < static_cast<int>(scan.firstSlot.size()); ++f)
+          if (scan.firstSlot[f] >= 0)
+            for (size_t k = 0; k < mesh.polygons[f].size(); ++k)
+              faceOfSlot[scan.firstSlot[f] + k] = f;
+      }
+      for (int j = first; j < end; ++j)
+        report.faceValidity[faceOfSlot[slots[j]]] |= FaceHasNonManifoldVertex;
       problems.add(ProblemKind::NonManifoldVertex,
         ElementKind::Point,
         p,
@@ -489,7 +492,6 @@ void checkFans(const std::vector<std::pair<int, int>>& cornerKeys,
         "point " + std::to_string(p) + " is non-manifold: its faces form " +
           std::to_string(fanCount) + " separate fans");
     }
-    c = end;
   }
 }
 
@@ -677,7 +679,7 @@ ValidationReport validateQuadMesh(const PolygonMesh& mesh, const ValidationOptio
   reportProgress(options.progress, 0.3);
   EdgeScan edges = checkEdges(mesh, faces.usable, report, problems, options.progress);
   reportProgress(options.progress, 0.7);
-  checkFans(edges.cornerKeys, edges.fans, report, problems);
+  checkFans(mesh, edges, report, problems);
   reportProgress(options.progress, 0.8);
   const std::vector<int> flip = orientComponents(edges.neighbours, faces.usable, problems);
   reportProgress(options.progress, 0.9);
