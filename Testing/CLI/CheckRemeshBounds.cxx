@@ -80,21 +80,20 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
     // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
     // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
-    // folded quads), runs its chords along those curves: area p99/p1 15.4 (6), the smallest 1 %
-    // mostly in patch 97 (chord taper 23.3), aspect p99 4.5 (2.5), the thinnest in patch 39
-    // (taper 63.7), faces -18 %; that is with curved creases sampled by the sizing and the points
-    // on its smooth curve edges pinned (run's last two glued candidates; the first glued remesh:
-    // 35.5 and 5.93; curved creases by the sizing alone: 32 and 6.07). Its 4 elements of scaled
-    // Jacobian <= 0 (the input 3) all lie in
-    // patch 99 within 0.3 input edges of the input's fold of two inverted faces (25715, 25761,
-    // scaled Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples
-    // that fold with elements smaller than the input's. Cut again without the fold's 4 feature
-    // edges it has 1, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord
-    // 0.25 h short: area p99/p1 752 (patch 127), aspect 4.44 (patch 128, taper 84.5), faces
-    // -15 %; run's graded comparison (RemeshGrade: the factors by which the bounds are missed,
-    // multiplied) takes the glued one (17.5 against 222). The uncut layout at ε = 0 is
-    // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted). (Sizing by the
-    // element-weighted geometric mean: area 21.7, aspect 4.88, tried before the fold re-cut.)
+    // folded quads), runs its chords along those curves: area p99/p1 21.2 (6), the smallest 1 %
+    // mostly in patch 97 (chord taper 23.3), aspect p99 4.99 (2.5), the thinnest in patch 39
+    // (taper 63.7), faces -12 %; that is with the points on its smooth curve edges pinned (run's
+    // last glued candidate; the first glued remesh: 33 and 5.88; curved creases by the sizing:
+    // 32 and 6.07). Its 4 elements of scaled Jacobian <= 0 (the input 3) all lie in patch 99
+    // within 0.3 input edges of the input's fold of two inverted faces (25715, 25761, scaled
+    // Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples that
+    // fold with elements smaller than the input's. Cut again without the fold's 4 feature edges
+    // it has 2, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord 0.25 h
+    // short: area p99/p1 509, aspect 4.0, faces -15 %; run's graded comparison (RemeshGrade: the
+    // factors by which the bounds are missed, multiplied) keeps the glued one (8.81 against 136).
+    // The uncut layout at ε = 0 is worse (a chord tapered 835: area 8090, aspect 25.3, 12
+    // inverted). (Sizing by the element-weighted geometric mean: area 21.7, aspect 4.88, tried
+    // before the fold re-cut.) Figures of main after this stop's merges.
     { "torus_f30000_s0.obj@0",
       { { "inverted", "fold" }, { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 6.39 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest

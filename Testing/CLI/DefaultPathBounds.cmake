@@ -101,9 +101,10 @@ quadlayout_default_kept_test(crane_spot_quad 0.98)
 # run's choice between remesh candidates is graded (RemeshGrade): what it keeps grades no worse
 # than any candidate it printed, by the grade recomputed from stats.json. torus_f30000_s0 tries
 # five (glued, cut again without its fold, uncut, curved creases by the sizing, points on smooth
-# curve edges pinned: factors 17.5, 222, 63 800, 16.2, 5.76), where the count
-# of missed bounds kept the fold's re-cut (1 inverted, but area p99/p1 750: a factor 222 against
-# the glued remesh's 17.5); quadriflow_gargoyle two (its fold's re-cut meets every bound).
+# curve edges pinned: factors 16.2, 136, 63 800, 16.2, 8.81 on main after this stop's merges),
+# where the count of missed bounds kept the fold's re-cut (fewer inverted, but area p99/p1 509:
+# a factor 136 against the glued remesh's 16.2); quadriflow_gargoyle two (its fold's re-cut
+# meets every bound).
 foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
   get_filename_component(name "${mesh}" NAME)
   set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
