@@ -75,9 +75,11 @@ endfunction ()
 # 0.19 %) and kept 84.0 %. Those rows were 1 x 25 strips between a crease and a cut curve over
 # edges below 35°, both sides pinned at the input's vertices; the glue's points on curve edges
 # that are not sharp now slide along their curve, and the glued remesh meets every bound itself
-# (12 poor, 0.17 %): 347 of 351 samples kept (98.9 %; the 4 others are on the 24 feature edges the
-# least-conflict re-cuts leave uncut), asserted at 98.5 %, just below issue 15's 99 %.
-quadlayout_default_kept_test(crane_blub_quad 0.985)
+# (12 poor, 0.17 %): 347 of 351 samples kept (98.9 %: one on the edge 4168-4171 the least-conflict
+# re-cut leaves uncut, three on the crease edges 1066-4186 and 1740-6925, 36.0° and 43.1°, still
+# blunt after CreaseSharpening's allowances); with the moves beyond them held to the mesh's spread
+# (CreaseSharpening.h) 350 (99.7 %), every bound met with the same figures.
+quadlayout_default_kept_test(crane_blub_quad 0.99)
 # Issue 15's criterion on the same default-path runs, on every mesh with sharp edges that keeps
 # >= 99 % of their samples and no other test asserts it there (the CAD meshes' own runs:
 # RemeshFeatures*). qex_bunny: 97.4 % while its chords took fewer segments than edges on 13 curved

@@ -1,6 +1,7 @@
 #include "Remesh/CreaseSharpening.h"
 
 #include "Remesh/SharpEdgeGuard.h"
+#include "Remesh/SurfaceSmoothing.h"
 
 #include <Eigen/Geometry>
 
@@ -82,6 +83,10 @@ struct QuadFigures
   double jacobian = 0; ///< least scaled Jacobian of its corners (against its diagonals' normal)
   double aspect = 0;   ///< longest over shortest edge
   double area = 0;     ///< half the norm of its diagonals' cross product
+  /// Issue 10's figures (as vtkMeshQuality reports them): Verdict's scaled Jacobian and aspect
+  /// ratio (longest edge × perimeter / (4 × area)).
+  double verdictJacobian = 0;
+  double verdictAspect = 0;
 };
 
 QuadFigures figuresOf(const std::array<int, 4>& q, const std::vector<Vec3>& points)
@@ -103,6 +108,13 @@ QuadFigures figuresOf(const std::array<int, 4>& q, const std::vector<Vec3>& poin
     longest = std::max(longest, next.norm());
   }
   figures.aspect = shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity();
+  figures.verdictJacobian =
+    quadScaledJacobian(points[q[0]], points[q[1]], points[q[2]], points[q[3]]);
+  double perimeter = 0;
+  for (int c = 0; c < 4; ++c)
+    perimeter += (points[q[(c + 1) & 3]] - points[q[c]]).norm();
+  figures.verdictAspect = figures.area > 0 ? longest * perimeter / (4 * figures.area)
+                                           : std::numeric_limits<double>::infinity();
   return figures;
 }
 
@@ -187,9 +199,53 @@ struct Allowances
   }
 };
 
+/// The mesh's spread as issue 10 judges it (SurfaceSmoothing's global steps the same way): the
+/// element area's p1 and p99 and the aspect ratio's p99 (Verdict's). A quad that stays on its side
+/// of the area's p5 and p95 and the aspect ratio's p95, and at a scaled Jacobian of at least
+/// min(its own, 0.2) (the poor elements' limit), leaves those figures as they were, however far it
+/// moves inside. (Held to p1 / p99 themselves, quads piled up just inside them moved the
+/// checker's figures a little: qex_botijo_miq's aspect p99 2.11 -> 2.19, qex_botijo_quadcover's
+/// area p99/p1 6.57 -> 6.69; at p5 / p95 neither changes.)
+struct Spread
+{
+  double lowArea = 0, highArea = 0, aspect = 0;
+
+  static Spread of(const std::vector<QuadFigures>& figures)
+  {
+    constexpr double band = 0.05;
+    Spread result;
+    if (figures.empty())
+      return result;
+    std::vector<double> areas, aspects;
+    for (const QuadFigures& f : figures)
+    {
+      areas.push_back(f.area);
+      aspects.push_back(f.verdictAspect);
+    }
+    const auto at = [](std::vector<double>& v, double fraction)
+    {
+      const size_t k = std::min(v.size() - 1, static_cast<size_t>(fraction * double(v.size())));
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+      return v[k];
+    };
+    result.lowArea = at(areas, band);
+    result.highArea = at(areas, 1 - band);
+    result.aspect = at(aspects, 1 - band);
+    return result;
+  }
+
+  bool holds(const QuadFigures& now, const QuadFigures& was) const
+  {
+    constexpr double poor = 0.2;
+    return now.verdictJacobian >= std::min(was.verdictJacobian, poor) &&
+      now.verdictAspect <= std::max(was.verdictAspect, aspect) &&
+      now.area >= std::min(was.area, lowArea) && now.area <= std::max(was.area, highArea);
+  }
+};
+
 /// The moves of sharpenCreases: the creases, per quad its creases, per point its quads, and the
 /// quads' figures before the pass (every move is held to them, so that the moves together spoil
-/// no quad by more than the allowances).
+/// no quad by more than the allowances), or after holdToSpread those figures at that time.
 class CreaseMover
 {
 public:
@@ -225,6 +281,22 @@ public:
   }
 
   const std::vector<Crease>& creases() const { return creases_; }
+
+  /// From now on a move is held to the mesh's spread instead (Spread): each quad stays on its
+  /// side of the area's p1 and p99 and the aspect ratio's p99 as they are now.
+  void holdToSpread()
+  {
+    for (size_t f = 0; f < quads_.size(); ++f)
+      now_.push_back(figuresOf(quads_[f], output_.points));
+    spread_ = Spread::of(now_);
+    widened_ = true;
+  }
+
+  bool holds(int f) const
+  {
+    const QuadFigures figures = figuresOf(quads_[f], output_.points);
+    return widened_ ? spread_.holds(figures, now_[f]) : allowances_.hold(figures, original_[f]);
+  }
 
   double shortfall(int e) const
   {
@@ -264,8 +336,7 @@ public:
         output_.points[p] = evaluateSurface(input_, positions_, trial);
         bool valid = true;
         for (size_t k = 0; k < around.size() && valid; ++k)
-          valid =
-            allowances_.hold(figuresOf(quads_[around[k]], output_.points), original_[around[k]]);
+          valid = holds(around[k]);
         double after = 0;
         for (size_t k = 0; k < near.size() && valid; ++k)
         {
@@ -315,6 +386,9 @@ private:
   std::vector<char> barrier_; ///< per input halfedge: a feature edge, never crossed
   std::vector<std::vector<int>> creasesOfQuad_, quadsOfPoint_;
   std::vector<QuadFigures> original_;
+  bool widened_ = false;
+  std::vector<QuadFigures> now_; ///< widened: the figures the spread was taken from
+  Spread spread_;
 };
 
 } // namespace
@@ -362,29 +436,50 @@ CreaseSharpening sharpenCreases(const QuadMesh& input,
     surfacePoints,
     { minimumJacobian, maximumAspect, aspectGrowth, areaFactor });
   const std::vector<Crease>& all = mover.creases();
-  for (int round = 0; round < 8; ++round)
+  // Up to 8 rounds over the blunt creases' points, until none moves.
+  const auto rounds = [&]
   {
-    bool moved = false;
-    for (size_t e = 0; e < all.size(); ++e)
+    for (int round = 0; round < 8; ++round)
     {
-      if (mover.shortfall(static_cast<int>(e)) == 0)
-        continue;
-      std::vector<int> points;
-      for (const int f : all[e].faces)
-        for (const int p : quads[f])
-          if (movable[p])
-            points.push_back(p);
-      std::sort(points.begin(), points.end());
-      points.erase(std::unique(points.begin(), points.end()), points.end());
-      for (const int p : points)
-        if (mover.improve(p))
-        {
-          ++result.moves;
-          moved = true;
-        }
+      bool moved = false;
+      for (size_t e = 0; e < all.size(); ++e)
+      {
+        if (mover.shortfall(static_cast<int>(e)) == 0)
+          continue;
+        std::vector<int> points;
+        for (const int f : all[e].faces)
+          for (const int p : quads[f])
+            if (movable[p])
+              points.push_back(p);
+        std::sort(points.begin(), points.end());
+        points.erase(std::unique(points.begin(), points.end()), points.end());
+        for (const int p : points)
+          if (mover.improve(p))
+          {
+            ++result.moves;
+            moved = true;
+          }
+      }
+      if (!moved)
+        return;
     }
-    if (!moved)
-      break;
+  };
+  const auto anyBlunt = [&]
+  {
+    for (size_t e = 0; e < all.size(); ++e)
+      if (mover.shortfall(static_cast<int>(e)) > 0)
+        return true;
+    return false;
+  };
+  // Each move first within the allowances of its quads. Where creases are still blunt, their
+  // quads may then move further as long as the mesh's spread stays as it is (Spread): the
+  // allowances spoil no quad much, but a crease whose quads are shaped otherwise than the input's
+  // may need more (crane_blub_quad's 36.0° and 43.1° edges, 3 samples: 98.9 -> 99.7 % kept).
+  rounds();
+  if (anyBlunt())
+  {
+    mover.holdToSpread();
+    rounds();
   }
   for (size_t e = 0; e < all.size(); ++e)
     result.sharpened += all[e].blunt && mover.shortfall(static_cast<int>(e)) == 0;

@@ -33,8 +33,13 @@ struct CreaseSharpening
 /// crease edge below its bound and keeps every quad it touches valid against its figures before
 /// the pass: scaled Jacobian at least min(its value, `minimumJacobian`), longest over shortest
 /// edge at most max(`aspectGrowth` × its value, `maximumAspect`), area within a factor
-/// `areaFactor` of its area. Only the points of
-/// faces beside a blunt crease edge move: a mesh whose creases are all sharp is left as it is.
+/// `areaFactor` of its area. Where edges are still blunt after that, the points of their quads
+/// move again, each move then held instead to the mesh's spread as it is at that time: every quad
+/// it touches stays on its side of the area's p5 and p95 and of Verdict's aspect ratio's p95, at
+/// a scaled Jacobian of at least min(its own, 0.2), so that issue 10's figures (area p99 / p1,
+/// aspect p99, poor elements) stay as they were (crane_blub_quad's 36.0° and 43.1° crease edges:
+/// 98.9 -> 99.7 % of the sharp-edge samples kept). Only the points of faces beside a blunt
+/// crease edge move: a mesh whose creases are all sharp is left as it is.
 /// Cost: O(output edges log) plus a few trials per blunt edge.
 CreaseSharpening sharpenCreases(const QuadMesh& input,
   const std::vector<Vec3>& inputPositions,

@@ -6,11 +6,15 @@
 // every point stays on the surface; an output whose crease is sharp already is left as it is.
 #include "Remesh/CreaseSharpening.h"
 #include "Remesh/SharpEdgeGuard.h"
+#include "Remesh/SurfaceSmoothing.h"
 
 #include "RidgeMesh.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace
@@ -30,9 +34,9 @@ struct Remesh
 /// Columns at x = -3, -1.5, -w, 0, w, 1.5, 3 (the crease at 0), rows at the input's y = 0, 0.25 ..
 /// 1, so that the crease edges are input edges (`split`: 8 rows at 0, 0.125 .. 1, so that each
 /// is half of one, as where the glue splits a curve edge); the crease points stay.
-Remesh remesh(const Ridge& r, double w, bool split = false)
+Remesh remesh(const Ridge& r, double w, bool split = false, double outer = 1.5)
 {
-  const double xs[outColumns + 1] = { -3, -1.5, -w, 0, w, 1.5, 3 };
+  const double xs[outColumns + 1] = { -3, -outer, -w, 0, w, outer, 3 };
   Remesh m;
   m.rows = split ? 2 * outRows : outRows;
   const double step = split ? strip / 2 : strip;
@@ -127,4 +131,52 @@ TEST(CreaseSharpening, ASharpCreaseIsLeftAsItIs)
   EXPECT_EQ(result.blunt, 0);
   EXPECT_EQ(result.moves, 0);
   EXPECT_EQ(m.mesh.points, before);
+}
+
+TEST(CreaseSharpening, BeyondItsAllowancesTheSpreadOfTheMeshHolds)
+{
+  // Allowances that hold every quad's area exactly as it is: the first rounds cannot move
+  // anything. The later rounds, held to the spread of the mesh instead, still sharpen the crease
+  // by narrowing its quads (columns 2, 0.25, 0.75, 0.75, 0.25, 2 wide: the crease's quads may
+  // narrow down to the smallest, their neighbours widen up to the largest), and the area's p1
+  // and p99 and the aspect ratio's p99 stay.
+  const Ridge r = ridge();
+  const ql::FeatureCurves features = ql::findFeatureCurves(r.mesh, r.positions);
+  Remesh m = remesh(r, 0.75, false, 1.0);
+  ASSERT_LT(smallestCreaseAngle(m), 35.0);
+  const auto spread = [&]
+  {
+    std::vector<double> areas, aspects;
+    for (const std::vector<int>& q : m.mesh.polygons)
+    {
+      const auto& p = m.mesh.points;
+      const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
+      double longest = 0, perimeter = 0;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double length = (p[q[(c + 1) & 3]] - p[q[c]]).norm();
+        longest = std::max(longest, length);
+        perimeter += length;
+      }
+      areas.push_back(area);
+      aspects.push_back(longest * perimeter / (4 * area));
+    }
+    std::sort(areas.begin(), areas.end());
+    std::sort(aspects.begin(), aspects.end());
+    const size_t n = areas.size();
+    return std::array<double, 2>{ areas[n * 99 / 100] / areas[n / 100], aspects[n * 99 / 100] };
+  };
+  const std::array<double, 2> before = spread();
+  const ql::CreaseSharpening held = ql::sharpenCreases(
+    r.mesh, r.positions, features, { m.mesh, m.where, m.movable }, 35, 1.0, 1.0, 1.0, 1.0, 1.0);
+  EXPECT_EQ(held.blunt, outRows);
+  EXPECT_EQ(held.sharpened, outRows);
+  EXPECT_GE(smallestCreaseAngle(m), 36.0);
+  const std::array<double, 2> after = spread();
+  EXPECT_LE(after[0], before[0] * (1 + 1e-12));
+  EXPECT_LE(after[1], before[1] * (1 + 1e-12));
+  for (const std::vector<int>& q : m.mesh.polygons)
+    EXPECT_GE(ql::quadScaledJacobian(
+                m.mesh.points[q[0]], m.mesh.points[q[1]], m.mesh.points[q[2]], m.mesh.points[q[3]]),
+      0.2);
 }
