@@ -197,15 +197,14 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
 # creases kept at their vertices the glued remesh meets issue 10's bounds (area p99/p1 16.3
 # against 26.6, aspect 5.37 against 6.06), so run keeps its cut: 98.9 % of the sharp-edge samples
 # kept (97.9 % before CreaseSharpening.h), where the quality guard took the uncut layout before
-# (7.3 %). Short of 99 % (the default path gives the same remesh): 6 of its 11 lost samples come
-# from one skipped vertex (OBJ vertex 1114, as all numbers here; a curved 5-edge piece at 4
-# segments, 6.5 tolerances off; the count program's integer optimum 152 against 154 with it kept,
-# which would keep 99.3 %): the two crease edges at it and the one beside the output quad that
-# then spans two input faces; 5 on crease edges of 35.1-37.5° still blunt after
-# CreaseSharpening.h (380-529: every point of its quads pinned on curves; 564-565: one free
-# point; 87-119, split in two by the glue: 7.2° short within the pass's quality allowances).
+# (7.3 %). 6 of its 11 lost samples came from one skipped vertex (OBJ vertex 1114, as all numbers
+# here; a curved 5-edge piece at 4 segments, 6.5 tolerances off; the count program's integer
+# optimum 152 against 154 with it kept) while a skip cost at most 8; at most 12 (FeatureGlue.h's
+# setPieceCosts) it is kept: 1007 of 1017 (99.0 %; the default path gives the same remesh). The
+# 10 others lie on crease edges of 35.1-43.3° still blunt after CreaseSharpening.h (380-529:
+# every point of its quads pinned on curves; 564-565, 1279-1291 among them).
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
-  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.985
+  "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.99
   REJECT "uncut layout" "misses the quality bounds")
 # quadriflow_gargoyle, an organic mesh with 1458 edges above 35°: 13 of them are folds around
 # the input's 5 inverted faces (107-120°), which the glue keeps as the input has them and, where

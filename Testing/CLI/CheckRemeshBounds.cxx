@@ -95,6 +95,9 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     // multiplied) takes the glued one (17.5 against 222). The uncut layout at ε = 0 is
     // worse (a chord tapered 835: area 8090, aspect 25.3, 12 inverted). (Sizing by the
     // element-weighted geometric mean: area 21.7, aspect 4.88, tried before the fold re-cut.)
+    // Those are the figures with a skip on a curved crease costing at most 8 in the count
+    // program; at most 12 (FeatureGlue.h) the remesh run keeps has area p99/p1 11.6, aspect p99
+    // 3.9 and 7 inverted elements (the same causes, as this check finds), 100 % kept.
     { "torus_f30000_s0.obj@0",
       { { "inverted", "fold" }, { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 6.39 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest

@@ -78,7 +78,8 @@ endfunction ()
 # (12 poor, 0.17 %): 347 of 351 samples kept (98.9 %: one on the edge 4168-4171 the least-conflict
 # re-cut leaves uncut, three on the crease edges 1066-4186 and 1740-6925, 36.0° and 43.1°, still
 # blunt after CreaseSharpening's allowances); with the moves beyond them held to the mesh's spread
-# (CreaseSharpening.h) 350 (99.7 %), every bound met with the same figures.
+# (CreaseSharpening.h) 350 (99.7 %), every bound met with the same figures; with a skip's cost up
+# to 12 (FeatureGlue.h's setPieceCosts) the re-cut's counts keep 4168-4171 too: 351 (100 %).
 quadlayout_default_kept_test(crane_blub_quad 0.99)
 # Issue 15's criterion on the same default-path runs, on every mesh with sharp edges that keeps
 # >= 99 % of their samples and no other test asserts it there (the CAD meshes' own runs:
@@ -86,10 +87,13 @@ quadlayout_default_kept_test(crane_blub_quad 0.99)
 # crease pieces (a skip cost 4), 99.0 % at 6 on its layout of 281 patches, 98.4 % on that of 287
 # (the matching's probing, issue 13, picks another optimum of the same objective 878); with a
 # skip's cost graded by how far it cuts the crease (FeatureGlue.h's setPieceCosts) 99.4 %.
+# suzanne_subdiv_f2000_s0 99.0 % (CLI.RemeshFeaturesGlued's comment says what it loses);
+# torus_f30000_s0, whose 30 samples lie on the noise fold its excuse in CheckRemeshBounds.cxx
+# names, 90.0 % while a skip cost at most 8, 100 % at most 12.
 foreach (mesh IN ITEMS osd_catmark_pawn osd_catmark_torus qex_botijo_miq qex_botijo_quadcover
     qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0
-    suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0)
+    suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0 suzanne_subdiv_f2000_s0 torus_f30000_s0)
   quadlayout_default_kept_test(${mesh} 0.99)
 endforeach ()
 # crane_spot_quad: 360 of its 366 samples (98.4 %). The 6 lost lie on two mirrored one-edge

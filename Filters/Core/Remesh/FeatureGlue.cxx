@@ -159,10 +159,11 @@ void setPieceCosts(GluePiece& piece,
     (void)vertex;
     if (deviation <= tolerance && piece.skipCosts.size() == size_t(piece.skippable))
       ++piece.skippable;
-    // Tolerances beyond the first (a vertex at 2 tolerances keeps its edges' middles: 4).
+    // Tolerances beyond the first (a vertex at 2 tolerances keeps its edges' middles: 4), up to
+    // 5 of them (12): a vertex far off the crease takes its neighbours' samples with it.
     const double beyond =
       deviation <= tolerance ? 0.0 : (tolerance > 0 ? deviation / tolerance - 1 : 3.0);
-    cost = std::max(cost, 2.0 + 2.0 * std::clamp(beyond, 0.0, 3.0));
+    cost = std::max(cost, 2.0 + 2.0 * std::clamp(beyond, 0.0, 5.0));
     piece.skipCosts.push_back(cost);
   }
 }

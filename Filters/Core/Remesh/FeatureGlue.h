@@ -73,13 +73,17 @@ std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfe
 /// skip input vertices, which cuts a curved crease by the skip's deviation (skipOrder). A skip
 /// within `tolerance` costs 2 (a straight crease loses nothing); beyond it the merged output edge
 /// misses the skipped vertex's sample, and beyond twice the tolerance the middles of the two
-/// input edges too: 2 + 2 per tolerance of deviation beyond the first, at most 8 (4 tolerances;
-/// skipCosts). One cost of 6 for every skip beyond the tolerance (at 4 the chords of qex_bunny
-/// took fewer segments on 13 curved pieces: 97.4 % kept, 99.0 % at 6 on its layout of 281
-/// patches, 98.4 % on that of 287) spent as much on a vertex just off the crease as on one far
-/// off: graded, qex_bunny keeps 99.4 %. A single cost of 7 or more lost other glues (qm_neptune,
-/// crane_blub_quad at 10). More segments split input edges: 2, the new quads beside the crease
-/// change its dihedral angle a little, which a crease near the feature angle does not survive.
+/// input edges too: 2 + 2 per tolerance of deviation beyond the first, at most 12 (6 tolerances;
+/// skipCosts). (At most 8, suzanne_subdiv_f2000_s0's count program skipped OBJ vertex 1114, 6.5
+/// tolerances off, at 152 against 154 with it kept: 98.8 % kept; at most 12 it keeps it, 99.0 %,
+/// and crane_blub_quad 99.7 -> 100 %, fandisk_like_f8000_s0 99.3 -> 99.6 %, torus_f30000_s0 90.0
+/// -> 100 %, no bound newly missed on the 28 default-path meshes.) One cost of 6 for every skip
+/// beyond the tolerance (at 4 the chords of qex_bunny took fewer segments on 13 curved pieces: 97.4
+/// % kept, 99.0 % at 6 on its layout of 281 patches, 98.4 % on that of 287) spent as much on a
+/// vertex just off the crease as on one far off: graded, qex_bunny keeps 99.4 %. A single cost of 7
+/// or more lost other glues (qm_neptune, crane_blub_quad at 10). More segments split input edges:
+/// 2, the new quads beside the crease change its dihedral angle a little, which a crease near the
+/// feature angle does not survive.
 void setPieceCosts(GluePiece& piece,
   const QuadMesh& mesh,
   const std::vector<Vec3>& positions,

@@ -385,8 +385,8 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
   ql::setPieceCosts(piece, mesh, points, 1e-3);
   EXPECT_TRUE(piece.curved);
   EXPECT_EQ(piece.skippable, 2);
-  // Its two straight skips cost 2 each; the arc's (about 0.12 off, 120 tolerances) the most, 8.
-  EXPECT_EQ(piece.skipCosts, (std::vector<double>{ 2, 2, 8, 8, 8 }));
+  // Its two straight skips cost 2 each; the arc's (about 0.12 off, 120 tolerances) the most, 12.
+  EXPECT_EQ(piece.skipCosts, (std::vector<double>{ 2, 2, 12, 12, 12 }));
   EXPECT_TRUE(std::is_sorted(piece.skipCosts.begin(), piece.skipCosts.end()));
   // Fewer segments skip the straight part's vertices first, then the arc's.
   const std::vector<std::pair<int, double>> order = ql::skipOrder(row, mesh, points, 1e-3);
@@ -414,6 +414,13 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
   EXPECT_EQ(bent.skippable, 0);
   ASSERT_EQ(bent.skipCosts.size(), 1u);
   EXPECT_NEAR(bent.skipCosts[0], 5.0, 1e-9);
+  // 5.5 tolerances off: 2 + 2 × 4.5; 8 off: the most, 2 + 2 × 5.
+  flat[vertex(1)].y() = grid.points[vertex(1)].y() + 5.5e-3;
+  ql::setPieceCosts(bent, mesh, flat, 1e-3);
+  EXPECT_NEAR(bent.skipCosts[0], 11.0, 1e-9);
+  flat[vertex(1)].y() = grid.points[vertex(1)].y() + 8e-3;
+  ql::setPieceCosts(bent, mesh, flat, 1e-3);
+  EXPECT_NEAR(bent.skipCosts[0], 12.0, 1e-9);
 }
 
 TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
@@ -433,7 +440,7 @@ TEST(FeatureGlue, ACurvedCreaseTakesTheLongerSidesCount)
     for (ql::GluePiece& piece : pieces.pieces)
     {
       piece.curved = curved;
-      // Curved: every skip far off the crease (setPieceCosts' most, 8).
+      // Curved: every skip far off the crease (8: 4 tolerances off, setPieceCosts).
       piece.skipCosts.assign(curved ? piece.halfedges.size() - 1 : 0, 8.0);
     }
     chords.segments = { 9 };
