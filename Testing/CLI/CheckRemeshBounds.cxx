@@ -80,20 +80,20 @@ const std::map<std::string, std::map<std::string, std::string>>& knownLayoutLimi
     { "torus_f2000_s0.obj@0", { { "area", "taper" } } },
     // ε = 0 only (at ε = 0.05 the guard takes the uncut layout, which meets every bound: 4.38,
     // 1.69): the glued layout, cut along the noise creases (> 35° edges around the input's
-    // folded quads), runs its chords along those curves: area p99/p1 21.2 (6), the smallest 1 %
-    // mostly in patch 97 (chord taper 23.3), aspect p99 4.99 (2.5), the thinnest in patch 39
-    // (taper 63.7), faces -12 %; that is with the points on its smooth curve edges pinned (run's
-    // last glued candidate; the first glued remesh: 33 and 5.88; curved creases by the sizing:
-    // 32 and 6.07). Its 4 elements of scaled Jacobian <= 0 (the input 3) all lie in patch 99
-    // within 0.3 input edges of the input's fold of two inverted faces (25715, 25761, scaled
+    // folded quads), runs its chords along those curves: area p99/p1 11.6 (6), the smallest 1 %
+    // mostly in patch 99 (chord taper 65.7), aspect p99 3.9 (2.5), the thinnest in patch 37,
+    // faces -12 % (run's first glued remesh, a skip on a curved crease costing at most 12 in the
+    // glue's count program, FeatureGlue.h; at most 8 it was 33 and 5.88, and points on the smooth
+    // curve edges pinned were needed to reach 21.2 and 4.99). Its 7 elements of scaled Jacobian
+    // <= 0 (the input 3) all lie on the input's fold of two inverted faces (25715, 25761, scaled
     // Jacobian -0.39 and -0.25), which the glued curves pass through: the remesh samples that
     // fold with elements smaller than the input's. Cut again without the fold's 4 feature edges
     // it has 2, but its layout (129 patches, objective 4999, was 109 and 4891) has a chord 0.25 h
     // short: area p99/p1 509, aspect 4.0, faces -15 %; run's graded comparison (RemeshGrade: the
-    // factors by which the bounds are missed, multiplied) keeps the glued one (8.81 against 136).
+    // factors by which the bounds are missed, multiplied) keeps the glued one (6.04 against 136).
     // The uncut layout at ε = 0 is worse (a chord tapered 835: area 8090, aspect 25.3, 12
     // inverted). (Sizing by the element-weighted geometric mean: area 21.7, aspect 4.88, tried
-    // before the fold re-cut.) Figures of main after this stop's merges.
+    // before the fold re-cut.)
     { "torus_f30000_s0.obj@0",
       { { "inverted", "fold" }, { "area", "taper" }, { "aspect", "taper" } } },
     // Glued 6.39 against 6 (uncut 11.3, with aspect 3.9 against 2.5): its 1171 faces' smallest
