@@ -74,11 +74,60 @@ private:
   CompactExactPoints points_;
 };
 
-/// The corners of a layout's polygons, read as LayoutCorner values. Stored in 16 bytes a
-/// corner instead of 56 (issue 12: 4.2 M corners were 249 MB of the layout at 1 M quads, then
-/// 101 MB at 24 bytes):
+/// An append-only sequence of bits with an O(1) rank: one bit an entry and a count per 64
+/// entries, for a per-corner property that is a flag (issue 12: an int per corner was 17 MB at
+/// 1 M quads). PolygonOfCorner and LayoutCornerTable's lines use it.
+class RankedBits
+{
+public:
+  std::size_t size() const { return size_; }
+  /// The number of bits set.
+  int count() const { return ones_; }
+
+  bool operator[](std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1; }
+
+  /// The number of bits set at i and before.
+  int rankThrough(std::size_t i) const
+  {
+    const std::uint64_t upToI = words_[i >> 6] & (~std::uint64_t(0) >> (63 - (i & 63)));
+    return onesBefore_[i >> 6] + __builtin_popcountll(upToI);
+  }
+
+  void reserve(std::size_t n)
+  {
+    words_.reserve(n / 64 + 1);
+    onesBefore_.reserve(n / 64 + 1);
+  }
+
+  void push_back(bool bit)
+  {
+    if ((size_ & 63) == 0)
+    {
+      words_.push_back(0);
+      onesBefore_.push_back(ones_);
+    }
+    if (bit)
+    {
+      words_.back() |= std::uint64_t(1) << (size_ & 63);
+      ++ones_;
+    }
+    ++size_;
+  }
+
+private:
+  std::vector<std::uint64_t> words_; ///< bit i % 64 of word i / 64 is entry i
+  std::vector<int> onesBefore_;      ///< per word: the bits set before its first entry
+  std::size_t size_ = 0;
+  int ones_ = 0;
+};
+
+/// The corners of a layout's polygons, read as LayoutCorner values. Stored in 12 bytes and a
+/// bit a corner instead of 56 (issue 12: 4.2 M corners were 249 MB of the layout at 1 M quads,
+/// then 101 MB at 24 bytes, then 67 MB at 16, the largest block of the layout stage's peak):
 /// - glued and across share one twin: an edge on a line (line >= 0: a cut mesh edge or a
 ///   chord) has only an across-twin, any other edge only a glued one (buildLayout's matchEdges);
+/// - the line is kept only for the edges on one (a few percent of the corners), indexed by a
+///   bit a corner and its rank;
 /// - a side edge's side and position share one int, and a position that is a corner of the
 ///   unit square (the four corners of every face no chord crosses, nearly all corners) is a
 ///   code instead of three 64-bit integers; other positions are kept apart;
@@ -105,13 +154,19 @@ public:
       corner.chord = chordCorner[0];
       corner.position = positions_.get(chordCorner[1]);
     }
-    corner.line = s.line;
-    corner.glued = s.line < 0 ? s.twin : -1;
-    corner.across = s.line >= 0 ? s.twin : -1;
+    const bool onLine = onLine_[c];
+    corner.line = onLine ? lines_[onLine_.rankThrough(c) - 1] : -1;
+    corner.glued = onLine ? -1 : s.twin;
+    corner.across = onLine ? s.twin : -1;
     return corner;
   }
 
-  void reserve(std::size_t n) { stored_.reserve(n); }
+  /// Room for n corners (the lines, a few percent of them, grow as they come).
+  void reserve(std::size_t n)
+  {
+    stored_.reserve(n);
+    onLine_.reserve(n);
+  }
 
   /// Appends a corner. Preconditions: a corner on a side (side 0..3) has no chord, a chord
   /// corner (side -1) has a chord >= 0, and only an edge on a line (line >= 0) has an
@@ -126,7 +181,6 @@ public:
     Stored s;
     s.point = corner.point;
     s.twin = corner.line >= 0 ? corner.across : corner.glued;
-    s.line = corner.line;
     const int position = positions_.add(corner.position);
     if (corner.side >= 0)
     {
@@ -139,16 +193,19 @@ public:
       chordCorners_.push_back({ corner.chord, position });
     }
     stored_.push_back(s);
+    onLine_.push_back(corner.line >= 0);
+    if (corner.line >= 0)
+      lines_.push_back(corner.line);
   }
 
   void setGlued(std::size_t c, int twin)
   {
-    QL_ASSERT(stored_[c].line < 0, "corner " << c << " on a line glued");
+    QL_ASSERT(!onLine_[c], "corner " << c << " on a line glued");
     stored_[c].twin = twin;
   }
   void setAcross(std::size_t c, int twin)
   {
-    QL_ASSERT(stored_[c].line >= 0, "corner " << c << " off any line with an across-twin");
+    QL_ASSERT(onLine_[c], "corner " << c << " off any line with an across-twin");
     stored_[c].twin = twin;
   }
 
@@ -158,12 +215,13 @@ private:
   struct Stored
   {
     int point;
-    int twin; ///< the glued twin if line < 0, else the across-twin; -1 for none
-    int line;
+    int twin;  ///< the glued twin if the edge is on no line, else the across-twin; -1 for none
     int where; ///< >= 0: side | (position code + squareCodes) << 2; else -1 - chordCorners_ index
   };
-  static_assert(sizeof(Stored) == 16, "a corner is 16 bytes (issue 12)");
+  static_assert(sizeof(Stored) == 12, "a corner is 12 bytes and a bit (issue 12)");
   std::vector<Stored> stored_;
+  RankedBits onLine_;      ///< per corner: its edge is on a selected line
+  std::vector<int> lines_; ///< the line of each corner on one, in corner order
   std::vector<std::array<int, 2>> chordCorners_; ///< (chord, position code) of chord corners
   CompactExactPoints positions_;
 };
@@ -171,49 +229,30 @@ private:
 /// Per corner, the index of its polygon (Layout::polygonOfCorner), as one bit a corner instead
 /// of an int (issue 12: 17 MB at 1 M quads). The polygons' corners are consecutive and the
 /// polygons in order, so a corner's polygon is the number of polygon starts up to it, less one:
-/// a bit marks each polygon's first corner, and a count per 64 corners makes the rank O(1).
+/// a bit marks each polygon's first corner.
 class PolygonOfCorner
 {
 public:
-  std::size_t size() const { return size_; }
+  std::size_t size() const { return starts_.size(); }
 
   /// The polygon of corner c.
-  int operator[](std::size_t c) const
-  {
-    const std::uint64_t upToC = words_[c >> 6] & (~std::uint64_t(0) >> (63 - (c & 63)));
-    return startsBefore_[c >> 6] + __builtin_popcountll(upToC) - 1;
-  }
+  int operator[](std::size_t c) const { return starts_.rankThrough(c) - 1; }
 
-  void reserve(std::size_t corners)
-  {
-    words_.reserve(corners / 64 + 1);
-    startsBefore_.reserve(corners / 64 + 1);
-  }
+  void reserve(std::size_t corners) { starts_.reserve(corners); }
 
   /// Appends the next corner, of `polygon`: the last corner's polygon or the one after it (a
   /// polygon has at least one corner; the first corner starts polygon 0).
   void push_back(int polygon)
   {
-    QL_ASSERT(polygon == polygons_ - 1 || polygon == polygons_,
-      "corner " << size_ << " of polygon " << polygon << " after polygon " << polygons_ - 1);
-    if ((size_ & 63) == 0)
-    {
-      words_.push_back(0);
-      startsBefore_.push_back(polygons_);
-    }
-    if (polygon == polygons_)
-    {
-      words_.back() |= std::uint64_t(1) << (size_ & 63);
-      ++polygons_;
-    }
-    ++size_;
+    const int polygons = starts_.count();
+    QL_ASSERT(polygon == polygons - 1 || polygon == polygons,
+      "corner " << starts_.size() << " of polygon " << polygon << " after polygon "
+                << polygons - 1);
+    starts_.push_back(polygon == polygons);
   }
 
 private:
-  std::vector<std::uint64_t> words_; ///< bit c % 64 of word c / 64: corner c starts a polygon
-  std::vector<int> startsBefore_;    ///< per word: polygons started before its first corner
-  std::size_t size_ = 0;
-  int polygons_ = 0;
+  RankedBits starts_; ///< per corner: it starts a polygon
 };
 
 } // namespace ql

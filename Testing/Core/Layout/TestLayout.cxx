@@ -509,6 +509,36 @@ TEST(Layout, CornerTableGivesBackEveryField)
     EXPECT_EQ(points[3 + k], positions[k]) << k;
 }
 
+// The lines are kept only for the corners on one, through a bit a corner and its rank (issue
+// 12): over 300 corners, straddling the 64-corner words with runs on and off lines, every
+// corner gives back its line and its twin as the kind its line allows.
+TEST(Layout, CornerTableGivesBackLinesAcrossWords)
+{
+  ql::LayoutCornerTable table;
+  std::vector<int> lines;
+  for (int k = 0; k < 300; ++k)
+  {
+    ql::LayoutCorner c;
+    c.point = k;
+    c.position = { k % 2, 0, 1 };
+    c.side = k % 4;
+    c.line = (k / 7) % 3 == 0 || k % 64 == 63 ? 1000 + k : -1;
+    c.across = c.line >= 0 ? 5000 + k : -1;
+    c.glued = c.line >= 0 ? -1 : 9000 + k;
+    table.push_back(c);
+    lines.push_back(c.line);
+  }
+  ASSERT_EQ(table.size(), lines.size());
+  for (size_t k = 0; k < lines.size(); ++k)
+  {
+    const ql::LayoutCorner c = table[k];
+    EXPECT_EQ(c.line, lines[k]) << k;
+    EXPECT_EQ(c.across, lines[k] >= 0 ? 5000 + static_cast<int>(k) : -1) << k;
+    EXPECT_EQ(c.glued, lines[k] >= 0 ? -1 : 9000 + static_cast<int>(k)) << k;
+    EXPECT_EQ(c.point, static_cast<int>(k)) << k;
+  }
+}
+
 // The one-bit-a-corner polygon index (issue 12) gives every corner's polygon, for polygons of
 // 3 to 70 corners straddling its 64-corner words, and refuses a polygon without a corner.
 TEST(Layout, PolygonOfCornerGivesEveryCornersPolygon)
