@@ -9,7 +9,6 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFeatureCut.h>
-#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -47,9 +46,7 @@ std::string joined(const std::vector<std::string>& names)
 /// The feature edges the pipeline's cut cuts now.
 double cutFeatureEdges(StagePipeline& pipeline)
 {
-  vtkDataArray* count = pipeline.featureCut()->GetOutput()->GetFieldData()->GetArray(
-    vtkQuadLayoutArrays::NumberOfFeatureEdges);
-  return count ? count->GetTuple1(0) : 0.0;
+  return realField(pipeline.featureCut()->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges);
 }
 
 /// The candidates of run's remesh, graded (RemeshGrade): the one in the pipeline now, and the
@@ -166,8 +163,8 @@ std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdT
 /// Excludes `edges` from the cut too, remeshes and keeps that when it grades better (RemeshGrade:
 /// how far the bounds are missed, then the feature edges glued); else (or when that cut's glue has
 /// no counts) the cut before is restored and remeshed (the same layout again). Nothing is done,
-/// and the pipeline not touched, when none of `edges` is cut; `why` words where the edges come
-/// from. True when the new cut is kept.
+/// and the pipeline not touched, when none of `edges` is cut; `problem` words what the glued
+/// remesh misses, `why` where the edges come from. True when the new cut is kept.
 bool cutAgainWithout(StagePipeline& pipeline,
   const RemeshCandidates& candidates,
   double epsilon,
@@ -368,7 +365,7 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // Jacobian <= 0 than the input (the input's quads kept along the curves, or a cut-open tube:
   // cylinder_f1500_s0 4 against the input's 2), the uncut layout is tried and kept when it grades
   // better (RemeshGrade, which weighs an extra inverted element against the other bounds: on
-  // torus_f30000_s0 the glued remesh has 4 against the input's 3 with area p99/p1 35.5, the
+  // torus_f30000_s0 the glued remesh has 7 against the input's 3 with area p99/p1 11.6, the
   // uncut layout 12 with 8090).
   const auto inverted = [&pipeline](const std::string& prefix)
   {
@@ -381,8 +378,8 @@ void remeshKeepingFeatures(StagePipeline& pipeline, double featureAngle, double 
   // splitting one of its curve edges makes two inverted elements of one (gargoyle: 6 against the
   // input's 5). So first the cut without those edges, left to the smoothing like the curves a
   // glue cannot count; it is kept when it grades better: not on torus_f30000_s0, whose cut
-  // without its fold's 4 feature edges has 1 inverted element but a chord 0.25 h short (area
-  // p99/p1 750 against 35.5 glued, aspect 4.44 against 5.93: a factor 222 against 17.5 in all).
+  // without its fold's 4 feature edges has 2 inverted elements but a chord 0.25 h short (area
+  // p99/p1 509 against 11.6 glued, aspect 4.0 against 3.9: a factor 136 against 6.04 in all).
   const auto stillCut = [&pipeline]()
   { return pipeline.cutsFeatures() && cutFeatureEdges(pipeline) > 0; };
   const auto invertsMore = [&inverted]()
