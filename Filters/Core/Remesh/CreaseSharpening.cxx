@@ -1,5 +1,6 @@
 #include "Remesh/CreaseSharpening.h"
 
+#include "Common/OrderStatistic.h"
 #include "Remesh/SharpEdgeGuard.h"
 #include "Remesh/SurfaceSmoothing.h"
 
@@ -222,15 +223,9 @@ struct Spread
       areas.push_back(f.area);
       aspects.push_back(f.verdictAspect);
     }
-    const auto at = [](std::vector<double>& v, double fraction)
-    {
-      const size_t k = std::min(v.size() - 1, static_cast<size_t>(fraction * double(v.size())));
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-      return v[k];
-    };
-    result.lowArea = at(areas, band);
-    result.highArea = at(areas, 1 - band);
-    result.aspect = at(aspects, 1 - band);
+    result.lowArea = orderStatistic(areas, band);
+    result.highArea = orderStatistic(areas, 1 - band);
+    result.aspect = orderStatistic(aspects, 1 - band);
     return result;
   }
 
@@ -283,7 +278,7 @@ public:
   const std::vector<Crease>& creases() const { return creases_; }
 
   /// From now on a move is held to the mesh's spread instead (Spread): each quad stays on its
-  /// side of the area's p1 and p99 and the aspect ratio's p99 as they are now.
+  /// side of the area's p5 and p95 and the aspect ratio's p95 as they are now.
   void holdToSpread()
   {
     for (size_t f = 0; f < quads_.size(); ++f)

@@ -1,6 +1,7 @@
 #include "Remesh/SurfaceSmoothing.h"
 
 #include "Common/Assert.h"
+#include "Common/OrderStatistic.h"
 #include "Remesh/SharpEdgeGuard.h"
 #include "Remesh/SlidingLines.h"
 #include "Remesh/TangentRelaxation.h"
@@ -335,15 +336,9 @@ private:
       areas[f] = figures[f].area;
       aspects[f] = figures[f].aspectRatio;
     }
-    const auto at = [](std::vector<double>& v, double fraction)
-    {
-      const size_t k = std::min(v.size() - 1, static_cast<size_t>(fraction * double(v.size())));
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-      return v[k];
-    };
-    const double low = at(areas, 0.01), high = at(areas, 0.99);
+    const double low = orderStatistic(areas, 0.01), high = orderStatistic(areas, 0.99);
     result.area = low > 0 ? high / low : std::numeric_limits<double>::max();
-    result.aspectRatio = at(aspects, 0.99);
+    result.aspectRatio = orderStatistic(aspects, 0.99);
     return result;
   }
 
