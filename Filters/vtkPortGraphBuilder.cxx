@@ -5,6 +5,7 @@
 #include "vtkQuadLayoutFieldData.h"
 #include "vtkQuadMeshConversion.h"
 
+#include "BaseComplex/BaseComplex.h"
 #include "PortGraph/Conflicts.h"
 #include "PortGraph/PortGraph.h"
 
@@ -47,10 +48,8 @@ void addGraphFields(const ql::QuadMesh& mesh,
   vtkFieldData* fields)
 {
   namespace arrays = vtkQuadLayoutArrays;
-  int singular = 0;
-  for (ql::Vertex v = 0; v < mesh.numberOfVertices(); ++v)
-    singular += mesh.isSingular(v) ? 1 : 0;
-  vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfSingularities, singular);
+  vtkQuadLayoutFieldData::AddInt(
+    fields, arrays::NumberOfSingularities, ql::countSingularities(mesh).total);
   vtkQuadLayoutFieldData::AddInt(fields, arrays::NumberOfGraphNodes, graph.numberOfNodes());
   vtkQuadLayoutFieldData::AddInt(
     fields, arrays::NumberOfGraphEdges, static_cast<long long>(graph.edges.size()));

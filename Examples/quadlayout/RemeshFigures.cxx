@@ -163,12 +163,6 @@ std::string RemeshGrade::describe() const
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces)
-{
-  return gradeRemesh(remeshed, inputFaces, 0).missed;
-}
-
-//------------------------------------------------------------------------------
 void printElementQuality(vtkPolyData* remeshed, std::ostream& out)
 {
   out << "element quality (Verdict), input -> output:\n";

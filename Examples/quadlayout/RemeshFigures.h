@@ -18,19 +18,15 @@ namespace qlcli
 /// poor (< 0.2) and quads.
 JsonObject remeshFigures(vtkPolyData* remeshed);
 
-/// Issue 10's element-quality bounds against the input that `remeshed` misses, by name ("poor",
-/// "inverted", "area", "aspect"; empty when it meets them all): scaled Jacobian < 0.2 at most the
-/// input's share + 0.2 %, no scaled Jacobian <= 0 beyond the input's count, area p99/p1 at most
-/// max(1.5 × the input's, 6), aspect ratio p99 at most max(1.25 × the input's, 2.5).
-/// `inputFaces`: the input's face count (for its share of poor elements).
-std::vector<std::string> missedQualityBounds(vtkPolyData* remeshed, long long inputFaces);
-
-/// How far a remesh misses issue 10's element-quality bounds (those of missedQualityBounds), for
-/// choosing between remesh candidates by degree rather than by the number of bounds missed: each
-/// missed bound adds ln(figure / allowance), the factor by which it is missed (area p99/p1 and
-/// aspect p99 against their bounds, the poor share against the input's + 0.2 %, the count of
-/// scaled Jacobian <= 0 + 1 against the input's + 1). Ties (in particular, every bound met) go to
-/// the candidate that glues more of the input's feature edges.
+/// How far a remesh misses issue 10's element-quality bounds against the input, for choosing
+/// between remesh candidates by degree rather than by the number of bounds missed. The bounds, by
+/// name ("poor", "inverted", "area", "aspect"): scaled Jacobian < 0.2 at most the input's share +
+/// 0.2 %, no scaled Jacobian <= 0 beyond the input's count, area p99/p1 at most max(1.5 × the
+/// input's, 6), aspect ratio p99 at most max(1.25 × the input's, 2.5). Each missed bound adds
+/// ln(figure / allowance), the factor by which it is missed (area p99/p1 and aspect p99 against
+/// their bounds, the poor share against the input's + 0.2 %, the count of scaled Jacobian <= 0 +
+/// 1 against the input's + 1). Ties (in particular, every bound met) go to the candidate that
+/// glues more of the input's feature edges.
 struct RemeshGrade
 {
   std::vector<std::string> missed; ///< the missed bounds' names
@@ -44,7 +40,8 @@ struct RemeshGrade
   std::string figures; ///< the text of describe(), less the feature edges
 };
 
-/// The grade of `remeshed` (see RemeshGrade), with `featureEdgesCut` feature edges glued.
+/// The grade of `remeshed` (see RemeshGrade), with `featureEdgesCut` feature edges glued;
+/// `inputFaces`: the input's face count (for its share of poor elements).
 RemeshGrade gradeRemesh(vtkPolyData* remeshed, long long inputFaces, double featureEdgesCut);
 
 /// The element-quality table: one line per measure, input → output.

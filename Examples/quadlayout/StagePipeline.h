@@ -25,12 +25,12 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Wall time of one stage.
 /// User + system CPU seconds of the process so far (robust on a loaded machine, unlike wall).
 double processCpuSeconds();
 /// The process's peak resident set so far, in bytes (getrusage).
 long long peakMemoryBytes();
 
+/// Wall time of one stage.
 struct StageTime
 {
   std::string stage;
