@@ -6,9 +6,10 @@ set(out "${CMAKE_CURRENT_BINARY_DIR}/run-output")
 
 # NEEDS: input files from the shared folder (absent: the test skips, or fails when
 # QUADLAYOUT_REQUIRE_SHARED_DATA is on); REJECT: patterns the output must not match; COMPARE: a
-# second command line whose output must give the same group 1 of COMPARE_REGEX.
+# second command line whose output must give the same group 1 of COMPARE_REGEX; STDERR: a file
+# the command's stderr is saved to.
 function(quadlayout_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;COMPARE_REGEX"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;COMPARE_REGEX;STDERR"
     "COMMAND;REGEX;FILES;CLEAN;NEEDS;REJECT;COMPARE")
   # Lists travel to the script joined by "|" (a ";" would split the -D argument).
   foreach (list COMMAND REGEX FILES NEEDS REJECT COMPARE)
@@ -19,7 +20,7 @@ function(quadlayout_cli_test name)
     "-DCLEAN_DIR=${arg_CLEAN}" "-DNEEDS_FILES=${NEEDS}"
     "-DREQUIRE_NEEDED=${QUADLAYOUT_REQUIRE_SHARED_DATA}" "-DREJECT_REGEX=${REJECT}"
     "-DCOMPARE_COMMAND=${COMPARE}" "-DCOMPARE_REGEX=${arg_COMPARE_REGEX}"
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+    "-DSAVE_STDERR=${arg_STDERR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
   set_tests_properties("CLI.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
 

@@ -24,12 +24,12 @@ set(default_quadriflow
     suzanne_noeyes_f2000_s0 suzanne_subdiv_f2000_s0 suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0
     torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
 # `run` of MESH with the options after INPUT (none: the CLI's defaults) into
-# ${out}-TAG-MESH (fixture TAG-MESH), then quadcheck's compare and issue 10's bounds on its output:
-# tests CLI.{Remesh,Quadcheck,Bounds}KIND.MESH.
+# ${out}-TAG-MESH (fixture TAG-MESH; what it printed on stderr in run.log there), then
+# quadcheck's compare and issue 10's bounds on its output: tests CLI.{Remesh,Quadcheck,Bounds}KIND.MESH.
 function(quadlayout_bounds_run_test kind tag mesh input)
   set(dir "${out}-${tag}-${mesh}")
   quadlayout_cli_test(Remesh${kind}.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
-    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture ${ARGN}
+    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture ${ARGN} STDERR "${dir}/run.log"
     FILES "${dir}/remeshed.vtp" "${dir}/remeshed.obj")
   set_tests_properties(CLI.Remesh${kind}.${mesh} PROPERTIES FIXTURES_SETUP ${tag}-${mesh})
   quadlayout_cli_test(Quadcheck${kind}.${mesh} EXIT 0 NEEDS "${quadcheck}" "${input}"
@@ -111,11 +111,15 @@ quadlayout_default_kept_test(crane_spot_quad 0.98)
 # at most 12), where the count of missed bounds kept the fold's re-cut (fewer inverted, but area
 # p99/p1 509: a factor 136 against the glued remesh's 6.04); quadriflow_gargoyle two (its fold's
 # re-cut meets every bound).
+# Read from the default-path runs (CLI.RemeshDefault.MESH: its run.log and stats.json), not a
+# run of its own.
 foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
   get_filename_component(name "${mesh}" NAME)
   set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
-  quadlayout_cli_test(GradedChoice.${name} EXIT 0 CLEAN "${out}-graded-${name}" NEEDS "${input}"
+  set(dir "${out}-default-${name}")
+  quadlayout_cli_test(GradedChoice.${name} EXIT 0 NEEDS "${input}"
     COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_graded_choice.py"
-      ${cli} "${input}" "${out}-graded-${name}"
+      "${dir}/run.log" "${dir}"
     REGEX "RESULT: PASS")
+  set_tests_properties(CLI.GradedChoice.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
 endforeach ()

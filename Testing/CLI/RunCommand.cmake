@@ -1,12 +1,14 @@
 # Runs one quadlayout command line and checks its exit code, its output and the files it wrote.
 #   cmake -DCOMMAND="a|b|c" -DEXPECT_EXIT=0 -DEXPECT_REGEX="r1|r2" [-DEXPECT_FILES="f1|f2"]
 #         [-DCLEAN_DIR=dir] [-DREJECT_REGEX="r1|r2"] [-DNEEDS_FILES="f1|f2" -DREQUIRE_NEEDED=ON]
-#         [-DCOMPARE_COMMAND="a|b" -DCOMPARE_REGEX="key: ([0-9.]+)"] -P RunCommand.cmake
+#         [-DCOMPARE_COMMAND="a|b" -DCOMPARE_REGEX="key: ([0-9.]+)"] [-DSAVE_STDERR=file]
+#         -P RunCommand.cmake
 # (lists are joined by "|"; no argument or pattern may contain one). REJECT_REGEX must not
 # match the output. NEEDS_FILES are inputs from the shared folder: when one is absent the test
 # prints "SKIPPED: ..." (the test's SKIP_REGULAR_EXPRESSION), or fails when REQUIRE_NEEDED is on
 # (QUADLAYOUT_REQUIRE_SHARED_DATA). COMPARE_COMMAND is run too, and group 1 of COMPARE_REGEX
-# must match in both outputs and be equal.
+# must match in both outputs and be equal. SAVE_STDERR: the command's stderr is written there
+# (for checks that read what a run printed without running it again).
 foreach (list COMMAND EXPECT_REGEX EXPECT_FILES REJECT_REGEX NEEDS_FILES COMPARE_COMMAND)
   string(REPLACE "|" ";" ${list} "${${list}}")
 endforeach ()
@@ -23,6 +25,9 @@ if (CLEAN_DIR)
   file(REMOVE_RECURSE "${CLEAN_DIR}")
 endif ()
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (SAVE_STDERR)
+  file(WRITE "${SAVE_STDERR}" "${err}")
+endif ()
 if (NOT code STREQUAL "${EXPECT_EXIT}")
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_EXIT}\nstdout:\n${out}\nstderr:\n${err}")
 endif ()

@@ -1,6 +1,7 @@
-"""Checks run's choice between remesh candidates (issues 10 and 15): runs `quadlayout run INPUT -o
-DIR` at its defaults, reads the candidates it printed ("remesh candidate NAME: ...; bounds missed by
-a factor F in all" or "every bound met", and "N feature edges glued"), and recomputes the kept
+"""Checks run's choice between remesh candidates (issues 10 and 15): from what `quadlayout run
+INPUT -o DIR` at its defaults printed on stderr (RUN_LOG), reads the candidates ("remesh candidate
+NAME: ...; bounds missed by a factor F in all" or "every bound met", and "N feature edges glued"),
+and recomputes the kept
 remesh's grade from its stats.json: the factor by which it misses issue 10's element-quality bounds,
 the product over the missed ones of figure / allowance (area p99/p1 against max(1.5 x the input's,
 6), aspect p99 against max(1.25 x the input's, 2.5), the poor share against the input's + 0.2 %,
@@ -8,12 +9,11 @@ the count of scaled Jacobian <= 0 + 1 against the input's + 1). The run must hav
 --min-candidates candidates, and what it kept must grade no worse than the best of them (within
 1 %, the printed factors having 3 digits).
 
-usage: check_graded_choice.py QUADLAYOUT INPUT.obj DIR [--min-candidates N]"""
+usage: check_graded_choice.py RUN_LOG DIR [--min-candidates N]"""
 import argparse
 import json
 import math
 import re
-import subprocess
 import sys
 
 
@@ -34,19 +34,14 @@ def factor(stats):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("quadlayout")
-    parser.add_argument("input")
-    parser.add_argument("directory")
+    parser.add_argument("log", help="what the run printed on stderr")
+    parser.add_argument("directory", help="its output folder (stats.json)")
     parser.add_argument("--min-candidates", type=int, default=2)
     args = parser.parse_args()
-    run = subprocess.run([args.quadlayout, "run", args.input, "-o", args.directory,
-                          "--no-picture"], capture_output=True, text=True)
-    if run.returncode != 0:
-        print(run.stderr)
-        print("RESULT: FAIL (run exited with %d)" % run.returncode)
-        return 1
+    with open(args.log) as f:
+        printed = f.read()
     candidates = []
-    for line in run.stderr.splitlines():
+    for line in printed.splitlines():
         m = re.match(r"quadlayout: remesh candidate (.*?): .*; (every bound met|bounds missed by a "
                      r"factor ([0-9.e+]+) in all), ([0-9]+) feature edges glued", line)
         if m:
