@@ -7,21 +7,25 @@ set(out "${CMAKE_CURRENT_BINARY_DIR}/run-output")
 # NEEDS: input files from the shared folder (absent: the test skips, or fails when
 # QUADLAYOUT_REQUIRE_SHARED_DATA is on); REJECT: patterns the output must not match; COMPARE: a
 # second command line whose output must give the same group 1 of COMPARE_REGEX; STDERR: a file
-# the command's stderr is saved to.
+# the command's stderr is saved to; PREFIX: the test name's first part (CLI; Testing/Reliability
+# registers its tests with it too).
 function(quadlayout_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;COMPARE_REGEX;STDERR"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;COMPARE_REGEX;STDERR;PREFIX"
     "COMMAND;REGEX;FILES;CLEAN;NEEDS;REJECT;COMPARE")
+  if (NOT arg_PREFIX)
+    set(arg_PREFIX CLI)
+  endif ()
   # Lists travel to the script joined by "|" (a ";" would split the -D argument).
   foreach (list COMMAND REGEX FILES NEEDS REJECT COMPARE)
     string(REPLACE ";" "|" ${list} "${arg_${list}}")
   endforeach ()
-  add_test(NAME "CLI.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${COMMAND}"
+  add_test(NAME "${arg_PREFIX}.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${COMMAND}"
     "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_REGEX=${REGEX}" "-DEXPECT_FILES=${FILES}"
     "-DCLEAN_DIR=${arg_CLEAN}" "-DNEEDS_FILES=${NEEDS}"
     "-DREQUIRE_NEEDED=${QUADLAYOUT_REQUIRE_SHARED_DATA}" "-DREJECT_REGEX=${REJECT}"
     "-DCOMPARE_COMMAND=${COMPARE}" "-DCOMPARE_REGEX=${arg_COMPARE_REGEX}"
-    "-DSAVE_STDERR=${arg_STDERR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
-  set_tests_properties("CLI.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+    "-DSAVE_STDERR=${arg_STDERR}" -P "${PROJECT_SOURCE_DIR}/Testing/CLI/RunCommand.cmake")
+  set_tests_properties("${arg_PREFIX}.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
 
 quadlayout_cli_test(Help EXIT 0 COMMAND ${cli} --help REGEX "stats" "graph" "match" "run")

@@ -25,7 +25,8 @@ set(default_quadriflow
     torus_f2000_s0 torus_f2000_s3 torus_f30000_s0)
 # `run` of MESH with the options after INPUT (none: the CLI's defaults) into
 # ${out}-TAG-MESH (fixture TAG-MESH; what it printed on stderr in run.log there), then
-# quadcheck's compare and issue 10's bounds on its output: tests CLI.{Remesh,Quadcheck,Bounds}KIND.MESH.
+# quadcheck's compare and issue 10's bounds on its output: tests
+# CLI.{Remesh,Quadcheck,Bounds}KIND.MESH.
 function(quadlayout_bounds_run_test kind tag mesh input)
   set(dir "${out}-${tag}-${mesh}")
   quadlayout_cli_test(Remesh${kind}.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"

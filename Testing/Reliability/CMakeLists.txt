@@ -12,27 +12,16 @@ add_executable(ComparePipelineWithCli ComparePipelineWithCli.cxx)
 target_link_libraries(ComparePipelineWithCli PRIVATE QuadLayout::Filters QuadLayout::Readers
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 
-# The tests that read a shared mesh are registered whether or not it is there, as the CLI's are:
-# RunCommand.cmake prints "SKIPPED: <file> is absent" (a skip), or fails with
-# QUADLAYOUT_REQUIRE_SHARED_DATA on, instead of the test vanishing from the suite unsaid.
-# COMMAND must exit with EXIT and print every REGEX.
-function(quadlayout_reliability_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT" "COMMAND;REGEX;NEEDS")
-  foreach (list COMMAND REGEX NEEDS)
-    string(REPLACE ";" "|" ${list} "${arg_${list}}")
-  endforeach ()
-  add_test(NAME "Reliability.${name}" COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${COMMAND}"
-    "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_REGEX=${REGEX}" "-DNEEDS_FILES=${NEEDS}"
-    "-DREQUIRE_NEEDED=${QUADLAYOUT_REQUIRE_SHARED_DATA}"
-    -P "${CMAKE_SOURCE_DIR}/Testing/CLI/RunCommand.cmake")
-  set_tests_properties("Reliability.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
-endfunction ()
+# The tests that read a shared mesh are registered whether or not it is there, as the CLI's are
+# (Testing/CLI's quadlayout_cli_test, PREFIX Reliability): RunCommand.cmake prints "SKIPPED:
+# <file> is absent" (a skip), or fails with QUADLAYOUT_REQUIRE_SHARED_DATA on, instead of the test
+# vanishing from the suite unsaid. COMMAND must exit with EXIT and print every REGEX.
 
 if (QUADLAYOUT_RELIABILITY_PYTHON)
   # quadriflow_gargoyle at ε = 0.05 is hard for both engines: TimeLimit at --time-limit 2. The
   # bound is on wall time, so the test runs alone (RUN_SERIAL), not beside other tests.
   foreach (strategy IN ITEMS lemon cbc)
-    quadlayout_reliability_test(TimeLimit.${strategy} EXIT 0
+    quadlayout_cli_test(TimeLimit.${strategy} PREFIX Reliability EXIT 0
       NEEDS "${real}/quadriflow_gargoyle.obj" "${quadcheck}"
       COMMAND "${QUADLAYOUT_RELIABILITY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_time_limit.py"
         ${cli} "${real}/quadriflow_gargoyle.obj" "${out}/time-limit-${strategy}" ${strategy}
@@ -40,13 +29,14 @@ if (QUADLAYOUT_RELIABILITY_PYTHON)
       REGEX "PASSED")
     set_tests_properties(Reliability.TimeLimit.${strategy} PROPERTIES RUN_SERIAL ON)
   endforeach ()
-  quadlayout_reliability_test(Determinism.qex_fandisk EXIT 0 NEEDS "${real}/qex_fandisk.obj"
+  quadlayout_cli_test(Determinism.qex_fandisk PREFIX Reliability EXIT 0
+    NEEDS "${real}/qex_fandisk.obj"
     COMMAND "${QUADLAYOUT_RELIABILITY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.py"
       ${cli} "${real}/qex_fandisk.obj" "${out}/determinism"
     REGEX "PASSED")
   set_tests_properties(Reliability.Determinism.qex_fandisk PROPERTIES
     FIXTURES_SETUP determinism-run)
-  quadlayout_reliability_test(PipelineMatchesCli.qex_fandisk EXIT 0
+  quadlayout_cli_test(PipelineMatchesCli.qex_fandisk PREFIX Reliability EXIT 0
     NEEDS "${real}/qex_fandisk.obj"
     COMMAND $<TARGET_FILE:ComparePipelineWithCli> "${real}/qex_fandisk.obj"
       "${out}/determinism/first"
@@ -56,10 +46,10 @@ if (QUADLAYOUT_RELIABILITY_PYTHON)
 endif ()
 
 # The memory budget: a port graph over it is an error with a message, exit code 1.
-quadlayout_reliability_test(MemoryBudget EXIT 1 NEEDS "${real}/quadriflow_gargoyle.obj"
+quadlayout_cli_test(MemoryBudget PREFIX Reliability EXIT 1 NEEDS "${real}/quadriflow_gargoyle.obj"
   COMMAND ${cli} graph "${real}/quadriflow_gargoyle.obj" --max-memory 1
   REGEX "the port graph .* needs more than [0-9]+ MiB, over the memory budget of 1 MiB")
-quadlayout_reliability_test(MemoryBudgetDefaultIsEnough EXIT 0
+quadlayout_cli_test(MemoryBudgetDefaultIsEnough PREFIX Reliability EXIT 0
   NEEDS "${real}/quadriflow_gargoyle.obj"
   COMMAND ${cli} graph "${real}/quadriflow_gargoyle.obj" --json
   REGEX "\"graph_edges\": [0-9]+")
