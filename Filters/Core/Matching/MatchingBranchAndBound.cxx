@@ -722,6 +722,15 @@ Incumbent diveForIncumbent(const MatchingProblem& problem,
   return search.incumbent();
 }
 
+//------------------------------------------------------------------------------------------------
+Incumbent baseComplexIncumbent(const MatchingProblem& problem)
+{
+  Incumbent base;
+  base.edges = baseComplexEdges(problem);
+  base.objective = matchingWeight(problem, base.edges);
+  return base;
+}
+
 namespace
 {
 
@@ -734,15 +743,6 @@ struct RootFigures
   double seconds = 0.0;
   bool hopeless = false; ///< the dive ended far above the bound: CBC takes over at once
 };
-
-/// B, the start of every search.
-Incumbent baseComplexIncumbent(const MatchingProblem& problem)
-{
-  Incumbent base;
-  base.edges = baseComplexEdges(problem);
-  base.objective = matchingWeight(problem, base.edges);
-  return base;
-}
 
 /// The root: its relaxation and dive, the Lagrangian multipliers and the reduced-cost fixing,
 /// and the matching budget the tree keeps after it (none when hopeless, a share when far from

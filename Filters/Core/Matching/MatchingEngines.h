@@ -158,6 +158,9 @@ struct Incumbent
   double objective = 0.0;
 };
 
+/// B, the base complex's edges (baseComplexEdges) and their weight: the start of every search.
+Incumbent baseComplexIncumbent(const MatchingProblem& problem);
+
 /// Edges the tree's root fixed to 0 by reduced costs against its incumbent (valid for every
 /// solution better than it), and a lower bound on every solution that selects a fixed edge.
 struct EdgeFixings

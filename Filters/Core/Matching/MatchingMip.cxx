@@ -155,8 +155,7 @@ public:
     , conflicts_(static_cast<int>(problem.edges.size()))
     , allowed_(problem.edges.size(), 1)
   {
-    best_.edges = baseComplexEdges(problem);
-    best_.objective = matchingWeight(problem, best_.edges);
+    best_ = baseComplexIncumbent(problem);
     baseObjective_ = best_.objective;
   }
 

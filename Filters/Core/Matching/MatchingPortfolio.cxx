@@ -147,9 +147,7 @@ MatchingResult solveSideBySide(const MatchingProblem& problem,
   const MatchingOptions& options,
   const Deadline& deadline)
 {
-  Incumbent base;
-  base.edges = baseComplexEdges(problem);
-  base.objective = matchingWeight(problem, base.edges);
+  const Incumbent base = baseComplexIncumbent(problem);
   SharedIncumbent shared(problem, base);
   MatchingOptions mipOptions = options;
   mipOptions.strategy = SolverStrategy::CbcAllPairs;
