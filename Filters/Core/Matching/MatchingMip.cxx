@@ -208,8 +208,9 @@ public:
 
   //----------------------------------------------------------------------------------------------
   /// CBC rounds until a conflict-free solution is proven optimal, the time is up or CBC stops.
-  /// `mayPreprocess`: the monitor stops CBC at the deadline (MatchingEngines.h).
-  void run(bool mayPreprocess, bool cliqueModelTuning)
+  /// `mayPreprocess`: the monitor stops CBC at the deadline (MatchingEngines.h). Clique rows get
+  /// MipSolver's tuning as setCliqueTuning said.
+  void run(bool mayPreprocess)
   {
     while (status_ == SolveStatus::TimeLimit && !deadline_.expired())
     {
@@ -221,7 +222,7 @@ public:
       preprocessed_ = mayPreprocess && monitor_ != nullptr &&
         rowsUsed_ <= options_.cbcPreprocessMaximumRows &&
         rowsUsed_ >= options_.cbcPreprocessMinimumRowShare * static_cast<double>(conflicts_.size());
-      const bool tuned = cliqueModelTuning && !pairRows_;
+      const bool tuned = cliqueTuning_ && !pairRows_;
       // CBC's defaults and its preprocessing: the root alone first, which may close the gap
       // without paying for the preprocessing (MatchingOptions::rootCutPassesBeforePreprocessing).
       if (preprocessed_ && !tuned && allPairs_ && options_.rootCutPassesBeforePreprocessing > 0)
@@ -391,7 +392,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   rounds.setCliqueTuning(cliqueModelTuning);
   rounds.start();
   rounds.fixColumns(fixings);
-  rounds.run(monitorStopsAtDeadline, cliqueModelTuning);
+  rounds.run(monitorStopsAtDeadline);
   return rounds.result();
 }
 
