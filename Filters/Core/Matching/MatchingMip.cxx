@@ -336,9 +336,10 @@ private:
         best_.edges = selected;
         best_.objective = objective;
       }
-      // A root stopped by its node limit may still have closed the gap.
+      // A root stopped by its node limit may still have closed the gap (run starts a root-only
+      // solve only with every pair in the model).
       const bool proven = mipStatus == MipStatus::Optimal ||
-        (rootCutPasses > 0 && allPairs_ &&
+        (rootCutPasses > 0 &&
           gapClosed(problem_, solver->bestBound(), best_.objective, options_.relativeGap));
       if (proven)
       {
