@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -54,14 +55,22 @@ namespace detail
 {
 
 //------------------------------------------------------------------------------------------------
+std::vector<std::vector<int>> partnerLists(const ConflictPairs& pairs, std::size_t numberOfEdges)
+{
+  std::vector<std::vector<int>> partners(numberOfEdges);
+  for (const auto& [e, f] : pairs)
+  {
+    partners[e].push_back(f);
+    partners[f].push_back(e);
+  }
+  return partners;
+}
+
+//------------------------------------------------------------------------------------------------
 void attachPairOracles(const std::shared_ptr<ConflictPairs>& pairs, MatchingProblem& sub)
 {
-  auto partners = std::make_shared<std::vector<std::vector<int>>>(sub.edges.size());
-  for (const auto& [e, f] : *pairs)
-  {
-    (*partners)[e].push_back(f);
-    (*partners)[f].push_back(e);
-  }
+  auto partners =
+    std::make_shared<std::vector<std::vector<int>>>(partnerLists(*pairs, sub.edges.size()));
   sub.conflictsAmong = [partners](const std::vector<int>& selected)
   {
     std::vector<char> isSelected(partners->size(), 0);

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -223,6 +224,10 @@ private:
   double boundCap_ = std::numeric_limits<double>::infinity();
   std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
+
+/// Per edge of `numberOfEdges`, its partners in `pairs` (both ends of each pair), in the pairs'
+/// order.
+std::vector<std::vector<int>> partnerLists(const ConflictPairs& pairs, std::size_t numberOfEdges);
 
 /// A sub-problem's oracles from its own list of every pair. `conflictsAmong` answers from
 /// partner lists (the global oracle costs O(mesh) per call, which thousands of small components

@@ -22,7 +22,7 @@ public:
   Propagator(const MatchingProblem& problem, const ConflictPairs& pairs)
     : problem_(problem)
     , incident_(problem.numberOfNodes)
-    , partners_(problem.edges.size())
+    , partners_(detail::partnerLists(pairs, problem.edges.size()))
     , rowsOf_(problem.edges.size())
     , value_(problem.edges.size(), kFree)
   {
@@ -30,11 +30,6 @@ public:
     {
       incident_[problem.edges[e].u].push_back(e);
       incident_[problem.edges[e].v].push_back(e);
-    }
-    for (const auto& [e, f] : pairs)
-    {
-      partners_[e].push_back(f);
-      partners_[f].push_back(e);
     }
     for (int r = 0; r < static_cast<int>(problem.noGoods.size()); ++r)
     {
