@@ -736,7 +736,8 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& input,
   if (options.probing && options.strategy == SolverStrategy::LemonBranchAndBound &&
     problem.allConflicts)
   {
-    const MatchingProbing probing = probeMatchingProblem(problem, problem.allConflicts());
+    const ConflictPairs pairs = problem.allConflicts();
+    const MatchingProbing probing = probeMatchingProblem(problem, pairs);
     removed = probing.impossibleCount;
     if (removed > 0)
     {
@@ -745,7 +746,7 @@ MatchingResult solveConstrainedMatching(const MatchingProblem& input,
       {
         keep[e] = probing.impossible[e] ? 0 : 1;
       }
-      probed = keepEdges(problem, keep, keptEdges);
+      probed = keepEdges(problem, pairs, keep, keptEdges);
     }
   }
   result = solveWithEngines(removed > 0 ? probed : problem, options, deadline);

@@ -216,6 +216,7 @@ MatchingProbing probeMatchingProblem(const MatchingProblem& problem,
 
 //------------------------------------------------------------------------------------------------
 MatchingProblem keepEdges(const MatchingProblem& problem,
+  const ConflictPairs& pairs,
   const std::vector<char>& keep,
   std::vector<int>& keptEdges)
 {
@@ -243,12 +244,12 @@ MatchingProblem keepEdges(const MatchingProblem& problem,
     keptEdges.push_back(e);
     kept.edges.push_back(edge);
   }
-  auto pairs = std::make_shared<ConflictPairs>();
-  for (const auto& [e, f] : problem.allConflicts())
+  auto keptPairs = std::make_shared<ConflictPairs>();
+  for (const auto& [e, f] : pairs)
   {
     if (newEdge[e] >= 0 && newEdge[f] >= 0)
     {
-      pairs->emplace_back(std::min(newEdge[e], newEdge[f]), std::max(newEdge[e], newEdge[f]));
+      keptPairs->emplace_back(std::min(newEdge[e], newEdge[f]), std::max(newEdge[e], newEdge[f]));
     }
   }
   for (const std::vector<int>& row : problem.noGoods)
@@ -263,7 +264,7 @@ MatchingProblem keepEdges(const MatchingProblem& problem,
       kept.noGoods.push_back(std::move(local));
     }
   }
-  detail::attachPairOracles(pairs, kept);
+  detail::attachPairOracles(keptPairs, kept);
   return kept;
 }
 

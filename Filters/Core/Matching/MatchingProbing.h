@@ -38,8 +38,9 @@ MatchingProbing probeMatchingProblem(const MatchingProblem& problem,
 /// The problem without the edges `keep` marks 0: nodes that keep an edge (renumbered in order),
 /// the pairs between kept edges (their oracles answer from that list), no-good rows without a
 /// removed edge (a row with one is always satisfied). `keptEdges` maps the new edge ids to the
-/// old ones. Needs `allConflicts`.
+/// old ones. `pairs`: every pair of the problem (its allConflicts()).
 MatchingProblem keepEdges(const MatchingProblem& problem,
+  const ConflictPairs& pairs,
   const std::vector<char>& keep,
   std::vector<int>& keptEdges);
 
