@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -158,6 +159,9 @@ struct Incumbent
   double objective = 0.0;
 };
 
+/// B, the base complex's edges (baseComplexEdges) and their weight: the start of every search.
+Incumbent baseComplexIncumbent(const MatchingProblem& problem);
+
 /// Edges the tree's root fixed to 0 by reduced costs against its incumbent (valid for every
 /// solution better than it), and a lower bound on every solution that selects a fixed edge.
 struct EdgeFixings
@@ -220,6 +224,10 @@ private:
   double boundCap_ = std::numeric_limits<double>::infinity();
   std::atomic<double> rootBound_{ -std::numeric_limits<double>::infinity() };
 };
+
+/// Per edge of `numberOfEdges`, its partners in `pairs` (both ends of each pair), in the pairs'
+/// order.
+std::vector<std::vector<int>> partnerLists(const ConflictPairs& pairs, std::size_t numberOfEdges);
 
 /// A sub-problem's oracles from its own list of every pair. `conflictsAmong` answers from
 /// partner lists (the global oracle costs O(mesh) per call, which thousands of small components

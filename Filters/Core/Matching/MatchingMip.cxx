@@ -155,8 +155,7 @@ public:
     , conflicts_(static_cast<int>(problem.edges.size()))
     , allowed_(problem.edges.size(), 1)
   {
-    best_.edges = baseComplexEdges(problem);
-    best_.objective = matchingWeight(problem, best_.edges);
+    best_ = baseComplexIncumbent(problem);
     baseObjective_ = best_.objective;
   }
 
@@ -209,8 +208,9 @@ public:
 
   //----------------------------------------------------------------------------------------------
   /// CBC rounds until a conflict-free solution is proven optimal, the time is up or CBC stops.
-  /// `mayPreprocess`: the monitor stops CBC at the deadline (MatchingEngines.h).
-  void run(bool mayPreprocess, bool cliqueModelTuning)
+  /// `mayPreprocess`: the monitor stops CBC at the deadline (MatchingEngines.h). Clique rows get
+  /// MipSolver's tuning as setCliqueTuning said.
+  void run(bool mayPreprocess)
   {
     while (status_ == SolveStatus::TimeLimit && !deadline_.expired())
     {
@@ -222,7 +222,7 @@ public:
       preprocessed_ = mayPreprocess && monitor_ != nullptr &&
         rowsUsed_ <= options_.cbcPreprocessMaximumRows &&
         rowsUsed_ >= options_.cbcPreprocessMinimumRowShare * static_cast<double>(conflicts_.size());
-      const bool tuned = cliqueModelTuning && !pairRows_;
+      const bool tuned = cliqueTuning_ && !pairRows_;
       // CBC's defaults and its preprocessing: the root alone first, which may close the gap
       // without paying for the preprocessing (MatchingOptions::rootCutPassesBeforePreprocessing).
       if (preprocessed_ && !tuned && allPairs_ && options_.rootCutPassesBeforePreprocessing > 0)
@@ -336,9 +336,10 @@ private:
         best_.edges = selected;
         best_.objective = objective;
       }
-      // A root stopped by its node limit may still have closed the gap.
+      // A root stopped by its node limit may still have closed the gap (run starts a root-only
+      // solve only with every pair in the model).
       const bool proven = mipStatus == MipStatus::Optimal ||
-        (rootCutPasses > 0 && allPairs_ &&
+        (rootCutPasses > 0 &&
           gapClosed(problem_, solver->bestBound(), best_.objective, options_.relativeGap));
       if (proven)
       {
@@ -392,7 +393,7 @@ MatchingResult solveByMip(const MatchingProblem& problem,
   rounds.setCliqueTuning(cliqueModelTuning);
   rounds.start();
   rounds.fixColumns(fixings);
-  rounds.run(monitorStopsAtDeadline, cliqueModelTuning);
+  rounds.run(monitorStopsAtDeadline);
   return rounds.result();
 }
 

@@ -22,7 +22,7 @@ public:
   Propagator(const MatchingProblem& problem, const ConflictPairs& pairs)
     : problem_(problem)
     , incident_(problem.numberOfNodes)
-    , partners_(problem.edges.size())
+    , partners_(detail::partnerLists(pairs, problem.edges.size()))
     , rowsOf_(problem.edges.size())
     , value_(problem.edges.size(), kFree)
   {
@@ -30,11 +30,6 @@ public:
     {
       incident_[problem.edges[e].u].push_back(e);
       incident_[problem.edges[e].v].push_back(e);
-    }
-    for (const auto& [e, f] : pairs)
-    {
-      partners_[e].push_back(f);
-      partners_[f].push_back(e);
     }
     for (int r = 0; r < static_cast<int>(problem.noGoods.size()); ++r)
     {
@@ -221,6 +216,7 @@ MatchingProbing probeMatchingProblem(const MatchingProblem& problem,
 
 //------------------------------------------------------------------------------------------------
 MatchingProblem keepEdges(const MatchingProblem& problem,
+  const ConflictPairs& pairs,
   const std::vector<char>& keep,
   std::vector<int>& keptEdges)
 {
@@ -248,12 +244,12 @@ MatchingProblem keepEdges(const MatchingProblem& problem,
     keptEdges.push_back(e);
     kept.edges.push_back(edge);
   }
-  auto pairs = std::make_shared<ConflictPairs>();
-  for (const auto& [e, f] : problem.allConflicts())
+  auto keptPairs = std::make_shared<ConflictPairs>();
+  for (const auto& [e, f] : pairs)
   {
     if (newEdge[e] >= 0 && newEdge[f] >= 0)
     {
-      pairs->emplace_back(std::min(newEdge[e], newEdge[f]), std::max(newEdge[e], newEdge[f]));
+      keptPairs->emplace_back(std::min(newEdge[e], newEdge[f]), std::max(newEdge[e], newEdge[f]));
     }
   }
   for (const std::vector<int>& row : problem.noGoods)
@@ -268,7 +264,7 @@ MatchingProblem keepEdges(const MatchingProblem& problem,
       kept.noGoods.push_back(std::move(local));
     }
   }
-  detail::attachPairOracles(pairs, kept);
+  detail::attachPairOracles(keptPairs, kept);
   return kept;
 }
 
