@@ -147,23 +147,18 @@ void setPieceCosts(GluePiece& piece,
     piece.curved = distanceToSegment(positions[mesh.tail(hs[k])],
                      positions[mesh.tail(hs[k - 1])],
                      positions[mesh.tip(hs[k])]) > tolerance;
-  piece.skippable = 0;
   piece.skipCosts.clear();
-  piece.fewerCost = 2.0;
-  piece.moreCost = 2.0;
   if (!piece.curved)
     return;
   double cost = 0;
   for (const auto& [vertex, deviation] : skipOrder(hs, mesh, positions, tolerance))
   {
     (void)vertex;
-    if (deviation <= tolerance && piece.skipCosts.size() == size_t(piece.skippable))
-      ++piece.skippable;
     // Tolerances beyond the first (a vertex at 2 tolerances keeps its edges' middles: 4), up to
     // 5 of them (12): a vertex far off the crease takes its neighbours' samples with it.
     const double beyond =
       deviation <= tolerance ? 0.0 : (tolerance > 0 ? deviation / tolerance - 1 : 3.0);
-    cost = std::max(cost, 2.0 + 2.0 * std::clamp(beyond, 0.0, 5.0));
+    cost = std::max(cost, GluePiece::segmentCost + 2.0 * std::clamp(beyond, 0.0, 5.0));
     piece.skipCosts.push_back(cost);
   }
 }
@@ -342,11 +337,11 @@ struct GlueProgram
     // under its node budget the costs change which ones its first solution names, and so
     // what run cuts again: it keeps the symmetric 2 (crane_blub_quad's re-cut with the
     // curved costs there went another way and fell back uncut, 95.7 -> 10.3 % kept).
-    const int more = solver->addColumn(elastic ? 2 : piece.moreCost, 0, infinity, false);
+    const int more = solver->addColumn(GluePiece::segmentCost, 0, infinity, false);
     std::vector<int> columns{ column, more };
     std::vector<double> coefficients{ 1, -1 };
     if (elastic || !piece.curved)
-      columns.push_back(solver->addColumn(elastic ? 2 : piece.fewerCost, 0, infinity, false));
+      columns.push_back(solver->addColumn(GluePiece::segmentCost, 0, infinity, false));
     else
       // One column per vertex a curved piece can skip, each its cost (skipOrder's order,
       // which samplesOfPiece follows; the costs do not decrease, so the program takes them

@@ -47,16 +47,23 @@ struct GluePiece
   bool onCurve = false;            ///< feature edges (two sides), else the input's boundary
   bool atInputVertices = false;    ///< a side is passed through: its count is its edge count
   /// The count program's view of a curve piece's shape (setPieceCosts): curved where one of its
-  /// vertices lies farther than the tolerance from the chord of its two neighbours; then the
-  /// first `skippable` vertices of skipOrder can be skipped within the tolerance.
+  /// vertices lies farther than the tolerance from the chord of its two neighbours.
   bool curved = false;
-  int skippable = 0;
-  /// Cost per segment below / above its edge count (below: on a straight piece).
-  double fewerCost = 2;
-  double moreCost = 2;
+  /// Cost per segment below / above its edge count (below: on a straight piece); the same for
+  /// every piece.
+  static constexpr double segmentCost = 2;
   /// Curved: the cost of each vertex skipped, in skipOrder's order (non-decreasing, so that the
   /// count program skips them in that order, as samplesOfPiece does).
   std::vector<double> skipCosts;
+  /// How many of the first vertices of skipOrder cost no more than a segment (segmentCost, the
+  /// skips within the tolerance): the leading entries of skipCosts at segmentCost.
+  int skippable() const
+  {
+    int count = 0;
+    while (size_t(count) < skipCosts.size() && skipCosts[size_t(count)] == segmentCost)
+      ++count;
+    return count;
+  }
 };
 
 /// The order in which fewer segments than edges skip the interior vertices 1 .. edges - 1 of the
@@ -69,7 +76,7 @@ std::vector<std::pair<int, double>> skipOrder(const std::vector<Halfedge>& halfe
   const std::vector<Vec3>& positions,
   double tolerance);
 
-/// Sets a curve piece's `curved`, `skippable` and costs for the count program: fewer segments
+/// Sets a curve piece's `curved` and `skipCosts` for the count program: fewer segments
 /// skip input vertices, which cuts a curved crease by the skip's deviation (skipOrder). A skip
 /// within `tolerance` costs 2 (a straight crease loses nothing); beyond it the merged output edge
 /// misses the skipped vertex's sample, and beyond twice the tolerance the middles of the two
@@ -130,17 +137,18 @@ struct GlueBand
 /// Segment counts that glue: one count n_p >= 1 per piece, the count of every chord the sum of
 /// its arcs' pieces (each arc), a piece with a passed-through side exactly its edge count.
 /// Minimises Σ_c |n_c - chords.segments[c]| + Σ_{curve pieces} cost_p × |n_p - edges(p)|
-/// (cost_p: the piece's fewerCost below its edge count, moreCost above): the chord sizing as far
-/// as the glue allows, and curve pieces preferably at the input's resolution, so that they can be
-/// sampled at the input's curve vertices (a resampled curved crease misses the crease between its
-/// samples), and on a curved crease rather with more segments than fewer. A small integer program
-/// (CBC). On success, `chords.segments` holds the new counts and `pieceSegments` one per piece;
-/// false (with `why`) when no counts glue; then `why` names up to three arcs that cannot agree (by
-/// the input vertices of their pieces on `input`, the uncut mesh), found by a second program whose
-/// sums may be violated. `conflictingPieces` (when given) gets the pieces of all those arcs,
-/// sorted. `bands` (when given): each band's rims sum to its n_around, which costs |n_around -
-/// wanted| like a chord, so that the neighbours' chords decide the rim pieces instead of the band's
-/// input edges. Cost: one MIP of (chords + pieces + bands) × 2 columns (two when infeasible).
+/// (cost_p: GluePiece::segmentCost either way; below its edge count on a curved piece skipCosts):
+/// the chord sizing as far as the glue allows, and curve pieces preferably at the input's
+/// resolution, so that they can be sampled at the input's curve vertices (a resampled curved crease
+/// misses the crease between its samples), and on a curved crease rather with more segments than
+/// fewer. A small integer program (CBC). On success, `chords.segments` holds the new counts and
+/// `pieceSegments` one per piece; false (with `why`) when no counts glue; then `why` names up to
+/// three arcs that cannot agree (by the input vertices of their pieces on `input`, the uncut mesh),
+/// found by a second program whose sums may be violated. `conflictingPieces` (when given) gets the
+/// pieces of all those arcs, sorted. `bands` (when given): each band's rims sum to its n_around,
+/// which costs |n_around - wanted| like a chord, so that the neighbours' chords decide the rim
+/// pieces instead of the band's input edges. Cost: one MIP of (chords + pieces + bands) × 2 columns
+/// (two when infeasible).
 bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,

@@ -623,9 +623,7 @@ private:
         for (GluePiece& piece : pieces_.pieces)
         {
           piece.curved = false;
-          piece.skippable = 0;
           piece.skipCosts.clear();
-          piece.fewerCost = piece.moreCost = 2;
         }
     }
     catch (const std::runtime_error& e)

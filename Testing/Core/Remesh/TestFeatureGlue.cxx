@@ -372,8 +372,8 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
   points[vertex(2)].y() += 1e-5;
   ql::setPieceCosts(piece, mesh, points, 1e-3);
   EXPECT_FALSE(piece.curved);
-  EXPECT_EQ(piece.fewerCost, 2);
-  EXPECT_EQ(piece.moreCost, 2);
+  EXPECT_TRUE(piece.skipCosts.empty());
+  EXPECT_EQ(ql::GluePiece::segmentCost, 2);
   // On a circle of radius 4 (0.25 rad per edge) from vertex 0 to 3, then straight on along its
   // tangent to vertex 6: a skip on the arc cuts about 4 (1 - cos 0.25) = 0.12, on the straight
   // part nothing, so its vertices 4 and 5 can both be skipped within the tolerance.
@@ -384,7 +384,7 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
     points[vertex(k)] = points[vertex(3)] + (k - 3.0) * 4 * std::sin(0.25) * tangent;
   ql::setPieceCosts(piece, mesh, points, 1e-3);
   EXPECT_TRUE(piece.curved);
-  EXPECT_EQ(piece.skippable, 2);
+  EXPECT_EQ(piece.skippable(), 2);
   // Its two straight skips cost 2 each; the arc's (about 0.12 off, 120 tolerances) the most, 12.
   EXPECT_EQ(piece.skipCosts, (std::vector<double>{ 2, 2, 12, 12, 12 }));
   EXPECT_TRUE(std::is_sorted(piece.skipCosts.begin(), piece.skipCosts.end()));
@@ -411,7 +411,7 @@ TEST(FeatureGlue, FewerSegmentsCostMoreOnACurvedCrease)
   flat[vertex(1)].y() += 2.5e-3;
   ql::setPieceCosts(bent, mesh, flat, 1e-3);
   EXPECT_TRUE(bent.curved);
-  EXPECT_EQ(bent.skippable, 0);
+  EXPECT_EQ(bent.skippable(), 0);
   ASSERT_EQ(bent.skipCosts.size(), 1u);
   EXPECT_NEAR(bent.skipCosts[0], 5.0, 1e-9);
   // 5.5 tolerances off: 2 + 2 × 4.5; 8 off: the most, 2 + 2 × 5.
