@@ -94,6 +94,13 @@ ChartTransform acrossSide(const ChartTransform& base, int s, int t)
   return { (base.quarterTurns + k) % 4, base.offsetX + r.first, base.offsetY + r.second };
 }
 
+/// A gridded band's n_across at output edge length `h`: round(acrossLength / h), at least 1
+/// (gridBand grids it so, gluedFaceCount counts its faces so).
+int acrossSegments(const Band& band, double h)
+{
+  return std::max(1, static_cast<int>(std::lround(band.acrossLength / h)));
+}
+
 /// Builds the output: shared node vertices, shared arc samples, one grid per patch.
 class Remesher
 {
@@ -508,7 +515,7 @@ private:
     long long faces = sizedFaceCount(chords, sized);
     for (size_t b = 0; b < bands_.size(); ++b)
       faces += static_cast<long long>(glueBands_[b].segments) *
-        std::max(1, static_cast<int>(std::lround(bands_[b].acrossLength / result_.edgeLength)));
+        acrossSegments(bands_[b], result_.edgeLength);
     return faces;
   }
 
@@ -1138,13 +1145,12 @@ private:
   /// (welded with the neighbour beyond the curve), rim 0's sample i is joined to rim 1's paired
   /// sample by a straight line of the band's chart and the n_across - 1 rows between lie on it at
   /// equal chart steps, located on the input surface through the chart; the usual smoothing
-  /// follows. n_across = round(acrossLength / h), at least 1.
+  /// follows. n_across: acrossSegments.
   void gridBand(int b)
   {
     const Band& band = bands_[b];
     const int n = glueBands_[b].segments;
-    const int nAcross =
-      std::max(1, static_cast<int>(std::lround(band.acrossLength / result_.edgeLength)));
+    const int nAcross = acrossSegments(band, result_.edgeLength);
     const int patch = layout_.patchOfFace[band.faces.front()];
     // Per rim: (chart u, point id) of its samples, by increasing u.
     std::vector<std::pair<double, int>> rim[2];
