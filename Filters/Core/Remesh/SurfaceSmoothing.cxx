@@ -175,7 +175,7 @@ public:
     const SmoothingOptions& options,
     const FeatureCurves* features)
     : pool_(std::max(1, std::min(options.threads, 8)))
-    , relaxer_(options.threads)
+    , relaxer_(pool_)
     , input_(input)
     , positions_(positions)
     , mesh_(mesh)
@@ -1034,7 +1034,7 @@ private:
   }
 
   WorkerPool pool_;        ///< the threads of SmoothingOptions::threads (the calling one included)
-  TangentRelaxer relaxer_; ///< the global steps' solves, its arrays kept from step to step
+  TangentRelaxer relaxer_; ///< the global steps' solves on pool_, its arrays kept step to step
   const QuadMesh& input_;
   const std::vector<Vec3>& positions_;
   PolygonMesh& mesh_;

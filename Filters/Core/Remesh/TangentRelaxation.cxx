@@ -298,24 +298,28 @@ void conjugateGradients(const TangentSystem& system, WorkerPool& pool, int parts
 //------------------------------------------------------------------------------
 struct TangentRelaxer::Workspace
 {
-  Workspace(int threads, int storedBlocksBelow)
-    : threads(std::max(1, std::min(threads, 8)))
+  Workspace(int threads, int storedBlocksBelow, WorkerPool* borrowed)
+    : threads(borrowed ? borrowed->threads() : std::max(1, std::min(threads, 8)))
     , storedBlocksBelow(storedBlocksBelow)
+    , borrowed(borrowed)
   {
   }
 
-  /// The pool for `parts` threads: the calling thread alone, or the threads started at the
-  /// first solve that splits its products (a small mesh's smoothing starts none).
+  /// The pool for `parts` threads: the calling thread alone, the borrowed pool, or else the
+  /// threads started at the first solve that splits its products (a small mesh starts none).
   WorkerPool& poolFor(int parts)
   {
     if (parts <= 1)
       return alone;
+    if (borrowed)
+      return *borrowed;
     if (!pool)
       pool = std::make_unique<WorkerPool>(threads);
     return *pool;
   }
 
   const int threads, storedBlocksBelow;
+  WorkerPool* const borrowed;
   WorkerPool alone{ 1 };
   std::unique_ptr<WorkerPool> pool;
   TangentSystem system;
@@ -324,7 +328,13 @@ struct TangentRelaxer::Workspace
 
 //------------------------------------------------------------------------------
 TangentRelaxer::TangentRelaxer(int threads, int storedBlocksBelow)
-  : workspace_(std::make_unique<Workspace>(threads, storedBlocksBelow))
+  : workspace_(std::make_unique<Workspace>(threads, storedBlocksBelow, nullptr))
+{
+}
+
+//------------------------------------------------------------------------------
+TangentRelaxer::TangentRelaxer(WorkerPool& pool, int storedBlocksBelow)
+  : workspace_(std::make_unique<Workspace>(pool.threads(), storedBlocksBelow, &pool))
 {
 }
 
@@ -369,7 +379,8 @@ std::vector<Vec3> relaxInTangentPlanes(const std::vector<Vec3>& points,
   double damping,
   int threads)
 {
-  return TangentRelaxer(points.size() >= 4096 ? threads : 1).relax(points, edges, frames, damping);
+  // relax splits its products only from 4096 points on; below, no thread is started.
+  return TangentRelaxer(threads).relax(points, edges, frames, damping);
 }
 
 } // namespace ql

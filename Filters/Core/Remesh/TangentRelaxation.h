@@ -11,6 +11,8 @@
 namespace ql
 {
 
+class WorkerPool;
+
 /// The directions a point may move in during a global relaxation step: none (a fixed point),
 /// one (a point sliding along a boundary loop or a feature curve) or two (an interior point, in
 /// the tangent plane of the surface). Unit vectors; two directions are orthogonal.
@@ -53,6 +55,9 @@ public:
   /// memory-bound there). The results are the same bit for bit either way.
   static constexpr int defaultStoredBlocksBelow = 100000;
   explicit TangentRelaxer(int threads = 1, int storedBlocksBelow = defaultStoredBlocksBelow);
+  /// Splits its products over the threads of `pool` (the caller's, kept alive and not running
+  /// a job while relax runs) instead of starting its own.
+  explicit TangentRelaxer(WorkerPool& pool, int storedBlocksBelow = defaultStoredBlocksBelow);
   ~TangentRelaxer();
   TangentRelaxer(const TangentRelaxer&) = delete;
   TangentRelaxer& operator=(const TangentRelaxer&) = delete;

@@ -2,6 +2,7 @@
 // fixed square rim its undamped solution is the regular grid, whatever the interior's start;
 // a point with one direction moves along it only; fixed points stay.
 #include "Remesh/TangentRelaxation.h"
+#include "Remesh/WorkerPool.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -111,6 +112,14 @@ TEST(TangentRelaxation, ThreadsGiveTheResultOfOneBitForBit)
       for (size_t v = 0; v < one.size(); ++v)
         ASSERT_EQ(one[v], many[v])
           << "point " << v << ", " << threads << " threads, every " << every;
+      // The smoothing's relaxer borrows its pool of as many threads: the same bits.
+      ql::WorkerPool pool(threads);
+      const std::vector<ql::Vec3> borrowed =
+        ql::TangentRelaxer(pool).relax(g.points, g.edges, g.frames, 0.1);
+      ASSERT_EQ(one.size(), borrowed.size());
+      for (size_t v = 0; v < one.size(); ++v)
+        ASSERT_EQ(one[v], borrowed[v])
+          << "point " << v << ", a borrowed pool of " << threads << ", every " << every;
     }
     double moved = 0;
     for (size_t v = 0; v < one.size(); ++v)
