@@ -21,13 +21,21 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
 {
   if (numberOfVertices < 0)
     fail("negative number of vertices");
-  const int numberOfFaces = static_cast<int>(faces_.size());
   valence_.assign(numberOfVertices, 0);
   isBoundaryVertex_.assign(numberOfVertices, 0);
   someOutgoing_.assign(numberOfVertices, invalidIndex);
-  opposite_.assign(4 * static_cast<size_t>(numberOfFaces), invalidIndex);
+  opposite_.assign(4 * faces_.size(), invalidIndex);
+  checkFacesAndCountValences();
+  pairHalfedges();
+  markBoundaryAndPickOutgoing();
+  checkOneFanPerVertex();
+}
 
-  for (Face f = 0; f < numberOfFaces; ++f)
+//------------------------------------------------------------------------------
+void QuadMesh::checkFacesAndCountValences()
+{
+  const int numberOfVertices = this->numberOfVertices();
+  for (Face f = 0; f < numberOfFaces(); ++f)
   {
     const auto& q = faces_[f];
     for (int i = 0; i < 4; ++i)
@@ -46,7 +54,12 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
     for (int i = 0; i < 4; ++i)
       ++valence_[q[i]];
   }
+}
 
+//------------------------------------------------------------------------------
+void QuadMesh::pairHalfedges()
+{
+  const int numberOfVertices = this->numberOfVertices();
   // Pair halfedges by sorting them on their undirected edge; a directed edge met twice is an
   // orientation flip or a non-manifold edge, three halfedges on one edge are non-manifold.
   // A counting sort on the low vertex, then each vertex's few halfedges sorted in place: the
@@ -97,7 +110,11 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
     ++numberOfEdges_;
     k = end;
   }
+}
 
+//------------------------------------------------------------------------------
+void QuadMesh::markBoundaryAndPickOutgoing()
+{
   for (Halfedge h = 0; h < numberOfHalfedges(); ++h)
   {
     const Vertex v = tail(h);
@@ -112,9 +129,13 @@ QuadMesh::QuadMesh(int numberOfVertices, std::vector<std::array<Vertex, 4>> face
     else if (someOutgoing_[v] == invalidIndex)
       someOutgoing_[v] = h;
   }
+}
 
+//------------------------------------------------------------------------------
+void QuadMesh::checkOneFanPerVertex() const
+{
   // Vertex manifoldness: one fan of faces per vertex.
-  for (Vertex v = 0; v < numberOfVertices; ++v)
+  for (Vertex v = 0; v < numberOfVertices(); ++v)
   {
     if (valence_[v] == 0)
       continue;

@@ -115,6 +115,12 @@ public:
   int numberOfUsedVertices() const;
 
 private:
+  // The constructor's steps, in order; each throws InvalidMeshError naming what it found.
+  void checkFacesAndCountValences();
+  void pairHalfedges();
+  void markBoundaryAndPickOutgoing();
+  void checkOneFanPerVertex() const;
+
   std::vector<std::array<Vertex, 4>> faces_;
   std::vector<Halfedge> opposite_;
   std::vector<int> valence_;

@@ -82,13 +82,12 @@ bool isValidWithRemovedInside(const Layout& layout, int p, const std::vector<Ver
 }
 
 //------------------------------------------------------------------------------
-PatchParametrisation parametrisePatch(const QuadMesh& mesh,
-  const std::vector<Vec3>& positions,
-  const Layout& layout,
-  int p)
+namespace
 {
-  PatchParametrisation map;
-  const LayoutPatch& patch = layout.patches[p];
+/// The map's triangles: each convex polygon of the patch around its centroid (never
+/// degenerate, unlike a fan). Gives the map vertex of every arrangement point on a corner.
+std::map<int, int> triangulatePatch(PatchParametrisation& map, const Layout& layout, int p)
+{
   std::map<int, int> vertexOfPoint; // arrangement point -> map vertex
   const auto vertexAt = [&](int point, Face face, const Vec2& local)
   {
@@ -97,8 +96,7 @@ PatchParametrisation parametrisePatch(const QuadMesh& mesh,
       map.point.push_back(clamped(face, local));
     return it->second;
   };
-  // Triangles: each convex polygon around its centroid (never degenerate, unlike a fan).
-  for (const int polygon : patch.polygons)
+  for (const int polygon : layout.patches[p].polygons)
   {
     const LayoutPolygon& P = layout.polygons[polygon];
     Vec2 centroid = Vec2::Zero();
@@ -117,11 +115,18 @@ PatchParametrisation parametrisePatch(const QuadMesh& mesh,
       map.triangleLocal.push_back({ centroid, a, b });
     }
   }
-  const int n = static_cast<int>(map.point.size());
-  map.uv.assign(n, Vec2::Zero());
-  std::vector<char> fixed(n, 0);
-  // Boundary by integer-grid arc length, side s onto the square's side s.
-  const std::vector<int>& cycle = patch.boundaryCycles.front();
+  return vertexOfPoint;
+}
+
+/// The patch's boundary onto the unit square by integer-grid arc length, side s onto the
+/// square's side s; returns which map vertices are fixed.
+std::vector<char> mapBoundaryOntoSquare(PatchParametrisation& map,
+  const Layout& layout,
+  int p,
+  const std::map<int, int>& vertexOfPoint)
+{
+  std::vector<char> fixed(map.point.size(), 0);
+  const std::vector<int>& cycle = layout.patches[p].boundaryCycles.front();
   for (int s = 0; s < 4; ++s)
   {
     const std::vector<int>& edges = layout.halfArcs[cycle[s]].edges;
@@ -142,6 +147,17 @@ PatchParametrisation parametrisePatch(const QuadMesh& mesh,
       along += (e.to - e.from).norm();
     }
   }
+  return fixed;
+}
+
+/// The inner vertices' uv from the mean-value system (weights of the 3D triangles) with the
+/// boundary fixed; false when the system is singular.
+bool solveMeanValueSystem(PatchParametrisation& map,
+  const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed)
+{
+  const int n = static_cast<int>(map.point.size());
   std::vector<Vec3> x(n);
   for (int i = 0; i < n; ++i)
     x[i] = evaluateSurface(mesh, positions, map.point[i]);
@@ -151,6 +167,8 @@ PatchParametrisation parametrisePatch(const QuadMesh& mesh,
   for (int i = 0; i < n; ++i)
     if (!fixed[i])
       unknown[i] = unknowns++;
+  if (unknowns == 0)
+    return true;
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
   for (int i = 0; i < n; ++i)
@@ -163,29 +181,49 @@ PatchParametrisation parametrisePatch(const QuadMesh& mesh,
         else
           entries.emplace_back(unknown[i], unknown[j], -wij);
       }
-  if (unknowns > 0)
-  {
-    Eigen::SparseMatrix<double> A(unknowns, unknowns);
-    A.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
-    if (lu.info() != Eigen::Success)
+  Eigen::SparseMatrix<double> A(unknowns, unknowns);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  if (lu.info() != Eigen::Success)
+    return false;
+  const Eigen::MatrixXd solution = lu.solve(rhs);
+  for (int i = 0; i < n; ++i)
+    if (!fixed[i])
+      map.uv[i] = solution.row(unknown[i]).transpose();
+  return true;
+}
+
+bool everyTriangleKeepsItsOrientation(const PatchParametrisation& map)
+{
+  return std::all_of(map.triangles.begin(),
+    map.triangles.end(),
+    [&](const std::array<int, 3>& t)
     {
-      map.message = "patch " + std::to_string(p) + ": the mean-value system is singular";
-      return map;
-    }
-    const Eigen::MatrixXd solution = lu.solve(rhs);
-    for (int i = 0; i < n; ++i)
-      if (!fixed[i])
-        map.uv[i] = solution.row(unknown[i]).transpose();
+      const Vec2 a = map.uv[t[1]] - map.uv[t[0]], b = map.uv[t[2]] - map.uv[t[0]];
+      return a.x() * b.y() - a.y() * b.x() > 0;
+    });
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+PatchParametrisation parametrisePatch(const QuadMesh& mesh,
+  const std::vector<Vec3>& positions,
+  const Layout& layout,
+  int p)
+{
+  PatchParametrisation map;
+  const std::map<int, int> vertexOfPoint = triangulatePatch(map, layout, p);
+  map.uv.assign(map.point.size(), Vec2::Zero());
+  const std::vector<char> fixed = mapBoundaryOntoSquare(map, layout, p, vertexOfPoint);
+  if (!solveMeanValueSystem(map, mesh, positions, fixed))
+  {
+    map.message = "patch " + std::to_string(p) + ": the mean-value system is singular";
+    return map;
   }
-  for (const auto& t : map.triangles)
+  if (!everyTriangleKeepsItsOrientation(map))
   {
-    const Vec2 a = map.uv[t[1]] - map.uv[t[0]], b = map.uv[t[2]] - map.uv[t[0]];
-    if (!(a.x() * b.y() - a.y() * b.x() > 0))
-    {
-      map.message = "patch " + std::to_string(p) + ": its map onto the square folds over";
-      return map;
-    }
+    map.message = "patch " + std::to_string(p) + ": its map onto the square folds over";
+    return map;
   }
   map.bijective = true;
   return map;
