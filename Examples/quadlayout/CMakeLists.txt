@@ -26,6 +26,7 @@ add_executable(quadlayout
   PairFigures.cxx
   PipelineFigures.cxx
   RemeshFigures.cxx
+  RemeshSnapshot.cxx
   RunCommand.cxx
   RunRemesh.cxx
   StagePipeline.cxx

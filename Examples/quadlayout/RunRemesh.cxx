@@ -3,6 +3,7 @@
 #include "PairFigures.h"
 #include "PipelineFigures.h"
 #include "RemeshFigures.h"
+#include "RemeshSnapshot.h"
 #include "vtkQuadLayoutArrays.h"
 
 #include <vtkCellArray.h>
@@ -80,8 +81,8 @@ public:
   }
 
   /// With the glued remesh in the pipeline bad (its problem in words: `gluedProblem`), the uncut
-  /// layout is remeshed and kept when it grades better; else the glued one is made again (the
-  /// same cut, hence the same result). True when the uncut layout is kept.
+  /// layout is remeshed and kept when it grades better; else the glued one is restored
+  /// (RemeshSnapshot). True when the uncut layout is kept.
   bool keepUncutIfBetter(const std::string& gluedProblem)
   {
     const RemeshGrade glued = grade();
@@ -89,6 +90,7 @@ public:
       return false; // made before and worse than the glued remesh is now
     std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
               << "; trying the uncut layout" << std::endl;
+    const RemeshSnapshot gluedRemesh(pipeline_);
     pipeline_.setFeatures(featureAngle_, false);
     pipeline_.runRemesh(epsilon_);
     uncut_ = report("uncut layout");
@@ -96,8 +98,7 @@ public:
       return true;
     std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
               << std::endl;
-    pipeline_.setFeatures(featureAngle_, true);
-    pipeline_.runRemesh(epsilon_);
+    gluedRemesh.restore(pipeline_, epsilon_);
     return false;
   }
 
@@ -162,7 +163,7 @@ std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdT
 
 /// Excludes `edges` from the cut too, remeshes and keeps that when it grades better (RemeshGrade:
 /// how far the bounds are missed, then the feature edges glued); else (or when that cut's glue has
-/// no counts) the cut before is restored and remeshed (the same layout again). Nothing is done,
+/// no counts) the cut before and its remesh are restored (RemeshSnapshot). Nothing is done,
 /// and the pipeline not touched, when none of `edges` is cut; `problem` words what the glued
 /// remesh misses, `why` where the edges come from. True when the new cut is kept.
 bool cutAgainWithout(StagePipeline& pipeline,
@@ -174,16 +175,16 @@ bool cutAgainWithout(StagePipeline& pipeline,
 {
   vtkFeatureCut* cut = pipeline.featureCut();
   vtkPolyData* input = pipeline.validator()->GetOutput();
-  std::vector<PointPair> before;
+  std::vector<PointPair> excluded;
   for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
-    before.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
+    excluded.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
   // Whether that changes the cut, on a copy (the pipeline's cut stays as it is if not).
   vtkNew<vtkFeatureCut> probe;
   probe->SetInputData(input);
   probe->SetFeatureAngle(cut->GetFeatureAngle());
   probe->SetCornerAngle(cut->GetCornerAngle());
   probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
-  for (const auto& [a, b] : before)
+  for (const auto& [a, b] : excluded)
     probe->AddExcludedEdge(a, b);
   for (const auto& [a, b] : edges)
     probe->AddExcludedEdge(a, b);
@@ -196,6 +197,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   const RemeshGrade glued = candidates.grade();
   std::cerr << "quadlayout: warning: the glued remesh " << problem << "; cutting again without the "
             << left << " feature edges of " << why << std::endl;
+  const RemeshSnapshot before(pipeline);
   for (const auto& [a, b] : edges)
     cut->AddExcludedEdge(a, b);
   try
@@ -209,10 +211,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   {
     std::cerr << "quadlayout: warning: " << e.what() << "; back to the first cut" << std::endl;
   }
-  cut->RemoveAllExcludedEdges();
-  for (const auto& [a, b] : before)
-    cut->AddExcludedEdge(a, b);
-  pipeline.runRemesh(epsilon);
+  before.restore(pipeline, epsilon);
   return false;
 }
 
@@ -288,10 +287,11 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
   // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
   // One more remesh with a variant of the glue on (`set(true)`): kept when it grades better,
-  // else the variant is turned off again and the remesh run as before, so that the pipeline's
-  // outputs are always those of `glued`.
+  // else the variant is turned off again and the remesh before it restored (RemeshSnapshot), so
+  // that the pipeline's outputs are always those of `glued`.
   const auto tryVariant = [&](const char* label, const std::function<void(bool)>& set)
   {
+    const RemeshSnapshot before(pipeline);
     set(true);
     pipeline.runRemesh(epsilon);
     const RemeshGrade trial = candidates.report(label);
@@ -300,8 +300,7 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
       glued = trial;
       return;
     }
-    set(false);
-    pipeline.runRemesh(epsilon);
+    before.restore(pipeline, epsilon);
   };
   if (!glued.missed.empty() && remesher->GetKeepCurvedCreaseVertices())
   {

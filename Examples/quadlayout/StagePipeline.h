@@ -78,6 +78,8 @@ public:
   vtkConstrainedMatching* matcher() { return matcher_.Get(); }
   vtkQuadLayoutRemesher* remesher() { return remesher_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
+  /// Puts back the times of an earlier run (a remesh restored instead of made again).
+  void setTimes(const std::vector<StageTime>& times) { times_ = times; }
 
 private:
   void timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::string& stage);

@@ -1,0 +1,57 @@
+#ifndef QL_CLI_REMESH_SNAPSHOT_H
+#define QL_CLI_REMESH_SNAPSHOT_H
+
+#include "StagePipeline.h"
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <vector>
+
+namespace qlcli
+{
+
+/// One remesh candidate of `run`, kept while another one is tried in the pipeline: what tells the
+/// candidates apart (the cut on or off and its excluded edges, the glue's two variants) and the
+/// remesher's three outputs. restore() sets that state again and puts the outputs back instead of
+/// remeshing the same layout again: the remesh is deterministic, so a remesh would give them bit
+/// for bit (torus_f30000_s0 remeshed 4 of its 9 times only to restore one, 1.1-1.3 s each). The
+/// stages before the remesh (cut, base complex, port graph, matching) are run again only when
+/// the trial changed the cut, since their outputs feed the grades, the later rounds and run's
+/// figures (~0.15 s on torus_f30000_s0).
+class RemeshSnapshot
+{
+public:
+  /// Takes the state and the remesher's outputs as they are now (shallow copies: a remesh run
+  /// later fills new arrays, VTK's outputs being initialised before each execution).
+  explicit RemeshSnapshot(StagePipeline& pipeline);
+  /// Back to the state and outputs taken, and the stage times of the run that made them; the
+  /// remesher's outputs are then newer than its parameters say, so VTK remeshes again only when a
+  /// parameter changes again.
+  void restore(StagePipeline& pipeline, double epsilon) const;
+
+private:
+  struct State
+  {
+    bool cut = false;
+    double featureAngle = 0;
+    std::vector<std::array<vtkIdType, 2>> excludedEdges;
+    bool keepCurvedCreaseVertices = false;
+    bool pinSmoothCurvePoints = false;
+    bool sameLayout(const State& other) const
+    {
+      return cut == other.cut && featureAngle == other.featureAngle &&
+        excludedEdges == other.excludedEdges;
+    }
+  };
+  static State stateOf(StagePipeline& pipeline);
+
+  State state_;
+  std::array<vtkSmartPointer<vtkPolyData>, 3> outputs_;
+  std::vector<StageTime> times_;
+};
+
+} // namespace qlcli
+
+#endif
