@@ -15,6 +15,7 @@ RemeshSnapshot::State RemeshSnapshot::stateOf(StagePipeline& pipeline)
   state.cut = pipeline.cutsFeatures();
   state.featureAngle = pipeline.featureCurves()->GetFeatureAngle();
   vtkFeatureCut* cut = pipeline.featureCut();
+  state.cutStage = cut;
   for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
     state.excludedEdges.push_back(
       { cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
@@ -40,8 +41,10 @@ RemeshSnapshot::RemeshSnapshot(StagePipeline& pipeline)
 void RemeshSnapshot::restore(StagePipeline& pipeline, double epsilon) const
 {
   const State now = stateOf(pipeline);
+  if (now.cutStage != state_.cutStage)
+    pipeline.setFeatureCut(state_.cutStage);
   vtkFeatureCut* cut = pipeline.featureCut();
-  if (now.excludedEdges != state_.excludedEdges)
+  if (stateOf(pipeline).excludedEdges != state_.excludedEdges)
   {
     cut->RemoveAllExcludedEdges();
     for (const auto& [a, b] : state_.excludedEdges)

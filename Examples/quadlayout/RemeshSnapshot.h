@@ -17,9 +17,10 @@ namespace qlcli
 /// remesher's three outputs. restore() sets that state again and puts the outputs back instead of
 /// remeshing the same layout again: the remesh is deterministic, so a remesh would give them bit
 /// for bit (torus_f30000_s0 remeshed 4 of its 9 times only to restore one, 1.1-1.3 s each). The
-/// stages before the remesh (cut, base complex, port graph, matching) are run again only when
-/// the trial changed the cut, since their outputs feed the grades, the later rounds and run's
-/// figures (~0.15 s on torus_f30000_s0).
+/// stages after the cut (base complex, port graph, matching) are run again only when the trial
+/// changed the cut, since their outputs feed the grades, the later rounds and run's figures
+/// (~0.1 s on torus_f30000_s0); a trial cut is a new vtkFeatureCut (StagePipeline::
+/// setFeatureCut), so the cut before is put back with its output.
 class RemeshSnapshot
 {
 public:
@@ -36,12 +37,13 @@ private:
   {
     bool cut = false;
     double featureAngle = 0;
+    vtkSmartPointer<vtkFeatureCut> cutStage; ///< the object: a re-cut is tried on a new one
     std::vector<std::array<vtkIdType, 2>> excludedEdges;
     bool keepCurvedCreaseVertices = false;
     bool pinSmoothCurvePoints = false;
     bool sameLayout(const State& other) const
     {
-      return cut == other.cut && featureAngle == other.featureAngle &&
+      return cut == other.cut && featureAngle == other.featureAngle && cutStage == other.cutStage &&
         excludedEdges == other.excludedEdges;
     }
   };

@@ -174,13 +174,13 @@ bool cutAgainWithout(StagePipeline& pipeline,
   const std::string& why)
 {
   vtkFeatureCut* cut = pipeline.featureCut();
-  vtkPolyData* input = pipeline.validator()->GetOutput();
   std::vector<PointPair> excluded;
   for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
     excluded.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
-  // Whether that changes the cut, on a copy (the pipeline's cut stays as it is if not).
+  // The cut without them too, on a new cut with all of the cut's parameters (the pipeline's cut
+  // keeps its output, for the restore below or when that changes nothing).
   vtkNew<vtkFeatureCut> probe;
-  probe->SetInputData(input);
+  probe->SetInputConnection(pipeline.validator()->GetOutputPort());
   probe->SetFeatureAngle(cut->GetFeatureAngle());
   probe->SetCornerAngle(cut->GetCornerAngle());
   probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
@@ -198,8 +198,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   std::cerr << "quadlayout: warning: the glued remesh " << problem << "; cutting again without the "
             << left << " feature edges of " << why << std::endl;
   const RemeshSnapshot before(pipeline);
-  for (const auto& [a, b] : edges)
-    cut->AddExcludedEdge(a, b);
+  pipeline.setFeatureCut(probe);
   try
   {
     remeshRecuttingUngluedPieces(pipeline, epsilon);

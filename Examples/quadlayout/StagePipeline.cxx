@@ -227,6 +227,14 @@ void StagePipeline::setFeatures(double degrees, bool cut)
 }
 
 //------------------------------------------------------------------------------
+void StagePipeline::setFeatureCut(vtkFeatureCut* cut)
+{
+  featureCut_ = cut;
+  featureCut_->SetInputConnection(validator_->GetOutputPort());
+  setFeatures(featureCurves_->GetFeatureAngle(), cutFeatures_);
+}
+
+//------------------------------------------------------------------------------
 void StagePipeline::runPortGraph(double epsilon)
 {
   runBaseComplex();

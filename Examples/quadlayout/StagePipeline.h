@@ -66,6 +66,9 @@ public:
   bool cutsFeatures() const { return cutFeatures_; }
   vtkFeatureCurveExtractor* featureCurves() { return featureCurves_.Get(); }
   vtkFeatureCut* featureCut() { return featureCut_.Get(); }
+  /// The pipeline's cut from now on (`run` tries a cut with more edges excluded on a new one, so
+  /// that the cut before keeps its output for when that trial is given up); fed by the validation.
+  void setFeatureCut(vtkFeatureCut* cut);
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
   /// Prints "quadlayout: <stage> done in <s> s" on stderr after each stage.
