@@ -141,6 +141,12 @@ public:
   void AddRefusedPair(vtkIdType valence3, vtkIdType valence5);
   void RemoveAllRefusedPairs();
   int GetNumberOfRefusedPairs() const { return static_cast<int>(this->RefusedPairs.size()); }
+  /// Point `end` (0: valence 3, 1: valence 5) of refused pair i (0 <= i <
+  /// GetNumberOfRefusedPairs()).
+  vtkIdType GetRefusedPairPoint(int i, int end) const
+  {
+    return end == 0 ? this->RefusedPairs[i].first : this->RefusedPairs[i].second;
+  }
   ///@}
 
   /// The candidate pairs (output port 1).

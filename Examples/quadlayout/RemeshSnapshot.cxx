@@ -16,6 +16,7 @@ RemeshSnapshot::State RemeshSnapshot::stateOf(StagePipeline& pipeline)
   state.featureAngle = pipeline.featureCurves()->GetFeatureAngle();
   vtkFeatureCut* cut = pipeline.featureCut();
   state.cutStage = cut;
+  state.stages = pipeline.layoutStages();
   for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
     state.excludedEdges.push_back(
       { cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
@@ -41,6 +42,8 @@ RemeshSnapshot::RemeshSnapshot(StagePipeline& pipeline)
 void RemeshSnapshot::restore(StagePipeline& pipeline, double epsilon) const
 {
   const State now = stateOf(pipeline);
+  // The cut first, then the stages after it: those put back see the same connections as when
+  // they ran, so that VTK keeps their outputs.
   if (now.cutStage != state_.cutStage)
     pipeline.setFeatureCut(state_.cutStage);
   vtkFeatureCut* cut = pipeline.featureCut();
@@ -52,6 +55,8 @@ void RemeshSnapshot::restore(StagePipeline& pipeline, double epsilon) const
   }
   if (now.cut != state_.cut || now.featureAngle != state_.featureAngle)
     pipeline.setFeatures(state_.featureAngle, state_.cut);
+  if (!(now.stages == state_.stages))
+    pipeline.setLayoutStages(state_.stages);
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
   remesher->SetKeepCurvedCreaseVertices(state_.keepCurvedCreaseVertices);
   remesher->SetPinSmoothCurvePoints(state_.pinSmoothCurvePoints);

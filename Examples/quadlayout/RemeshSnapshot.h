@@ -17,10 +17,11 @@ namespace qlcli
 /// remesher's three outputs. restore() sets that state again and puts the outputs back instead of
 /// remeshing the same layout again: the remesh is deterministic, so a remesh would give them bit
 /// for bit (torus_f30000_s0 remeshed 4 of its 9 times only to restore one, 1.1-1.3 s each). The
-/// stages after the cut (base complex, port graph, matching) are run again only when the trial
-/// changed the cut, since their outputs feed the grades, the later rounds and run's figures
-/// (~0.1 s on torus_f30000_s0); a trial cut is a new vtkFeatureCut (StagePipeline::
-/// setFeatureCut), so the cut before is put back with its output.
+/// trials that change the cut (a re-cut, the uncut layout) run on a new vtkFeatureCut and new
+/// stages after it (StagePipeline::setFeatureCut, renewLayoutStages), so those before are put
+/// back with their outputs up to date and the matching is not run again either (their outputs
+/// feed the grades, the later rounds and run's figures); VTK runs them again only where a
+/// parameter was changed in place.
 class RemeshSnapshot
 {
 public:
@@ -38,13 +39,14 @@ private:
     bool cut = false;
     double featureAngle = 0;
     vtkSmartPointer<vtkFeatureCut> cutStage; ///< the object: a re-cut is tried on a new one
+    StagePipeline::LayoutStages stages;      ///< so are a re-cut's and the uncut layout's
     std::vector<std::array<vtkIdType, 2>> excludedEdges;
     bool keepCurvedCreaseVertices = false;
     bool pinSmoothCurvePoints = false;
     bool sameLayout(const State& other) const
     {
       return cut == other.cut && featureAngle == other.featureAngle && cutStage == other.cutStage &&
-        excludedEdges == other.excludedEdges;
+        excludedEdges == other.excludedEdges && stages == other.stages;
     }
   };
   static State stateOf(StagePipeline& pipeline);

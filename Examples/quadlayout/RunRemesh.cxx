@@ -91,6 +91,7 @@ public:
     std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
               << "; trying the uncut layout" << std::endl;
     const RemeshSnapshot gluedRemesh(pipeline_);
+    pipeline_.renewLayoutStages();
     pipeline_.setFeatures(featureAngle_, false);
     pipeline_.runRemesh(epsilon_);
     uncut_ = report("uncut layout");
@@ -198,6 +199,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   std::cerr << "quadlayout: warning: the glued remesh " << problem << "; cutting again without the "
             << left << " feature edges of " << why << std::endl;
   const RemeshSnapshot before(pipeline);
+  pipeline.renewLayoutStages();
   pipeline.setFeatureCut(probe);
   try
   {

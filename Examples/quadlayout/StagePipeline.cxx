@@ -235,6 +235,46 @@ void StagePipeline::setFeatureCut(vtkFeatureCut* cut)
 }
 
 //------------------------------------------------------------------------------
+void StagePipeline::setLayoutStages(const LayoutStages& stages)
+{
+  extractor_ = stages.extractor;
+  graphBuilder_ = stages.graphBuilder;
+  matcher_ = stages.matcher;
+  matcher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
+  matcher_->SetGraphConnection(graphBuilder_->GetOutputPort(1));
+  remesher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
+  remesher_->SetSelectionConnection(matcher_->GetOutputPort(0));
+  setFeatures(featureCurves_->GetFeatureAngle(), cutFeatures_);
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::renewLayoutStages()
+{
+  LayoutStages next{ vtkSmartPointer<vtkSingularityExtractor>::New(),
+    vtkSmartPointer<vtkPortGraphBuilder>::New(),
+    vtkSmartPointer<vtkConstrainedMatching>::New() };
+  // Every parameter of vtkPortGraphBuilder and vtkConstrainedMatching (vtkSingularityExtractor
+  // has none): one added there must be copied here, or the new stages would compute otherwise.
+  next.graphBuilder->SetEpsilon(graphBuilder_->GetEpsilon());
+  next.graphBuilder->SetOutputConflictPairs(graphBuilder_->GetOutputConflictPairs());
+  next.graphBuilder->SetComputeConflictCounts(graphBuilder_->GetComputeConflictCounts());
+  next.graphBuilder->SetMaximumMemory(graphBuilder_->GetMaximumMemory());
+  vtkConstrainedMatching* matcher = next.matcher;
+  matcher->SetAlpha(matcher_->GetAlpha());
+  matcher->SetTimeLimit(matcher_->GetTimeLimit());
+  matcher->SetStrategy(matcher_->GetStrategy());
+  matcher->SetThreads(matcher_->GetThreads());
+  matcher->SetRelativeGap(matcher_->GetRelativeGap());
+  matcher->SetRemoveSingularityPairs(matcher_->GetRemoveSingularityPairs());
+  matcher->SetMaximumPairSize(matcher_->GetMaximumPairSize());
+  matcher->SetPairWeight(matcher_->GetPairWeight());
+  for (int i = 0; i < matcher_->GetNumberOfRefusedPairs(); ++i)
+    matcher->AddRefusedPair(
+      matcher_->GetRefusedPairPoint(i, 0), matcher_->GetRefusedPairPoint(i, 1));
+  setLayoutStages(next);
+}
+
+//------------------------------------------------------------------------------
 void StagePipeline::runPortGraph(double epsilon)
 {
   runBaseComplex();

@@ -69,6 +69,25 @@ public:
   /// The pipeline's cut from now on (`run` tries a cut with more edges excluded on a new one, so
   /// that the cut before keeps its output for when that trial is given up); fed by the validation.
   void setFeatureCut(vtkFeatureCut* cut);
+
+  /// The stages after the cut (base complex, port graph, matching; the remesher stays one).
+  struct LayoutStages
+  {
+    vtkSmartPointer<vtkSingularityExtractor> extractor;
+    vtkSmartPointer<vtkPortGraphBuilder> graphBuilder;
+    vtkSmartPointer<vtkConstrainedMatching> matcher;
+    bool operator==(const LayoutStages& other) const
+    {
+      return extractor == other.extractor && graphBuilder == other.graphBuilder &&
+        matcher == other.matcher;
+    }
+  };
+  LayoutStages layoutStages() const { return { extractor_, graphBuilder_, matcher_ }; }
+  /// Puts `stages` back in, fed by the mesh (cut or not) and feeding the remesher.
+  void setLayoutStages(const LayoutStages& stages);
+  /// New stages after the cut with the current ones' parameters, so that those keep their
+  /// outputs while `run` tries another cut (or none) on the new ones.
+  void renewLayoutStages();
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
   /// Prints "quadlayout: <stage> done in <s> s" on stderr after each stage.
