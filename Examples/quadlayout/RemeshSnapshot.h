@@ -28,9 +28,9 @@ public:
   /// Takes the state and the remesher's outputs as they are now (shallow copies: a remesh run
   /// later fills new arrays, VTK's outputs being initialised before each execution).
   explicit RemeshSnapshot(StagePipeline& pipeline);
-  /// Back to the state and outputs taken, and the stage times of the run that made them; the
-  /// remesher's outputs are then newer than its parameters say, so VTK remeshes again only when a
-  /// parameter changes again.
+  /// Back to the state and outputs taken, and the stage times of the run that made them. VTK
+  /// still takes the remesher for out of date (its parameters or inputs were set after it ran),
+  /// so a runRemesh would remesh again: run calls it next only after changing a parameter.
   void restore(StagePipeline& pipeline, double epsilon) const;
 
 private:

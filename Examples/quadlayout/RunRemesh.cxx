@@ -287,13 +287,13 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
   // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
   // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-  // One more remesh with a variant of the glue on (`set(true)`): kept when it grades better,
-  // else the variant is turned off again and the remesh before it restored (RemeshSnapshot), so
-  // that the pipeline's outputs are always those of `glued`.
-  const auto tryVariant = [&](const char* label, const std::function<void(bool)>& set)
+  // One more remesh with a variant of the glue turned on: kept when it grades better, else the
+  // variant is turned off again and the remesh before it restored (RemeshSnapshot), so that the
+  // pipeline's outputs are always those of `glued`.
+  const auto tryVariant = [&](const char* label, const std::function<void()>& turnOn)
   {
     const RemeshSnapshot before(pipeline);
-    set(true);
+    turnOn();
     pipeline.runRemesh(epsilon);
     const RemeshGrade trial = candidates.report(label);
     if (trial.betterThan(glued))
@@ -309,15 +309,15 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
               << joined(glued.missed) << "); trying it with curved creases sampled by the sizing"
               << std::endl;
     tryVariant("curved creases sampled by the sizing",
-      [remesher](bool sized) { remesher->SetKeepCurvedCreaseVertices(!sized); });
+      [remesher]() { remesher->KeepCurvedCreaseVerticesOff(); });
   }
   // Then the glue's points on smooth curve edges pinned like those on creases: on a smooth
   // surface whose > 35° edges are noise, sliding along the cut curves continuing them can spread
   // the areas (torus_f30000_s0 with a curved crease's skip costing at most 8: area p99/p1 32
   // sliding, 15.4 pinned).
   if (!glued.missed.empty() && !remesher->GetPinSmoothCurvePoints())
-    tryVariant("points on smooth curve edges pinned",
-      [remesher](bool pinned) { remesher->SetPinSmoothCurvePoints(pinned); });
+    tryVariant(
+      "points on smooth curve edges pinned", [remesher]() { remesher->PinSmoothCurvePointsOn(); });
   // A glued remesh with too many poor elements may have them in patches squeezed between
   // creases (crane_blub_quad at ε = 0, while the glue pinned its points on non-sharp curve edges
   // too: 23 skewed quads, skew 0.97, in two mirrored patches): cutting again without the creases

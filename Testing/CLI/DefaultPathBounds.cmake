@@ -124,3 +124,17 @@ foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
     REGEX "RESULT: PASS")
   set_tests_properties(CLI.GradedChoice.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
 endforeach ()
+# A candidate that grades worse gives way to the kept one's stages and remesh put back, not made
+# again (RemeshSnapshot): the figures of the stages before the remesh in stats.json must be those
+# of the layout the remesh was made from. torus_f30000_s0 restores after its re-cut, its uncut
+# layout and both glue variants; qex_botijo_miq after a variant and its uncut layout.
+foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/qex_botijo_miq)
+  get_filename_component(name "${mesh}" NAME)
+  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
+  set(dir "${out}-default-${name}")
+  quadlayout_cli_test(StagesAgree.${name} EXIT 0 NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_stages_agree.py"
+      "${dir}"
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.StagesAgree.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
+endforeach ()
