@@ -66,6 +66,28 @@ public:
   bool cutsFeatures() const { return cutFeatures_; }
   vtkFeatureCurveExtractor* featureCurves() { return featureCurves_.Get(); }
   vtkFeatureCut* featureCut() { return featureCut_.Get(); }
+  /// The pipeline's cut from now on (`run` tries a cut with more edges excluded on a new one, so
+  /// that the cut before keeps its output for when that trial is given up); fed by the validation.
+  void setFeatureCut(vtkFeatureCut* cut);
+
+  /// The stages after the cut (base complex, port graph, matching; the remesher stays one).
+  struct LayoutStages
+  {
+    vtkSmartPointer<vtkSingularityExtractor> extractor;
+    vtkSmartPointer<vtkPortGraphBuilder> graphBuilder;
+    vtkSmartPointer<vtkConstrainedMatching> matcher;
+    bool operator==(const LayoutStages& other) const
+    {
+      return extractor == other.extractor && graphBuilder == other.graphBuilder &&
+        matcher == other.matcher;
+    }
+  };
+  LayoutStages layoutStages() const { return { extractor_, graphBuilder_, matcher_ }; }
+  /// Puts `stages` back in, fed by the mesh (cut or not) and feeding the remesher.
+  void setLayoutStages(const LayoutStages& stages);
+  /// New stages after the cut with the current ones' parameters, so that those keep their
+  /// outputs while `run` tries another cut (or none) on the new ones.
+  void renewLayoutStages();
   /// Forces every stage to run again on the next run (for benchmarks).
   void invalidate();
   /// Prints "quadlayout: <stage> done in <s> s" on stderr after each stage.
@@ -78,6 +100,8 @@ public:
   vtkConstrainedMatching* matcher() { return matcher_.Get(); }
   vtkQuadLayoutRemesher* remesher() { return remesher_.Get(); }
   const std::vector<StageTime>& times() const { return times_; }
+  /// Puts back the times of an earlier run (a remesh restored instead of made again).
+  void setTimes(const std::vector<StageTime>& times) { times_ = times; }
 
 private:
   void timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::string& stage);
