@@ -90,21 +90,17 @@ quadlayout_default_kept_test(crane_blub_quad 0.99)
 # skip's cost graded by how far it cuts the crease (FeatureGlue.h's setPieceCosts) 99.4 %.
 # suzanne_subdiv_f2000_s0 99.0 % (CLI.RemeshFeaturesGlued's comment says what it loses);
 # torus_f30000_s0, whose 30 samples lie on the noise fold its excuse in CheckRemeshBounds.cxx
-# names, 90.0 % while a skip cost at most 8, 100 % at most 12.
-foreach (mesh IN ITEMS osd_catmark_pawn osd_catmark_torus qex_botijo_miq qex_botijo_quadcover
-    qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
+# names, 90.0 % while a skip cost at most 8, 100 % at most 12. crane_spot_quad 98.4 % (360 of
+# 366) while the sizing split into two rows the input quads bent 51° between their triangles
+# beside its two one-edge creases of 35.03° (OBJ vertices 759-762, 1888-1889: any narrower row
+# of those bilinear quads is flatter than 35°), 100 % with their chords wanted at their one
+# edge (FeatureGlue.h's arcsAcrossCreaseQuads).
+foreach (mesh IN ITEMS crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
+    qex_botijo_quadcover qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0
     suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0 suzanne_subdiv_f2000_s0 torus_f30000_s0)
   quadlayout_default_kept_test(${mesh} 0.99)
 endforeach ()
-# crane_spot_quad: 360 of its 366 samples (98.4 %). The 6 lost lie on two mirrored one-edge
-# creases of 35.03° (OBJ vertices 759-762, 1888-1889) beside an input quad bent by 51° between its
-# triangles: only the normals of the two whole input quads (their diagonals' cross products) are
-# 35.03° apart; any narrower strip of that bilinear quad beside the crease is flatter (at 3/4 of
-# its width 30.8°, at 1/2 26.0°), and the remesh splits it into two rows (31.4° and 32.3° as
-# placed, 3.6° and 2.8° short after CreaseSharpening.h within its allowances; with them loosened
-# to a scaled Jacobian of 0.2, aspect 5 and area ×4 it reaches 35.03°). Asserted at 98 %.
-quadlayout_default_kept_test(crane_spot_quad 0.98)
 # run's choice between remesh candidates is graded (RemeshGrade): what it keeps grades no worse
 # than any candidate it printed, by the grade recomputed from stats.json. torus_f30000_s0 tries
 # five (glued, cut again without its fold, uncut, curved creases by the sizing, points on smooth

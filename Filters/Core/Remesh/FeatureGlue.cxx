@@ -3,6 +3,8 @@
 #include "Common/UnionFind.h"
 #include "Matching/MipSolver.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -300,6 +302,72 @@ GluePieces findGluePieces(const QuadMesh& cut,
   for (size_t l = 0; l < turned.size(); ++l)
     cutIntoPieces(turned[l], result.ofLoop[l]);
   return result;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// How far above the feature angle a crease is marginal (arcsAcrossCreaseQuads): sharper
+/// creases beside split quads come back sharp from the crease sharpening; holding their
+/// chords too (every crease whose half quad is below the angle) took crane_blub_quad's ten
+/// creases of 38-49° (kept 100 % without) to area p99/p1 28.7 -> 31.1, aspect p99 5.22 -> 5.63
+/// and 100 -> 99.7 % kept.
+constexpr double marginalCreaseDegrees = 1.0;
+} // namespace
+
+std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
+  const FeatureGlue& glue,
+  double featureAngleDegrees)
+{
+  std::vector<int> found;
+  if (!(featureAngleDegrees > 0) || !layout.faceSize.empty())
+    return found;
+  const QuadMesh& input = glue.input;
+  const std::vector<Vec3>& x = glue.positions;
+  const auto angle = [](const Vec3& a, const Vec3& b)
+  { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI; };
+  // Is F (the face of crease halfedge k) what keeps the crease k sharp against the face across?
+  const auto needsWholeQuad = [&](Halfedge k)
+  {
+    if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k))
+      return false;
+    const double dihedral = dihedralAngleDegrees(input, x, k);
+    if (dihedral <= featureAngleDegrees || dihedral > featureAngleDegrees + marginalCreaseDegrees)
+      return false;
+    const std::array<Vertex, 4>& f = input.face(QuadMesh::faceOf(k));
+    const int i = QuadMesh::cornerOf(k);
+    const Vec3 &a = x[f[i]], &b = x[f[(i + 1) & 3]], &c = x[f[(i + 2) & 3]], &d = x[f[(i + 3) & 3]];
+    // The normals by the quads' diagonals; the half of F beside k: a, b and the middles of its
+    // sides b-c and d-a.
+    const Vec3 half = (0.5 * (b + c) - a).cross(0.5 * (d + a) - b);
+    const std::array<Vertex, 4>& g = input.face(QuadMesh::faceOf(input.opposite(k)));
+    const Vec3 across = (x[g[2]] - x[g[0]]).cross(x[g[3]] - x[g[1]]);
+    return angle(half, across) <= featureAngleDegrees;
+  };
+  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  const auto same = [](const ExactPoint& a, const ExactPoint& b)
+  {
+    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
+  };
+  for (int a = 0; a < static_cast<int>(layout.arcs.size()); ++a)
+  {
+    const int left = layout.arcs[a].leftHalfArc;
+    if (left < 0 || layout.halfArcs[left].edges.size() != 1)
+      continue;
+    const int c = layout.halfArcs[left].edges.front();
+    const int side = layout.corners[c].side;
+    if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
+      !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+      continue; // not one whole input edge
+    const Halfedge h = QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side);
+    bool across = false;
+    for (const Halfedge g : { h, input.opposite(h) })
+      if (g != invalidIndex)
+        across = across || needsWholeQuad(QuadMesh::next(g)) || needsWholeQuad(QuadMesh::prev(g));
+    if (across)
+      found.push_back(a);
+  }
+  return found;
 }
 
 //------------------------------------------------------------------------------

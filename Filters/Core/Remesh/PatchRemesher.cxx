@@ -535,6 +535,8 @@ private:
     // (qm_rockerarm +17 %, osd_catmark_pawn +11 %: their curve pieces at the input's edges).
     constexpr double tolerance = 0.2;
     constexpr int rounds = 4;
+    if (options_.keepCreaseQuadsWhole)
+      creaseQuadArcs_ = arcsAcrossCreaseQuads(layout_, *glue_, options_.featureAngleDegrees);
     glueCounts(chords, sized);
     const double target = result_.targetFaces;
     if (calibrated <= 0 || !(target > 0))
@@ -638,6 +640,11 @@ private:
       glueFailure_ = e.what();
       return;
     }
+    // A chord across an input quad that keeps a crease (arcsAcrossCreaseQuads) is wanted at
+    // that arc's one edge: sized to split the quad, it blunts the crease.
+    for (const int a : creaseQuadArcs_)
+      if (chords.chordOfArc[a] >= 0)
+        chords.segments[chords.chordOfArc[a]] = 1;
     std::vector<int> conflicting;
     if (!solveGlueCounts(
           pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
@@ -1247,6 +1254,7 @@ private:
   const int k_;
   const FeatureGlue* glue_;
   GluePieces pieces_;               ///< glue: the curve pieces
+  std::vector<int> creaseQuadArcs_; ///< glue: arcsAcrossCreaseQuads, when asked
   std::vector<Band> bands_;         ///< glue: the components remeshed as band grids
   std::vector<int> componentBand_;  ///< per component: its band, or -1
   std::vector<GlueBand> glueBands_; ///< per band: its rim loops in pieces_ and n_around

@@ -16,6 +16,7 @@
 #include "Remesh/PatchRemesher.h"
 #include "Remesh/SurfaceSmoothing.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -552,5 +553,91 @@ TEST(FeatureGlue, PointsOnASmoothCutCurveSlideAlongItUnlessPinned)
       EXPECT_EQ(atInputVertex, points) << "a pinned point moved off its input vertex";
     else
       EXPECT_LT(atInputVertex, points) << "no point on the smooth curve slid";
+  }
+}
+
+TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
+{
+  // Two quads, 2 units across and 1 along their shared edge (x = 2, the crease): a flat one and
+  // one folded up 25° whose outer corners are pushed ±0.48 off its plane, so that it is bent 49°
+  // between its triangles (as crane_spot_quad's quads beside its one-edge creases of 35.03° are
+  // bent 51°). Whole, that quad is 35.2° from the flat one: the crease is sharp, within 1° of
+  // the angle; its half beside the crease only 28.2°. At h = 1 the sizing splits its 2-unit
+  // sides across the crease into 2 rows, and the crease's output edge is not sharp; wanted at
+  // their one edge (arcsAcrossCreaseQuads: exactly those two sides), the output quad is the
+  // input's and the crease stays sharp.
+  constexpr double fold = 25 * M_PI / 180, twist = 0.48;
+  ql::PolygonMesh input = ql::makeGrid(2, 1);
+  for (ql::Vec3& p : input.points)
+  {
+    const double d = 2 * (p.x() - 1);
+    if (d <= 0)
+      p = ql::Vec3(2 * p.x(), p.y(), 0);
+    else
+    {
+      const double offset = (p.y() > 0.5 ? 1 : -1) * twist;
+      p = ql::Vec3(2 + d * std::cos(fold) - offset * std::sin(fold),
+        p.y(),
+        d * std::sin(fold) + offset * std::cos(fold));
+    }
+  }
+  const ql::QuadMesh mesh = connectivity(input);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
+  ASSERT_EQ(features.numberOfFeatureEdges, 1);
+  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
+  const ql::QuadMesh cutMesh = cut.mesh();
+  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
+  const ql::OptimalLayoutResult layout =
+    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
+  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+  EXPECT_EQ(ql::arcsAcrossCreaseQuads(layout.layout, glue, 35).size(), 2u);
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 0).empty());  // features off
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 40).empty()); // no crease
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 34).empty()); // not marginal
+
+  // Output edges on the crease line, and how many of them are sharper than 35° (normals by the
+  // quads' diagonals, as Testing/RealMeshes/sharp_edges_kept.py measures).
+  const auto sharpCreaseEdges = [](const ql::PolygonMesh& output, int& onCrease)
+  {
+    std::map<std::pair<int, int>, std::vector<ql::Vec3>> normals;
+    for (const auto& q : output.polygons)
+    {
+      const ql::Vec3 n = (output.points[q[2]] - output.points[q[0]])
+                           .cross(output.points[q[3]] - output.points[q[1]]);
+      for (int k = 0; k < 4; ++k)
+        normals[{ std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]) }].push_back(n);
+    }
+    int sharp = 0;
+    onCrease = 0;
+    for (const auto& [edge, ns] : normals)
+    {
+      const ql::Vec3 &a = output.points[edge.first], &b = output.points[edge.second];
+      if (std::abs(a.x() - 2) > 1e-9 || std::abs(b.x() - 2) > 1e-9 || std::abs(a.z()) > 1e-9 ||
+        std::abs(b.z()) > 1e-9 || ns.size() != 2)
+        continue;
+      ++onCrease;
+      sharp += std::atan2(ns[0].cross(ns[1]).norm(), ns[0].dot(ns[1])) > 35 * M_PI / 180;
+    }
+    return sharp;
+  };
+  for (const bool whole : { true, false })
+  {
+    SCOPED_TRACE(whole ? "crease quads kept whole" : "as sized");
+    ql::RemeshOptions options;
+    options.glue = &glue;
+    options.targetEdgeLength = 1;
+    options.keepCreaseQuadsWhole = whole;
+    const ql::RemeshResult result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+    ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
+    ASSERT_TRUE(ql::validateQuadMesh(result.mesh).isValid());
+    int onCrease = 0;
+    const int sharp = sharpCreaseEdges(result.mesh, onCrease);
+    // The flat quad in 2 rows either way; the folded one in 1 or, as sized, 2.
+    EXPECT_EQ(result.mesh.polygons.size(), whole ? 3u : 4u);
+    EXPECT_EQ(onCrease, 1); // the crease at its input vertices either way
+    if (whole)
+      EXPECT_EQ(sharp, 1);
+    else
+      EXPECT_EQ(sharp, 0) << "the crease survives rows split beside it: the test shows nothing";
   }
 }
