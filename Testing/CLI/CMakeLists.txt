@@ -206,8 +206,10 @@ quadlayout_feature_run_test(Band cylinder_f1500_s0
 # here; a curved 5-edge piece at 4 segments, 6.5 tolerances off; the count program's integer
 # optimum 152 against 154 with it kept) while a skip cost at most 8; at most 12 (FeatureGlue.h's
 # setPieceCosts) it is kept: 1007 of 1017 (99.0 %; the default path gives the same remesh). The
-# 10 others lie on crease edges of 35.1-43.3° still blunt after CreaseSharpening.h (380-529:
-# every point of its quads pinned on curves; 564-565, 1279-1291 among them).
+# 10 others lay on crease edges of 35.1-43.3° still blunt after CreaseSharpening.h; with the
+# chords across the quads that keep a crease held at 1 (FeatureGlue.h's arcsAcrossCreaseQuads)
+# 1010 (99.3 %): 7 lost on 380-529 (every point of its quads pinned on curves), 564-565 and
+# 1279-1291.
 quadlayout_feature_run_test(Glued suzanne_subdiv_f2000_s0
   "${QUADLAYOUT_SHARED_DIR}/data/quadriflow/suzanne_subdiv_f2000_s0.obj" 0.99
   REJECT "uncut layout" "misses the quality bounds")

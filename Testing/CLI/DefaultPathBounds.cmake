@@ -88,13 +88,13 @@ quadlayout_default_kept_test(crane_blub_quad 0.99)
 # crease pieces (a skip cost 4), 99.0 % at 6 on its layout of 281 patches, 98.4 % on that of 287
 # (the matching's probing, issue 13, picks another optimum of the same objective 878); with a
 # skip's cost graded by how far it cuts the crease (FeatureGlue.h's setPieceCosts) 99.4 %.
-# suzanne_subdiv_f2000_s0 99.0 % (CLI.RemeshFeaturesGlued's comment says what it loses);
+# suzanne_subdiv_f2000_s0 99.3 % (CLI.RemeshFeaturesGlued's comment says what it loses);
 # torus_f30000_s0, whose 30 samples lie on the noise fold its excuse in CheckRemeshBounds.cxx
 # names, 90.0 % while a skip cost at most 8, 100 % at most 12. crane_spot_quad 98.4 % (360 of
 # 366) while the sizing split into two rows the input quads bent 51° between their triangles
 # beside its two one-edge creases of 35.03° (OBJ vertices 759-762, 1888-1889: any narrower row
 # of those bilinear quads is flatter than 35°), 100 % with their chords wanted at their one
-# edge (FeatureGlue.h's arcsAcrossCreaseQuads).
+# edge (FeatureGlue.h's arcsAcrossCreaseQuads, PatchRemesher.cxx's maximumHeldChordElements).
 foreach (mesh IN ITEMS crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
     qex_botijo_quadcover qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0

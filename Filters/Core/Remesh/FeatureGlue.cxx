@@ -305,16 +305,6 @@ GluePieces findGluePieces(const QuadMesh& cut,
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-/// How far above the feature angle a crease is marginal (arcsAcrossCreaseQuads): sharper
-/// creases beside split quads come back sharp from the crease sharpening; holding their
-/// chords too (every crease whose half quad is below the angle) took crane_blub_quad's ten
-/// creases of 38-49° (kept 100 % without) to area p99/p1 28.7 -> 31.1, aspect p99 5.22 -> 5.63
-/// and 100 -> 99.7 % kept.
-constexpr double marginalCreaseDegrees = 1.0;
-} // namespace
-
 std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   const FeatureGlue& glue,
   double featureAngleDegrees)
@@ -331,8 +321,7 @@ std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   {
     if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k))
       return false;
-    const double dihedral = dihedralAngleDegrees(input, x, k);
-    if (dihedral <= featureAngleDegrees || dihedral > featureAngleDegrees + marginalCreaseDegrees)
+    if (dihedralAngleDegrees(input, x, k) <= featureAngleDegrees)
       return false;
     const std::array<Vertex, 4>& f = input.face(QuadMesh::faceOf(k));
     const int i = QuadMesh::cornerOf(k);

@@ -125,20 +125,20 @@ GluePieces findGluePieces(const QuadMesh& cut,
   const std::vector<char>& remeshed,
   const std::vector<std::vector<Halfedge>>& loops = {});
 
-/// The arcs of `layout` (on the cut mesh of `glue`) whose chord must not split the input quad
-/// beside a marginal crease into rows: an arc that is one whole input edge, a side of an input
-/// quad F whose neighbouring side (at either end of the arc) is a crease edge e, where F and the
-/// face G across e are sharper than `featureAngleDegrees` by at most 1° (normals by the quads'
-/// diagonals, as issue 15's criterion measures) and the half of F beside e (F cut at the middles
-/// of its two sides across e, on its bilinear surface) is not sharper than the angle. The output
-/// quad beside such a crease has F's normal only when it is F whole: any narrower row of a bent
-/// F is flatter, and the crease sharpening cannot bring it back within its allowances.
-/// crane_spot_quad's two mirrored one-edge creases of 35.03° (OBJ vertices 759-762, 1888-1889)
-/// lie beside quads bent 51° between their triangles, whose sides from the crease (1 input edge,
-/// 2.05 h) were sized to 2 segments: output dihedrals 30.1° and 31.0°, its 6 lost samples (98.4 %
-/// kept; 100 % with those chords at 1). Sharper creases are left to the sharpening (see
-/// marginalCreaseDegrees in FeatureGlue.cxx). Empty for `featureAngleDegrees` <= 0 or a layout on
-/// patch grids (faceSize). Cost: O(arcs).
+/// The arcs of `layout` (on the cut mesh of `glue`) whose chord should not split the input quad
+/// beside a crease into rows: an arc that is one whole input edge, a side of an input quad F
+/// whose neighbouring side (at either end of the arc) is a crease edge e, where F and the face G
+/// across e are sharper than `featureAngleDegrees` (normals by the quads' diagonals, as issue
+/// 15's criterion measures) but the half of F beside e (F cut at the middles of its two sides
+/// across e, on its bilinear surface) is not. The output quad beside such a crease has F's
+/// normal only when it is F whole: a narrower row of a bent F is flatter, and the crease
+/// sharpening does not always bring it back. crane_spot_quad's two mirrored one-edge creases of
+/// 35.03° (OBJ vertices 759-762, 1888-1889) lie beside quads bent 51° between their triangles,
+/// whose sides from the crease (1 input edge, 2.05 h) were sized to 2 segments: output dihedrals
+/// 30.1° and 31.0°, its 6 lost samples (98.4 % kept; 100 % with those chords at 1). The remesher
+/// wants the chords of these arcs at 1 segment where they are short enough (PatchRemesher.cxx's
+/// maximumHeldChordElements). Empty for `featureAngleDegrees` <= 0 or a layout on patch grids
+/// (faceSize). Cost: O(arcs).
 std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   const FeatureGlue& glue,
   double featureAngleDegrees);

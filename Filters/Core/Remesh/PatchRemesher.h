@@ -71,9 +71,9 @@ struct RemeshOptions
   /// straightest vertices (setPieceCosts); false: the same cost 2 either way for every piece and
   /// equal arc-length vertex picking (vtkQuadLayoutRemesher::KeepCurvedCreaseVertices).
   bool keepCurvedCreaseVertices = true;
-  /// With the glue: a chord across an input quad that keeps a crease (arcsAcrossCreaseQuads: a
-  /// one-edge arc beside a crease that any narrower row of that quad would blunt) is wanted at 1
-  /// segment; false: at its sizing.
+  /// With the glue: a chord of at most 2.5 h across an input quad that keeps a crease
+  /// (arcsAcrossCreaseQuads: a one-edge arc beside a crease that half that quad would blunt) is
+  /// wanted at 1 segment; false: at its sizing.
   bool keepCreaseQuadsWhole = true;
   /// With the glue: the points on curve edges at or below featureAngleDegrees (a cut curve
   /// continued over smooth edges) stay where placed like those on sharp edges; false: they

@@ -561,11 +561,11 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
   // Two quads, 2 units across and 1 along their shared edge (x = 2, the crease): a flat one and
   // one folded up 25° whose outer corners are pushed ±0.48 off its plane, so that it is bent 49°
   // between its triangles (as crane_spot_quad's quads beside its one-edge creases of 35.03° are
-  // bent 51°). Whole, that quad is 35.2° from the flat one: the crease is sharp, within 1° of
-  // the angle; its half beside the crease only 28.2°. At h = 1 the sizing splits its 2-unit
-  // sides across the crease into 2 rows, and the crease's output edge is not sharp; wanted at
-  // their one edge (arcsAcrossCreaseQuads: exactly those two sides), the output quad is the
-  // input's and the crease stays sharp.
+  // bent 51°). Whole, that quad is 35.2° from the flat one: the crease is sharp; its half beside
+  // the crease only 28.2°. At h = 1 the sizing splits its 2-unit sides across the crease into 2
+  // rows, and the crease's output edge is not sharp; wanted at their one edge
+  // (arcsAcrossCreaseQuads: exactly those two sides), the output quad is the input's and the
+  // crease stays sharp.
   constexpr double fold = 25 * M_PI / 180, twist = 0.48;
   ql::PolygonMesh input = ql::makeGrid(2, 1);
   for (ql::Vec3& p : input.points)
@@ -593,7 +593,6 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
   EXPECT_EQ(ql::arcsAcrossCreaseQuads(layout.layout, glue, 35).size(), 2u);
   EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 0).empty());  // features off
   EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 40).empty()); // no crease
-  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 34).empty()); // not marginal
 
   // Output edges on the crease line, and how many of them are sharper than 35° (normals by the
   // quads' diagonals, as Testing/RealMeshes/sharp_edges_kept.py measures).
@@ -620,24 +619,31 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
     }
     return sharp;
   };
-  for (const bool whole : { true, false })
+  struct Case
   {
-    SCOPED_TRACE(whole ? "crease quads kept whole" : "as sized");
+    const char* what;
+    bool whole;
+    double h;
+    size_t faces; // the flat quad in 2 (3 at h = 0.75) rows, the folded one in 1 or as sized
+    int sharp;
+  };
+  for (const Case& c : { Case{ "crease quads kept whole", true, 1, 3, 1 },
+         Case{ "as sized", false, 1, 4, 0 },
+         // 2.67 h across: longer than a held chord may be (maximumHeldChordElements 2.5).
+         Case{ "too long a chord to hold", true, 0.75, 6, 0 } })
+  {
+    SCOPED_TRACE(c.what);
     ql::RemeshOptions options;
     options.glue = &glue;
-    options.targetEdgeLength = 1;
-    options.keepCreaseQuadsWhole = whole;
+    options.targetEdgeLength = c.h;
+    options.keepCreaseQuadsWhole = c.whole;
     const ql::RemeshResult result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
     ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
     ASSERT_TRUE(ql::validateQuadMesh(result.mesh).isValid());
     int onCrease = 0;
     const int sharp = sharpCreaseEdges(result.mesh, onCrease);
-    // The flat quad in 2 rows either way; the folded one in 1 or, as sized, 2.
-    EXPECT_EQ(result.mesh.polygons.size(), whole ? 3u : 4u);
+    EXPECT_EQ(result.mesh.polygons.size(), c.faces);
     EXPECT_EQ(onCrease, 1); // the crease at its input vertices either way
-    if (whole)
-      EXPECT_EQ(sharp, 1);
-    else
-      EXPECT_EQ(sharp, 0) << "the crease survives rows split beside it: the test shows nothing";
+    EXPECT_EQ(sharp, c.sharp) << (c.sharp ? "" : "the crease survives rows split beside it");
   }
 }
