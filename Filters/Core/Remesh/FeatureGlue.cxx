@@ -64,6 +64,22 @@ namespace
 /// within 1e-4 of the diagonal).
 constexpr double curvedCreaseTolerance = 1e-4;
 
+/// The mesh halfedge of layout polygon edge `c` (from corner c to the next) when it is a whole
+/// side of its face's unit square, else invalidIndex.
+Halfedge wholeMeshEdge(const Layout& layout, int c)
+{
+  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  const auto same = [](const ExactPoint& a, const ExactPoint& b)
+  {
+    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
+  };
+  const int side = layout.corners[c].side;
+  if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
+    !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+    return invalidIndex;
+  return QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side);
+}
+
 double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
 {
   const Vec3 ab = b - a;
@@ -219,11 +235,6 @@ GluePieces findGluePieces(const QuadMesh& cut,
   result.ofLoop.assign(turned.size(), {});
   result.ofArc.assign(arcs, {});
   result.halfedgesOfArc.assign(arcs, {});
-  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
-  const auto same = [](const ExactPoint& a, const ExactPoint& b)
-  {
-    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
-  };
   for (int a = 0; a < arcs; ++a)
   {
     const LayoutArc& arc = layout.arcs[a];
@@ -231,13 +242,11 @@ GluePieces findGluePieces(const QuadMesh& cut,
       continue;
     for (const int c : layout.halfArcs[arc.leftHalfArc].edges)
     {
-      const int side = layout.corners[c].side;
-      if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
-        !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+      const Halfedge h = wholeMeshEdge(layout, c);
+      if (h == invalidIndex)
         throw std::runtime_error(
           "boundary arc " + std::to_string(a) + " is not made of whole mesh edges");
-      result.halfedgesOfArc[a].push_back(
-        QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side));
+      result.halfedgesOfArc[a].push_back(h);
     }
   }
   // One class per piece: consecutive edges of an arc not separated by a split vertex. An edge of
@@ -333,22 +342,14 @@ std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
     const Vec3 across = (x[g[2]] - x[g[0]]).cross(x[g[3]] - x[g[1]]);
     return angle(half, across) <= featureAngleDegrees;
   };
-  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
-  const auto same = [](const ExactPoint& a, const ExactPoint& b)
-  {
-    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
-  };
   for (int a = 0; a < static_cast<int>(layout.arcs.size()); ++a)
   {
     const int left = layout.arcs[a].leftHalfArc;
     if (left < 0 || layout.halfArcs[left].edges.size() != 1)
       continue;
-    const int c = layout.halfArcs[left].edges.front();
-    const int side = layout.corners[c].side;
-    if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
-      !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+    const Halfedge h = wholeMeshEdge(layout, layout.halfArcs[left].edges.front());
+    if (h == invalidIndex)
       continue; // not one whole input edge
-    const Halfedge h = QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side);
     bool across = false;
     for (const Halfedge g : { h, input.opposite(h) })
       if (g != invalidIndex)
