@@ -314,24 +314,20 @@ GluePieces findGluePieces(const QuadMesh& cut,
 }
 
 //------------------------------------------------------------------------------
-std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
-  const FeatureGlue& glue,
-  double featureAngleDegrees)
+std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featureAngleDegrees)
 {
-  std::vector<int> found;
-  if (!(featureAngleDegrees > 0) || !layout.faceSize.empty())
-    return found;
   const QuadMesh& input = glue.input;
   const std::vector<Vec3>& x = glue.positions;
+  std::vector<char> kept(input.numberOfHalfedges(), 0);
+  if (!(featureAngleDegrees > 0))
+    return kept;
   const auto angle = [](const Vec3& a, const Vec3& b)
   { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI; };
-  // Is F (the face of crease halfedge k) what keeps the crease k sharp against the face across?
-  const auto needsWholeQuad = [&](Halfedge k)
+  for (Halfedge k = 0; k < input.numberOfHalfedges(); ++k)
   {
-    if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k))
-      return false;
-    if (dihedralAngleDegrees(input, x, k) <= featureAngleDegrees)
-      return false;
+    if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k) ||
+      dihedralAngleDegrees(input, x, k) <= featureAngleDegrees)
+      continue;
     const std::array<Vertex, 4>& f = input.face(QuadMesh::faceOf(k));
     const int i = QuadMesh::cornerOf(k);
     const Vec3 &a = x[f[i]], &b = x[f[(i + 1) & 3]], &c = x[f[(i + 2) & 3]], &d = x[f[(i + 3) & 3]];
@@ -340,8 +336,20 @@ std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
     const Vec3 half = (0.5 * (b + c) - a).cross(0.5 * (d + a) - b);
     const std::array<Vertex, 4>& g = input.face(QuadMesh::faceOf(input.opposite(k)));
     const Vec3 across = (x[g[2]] - x[g[0]]).cross(x[g[3]] - x[g[1]]);
-    return angle(half, across) <= featureAngleDegrees;
-  };
+    kept[k] = angle(half, across) <= featureAngleDegrees;
+  }
+  return kept;
+}
+
+std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
+  const FeatureGlue& glue,
+  double featureAngleDegrees)
+{
+  std::vector<int> found;
+  if (!(featureAngleDegrees > 0) || !layout.faceSize.empty())
+    return found;
+  const QuadMesh& input = glue.input;
+  const std::vector<char> kept = creasesKeptByWholeQuads(glue, featureAngleDegrees);
   for (int a = 0; a < static_cast<int>(layout.arcs.size()); ++a)
   {
     const int left = layout.arcs[a].leftHalfArc;
@@ -353,7 +361,7 @@ std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
     bool across = false;
     for (const Halfedge g : { h, input.opposite(h) })
       if (g != invalidIndex)
-        across = across || needsWholeQuad(QuadMesh::next(g)) || needsWholeQuad(QuadMesh::prev(g));
+        across = across || kept[QuadMesh::next(g)] || kept[QuadMesh::prev(g)];
     if (across)
       found.push_back(a);
   }

@@ -125,6 +125,13 @@ GluePieces findGluePieces(const QuadMesh& cut,
   const std::vector<char>& remeshed,
   const std::vector<std::vector<Halfedge>>& loops = {});
 
+/// Per halfedge of `glue.input`: 1 on a crease halfedge k (a feature edge whose two faces'
+/// normals, by their diagonals, are more than `featureAngleDegrees` apart) whose face F keeps it
+/// only whole: the half of F beside k (F cut at the middles of its two sides across k, on its
+/// bilinear surface) is not sharper than the angle against the face across. All 0 for
+/// `featureAngleDegrees` <= 0. Cost: O(halfedges).
+std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featureAngleDegrees);
+
 /// The arcs of `layout` (on the cut mesh of `glue`) whose chord should not split the input quad
 /// beside a crease into rows: an arc that is one whole input edge, a side of an input quad F
 /// whose neighbouring side (at either end of the arc) is a crease edge e, where F and the face G
