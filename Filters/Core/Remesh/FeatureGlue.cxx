@@ -3,6 +3,8 @@
 #include "Common/UnionFind.h"
 #include "Matching/MipSolver.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -61,6 +63,22 @@ namespace
 /// box's diagonal from the chord of its neighbours (issue 15's criterion keeps a crease sample
 /// within 1e-4 of the diagonal).
 constexpr double curvedCreaseTolerance = 1e-4;
+
+/// The mesh halfedge of layout polygon edge `c` (from corner c to the next) when it is a whole
+/// side of its face's unit square, else invalidIndex.
+Halfedge wholeMeshEdge(const Layout& layout, int c)
+{
+  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  const auto same = [](const ExactPoint& a, const ExactPoint& b)
+  {
+    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
+  };
+  const int side = layout.corners[c].side;
+  if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
+    !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+    return invalidIndex;
+  return QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side);
+}
 
 double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
 {
@@ -217,11 +235,6 @@ GluePieces findGluePieces(const QuadMesh& cut,
   result.ofLoop.assign(turned.size(), {});
   result.ofArc.assign(arcs, {});
   result.halfedgesOfArc.assign(arcs, {});
-  static const ExactPoint squareCorner[4] = { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
-  const auto same = [](const ExactPoint& a, const ExactPoint& b)
-  {
-    return a.x * b.denominator == b.x * a.denominator && a.y * b.denominator == b.y * a.denominator;
-  };
   for (int a = 0; a < arcs; ++a)
   {
     const LayoutArc& arc = layout.arcs[a];
@@ -229,13 +242,11 @@ GluePieces findGluePieces(const QuadMesh& cut,
       continue;
     for (const int c : layout.halfArcs[arc.leftHalfArc].edges)
     {
-      const int side = layout.corners[c].side;
-      if (side < 0 || !same(layout.corners[c].position, squareCorner[side]) ||
-        !same(layout.corners[layout.nextCorner(c)].position, squareCorner[(side + 1) & 3]))
+      const Halfedge h = wholeMeshEdge(layout, c);
+      if (h == invalidIndex)
         throw std::runtime_error(
           "boundary arc " + std::to_string(a) + " is not made of whole mesh edges");
-      result.halfedgesOfArc[a].push_back(
-        QuadMesh::halfedge(layout.polygons[layout.polygonOfCorner[c]].face, side));
+      result.halfedgesOfArc[a].push_back(h);
     }
   }
   // One class per piece: consecutive edges of an arc not separated by a split vertex. An edge of
@@ -300,6 +311,61 @@ GluePieces findGluePieces(const QuadMesh& cut,
   for (size_t l = 0; l < turned.size(); ++l)
     cutIntoPieces(turned[l], result.ofLoop[l]);
   return result;
+}
+
+//------------------------------------------------------------------------------
+std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featureAngleDegrees)
+{
+  const QuadMesh& input = glue.input;
+  const std::vector<Vec3>& x = glue.positions;
+  std::vector<char> kept(input.numberOfHalfedges(), 0);
+  if (!(featureAngleDegrees > 0))
+    return kept;
+  const auto angle = [](const Vec3& a, const Vec3& b)
+  { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI; };
+  for (Halfedge k = 0; k < input.numberOfHalfedges(); ++k)
+  {
+    if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k) ||
+      dihedralAngleDegrees(input, x, k) <= featureAngleDegrees)
+      continue;
+    const std::array<Vertex, 4>& f = input.face(QuadMesh::faceOf(k));
+    const int i = QuadMesh::cornerOf(k);
+    const Vec3 &a = x[f[i]], &b = x[f[(i + 1) & 3]], &c = x[f[(i + 2) & 3]], &d = x[f[(i + 3) & 3]];
+    // The normals by the quads' diagonals; the half of F beside k: a, b and the middles of its
+    // sides b-c and d-a.
+    const Vec3 half = (0.5 * (b + c) - a).cross(0.5 * (d + a) - b);
+    const std::array<Vertex, 4>& g = input.face(QuadMesh::faceOf(input.opposite(k)));
+    const Vec3 across = (x[g[2]] - x[g[0]]).cross(x[g[3]] - x[g[1]]);
+    kept[k] = angle(half, across) <= featureAngleDegrees;
+  }
+  return kept;
+}
+
+std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
+  const FeatureGlue& glue,
+  double featureAngleDegrees)
+{
+  std::vector<int> found;
+  if (!(featureAngleDegrees > 0) || !layout.faceSize.empty())
+    return found;
+  const QuadMesh& input = glue.input;
+  const std::vector<char> kept = creasesKeptByWholeQuads(glue, featureAngleDegrees);
+  for (int a = 0; a < static_cast<int>(layout.arcs.size()); ++a)
+  {
+    const int left = layout.arcs[a].leftHalfArc;
+    if (left < 0 || layout.halfArcs[left].edges.size() != 1)
+      continue;
+    const Halfedge h = wholeMeshEdge(layout, layout.halfArcs[left].edges.front());
+    if (h == invalidIndex)
+      continue; // not one whole input edge
+    bool across = false;
+    for (const Halfedge g : { h, input.opposite(h) })
+      if (g != invalidIndex)
+        across = across || kept[QuadMesh::next(g)] || kept[QuadMesh::prev(g)];
+    if (across)
+      found.push_back(a);
+  }
+  return found;
 }
 
 //------------------------------------------------------------------------------

@@ -535,6 +535,8 @@ private:
     // (qm_rockerarm +17 %, osd_catmark_pawn +11 %: their curve pieces at the input's edges).
     constexpr double tolerance = 0.2;
     constexpr int rounds = 4;
+    if (options_.keepCreaseQuadsWhole)
+      creaseQuadArcs_ = arcsAcrossCreaseQuads(layout_, *glue_, options_.featureAngleDegrees);
     glueCounts(chords, sized);
     const double target = result_.targetFaces;
     if (calibrated <= 0 || !(target > 0))
@@ -637,6 +639,19 @@ private:
     {
       glueFailure_ = e.what();
       return;
+    }
+    // A chord across an input quad that keeps a crease (arcsAcrossCreaseQuads) is wanted at
+    // that arc's one edge: sized to split the quad, it blunts the crease. Only a chord shorter
+    // than maximumHeldChordElements h, whose 1 segment is no longer than the sizing's rounding
+    // allows for 2. Held whatever their length (crane_blub_quad's chords of 3 segments, up to
+    // 2.8 h, taken to 1), crane_blub_quad went from 100 to 99.7 % kept and area p99/p1 28.7 ->
+    // 31.1; held below 2.5 h it is unchanged.
+    constexpr double maximumHeldChordElements = 2.5;
+    for (const int a : creaseQuadArcs_)
+    {
+      const int c = chords.chordOfArc[a];
+      if (c >= 0 && chords.length[c] < maximumHeldChordElements * result_.edgeLength)
+        chords.segments[c] = 1;
     }
     std::vector<int> conflicting;
     if (!solveGlueCounts(
@@ -1247,6 +1262,7 @@ private:
   const int k_;
   const FeatureGlue* glue_;
   GluePieces pieces_;               ///< glue: the curve pieces
+  std::vector<int> creaseQuadArcs_; ///< glue: arcsAcrossCreaseQuads, when asked
   std::vector<Band> bands_;         ///< glue: the components remeshed as band grids
   std::vector<int> componentBand_;  ///< per component: its band, or -1
   std::vector<GlueBand> glueBands_; ///< per band: its rim loops in pieces_ and n_around
