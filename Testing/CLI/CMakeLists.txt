@@ -157,11 +157,16 @@ set(recut_dir "${out}-recut")
 # `run` on the default path with features (KIND names the case), then the independent checks of
 # its remeshed.obj: at least MINIMUM of the input's sharp-edge samples kept (sharp_edges_kept.py)
 # and quadcheck's compare. REGEX / REJECT: what run's messages must and must not say.
+# DEFAULT_PATH: run at its true defaults (ε = 0, 60 s limit) instead of ε = 0.05 and 3 s.
 function(quadlayout_feature_run_test kind mesh input minimum)
-  cmake_parse_arguments(PARSE_ARGV 4 arg "" "" "REGEX;REJECT")
+  cmake_parse_arguments(PARSE_ARGV 4 arg "DEFAULT_PATH" "" "REGEX;REJECT")
   set(dir "${recut_dir}-${kind}-${mesh}")
+  set(options --epsilon 0.05 --time-limit 3)
+  if (arg_DEFAULT_PATH)
+    set(options)
+  endif ()
   quadlayout_cli_test(RemeshFeatures${kind}.${mesh} EXIT 0 CLEAN "${dir}" NEEDS "${input}"
-    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture --epsilon 0.05 --time-limit 3
+    COMMAND ${cli} run "${input}" -o "${dir}" --no-picture ${options}
     REGEX ${arg_REGEX} REJECT ${arg_REJECT} FILES "${dir}/remeshed.obj")
   set_tests_properties(CLI.RemeshFeatures${kind}.${mesh} PROPERTIES
     FIXTURES_SETUP features-${kind}-${mesh})
@@ -188,6 +193,13 @@ quadlayout_feature_run_test(Recut qex_botijo_quadcover
 quadlayout_feature_run_test(Recut crane_blub_quad "${shared_real}/crane_blub_quad.obj" 0.99
   REGEX "their sums cannot all hold on arc [0-9]+ of chord [0-9]+"
   REJECT "uncut layout instead" "trying the uncut layout" "misses the quality bounds")
+# The large shared meshes with sharp edges (data/large), on the default path: at least 99 % of
+# their sharp-edge samples kept and a valid output (hedgehog's 33 858 samples on its spikes,
+# scorpion's 6 678, neptune's 18 528, whose first cut cannot glue and is cut again; 1-7 s each).
+foreach (mesh IN ITEMS qm_hedgehog_spikes qm_scorpion qm_neptune)
+  quadlayout_feature_run_test(Large ${mesh} "${QUADLAYOUT_SHARED_DIR}/data/large/${mesh}.obj" 0.99
+    DEFAULT_PATH REJECT "uncut layout instead")
+endforeach ()
 # cylinder_f1500_s0: its tube between the rims has no singular vertex. Passed through, it fixed
 # the caps' rim arcs at its edge counts, which a cap's chord could not match (10 against 9
 # edges): cut again, then remeshed uncut by the inverted-element guard (19 % kept). Gridded as a
