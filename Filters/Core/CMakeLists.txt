@@ -46,6 +46,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/PatchParametrisation.cxx
   Remesh/PatchQuality.cxx
   Remesh/FeatureGlue.cxx
+  Remesh/GlueClasses.cxx
   Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SharpEdgeGuard.cxx

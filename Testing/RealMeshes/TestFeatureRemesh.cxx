@@ -15,6 +15,7 @@
 #include "Mesh/ValidateQuadMesh.h"
 #include "PortGraph/PortGraphProblem.h"
 #include "Remesh/FeatureGlue.h"
+#include "Remesh/GlueClasses.h"
 #include "Remesh/PatchRemesher.h"
 #include "Remesh/SlidingLines.h"
 
@@ -239,4 +240,105 @@ TEST(FeatureRemeshSharedMeshes, GluedCutLayoutKeepsTheCreases)
               << samples << " sharp-edge samples kept; " << ql::test::describe(q) << " (input "
               << ql::test::describe(before) << ")\n";
   }
+}
+
+TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
+{
+  // solveGlueCounts solves its program merged into classes of equal counts by components
+  // (GlueClasses.h) where the whole program's LP is fractional. On the count programs the remesh
+  // of real cut layouts builds (meshes whose LP is fractional on the default path), the merged
+  // solve must reach the whole program's optimum (CBC on every column), from the whole LP's
+  // optimum as solveGlueCounts gives it and from its own LP, and its counts must glue: every arc
+  // the sum of its pieces, every band's rims its count.
+  const std::string shared = ql::test::sharedDirectory();
+  if (shared.empty())
+    QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
+  int programs = 0, fractional = 0, infeasible = 0;
+  for (const char* file : { "real/qex_botijo_miq.obj",
+         "real/qex_botijo_quadcover.obj",
+         "quadriflow/suzanne_subdiv_f500_s0.obj",
+         "quadriflow/fandisk_like_f8000_s0.obj" })
+  {
+    SCOPED_TRACE(file);
+    const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/" + file);
+    const ql::QuadMesh mesh = ql::toQuadMesh(input);
+    const ql::FeatureCurves curves =
+      ql::withDanglingEndsExtended(mesh, input.points, ql::findFeatureCurves(mesh, input.points));
+    const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, curves);
+    const ql::QuadMesh cutMesh = cut.mesh();
+    const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
+    ql::OptimalLayoutOptions layoutOptions;
+    layoutOptions.matching.timeLimitSeconds = 1e9; // stop on work, not on the clock
+    layoutOptions.matching.maxNodes = 200000;
+    const ql::OptimalLayoutResult layout =
+      ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), layoutOptions);
+    const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+    ql::RemeshOptions options;
+    options.glue = &glue;
+    options.glueProgramObserver = [&](const ql::GluePieces& pieces,
+                                    const ql::Chords& chords,
+                                    const std::vector<ql::GlueBand>& bands)
+    {
+      ++programs;
+      const ql::GlueCounts whole = ql::solveWholeGlueProgram(pieces, chords, &bands);
+      const ql::GlueRelaxation relaxation = ql::relaxWholeGlueProgram(pieces, chords, &bands);
+      const ql::GlueCounts fromWholeLp = ql::solveGlueClasses(pieces, chords, &bands, &relaxation);
+      const ql::GlueCounts fromOwnLp = ql::solveGlueClasses(pieces, chords, &bands);
+      if (whole.status == ql::MipStatus::Infeasible)
+      {
+        // No counts glue (qex_botijo_quadcover's first cut, which run cuts again): nor merged.
+        ++infeasible;
+        EXPECT_EQ(fromWholeLp.status, ql::MipStatus::Infeasible);
+        EXPECT_EQ(fromOwnLp.status, ql::MipStatus::Infeasible);
+        return;
+      }
+      ASSERT_EQ(whole.status, ql::MipStatus::Optimal);
+      ASSERT_EQ(fromWholeLp.status, ql::MipStatus::Optimal);
+      ASSERT_EQ(fromOwnLp.status, ql::MipStatus::Optimal);
+      bool integral = true;
+      for (const std::vector<double>* values :
+        { &relaxation.pieces, &relaxation.chords, &relaxation.bands })
+        for (const double x : *values)
+          integral = integral && (std::isnan(x) || std::abs(x - std::round(x)) <= 1e-9);
+      fractional += integral ? 0 : 1;
+      // The objective as this file recomputes it from the counts is CBC's for the whole program.
+      EXPECT_NEAR(ql::glueObjective(whole, pieces, chords, &bands), whole.objective, 1e-6);
+      for (const ql::GlueCounts* counts : { &fromWholeLp, &fromOwnLp })
+      {
+        EXPECT_NEAR(counts->objective, whole.objective, 1e-6);
+        for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+        {
+          if (pieces.ofArc[a].empty())
+            continue;
+          int sum = 0;
+          for (const auto& [piece, forward] : pieces.ofArc[a])
+          {
+            (void)forward;
+            sum += counts->pieceSegments[piece];
+          }
+          EXPECT_EQ(sum, counts->chordSegments[chords.chordOfArc[a]]) << "arc " << a;
+        }
+        for (size_t b = 0; b < bands.size(); ++b)
+          for (const int loop : bands[b].loops)
+          {
+            int sum = 0;
+            for (const auto& [piece, forward] : pieces.ofLoop[loop])
+            {
+              (void)forward;
+              sum += counts->pieceSegments[piece];
+            }
+            EXPECT_EQ(sum, counts->bandSegments[b]) << "band " << b;
+          }
+        for (size_t p = 0; p < pieces.pieces.size(); ++p)
+          if (pieces.pieces[p].atInputVertices)
+            EXPECT_EQ(counts->pieceSegments[p], int(pieces.pieces[p].halfedges.size()));
+          else
+            EXPECT_GE(counts->pieceSegments[p], 1);
+      }
+    };
+    ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+  }
+  std::cout << programs << " count programs, " << fractional << " with a fractional LP, "
+            << infeasible << " infeasible\n";
+  EXPECT_GT(fractional, 0) << "no program took the integer path: the test checks nothing there";
 }

@@ -2,6 +2,7 @@
 
 #include "Common/UnionFind.h"
 #include "Matching/MipSolver.h"
+#include "Remesh/GlueClasses.h"
 
 #include <algorithm>
 #include <cmath>
@@ -585,6 +586,20 @@ std::string diagnoseGlue(const GluePieces& pieces,
   return text;
 }
 
+/// A solved LP's counts per piece, chord (NaN without a column) and band.
+GlueRelaxation relaxationOf(const GlueProgram& lp, const std::vector<double>& x)
+{
+  const auto values = [&](const std::vector<int>& columns)
+  {
+    std::vector<double> v(columns.size(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] >= 0)
+        v[i] = x[columns[i]];
+    return v;
+  };
+  return { values(lp.pieceColumn), values(lp.chordColumn), values(lp.bandColumn) };
+}
+
 /// The counts of a solved program into the pieces, chords and bands.
 bool readGlueCounts(const GlueProgram& program,
   Chords& chords,
@@ -639,6 +654,23 @@ bool solveGlueCounts(const GluePieces& pieces,
     if (integral(relaxed->pieceColumn) && integral(relaxed->chordColumn) &&
       integral(relaxed->bandColumn))
       return readGlueCounts(*relaxed, chords, pieceSegments, bands);
+    // Fractional: the same program merged into classes of counts that one-piece arcs make equal,
+    // by components (GlueClasses.h); the components the LP leaves integral keep its counts, and
+    // the integer search runs on the one or few it leaves fractional, over its classes instead
+    // of the whole program's columns (qex_botijo_quadcover: 1 607 columns, one component of 156
+    // classes and 84 rows). Anything but a proven optimum goes to the whole program below.
+    const GlueRelaxation relaxation = relaxationOf(*relaxed, x);
+    const GlueCounts merged = solveGlueClasses(pieces, chords, bands, &relaxation);
+    if (merged.status == MipStatus::Optimal)
+    {
+      pieceSegments = merged.pieceSegments;
+      for (size_t c = 0; c < chords.segments.size(); ++c)
+        if (merged.chordSegments[c] >= 0)
+          chords.segments[c] = merged.chordSegments[c];
+      for (size_t b = 0; bands && b < bands->size(); ++b)
+        (*bands)[b].segments = merged.bandSegments[b];
+      return true;
+    }
   }
   relaxed.reset();
   GlueProgram program(pieces, chords, false, bands);
@@ -662,6 +694,41 @@ bool solveGlueCounts(const GluePieces& pieces,
     return false;
   }
   return readGlueCounts(program, chords, pieceSegments, bands);
+}
+
+GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands)
+{
+  GlueCounts counts;
+  GlueProgram program(pieces, chords, false, bands);
+  if (!program.error.empty())
+    return counts;
+  program.solver->setCliqueModelTuning(true);
+  counts.status = program.solver->solve();
+  if (counts.status != MipStatus::Optimal)
+    return counts;
+  counts.objective = program.solver->objective();
+  Chords solved = chords;
+  std::vector<GlueBand> solvedBands = bands ? *bands : std::vector<GlueBand>{};
+  readGlueCounts(program, solved, counts.pieceSegments, &solvedBands);
+  counts.chordSegments.assign(chords.segments.size(), -1);
+  for (size_t c = 0; c < chords.segments.size(); ++c)
+    if (program.chordColumn[c] >= 0)
+      counts.chordSegments[c] = solved.segments[c];
+  for (const GlueBand& band : solvedBands)
+    counts.bandSegments.push_back(band.segments);
+  return counts;
+}
+
+GlueRelaxation relaxWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands)
+{
+  GlueProgram lp(pieces, chords, false, bands, false);
+  if (!lp.error.empty() || lp.solver->solve() != MipStatus::Optimal)
+    return {};
+  return relaxationOf(lp, lp.solver->solution());
 }
 
 //------------------------------------------------------------------------------

@@ -639,6 +639,8 @@ private:
       return;
     }
     std::vector<int> conflicting;
+    if (options_.glueProgramObserver)
+      options_.glueProgramObserver(pieces_, chords, glueBands_);
     if (!solveGlueCounts(
           pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
     {

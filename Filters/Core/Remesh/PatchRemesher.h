@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ namespace ql
 {
 
 struct FeatureGlue;
+struct GluePieces;
+struct GlueBand;
+struct Chords;
 
 /// How remeshLayout sizes the patches.
 enum class RemeshSizing
@@ -75,6 +79,11 @@ struct RemeshOptions
   /// continued over smooth edges) stay where placed like those on sharp edges; false: they
   /// slide along their curve (vtkQuadLayoutRemesher::PinSmoothCurvePoints).
   bool pinSmoothCurvePoints = false;
+  /// With the glue: called with every count program the remesh solves (its pieces, chords with
+  /// their sized counts, and bands), before it is solved; for tests that check the solve on the
+  /// programs of real meshes (TestFeatureRemesh.cxx). Empty: not called.
+  std::function<void(const GluePieces&, const Chords&, const std::vector<GlueBand>&)>
+    glueProgramObserver;
   /// Progress between the steps of remeshLayout (the smoothing reports nothing inside); a
   /// false from it stops the remesh (OperationAborted).
   ProgressCallback progress;

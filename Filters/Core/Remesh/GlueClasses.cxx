@@ -1,0 +1,463 @@
+#include "Remesh/GlueClasses.h"
+
+#include "Common/UnionFind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+
+namespace ql
+{
+
+namespace
+{
+
+/// The segment and band costs of solveGlueCounts' program (FeatureGlue.cxx's GlueProgram).
+constexpr double chordCost = 1;
+constexpr double bandCost = 0.25;
+constexpr long long unbounded = std::numeric_limits<int>::max();
+
+/// One count of the program: a piece, a chord or a band, with its cost as a function of its
+/// count n (convex, linear between integer breakpoints) and its bounds.
+struct Member
+{
+  enum Kind
+  {
+    Piece,
+    Chord,
+    Band
+  } kind;
+  int index;
+};
+
+/// The entities are numbered pieces, then chords, then bands.
+class GlueEntities
+{
+public:
+  GlueEntities(const GluePieces& pieces, const Chords& chords, const std::vector<GlueBand>* bands)
+    : pieces_(pieces)
+    , chords_(chords)
+    , bands_(bands)
+  {
+    // A curved piece's k fewer segments skip its k cheapest vertices (the program's skip
+    // columns are each 0..1 at their cost; the LP takes the cheapest first).
+    skipSums_.resize(pieces.pieces.size());
+    for (size_t p = 0; p < pieces.pieces.size(); ++p)
+    {
+      const GluePiece& piece = pieces.pieces[p];
+      if (!piece.onCurve || piece.atInputVertices || !piece.curved)
+        continue;
+      std::vector<double> costs = piece.skipCosts;
+      std::sort(costs.begin(), costs.end());
+      skipSums_[p].assign(costs.size() + 1, 0.0);
+      for (size_t k = 0; k < costs.size(); ++k)
+        skipSums_[p][k + 1] = skipSums_[p][k] + costs[k];
+    }
+  }
+
+  int numberOfPieces() const { return static_cast<int>(pieces_.pieces.size()); }
+  int numberOfChords() const { return static_cast<int>(chords_.segments.size()); }
+  int size() const
+  {
+    return numberOfPieces() + numberOfChords() + (bands_ ? static_cast<int>(bands_->size()) : 0);
+  }
+  int chord(int c) const { return numberOfPieces() + c; }
+  int band(int b) const { return numberOfPieces() + numberOfChords() + b; }
+  Member member(int e) const
+  {
+    if (e < numberOfPieces())
+      return { Member::Piece, e };
+    if (e < numberOfPieces() + numberOfChords())
+      return { Member::Chord, e - numberOfPieces() };
+    return { Member::Band, e - numberOfPieces() - numberOfChords() };
+  }
+
+  /// [lower, upper] of an entity's count.
+  std::pair<long long, long long> bounds(int e) const
+  {
+    const Member m = member(e);
+    if (m.kind == Member::Band)
+      return { 3, unbounded };
+    if (m.kind == Member::Chord)
+      return { 1, unbounded };
+    const GluePiece& piece = pieces_.pieces[m.index];
+    const long long edges = static_cast<long long>(piece.halfedges.size());
+    if (piece.atInputVertices)
+      return { edges, edges };
+    if (piece.onCurve && piece.curved)
+      return { std::max(1LL, edges - static_cast<long long>(skipSums_[m.index].size() - 1)),
+        unbounded };
+    return { 1, unbounded };
+  }
+
+  /// The integer counts where an entity's cost changes slope.
+  void breakpoints(int e, std::vector<long long>& out) const
+  {
+    const Member m = member(e);
+    if (m.kind == Member::Chord)
+      out.push_back(chords_.segments[m.index]);
+    else if (m.kind == Member::Band)
+      out.push_back((*bands_)[m.index].wanted);
+    else
+    {
+      const GluePiece& piece = pieces_.pieces[m.index];
+      if (!piece.onCurve || piece.atInputVertices)
+        return;
+      const long long edges = static_cast<long long>(piece.halfedges.size());
+      out.push_back(edges);
+      for (size_t k = 1; k < skipSums_[m.index].size(); ++k)
+        out.push_back(edges - static_cast<long long>(k));
+    }
+  }
+
+  /// An entity's cost at count n (within its bounds).
+  double cost(int e, long long n) const
+  {
+    const Member m = member(e);
+    if (m.kind == Member::Chord)
+      return chordCost * std::abs(double(n - chords_.segments[m.index]));
+    if (m.kind == Member::Band)
+      return bandCost * std::abs(double(n - (*bands_)[m.index].wanted));
+    const GluePiece& piece = pieces_.pieces[m.index];
+    if (!piece.onCurve || piece.atInputVertices)
+      return 0;
+    const long long edges = static_cast<long long>(piece.halfedges.size());
+    if (n >= edges)
+      return GluePiece::segmentCost * double(n - edges);
+    if (!piece.curved)
+      return GluePiece::segmentCost * double(edges - n);
+    return skipSums_[m.index][static_cast<size_t>(edges - n)];
+  }
+
+private:
+  const GluePieces& pieces_;
+  const Chords& chords_;
+  const std::vector<GlueBand>* bands_;
+  std::vector<std::vector<double>> skipSums_;
+};
+
+/// Whether the program has a column for an entity: every piece and band; a chord only when
+/// one of its arcs has pieces.
+std::vector<char> usedEntities(const GlueEntities& entities,
+  const GluePieces& pieces,
+  const Chords& chords)
+{
+  std::vector<char> used(entities.size(), 1);
+  for (int c = 0; c < entities.numberOfChords(); ++c)
+    used[entities.chord(c)] = 0;
+  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+    if (!pieces.ofArc[a].empty() && chords.chordOfArc[a] >= 0)
+      used[entities.chord(chords.chordOfArc[a])] = 1;
+  return used;
+}
+
+/// A sum row: Σ coefficient × count = 0 over entities.
+using SumRow = std::vector<std::pair<int, double>>;
+
+/// A class of counts: its members, bounds and cost.
+struct CountClass
+{
+  std::vector<int> members;
+  long long lower = 1, upper = unbounded;
+  std::vector<long long> breaks; ///< sorted, within [lower, upper], with lower
+};
+
+double classCost(const GlueEntities& entities, const CountClass& k, long long n)
+{
+  double sum = 0;
+  for (const int e : k.members)
+    sum += entities.cost(e, n);
+  return sum;
+}
+
+/// The count of least cost of a class alone (the smallest on ties): at a breakpoint.
+long long cheapestCount(const GlueEntities& entities, const CountClass& k)
+{
+  long long best = k.breaks.front();
+  double bestCost = classCost(entities, k, best);
+  for (const long long n : k.breaks)
+  {
+    const double c = classCost(entities, k, n);
+    if (c < bestCost - 1e-12)
+    {
+      best = n;
+      bestCost = c;
+    }
+  }
+  return best;
+}
+
+/// The program over `component` (classes) and `rows`: a column per class (integer or not), its
+/// cost by an epigraph column t >= the line of each linear piece of the cost (convex, so t is the
+/// cost at the optimum), the sum rows. `value` gets the classes' counts (by class index).
+MipStatus solveClassProgram(const GlueEntities& entities,
+  const std::vector<CountClass>& classes,
+  const std::vector<int>& component,
+  const std::vector<std::vector<std::pair<int, double>>>& rows,
+  bool integer,
+  std::vector<double>& value)
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
+  solver->setThreads(1, true);
+  solver->setTimeLimit(20);
+  solver->setRelativeGap(0);
+  solver->setCliqueModelTuning(true);
+  std::vector<int> columnOfClass(classes.size(), -1);
+  for (const int k : component)
+  {
+    const CountClass& c = classes[k];
+    const int column = solver->addColumn(
+      0, double(c.lower), c.upper >= unbounded ? infinity : double(c.upper), integer);
+    columnOfClass[k] = column;
+    const int t = solver->addColumn(1, 0, infinity, false);
+    // t - slope × n >= cost(b) - slope × b for each linear piece [b, next breakpoint] (and
+    // beyond the last breakpoint when unbounded); a single point: t >= cost(b).
+    for (size_t i = 0; i < c.breaks.size(); ++i)
+    {
+      const long long b = c.breaks[i];
+      const long long next = i + 1 < c.breaks.size() ? c.breaks[i + 1] : c.upper > b ? b + 1 : b;
+      const double at = classCost(entities, c, b);
+      if (next > b)
+      {
+        const double slope = (classCost(entities, c, next) - at) / double(next - b);
+        solver->addRow({ t, column }, { 1, -slope }, at - slope * double(b), infinity);
+      }
+      else if (c.breaks.size() == 1)
+        solver->addRow({ t }, { 1 }, at, infinity);
+    }
+  }
+  for (const auto& row : rows)
+  {
+    std::vector<int> columns;
+    std::vector<double> coefficients;
+    for (const auto& [k, coefficient] : row)
+    {
+      columns.push_back(columnOfClass[k]);
+      coefficients.push_back(coefficient);
+    }
+    solver->addRow(columns, coefficients, 0, 0);
+  }
+  const MipStatus status = solver->solve();
+  if (status != MipStatus::Optimal)
+    return status;
+  const std::vector<double> x = solver->solution();
+  for (const int k : component)
+    value[k] = x[columnOfClass[k]];
+  return status;
+}
+
+bool isIntegral(double x)
+{
+  return std::abs(x - std::round(x)) <= 1e-9; // false for NaN
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+double glueObjective(const GlueCounts& counts,
+  const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands)
+{
+  const GlueEntities entities(pieces, chords, bands);
+  const std::vector<char> used = usedEntities(entities, pieces, chords);
+  double sum = 0;
+  for (int e = 0; e < entities.size(); ++e)
+  {
+    if (!used[e])
+      continue;
+    const Member m = entities.member(e);
+    const int n = m.kind == Member::Piece ? counts.pieceSegments[m.index]
+      : m.kind == Member::Chord           ? counts.chordSegments[m.index]
+                                          : counts.bandSegments[m.index];
+    sum += entities.cost(e, n);
+  }
+  return sum;
+}
+
+//------------------------------------------------------------------------------
+GlueCounts solveGlueClasses(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands,
+  const GlueRelaxation* relaxed)
+{
+  GlueCounts result;
+  const GlueEntities entities(pieces, chords, bands);
+  const int n = entities.size();
+  const std::vector<char> used = usedEntities(entities, pieces, chords);
+  // The sum rows: chord - Σ its arc's pieces, band - Σ each rim's pieces. One piece: merged.
+  std::vector<SumRow> sums;
+  UnionFind merged(n);
+  const auto addSum = [&](int whole, const std::vector<std::pair<int, bool>>& parts)
+  {
+    if (parts.size() == 1)
+    {
+      merged.unite(whole, parts.front().first);
+      return;
+    }
+    SumRow row{ { whole, 1.0 } };
+    for (const auto& [piece, forward] : parts)
+    {
+      (void)forward;
+      row.push_back({ piece, -1.0 });
+    }
+    sums.push_back(std::move(row));
+  };
+  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+  {
+    if (pieces.ofArc[a].empty())
+      continue;
+    if (chords.chordOfArc[a] < 0)
+      return result; // Failed: the whole program reports the arc
+    addSum(entities.chord(chords.chordOfArc[a]), pieces.ofArc[a]);
+  }
+  for (size_t b = 0; bands && b < bands->size(); ++b)
+    for (const int loop : (*bands)[b].loops)
+      addSum(entities.band(static_cast<int>(b)), pieces.ofLoop[loop]);
+
+  // The classes: members, bounds (the tightest), breakpoints.
+  std::vector<int> classOf;
+  merged.label(classOf);
+  int numberOfClasses = 0;
+  for (int e = 0; e < n; ++e)
+    numberOfClasses = std::max(numberOfClasses, classOf[e] + 1);
+  std::vector<CountClass> classes(numberOfClasses);
+  for (int e = 0; e < n; ++e)
+  {
+    if (!used[e])
+      continue;
+    CountClass& k = classes[classOf[e]];
+    k.members.push_back(e);
+    const auto [lower, upper] = entities.bounds(e);
+    k.lower = std::max(k.lower, lower);
+    k.upper = std::min(k.upper, upper);
+    entities.breakpoints(e, k.breaks);
+  }
+  for (CountClass& k : classes)
+  {
+    if (k.members.empty())
+      continue;
+    if (k.lower > k.upper)
+    {
+      result.status = MipStatus::Infeasible;
+      return result;
+    }
+    k.breaks.push_back(k.lower);
+    std::sort(k.breaks.begin(), k.breaks.end());
+    k.breaks.erase(std::unique(k.breaks.begin(), k.breaks.end()), k.breaks.end());
+    k.breaks.erase(
+      std::remove_if(
+        k.breaks.begin(), k.breaks.end(), [&](long long b) { return b < k.lower || b > k.upper; }),
+      k.breaks.end());
+  }
+
+  // The rows over classes (coefficients of one class added up), and their components.
+  std::vector<std::vector<std::pair<int, double>>> rows;
+  UnionFind linked(numberOfClasses);
+  for (const SumRow& sum : sums)
+  {
+    std::map<int, double> byClass;
+    for (const auto& [e, coefficient] : sum)
+      byClass[classOf[e]] += coefficient;
+    std::vector<std::pair<int, double>> row;
+    for (const auto& [k, coefficient] : byClass)
+      if (coefficient != 0)
+        row.push_back({ k, coefficient });
+    if (row.empty())
+      continue;
+    for (const auto& [k, coefficient] : row)
+      linked.unite(row.front().first, k);
+    rows.push_back(std::move(row));
+  }
+  std::vector<int> componentOf;
+  const int numberOfComponents = linked.label(componentOf);
+  std::vector<std::vector<int>> members(numberOfComponents);
+  for (int k = 0; k < numberOfClasses; ++k)
+    if (!classes[k].members.empty())
+      members[componentOf[k]].push_back(k);
+  std::vector<std::vector<int>> rowsOf(numberOfComponents);
+  for (size_t r = 0; r < rows.size(); ++r)
+    rowsOf[componentOf[rows[r].front().first]].push_back(static_cast<int>(r));
+
+  // Given the whole program's LP optimum, each class takes its count there (its members agree:
+  // the LP holds the same equalities); else classes in no row take their cheapest count, and the
+  // rest one LP over all of them (separable by components). Then an integer program for each
+  // component left fractional.
+  std::vector<double> value(numberOfClasses, 0.0);
+  if (relaxed)
+  {
+    const auto relaxedOf = [&](int e)
+    {
+      const Member m = entities.member(e);
+      const std::vector<double>& values = m.kind == Member::Piece ? relaxed->pieces
+        : m.kind == Member::Chord                                 ? relaxed->chords
+                                                                  : relaxed->bands;
+      return size_t(m.index) < values.size() ? values[m.index]
+                                             : std::numeric_limits<double>::quiet_NaN();
+    };
+    for (int k = 0; k < numberOfClasses; ++k)
+    {
+      if (classes[k].members.empty())
+        continue;
+      value[k] = relaxedOf(classes[k].members.front());
+      for (const int e : classes[k].members)
+        if (!(std::abs(relaxedOf(e) - value[k]) <= 1e-9))
+          value[k] = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  else
+  {
+    std::vector<int> inRows;
+    for (int c = 0; c < numberOfComponents; ++c)
+      if (rowsOf[c].empty())
+        for (const int k : members[c])
+          value[k] = double(cheapestCount(entities, classes[k]));
+      else
+        inRows.insert(inRows.end(), members[c].begin(), members[c].end());
+    result.status = inRows.empty()
+      ? MipStatus::Optimal
+      : solveClassProgram(entities, classes, inRows, rows, false, value);
+    if (result.status != MipStatus::Optimal)
+      return result;
+  }
+  result.status = MipStatus::Optimal;
+  for (int c = 0; c < numberOfComponents; ++c)
+  {
+    if (std::all_of(
+          members[c].begin(), members[c].end(), [&](int k) { return isIntegral(value[k]); }))
+      continue;
+    if (rowsOf[c].empty())
+    {
+      for (const int k : members[c])
+        value[k] = double(cheapestCount(entities, classes[k]));
+      continue;
+    }
+    std::vector<std::vector<std::pair<int, double>>> componentRows;
+    for (const int r : rowsOf[c])
+      componentRows.push_back(rows[r]);
+    result.status = solveClassProgram(entities, classes, members[c], componentRows, true, value);
+    if (result.status != MipStatus::Optimal)
+      return result;
+  }
+
+  result.pieceSegments.assign(pieces.pieces.size(), 0);
+  result.chordSegments.assign(chords.segments.size(), -1);
+  result.bandSegments.assign(bands ? bands->size() : 0, 0);
+  for (int e = 0; e < n; ++e)
+  {
+    if (!used[e])
+      continue;
+    const int count = static_cast<int>(std::llround(value[classOf[e]]));
+    const Member m = entities.member(e);
+    (m.kind == Member::Piece      ? result.pieceSegments
+        : m.kind == Member::Chord ? result.chordSegments
+                                  : result.bandSegments)[m.index] = count;
+  }
+  result.objective = glueObjective(result, pieces, chords, bands);
+  return result;
+}
+
+} // namespace ql

@@ -1,0 +1,74 @@
+#ifndef QL_GLUE_CLASSES_H
+#define QL_GLUE_CLASSES_H
+
+#include "Matching/MipSolver.h"
+#include "Remesh/ChordSizing.h"
+#include "Remesh/FeatureGlue.h"
+
+#include <vector>
+
+namespace ql
+{
+
+/// The counts of solveGlueCounts' program (FeatureGlue.h), per piece, chord and band.
+struct GlueCounts
+{
+  MipStatus status = MipStatus::Failed;
+  double objective = 0; ///< the program's: Σ chords |n_c - wanted| + Σ piece costs + bands'
+  std::vector<int> pieceSegments; ///< per piece
+  std::vector<int> chordSegments; ///< per chord; -1 for a chord on no arc with pieces
+  std::vector<int> bandSegments;  ///< per band
+};
+
+/// An LP optimum of the whole program: per piece, chord (NaN where it has no column), band.
+struct GlueRelaxation
+{
+  std::vector<double> pieces, chords, bands;
+};
+
+/// The program's objective at the counts of `counts` (status ignored): Σ chords |n_c - wanted|
+/// + Σ curve pieces their cost (GluePiece: 2 per segment above the edge count, below it 2 or
+/// on a curved piece the cheapest skips) + Σ bands 0.25 |n_around - wanted|. Cost: O(pieces +
+/// skips).
+double glueObjective(const GlueCounts& counts,
+  const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands);
+
+/// The same integer program as solveGlueCounts' (the same optimum), smaller: an arc of one
+/// piece (or a band's rim of one) makes its chord's count and the piece's one count, so the
+/// counts are merged into classes by those equalities; each class has one convex piecewise
+/// linear cost, the sum of its members' (integer breakpoints). What is left are the rows of the
+/// arcs and rims of two or more pieces; the classes they link make independent components.
+/// With `relaxed` (the whole program's LP optimum) each class starts at its count there, else
+/// at its own: a class in no row at its cheapest count (the smallest on ties), the rest by one
+/// LP over the classes (epigraph rows per linear piece of a class's cost). A component left
+/// integral keeps those counts (the LP restricted to a component is that component's LP, so an
+/// integral optimum there is the integer one); each other component is one small integer
+/// program (CBC), over its classes instead of the whole program's columns: qex_botijo_quadcover
+/// 1 607 columns and 1 098 rows, one fractional component of 156 classes and 84 sum rows. Where
+/// the optimum is not unique the counts may differ from the whole program's. Status Optimal when
+/// every component is, else that of the first that is not (the caller then solves the whole
+/// program). Cost: O(pieces + arcs + skips) plus the programs.
+GlueCounts solveGlueClasses(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands,
+  const GlueRelaxation* relaxed = nullptr);
+
+/// (Defined in FeatureGlue.cxx, with the whole program.) solveGlueCounts' whole program as one
+/// CBC search (what it solves when solveGlueClasses does
+/// not end optimal): for tests, which compare the two optima. Status Optimal with the counts and
+/// the objective CBC reports, else the status alone.
+GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands);
+
+/// (FeatureGlue.cxx.) The LP relaxation of solveGlueCounts' whole program (Clp): its optimum, for
+/// tests (empty vectors when it has none).
+GlueRelaxation relaxWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands);
+
+} // namespace ql
+
+#endif
