@@ -155,6 +155,7 @@ public:
   void setCliqueModelTuning(bool on) override { cliqueTuning_ = on; }
   void setPreprocessing(bool on) override { preprocess_ = on; }
   void setRootOnly(int cutPasses) override { rootCutPasses_ = cutPasses; }
+  void setPlainSearch(bool on) override { plain_ = on; }
 
   //----------------------------------------------------------------------------------------------
   MipStatus solve() override
@@ -166,6 +167,10 @@ public:
     if (std::find(integer_.begin(), integer_.end(), 1) == integer_.end())
     {
       return solveLinearProgram();
+    }
+    if (plain_)
+    {
+      return solvePlain();
     }
     OsiClpSolverInterface solver;
     load(solver);
@@ -236,6 +241,50 @@ public:
     CbcMain1(static_cast<int>(arguments.size()), arguments.data(), model, attachMonitor, data);
     currentMonitor = nullptr;
 
+    return readModel(model);
+  }
+
+  std::vector<double> solution() const override { return solution_; }
+  double objective() const override { return objective_; }
+  double bestBound() const override { return bound_; }
+
+private:
+  //----------------------------------------------------------------------------------------------
+  /// setPlainSearch: CbcModel's own branch and bound from the LP's optimum, nothing added (on
+  /// the glue's merged components 1.5-3x less than CbcMain1 with its cut generators: suzanne_
+  /// subdiv_f2000_s0 29 -> 9 ms, qex_botijo_miq 11 -> 3 ms, loaded; the same optima).
+  MipStatus solvePlain()
+  {
+    OsiClpSolverInterface solver;
+    load(solver);
+    solver.messageHandler()->setLogLevel(0);
+    solver.initialSolve();
+    if (solver.isProvenPrimalInfeasible())
+    {
+      return MipStatus::Infeasible;
+    }
+    if (!solver.isProvenOptimal())
+    {
+      return MipStatus::Failed;
+    }
+    CbcModel model(solver);
+    model.setLogLevel(0);
+    model.messageHandler()->setLogLevel(0);
+    model.solver()->messageHandler()->setLogLevel(0);
+    model.setMaximumSeconds(timeLimit_);
+    if (nodeLimit_ > 0)
+    {
+      model.setMaximumNodes(
+        static_cast<int>(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max())));
+    }
+    model.setAllowableFractionGap(gap_);
+    model.branchAndBound();
+    return readModel(model);
+  }
+
+  /// The status and solution of a finished search.
+  MipStatus readModel(CbcModel& model)
+  {
     const int numberOfColumns = static_cast<int>(cost_.size());
     const double* best = model.bestSolution();
     if (best != nullptr)
@@ -259,11 +308,6 @@ public:
     return best != nullptr ? MipStatus::Feasible : MipStatus::NoSolution;
   }
 
-  std::vector<double> solution() const override { return solution_; }
-  double objective() const override { return objective_; }
-  double bestBound() const override { return bound_; }
-
-private:
   //----------------------------------------------------------------------------------------------
   /// No integer column: the LP alone, by Clp's dual simplex after its presolve, as CbcMain1
   /// runs it too (OsiClpSolverInterface::initialSolve), without CBC's copies of the model and
@@ -364,6 +408,7 @@ private:
   bool cliqueTuning_ = false;
   bool preprocess_ = false;
   int rootCutPasses_ = 0;
+  bool plain_ = false;
   std::vector<double> solution_;
   double objective_ = std::numeric_limits<double>::infinity();
   double bound_ = -std::numeric_limits<double>::infinity();

@@ -67,6 +67,12 @@ public:
   /// search instead, at its next node, cut pass or heuristic pass. Needs a monitor that stops at
   /// the deadline; the preprocessing itself is not interruptible.
   virtual void setPreprocessing(bool on) = 0;
+  /// CBC's branch and bound alone (CbcModel::branchAndBound on the LP's optimum: no CbcMain1
+  /// driver, no cut generators, no heuristics, strong branching as CBC's default), for small
+  /// programs where the driver's setup and its cut passes cost more than the search (the glue's
+  /// merged components, GlueClasses.h). The MIP start, the monitor, the preprocessing, the
+  /// threads and setRootOnly do not apply to it; the time and node limits and the gap do.
+  virtual void setPlainSearch(bool on) = 0;
   /// > 0: the root only, its cut loop capped at this many passes, then the root's heuristics and
   /// no branching (Feasible or NoSolution unless the root closes the gap); 0: the whole search.
   virtual void setRootOnly(int cutPasses) = 0;

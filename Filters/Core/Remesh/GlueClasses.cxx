@@ -204,7 +204,7 @@ MipStatus solveClassProgram(const GlueEntities& entities,
   solver->setThreads(1, true);
   solver->setTimeLimit(20);
   solver->setRelativeGap(0);
-  solver->setCliqueModelTuning(true);
+  solver->setPlainSearch(true);
   std::vector<int> columnOfClass(classes.size(), -1);
   for (const int k : component)
   {

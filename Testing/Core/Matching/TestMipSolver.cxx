@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -55,4 +56,33 @@ TEST(MipSolver, InfeasibleLinearProgramIsReportedInfeasible)
   solver->addRow({ x }, { 1 }, 2, infinity); // x >= 2 but x <= 1
   EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
   EXPECT_TRUE(solver->solution().empty());
+}
+
+TEST(MipSolver, PlainSearchGivesTheIntegerOptimum)
+{
+  // CbcModel's branch and bound alone (setPlainSearch): the same integer optimum.
+  const std::unique_ptr<ql::MipSolver> solver = twoRowProgram(true);
+  solver->setPlainSearch(true);
+  ASSERT_EQ(solver->solve(), ql::MipStatus::Optimal);
+  const std::vector<double> x = solver->solution();
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0] + x[1], 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(x[0] - 0.5), 0.5, 1e-9); // 0 or 1
+  EXPECT_NEAR(solver->objective(), -1.0, 1e-9);
+}
+
+TEST(MipSolver, PlainSearchReportsInfeasiblePrograms)
+{
+  // Infeasible by integrality alone (2x = 1), and with an infeasible LP (x >= 2, x <= 1).
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  solver->setPlainSearch(true);
+  int x = solver->addColumn(1, 0, 5, true);
+  solver->addRow({ x }, { 2 }, 1, 1);
+  EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
+  solver = ql::makeCbcMipSolver();
+  solver->setPlainSearch(true);
+  x = solver->addColumn(1, 0, 1, true);
+  solver->addRow({ x }, { 1 }, 2, infinity);
+  EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
 }
