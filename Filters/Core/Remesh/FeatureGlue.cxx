@@ -641,7 +641,8 @@ bool solveGlueCounts(const GluePieces& pieces,
     why = relaxed->error;
     return false;
   }
-  if (relaxed->solver->solve() == MipStatus::Optimal)
+  const MipStatus relaxedStatus = relaxed->solver->solve();
+  if (relaxedStatus == MipStatus::Optimal)
   {
     const std::vector<double> x = relaxed->solver->solution();
     const auto integral = [&](const std::vector<int>& columns)
@@ -676,9 +677,11 @@ bool solveGlueCounts(const GluePieces& pieces,
   GlueProgram program(pieces, chords, false, bands);
   // Without probing, Gomory cuts and CBC's primal heuristics: on the small fractional programs
   // they cost more than they find (fandisk_like_f8000 0.22 -> 0.13 CPU s, suzanne_subdiv_f500
-  // 0.093 -> 0.062, qex_botijo_miq 0.070 -> 0.044; same counts).
+  // 0.093 -> 0.062, qex_botijo_miq 0.070 -> 0.044; same counts). An infeasible LP makes the
+  // integer program infeasible: not searched again (qex_botijo_quadcover's first cut, 7-17 ms).
   program.solver->setCliqueModelTuning(true);
-  const MipStatus status = program.solver->solve();
+  const MipStatus status =
+    relaxedStatus == MipStatus::Infeasible ? relaxedStatus : program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
     std::vector<int> conflicting;
