@@ -14,13 +14,15 @@ namespace ql
 namespace
 {
 
-/// The segment and band costs of solveGlueCounts' program (FeatureGlue.cxx's GlueProgram).
+/// The chord and band costs per segment off their wanted count in solveGlueCounts' program
+/// (FeatureGlue.cxx's GlueProgram, whose literals they must match; the real-mesh test
+/// GlueClassesSolveTheWholeCountProgram compares the two optima).
 constexpr double chordCost = 1;
 constexpr double bandCost = 0.25;
 constexpr long long unbounded = std::numeric_limits<int>::max();
 
-/// One count of the program: a piece, a chord or a band, with its cost as a function of its
-/// count n (convex, linear between integer breakpoints) and its bounds.
+/// One count of the program: a piece, a chord or a band (GlueEntities gives its bounds and its
+/// cost as a function of the count, convex and linear between integer breakpoints).
 struct Member
 {
   enum Kind

@@ -56,9 +56,9 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   const GlueRelaxation* relaxed = nullptr);
 
 /// (Defined in FeatureGlue.cxx, with the whole program.) solveGlueCounts' whole program as one
-/// CBC search (what it solves when solveGlueClasses does
-/// not end optimal): for tests, which compare the two optima. Status Optimal with the counts and
-/// the objective CBC reports, else the status alone.
+/// CBC search (what it solves when solveGlueClasses does not end optimal): for tests, which
+/// compare the two optima. Status Optimal with the counts and the objective CBC reports, else
+/// the status alone.
 GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands);
