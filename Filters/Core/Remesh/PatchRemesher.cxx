@@ -654,6 +654,8 @@ private:
         chords.segments[c] = 1;
     }
     std::vector<int> conflicting;
+    if (options_.glueProgramObserver)
+      options_.glueProgramObserver(pieces_, chords, glueBands_);
     if (!solveGlueCounts(
           pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
     {
