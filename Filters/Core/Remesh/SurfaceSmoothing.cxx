@@ -206,7 +206,8 @@ public:
     h_ = meanEdgeLength();
     stillMove_ = 0.1 * options_.convergence * h_;
     colourPoints();
-    sweep(options_.sweeps, result);
+    const int stalledAt = sweep(options_.sweeps, result, true);
+    bool resumed = false;
     // The global steps come after the local sweeps and are taken only where they make the
     // spread of the smoothed mesh smaller, so they never make it worse than the local sweeps
     // alone; a refused step would be refused again (same positions, same solve), so a cycle
@@ -216,6 +217,16 @@ public:
       int taken = 0;
       while (taken < options_.globalSteps && relaxGlobally(result))
         ++taken;
+      if (taken == 0 && stalledAt > 0 && !resumed)
+      {
+        // The global steps stopped with the stalled sweeps' count unused: the sweeps go on, to
+        // their count, and the cycles start again after them (stopping there instead took
+        // torus_f30000_s0's glued remesh from area p99 / p1 11.6 to 15.6).
+        sweep(options_.sweeps - stalledAt, result);
+        resumed = true;
+        cycle = -1;
+        continue;
+      }
       if (taken == 0 || options_.polishSweeps <= 0)
         break;
       // Local sweeps repair what the global steps left below acceptedQuality, kept only if
@@ -269,12 +280,16 @@ private:
 
   /// Up to `count` Gauss-Seidel sweeps over the moving points. Only points whose star changed
   /// since their last try are tried again: after the first sweeps most of a Coons-filled patch
-  /// is still, and the work goes where points still move.
-  void sweep(int count, SmoothingResult& result)
+  /// is still, and the work goes where points still move. With `untilStalled` they also stop
+  /// when they stall (SmoothingOptions::stallSweeps): then the number of sweeps done, else 0.
+  int sweep(int count, SmoothingResult& result, bool untilStalled = false)
   {
     const double tolerance = options_.convergence * h_;
     std::vector<char> active(roles_.size(), 1), next(roles_.size(), 0);
     std::vector<int> batch;
+    const int stallSweeps = untilStalled ? options_.stallSweeps : 0;
+    Progress reference = stallSweeps > 0 ? progress() : Progress{};
+    int stalled = 0;
     for (int pass = 0; pass < count; ++pass)
     {
       const Bounds bounds = currentBounds();
@@ -293,7 +308,19 @@ private:
       active.swap(next);
       if (tried == 0 || std::find(active.begin(), active.end(), 1) == active.end())
         break;
+      if (stallSweeps > 0)
+      {
+        const Progress now = progress();
+        if (now.improves(reference, options_.stallImprovement))
+        {
+          reference = now;
+          stalled = 0;
+        }
+        else if (++stalled >= stallSweeps)
+          return pass + 1;
+      }
     }
+    return 0;
   }
 
   Bounds currentBounds() const
@@ -342,6 +369,31 @@ private:
     return result;
   }
 
+  /// What the sweeps are judged by when they stop early: the spread, the worst element and how
+  /// many elements are below acceptedQuality.
+  struct Progress
+  {
+    SpreadFigures spread;
+    double worst = 0;
+    long long poor = 0;
+    bool improves(const Progress& reference, double tolerance) const
+    {
+      return spread.area < (1 - tolerance) * reference.spread.area ||
+        spread.aspectRatio < (1 - tolerance) * reference.spread.aspectRatio ||
+        worst > reference.worst || poor < reference.poor;
+    }
+  };
+
+  Progress progress() const
+  {
+    Progress now;
+    now.spread = spread(cached_);
+    now.worst = worstQuality();
+    for (const Figures& f : cached_)
+      now.poor += f.quality < options_.acceptedQuality ? 1 : 0;
+    return now;
+  }
+
   /// Where v may move in a global step: in its tangent plane (interior), along its line's
   /// halfedge (boundary loop or feature curve), or not at all.
   TangentFrame frameOf(int v) const
@@ -376,15 +428,19 @@ private:
   /// fail the guard (below max(globalAcceptedQuality, the mesh's worst) without getting better),
   /// their corners are held where they were and the move fades in over `ramp` rings of points
   /// around them; the held set grows until no element fails (a few rounds), at the fractions
-  /// 1, 1/2 and 1/4 of the way. The step is then taken unless it makes the area p99 / p1 or the
-  /// aspect-ratio p99 of the mesh worse. Returns whether a step was taken.
+  /// 1, 1/2 and 1/4 of the way, starting at the fraction of the last step taken: where the
+  /// larger ones failed once they mostly fail again (cylinder_f1500_s0's uncut remesh: all eight
+  /// steps taken at 1/4, each after eight rounds that failed at 1 and 1/2, and three refused
+  /// after twelve; starting at the last fraction, the same output, its remesh's CPU time per
+  /// 100 k quads 2.12 -> 1.99 s). The step is then taken unless it makes the area p99 / p1 or
+  /// the aspect-ratio p99 of the mesh worse. Returns whether a step was taken.
   bool relaxGlobally(SmoothingResult& result)
   {
     constexpr int rounds = 4;
     GlobalTrial trial = startGlobalStep();
     const double quality = std::max(options_.globalAcceptedQuality, worstQuality());
     const SpreadFigures before = spread(cached_);
-    for (double fraction = 1; fraction >= 0.25; fraction /= 2)
+    for (double fraction = startFraction_; fraction >= 0.25; fraction /= 2)
     {
       trial.held.clear();
       for (int round = 0; round < rounds; ++round)
@@ -398,6 +454,7 @@ private:
         {
           cached_.swap(trial.figures);
           result.moves += moving;
+          startFraction_ = fraction;
           return true;
         }
         if (passes || moving == 0)
@@ -455,7 +512,8 @@ private:
       std::vector<TangentFrame> frames(n);
       for (int v = 0; v < n; ++v)
         frames[v] = frameOf(v);
-      trial.goal = relaxer_.relax(mesh_.points, edges_, frames, options_.globalDamping);
+      trial.goal = relaxer_.relax(
+        mesh_.points, edges_, frames, options_.globalDamping, options_.globalTolerance);
       trial.fixed.resize(n);
       for (int v = 0; v < n; ++v)
         trial.fixed[v] = frames[v].directions == 0 ? 1 : 0;
@@ -1054,9 +1112,10 @@ private:
   {
     std::vector<int> first, points; ///< CSR: the edge neighbours of every point
   } neighbours_;
-  double meanArea_ = 0;  ///< Ā: the mean element area, the size every element aims at
-  double h_ = 0;         ///< the mean edge length
-  double stillMove_ = 0; ///< moves shorter than this are not made: a tenth of the tolerance
+  double meanArea_ = 0;      ///< Ā: the mean element area, the size every element aims at
+  double h_ = 0;             ///< the mean edge length
+  double stillMove_ = 0;     ///< moves shorter than this are not made: a tenth of the tolerance
+  double startFraction_ = 1; ///< where a global step starts: where the last one was taken
 };
 } // namespace
 

@@ -37,6 +37,17 @@ struct SmoothingOptions
   /// A point is tried again only after a point of its faces moved more than this × the mean
   /// edge length; the sweeps stop when none did.
   double convergence = 1e-2;
+  /// The first sweeps stop early once `stallSweeps` sweeps in a row have not made the spread
+  /// (area p99 / p1, aspect-ratio p99) `stallImprovement` smaller (relative) since the last
+  /// sweep that did, nor raised the worst scaled Jacobian, nor repaired an element below
+  /// acceptedQuality; the global steps take over from there. The local moves shrink a tapered
+  /// chord's spread only a few per cent a sweep, where one global step does most of it
+  /// (torus_f2000_s0: 30 sweeps took area p99 / p1 from 133 to 27.6, the first global step then
+  /// to 11.0). Where a cycle of global steps takes none, the sweeps go on to `sweeps` and the
+  /// cycles start again: what the global steps cannot do is left to the sweeps as before. 0:
+  /// the count alone.
+  int stallSweeps = 1;
+  double stallImprovement = 0.05;
   /// A refused move next to an inverted element also tries the parallelogram corner of each
   /// incident quad (SurfaceSmoothing.cxx, repairMove): the smoothing goal does not untangle the
   /// sheared grid of a patch mapped across a removed singularity pair (cylinder_f1500 with
@@ -54,6 +65,12 @@ struct SmoothingOptions
   /// (0.01 and 0.003, farther, are refused more often: on torus_f30000 the area p99 / p1 ends
   /// at 30 and 49 against 14.6.)
   double globalDamping = 0.1;
+  /// Their solves stop at a residual of this × the right-hand side's (TangentRelaxer::relax):
+  /// 1e-3 against 1e-4 took quadwild_joint_fine's uncut solves from 42.5 to 32.4 conjugate-
+  /// gradient iterations, with the same figures (area p99 / p1 5.920, aspect p99 1.862 against
+  /// 1.863): the steps are held back and judged by figures that the last digits of a
+  /// displacement do not change.
+  double globalTolerance = 1e-3;
   /// Local sweeps after the global steps (when one was taken), kept only if they do not widen
   /// the spread (area p99 / p1, aspect-ratio p99) again.
   int polishSweeps = 10;

@@ -258,10 +258,36 @@ struct SolverVectors
   Eigen::VectorXd d, r, z, p, q, inverseDiagonal;
 };
 
+/// d += αp, r -= αq, z = M⁻¹r in one pass (elementwise: the same values as three). The vectors
+/// are distinct, and saying so lets the compiler use packed arithmetic (scalar, this loop was
+/// the largest part of the solve's time outside the products in a profile of
+/// quadwild_joint_fine); each element is the same operations in the same order either way, so
+/// the values are the same.
+void updateIterate(double alpha,
+  int unknowns,
+  const double* __restrict p,
+  const double* __restrict q,
+  const double* __restrict inverseDiagonal,
+  double* __restrict d,
+  double* __restrict r,
+  double* __restrict z)
+{
+  for (int u = 0; u < unknowns; ++u)
+  {
+    d[u] += alpha * p[u];
+    r[u] -= alpha * q[u];
+    z[u] = inverseDiagonal[u] * r[u];
+  }
+}
+
 /// Conjugate gradients on `system`, preconditioned by the diagonal, from d = 0, to a residual of
-/// 1e-4 of the right-hand side's: far below a visible fraction of an element. The products on
-/// the `parts` threads of `pool`, each owning a contiguous range of points. The solution in v.d.
-void conjugateGradients(const TangentSystem& system, WorkerPool& pool, int parts, SolverVectors& v)
+/// `tolerance` × the right-hand side's (TangentRelaxer::relax). The products on the `parts`
+/// threads of `pool`, each owning a contiguous range of points. The solution in v.d.
+void conjugateGradients(const TangentSystem& system,
+  WorkerPool& pool,
+  int parts,
+  double tolerance,
+  SolverVectors& v)
 {
   const int unknowns = system.unknowns();
   const auto multiply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y)
@@ -276,18 +302,13 @@ void conjugateGradients(const TangentSystem& system, WorkerPool& pool, int parts
   z = inverseDiagonal.cwiseProduct(r);
   p = z;
   double rz = r.dot(z);
-  const double stop = 1e-8 * rhs.squaredNorm();
+  const double stop = tolerance * tolerance * rhs.squaredNorm();
   for (int iteration = 0; iteration < 500 && r.squaredNorm() > stop; ++iteration)
   {
     multiply(p, q);
     const double alpha = rz / p.dot(q);
-    // d += αp, r -= αq, z = M⁻¹r in one pass (elementwise: the same values as three).
-    for (int u = 0; u < unknowns; ++u)
-    {
-      d[u] += alpha * p[u];
-      r[u] -= alpha * q[u];
-      z[u] = inverseDiagonal[u] * r[u];
-    }
+    updateIterate(
+      alpha, unknowns, p.data(), q.data(), inverseDiagonal.data(), d.data(), r.data(), z.data());
     const double next = r.dot(z);
     p = z + (next / rz) * p;
     rz = next;
@@ -345,7 +366,8 @@ TangentRelaxer::~TangentRelaxer() = default;
 std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
   const std::vector<std::pair<int, int>>& edges,
   const std::vector<TangentFrame>& frames,
-  double damping)
+  double damping,
+  double tolerance)
 {
   QL_ASSERT(frames.size() == points.size(), "one tangent frame per point expected");
   QL_ASSERT(damping > 0, "the damping must be positive");
@@ -356,7 +378,7 @@ std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
     return result;
   // Below a few thousand points a thread costs more than it saves.
   const int parts = points.size() >= 4096 ? workspace_->threads : 1;
-  conjugateGradients(system, workspace_->poolFor(parts), parts, workspace_->vectors);
+  conjugateGradients(system, workspace_->poolFor(parts), parts, tolerance, workspace_->vectors);
   const Eigen::VectorXd& d = workspace_->vectors.d;
   for (size_t i = 0; i < points.size(); ++i)
     for (int a = 0; a < frames[i].directions; ++a)

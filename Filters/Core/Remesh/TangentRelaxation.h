@@ -62,10 +62,14 @@ public:
   TangentRelaxer(const TangentRelaxer&) = delete;
   TangentRelaxer& operator=(const TangentRelaxer&) = delete;
 
+  /// `tolerance`: the solve stops at a residual of this × the right-hand side's. 1e-4 (the
+  /// default, relaxInTangentPlanes') is far below a visible fraction of an element; the
+  /// smoothing's global steps ask for less (SmoothingOptions::globalTolerance).
   std::vector<Vec3> relax(const std::vector<Vec3>& points,
     const std::vector<std::pair<int, int>>& edges,
     const std::vector<TangentFrame>& frames,
-    double damping);
+    double damping,
+    double tolerance = 1e-4);
 
 private:
   struct Workspace;

@@ -1,6 +1,7 @@
 // The whole-mesh smoothing on the input surface (DESIGN §7): the same result on one thread as
-// on two (the moves of one colour are independent), a still mesh stops after one sweep, and the
-// aspect-ratio and area guards hold back moves that a free smoothing makes.
+// on two (the moves of one colour are independent), a still mesh stops after one sweep, the
+// aspect-ratio and area guards hold back moves that a free smoothing makes, and sweeps that
+// stall hand over to the global steps, or go on to their count where those take none.
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "Remesh/SurfaceSmoothing.h"
@@ -141,4 +142,39 @@ TEST(SurfaceSmoothing, AspectAndAreaGuardsHoldMovesBack)
   options.acceptedAreaDeviation = 1e9;
   const ql::SmoothingResult unheld = smooth(unguarded, options);
   EXPECT_GT(held.rejectedMoves, unheld.rejectedMoves) << "the guards refused moves";
+}
+
+TEST(SurfaceSmoothing, StalledSweepsGoOnWhereNoGlobalStepIsTaken)
+{
+  // Where every global step is refused (none may leave an element below a scaled Jacobian of
+  // 1.01 worse than it was), nothing takes over from sweeps that stall: they go on to their
+  // count (the tolerance 0 keeps every moving point's star active, so only the count stops
+  // them).
+  ql::SmoothingOptions options;
+  options.sweeps = 40;
+  options.convergence = 0;
+  options.globalAcceptedQuality = 1.01;
+  SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
+  const ql::SmoothingResult a = smooth(stalling, options);
+  options.stallSweeps = 0;
+  const ql::SmoothingResult b = smooth(counting, options);
+  EXPECT_EQ(b.sweeps, options.sweeps);
+  EXPECT_EQ(a.sweeps, options.sweeps);
+  // Every point active either way: the stalled sweeps and the rest are the sweeps of the count.
+  EXPECT_EQ(a.moves, b.moves);
+  for (size_t v = 0; v < stalling.mesh.points.size(); ++v)
+    ASSERT_EQ(stalling.mesh.points[v], counting.mesh.points[v]) << "point " << v;
+}
+
+TEST(SurfaceSmoothing, StalledSweepsHandOverToTheGlobalSteps)
+{
+  // The jittered cube's sweeps stall long before 60 (a few per cent a sweep); with the global
+  // steps taking over, fewer sweeps are done than without the stall test.
+  ql::SmoothingOptions options;
+  options.sweeps = 60;
+  SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
+  const ql::SmoothingResult a = smooth(stalling, options);
+  options.stallSweeps = 0;
+  const ql::SmoothingResult b = smooth(counting, options);
+  EXPECT_LT(a.sweeps, b.sweeps);
 }
