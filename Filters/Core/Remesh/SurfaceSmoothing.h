@@ -44,9 +44,14 @@ struct SmoothingOptions
   /// chord's spread only a few per cent a sweep, where one global step does most of it
   /// (torus_f2000_s0: 30 sweeps took area p99 / p1 from 133 to 27.6, the first global step then
   /// to 11.0). Where a cycle of global steps takes none, the sweeps go on to `sweeps` and the
-  /// cycles start again: what the global steps cannot do is left to the sweeps as before. 0:
-  /// the count alone.
-  int stallSweeps = 1;
+  /// cycles start again: what the global steps cannot do is left to the sweeps as before. 0 (the
+  /// default): the count alone. At 1 (and 5 %) the default path's 28 meshes met their bounds as
+  /// before (torus_f2000_s0's area p99 / p1 9.79 -> 9.45, the largest change within a bound
+  /// osd_catmark_pawn's 6.67 -> 7.01 of 12.6) and the smoothing's CPU time fell up to a third
+  /// (torus_f2000_s3, cylinder_f1500_s0 uncut), but `run --remove-singularity-pairs` refused
+  /// every removal on suzanne_noeyes_f2000_s0: its remesh without removal, which the removals'
+  /// remeshes are held to, had no inverted element (1 at the count), theirs 1-5.
+  int stallSweeps = 0;
   double stallImprovement = 0.05;
   /// A refused move next to an inverted element also tries the parallelogram corner of each
   /// incident quad (SurfaceSmoothing.cxx, repairMove): the smoothing goal does not untangle the

@@ -151,6 +151,7 @@ TEST(SurfaceSmoothing, StalledSweepsGoOnWhereNoGlobalStepIsTaken)
   // count (the tolerance 0 keeps every moving point's star active, so only the count stops
   // them).
   ql::SmoothingOptions options;
+  options.stallSweeps = 1;
   options.sweeps = 40;
   options.convergence = 0;
   options.globalAcceptedQuality = 1.01;
@@ -171,6 +172,7 @@ TEST(SurfaceSmoothing, StalledSweepsHandOverToTheGlobalSteps)
   // The jittered cube's sweeps stall long before 60 (a few per cent a sweep); with the global
   // steps taking over, fewer sweeps are done than without the stall test.
   ql::SmoothingOptions options;
+  options.stallSweeps = 1;
   options.sweeps = 60;
   SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
   const ql::SmoothingResult a = smooth(stalling, options);
