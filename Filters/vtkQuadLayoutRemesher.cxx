@@ -165,6 +165,7 @@ ql::RemeshOptions remeshOptions(vtkQuadLayoutRemesher* filter)
   options.featureAngleDegrees = filter->GetFeatureAngle();
   options.keepCurvedCreaseVertices = filter->GetKeepCurvedCreaseVertices();
   options.pinSmoothCurvePoints = filter->GetPinSmoothCurvePoints();
+  options.keepCreaseQuadsWhole = filter->GetKeepCreaseQuadsWhole();
   return options;
 }
 
@@ -488,6 +489,7 @@ void vtkQuadLayoutRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepCurvedCreaseVertices: " << this->KeepCurvedCreaseVertices << "\n";
   os << indent << "PinSmoothCurvePoints: " << this->PinSmoothCurvePoints << "\n";
+  os << indent << "KeepCreaseQuadsWhole: " << this->KeepCreaseQuadsWhole << "\n";
 }
 
 //------------------------------------------------------------------------------

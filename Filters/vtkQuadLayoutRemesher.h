@@ -152,6 +152,18 @@ public:
   vtkBooleanMacro(PinSmoothCurvePoints, bool);
   ///@}
 
+  ///@{
+  /// With a cut input glued back: a chord across an input quad that keeps a crease only whole
+  /// (a bent quad whose half beside the crease is flatter than FeatureAngle against the face
+  /// across, FeatureGlue.h's arcsAcrossCreaseQuads) is wanted at 1 segment, so that the output
+  /// quad there is the input's, while its longest arc is shorter than 2.5 h (on); off: sized like
+  /// every chord (crane_spot_quad: 100 % of its sharp-edge samples kept on, 98.4 % off). Default
+  /// on.
+  vtkSetMacro(KeepCreaseQuadsWhole, bool);
+  vtkGetMacro(KeepCreaseQuadsWhole, bool);
+  vtkBooleanMacro(KeepCreaseQuadsWhole, bool);
+  ///@}
+
   /// Connect the selected separatrices (output of vtkConstrainedMatching).
   void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -190,6 +202,7 @@ protected:
   double FeatureAngle = 35.0;
   bool KeepCurvedCreaseVertices = true;
   bool PinSmoothCurvePoints = false;
+  bool KeepCreaseQuadsWhole = true;
   std::vector<std::array<vtkIdType, 2>> UngluedFeatureEdges;
 
 private:
