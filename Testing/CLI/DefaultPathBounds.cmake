@@ -101,6 +101,19 @@ foreach (mesh IN ITEMS crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_bo
     suzanne_subdiv_f500_s0 suzanne_subdiv_f8000_s0 suzanne_subdiv_f2000_s0 torus_f30000_s0)
   quadlayout_default_kept_test(${mesh} 0.99)
 endforeach ()
+# Test CLI.KIND.NAME of the default-path run of MESH (SET/NAME, CLI.RemeshDefault.NAME):
+# `script` (in this folder) given the ARGN arguments, in which @DIR@ stands for that run's output
+# folder, must print RESULT: PASS.
+function(quadlayout_default_run_check kind mesh script)
+  get_filename_component(name "${mesh}" NAME)
+  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
+  set(dir "${out}-default-${name}")
+  string(REPLACE "@DIR@" "${dir}" arguments "${ARGN}")
+  quadlayout_cli_test(${kind}.${name} EXIT 0 NEEDS "${input}"
+    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${arguments}
+    REGEX "RESULT: PASS")
+  set_tests_properties(CLI.${kind}.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
+endfunction ()
 # run's choice between remesh candidates is graded (RemeshGrade): what it keeps grades no worse
 # than any candidate it printed, by the grade recomputed from stats.json. torus_f30000_s0 tries
 # five (glued, cut again without its fold, uncut, curved creases by the sizing, points on smooth
@@ -111,26 +124,12 @@ endforeach ()
 # Read from the default-path runs (CLI.RemeshDefault.MESH: its run.log and stats.json), not a
 # run of its own.
 foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/quadriflow_gargoyle)
-  get_filename_component(name "${mesh}" NAME)
-  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
-  set(dir "${out}-default-${name}")
-  quadlayout_cli_test(GradedChoice.${name} EXIT 0 NEEDS "${input}"
-    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_graded_choice.py"
-      "${dir}/run.log" "${dir}"
-    REGEX "RESULT: PASS")
-  set_tests_properties(CLI.GradedChoice.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
+  quadlayout_default_run_check(GradedChoice ${mesh} check_graded_choice.py "@DIR@/run.log" "@DIR@")
 endforeach ()
 # A candidate that grades worse gives way to the kept one's stages and remesh put back, not made
 # again (RemeshSnapshot): the figures of the stages before the remesh in stats.json must be those
 # of the layout the remesh was made from. torus_f30000_s0 restores after its re-cut, its uncut
 # layout and both glue variants; qex_botijo_miq after a variant and its uncut layout.
 foreach (mesh IN ITEMS quadriflow/torus_f30000_s0 real/qex_botijo_miq)
-  get_filename_component(name "${mesh}" NAME)
-  set(input "${QUADLAYOUT_SHARED_DIR}/data/${mesh}.obj")
-  set(dir "${out}-default-${name}")
-  quadlayout_cli_test(StagesAgree.${name} EXIT 0 NEEDS "${input}"
-    COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_stages_agree.py"
-      "${dir}"
-    REGEX "RESULT: PASS")
-  set_tests_properties(CLI.StagesAgree.${name} PROPERTIES FIXTURES_REQUIRED default-${name})
+  quadlayout_default_run_check(StagesAgree ${mesh} check_stages_agree.py "@DIR@")
 endforeach ()
