@@ -13,6 +13,7 @@
 namespace ql
 {
 
+//------------------------------------------------------------------------------
 namespace
 {
 using Vec2 = Eigen::Vector2d;
@@ -118,8 +119,11 @@ std::map<int, int> triangulatePatch(PatchParametrisation& map, const Layout& lay
   return vertexOfPoint;
 }
 
+//------------------------------------------------------------------------------
 /// The patch's boundary onto the unit square by integer-grid arc length, side s onto the
-/// square's side s; returns which map vertices are fixed.
+/// square's side s: writes the boundary vertices' map.uv, which must already hold one entry per
+/// map vertex (parametrisePatch sizes it after triangulatePatch); returns which map vertices are
+/// fixed.
 std::vector<char> mapBoundaryOntoSquare(PatchParametrisation& map,
   const Layout& layout,
   int p,
@@ -150,8 +154,10 @@ std::vector<char> mapBoundaryOntoSquare(PatchParametrisation& map,
   return fixed;
 }
 
+//------------------------------------------------------------------------------
 /// The inner vertices' uv from the mean-value system (weights of the 3D triangles) with the
-/// boundary fixed; false when the system is singular.
+/// boundary fixed (map.uv sized, its `fixed` entries set: mapBoundaryOntoSquare); false when the
+/// system is singular.
 bool solveMeanValueSystem(PatchParametrisation& map,
   const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
@@ -193,6 +199,10 @@ bool solveMeanValueSystem(PatchParametrisation& map,
   return true;
 }
 
+//------------------------------------------------------------------------------
+/// Whether every map triangle is counter-clockwise in uv (positive area): the map is then
+/// one-to-one inside the square, its boundary being mapped onto the square's in order (Tutte,
+/// Floater); a triangle of zero or negative area means it folds over.
 bool everyTriangleKeepsItsOrientation(const PatchParametrisation& map)
 {
   return std::all_of(map.triangles.begin(),
