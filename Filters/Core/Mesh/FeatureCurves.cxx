@@ -9,26 +9,23 @@
 namespace ql
 {
 
-namespace
-{
-constexpr double degreesPerRadian = 57.29577951308232;
-
-/// Angle in degrees between two vectors; 0 when either is zero.
+//------------------------------------------------------------------------------
 double angleDegrees(const Vec3& a, const Vec3& b)
 {
   const double na = a.norm(), nb = b.norm();
   if (na == 0 || nb == 0)
     return 0;
-  // atan2 of |a×b| and a·b is accurate near 0° and 180°, where acos is not.
   return degreesPerRadian * std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-Vec3 quadNormal(const QuadMesh& mesh, const std::vector<Vec3>& points, Face f)
+//------------------------------------------------------------------------------
+Vec3 quadNormal(const std::array<Vertex, 4>& q, const std::vector<Vec3>& points)
 {
-  const std::array<Vertex, 4>& q = mesh.face(f);
   return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
 }
 
+namespace
+{
 void markEdge(const QuadMesh& mesh, Halfedge h, FeatureCurves& result)
 {
   if (result.isFeatureHalfedge[h])

@@ -74,6 +74,23 @@ struct FeatureCurves
   int numberOfSkippedUserEdges = 0; ///< user pairs on the boundary (already boundaries)
 };
 
+/// Degrees per radian, 180/π (M_PI is not standard C++).
+constexpr double degreesPerRadian = 57.29577951308232;
+
+/// The angle (degrees) between two vectors, by atan2(|a×b|, a·b): accurate near 0° and 180°,
+/// where acos is not. 0 when either is zero.
+double angleDegrees(const Vec3& a, const Vec3& b);
+
+/// The normal of quad `q` of `points`, not normalised: the cross product of its diagonals
+/// (q[2] - q[0]) × (q[3] - q[1]), twice its area vector for a planar quad.
+Vec3 quadNormal(const std::array<Vertex, 4>& q, const std::vector<Vec3>& points);
+
+/// quadNormal of face f of `mesh`.
+inline Vec3 quadNormal(const QuadMesh& mesh, const std::vector<Vec3>& points, Face f)
+{
+  return quadNormal(mesh.face(f), points);
+}
+
 /// The angle (degrees) between the normals of the two faces of the interior edge of `h` (a
 /// quad's normal is the cross product of its diagonals); 0 for a boundary halfedge or a face
 /// of zero area.

@@ -321,8 +321,6 @@ std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featur
   std::vector<char> kept(input.numberOfHalfedges(), 0);
   if (!(featureAngleDegrees > 0))
     return kept;
-  const auto angle = [](const Vec3& a, const Vec3& b)
-  { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI; };
   for (Halfedge k = 0; k < input.numberOfHalfedges(); ++k)
   {
     if (!glue.features.isFeatureHalfedge[k] || input.isBoundaryHalfedge(k) ||
@@ -334,13 +332,13 @@ std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featur
     // The normals by the quads' diagonals; the half of F beside k: a, b and the middles of its
     // sides b-c and d-a.
     const Vec3 half = (0.5 * (b + c) - a).cross(0.5 * (d + a) - b);
-    const std::array<Vertex, 4>& g = input.face(QuadMesh::faceOf(input.opposite(k)));
-    const Vec3 across = (x[g[2]] - x[g[0]]).cross(x[g[3]] - x[g[1]]);
-    kept[k] = angle(half, across) <= featureAngleDegrees;
+    const Vec3 across = quadNormal(input, x, QuadMesh::faceOf(input.opposite(k)));
+    kept[k] = angleDegrees(half, across) <= featureAngleDegrees;
   }
   return kept;
 }
 
+//------------------------------------------------------------------------------
 std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   const FeatureGlue& glue,
   double featureAngleDegrees)

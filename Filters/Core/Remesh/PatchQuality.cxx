@@ -1,5 +1,7 @@
 #include "Remesh/PatchQuality.h"
 
+#include "Mesh/FeatureCurves.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -13,8 +15,6 @@ namespace ql
 
 namespace
 {
-constexpr double degreesPerRadian = 57.29577951308232;
-
 /// Directed boundary edges of one patch, keyed by tail.
 struct PatchBoundary
 {
@@ -85,6 +85,8 @@ std::vector<PatchQuality> measurePatches(const PolygonMesh& mesh,
           break;
         const Vec3 a = mesh.points[before] - mesh.points[v],
                    b = mesh.points[after] - mesh.points[v];
+        // Not angleDegrees, which is 0 at a zero-length side: atan2 gives 180° there
+        // (suzanne_subdiv_f2000_s0's largest corner angle).
         const double angle = std::atan2(a.cross(b).norm(), a.dot(b)) * degreesPerRadian;
         quality.minimumCornerAngle = std::min(quality.minimumCornerAngle, angle);
         quality.maximumCornerAngle = std::max(quality.maximumCornerAngle, angle);

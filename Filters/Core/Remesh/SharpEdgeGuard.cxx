@@ -1,5 +1,7 @@
 #include "Remesh/SharpEdgeGuard.h"
 
+#include "Mesh/FeatureCurves.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -9,21 +11,15 @@
 namespace ql
 {
 
-namespace
-{
-Vec3 quadNormal(const std::array<int, 4>& q, const std::vector<Vec3>& points)
-{
-  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
-}
-} // namespace
-
 //------------------------------------------------------------------------------
 double SharpEdgeGuard::dihedralDegrees(const std::array<int, 4>& f,
   const std::array<int, 4>& g,
   const std::vector<Vec3>& points)
 {
+  // Not angleDegrees, which is 0 for a zero normal where atan2(0, -0) gives 180°: kept as it
+  // was, so that the outputs stay the same.
   const Vec3 a = quadNormal(f, points), b = quadNormal(g, points);
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * (180.0 / 3.14159265358979323846);
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * degreesPerRadian;
 }
 
 //------------------------------------------------------------------------------
