@@ -460,7 +460,7 @@ private:
         result_.edgeLength = edgeLengthForFaceCount(chords, sized, calibrated);
       }
       if (glue_)
-        glueFollowingCount(chords, sized, calibrated);
+        glueFollowingCount(chords, sized, calibrated, lengths);
       for (int a = 0; a < arcs; ++a)
         if (chords.chordOfArc[a] >= 0)
           segmentsOfArc_[a] = chords.segments[chords.chordOfArc[a]];
@@ -529,15 +529,17 @@ private:
   /// `tolerance`, the sizing is asked again for its count scaled by the miss: the chords the glue
   /// does not hold make up for those it holds. A few rounds; the closest is kept: its state is
   /// saved (GlueRound), not solved again (qm_hedgehog_spikes: 3 glue solves -> 2).
-  void glueFollowingCount(Chords& chords, const std::vector<char>& sized, long long calibrated)
+  void glueFollowingCount(Chords& chords,
+    const std::vector<char>& sized,
+    long long calibrated,
+    const std::vector<double>& arcLengths)
   {
     // Acts only near issue 10's 25 %: within it the glue's counts stay as the curves want them
     // (qm_rockerarm +17 %, osd_catmark_pawn +11 %: their curve pieces at the input's edges).
     constexpr double tolerance = 0.2;
     constexpr int rounds = 4;
-    if (options_.keepCreaseQuadsWhole)
-      creaseQuadArcs_ = arcsAcrossCreaseQuads(layout_, *glue_, options_.featureAngleDegrees);
-    glueCounts(chords, sized);
+    const std::vector<HeldChord> held = chordsAcrossCreaseQuads(chords, arcLengths);
+    glueCounts(chords, sized, held);
     const double target = result_.targetFaces;
     if (calibrated <= 0 || !(target > 0))
       return;
@@ -573,10 +575,40 @@ private:
       previousGlued = glued;
       asked = std::max(1LL, std::llround(double(asked) * target / double(glued)));
       result_.edgeLength = edgeLengthForFaceCount(chords, sized, asked);
-      glueCounts(chords, sized);
+      glueCounts(chords, sized, held);
     }
     if (glueFailure_.empty() && bestAsked != asked)
       restoreGlueRound(std::move(best), chords);
+  }
+
+  /// A chord glueCounts may hold at 1 segment, with the length of its longest arc.
+  struct HeldChord
+  {
+    int chord = -1;
+    double longestArc = 0;
+  };
+
+  /// With keepCreaseQuadsWhole, the chords of the arcs across input quads that keep a crease
+  /// (arcsAcrossCreaseQuads), once per chord in increasing id; none otherwise. The layout, the
+  /// chords and the arcs' lengths are those of every glue round, only h changes between them.
+  std::vector<HeldChord> chordsAcrossCreaseQuads(const Chords& chords,
+    const std::vector<double>& arcLengths) const
+  {
+    std::vector<HeldChord> held;
+    if (!options_.keepCreaseQuadsWhole)
+      return held;
+    std::vector<char> wanted(chords.length.size(), 0);
+    for (const int a : arcsAcrossCreaseQuads(layout_, *glue_, options_.featureAngleDegrees))
+      if (chords.chordOfArc[a] >= 0)
+        wanted[chords.chordOfArc[a]] = 1;
+    std::vector<double> longest(chords.length.size(), 0);
+    for (size_t a = 0; a < chords.chordOfArc.size(); ++a)
+      if (chords.chordOfArc[a] >= 0)
+        longest[chords.chordOfArc[a]] = std::max(longest[chords.chordOfArc[a]], arcLengths[a]);
+    for (size_t c = 0; c < wanted.size(); ++c)
+      if (wanted[c])
+        held.push_back({ static_cast<int>(c), longest[c] });
+    return held;
   }
 
   /// What one round of glueCounts leaves for the remesh (with the chords' counts and h); the
@@ -609,7 +641,11 @@ private:
   }
 
   /// The glue's pieces and their one count per piece (DESIGN §8); the chords' counts follow.
-  void glueCounts(Chords& chords, const std::vector<char>& sized)
+  /// The `held` chords (chordsAcrossCreaseQuads) are wanted at 1 segment while their longest arc
+  /// is shorter than maximumHeldChordElements h.
+  void glueCounts(Chords& chords,
+    const std::vector<char>& sized,
+    const std::vector<HeldChord>& held)
   {
     vertexPoint_.assign(glue_->positions.size(), -1);
     // Each band's two rims are loops of pieces; its n_around is wanted at the sizing.
@@ -641,18 +677,13 @@ private:
       return;
     }
     // A chord across an input quad that keeps a crease (arcsAcrossCreaseQuads) is wanted at
-    // that arc's one edge: sized to split the quad, it blunts the crease. Only a chord shorter
-    // than maximumHeldChordElements h, whose 1 segment is no longer than the sizing's rounding
-    // allows for 2. Held whatever their length (crane_blub_quad's chords of 3 segments, up to
-    // 2.8 h, taken to 1), crane_blub_quad went from 100 to 99.7 % kept and area p99/p1 28.7 ->
-    // 31.1; held below 2.5 h it is unchanged.
-    constexpr double maximumHeldChordElements = 2.5;
-    for (const int a : creaseQuadArcs_)
-    {
-      const int c = chords.chordOfArc[a];
-      if (c >= 0 && chords.length[c] < maximumHeldChordElements * result_.edgeLength)
-        chords.segments[c] = 1;
-    }
+    // that arc's one edge: sized to split the quad, it blunts the crease. Only a chord whose
+    // longest arc is shorter than maximumHeldChordElements h (RemeshOptions), so that no element
+    // held to 1 segment is longer than one the sizing's rounding would give 2 (the chord's mean
+    // length could hide one arc far longer than the others).
+    for (const HeldChord& c : held)
+      if (c.longestArc < options_.maximumHeldChordElements * result_.edgeLength)
+        chords.segments[c.chord] = 1;
     std::vector<int> conflicting;
     if (!solveGlueCounts(
           pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
@@ -1262,7 +1293,6 @@ private:
   const int k_;
   const FeatureGlue* glue_;
   GluePieces pieces_;               ///< glue: the curve pieces
-  std::vector<int> creaseQuadArcs_; ///< glue: arcsAcrossCreaseQuads, when asked
   std::vector<Band> bands_;         ///< glue: the components remeshed as band grids
   std::vector<int> componentBand_;  ///< per component: its band, or -1
   std::vector<GlueBand> glueBands_; ///< per band: its rim loops in pieces_ and n_around

@@ -71,10 +71,17 @@ struct RemeshOptions
   /// straightest vertices (setPieceCosts); false: the same cost 2 either way for every piece and
   /// equal arc-length vertex picking (vtkQuadLayoutRemesher::KeepCurvedCreaseVertices).
   bool keepCurvedCreaseVertices = true;
-  /// With the glue: a chord of at most 2.5 h across an input quad that keeps a crease
-  /// (arcsAcrossCreaseQuads: a one-edge arc beside a crease that half that quad would blunt) is
-  /// wanted at 1 segment; false: at its sizing.
+  /// With the glue: a chord across an input quad that keeps a crease (arcsAcrossCreaseQuads: a
+  /// one-edge arc beside a crease that half that quad would blunt) whose longest arc is shorter
+  /// than maximumHeldChordElements h is wanted at 1 segment; false: at its sizing
+  /// (vtkQuadLayoutRemesher::KeepCreaseQuadsWhole).
   bool keepCreaseQuadsWhole = true;
+  /// keepCreaseQuadsWhole holds a chord at 1 segment only while its longest arc L < this × h:
+  /// L < 2.5 h is what the sizing (round(L / h)) gives 1 or 2 segments, so the element held is no
+  /// longer than one of 2 would be. Held whatever their length (crane_blub_quad's chords of 3
+  /// segments, up to 2.8 h, taken to 1), crane_blub_quad went from 100 to 99.7 % kept and area
+  /// p99/p1 28.7 -> 31.1; held below 2.5 h it is unchanged.
+  double maximumHeldChordElements = 2.5;
   /// With the glue: the points on curve edges at or below featureAngleDegrees (a cut curve
   /// continued over smooth edges) stay where placed like those on sharp edges; false: they
   /// slide along their curve (vtkQuadLayoutRemesher::PinSmoothCurvePoints).
