@@ -36,6 +36,27 @@ ql::QuadMesh connectivity(const ql::PolygonMesh& mesh)
   return ql::QuadMesh(static_cast<int>(mesh.points.size()), faces);
 }
 
+/// `mesh` (at `points`) cut open along `features`, the layout optimised on the cut mesh and the
+/// glue that maps the cut back onto `mesh`.
+struct CutLayout
+{
+  CutLayout(const ql::QuadMesh& mesh,
+    const std::vector<ql::Vec3>& points,
+    const ql::FeatureCurves& features)
+    : cut(ql::cutAlongFeatureCurves(mesh, features))
+    , mesh(cut.mesh())
+    , points(cut.carry(points))
+    , layout(ql::optimiseLayout(this->mesh, ql::buildPortGraph(this->mesh), {}))
+    , glue(ql::glueOfCut(this->mesh, this->points, cut.inputVertex))
+  {
+  }
+  const ql::FeatureCut cut;
+  const ql::QuadMesh mesh;
+  const std::vector<ql::Vec3> points;
+  const ql::OptimalLayoutResult layout;
+  const ql::FeatureGlue glue;
+};
+
 /// `mesh` (planar, z = 0) folded up along the line x = column as makeFoldedPlate folds a grid.
 ql::PolygonMesh folded(ql::PolygonMesh mesh, double column)
 {
@@ -80,22 +101,17 @@ Glued glueRemesh(const ql::PolygonMesh& input,
 {
   const ql::QuadMesh mesh = connectivity(input);
   const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
-  const ql::QuadMesh cutMesh = cut.mesh();
-  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
-  const ql::OptimalLayoutResult layout =
-    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
+  const CutLayout cut(mesh, input.points, features);
   // Without ports (singular vertices only at boundary corners) the layout is B itself.
-  EXPECT_TRUE(layout.check.isValid() || !portsExpected) << layout.message;
-  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
-  EXPECT_EQ(glue.features.numberOfFeatureEdges, features.numberOfFeatureEdges);
+  EXPECT_TRUE(cut.layout.check.isValid() || !portsExpected) << cut.layout.message;
+  EXPECT_EQ(cut.glue.features.numberOfFeatureEdges, features.numberOfFeatureEdges);
   ql::RemeshOptions options;
-  options.glue = &glue;
+  options.glue = &cut.glue;
   options.smoothing.sweeps = sweeps;
   options.targetEdgeLength = edgeLength;
   Glued glued;
-  glued.result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
-  glued.layoutPatches = static_cast<int>(layout.layout.patches.size());
+  glued.result = ql::remeshLayout(cut.mesh, cut.points, cut.layout.layout, options);
+  glued.layoutPatches = static_cast<int>(cut.layout.layout.patches.size());
   glued.uncutPatches =
     static_cast<int>(ql::optimiseLayout(mesh, ql::buildPortGraph(mesh), {}).layout.patches.size());
   return glued;
@@ -506,20 +522,15 @@ TEST(FeatureGlue, PointsOnASmoothCutCurveSlideAlongItUnlessPinned)
         featureOptions.userEdges.push_back({ q[k], q[(k + 1) % 4] });
     }
   ASSERT_EQ(featureOptions.userEdges.size(), 10u);
-  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points, featureOptions);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
-  const ql::QuadMesh cutMesh = cut.mesh();
-  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
-  const ql::OptimalLayoutResult layout =
-    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
-  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+  const CutLayout cut(
+    mesh, input.points, ql::findFeatureCurves(mesh, input.points, featureOptions));
   const auto remesh = [&](bool pinned)
   {
     ql::RemeshOptions options;
-    options.glue = &glue;
+    options.glue = &cut.glue;
     options.featureAngleDegrees = 35;
     options.pinSmoothCurvePoints = pinned;
-    return ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+    return ql::remeshLayout(cut.mesh, cut.points, cut.layout.layout, options);
   };
   // The output points on the line x = 3, and how many of them lie at an input vertex's y.
   const auto onLine = [&rowsY](const ql::RemeshResult& result, int& atInputVertex)
@@ -556,17 +567,13 @@ TEST(FeatureGlue, PointsOnASmoothCutCurveSlideAlongItUnlessPinned)
   }
 }
 
-TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
+namespace
 {
-  // Two quads, 2 units across and 1 along their shared edge (x = 2, the crease): a flat one and
-  // one folded up 25° whose outer corners are pushed ±0.48 off its plane, so that it is bent 49°
-  // between its triangles (as crane_spot_quad's quads beside its one-edge creases of 35.03° are
-  // bent 51°). Whole, that quad is 35.2° from the flat one: the crease is sharp; its half beside
-  // the crease only 28.2°. At h = 1 the sizing splits its 2-unit sides across the crease into 2
-  // rows, and the crease's output edge is not sharp; wanted at their one edge
-  // (arcsAcrossCreaseQuads: exactly those two sides), the output quad is the input's and the
-  // crease stays sharp.
-  constexpr double fold = 25 * M_PI / 180, twist = 0.48;
+/// Two quads, 2 units across and 1 along their shared edge (x = 2, the crease): a flat one and
+/// one folded up `degrees` whose outer corners are pushed ±`twist` off its plane.
+ql::PolygonMesh foldedQuadPair(double degrees, double twist)
+{
+  const double fold = degrees * M_PI / 180;
   ql::PolygonMesh input = ql::makeGrid(2, 1);
   for (ql::Vec3& p : input.points)
   {
@@ -581,44 +588,91 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
         d * std::sin(fold) + offset * std::cos(fold));
     }
   }
+  return input;
+}
+
+/// The output edges of `output` on the crease line x = 2, z = 0 of foldedQuadPair (`onCrease`),
+/// and how many of them are sharper than 35° (normals by the quads' diagonals, as
+/// Testing/RealMeshes/sharp_edges_kept.py measures).
+int sharpCreaseEdges(const ql::PolygonMesh& output, int& onCrease)
+{
+  std::map<std::pair<int, int>, std::vector<ql::Vec3>> normals;
+  for (const auto& q : output.polygons)
+  {
+    const ql::Vec3 n =
+      (output.points[q[2]] - output.points[q[0]]).cross(output.points[q[3]] - output.points[q[1]]);
+    for (int k = 0; k < 4; ++k)
+      normals[{ std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]) }].push_back(n);
+  }
+  int sharp = 0;
+  onCrease = 0;
+  for (const auto& [edge, ns] : normals)
+  {
+    const ql::Vec3 &a = output.points[edge.first], &b = output.points[edge.second];
+    if (std::abs(a.x() - 2) > 1e-9 || std::abs(b.x() - 2) > 1e-9 || std::abs(a.z()) > 1e-9 ||
+      std::abs(b.z()) > 1e-9 || ns.size() != 2)
+      continue;
+    ++onCrease;
+    sharp += std::atan2(ns[0].cross(ns[1]).norm(), ns[0].dot(ns[1])) > 35 * M_PI / 180;
+  }
+  return sharp;
+}
+} // namespace
+
+TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
+{
+  // foldedQuadPair folded 25°, twisted 0.48: the folded quad is bent 49° between its triangles
+  // (as crane_spot_quad's quads beside its one-edge creases of 35.03° are bent 51°). Whole, it is
+  // 35.2° from the flat one: the crease is sharp; its half beside the crease only 28.2°. At h = 1
+  // the sizing splits its 2-unit sides across the crease into 2 rows, and the crease's output
+  // edge is not sharp; wanted at their one edge (arcsAcrossCreaseQuads: exactly those two
+  // sides), the output quad is the input's and the crease stays sharp.
+  const ql::PolygonMesh input = foldedQuadPair(25, 0.48);
   const ql::QuadMesh mesh = connectivity(input);
   const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
   ASSERT_EQ(features.numberOfFeatureEdges, 1);
-  const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, features);
-  const ql::QuadMesh cutMesh = cut.mesh();
-  const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
-  const ql::OptimalLayoutResult layout =
-    ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), {});
-  const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
-  EXPECT_EQ(ql::arcsAcrossCreaseQuads(layout.layout, glue, 35).size(), 2u);
-  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 0).empty());  // features off
-  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(layout.layout, glue, 40).empty()); // no crease
+  const CutLayout cut(mesh, input.points, features);
+  const ql::FeatureGlue& glue = cut.glue;
 
-  // Output edges on the crease line, and how many of them are sharper than 35° (normals by the
-  // quads' diagonals, as Testing/RealMeshes/sharp_edges_kept.py measures).
-  const auto sharpCreaseEdges = [](const ql::PolygonMesh& output, int& onCrease)
+  // Only the folded quad's crease halfedge is kept only whole: the flat quad's half is as
+  // sharp (35.2°) as the flat quad itself.
+  const std::vector<char> kept = ql::creasesKeptByWholeQuads(glue, 35);
+  ASSERT_EQ(kept.size(), static_cast<size_t>(glue.input.numberOfHalfedges()));
+  int keptHalfedges = 0;
+  for (ql::Halfedge k = 0; k < glue.input.numberOfHalfedges(); ++k)
+    if (kept[k])
+    {
+      ++keptHalfedges;
+      EXPECT_TRUE(glue.features.isFeatureHalfedge[k]);
+      double farthest = 0; // the face's largest x: 2 for the flat quad
+      for (const ql::Vertex v : glue.input.face(ql::QuadMesh::faceOf(k)))
+        farthest = std::max(farthest, glue.positions[v].x());
+      EXPECT_GT(farthest, 2.5) << "the flat quad's crease halfedge is marked";
+    }
+  EXPECT_EQ(keptHalfedges, 1);
+
+  // The arcs found are the folded quad's two sides across the crease, y = 0 and y = 1, each
+  // from the crease (x = 2) to its outer edge.
+  const std::vector<int> arcs = ql::arcsAcrossCreaseQuads(cut.layout.layout, glue, 35);
+  ASSERT_EQ(arcs.size(), 2u);
+  std::set<long> sides;
+  for (const int a : arcs)
   {
-    std::map<std::pair<int, int>, std::vector<ql::Vec3>> normals;
-    for (const auto& q : output.polygons)
-    {
-      const ql::Vec3 n = (output.points[q[2]] - output.points[q[0]])
-                           .cross(output.points[q[3]] - output.points[q[1]]);
-      for (int k = 0; k < 4; ++k)
-        normals[{ std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]) }].push_back(n);
-    }
-    int sharp = 0;
-    onCrease = 0;
-    for (const auto& [edge, ns] : normals)
-    {
-      const ql::Vec3 &a = output.points[edge.first], &b = output.points[edge.second];
-      if (std::abs(a.x() - 2) > 1e-9 || std::abs(b.x() - 2) > 1e-9 || std::abs(a.z()) > 1e-9 ||
-        std::abs(b.z()) > 1e-9 || ns.size() != 2)
-        continue;
-      ++onCrease;
-      sharp += std::atan2(ns[0].cross(ns[1]).norm(), ns[0].dot(ns[1])) > 35 * M_PI / 180;
-    }
-    return sharp;
-  };
+    const ql::LayoutArc& arc = cut.layout.layout.arcs[a];
+    const ql::Vertex from = cut.layout.layout.nodes[arc.fromNode].vertex,
+                     to = cut.layout.layout.nodes[arc.toNode].vertex;
+    ASSERT_NE(from, ql::invalidIndex);
+    ASSERT_NE(to, ql::invalidIndex);
+    const ql::Vec3 &p = cut.points[from], &q = cut.points[to];
+    EXPECT_NEAR(std::min(p.x(), q.x()), 2, 1e-9);
+    EXPECT_GT(std::max(p.x(), q.x()), 2.5);
+    EXPECT_NEAR(p.y(), q.y(), 1e-9);
+    sides.insert(std::lround(p.y()));
+  }
+  EXPECT_EQ(sides, (std::set<long>{ 0, 1 }));
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(cut.layout.layout, glue, 0).empty());  // features off
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(cut.layout.layout, glue, 40).empty()); // no crease
+
   struct Case
   {
     const char* what;
@@ -629,7 +683,8 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
   };
   for (const Case& c : { Case{ "crease quads kept whole", true, 1, 3, 1 },
          Case{ "as sized", false, 1, 4, 0 },
-         // 2.67 h across: longer than a held chord may be (maximumHeldChordElements 2.5).
+         // 2.67 h across: longer than a held chord may be (RemeshOptions'
+         // maximumHeldChordElements).
          Case{ "too long a chord to hold", true, 0.75, 6, 0 } })
   {
     SCOPED_TRACE(c.what);
@@ -637,7 +692,8 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
     options.glue = &glue;
     options.targetEdgeLength = c.h;
     options.keepCreaseQuadsWhole = c.whole;
-    const ql::RemeshResult result = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+    const ql::RemeshResult result =
+      ql::remeshLayout(cut.mesh, cut.points, cut.layout.layout, options);
     ASSERT_EQ(result.status, ql::RemeshStatus::Remeshed) << result.message;
     ASSERT_TRUE(ql::validateQuadMesh(result.mesh).isValid());
     int onCrease = 0;
@@ -646,4 +702,20 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
     EXPECT_EQ(onCrease, 1); // the crease at its input vertices either way
     EXPECT_EQ(sharp, c.sharp) << (c.sharp ? "" : "the crease survives rows split beside it");
   }
+}
+
+TEST(FeatureGlue, APlainFoldKeepsItsCreaseInHalfAQuad)
+{
+  // foldedQuadPair folded 40° without twist: both quads are planar, so the half of either beside
+  // the crease is as sharp (40°) as the whole: no crease is kept only whole, and no chord is
+  // wanted at 1 segment.
+  const ql::PolygonMesh input = foldedQuadPair(40, 0);
+  const ql::QuadMesh mesh = connectivity(input);
+  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
+  ASSERT_EQ(features.numberOfFeatureEdges, 1);
+  const CutLayout cut(mesh, input.points, features);
+  const std::vector<char> kept = ql::creasesKeptByWholeQuads(cut.glue, 35);
+  ASSERT_EQ(kept.size(), static_cast<size_t>(cut.glue.input.numberOfHalfedges()));
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), 1), 0);
+  EXPECT_TRUE(ql::arcsAcrossCreaseQuads(cut.layout.layout, cut.glue, 35).empty());
 }
