@@ -94,7 +94,7 @@ quadlayout_default_kept_test(crane_blub_quad 0.99)
 # 366) while the sizing split into two rows the input quads bent 51° between their triangles
 # beside its two one-edge creases of 35.03° (OBJ vertices 759-762, 1888-1889: any narrower row
 # of those bilinear quads is flatter than 35°), 100 % with their chords wanted at their one
-# edge (FeatureGlue.h's arcsAcrossCreaseQuads, PatchRemesher.cxx's maximumHeldChordElements).
+# edge (FeatureGlue.h's arcsAcrossCreaseQuads, RemeshOptions::maximumHeldChordElements).
 foreach (mesh IN ITEMS crane_spot_quad osd_catmark_pawn osd_catmark_torus qex_botijo_miq
     qex_botijo_quadcover qex_bunny qex_duck_miq28 qex_duck_miq8 qm_olympic quadriflow_gargoyle
     cylinder_f1500_s0 fandisk_like_f2000_s0 fandisk_like_f8000_s0 suzanne_noeyes_f2000_s0

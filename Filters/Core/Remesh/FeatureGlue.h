@@ -143,9 +143,9 @@ std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featur
 /// 35.03° (OBJ vertices 759-762, 1888-1889) lie beside quads bent 51° between their triangles,
 /// whose sides from the crease (1 input edge, 2.05 h) were sized to 2 segments: output dihedrals
 /// 30.1° and 31.0°, its 6 lost samples (98.4 % kept; 100 % with those chords at 1). The remesher
-/// wants the chords of these arcs at 1 segment where they are short enough (PatchRemesher.cxx's
-/// maximumHeldChordElements). Empty for `featureAngleDegrees` <= 0 or a layout on patch grids
-/// (faceSize). Cost: O(arcs).
+/// wants the chords of these arcs at 1 segment where they are short enough (their longest arc
+/// below RemeshOptions::maximumHeldChordElements h). Empty for `featureAngleDegrees` <= 0 or a
+/// layout on patch grids (faceSize). Cost: O(arcs).
 std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   const FeatureGlue& glue,
   double featureAngleDegrees);
