@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -170,4 +172,39 @@ TEST(vtkFeatureCut, SizedRemeshOfTheCutMeshIsGluedBack)
   vtkSmartPointer<vtkPolyData> plate = ql::test::toPolyData(folded);
   vtkSmartPointer<vtkPolyData> opened = cut(plate, 35);
   ql::test::expectFoldedPlateGluedBack(opened, fold, 6);
+}
+
+TEST(vtkFeatureCut, KeepCreaseQuadsWholeHoldsTheBentQuadBesideACrease)
+{
+  // Two quads, 2 units across and 1 along their crease x = 2: a flat one and one folded up 25°
+  // whose outer corners are pushed ±0.48 off its plane (FeatureGlue's
+  // AQuadThatKeepsACreaseIsNotSplitIntoRows): only whole is it sharper than 35° against the
+  // flat one. At h = 1, KeepCreaseQuadsWhole (the default) leaves it whole, 1 + 2 faces; off,
+  // it is sized into 2 rows like the flat one, 2 + 2 faces.
+  const double fold = 25 * M_PI / 180, twist = 0.48;
+  ql::PolygonMesh pair = ql::makeGrid(2, 1);
+  for (ql::Vec3& p : pair.points)
+  {
+    const double d = 2 * (p.x() - 1), offset = (p.y() > 0.5 ? 1 : -1) * twist;
+    p = d <= 0 ? ql::Vec3(2 * p.x(), p.y(), 0)
+               : ql::Vec3(2 + d * std::cos(fold) - offset * std::sin(fold),
+                   p.y(),
+                   d * std::sin(fold) + offset * std::cos(fold));
+  }
+  vtkSmartPointer<vtkPolyData> opened = cut(ql::test::toPolyData(pair), 35);
+  for (const bool whole : { true, false })
+  {
+    SCOPED_TRACE(whole ? "kept whole" : "as sized");
+    ql::test::StageChain chain(opened);
+    EXPECT_TRUE(chain.remesher->GetKeepCreaseQuadsWhole()); // the default
+    chain.remesher->SetKeepCreaseQuadsWhole(whole);
+    chain.remesher->SetTargetEdgeLength(1);
+    const auto outcome = ql::test::updateAndCollectErrors(chain.remesher);
+    ASSERT_TRUE(outcome.filterError.empty()) << outcome.filterError;
+    EXPECT_EQ(chain.remesher->GetOutput()->GetNumberOfCells(), whole ? 3 : 4);
+    std::ostringstream printed;
+    chain.remesher->Print(printed);
+    EXPECT_NE(printed.str().find(whole ? "KeepCreaseQuadsWhole: 1" : "KeepCreaseQuadsWhole: 0"),
+      std::string::npos);
+  }
 }
