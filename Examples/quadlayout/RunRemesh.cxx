@@ -442,11 +442,12 @@ constexpr int maximumRefusalRounds = 4;
 /// remesh with removal has more, each of its folds far from those refuses the removed pair
 /// nearest to it, and the pairs are chosen again (deterministic: the choice is a counted budget;
 /// suzanne_subdiv_f8000_s0: 58 inverted against 51, one pair refused, 51). Without removal,
-/// remeshKeepingFeatures alone.
+/// remeshKeepingFeatures alone. The matcher is taken from the pipeline at each use: a kept re-cut
+/// or uncut layout (renewLayoutStages) replaces it, and the one before is freed with its snapshot
+/// (quadriflow_gargoyle kept its re-cut and crashed on the freed matcher).
 void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
-  vtkConstrainedMatching* matcher = pipeline.matcher();
-  if (!matcher->GetRemoveSingularityPairs())
+  if (!pipeline.matcher()->GetRemoveSingularityPairs())
   {
     remeshKeepingFeatures(pipeline, featureAngle, epsilon);
     return;
@@ -454,12 +455,12 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
   const auto inverted = [&pipeline]() {
     return field(pipeline.remesher()->GetOutput(0), vtkQuadLayoutArrays::NumberOfInvertedElements);
   };
-  matcher->SetRemoveSingularityPairs(false);
+  pipeline.matcher()->SetRemoveSingularityPairs(false);
   remeshKeepingFeatures(pipeline, featureAngle, epsilon);
   const long long without = inverted();
   const std::vector<std::array<double, 3>> invertedWithout =
     invertedElementCentres(pipeline.remesher()->GetOutput(0));
-  matcher->SetRemoveSingularityPairs(true);
+  pipeline.matcher()->SetRemoveSingularityPairs(true);
   for (int round = 0;; ++round)
   {
     remeshKeepingFeatures(pipeline, featureAngle, epsilon);
@@ -468,7 +469,8 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
     const long long with = inverted();
     const int refused = round == maximumRefusalRounds
       ? 0
-      : refusePairsOfInvertedElements(matcher, pipeline.remesher()->GetOutput(0), invertedWithout);
+      : refusePairsOfInvertedElements(
+          pipeline.matcher(), pipeline.remesher()->GetOutput(0), invertedWithout);
     std::cerr << "quadlayout: warning: the remesh with removed pairs has " << with
               << " inverted elements, without removal " << without;
     if (refused == 0)
@@ -476,13 +478,13 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
       // The rule holds whatever the rounds gave: the layout without removal.
       std::cerr << "; none of them is new (or the rounds ran out): remeshing without removal"
                 << std::endl;
-      matcher->SetRemoveSingularityPairs(false);
+      pipeline.matcher()->SetRemoveSingularityPairs(false);
       remeshKeepingFeatures(pipeline, featureAngle, epsilon);
       return;
     }
     std::cerr << "; refusing the " << refused << " removed pairs nearest to the new ones ("
-              << matcher->GetNumberOfRefusedPairs() << " refused in all) and choosing again"
-              << std::endl;
+              << pipeline.matcher()->GetNumberOfRefusedPairs()
+              << " refused in all) and choosing again" << std::endl;
   }
 }
 

@@ -492,6 +492,28 @@ foreach (mesh IN ITEMS cylinder_f1500_s0 suzanne_noeyes_f2000_s0 suzanne_subdiv_
   set_tests_properties(CLI.RemovePairsNoNewInverted.${mesh} PROPERTIES
     FIXTURES_REQUIRED "pairs-inverted-${mesh}")
 endforeach ()
+# Removal after a kept re-cut: quadriflow_gargoyle's run without removal keeps its cut without
+# the feature edges of its folded faces, on new stages (renewLayoutStages) that replace the
+# matcher, and the run with removal goes on from there. It used to keep the matcher before it,
+# freed with its snapshot (a crash, or removal set on a matcher no longer in the pipeline). The
+# output stays a valid remesh of the input (quadcheck compare); on that cut mesh none of the
+# removable pairs is worth an attempt.
+set(pairs_recut "${out}-pairs-recut-gargoyle")
+quadlayout_cli_test(RemovePairsAfterKeptRecut EXIT 0 CLEAN "${pairs_recut}"
+  NEEDS "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND ${cli} run "${shared_real}/quadriflow_gargoyle.obj" -o "${pairs_recut}" --no-picture
+    --remove-singularity-pairs
+  REGEX "remesh candidate re-cut: [^\n]*every bound met" "removable pairs +[0-9]+"
+  REJECT "back to the first"
+  FILES "${pairs_recut}/remeshed.obj" "${pairs_recut}/stats.json")
+set_tests_properties(CLI.RemovePairsAfterKeptRecut PROPERTIES FIXTURES_SETUP pairs-recut)
+quadlayout_cli_test(QuadcheckRemovePairsAfterKeptRecut EXIT 0 NEEDS "${quadcheck}"
+  "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare
+    "${shared_real}/quadriflow_gargoyle.obj" "${pairs_recut}/remeshed.obj"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.QuadcheckRemovePairsAfterKeptRecut PROPERTIES
+  FIXTURES_REQUIRED pairs-recut)
 quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
   --pair-weight 5 REGEX "need --remove-singularity-pairs")
 
