@@ -2,8 +2,9 @@
 
 #include <vtkFeatureCurveExtractor.h>
 #include <vtkFeatureCut.h>
-#include <vtkPortGraphBuilder.h>
 #include <vtkQuadLayoutRemesher.h>
+
+#include <stdexcept>
 
 namespace qlcli
 {
@@ -39,34 +40,27 @@ RemeshSnapshot::RemeshSnapshot(StagePipeline& pipeline)
 }
 
 //------------------------------------------------------------------------------
-void RemeshSnapshot::restore(StagePipeline& pipeline, double epsilon) const
+void RemeshSnapshot::restore(StagePipeline& pipeline) const
 {
   const State now = stateOf(pipeline);
   // The cut first, then the stages after it: those put back see the same connections as when
-  // they ran, so that VTK keeps their outputs.
+  // they ran, so that VTK keeps their outputs (and the matching is not run again: its output,
+  // the graph's and the remesher's are those of the remesh restored).
   if (now.cutStage != state_.cutStage)
     pipeline.setFeatureCut(state_.cutStage);
-  vtkFeatureCut* cut = pipeline.featureCut();
-  if (stateOf(pipeline).excludedEdges != state_.excludedEdges)
-  {
-    cut->RemoveAllExcludedEdges();
-    for (const auto& [a, b] : state_.excludedEdges)
-      cut->AddExcludedEdge(a, b);
-  }
-  if (now.cut != state_.cut || now.featureAngle != state_.featureAngle)
+  // A trial that changes the cut runs on a new one (cutAgainWithout's probe), so the one saved is
+  // as it was; changing it in place would make VTK cut, match and remesh again beside the
+  // outputs restored.
+  const State restored = stateOf(pipeline);
+  if (restored.excludedEdges != state_.excludedEdges || now.featureAngle != state_.featureAngle)
+    throw std::logic_error("RemeshSnapshot: the saved feature cut was changed in place");
+  if (now.cut != state_.cut)
     pipeline.setFeatures(state_.featureAngle, state_.cut);
-  if (!(now.stages == state_.stages))
+  if (now.stages != state_.stages)
     pipeline.setLayoutStages(state_.stages);
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
   remesher->SetKeepCurvedCreaseVertices(state_.keepCurvedCreaseVertices);
   remesher->SetPinSmoothCurvePoints(state_.pinSmoothCurvePoints);
-  if (!now.sameLayout(state_))
-  {
-    pipeline.runMatching(epsilon);
-    // as runRemesh does before the remesh (issue 12): the graph's own output feeds the matching
-    // only
-    pipeline.graphBuilder()->GetOutput(1)->ReleaseData();
-  }
   for (int port = 0; port < static_cast<int>(outputs_.size()); ++port)
     remesher->GetOutput(port)->ShallowCopy(outputs_[port]);
   pipeline.setTimes(times_);

@@ -31,7 +31,9 @@ public:
   /// Back to the state and outputs taken, and the stage times of the run that made them. VTK
   /// still takes the remesher for out of date (its parameters or inputs were set after it ran),
   /// so a runRemesh would remesh again: run calls it next only after changing a parameter.
-  void restore(StagePipeline& pipeline, double epsilon) const;
+  /// Throws std::logic_error when the saved cut was changed in place (trials that change the cut
+  /// run on a new one: restoring it would have VTK cut and remesh again).
+  void restore(StagePipeline& pipeline) const;
 
 private:
   struct State
@@ -43,11 +45,6 @@ private:
     std::vector<std::array<vtkIdType, 2>> excludedEdges;
     bool keepCurvedCreaseVertices = false;
     bool pinSmoothCurvePoints = false;
-    bool sameLayout(const State& other) const
-    {
-      return cut == other.cut && featureAngle == other.featureAngle && cutStage == other.cutStage &&
-        excludedEdges == other.excludedEdges && stages == other.stages;
-    }
   };
   static State stateOf(StagePipeline& pipeline);
 

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,25 +82,34 @@ public:
   }
 
   /// With the glued remesh in the pipeline bad (its problem in words: `gluedProblem`), the uncut
-  /// layout is remeshed and kept when it grades better; else the glued one is restored
-  /// (RemeshSnapshot). True when the uncut layout is kept.
+  /// layout is remeshed and kept when it grades better; else (or when its remesh fails) the
+  /// glued one is restored (RemeshSnapshot). True when the uncut layout is kept.
   bool keepUncutIfBetter(const std::string& gluedProblem)
   {
     const RemeshGrade glued = grade();
     if (uncut_ && !uncut_->betterThan(glued))
-      return false; // made before and worse than the glued remesh is now
+      return false; // made before and worse than the glued remesh is now (or failed)
     std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
               << "; trying the uncut layout" << std::endl;
     const RemeshSnapshot gluedRemesh(pipeline_);
     pipeline_.renewLayoutStages();
     pipeline_.setFeatures(featureAngle_, false);
-    pipeline_.runRemesh(epsilon_);
-    uncut_ = report("uncut layout");
-    if (uncut_->betterThan(glued))
-      return true;
-    std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
-              << std::endl;
-    gluedRemesh.restore(pipeline_, epsilon_);
+    try
+    {
+      pipeline_.runRemesh(epsilon_);
+      uncut_ = report("uncut layout");
+      if (uncut_->betterThan(glued))
+        return true;
+      std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
+                << std::endl;
+    }
+    catch (const InputError& e)
+    {
+      // a good glued remesh exists: a failed trial must not fail the run (nor be tried again)
+      uncut_ = RemeshGrade{ { "failed" }, std::numeric_limits<double>::infinity(), 0, {} };
+      std::cerr << "quadlayout: warning: " << e.what() << "; keeping the glued remesh" << std::endl;
+    }
+    gluedRemesh.restore(pipeline_);
     return false;
   }
 
@@ -212,7 +222,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   {
     std::cerr << "quadlayout: warning: " << e.what() << "; back to the first cut" << std::endl;
   }
-  before.restore(pipeline, epsilon);
+  before.restore(pipeline);
   return false;
 }
 
@@ -287,21 +297,28 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
   // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
   // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-  // One more remesh with a variant of the glue turned on: kept when it grades better, else the
-  // variant is turned off again and the remesh before it restored (RemeshSnapshot), so that the
-  // pipeline's outputs are always those of `glued`.
+  // One more remesh with a variant of the glue turned on: kept when it grades better, else (or
+  // when that remesh fails) the variant is turned off again and the remesh before it restored
+  // (RemeshSnapshot), so that the pipeline's outputs are always those of `glued`.
   const auto tryVariant = [&](const char* label, const std::function<void()>& turnOn)
   {
     const RemeshSnapshot before(pipeline);
     turnOn();
-    pipeline.runRemesh(epsilon);
-    const RemeshGrade trial = candidates.report(label);
-    if (trial.betterThan(glued))
+    try
     {
-      glued = trial;
-      return;
+      pipeline.runRemesh(epsilon);
+      const RemeshGrade trial = candidates.report(label);
+      if (trial.betterThan(glued))
+      {
+        glued = trial;
+        return;
+      }
     }
-    before.restore(pipeline, epsilon);
+    catch (const InputError& e)
+    {
+      std::cerr << "quadlayout: warning: " << e.what() << "; back to the glue before" << std::endl;
+    }
+    before.restore(pipeline);
   };
   if (!glued.missed.empty() && remesher->GetKeepCurvedCreaseVertices())
   {

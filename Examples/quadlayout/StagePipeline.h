@@ -81,6 +81,7 @@ public:
       return extractor == other.extractor && graphBuilder == other.graphBuilder &&
         matcher == other.matcher;
     }
+    bool operator!=(const LayoutStages& other) const { return !(*this == other); }
   };
   LayoutStages layoutStages() const { return { extractor_, graphBuilder_, matcher_ }; }
   /// Puts `stages` back in, fed by the mesh (cut or not) and feeding the remesher.
