@@ -18,9 +18,7 @@ RemeshSnapshot::State RemeshSnapshot::stateOf(StagePipeline& pipeline)
   vtkFeatureCut* cut = pipeline.featureCut();
   state.cutStage = cut;
   state.stages = pipeline.layoutStages();
-  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
-    state.excludedEdges.push_back(
-      { cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
+  state.excludedEdges = StagePipeline::excludedEdges(cut);
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
   state.keepCurvedCreaseVertices = remesher->GetKeepCurvedCreaseVertices();
   state.pinSmoothCurvePoints = remesher->GetPinSmoothCurvePoints();

@@ -155,7 +155,7 @@ void remeshRecuttingUngluedPieces(StagePipeline& pipeline, double epsilon)
     }
 }
 
-using PointPair = std::array<vtkIdType, 2>;
+using PointPair = StagePipeline::PointPair;
 
 /// The point pairs of the input faces `faces` (the cut ignores pairs that are no feature edge).
 std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdType>& faces)
@@ -185,20 +185,9 @@ bool cutAgainWithout(StagePipeline& pipeline,
   const std::string& why)
 {
   vtkFeatureCut* cut = pipeline.featureCut();
-  std::vector<PointPair> excluded;
-  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
-    excluded.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
-  // The cut without them too, on a new cut with all of the cut's parameters (the pipeline's cut
-  // keeps its output, for the restore below or when that changes nothing).
-  vtkNew<vtkFeatureCut> probe;
-  probe->SetInputConnection(pipeline.validator()->GetOutputPort());
-  probe->SetFeatureAngle(cut->GetFeatureAngle());
-  probe->SetCornerAngle(cut->GetCornerAngle());
-  probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
-  for (const auto& [a, b] : excluded)
-    probe->AddExcludedEdge(a, b);
-  for (const auto& [a, b] : edges)
-    probe->AddExcludedEdge(a, b);
+  // The cut without them too, on a new cut (the pipeline's cut keeps its output, for the restore
+  // below or when that changes nothing).
+  const vtkSmartPointer<vtkFeatureCut> probe = pipeline.renewedFeatureCut(edges);
   probe->Update();
   cut->Update();
   const long long left = field(cut->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges) -

@@ -235,6 +235,33 @@ void StagePipeline::setFeatureCut(vtkFeatureCut* cut)
 }
 
 //------------------------------------------------------------------------------
+std::vector<StagePipeline::PointPair> StagePipeline::excludedEdges(vtkFeatureCut* cut)
+{
+  std::vector<PointPair> edges;
+  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
+    edges.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
+  return edges;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkFeatureCut> StagePipeline::renewedFeatureCut(
+  const std::vector<PointPair>& extraExcluded) const
+{
+  auto next = vtkSmartPointer<vtkFeatureCut>::New();
+  next->SetInputConnection(validator_->GetOutputPort());
+  // Every parameter of vtkFeatureCut: one added there must be copied here, or the new cut would
+  // cut otherwise.
+  next->SetFeatureAngle(featureCut_->GetFeatureAngle());
+  next->SetCornerAngle(featureCut_->GetCornerAngle());
+  next->SetExtendDanglingEnds(featureCut_->GetExtendDanglingEnds());
+  for (const auto& [a, b] : excludedEdges(featureCut_))
+    next->AddExcludedEdge(a, b);
+  for (const auto& [a, b] : extraExcluded)
+    next->AddExcludedEdge(a, b);
+  return next;
+}
+
+//------------------------------------------------------------------------------
 void StagePipeline::setLayoutStages(const LayoutStages& stages)
 {
   extractor_ = stages.extractor;

@@ -11,6 +11,7 @@
 #include <vtkSingularityExtractor.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -69,6 +70,15 @@ public:
   /// The pipeline's cut from now on (`run` tries a cut with more edges excluded on a new one, so
   /// that the cut before keeps its output for when that trial is given up); fed by the validation.
   void setFeatureCut(vtkFeatureCut* cut);
+  /// Point pairs (an edge's two ends), as vtkFeatureCut's excluded edges are given.
+  using PointPair = std::array<vtkIdType, 2>;
+  /// The excluded edges of `cut`.
+  static std::vector<PointPair> excludedEdges(vtkFeatureCut* cut);
+  /// A new cut with every parameter of the pipeline's cut and its excluded edges, `extraExcluded`
+  /// excluded too, fed by the validation; the pipeline's cut stays (setFeatureCut makes the new
+  /// one the pipeline's), so that it keeps its output while `run` tries the new one.
+  vtkSmartPointer<vtkFeatureCut> renewedFeatureCut(
+    const std::vector<PointPair>& extraExcluded) const;
 
   /// The stages after the cut (base complex, port graph, matching; the remesher stays one).
   struct LayoutStages
