@@ -171,7 +171,10 @@ void vtkConstrainedMatching::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemoveSingularityPairs: " << this->RemoveSingularityPairs << "\n";
   os << indent << "MaximumPairSize: " << this->MaximumPairSize << "\n";
   os << indent << "PairWeight: " << this->PairWeight << "\n";
-  os << indent << "RefusedPairs: " << this->RefusedPairs.size() << "\n";
+  os << indent << "RefusedPairs: " << this->RefusedPairs.size();
+  for (const auto& [valence3, valence5] : this->RefusedPairs) // (listed, so that two matchers
+    os << " " << valence3 << "-" << valence5;                 // that differ print otherwise)
+  os << "\n";
 }
 
 //------------------------------------------------------------------------------

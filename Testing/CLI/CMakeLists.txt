@@ -331,6 +331,19 @@ quadlayout_cli_test(TimeLimitStrikes EXIT 0 NEEDS "${shared_real}/quadriflow_gar
   REGEX "\"time_limit_seconds\": 0.001" "\"status\": \"TimeLimit\"" "\"gap\": 0\\.[0-9]*[1-9]"
     "\"layout_patches\": [1-9]")
 
+# StagePipeline's renewal of the stages after the cut (and of the cut) copies every parameter:
+# PrintSelf of the old and new stages, each parameter set away from its default.
+add_executable(QuadLayoutTestRenewLayoutStages TestRenewLayoutStages.cxx
+  "${PROJECT_SOURCE_DIR}/Examples/quadlayout/StagePipeline.cxx")
+target_include_directories(QuadLayoutTestRenewLayoutStages PRIVATE
+  "${PROJECT_SOURCE_DIR}/Examples/quadlayout")
+target_link_libraries(QuadLayoutTestRenewLayoutStages PRIVATE QuadLayout::Filters
+  QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+add_test(NAME CLI.RenewLayoutStagesCopiesParameters
+  COMMAND QuadLayoutTestRenewLayoutStages)
+set_tests_properties(CLI.RenewLayoutStagesCopiesParameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL")
+
 # Export to finite-element solvers (`run --export`): every file read back by an independent
 # reader Debian ships: .exo by VTK's vtkExodusIIReader (QuadLayoutExodusRoundTrip), .msh and
 # .bdf by Gmsh's Python API, .inp by meshio (fem_roundtrip.py; python3-gmsh, python3-meshio).
