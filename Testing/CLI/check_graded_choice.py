@@ -16,6 +16,8 @@ import math
 import re
 import sys
 
+from check_result import report
+
 
 def factor(stats):
     """The factor by which the remesh of stats.json misses the bounds (1 when it meets them)."""
@@ -61,10 +63,7 @@ def main():
         problems.append("kept a remesh of factor %g where a candidate had %g" % (kept, best))
     if candidates and not any(abs(kept - f) <= 0.01 * f for _, f, _ in candidates):
         problems.append("the kept remesh's factor %g is none of the candidates'" % kept)
-    for p in problems:
-        print("problem: " + p)
-    print("RESULT: " + ("FAIL" if problems else "PASS"))
-    return 1 if problems else 0
+    return report(problems)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,8 @@ import json
 import re
 import sys
 
+from check_result import report
+
 PAIRS = {"NumberOfLayoutPatches": "layout_patches",
          "NumberOfBaseComplexPatches": "base_complex_patches"}
 
@@ -40,10 +42,7 @@ def main():
         print("%s: remesh %g, stats.json %s %s" % (array, remesh, key, stage))
         if stage is None or float(stage) != remesh:
             problems.append("%s %s in stats.json, the remesh was made from %g" % (key, stage, remesh))
-    for p in problems:
-        print("problem: " + p)
-    print("RESULT: " + ("FAIL" if problems else "PASS"))
-    return 1 if problems else 0
+    return report(problems)
 
 
 if __name__ == "__main__":
