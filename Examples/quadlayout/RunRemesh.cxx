@@ -20,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,25 +82,34 @@ public:
   }
 
   /// With the glued remesh in the pipeline bad (its problem in words: `gluedProblem`), the uncut
-  /// layout is remeshed and kept when it grades better; else the glued one is restored
-  /// (RemeshSnapshot). True when the uncut layout is kept.
+  /// layout is remeshed and kept when it grades better; else (or when its remesh fails) the
+  /// glued one is restored (RemeshSnapshot). True when the uncut layout is kept.
   bool keepUncutIfBetter(const std::string& gluedProblem)
   {
     const RemeshGrade glued = grade();
     if (uncut_ && !uncut_->betterThan(glued))
-      return false; // made before and worse than the glued remesh is now
+      return false; // made before and worse than the glued remesh is now (or failed)
     std::cerr << "quadlayout: warning: the glued remesh " << gluedProblem
               << "; trying the uncut layout" << std::endl;
     const RemeshSnapshot gluedRemesh(pipeline_);
     pipeline_.renewLayoutStages();
     pipeline_.setFeatures(featureAngle_, false);
-    pipeline_.runRemesh(epsilon_);
-    uncut_ = report("uncut layout");
-    if (uncut_->betterThan(glued))
-      return true;
-    std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
-              << std::endl;
-    gluedRemesh.restore(pipeline_, epsilon_);
+    try
+    {
+      pipeline_.runRemesh(epsilon_);
+      uncut_ = report("uncut layout");
+      if (uncut_->betterThan(glued))
+        return true;
+      std::cerr << "quadlayout: warning: the uncut layout grades worse; keeping the glued remesh"
+                << std::endl;
+    }
+    catch (const InputError& e)
+    {
+      // a good glued remesh exists: a failed trial must not fail the run (nor be tried again)
+      uncut_ = RemeshGrade{ { "failed" }, std::numeric_limits<double>::infinity(), 0, {} };
+      std::cerr << "quadlayout: warning: " << e.what() << "; keeping the glued remesh" << std::endl;
+    }
+    gluedRemesh.restore(pipeline_);
     return false;
   }
 
@@ -145,7 +155,7 @@ void remeshRecuttingUngluedPieces(StagePipeline& pipeline, double epsilon)
     }
 }
 
-using PointPair = std::array<vtkIdType, 2>;
+using PointPair = StagePipeline::PointPair;
 
 /// The point pairs of the input faces `faces` (the cut ignores pairs that are no feature edge).
 std::vector<PointPair> edgesOfFaces(vtkPolyData* input, const std::vector<vtkIdType>& faces)
@@ -175,20 +185,9 @@ bool cutAgainWithout(StagePipeline& pipeline,
   const std::string& why)
 {
   vtkFeatureCut* cut = pipeline.featureCut();
-  std::vector<PointPair> excluded;
-  for (vtkIdType i = 0; i < cut->GetNumberOfExcludedEdges(); ++i)
-    excluded.push_back({ cut->GetExcludedEdgePoint(i, 0), cut->GetExcludedEdgePoint(i, 1) });
-  // The cut without them too, on a new cut with all of the cut's parameters (the pipeline's cut
-  // keeps its output, for the restore below or when that changes nothing).
-  vtkNew<vtkFeatureCut> probe;
-  probe->SetInputConnection(pipeline.validator()->GetOutputPort());
-  probe->SetFeatureAngle(cut->GetFeatureAngle());
-  probe->SetCornerAngle(cut->GetCornerAngle());
-  probe->SetExtendDanglingEnds(cut->GetExtendDanglingEnds());
-  for (const auto& [a, b] : excluded)
-    probe->AddExcludedEdge(a, b);
-  for (const auto& [a, b] : edges)
-    probe->AddExcludedEdge(a, b);
+  // The cut without them too, on a new cut (the pipeline's cut keeps its output, for the restore
+  // below or when that changes nothing).
+  const vtkSmartPointer<vtkFeatureCut> probe = pipeline.renewedFeatureCut(edges);
   probe->Update();
   cut->Update();
   const long long left = field(cut->GetOutput(), vtkQuadLayoutArrays::NumberOfFeatureEdges) -
@@ -212,7 +211,7 @@ bool cutAgainWithout(StagePipeline& pipeline,
   {
     std::cerr << "quadlayout: warning: " << e.what() << "; back to the first cut" << std::endl;
   }
-  before.restore(pipeline, epsilon);
+  before.restore(pipeline);
   return false;
 }
 
@@ -287,21 +286,28 @@ void guardQualityBounds(StagePipeline& pipeline, RemeshCandidates& candidates, d
   // chords above their sizing into a tapered patch (qex_botijo_quadcover: area p99/p1 7.98
   // against 6.88; 6.33 so, with 98.5 against 99.1 % of the sharp-edge samples kept).
   vtkQuadLayoutRemesher* remesher = pipeline.remesher();
-  // One more remesh with a variant of the glue turned on: kept when it grades better, else the
-  // variant is turned off again and the remesh before it restored (RemeshSnapshot), so that the
-  // pipeline's outputs are always those of `glued`.
+  // One more remesh with a variant of the glue turned on: kept when it grades better, else (or
+  // when that remesh fails) the variant is turned off again and the remesh before it restored
+  // (RemeshSnapshot), so that the pipeline's outputs are always those of `glued`.
   const auto tryVariant = [&](const char* label, const std::function<void()>& turnOn)
   {
     const RemeshSnapshot before(pipeline);
     turnOn();
-    pipeline.runRemesh(epsilon);
-    const RemeshGrade trial = candidates.report(label);
-    if (trial.betterThan(glued))
+    try
     {
-      glued = trial;
-      return;
+      pipeline.runRemesh(epsilon);
+      const RemeshGrade trial = candidates.report(label);
+      if (trial.betterThan(glued))
+      {
+        glued = trial;
+        return;
+      }
     }
-    before.restore(pipeline, epsilon);
+    catch (const InputError& e)
+    {
+      std::cerr << "quadlayout: warning: " << e.what() << "; back to the glue before" << std::endl;
+    }
+    before.restore(pipeline);
   };
   if (!glued.missed.empty() && remesher->GetKeepCurvedCreaseVertices())
   {
@@ -442,11 +448,12 @@ constexpr int maximumRefusalRounds = 4;
 /// remesh with removal has more, each of its folds far from those refuses the removed pair
 /// nearest to it, and the pairs are chosen again (deterministic: the choice is a counted budget;
 /// suzanne_subdiv_f8000_s0: 58 inverted against 51, one pair refused, 51). Without removal,
-/// remeshKeepingFeatures alone.
+/// remeshKeepingFeatures alone. The matcher is taken from the pipeline at each use: a kept re-cut
+/// or uncut layout (renewLayoutStages) replaces it, and the one before is freed with its snapshot
+/// (quadriflow_gargoyle kept its re-cut and crashed on the freed matcher).
 void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double epsilon)
 {
-  vtkConstrainedMatching* matcher = pipeline.matcher();
-  if (!matcher->GetRemoveSingularityPairs())
+  if (!pipeline.matcher()->GetRemoveSingularityPairs())
   {
     remeshKeepingFeatures(pipeline, featureAngle, epsilon);
     return;
@@ -454,12 +461,12 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
   const auto inverted = [&pipeline]() {
     return field(pipeline.remesher()->GetOutput(0), vtkQuadLayoutArrays::NumberOfInvertedElements);
   };
-  matcher->SetRemoveSingularityPairs(false);
+  pipeline.matcher()->SetRemoveSingularityPairs(false);
   remeshKeepingFeatures(pipeline, featureAngle, epsilon);
   const long long without = inverted();
   const std::vector<std::array<double, 3>> invertedWithout =
     invertedElementCentres(pipeline.remesher()->GetOutput(0));
-  matcher->SetRemoveSingularityPairs(true);
+  pipeline.matcher()->SetRemoveSingularityPairs(true);
   for (int round = 0;; ++round)
   {
     remeshKeepingFeatures(pipeline, featureAngle, epsilon);
@@ -468,7 +475,8 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
     const long long with = inverted();
     const int refused = round == maximumRefusalRounds
       ? 0
-      : refusePairsOfInvertedElements(matcher, pipeline.remesher()->GetOutput(0), invertedWithout);
+      : refusePairsOfInvertedElements(
+          pipeline.matcher(), pipeline.remesher()->GetOutput(0), invertedWithout);
     std::cerr << "quadlayout: warning: the remesh with removed pairs has " << with
               << " inverted elements, without removal " << without;
     if (refused == 0)
@@ -476,13 +484,13 @@ void remeshRemovingPairs(StagePipeline& pipeline, double featureAngle, double ep
       // The rule holds whatever the rounds gave: the layout without removal.
       std::cerr << "; none of them is new (or the rounds ran out): remeshing without removal"
                 << std::endl;
-      matcher->SetRemoveSingularityPairs(false);
+      pipeline.matcher()->SetRemoveSingularityPairs(false);
       remeshKeepingFeatures(pipeline, featureAngle, epsilon);
       return;
     }
     std::cerr << "; refusing the " << refused << " removed pairs nearest to the new ones ("
-              << matcher->GetNumberOfRefusedPairs() << " refused in all) and choosing again"
-              << std::endl;
+              << pipeline.matcher()->GetNumberOfRefusedPairs()
+              << " refused in all) and choosing again" << std::endl;
   }
 }
 

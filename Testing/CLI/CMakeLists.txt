@@ -343,6 +343,19 @@ quadlayout_cli_test(TimeLimitStrikes EXIT 0 NEEDS "${shared_real}/quadriflow_gar
   REGEX "\"time_limit_seconds\": 0.001" "\"status\": \"TimeLimit\"" "\"gap\": 0\\.[0-9]*[1-9]"
     "\"layout_patches\": [1-9]")
 
+# StagePipeline's renewal of the stages after the cut (and of the cut) copies every parameter:
+# PrintSelf of the old and new stages, each parameter set away from its default.
+add_executable(QuadLayoutTestRenewLayoutStages TestRenewLayoutStages.cxx
+  "${PROJECT_SOURCE_DIR}/Examples/quadlayout/StagePipeline.cxx")
+target_include_directories(QuadLayoutTestRenewLayoutStages PRIVATE
+  "${PROJECT_SOURCE_DIR}/Examples/quadlayout")
+target_link_libraries(QuadLayoutTestRenewLayoutStages PRIVATE QuadLayout::Filters
+  QuadLayout::Readers VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+add_test(NAME CLI.RenewLayoutStagesCopiesParameters
+  COMMAND QuadLayoutTestRenewLayoutStages)
+set_tests_properties(CLI.RenewLayoutStagesCopiesParameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL")
+
 # Export to finite-element solvers (`run --export`): every file read back by an independent
 # reader Debian ships: .exo by VTK's vtkExodusIIReader (QuadLayoutExodusRoundTrip), .msh and
 # .bdf by Gmsh's Python API, .inp by meshio (fem_roundtrip.py; python3-gmsh, python3-meshio).
@@ -504,6 +517,28 @@ foreach (mesh IN ITEMS cylinder_f1500_s0 suzanne_noeyes_f2000_s0 suzanne_subdiv_
   set_tests_properties(CLI.RemovePairsNoNewInverted.${mesh} PROPERTIES
     FIXTURES_REQUIRED "pairs-inverted-${mesh}")
 endforeach ()
+# Removal after a kept re-cut: quadriflow_gargoyle's run without removal keeps its cut without
+# the feature edges of its folded faces, on new stages (renewLayoutStages) that replace the
+# matcher, and the run with removal goes on from there. It used to keep the matcher before it,
+# freed with its snapshot (a crash, or removal set on a matcher no longer in the pipeline). The
+# output stays a valid remesh of the input (quadcheck compare); on that cut mesh none of the
+# removable pairs is worth an attempt.
+set(pairs_recut "${out}-pairs-recut-gargoyle")
+quadlayout_cli_test(RemovePairsAfterKeptRecut EXIT 0 CLEAN "${pairs_recut}"
+  NEEDS "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND ${cli} run "${shared_real}/quadriflow_gargoyle.obj" -o "${pairs_recut}" --no-picture
+    --remove-singularity-pairs
+  REGEX "remesh candidate re-cut: [^\n]*every bound met" "removable pairs +[0-9]+"
+  REJECT "back to the first"
+  FILES "${pairs_recut}/remeshed.obj" "${pairs_recut}/stats.json")
+set_tests_properties(CLI.RemovePairsAfterKeptRecut PROPERTIES FIXTURES_SETUP pairs-recut)
+quadlayout_cli_test(QuadcheckRemovePairsAfterKeptRecut EXIT 0 NEEDS "${quadcheck}"
+  "${shared_real}/quadriflow_gargoyle.obj"
+  COMMAND "${QUADLAYOUT_CHECKER_PYTHON}" "${quadcheck}" compare
+    "${shared_real}/quadriflow_gargoyle.obj" "${pairs_recut}/remeshed.obj"
+  REGEX "RESULT: PASS")
+set_tests_properties(CLI.QuadcheckRemovePairsAfterKeptRecut PROPERTIES
+  FIXTURES_REQUIRED pairs-recut)
 quadlayout_cli_test(PairOptionsNeedRemoval EXIT 2 COMMAND ${cli} run -o "${out}-never"
   --pair-weight 5 REGEX "need --remove-singularity-pairs")
 
