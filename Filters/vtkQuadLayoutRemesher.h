@@ -156,7 +156,8 @@ public:
   /// With a cut input glued back: a chord across an input quad that keeps a crease only whole
   /// (a bent quad whose half beside the crease is flatter than FeatureAngle against the face
   /// across, FeatureGlue.h's arcsAcrossCreaseQuads) is wanted at 1 segment, so that the output
-  /// quad there is the input's, while its longest arc is shorter than 2.5 h (on); off: sized like
+  /// quad there is the input's, while its longest arc is shorter than
+  /// RemeshOptions::maximumHeldChordElements target lengths (on); off: sized like
   /// every chord (crane_spot_quad: 100 % of its sharp-edge samples kept on, 98.4 % off). Default
   /// on.
   vtkSetMacro(KeepCreaseQuadsWhole, bool);

@@ -334,6 +334,9 @@ std::vector<char> creasesKeptByWholeQuads(const FeatureGlue& glue, double featur
     // sides b-c and d-a.
     const Vec3 half = (0.5 * (b + c) - a).cross(0.5 * (d + a) - b);
     const Vec3 across = quadNormal(input, x, QuadMesh::faceOf(input.opposite(k)));
+    // angleDegrees is 0 against a zero normal: the half of a degenerate input face counts as
+    // keeping the crease, so its chord is sized as usual rather than held at one segment (a raw
+    // atan2 of a zero vector could give 180 and hold it).
     kept[k] = angleDegrees(half, across) <= featureAngleDegrees;
   }
   return kept;
