@@ -427,7 +427,7 @@ struct GlueProgram
   {
     const double infinity = std::numeric_limits<double>::infinity();
     solver->setThreads(1, true);
-    solver->setTimeLimit(20);
+    solver->setTimeLimit(GlueCosts::timeLimitSeconds);
     solver->setRelativeGap(0);
     const int numberOfPieces = static_cast<int>(pieces.pieces.size());
     pieceColumn.assign(numberOfPieces, -1);
@@ -456,7 +456,7 @@ struct GlueProgram
       {
         const double wanted = chords.segments[c];
         chordColumn[c] = solver->addColumn(0, 1, infinity, integer);
-        const int deviation = solver->addColumn(1, 0, infinity, false);
+        const int deviation = solver->addColumn(GlueCosts::chord, 0, infinity, false);
         solver->addRow({ chordColumn[c], deviation }, { 1, -1 }, -infinity, wanted);
         solver->addRow({ chordColumn[c], deviation }, { 1, 1 }, wanted, infinity);
       }
@@ -489,7 +489,7 @@ struct GlueProgram
     {
       const double wanted = band.wanted;
       bandColumn.push_back(solver->addColumn(0, 3, infinity, integer));
-      const int deviation = solver->addColumn(0.25, 0, infinity, false);
+      const int deviation = solver->addColumn(GlueCosts::band, 0, infinity, false);
       solver->addRow({ bandColumn.back(), deviation }, { 1, -1 }, -infinity, wanted);
       solver->addRow({ bandColumn.back(), deviation }, { 1, 1 }, wanted, infinity);
       for (const int loop : band.loops)
@@ -706,6 +706,9 @@ bool solveGlueCounts(const GluePieces& pieces,
     return false;
   }
   const MipStatus relaxedStatus = relaxed->solver->solve();
+  // Known before the whole integer program: infeasible when its LP is, or a merged component.
+  MipStatus integerStatus =
+    relaxedStatus == MipStatus::Infeasible ? relaxedStatus : MipStatus::NoSolution;
   if (relaxedStatus == MipStatus::Optimal)
   {
     const std::vector<double> x = relaxed->solver->solution();
@@ -723,9 +726,13 @@ bool solveGlueCounts(const GluePieces& pieces,
     // by components (GlueClasses.h); the components the LP leaves integral keep its counts, and
     // the integer search runs on the one or few it leaves fractional, over its classes instead
     // of the whole program's columns (qex_botijo_quadcover: 1 607 columns, one component of 156
-    // classes and 84 rows). Anything but a proven optimum goes to the whole program below.
+    // classes and 84 rows). A component proven infeasible makes the program infeasible (it is
+    // the program restricted to that component's counts): not searched again. Anything else
+    // but a proven optimum (a component's search stopped by its limit, GlueClasses.h) goes to
+    // the whole program below.
     const GlueRelaxation relaxation = relaxationOf(*relaxed, x);
     const GlueCounts merged = solveGlueClasses(pieces, chords, bands, &relaxation);
+    integerStatus = merged.status == MipStatus::Infeasible ? merged.status : integerStatus;
     if (merged.status == MipStatus::Optimal)
     {
       pieceSegments = merged.pieceSegments;
@@ -745,7 +752,7 @@ bool solveGlueCounts(const GluePieces& pieces,
   // integer program infeasible: not searched again (qex_botijo_quadcover's first cut, 7-17 ms).
   program.solver->setCliqueModelTuning(true);
   const MipStatus status =
-    relaxedStatus == MipStatus::Infeasible ? relaxedStatus : program.solver->solve();
+    integerStatus == MipStatus::Infeasible ? integerStatus : program.solver->solve();
   if (status != MipStatus::Optimal && status != MipStatus::Feasible)
   {
     std::vector<int> conflicting;

@@ -150,6 +150,20 @@ std::vector<int> arcsAcrossCreaseQuads(const Layout& layout,
   const FeatureGlue& glue,
   double featureAngleDegrees);
 
+/// The count program's costs per segment off a wanted count (solveGlueCounts; GlueClasses.cxx
+/// solves the same program merged, so both read them here): a chord's, and a band's, which only
+/// breaks ties (below a curve piece's GluePiece::segmentCost or skip cost).
+struct GlueCosts
+{
+  static constexpr double chord = 1;
+  static constexpr double band = 0.25;
+  /// The wall-clock limit of one CBC search of the program (the whole program's, each of its
+  /// LPs' too). Hit, the search ends without proof, and what follows depends on the machine's
+  /// load: the glue's counts are deterministic only while its searches end within it (the
+  /// programs of the 28 default-path meshes end in milliseconds).
+  static constexpr double timeLimitSeconds = 20;
+};
+
 /// A gridded band in the count program: the sums of the pieces on its two rims (loops of
 /// GluePieces) are one count n_around >= 3, wanted near `wanted` (its sizing); `segments` gets it.
 struct GlueBand

@@ -3,6 +3,7 @@
 #include "Common/UnionFind.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -14,11 +15,6 @@ namespace ql
 namespace
 {
 
-/// The chord and band costs per segment off their wanted count in solveGlueCounts' program
-/// (FeatureGlue.cxx's GlueProgram, whose literals they must match; the real-mesh test
-/// GlueClassesSolveTheWholeCountProgram compares the two optima).
-constexpr double chordCost = 1;
-constexpr double bandCost = 0.25;
 constexpr long long unbounded = std::numeric_limits<int>::max();
 
 /// One count of the program: a piece, a chord or a band (GlueEntities gives its bounds and its
@@ -119,9 +115,9 @@ public:
   {
     const Member m = member(e);
     if (m.kind == Member::Chord)
-      return chordCost * std::abs(double(n - chords_.segments[m.index]));
+      return GlueCosts::chord * std::abs(double(n - chords_.segments[m.index]));
     if (m.kind == Member::Band)
-      return bandCost * std::abs(double(n - (*bands_)[m.index].wanted));
+      return GlueCosts::band * std::abs(double(n - (*bands_)[m.index].wanted));
     const GluePiece& piece = pieces_.pieces[m.index];
     if (!piece.onCurve || piece.atInputVertices)
       return 0;
@@ -199,12 +195,13 @@ MipStatus solveClassProgram(const GlueEntities& entities,
   const std::vector<int>& component,
   const std::vector<std::vector<std::pair<int, double>>>& rows,
   bool integer,
+  double seconds,
   std::vector<double>& value)
 {
   const double infinity = std::numeric_limits<double>::infinity();
   std::unique_ptr<MipSolver> solver = makeCbcMipSolver();
   solver->setThreads(1, true);
-  solver->setTimeLimit(20);
+  solver->setTimeLimit(seconds);
   solver->setRelativeGap(0);
   solver->setPlainSearch(true);
   std::vector<int> columnOfClass(classes.size(), -1);
@@ -287,6 +284,14 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   const GlueRelaxation* relaxed)
 {
   GlueCounts result;
+  // All components' searches share half the whole program's limit (wall clock, as CBC's), so
+  // that falling back to the whole program keeps the glue under 1.5 times that limit.
+  const auto start = std::chrono::steady_clock::now();
+  const auto remaining = [&]
+  {
+    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
+    return 0.5 * GlueCosts::timeLimitSeconds - spent.count();
+  };
   const GlueEntities entities(pieces, chords, bands);
   const int n = entities.size();
   const std::vector<char> used = usedEntities(entities, pieces, chords);
@@ -421,7 +426,7 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
         inRows.insert(inRows.end(), members[c].begin(), members[c].end());
     result.status = inRows.empty()
       ? MipStatus::Optimal
-      : solveClassProgram(entities, classes, inRows, rows, false, value);
+      : solveClassProgram(entities, classes, inRows, rows, false, remaining(), value);
     if (result.status != MipStatus::Optimal)
       return result;
   }
@@ -440,7 +445,10 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
     std::vector<std::vector<std::pair<int, double>>> componentRows;
     for (const int r : rowsOf[c])
       componentRows.push_back(rows[r]);
-    result.status = solveClassProgram(entities, classes, members[c], componentRows, true, value);
+    const double seconds = remaining();
+    result.status = seconds > 0
+      ? solveClassProgram(entities, classes, members[c], componentRows, true, seconds, value)
+      : MipStatus::NoSolution;
     if (result.status != MipStatus::Optimal)
       return result;
   }

@@ -48,8 +48,12 @@ double glueObjective(const GlueCounts& counts,
 /// program (CBC), over its classes instead of the whole program's columns: qex_botijo_quadcover
 /// 1 607 columns and 1 098 rows, one fractional component of 156 classes and 84 sum rows. Where
 /// the optimum is not unique the counts may differ from the whole program's. Status Optimal when
-/// every component is, else that of the first that is not (the caller then solves the whole
-/// program). Cost: O(pieces + arcs + skips) plus the programs.
+/// every component is, else that of the first that is not: Infeasible proves the whole program
+/// infeasible; on any other the caller solves the whole program. The components' searches share
+/// half of GlueCosts::timeLimitSeconds (wall clock): one stopped by it falls back to the whole
+/// program, whose optimum may be another among ties, so the counts are deterministic only while
+/// the components end within it (milliseconds on the default-path meshes). Cost: O(pieces + arcs
+/// + skips) plus the programs.
 GlueCounts solveGlueClasses(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands,
