@@ -271,6 +271,7 @@ private:
     model.setLogLevel(0);
     model.messageHandler()->setLogLevel(0);
     model.solver()->messageHandler()->setLogLevel(0);
+    model.setUseElapsedTime(true); // wall clock, as CbcMain1's "-timeMode elapsed" above
     model.setMaximumSeconds(timeLimit_);
     if (nodeLimit_ > 0)
     {

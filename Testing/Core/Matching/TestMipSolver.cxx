@@ -86,3 +86,29 @@ TEST(MipSolver, PlainSearchReportsInfeasiblePrograms)
   solver->addRow({ x }, { 1 }, 2, infinity);
   EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
 }
+
+TEST(MipSolver, PlainSearchStoppedByItsNodeLimitIsNotOptimal)
+{
+  // min y subject to 2 (x_1 + ... + x_20) + y = 21, all binary: the LP's optimum is 0 (y = 0,
+  // the x fractional), the integer one 1 (y = 1, ten x at 1), and without cuts only a search of
+  // many nodes proves that y = 0 has no integer solution. Stopped after one node the plain
+  // search must say so: Feasible or NoSolution, never Optimal.
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  solver->setPlainSearch(true);
+  solver->setNodeLimit(1);
+  std::vector<int> columns;
+  std::vector<double> coefficients;
+  for (int i = 0; i < 20; ++i)
+  {
+    columns.push_back(solver->addColumn(0, 0, 1, true));
+    coefficients.push_back(2);
+  }
+  columns.push_back(solver->addColumn(1, 0, 1, true));
+  coefficients.push_back(1);
+  solver->addRow(columns, coefficients, 21, 21);
+  const ql::MipStatus status = solver->solve();
+  EXPECT_TRUE(status == ql::MipStatus::Feasible || status == ql::MipStatus::NoSolution)
+    << static_cast<int>(status);
+  if (status == ql::MipStatus::Feasible)
+    EXPECT_NEAR(solver->objective(), 1.0, 1e-9);
+}
