@@ -301,11 +301,12 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
         for (const double x : *values)
           integral = integral && (std::isnan(x) || std::abs(x - std::round(x)) <= 1e-9);
       fractional += integral ? 0 : 1;
-      // The objective as this file recomputes it from the counts is CBC's for the whole program.
-      EXPECT_NEAR(ql::glueObjective(whole, pieces, chords, &bands), whole.objective, 1e-6);
+      // The objective as this file recomputes it from the counts is CBC's for the whole program
+      // (to 1e-4: CBC proves optimality to its cutoff increment, 1e-5, and skip costs are reals).
+      EXPECT_NEAR(ql::glueObjective(whole, pieces, chords, &bands), whole.objective, 1e-4);
       for (const ql::GlueCounts* counts : { &fromWholeLp, &fromOwnLp })
       {
-        EXPECT_NEAR(counts->objective, whole.objective, 1e-6);
+        EXPECT_NEAR(counts->objective, whole.objective, 1e-4);
         for (size_t a = 0; a < pieces.ofArc.size(); ++a)
         {
           if (pieces.ofArc[a].empty())
