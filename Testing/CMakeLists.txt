@@ -29,6 +29,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestSharpEdgeGuard.cxx
   Core/Remesh/TestCreaseSharpening.cxx
   Core/Remesh/TestFeatureGlue.cxx
+  Core/Remesh/TestGlueClasses.cxx
   Core/Remesh/TestBandGrid.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestPairGroups.cxx
