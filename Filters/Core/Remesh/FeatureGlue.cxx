@@ -683,6 +683,21 @@ bool readGlueCounts(const GlueProgram& program,
   return true;
 }
 
+/// `counts` (a solved program's) into the chords (those with a column), pieces and bands.
+bool writeGlueCounts(const GlueCounts& counts,
+  Chords& chords,
+  std::vector<int>& pieceSegments,
+  std::vector<GlueBand>* bands)
+{
+  pieceSegments = counts.pieceSegments;
+  for (size_t c = 0; c < chords.segments.size(); ++c)
+    if (counts.chordSegments[c] >= 0)
+      chords.segments[c] = counts.chordSegments[c];
+  for (size_t b = 0; bands && b < bands->size(); ++b)
+    (*bands)[b].segments = counts.bandSegments[b];
+  return true;
+}
+
 } // namespace
 
 bool solveGlueCounts(const GluePieces& pieces,
@@ -706,7 +721,8 @@ bool solveGlueCounts(const GluePieces& pieces,
     return false;
   }
   const MipStatus relaxedStatus = relaxed->solver->solve();
-  // Known before the whole integer program: infeasible when its LP is, or a merged component.
+  // Known before the whole integer program: infeasible when its LP is (qex_botijo_quadcover's
+  // first cut, 7-17 ms) or a merged component is; then not searched again.
   MipStatus integerStatus =
     relaxedStatus == MipStatus::Infeasible ? relaxedStatus : MipStatus::NoSolution;
   if (relaxedStatus == MipStatus::Optimal)
@@ -732,31 +748,19 @@ bool solveGlueCounts(const GluePieces& pieces,
     // the whole program below.
     const GlueRelaxation relaxation = relaxationOf(*relaxed, x);
     const GlueCounts merged = solveGlueClasses(pieces, chords, bands, &relaxation);
-    integerStatus = merged.status == MipStatus::Infeasible ? merged.status : integerStatus;
     if (merged.status == MipStatus::Optimal)
-    {
-      pieceSegments = merged.pieceSegments;
-      for (size_t c = 0; c < chords.segments.size(); ++c)
-        if (merged.chordSegments[c] >= 0)
-          chords.segments[c] = merged.chordSegments[c];
-      for (size_t b = 0; bands && b < bands->size(); ++b)
-        (*bands)[b].segments = merged.bandSegments[b];
-      return true;
-    }
+      return writeGlueCounts(merged, chords, pieceSegments, bands);
+    integerStatus = merged.status == MipStatus::Infeasible ? merged.status : integerStatus;
   }
   relaxed.reset();
-  GlueProgram program(pieces, chords, false, bands);
-  // Without probing, Gomory cuts and CBC's primal heuristics: on the small fractional programs
-  // they cost more than they find (fandisk_like_f8000 0.22 -> 0.13 CPU s, suzanne_subdiv_f500
-  // 0.093 -> 0.062, qex_botijo_miq 0.070 -> 0.044; same counts). An infeasible LP makes the
-  // integer program infeasible: not searched again (qex_botijo_quadcover's first cut, 7-17 ms).
-  program.solver->setCliqueModelTuning(true);
-  const MipStatus status =
-    integerStatus == MipStatus::Infeasible ? integerStatus : program.solver->solve();
-  if (status != MipStatus::Optimal && status != MipStatus::Feasible)
+  GlueCounts whole;
+  whole.status = integerStatus;
+  if (integerStatus != MipStatus::Infeasible)
+    whole = solveWholeGlueProgram(pieces, chords, bands);
+  if (whole.status != MipStatus::Optimal && whole.status != MipStatus::Feasible)
   {
     std::vector<int> conflicting;
-    why = status == MipStatus::Infeasible
+    why = whole.status == MipStatus::Infeasible
       ? "no segment counts glue the two sides of the feature curves (the cut layout forces "
         "different counts on one curve piece" +
         diagnoseGlue(pieces, chords, input, bands, conflicting) + ")"
@@ -767,7 +771,7 @@ bool solveGlueCounts(const GluePieces& pieces,
       *conflictingPieces = conflicting;
     return false;
   }
-  return readGlueCounts(program, chords, pieceSegments, bands);
+  return writeGlueCounts(whole, chords, pieceSegments, bands);
 }
 
 GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
@@ -778,9 +782,12 @@ GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
   GlueProgram program(pieces, chords, false, bands);
   if (!program.error.empty())
     return counts;
+  // Without probing, Gomory cuts and CBC's primal heuristics: on the small fractional programs
+  // they cost more than they find (fandisk_like_f8000 0.22 -> 0.13 CPU s, suzanne_subdiv_f500
+  // 0.093 -> 0.062, qex_botijo_miq 0.070 -> 0.044; same counts).
   program.solver->setCliqueModelTuning(true);
   counts.status = program.solver->solve();
-  if (counts.status != MipStatus::Optimal)
+  if (counts.status != MipStatus::Optimal && counts.status != MipStatus::Feasible)
     return counts;
   counts.objective = program.solver->objective();
   Chords solved = chords;

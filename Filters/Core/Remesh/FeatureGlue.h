@@ -2,6 +2,7 @@
 #define QL_FEATURE_GLUE_H
 
 #include "Layout/Layout.h"
+#include "Matching/MipSolver.h"
 #include "Mesh/FeatureCurves.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/QuadMesh.h"
@@ -195,6 +196,36 @@ bool solveGlueCounts(const GluePieces& pieces,
   std::string& why,
   std::vector<int>* conflictingPieces = nullptr,
   std::vector<GlueBand>* bands = nullptr);
+
+/// The counts of solveGlueCounts' program, per piece, chord and band.
+struct GlueCounts
+{
+  MipStatus status = MipStatus::Failed;
+  double objective = 0; ///< the program's: Σ chords |n_c - wanted| + Σ piece costs + bands'
+  std::vector<int> pieceSegments; ///< per piece
+  std::vector<int> chordSegments; ///< per chord; -1 for a chord on no arc with pieces
+  std::vector<int> bandSegments;  ///< per band
+};
+
+/// An LP optimum of the whole program: per piece, chord (NaN where it has no column), band.
+struct GlueRelaxation
+{
+  std::vector<double> pieces, chords, bands;
+};
+
+/// solveGlueCounts' whole program as one CBC search (what it solves when its LP is fractional
+/// and solveGlueClasses, GlueClasses.h, does not end optimal; tests compare the two optima).
+/// Status Optimal or Feasible (stopped by its limit) with the counts and the objective CBC
+/// reports, else the status alone. Cost: one MIP of (chords + pieces + bands) × 2 columns.
+GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands);
+
+/// The LP relaxation of solveGlueCounts' whole program (Clp): its optimum, for tests (empty
+/// vectors when it has none).
+GlueRelaxation relaxWholeGlueProgram(const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands);
 
 /// Where the samples m = 1 .. n-1 of a piece with `n` segments lie along it: (edge index, fraction
 /// in [0, 1)) in the piece's own order, so that the output's edges lie on the input's: at the

@@ -10,22 +10,6 @@
 namespace ql
 {
 
-/// The counts of solveGlueCounts' program (FeatureGlue.h), per piece, chord and band.
-struct GlueCounts
-{
-  MipStatus status = MipStatus::Failed;
-  double objective = 0; ///< the program's: Σ chords |n_c - wanted| + Σ piece costs + bands'
-  std::vector<int> pieceSegments; ///< per piece
-  std::vector<int> chordSegments; ///< per chord; -1 for a chord on no arc with pieces
-  std::vector<int> bandSegments;  ///< per band
-};
-
-/// An LP optimum of the whole program: per piece, chord (NaN where it has no column), band.
-struct GlueRelaxation
-{
-  std::vector<double> pieces, chords, bands;
-};
-
 /// The program's objective at the counts of `counts` (status ignored): Σ chords |n_c - wanted|
 /// + Σ curve pieces their cost (GluePiece: 2 per segment above the edge count, below it 2 or
 /// on a curved piece the cheapest skips) + Σ bands 0.25 |n_around - wanted|. Cost: O(pieces +
@@ -58,20 +42,6 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands,
   const GlueRelaxation* relaxed = nullptr);
-
-/// (Defined in FeatureGlue.cxx, with the whole program.) solveGlueCounts' whole program as one
-/// CBC search (what it solves when solveGlueClasses does not end optimal): for tests, which
-/// compare the two optima. Status Optimal with the counts and the objective CBC reports, else
-/// the status alone.
-GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
-  const Chords& chords,
-  const std::vector<GlueBand>* bands);
-
-/// (FeatureGlue.cxx.) The LP relaxation of solveGlueCounts' whole program (Clp): its optimum, for
-/// tests (empty vectors when it has none).
-GlueRelaxation relaxWholeGlueProgram(const GluePieces& pieces,
-  const Chords& chords,
-  const std::vector<GlueBand>* bands);
 
 } // namespace ql
 
