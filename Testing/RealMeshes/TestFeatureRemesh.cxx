@@ -27,6 +27,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -103,6 +104,44 @@ int keptSamples(const std::vector<Segment>& inputSharp,
   return kept;
 }
 
+/// A mesh read from `path`, cut along its feature curves (dangling ends extended) as run's cut
+/// path does, the optimal layout of the cut mesh (stopped on work, 200 000 nodes, not on the
+/// clock) and the glue of its two sides.
+struct CutOfMesh
+{
+  ql::PolygonMesh input;
+  ql::QuadMesh mesh;
+  ql::FeatureCut cut;
+  ql::QuadMesh cutMesh;
+  std::vector<ql::Vec3> cutPoints;
+  ql::OptimalLayoutResult layout;
+  ql::FeatureGlue glue;
+
+  explicit CutOfMesh(const std::string& path)
+    : input(ql::test::readMesh(path))
+    , mesh(ql::toQuadMesh(input))
+    , cut(ql::cutAlongFeatureCurves(mesh,
+        ql::withDanglingEndsExtended(mesh,
+          input.points,
+          ql::findFeatureCurves(mesh, input.points))))
+    , cutMesh(cut.mesh())
+    , cutPoints(cut.carry(input.points))
+    , layout(ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), layoutOptions()))
+    , glue(ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex))
+  {
+  }
+  CutOfMesh(const CutOfMesh&) = delete;
+  CutOfMesh& operator=(const CutOfMesh&) = delete;
+
+private:
+  static ql::OptimalLayoutOptions layoutOptions()
+  {
+    ql::OptimalLayoutOptions options;
+    options.matching.timeLimitSeconds = 1e9;
+    options.matching.maxNodes = 200000;
+    return options;
+  }
+};
 } // namespace
 
 TEST(FeatureRemeshSharedMeshes, SmoothingKeepsTheCreases)
@@ -189,22 +228,16 @@ TEST(FeatureRemeshSharedMeshes, GluedCutLayoutKeepsTheCreases)
   for (const char* file : ql::test::sharpFeatureMeshes)
   {
     SCOPED_TRACE(file);
-    const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/real/" + file);
-    const ql::QuadMesh mesh = ql::toQuadMesh(input);
-    const ql::FeatureCurves curves =
-      ql::withDanglingEndsExtended(mesh, input.points, ql::findFeatureCurves(mesh, input.points));
-    const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, curves);
-    const ql::QuadMesh cutMesh = cut.mesh();
-    const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
-    ql::OptimalLayoutOptions layoutOptions;
-    layoutOptions.matching.timeLimitSeconds = 1e9; // stop on work, not on the clock
-    layoutOptions.matching.maxNodes = 200000;
-    const ql::OptimalLayoutResult layout =
-      ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), layoutOptions);
+    const CutOfMesh cutOf(shared + "/data/real/" + file);
+    const ql::PolygonMesh& input = cutOf.input;
+    const ql::QuadMesh& mesh = cutOf.mesh;
+    const ql::QuadMesh& cutMesh = cutOf.cutMesh;
+    const std::vector<ql::Vec3>& cutPoints = cutOf.cutPoints;
+    const ql::OptimalLayoutResult& layout = cutOf.layout;
     // The layout check is global: a cut component without singular vertex (a fillet band
     // between two closed curves: qm_rockerarm) has no valid layout and is passed through by the
     // remesh (DESIGN §6), which refuses any invalid patch elsewhere.
-    const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+    const ql::FeatureGlue& glue = cutOf.glue;
     ql::RemeshOptions options;
     options.glue = &glue;
     const ql::RemeshResult glued = ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
@@ -260,19 +293,11 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
          "quadriflow/fandisk_like_f8000_s0.obj" })
   {
     SCOPED_TRACE(file);
-    const ql::PolygonMesh input = ql::test::readMesh(shared + "/data/" + file);
-    const ql::QuadMesh mesh = ql::toQuadMesh(input);
-    const ql::FeatureCurves curves =
-      ql::withDanglingEndsExtended(mesh, input.points, ql::findFeatureCurves(mesh, input.points));
-    const ql::FeatureCut cut = ql::cutAlongFeatureCurves(mesh, curves);
-    const ql::QuadMesh cutMesh = cut.mesh();
-    const std::vector<ql::Vec3> cutPoints = cut.carry(input.points);
-    ql::OptimalLayoutOptions layoutOptions;
-    layoutOptions.matching.timeLimitSeconds = 1e9; // stop on work, not on the clock
-    layoutOptions.matching.maxNodes = 200000;
-    const ql::OptimalLayoutResult layout =
-      ql::optimiseLayout(cutMesh, ql::buildPortGraph(cutMesh), layoutOptions);
-    const ql::FeatureGlue glue = ql::glueOfCut(cutMesh, cutPoints, cut.inputVertex);
+    const CutOfMesh cutOf(shared + "/data/" + file);
+    const ql::QuadMesh& cutMesh = cutOf.cutMesh;
+    const std::vector<ql::Vec3>& cutPoints = cutOf.cutPoints;
+    const ql::OptimalLayoutResult& layout = cutOf.layout;
+    const ql::FeatureGlue& glue = cutOf.glue;
     ql::RemeshOptions options;
     options.glue = &glue;
     options.glueProgramObserver = [&](const ql::GluePieces& pieces,

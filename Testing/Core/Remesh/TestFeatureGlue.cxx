@@ -591,6 +591,25 @@ ql::PolygonMesh foldedQuadPair(double degrees, double twist)
   return input;
 }
 
+/// foldedQuadPair(degrees, twist) with its crease found, cut open and laid out (CutLayout), and
+/// the crease halfedges creasesKeptByWholeQuads keeps at 35°.
+struct FoldedPairCut
+{
+  FoldedPairCut(double degrees, double twist)
+    : input(foldedQuadPair(degrees, twist))
+    , mesh(connectivity(input))
+    , features(ql::findFeatureCurves(mesh, input.points))
+    , cut(mesh, input.points, features)
+    , kept(ql::creasesKeptByWholeQuads(cut.glue, 35))
+  {
+  }
+  const ql::PolygonMesh input;
+  const ql::QuadMesh mesh;
+  const ql::FeatureCurves features;
+  const CutLayout cut;
+  const std::vector<char> kept;
+};
+
 /// The output edges of `output` on the crease line x = 2, z = 0 of foldedQuadPair (`onCrease`),
 /// and how many of them are sharper than 35° (normals by the quads' diagonals, as
 /// Testing/RealMeshes/sharp_edges_kept.py measures).
@@ -627,16 +646,14 @@ TEST(FeatureGlue, AQuadThatKeepsACreaseIsNotSplitIntoRows)
   // the sizing splits its 2-unit sides across the crease into 2 rows, and the crease's output
   // edge is not sharp; wanted at their one edge (arcsAcrossCreaseQuads: exactly those two
   // sides), the output quad is the input's and the crease stays sharp.
-  const ql::PolygonMesh input = foldedQuadPair(25, 0.48);
-  const ql::QuadMesh mesh = connectivity(input);
-  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
-  ASSERT_EQ(features.numberOfFeatureEdges, 1);
-  const CutLayout cut(mesh, input.points, features);
+  const FoldedPairCut fold(25, 0.48);
+  ASSERT_EQ(fold.features.numberOfFeatureEdges, 1);
+  const CutLayout& cut = fold.cut;
   const ql::FeatureGlue& glue = cut.glue;
 
   // Only the folded quad's crease halfedge is kept only whole: the flat quad's half is as
   // sharp (35.2°) as the flat quad itself.
-  const std::vector<char> kept = ql::creasesKeptByWholeQuads(glue, 35);
+  const std::vector<char>& kept = fold.kept;
   ASSERT_EQ(kept.size(), static_cast<size_t>(glue.input.numberOfHalfedges()));
   int keptHalfedges = 0;
   for (ql::Halfedge k = 0; k < glue.input.numberOfHalfedges(); ++k)
@@ -709,12 +726,10 @@ TEST(FeatureGlue, APlainFoldKeepsItsCreaseInHalfAQuad)
   // foldedQuadPair folded 40° without twist: both quads are planar, so the half of either beside
   // the crease is as sharp (40°) as the whole: no crease is kept only whole, and no chord is
   // wanted at 1 segment.
-  const ql::PolygonMesh input = foldedQuadPair(40, 0);
-  const ql::QuadMesh mesh = connectivity(input);
-  const ql::FeatureCurves features = ql::findFeatureCurves(mesh, input.points);
-  ASSERT_EQ(features.numberOfFeatureEdges, 1);
-  const CutLayout cut(mesh, input.points, features);
-  const std::vector<char> kept = ql::creasesKeptByWholeQuads(cut.glue, 35);
+  const FoldedPairCut fold(40, 0);
+  ASSERT_EQ(fold.features.numberOfFeatureEdges, 1);
+  const CutLayout& cut = fold.cut;
+  const std::vector<char>& kept = fold.kept;
   ASSERT_EQ(kept.size(), static_cast<size_t>(cut.glue.input.numberOfHalfedges()));
   EXPECT_EQ(std::count(kept.begin(), kept.end(), 1), 0);
   EXPECT_TRUE(ql::arcsAcrossCreaseQuads(cut.layout.layout, cut.glue, 35).empty());
