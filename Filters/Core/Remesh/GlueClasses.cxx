@@ -253,6 +253,221 @@ bool isIntegral(double x)
   return std::abs(x - std::round(x)) <= 1e-9; // false for NaN
 }
 
+/// The program merged: the classes of entities its one-piece sums make equal, its other sum rows
+/// over those classes (coefficients of one class added up), and the components the rows link.
+struct MergedProgram
+{
+  std::vector<int> classOf; ///< per entity
+  std::vector<CountClass> classes;
+  std::vector<std::vector<std::pair<int, double>>> rows;
+  std::vector<std::vector<int>> members; ///< per component: its classes (with members)
+  std::vector<std::vector<int>> rowsOf;  ///< per component: its rows
+};
+
+/// The sum rows (chord - Σ its arc's pieces, band - Σ each rim's pieces; one piece: merged) and
+/// the classes with their members, bounds (the tightest) and breakpoints. Failed for an arc
+/// with pieces but no chord (the whole program reports it), Infeasible for a class whose bounds
+/// cross, else Optimal.
+MipStatus mergeIntoClasses(const GlueEntities& entities,
+  const std::vector<char>& used,
+  const GluePieces& pieces,
+  const Chords& chords,
+  const std::vector<GlueBand>* bands,
+  MergedProgram& merged,
+  std::vector<SumRow>& sums)
+{
+  const int n = entities.size();
+  UnionFind equal(n);
+  const auto addSum = [&](int whole, const std::vector<std::pair<int, bool>>& parts)
+  {
+    if (parts.size() == 1)
+    {
+      equal.unite(whole, parts.front().first);
+      return;
+    }
+    SumRow row{ { whole, 1.0 } };
+    for (const auto& [piece, forward] : parts)
+    {
+      (void)forward;
+      row.push_back({ piece, -1.0 });
+    }
+    sums.push_back(std::move(row));
+  };
+  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
+  {
+    if (pieces.ofArc[a].empty())
+      continue;
+    if (chords.chordOfArc[a] < 0)
+      return MipStatus::Failed;
+    addSum(entities.chord(chords.chordOfArc[a]), pieces.ofArc[a]);
+  }
+  for (size_t b = 0; bands && b < bands->size(); ++b)
+    for (const int loop : (*bands)[b].loops)
+      addSum(entities.band(static_cast<int>(b)), pieces.ofLoop[loop]);
+
+  equal.label(merged.classOf);
+  int numberOfClasses = 0;
+  for (int e = 0; e < n; ++e)
+    numberOfClasses = std::max(numberOfClasses, merged.classOf[e] + 1);
+  merged.classes.assign(numberOfClasses, CountClass{});
+  for (int e = 0; e < n; ++e)
+  {
+    if (!used[e])
+      continue;
+    CountClass& k = merged.classes[merged.classOf[e]];
+    k.members.push_back(e);
+    const auto [lower, upper] = entities.bounds(e);
+    k.lower = std::max(k.lower, lower);
+    k.upper = std::min(k.upper, upper);
+    entities.breakpoints(e, k.breaks);
+  }
+  for (CountClass& k : merged.classes)
+  {
+    if (k.members.empty())
+      continue;
+    if (k.lower > k.upper)
+      return MipStatus::Infeasible;
+    k.breaks.push_back(k.lower);
+    std::sort(k.breaks.begin(), k.breaks.end());
+    k.breaks.erase(std::unique(k.breaks.begin(), k.breaks.end()), k.breaks.end());
+    k.breaks.erase(
+      std::remove_if(
+        k.breaks.begin(), k.breaks.end(), [&](long long b) { return b < k.lower || b > k.upper; }),
+      k.breaks.end());
+  }
+  return MipStatus::Optimal;
+}
+
+/// The rows over classes (a class's coefficients added up; rows left empty dropped) and the
+/// components they link.
+void linkComponents(const std::vector<SumRow>& sums, MergedProgram& merged)
+{
+  const int numberOfClasses = static_cast<int>(merged.classes.size());
+  UnionFind linked(numberOfClasses);
+  for (const SumRow& sum : sums)
+  {
+    std::map<int, double> byClass;
+    for (const auto& [e, coefficient] : sum)
+      byClass[merged.classOf[e]] += coefficient;
+    std::vector<std::pair<int, double>> row;
+    for (const auto& [k, coefficient] : byClass)
+      if (coefficient != 0)
+        row.push_back({ k, coefficient });
+    if (row.empty())
+      continue;
+    for (const auto& [k, coefficient] : row)
+      linked.unite(row.front().first, k);
+    merged.rows.push_back(std::move(row));
+  }
+  std::vector<int> componentOf;
+  const int numberOfComponents = linked.label(componentOf);
+  merged.members.assign(numberOfComponents, {});
+  for (int k = 0; k < numberOfClasses; ++k)
+    if (!merged.classes[k].members.empty())
+      merged.members[componentOf[k]].push_back(k);
+  merged.rowsOf.assign(numberOfComponents, {});
+  for (size_t r = 0; r < merged.rows.size(); ++r)
+    merged.rowsOf[componentOf[merged.rows[r].front().first]].push_back(static_cast<int>(r));
+}
+
+/// Each class at the whole program's LP optimum `relaxed` (its members agree: the LP holds the
+/// same equalities; NaN where they do not).
+void startAtRelaxation(const GlueEntities& entities,
+  const MergedProgram& merged,
+  const GlueRelaxation& relaxed,
+  std::vector<double>& value)
+{
+  const auto relaxedOf = [&](int e)
+  {
+    const Member m = entities.member(e);
+    const std::vector<double>& values = m.kind == Member::Piece ? relaxed.pieces
+      : m.kind == Member::Chord                                 ? relaxed.chords
+                                                                : relaxed.bands;
+    return size_t(m.index) < values.size() ? values[m.index]
+                                           : std::numeric_limits<double>::quiet_NaN();
+  };
+  for (size_t k = 0; k < merged.classes.size(); ++k)
+  {
+    const CountClass& c = merged.classes[k];
+    if (c.members.empty())
+      continue;
+    value[k] = relaxedOf(c.members.front());
+    for (const int e : c.members)
+      if (!(std::abs(relaxedOf(e) - value[k]) <= 1e-9))
+        value[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// Classes in no row at their cheapest count, the rest by one LP over all of them (separable
+/// by components).
+MipStatus startAtOwnRelaxation(const GlueEntities& entities,
+  const MergedProgram& merged,
+  double seconds,
+  std::vector<double>& value)
+{
+  std::vector<int> inRows;
+  for (size_t c = 0; c < merged.members.size(); ++c)
+    if (merged.rowsOf[c].empty())
+      for (const int k : merged.members[c])
+        value[k] = double(cheapestCount(entities, merged.classes[k]));
+    else
+      inRows.insert(inRows.end(), merged.members[c].begin(), merged.members[c].end());
+  return inRows.empty()
+    ? MipStatus::Optimal
+    : solveClassProgram(entities, merged.classes, inRows, merged.rows, false, seconds, value);
+}
+
+/// An integer program for each component left fractional (a class in no row: its cheapest
+/// count), each within what `remaining` gives. Optimal when all are, else the first other status.
+template<typename Remaining>
+MipStatus solveFractionalComponents(const GlueEntities& entities,
+  const MergedProgram& merged,
+  const Remaining& remaining,
+  std::vector<double>& value)
+{
+  for (size_t c = 0; c < merged.members.size(); ++c)
+  {
+    const std::vector<int>& members = merged.members[c];
+    if (std::all_of(members.begin(), members.end(), [&](int k) { return isIntegral(value[k]); }))
+      continue;
+    if (merged.rowsOf[c].empty())
+    {
+      for (const int k : members)
+        value[k] = double(cheapestCount(entities, merged.classes[k]));
+      continue;
+    }
+    std::vector<std::vector<std::pair<int, double>>> componentRows;
+    for (const int r : merged.rowsOf[c])
+      componentRows.push_back(merged.rows[r]);
+    const double seconds = remaining();
+    const MipStatus status = seconds > 0
+      ? solveClassProgram(entities, merged.classes, members, componentRows, true, seconds, value)
+      : MipStatus::NoSolution;
+    if (status != MipStatus::Optimal)
+      return status;
+  }
+  return MipStatus::Optimal;
+}
+
+/// The counts per piece, chord and band from their classes' values.
+void writeCounts(const GlueEntities& entities,
+  const std::vector<char>& used,
+  const MergedProgram& merged,
+  const std::vector<double>& value,
+  GlueCounts& result)
+{
+  for (int e = 0; e < entities.size(); ++e)
+  {
+    if (!used[e])
+      continue;
+    const int count = static_cast<int>(std::llround(value[merged.classOf[e]]));
+    const Member m = entities.member(e);
+    (m.kind == Member::Piece      ? result.pieceSegments
+        : m.kind == Member::Chord ? result.chordSegments
+                                  : result.bandSegments)[m.index] = count;
+  }
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -293,179 +508,30 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
     return 0.5 * GlueCosts::timeLimitSeconds - spent.count();
   };
   const GlueEntities entities(pieces, chords, bands);
-  const int n = entities.size();
   const std::vector<char> used = usedEntities(entities, pieces, chords);
-  // The sum rows: chord - Σ its arc's pieces, band - Σ each rim's pieces. One piece: merged.
+  MergedProgram merged;
   std::vector<SumRow> sums;
-  UnionFind merged(n);
-  const auto addSum = [&](int whole, const std::vector<std::pair<int, bool>>& parts)
-  {
-    if (parts.size() == 1)
-    {
-      merged.unite(whole, parts.front().first);
-      return;
-    }
-    SumRow row{ { whole, 1.0 } };
-    for (const auto& [piece, forward] : parts)
-    {
-      (void)forward;
-      row.push_back({ piece, -1.0 });
-    }
-    sums.push_back(std::move(row));
-  };
-  for (size_t a = 0; a < pieces.ofArc.size(); ++a)
-  {
-    if (pieces.ofArc[a].empty())
-      continue;
-    if (chords.chordOfArc[a] < 0)
-      return result; // Failed: the whole program reports the arc
-    addSum(entities.chord(chords.chordOfArc[a]), pieces.ofArc[a]);
-  }
-  for (size_t b = 0; bands && b < bands->size(); ++b)
-    for (const int loop : (*bands)[b].loops)
-      addSum(entities.band(static_cast<int>(b)), pieces.ofLoop[loop]);
+  result.status = mergeIntoClasses(entities, used, pieces, chords, bands, merged, sums);
+  if (result.status != MipStatus::Optimal)
+    return result;
+  linkComponents(sums, merged);
 
-  // The classes: members, bounds (the tightest), breakpoints.
-  std::vector<int> classOf;
-  merged.label(classOf);
-  int numberOfClasses = 0;
-  for (int e = 0; e < n; ++e)
-    numberOfClasses = std::max(numberOfClasses, classOf[e] + 1);
-  std::vector<CountClass> classes(numberOfClasses);
-  for (int e = 0; e < n; ++e)
-  {
-    if (!used[e])
-      continue;
-    CountClass& k = classes[classOf[e]];
-    k.members.push_back(e);
-    const auto [lower, upper] = entities.bounds(e);
-    k.lower = std::max(k.lower, lower);
-    k.upper = std::min(k.upper, upper);
-    entities.breakpoints(e, k.breaks);
-  }
-  for (CountClass& k : classes)
-  {
-    if (k.members.empty())
-      continue;
-    if (k.lower > k.upper)
-    {
-      result.status = MipStatus::Infeasible;
-      return result;
-    }
-    k.breaks.push_back(k.lower);
-    std::sort(k.breaks.begin(), k.breaks.end());
-    k.breaks.erase(std::unique(k.breaks.begin(), k.breaks.end()), k.breaks.end());
-    k.breaks.erase(
-      std::remove_if(
-        k.breaks.begin(), k.breaks.end(), [&](long long b) { return b < k.lower || b > k.upper; }),
-      k.breaks.end());
-  }
-
-  // The rows over classes (coefficients of one class added up), and their components.
-  std::vector<std::vector<std::pair<int, double>>> rows;
-  UnionFind linked(numberOfClasses);
-  for (const SumRow& sum : sums)
-  {
-    std::map<int, double> byClass;
-    for (const auto& [e, coefficient] : sum)
-      byClass[classOf[e]] += coefficient;
-    std::vector<std::pair<int, double>> row;
-    for (const auto& [k, coefficient] : byClass)
-      if (coefficient != 0)
-        row.push_back({ k, coefficient });
-    if (row.empty())
-      continue;
-    for (const auto& [k, coefficient] : row)
-      linked.unite(row.front().first, k);
-    rows.push_back(std::move(row));
-  }
-  std::vector<int> componentOf;
-  const int numberOfComponents = linked.label(componentOf);
-  std::vector<std::vector<int>> members(numberOfComponents);
-  for (int k = 0; k < numberOfClasses; ++k)
-    if (!classes[k].members.empty())
-      members[componentOf[k]].push_back(k);
-  std::vector<std::vector<int>> rowsOf(numberOfComponents);
-  for (size_t r = 0; r < rows.size(); ++r)
-    rowsOf[componentOf[rows[r].front().first]].push_back(static_cast<int>(r));
-
-  // Given the whole program's LP optimum, each class takes its count there (its members agree:
-  // the LP holds the same equalities); else classes in no row take their cheapest count, and the
-  // rest one LP over all of them (separable by components). Then an integer program for each
-  // component left fractional.
-  std::vector<double> value(numberOfClasses, 0.0);
+  // Given the whole program's LP optimum, each class takes its count there; else its own LP's.
+  // Then an integer program for each component left fractional.
+  std::vector<double> value(merged.classes.size(), 0.0);
   if (relaxed)
-  {
-    const auto relaxedOf = [&](int e)
-    {
-      const Member m = entities.member(e);
-      const std::vector<double>& values = m.kind == Member::Piece ? relaxed->pieces
-        : m.kind == Member::Chord                                 ? relaxed->chords
-                                                                  : relaxed->bands;
-      return size_t(m.index) < values.size() ? values[m.index]
-                                             : std::numeric_limits<double>::quiet_NaN();
-    };
-    for (int k = 0; k < numberOfClasses; ++k)
-    {
-      if (classes[k].members.empty())
-        continue;
-      value[k] = relaxedOf(classes[k].members.front());
-      for (const int e : classes[k].members)
-        if (!(std::abs(relaxedOf(e) - value[k]) <= 1e-9))
-          value[k] = std::numeric_limits<double>::quiet_NaN();
-    }
-  }
+    startAtRelaxation(entities, merged, *relaxed, value);
   else
-  {
-    std::vector<int> inRows;
-    for (int c = 0; c < numberOfComponents; ++c)
-      if (rowsOf[c].empty())
-        for (const int k : members[c])
-          value[k] = double(cheapestCount(entities, classes[k]));
-      else
-        inRows.insert(inRows.end(), members[c].begin(), members[c].end());
-    result.status = inRows.empty()
-      ? MipStatus::Optimal
-      : solveClassProgram(entities, classes, inRows, rows, false, remaining(), value);
-    if (result.status != MipStatus::Optimal)
-      return result;
-  }
-  result.status = MipStatus::Optimal;
-  for (int c = 0; c < numberOfComponents; ++c)
-  {
-    if (std::all_of(
-          members[c].begin(), members[c].end(), [&](int k) { return isIntegral(value[k]); }))
-      continue;
-    if (rowsOf[c].empty())
-    {
-      for (const int k : members[c])
-        value[k] = double(cheapestCount(entities, classes[k]));
-      continue;
-    }
-    std::vector<std::vector<std::pair<int, double>>> componentRows;
-    for (const int r : rowsOf[c])
-      componentRows.push_back(rows[r]);
-    const double seconds = remaining();
-    result.status = seconds > 0
-      ? solveClassProgram(entities, classes, members[c], componentRows, true, seconds, value)
-      : MipStatus::NoSolution;
-    if (result.status != MipStatus::Optimal)
-      return result;
-  }
+    result.status = startAtOwnRelaxation(entities, merged, remaining(), value);
+  if (result.status == MipStatus::Optimal)
+    result.status = solveFractionalComponents(entities, merged, remaining, value);
+  if (result.status != MipStatus::Optimal)
+    return result;
 
   result.pieceSegments.assign(pieces.pieces.size(), 0);
   result.chordSegments.assign(chords.segments.size(), -1);
   result.bandSegments.assign(bands ? bands->size() : 0, 0);
-  for (int e = 0; e < n; ++e)
-  {
-    if (!used[e])
-      continue;
-    const int count = static_cast<int>(std::llround(value[classOf[e]]));
-    const Member m = entities.member(e);
-    (m.kind == Member::Piece      ? result.pieceSegments
-        : m.kind == Member::Chord ? result.chordSegments
-                                  : result.bandSegments)[m.index] = count;
-  }
+  writeCounts(entities, used, merged, value, result);
   result.objective = glueObjective(result, pieces, chords, bands);
   return result;
 }
