@@ -371,6 +371,7 @@ std::vector<Vec3> TangentRelaxer::relax(const std::vector<Vec3>& points,
 {
   QL_ASSERT(frames.size() == points.size(), "one tangent frame per point expected");
   QL_ASSERT(damping > 0, "the damping must be positive");
+  QL_ASSERT(tolerance > 0, "the tolerance must be positive (the solve compares its square)");
   std::vector<Vec3> result = points;
   TangentSystem& system = workspace_->system;
   system.assemble(points, edges, frames, damping, workspace_->storedBlocksBelow);

@@ -1,7 +1,8 @@
 // The whole-mesh smoothing on the input surface (DESIGN §7): the same result on one thread as
 // on two (the moves of one colour are independent), a still mesh stops after one sweep, the
 // aspect-ratio and area guards hold back moves that a free smoothing makes, and sweeps that
-// stall hand over to the global steps, or go on to their count where those take none.
+// stall hand over to the global steps (to a spread no wider) or go on to their count where those
+// take none, and SmoothingOptions::globalTolerance reaches the global steps' solves.
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "Remesh/SurfaceSmoothing.h"
@@ -62,6 +63,57 @@ SmoothingCase makeCase(int k, double jitter)
 ql::SmoothingResult smooth(SmoothingCase& s, const ql::SmoothingOptions& options)
 {
   return ql::smoothOnSurface(s.quads, s.input.points, s.mesh, s.where, s.movable, options);
+}
+
+/// The smoothing's spread (SurfaceSmoothing.cxx): area p99 / p1 and aspect-ratio p99 (longest
+/// edge × perimeter / (4 × area)).
+struct Spread
+{
+  double area = 0, aspectRatio = 0;
+};
+
+Spread spreadOf(const ql::PolygonMesh& m)
+{
+  std::vector<double> areas, aspects;
+  for (const auto& q : m.polygons)
+  {
+    const auto& p = m.points;
+    double longest = 0, sum = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
+      longest = std::max(longest, e);
+      sum += e;
+    }
+    const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
+    areas.push_back(area);
+    aspects.push_back(longest * sum / (4 * area));
+  }
+  const auto at = [](std::vector<double> values, double q)
+  {
+    const size_t k = static_cast<size_t>(q * double(values.size() - 1));
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    return values[k];
+  };
+  return { at(areas, 0.99) / at(areas, 0.01), at(aspects, 0.99) };
+}
+
+/// The jittered cube smoothed with `options` twice: with sweeps that stop when they stall
+/// (stallSweeps 1) and with the count alone (stallSweeps 0).
+struct StallRuns
+{
+  SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
+  ql::SmoothingResult stalled, counted;
+};
+
+StallRuns smoothStallingAndCounting(ql::SmoothingOptions options)
+{
+  StallRuns runs;
+  options.stallSweeps = 1;
+  runs.stalled = smooth(runs.stalling, options);
+  options.stallSweeps = 0;
+  runs.counted = smooth(runs.counting, options);
+  return runs;
 }
 } // namespace
 
@@ -151,32 +203,53 @@ TEST(SurfaceSmoothing, StalledSweepsGoOnWhereNoGlobalStepIsTaken)
   // count (the tolerance 0 keeps every moving point's star active, so only the count stops
   // them).
   ql::SmoothingOptions options;
-  options.stallSweeps = 1;
   options.sweeps = 40;
   options.convergence = 0;
   options.globalAcceptedQuality = 1.01;
-  SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
-  const ql::SmoothingResult a = smooth(stalling, options);
-  options.stallSweeps = 0;
-  const ql::SmoothingResult b = smooth(counting, options);
-  EXPECT_EQ(b.sweeps, options.sweeps);
-  EXPECT_EQ(a.sweeps, options.sweeps);
+  const StallRuns runs = smoothStallingAndCounting(options);
+  EXPECT_EQ(runs.counted.sweeps, options.sweeps);
+  EXPECT_EQ(runs.stalled.sweeps, options.sweeps);
   // Every point active either way: the stalled sweeps and the rest are the sweeps of the count.
-  EXPECT_EQ(a.moves, b.moves);
-  for (size_t v = 0; v < stalling.mesh.points.size(); ++v)
-    ASSERT_EQ(stalling.mesh.points[v], counting.mesh.points[v]) << "point " << v;
+  EXPECT_EQ(runs.stalled.moves, runs.counted.moves);
+  for (size_t v = 0; v < runs.stalling.mesh.points.size(); ++v)
+    ASSERT_EQ(runs.stalling.mesh.points[v], runs.counting.mesh.points[v]) << "point " << v;
 }
 
 TEST(SurfaceSmoothing, StalledSweepsHandOverToTheGlobalSteps)
 {
   // The jittered cube's sweeps stall long before 60 (a few per cent a sweep); with the global
-  // steps taking over, fewer sweeps are done than without the stall test.
+  // steps taking over, fewer sweeps are done than without the stall test, to a spread no
+  // wider than the count's.
   ql::SmoothingOptions options;
-  options.stallSweeps = 1;
   options.sweeps = 60;
-  SmoothingCase stalling = makeCase(8, 0.3), counting = makeCase(8, 0.3);
-  const ql::SmoothingResult a = smooth(stalling, options);
-  options.stallSweeps = 0;
-  const ql::SmoothingResult b = smooth(counting, options);
-  EXPECT_LT(a.sweeps, b.sweeps);
+  const StallRuns runs = smoothStallingAndCounting(options);
+  EXPECT_LT(runs.stalled.sweeps, runs.counted.sweeps);
+  const Spread stalled = spreadOf(runs.stalling.mesh), counted = spreadOf(runs.counting.mesh);
+  EXPECT_LE(stalled.area, counted.area);
+  EXPECT_LE(stalled.aspectRatio, counted.aspectRatio);
+}
+
+TEST(SurfaceSmoothing, GlobalToleranceReachesTheGlobalSteps)
+{
+  // The global steps' solves stop at SmoothingOptions::globalTolerance: a loose one (1e-1)
+  // gives other points than a tight one (1e-8), both with steps taken (the count's sweeps
+  // alone would give the same points).
+  SmoothingCase loose = makeCase(8, 0.3), tight = makeCase(8, 0.3);
+  ql::SmoothingOptions options;
+  options.globalTolerance = 1e-1;
+  smooth(loose, options);
+  options.globalTolerance = 1e-8;
+  smooth(tight, options);
+  options.globalSteps = 0;
+  SmoothingCase sweepsOnly = makeCase(8, 0.3);
+  smooth(sweepsOnly, options);
+  const auto differ = [](const SmoothingCase& a, const SmoothingCase& b)
+  {
+    for (size_t v = 0; v < a.mesh.points.size(); ++v)
+      if (a.mesh.points[v] != b.mesh.points[v])
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(differ(tight, sweepsOnly)) << "the global steps moved points";
+  EXPECT_TRUE(differ(loose, tight)) << "the tolerance reached their solves";
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace
 {
@@ -175,4 +176,26 @@ TEST(TangentRelaxation, ComputedBlocksAndKeptArraysGiveTheStoredResultBitForBit)
       storing.relax(stored, g.edges, g.frames, 0.5);
     }
   }
+}
+
+TEST(TangentRelaxation, ToleranceStopsTheSolveEarlierWithinIt)
+{
+  // The solve stops at a residual of `tolerance` × the right-hand side's: a loose one stops
+  // earlier (other points than a tight one's), yet within a small fraction of the step; a
+  // tolerance of 0 or below would never stop it (its square is compared), so it is refused.
+  const int n = 24;
+  const Grid g = makeGrid(n);
+  ql::TangentRelaxer relaxer;
+  const std::vector<ql::Vec3> tight = relaxer.relax(g.points, g.edges, g.frames, 0.1, 1e-10);
+  const std::vector<ql::Vec3> loose = relaxer.relax(g.points, g.edges, g.frames, 0.1, 1e-2);
+  double step = 0, difference = 0;
+  for (size_t v = 0; v < g.points.size(); ++v)
+  {
+    step = std::max(step, (tight[v] - g.points[v]).norm());
+    difference = std::max(difference, (loose[v] - tight[v]).norm());
+  }
+  EXPECT_GT(difference, 1e-9 * step) << "the loose solve stopped before the tight one";
+  EXPECT_LT(difference, 0.1 * step) << "yet close to it";
+  EXPECT_THROW(relaxer.relax(g.points, g.edges, g.frames, 0.1, 0), std::logic_error);
+  EXPECT_THROW(relaxer.relax(g.points, g.edges, g.frames, 0.1, -1e-3), std::logic_error);
 }
