@@ -432,8 +432,10 @@ private:
   /// larger ones failed once they mostly fail again (cylinder_f1500_s0's uncut remesh: all eight
   /// steps taken at 1/4, each after eight rounds that failed at 1 and 1/2, and three refused
   /// after twelve; starting at the last fraction, the same output, its remesh's CPU time per
-  /// 100 k quads 2.12 -> 1.99 s). The step is then taken unless it makes the area p99 / p1 or
-  /// the aspect-ratio p99 of the mesh worse. Returns whether a step was taken.
+  /// 100 k quads 2.12 -> 1.99 s). The start only goes down (SmoothingOptions::
+  /// globalStartAtLastFraction says why it is not raised again). The step is then taken unless
+  /// it makes the area p99 / p1 or the aspect-ratio p99 of the mesh worse. Returns whether a
+  /// step was taken.
   bool relaxGlobally(SmoothingResult& result)
   {
     constexpr int rounds = 4;
@@ -446,6 +448,7 @@ private:
       for (int round = 0; round < rounds; ++round)
       {
         const long long moving = placeTrial(trial, fraction, round == 0);
+        ++result.globalRounds;
         measureTrial(trial);
         const bool failed = holdFailingFaces(trial, quality); // also when nothing moves
         const bool passes = moving > 0 && !failed;
@@ -454,7 +457,8 @@ private:
         {
           cached_.swap(trial.figures);
           result.moves += moving;
-          startFraction_ = fraction;
+          if (options_.globalStartAtLastFraction)
+            startFraction_ = fraction;
           return true;
         }
         if (passes || moving == 0)

@@ -76,6 +76,14 @@ struct SmoothingOptions
   /// 1.863): the steps are held back and judged by figures that the last digits of a
   /// displacement do not change.
   double globalTolerance = 1e-3;
+  /// A global step starts at the fraction of the last step taken (1, 1/2, 1/4: see
+  /// SurfaceSmoothing.cxx, relaxGlobally), never higher again. Where the larger fractions failed
+  /// once they kept failing: starting again at twice the last fraction, or at 1 in every cycle,
+  /// left the remeshes of all 28 default-path meshes (ctest -R RemeshDefault) byte-identical and
+  /// took the remesh's CPU time per 100 k quads (`bench --until run --cut-features`) of
+  /// torus_f30000_s0 from 1.27 s to 1.42 and 1.45 s, torus_f2000_s0's from 1.33 to 1.34 and
+  /// 1.43 s. false: every step starts at 1 (the same steps where the larger ones fail again).
+  bool globalStartAtLastFraction = true;
   /// Local sweeps after the global steps (when one was taken), kept only if they do not widen
   /// the spread (area p99 / p1, aspect-ratio p99) again.
   int polishSweeps = 10;
@@ -101,6 +109,7 @@ struct SmoothingResult
   int sweeps = 0;
   long long moves = 0, rejectedMoves = 0;
   double worstQualityBefore = 0, worstQualityAfter = 0; ///< minimum scaled Jacobian
+  long long globalRounds = 0; ///< trial placements of the global steps (all their rounds)
 };
 
 /// Verdict's quad scaled Jacobian (the definition vtkMeshQuality reports): at each corner the

@@ -253,3 +253,20 @@ TEST(SurfaceSmoothing, GlobalToleranceReachesTheGlobalSteps)
   EXPECT_TRUE(differ(tight, sweepsOnly)) << "the global steps moved points";
   EXPECT_TRUE(differ(loose, tight)) << "the tolerance reached their solves";
 }
+
+TEST(SurfaceSmoothing, GlobalStepsStartAtTheLastFractionTaken)
+{
+  // On the jittered cube with stalling sweeps a global step is taken at 1/2 after one at 1,
+  // and the larger fraction fails again after it: starting there gives the points of starting
+  // every step at 1, with fewer trial placements.
+  SmoothingCase last = makeCase(8, 0.3), full = makeCase(8, 0.3);
+  ql::SmoothingOptions options;
+  options.stallSweeps = 1;
+  const ql::SmoothingResult a = smooth(last, options);
+  options.globalStartAtLastFraction = false;
+  const ql::SmoothingResult b = smooth(full, options);
+  EXPECT_LT(a.globalRounds, b.globalRounds);
+  EXPECT_EQ(a.moves, b.moves);
+  for (size_t v = 0; v < last.mesh.points.size(); ++v)
+    ASSERT_EQ(last.mesh.points[v], full.mesh.points[v]) << "point " << v;
+}
