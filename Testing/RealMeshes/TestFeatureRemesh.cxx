@@ -294,12 +294,8 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
   {
     SCOPED_TRACE(file);
     const CutOfMesh cutOf(shared + "/data/" + file);
-    const ql::QuadMesh& cutMesh = cutOf.cutMesh;
-    const std::vector<ql::Vec3>& cutPoints = cutOf.cutPoints;
-    const ql::OptimalLayoutResult& layout = cutOf.layout;
-    const ql::FeatureGlue& glue = cutOf.glue;
     ql::RemeshOptions options;
-    options.glue = &glue;
+    options.glue = &cutOf.glue;
     options.glueProgramObserver = [&](const ql::GluePieces& pieces,
                                     const ql::Chords& chords,
                                     const std::vector<ql::GlueBand>& bands)
@@ -362,7 +358,7 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
             EXPECT_GE(counts->pieceSegments[p], 1);
       }
     };
-    ql::remeshLayout(cutMesh, cutPoints, layout.layout, options);
+    ql::remeshLayout(cutOf.cutMesh, cutOf.cutPoints, cutOf.layout.layout, options);
   }
   std::cout << programs << " count programs, " << fractional << " with a fractional LP, "
             << infeasible << " infeasible\n";

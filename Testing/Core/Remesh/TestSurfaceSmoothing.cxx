@@ -65,8 +65,28 @@ ql::SmoothingResult smooth(SmoothingCase& s, const ql::SmoothingOptions& options
   return ql::smoothOnSurface(s.quads, s.input.points, s.mesh, s.where, s.movable, options);
 }
 
-/// The smoothing's spread (SurfaceSmoothing.cxx): area p99 / p1 and aspect-ratio p99 (longest
-/// edge × perimeter / (4 × area)).
+/// A quad's area (by its diagonals) and aspect ratio (longest edge × perimeter / (4 × area)),
+/// as the smoothing measures them (SurfaceSmoothing.cxx).
+struct QuadFigures
+{
+  double area = 0, aspectRatio = 0;
+};
+
+QuadFigures figuresOf(const ql::PolygonMesh& m, const std::vector<int>& q)
+{
+  const auto& p = m.points;
+  double longest = 0, sum = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
+    longest = std::max(longest, e);
+    sum += e;
+  }
+  const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
+  return { area, longest * sum / (4 * area) };
+}
+
+/// The smoothing's spread: area p99 / p1 and aspect-ratio p99.
 struct Spread
 {
   double area = 0, aspectRatio = 0;
@@ -77,17 +97,9 @@ Spread spreadOf(const ql::PolygonMesh& m)
   std::vector<double> areas, aspects;
   for (const auto& q : m.polygons)
   {
-    const auto& p = m.points;
-    double longest = 0, sum = 0;
-    for (int k = 0; k < 4; ++k)
-    {
-      const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
-      longest = std::max(longest, e);
-      sum += e;
-    }
-    const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
-    areas.push_back(area);
-    aspects.push_back(longest * sum / (4 * area));
+    const QuadFigures f = figuresOf(m, q);
+    areas.push_back(f.area);
+    aspects.push_back(f.aspectRatio);
   }
   const auto at = [](std::vector<double> values, double q)
   {
@@ -158,17 +170,9 @@ TEST(SurfaceSmoothing, AspectAndAreaGuardsHoldMovesBack)
     double worst = 0;
     for (const auto& q : m.polygons)
     {
-      const auto& p = m.points;
-      double longest = 0, sum = 0;
-      for (int k = 0; k < 4; ++k)
-      {
-        const double e = (p[q[(k + 1) % 4]] - p[q[k]]).norm();
-        longest = std::max(longest, e);
-        sum += e;
-      }
-      const double area = 0.5 * (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]).norm();
-      worst = std::max(
-        worst, aspect ? longest * sum / (4 * area) : std::max(area / meanArea, meanArea / area));
+      const QuadFigures f = figuresOf(m, q);
+      worst =
+        std::max(worst, aspect ? f.aspectRatio : std::max(f.area / meanArea, meanArea / f.area));
     }
     return worst;
   };
