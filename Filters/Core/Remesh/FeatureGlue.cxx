@@ -667,23 +667,24 @@ GlueRelaxation relaxationOf(const GlueProgram& lp, const std::vector<double>& x)
   return { values(lp.pieceColumn), values(lp.chordColumn), values(lp.bandColumn) };
 }
 
-/// The counts of a solved program into the pieces, chords and bands.
-bool readGlueCounts(const GlueProgram& program,
-  Chords& chords,
-  std::vector<int>& pieceSegments,
-  std::vector<GlueBand>* bands)
+/// A solved program's counts (its solution rounded) per piece, chord (-1 without a column) and
+/// band, with `status` and the solver's objective.
+GlueCounts countsOf(const GlueProgram& program, MipStatus status)
 {
-  const std::vector<double> x = program.solver->solution();
-  const int numberOfPieces = static_cast<int>(program.pieceColumn.size());
-  pieceSegments.assign(numberOfPieces, 0);
-  for (int p = 0; p < numberOfPieces; ++p)
-    pieceSegments[p] = static_cast<int>(std::llround(x[program.pieceColumn[p]]));
-  for (size_t c = 0; c < chords.segments.size(); ++c)
-    if (program.chordColumn[c] >= 0)
-      chords.segments[c] = static_cast<int>(std::llround(x[program.chordColumn[c]]));
-  for (size_t b = 0; bands && b < bands->size(); ++b)
-    (*bands)[b].segments = static_cast<int>(std::llround(x[program.bandColumn[b]]));
-  return true;
+  const GlueRelaxation values = relaxationOf(program, program.solver->solution());
+  const auto rounded = [](const std::vector<double>& v)
+  {
+    std::vector<int> counts(v.size(), -1);
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!std::isnan(v[i]))
+        counts[i] = static_cast<int>(std::llround(v[i]));
+    return counts;
+  };
+  return { status,
+    program.solver->objective(),
+    rounded(values.pieces),
+    rounded(values.chords),
+    rounded(values.bands) };
 }
 
 /// `counts` (a solved program's) into the chords (those with a column), pieces and bands.
@@ -740,7 +741,7 @@ bool solveGlueCounts(const GluePieces& pieces,
     };
     if (integral(relaxed->pieceColumn) && integral(relaxed->chordColumn) &&
       integral(relaxed->bandColumn))
-      return readGlueCounts(*relaxed, chords, pieceSegments, bands);
+      return writeGlueCounts(countsOf(*relaxed, relaxedStatus), chords, pieceSegments, bands);
     // Fractional: the same program merged into classes of counts that one-piece arcs make equal,
     // by components (GlueClasses.h); the components the LP leaves integral keep its counts, and
     // the integer search runs on the one or few it leaves fractional, over its classes instead
@@ -792,17 +793,7 @@ GlueCounts solveWholeGlueProgram(const GluePieces& pieces,
   counts.status = program.solver->solve();
   if (counts.status != MipStatus::Optimal && counts.status != MipStatus::Feasible)
     return counts;
-  counts.objective = program.solver->objective();
-  Chords solved = chords;
-  std::vector<GlueBand> solvedBands = bands ? *bands : std::vector<GlueBand>{};
-  readGlueCounts(program, solved, counts.pieceSegments, &solvedBands);
-  counts.chordSegments.assign(chords.segments.size(), -1);
-  for (size_t c = 0; c < chords.segments.size(); ++c)
-    if (program.chordColumn[c] >= 0)
-      counts.chordSegments[c] = solved.segments[c];
-  for (const GlueBand& band : solvedBands)
-    counts.bandSegments.push_back(band.segments);
-  return counts;
+  return countsOf(program, counts.status);
 }
 
 GlueRelaxation relaxWholeGlueProgram(const GluePieces& pieces,
