@@ -151,7 +151,7 @@ std::vector<char> usedEntities(const GlueEntities& entities,
   return used;
 }
 
-/// A sum row: Σ coefficient × count = 0 over entities.
+/// A sum row: Σ coefficient × count = 0 over entities (or over classes, once merged).
 using SumRow = std::vector<std::pair<int, double>>;
 
 /// A class of counts: its members, bounds and cost.
@@ -193,7 +193,7 @@ long long cheapestCount(const GlueEntities& entities, const CountClass& k)
 MipStatus solveClassProgram(const GlueEntities& entities,
   const std::vector<CountClass>& classes,
   const std::vector<int>& component,
-  const std::vector<std::vector<std::pair<int, double>>>& rows,
+  const std::vector<SumRow>& rows,
   bool integer,
   double seconds,
   std::vector<double>& value)
@@ -259,7 +259,7 @@ struct MergedProgram
 {
   std::vector<int> classOf; ///< per entity
   std::vector<CountClass> classes;
-  std::vector<std::vector<std::pair<int, double>>> rows;
+  std::vector<SumRow> rows;              ///< over classes
   std::vector<std::vector<int>> members; ///< per component: its classes (with members)
   std::vector<std::vector<int>> rowsOf;  ///< per component: its rows
 };
@@ -349,7 +349,7 @@ void linkComponents(const std::vector<SumRow>& sums, MergedProgram& merged)
     std::map<int, double> byClass;
     for (const auto& [e, coefficient] : sum)
       byClass[merged.classOf[e]] += coefficient;
-    std::vector<std::pair<int, double>> row;
+    SumRow row;
     for (const auto& [k, coefficient] : byClass)
       if (coefficient != 0)
         row.push_back({ k, coefficient });
@@ -436,7 +436,7 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
         value[k] = double(cheapestCount(entities, merged.classes[k]));
       continue;
     }
-    std::vector<std::vector<std::pair<int, double>>> componentRows;
+    std::vector<SumRow> componentRows;
     for (const int r : merged.rowsOf[c])
       componentRows.push_back(merged.rows[r]);
     const double seconds = remaining();
@@ -447,6 +447,30 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
       return status;
   }
   return MipStatus::Optimal;
+}
+
+/// The counts of `counts` that an entity of `kind` has (pieces', chords' or bands').
+template<typename Counts>
+auto& countsOfKind(Counts& counts, Member::Kind kind)
+{
+  return kind == Member::Piece ? counts.pieceSegments
+    : kind == Member::Chord    ? counts.chordSegments
+                               : counts.bandSegments;
+}
+
+/// The program's objective at `counts`: the used entities' costs.
+double objectiveOf(const GlueEntities& entities,
+  const std::vector<char>& used,
+  const GlueCounts& counts)
+{
+  double sum = 0;
+  for (int e = 0; e < entities.size(); ++e)
+    if (used[e])
+    {
+      const Member m = entities.member(e);
+      sum += entities.cost(e, countsOfKind(counts, m.kind)[m.index]);
+    }
+  return sum;
 }
 
 /// The counts per piece, chord and band from their classes' values.
@@ -462,9 +486,7 @@ void writeCounts(const GlueEntities& entities,
       continue;
     const int count = static_cast<int>(std::llround(value[merged.classOf[e]]));
     const Member m = entities.member(e);
-    (m.kind == Member::Piece      ? result.pieceSegments
-        : m.kind == Member::Chord ? result.chordSegments
-                                  : result.bandSegments)[m.index] = count;
+    countsOfKind(result, m.kind)[m.index] = count;
   }
 }
 
@@ -477,19 +499,7 @@ double glueObjective(const GlueCounts& counts,
   const std::vector<GlueBand>* bands)
 {
   const GlueEntities entities(pieces, chords, bands);
-  const std::vector<char> used = usedEntities(entities, pieces, chords);
-  double sum = 0;
-  for (int e = 0; e < entities.size(); ++e)
-  {
-    if (!used[e])
-      continue;
-    const Member m = entities.member(e);
-    const int n = m.kind == Member::Piece ? counts.pieceSegments[m.index]
-      : m.kind == Member::Chord           ? counts.chordSegments[m.index]
-                                          : counts.bandSegments[m.index];
-    sum += entities.cost(e, n);
-  }
-  return sum;
+  return objectiveOf(entities, usedEntities(entities, pieces, chords), counts);
 }
 
 //------------------------------------------------------------------------------
@@ -532,7 +542,7 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   result.chordSegments.assign(chords.segments.size(), -1);
   result.bandSegments.assign(bands ? bands->size() : 0, 0);
   writeCounts(entities, used, merged, value, result);
-  result.objective = glueObjective(result, pieces, chords, bands);
+  result.objective = objectiveOf(entities, used, result);
   return result;
 }
 
