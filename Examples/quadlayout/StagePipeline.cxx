@@ -153,9 +153,15 @@ StagePipeline::StagePipeline(const std::string& meshPath)
   graphBuilder_ = vtkSmartPointer<vtkPortGraphBuilder>::New();
   graphBuilder_->SetInputConnection(validator_->GetOutputPort());
   matcher_ = vtkSmartPointer<vtkConstrainedMatching>::New();
+  remesher_ = vtkSmartPointer<vtkQuadLayoutRemesher>::New();
+  connectMatcherAndRemesher();
+}
+
+//------------------------------------------------------------------------------
+void StagePipeline::connectMatcherAndRemesher()
+{
   matcher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
   matcher_->SetGraphConnection(graphBuilder_->GetOutputPort(1));
-  remesher_ = vtkSmartPointer<vtkQuadLayoutRemesher>::New();
   remesher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
   remesher_->SetSelectionConnection(matcher_->GetOutputPort(0));
 }
@@ -267,10 +273,7 @@ void StagePipeline::setLayoutStages(const LayoutStages& stages)
   extractor_ = stages.extractor;
   graphBuilder_ = stages.graphBuilder;
   matcher_ = stages.matcher;
-  matcher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
-  matcher_->SetGraphConnection(graphBuilder_->GetOutputPort(1));
-  remesher_->SetInputConnection(0, graphBuilder_->GetOutputPort(0));
-  remesher_->SetSelectionConnection(matcher_->GetOutputPort(0));
+  connectMatcherAndRemesher();
   setFeatures(featureCurves_->GetFeatureAngle(), cutFeatures_);
 }
 

@@ -116,6 +116,8 @@ public:
 
 private:
   void timedUpdate(vtkPolyDataAlgorithm* algorithm, const std::string& stage);
+  /// The matcher fed by the graph builder's two ports, the remesher by its mesh and the matching.
+  void connectMatcherAndRemesher();
 
   std::string inputName_;
   vtkSmartPointer<vtkPolyDataAlgorithm> source_;
