@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <utility>
 
 namespace ql
@@ -142,32 +141,19 @@ std::vector<Crease> findCreases(const QuadMesh& input,
   double margin,
   CreaseSharpening& result)
 {
-  // The edges between two pinned points, as (lower point, higher point, quad).
-  std::vector<std::tuple<int, int, int>> edges;
-  for (int f = 0; f < static_cast<int>(quads.size()); ++f)
-    for (int c = 0; c < 4; ++c)
-    {
-      const int a = quads[f][c], b = quads[f][(c + 1) & 3];
-      if (!movable[a] && !movable[b])
-        edges.emplace_back(std::min(a, b), std::max(a, b), f);
-    }
-  std::sort(edges.begin(), edges.end());
+  // The edges between two pinned points (the curves' rows of output edges).
   std::vector<Crease> creases;
-  for (size_t i = 0; i + 1 < edges.size(); ++i)
+  for (const StayingEdge& edge : stayingEdges(quads, movable))
   {
-    const auto [a, b, f] = edges[i];
-    if (std::get<0>(edges[i + 1]) != a || std::get<1>(edges[i + 1]) != b ||
-      (i + 2 < edges.size() && std::get<0>(edges[i + 2]) == a && std::get<1>(edges[i + 2]) == b))
-      continue;
     Crease crease;
-    crease.faces[0] = f;
-    crease.faces[1] = std::get<2>(edges[i + 1]);
+    crease.faces[0] = edge.faces[0];
+    crease.faces[1] = edge.faces[1];
     const double now =
       SharpEdgeGuard::dihedralDegrees(quads[crease.faces[0]], quads[crease.faces[1]], points);
     // On an input feature edge sharper than the angle (all of it, or a part where the glue
     // splits it): as sharp as it, up to the margin.
     double wanted = 0;
-    const Halfedge g = inputEdgeUnder(input, surfacePoints[a], surfacePoints[b]);
+    const Halfedge g = inputEdgeUnder(input, surfacePoints[edge.a], surfacePoints[edge.b]);
     if (g != invalidIndex && features.isFeatureHalfedge[g])
       wanted = dihedralAngleDegrees(input, inputPositions, g);
     if (wanted > degrees)
@@ -182,7 +168,6 @@ std::vector<Crease> findCreases(const QuadMesh& input,
     else
       continue;
     creases.push_back(crease);
-    ++i;
   }
   return creases;
 }

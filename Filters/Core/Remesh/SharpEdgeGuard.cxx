@@ -23,6 +23,41 @@ double SharpEdgeGuard::dihedralDegrees(const std::array<int, 4>& f,
 }
 
 //------------------------------------------------------------------------------
+std::vector<StayingEdge> stayingEdges(const std::vector<std::array<int, 4>>& quads,
+  const std::vector<char>& movable)
+{
+  // (lower point, higher point, face): the faces of one edge end up next to each other.
+  std::vector<std::tuple<int, int, int>> sides;
+  for (int f = 0; f < static_cast<int>(quads.size()); ++f)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = quads[f][k], b = quads[f][(k + 1) & 3];
+      if (!movable[a] && !movable[b])
+        sides.emplace_back(std::min(a, b), std::max(a, b), f);
+    }
+  std::sort(sides.begin(), sides.end());
+  std::vector<StayingEdge> edges;
+  for (size_t i = 0; i < sides.size();)
+  {
+    size_t end = i + 1;
+    while (end < sides.size() && std::get<0>(sides[end]) == std::get<0>(sides[i]) &&
+      std::get<1>(sides[end]) == std::get<1>(sides[i]))
+      ++end;
+    if (end - i == 2)
+    {
+      StayingEdge edge;
+      edge.a = std::get<0>(sides[i]);
+      edge.b = std::get<1>(sides[i]);
+      edge.faces[0] = std::get<2>(sides[i]);
+      edge.faces[1] = std::get<2>(sides[i + 1]);
+      edges.push_back(edge);
+    }
+    i = end;
+  }
+  return edges;
+}
+
+//------------------------------------------------------------------------------
 SharpEdgeGuard::SharpEdgeGuard(const std::vector<std::array<int, 4>>& quads,
   const std::vector<Vec3>& points,
   const std::vector<char>& movable,
@@ -33,25 +68,9 @@ SharpEdgeGuard::SharpEdgeGuard(const std::vector<std::array<int, 4>>& quads,
   first_.assign(faces + 1, 0);
   if (!(degrees > 0))
     return;
-  // The edges between two staying points, as (lower point, higher point, face): the two faces
-  // of an interior edge end up next to each other.
-  std::vector<std::tuple<int, int, int>> staying;
-  for (int f = 0; f < faces; ++f)
-    for (int k = 0; k < 4; ++k)
-    {
-      const int a = quads[f][k], b = quads[f][(k + 1) % 4];
-      if (!movable[a] && !movable[b])
-        staying.emplace_back(std::min(a, b), std::max(a, b), f);
-    }
-  std::sort(staying.begin(), staying.end());
-  for (size_t i = 0; i + 1 < staying.size(); ++i)
+  for (const StayingEdge& staying : stayingEdges(quads, movable))
   {
-    const auto& [a, b, f] = staying[i];
-    const auto& [c, d, g] = staying[i + 1];
-    if (a != c || b != d ||
-      (i + 2 < staying.size() && std::get<0>(staying[i + 2]) == a &&
-        std::get<1>(staying[i + 2]) == b))
-      continue; // a boundary edge, or a non-manifold one: no dihedral angle to keep
+    const int f = staying.faces[0], g = staying.faces[1];
     // Faces of staying points only never change.
     bool moves = false;
     for (const int v : quads[f])
@@ -69,7 +88,6 @@ SharpEdgeGuard::SharpEdgeGuard(const std::vector<std::array<int, 4>>& quads,
       ++first_[f + 1];
       ++first_[g + 1];
     }
-    ++i;
   }
   for (int f = 0; f < faces; ++f)
     first_[f + 1] += first_[f];

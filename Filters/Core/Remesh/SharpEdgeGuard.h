@@ -9,6 +9,19 @@
 namespace ql
 {
 
+/// An edge between two quads (`faces`) whose points `a` < `b` do not move.
+struct StayingEdge
+{
+  int a = -1, b = -1;
+  int faces[2] = { -1, -1 };
+};
+
+/// The edges of `quads` between two points that stay (`movable` 0) and have exactly two faces
+/// (a boundary or non-manifold edge has no dihedral angle to keep), in increasing (a, b) order.
+/// Cost: O(F log F).
+std::vector<StayingEdge> stayingEdges(const std::vector<std::array<int, 4>>& quads,
+  const std::vector<char>& movable);
+
 /// The sharp edges a smoothing must keep sharp (DESIGN §8): the edges of a quad mesh between two
 /// points that stay (`movable` 0: the glue's curve points), whose dihedral angle (between the
 /// normals of their two quads, each the cross product of its diagonals, as sharp_edges_kept.py
