@@ -130,47 +130,13 @@ public:
     reportProgress(options_.progress, 0.0);
     findComponentsToRemesh();
     reportProgress(options_.progress, 0.1);
-    if (!anySingular_ && glue_)
-    {
-      // Nothing to remesh on the cut mesh: the input itself, uncut.
-      result_.mesh.points = glue_->positions;
-      result_.patchUv.assign(glue_->positions.size(), Vec2::Zero());
-      result_.surfacePoints.assign(glue_->positions.size(), SurfacePoint{});
-      for (Face f = 0; f < glue_->input.numberOfFaces(); ++f)
-        for (int c = 0; c < 4; ++c)
-          result_.surfacePoints[glue_->input.face(f)[c]] = cornerPoint(f, c);
-      for (const auto& q : glue_->input.faces())
-        result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
-      result_.patchOfFace = layout_.patchOfFace;
-      result_.passedThroughFaces = mesh_.numberOfFaces();
-      result_.status = RemeshStatus::PassedThrough;
-      result_.message = "no singular vertex: nothing to optimise, mesh passed through (DESIGN §6)";
-      return std::move(result_);
-    }
     if (!anySingular_)
-    {
-      result_.mesh.points = positions_;
-      result_.patchUv.assign(positions_.size(), Vec2::Zero());
-      result_.surfacePoints.assign(positions_.size(), SurfacePoint{});
-      for (Face f = 0; f < mesh_.numberOfFaces(); ++f)
-        for (int c = 0; c < 4; ++c)
-          result_.surfacePoints[mesh_.face(f)[c]] = cornerPoint(f, c);
-      for (const auto& q : mesh_.faces())
-        result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
-      result_.patchOfFace = layout_.patchOfFace;
-      result_.passedThroughFaces = mesh_.numberOfFaces();
-      result_.status = RemeshStatus::PassedThrough;
-      result_.message = "no singular vertex: nothing to optimise, mesh passed through (DESIGN §6)";
-      return std::move(result_);
-    }
+      // Nothing to remesh: the input itself (glued, the uncut input).
+      return passThroughWhole(glue_ ? glue_->input : mesh_, glue_ ? glue_->positions : positions_);
     for (int p = 0; p < static_cast<int>(layout_.patches.size()); ++p)
       if (remeshPatch(p) && !isValidWithRemovedInside(layout_, p, options_.removedSingularities))
-      {
-        RemeshResult failed;
-        failed.status = RemeshStatus::InvalidLayout;
-        failed.message = "patch " + std::to_string(p) + " is not a valid patch (run checkLayout)";
-        return failed;
-      }
+        return invalidLayout(
+          "patch " + std::to_string(p) + " is not a valid patch (run checkLayout)");
     nodeVertex_.assign(layout_.nodes.size(), -1);
     transform_.assign(layout_.polygons.size(), ChartTransform{});
     developed_.assign(layout_.polygons.size(), 0);
@@ -179,9 +145,7 @@ public:
     reportProgress(options_.progress, 0.3);
     if (!glueFailure_.empty())
     {
-      RemeshResult failed;
-      failed.status = RemeshStatus::InvalidLayout;
-      failed.message = glueFailure_;
+      RemeshResult failed = invalidLayout(glueFailure_);
       failed.ungluedFeatureEdges = ungluedFeatureEdges_;
       return failed;
     }
@@ -196,12 +160,7 @@ public:
       {
         std::string why;
         if (!gridPatch(p, why))
-        {
-          RemeshResult failed;
-          failed.status = RemeshStatus::InvalidLayout;
-          failed.message = why;
-          return failed;
-        }
+          return invalidLayout(why);
         ++result_.remeshedPatches;
       }
     }
@@ -223,6 +182,34 @@ public:
   }
 
 private:
+  /// A result that only says why the layout could not be remeshed.
+  static RemeshResult invalidLayout(std::string why)
+  {
+    RemeshResult failed;
+    failed.status = RemeshStatus::InvalidLayout;
+    failed.message = std::move(why);
+    return failed;
+  }
+
+  /// The mesh `whole` (the cut mesh, or the uncut input of a glue: the same faces) at `points`,
+  /// unchanged: no singular vertex, nothing to optimise (DESIGN §6).
+  RemeshResult passThroughWhole(const QuadMesh& whole, const std::vector<Vec3>& points)
+  {
+    result_.mesh.points = points;
+    result_.patchUv.assign(points.size(), Vec2::Zero());
+    result_.surfacePoints.assign(points.size(), SurfacePoint{});
+    for (Face f = 0; f < whole.numberOfFaces(); ++f)
+      for (int c = 0; c < 4; ++c)
+        result_.surfacePoints[whole.face(f)[c]] = cornerPoint(f, c);
+    for (const auto& q : whole.faces())
+      result_.mesh.polygons.push_back({ q[0], q[1], q[2], q[3] });
+    result_.patchOfFace = layout_.patchOfFace;
+    result_.passedThroughFaces = mesh_.numberOfFaces();
+    result_.status = RemeshStatus::PassedThrough;
+    result_.message = "no singular vertex: nothing to optimise, mesh passed through (DESIGN §6)";
+    return std::move(result_);
+  }
+
   /// The output grew point by point and face by face, so its vectors hold up to twice their
   /// size; the smoothing's own arrays come on top (issue 12: ~115 MB of spare capacity at the
   /// remesh's peak for a million output quads). Values and order are unchanged.
