@@ -52,6 +52,67 @@ void makeDirectory(const std::string& path)
       return;
   }
 }
+
+/// stats.json's figures of every stage and of the remeshed mesh `remeshed`.
+JsonObject runFigures(StagePipeline& pipeline, vtkPolyData* remeshed)
+{
+  JsonObject json = baseComplexFigures(pipeline);
+  json.append(portGraphFigures(pipeline));
+  json.append(matchingFigures(pipeline));
+  json.append(remeshFigures(remeshed));
+  json.append(pairRemovalFigures(pipeline.matcher(), remeshed));
+  json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
+  json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
+  json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
+  json.add("layout_arcs", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutArcs));
+  if (vtkDataArray* a =
+        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
+    json.add("patch_aspect_ratio",
+      JsonObject()
+        .add("min", a->GetComponent(0, 0))
+        .add("max", a->GetComponent(0, 1))
+        .add("mean", a->GetComponent(0, 2)));
+  if (vtkDataArray* a =
+        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
+    json.add("patch_corner_angle_degrees",
+      JsonObject()
+        .add("min", a->GetComponent(0, 0))
+        .add("max", a->GetComponent(0, 1))
+        .add("mean", a->GetComponent(0, 2)));
+  return json;
+}
+
+/// layout.png in `directory`: "written", or "skipped: " and why writeLayoutPicture could not.
+std::string writePicture(StagePipeline& pipeline, const std::string& directory)
+{
+  vtkPolyData* remeshed = pipeline.remesher()->GetOutput(0);
+  std::string pictureNote = "written";
+  LayoutPictureContent content;
+  content.input = pipeline.extractor()->GetOutput(0);
+  content.baseSeparatrices = pipeline.extractor()->GetSeparatricesOutput();
+  content.singularities = pipeline.extractor()->GetSingularitiesOutput();
+  content.remeshed = remeshed;
+  content.layoutArcs = pipeline.remesher()->GetLayoutOutput();
+  content.featureCurves = pipeline.featureCurves()->GetOutput();
+  content.singularityPairs = pipeline.matcher()->GetPairsOutput();
+  content.baseComplexPatches = static_cast<int>(
+    field(pipeline.extractor()->GetOutput(0), vtkQuadLayoutArrays::NumberOfBaseComplexPatches));
+  content.layoutPatches =
+    static_cast<int>(field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutPatches));
+  std::string why;
+  const auto pictureStart = std::chrono::steady_clock::now();
+  if (!writeLayoutPicture(content, directory + "/layout.png", 2400, 800, why))
+  {
+    pictureNote = "skipped: " + why;
+    std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;
+  }
+  else
+    std::cerr
+      << "quadlayout: picture done in "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - pictureStart).count()
+      << " s" << std::endl;
+  return pictureNote;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -116,60 +177,9 @@ int runRun(int argc, char** argv, int first)
   writeMesh(remeshed, directory + "/remeshed.obj");
   exportRemeshed(remeshed, directory, exportFormats, shellThickness);
 
-  JsonObject json = baseComplexFigures(pipeline);
-  json.append(portGraphFigures(pipeline));
-  json.append(matchingFigures(pipeline));
-  json.append(remeshFigures(remeshed));
-  json.append(pairRemovalFigures(pipeline.matcher(), remeshed));
-  json.add("remeshed_faces", static_cast<long long>(remeshed->GetNumberOfPolys()));
-  json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
-  json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
-  json.add("layout_arcs", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutArcs));
-  if (vtkDataArray* a =
-        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
-    json.add("patch_aspect_ratio",
-      JsonObject()
-        .add("min", a->GetComponent(0, 0))
-        .add("max", a->GetComponent(0, 1))
-        .add("mean", a->GetComponent(0, 2)));
-  if (vtkDataArray* a =
-        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
-    json.add("patch_corner_angle_degrees",
-      JsonObject()
-        .add("min", a->GetComponent(0, 0))
-        .add("max", a->GetComponent(0, 1))
-        .add("mean", a->GetComponent(0, 2)));
-
-  std::string pictureNote = "written";
-  if (!arguments.has("no-picture"))
-  {
-    LayoutPictureContent content;
-    content.input = pipeline.extractor()->GetOutput(0);
-    content.baseSeparatrices = pipeline.extractor()->GetSeparatricesOutput();
-    content.singularities = pipeline.extractor()->GetSingularitiesOutput();
-    content.remeshed = remeshed;
-    content.layoutArcs = arcs;
-    content.featureCurves = pipeline.featureCurves()->GetOutput();
-    content.singularityPairs = pipeline.matcher()->GetPairsOutput();
-    content.baseComplexPatches = static_cast<int>(
-      field(pipeline.extractor()->GetOutput(0), vtkQuadLayoutArrays::NumberOfBaseComplexPatches));
-    content.layoutPatches =
-      static_cast<int>(field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutPatches));
-    std::string why;
-    const auto pictureStart = std::chrono::steady_clock::now();
-    if (!writeLayoutPicture(content, directory + "/layout.png", 2400, 800, why))
-    {
-      pictureNote = "skipped: " + why;
-      std::cerr << "quadlayout: layout.png " << pictureNote << std::endl;
-    }
-    else
-      std::cerr
-        << "quadlayout: picture done in "
-        << std::chrono::duration<double>(std::chrono::steady_clock::now() - pictureStart).count()
-        << " s" << std::endl;
-  }
-  else
-    pictureNote = "not asked for";
+  JsonObject json = runFigures(pipeline, remeshed);
+  const std::string pictureNote =
+    arguments.has("no-picture") ? "not asked for" : writePicture(pipeline, directory);
   json.add("picture", pictureNote);
   json.add("seconds", stageTimes(pipeline));
   json.add("total_seconds",
