@@ -30,6 +30,7 @@ add_executable(QuadLayoutCoreTests
   Core/Remesh/TestCreaseSharpening.cxx
   Core/Remesh/TestFeatureGlue.cxx
   Core/Remesh/TestGlueClasses.cxx
+  Core/Remesh/TestCountSearch.cxx
   Core/Remesh/TestBandGrid.cxx
   Core/Common/TestUnionFind.cxx
   Core/Pairs/TestPairGroups.cxx

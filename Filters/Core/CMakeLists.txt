@@ -47,6 +47,7 @@ add_library(QuadLayoutCore STATIC
   Remesh/PatchQuality.cxx
   Remesh/FeatureGlue.cxx
   Remesh/GlueClasses.cxx
+  Remesh/CountSearch.cxx
   Remesh/FeatureSnapping.cxx
   Remesh/PatchRemesher.cxx
   Remesh/SharpEdgeGuard.cxx

@@ -286,8 +286,10 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
     QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  int programs = 0, fractional = 0, infeasible = 0;
-  for (const char* file : { "real/qex_botijo_miq.obj",
+  int programs = 0, fractional = 0, infeasible = 0, searchedPrograms = 0;
+  for (const char* file : { "real/qex_duck_miq28.obj",
+         "real/qex_fandisk.obj",
+         "real/qex_botijo_miq.obj",
          "real/qex_botijo_quadcover.obj",
          "quadriflow/suzanne_subdiv_f500_s0.obj",
          "quadriflow/fandisk_like_f8000_s0.obj" })
@@ -305,12 +307,18 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
       const ql::GlueRelaxation relaxation = ql::relaxWholeGlueProgram(pieces, chords, &bands);
       const ql::GlueCounts fromWholeLp = ql::solveGlueClasses(pieces, chords, &bands, &relaxation);
       const ql::GlueCounts fromOwnLp = ql::solveGlueClasses(pieces, chords, &bands);
+      // What solveGlueCounts tries first: no solver, only the exact search on components of a
+      // few dozen classes; NoSolution when a component needs CBC, else the same answer.
+      const ql::GlueCounts searched = ql::solveGlueClasses(pieces, chords, &bands, nullptr, true);
+      if (searched.status != ql::MipStatus::NoSolution)
+        ++searchedPrograms;
       if (whole.status == ql::MipStatus::Infeasible)
       {
         // No counts glue (qex_botijo_quadcover's first cut, which run cuts again): nor merged.
         ++infeasible;
         EXPECT_EQ(fromWholeLp.status, ql::MipStatus::Infeasible);
         EXPECT_EQ(fromOwnLp.status, ql::MipStatus::Infeasible);
+        EXPECT_NE(searched.status, ql::MipStatus::Optimal);
         return;
       }
       ASSERT_EQ(whole.status, ql::MipStatus::Optimal);
@@ -325,8 +333,12 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
       // The objective as this file recomputes it from the counts is CBC's for the whole program
       // (to 1e-4: CBC proves optimality to its cutoff increment, 1e-5, and skip costs are reals).
       EXPECT_NEAR(ql::glueObjective(whole, pieces, chords, &bands), whole.objective, 1e-4);
-      for (const ql::GlueCounts* counts : { &fromWholeLp, &fromOwnLp })
+      if (searched.status != ql::MipStatus::NoSolution)
+        ASSERT_EQ(searched.status, ql::MipStatus::Optimal);
+      for (const ql::GlueCounts* counts : { &fromWholeLp, &fromOwnLp, &searched })
       {
+        if (counts->status != ql::MipStatus::Optimal)
+          continue;
         EXPECT_NEAR(counts->objective, whole.objective, 1e-4);
         for (size_t a = 0; a < pieces.ofArc.size(); ++a)
         {
@@ -363,4 +375,5 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
   std::cout << programs << " count programs, " << fractional << " with a fractional LP, "
             << infeasible << " infeasible\n";
   EXPECT_GT(fractional, 0) << "no program took the integer path: the test checks nothing there";
+  EXPECT_GE(searchedPrograms, 2) << "the exact search settled too few programs to be checked";
 }

@@ -712,49 +712,56 @@ bool solveGlueCounts(const GluePieces& pieces,
   std::vector<int>* conflictingPieces,
   std::vector<GlueBand>* bands)
 {
-  // Its LP relaxation first: where its optimum is integral (qm_hedgehog_spikes' 44 584 columns,
-  // qm_scorpion's 14 018) it is the program's, and CBC's search around the same LP cost 4× the
-  // LP alone (hedgehog 1.33 -> 0.32 CPU s, scorpion 0.36 -> 0.10, remeshed.obj byte-identical):
-  // on the cut path the glue was ~99 % of the remesher's time before smoothing. Else (some
-  // count fractional: qex_botijo_miq's 36 of 836) the integer program.
-  std::unique_ptr<GlueProgram> relaxed =
-    std::make_unique<GlueProgram>(pieces, chords, false, bands, false);
-  if (!relaxed->error.empty())
-  {
-    why = relaxed->error;
-    return false;
-  }
-  const MipStatus relaxedStatus = relaxed->solver->solve();
-  // Known before the whole integer program: infeasible when its LP is (qex_botijo_quadcover's
-  // first cut, 7-17 ms) or a merged component is; then not searched again.
+  // First without any solver: merged into classes of counts that one-piece arcs make equal, by
+  // components (GlueClasses.h), a component without rows at its classes' cheapest counts, one of
+  // a few dozen classes by an exact search (CountSearch.h). Where every component is one of
+  // those (qex_duck_miq28: 12 classes in 8 rows; osd_catmark_torus: no rows), Clp's setup for
+  // the whole LP, most of the glue's time on such meshes, is not spent. A component proven
+  // infeasible makes the program infeasible (it is the program restricted to that component's
+  // counts): not searched again.
+  const GlueCounts searched = solveGlueClasses(pieces, chords, bands, nullptr, true);
+  if (searched.status == MipStatus::Optimal)
+    return writeGlueCounts(searched, chords, pieceSegments, bands);
   MipStatus integerStatus =
-    relaxedStatus == MipStatus::Infeasible ? relaxedStatus : MipStatus::NoSolution;
-  if (relaxedStatus == MipStatus::Optimal)
+    searched.status == MipStatus::Infeasible ? searched.status : MipStatus::NoSolution;
+  // Anything else but a proven optimum (an arc without chord, a search stopped by its limit):
+  // the whole program's LP relaxation; where its optimum is integral (qm_hedgehog_spikes' 44 584
+  // columns, qm_scorpion's 14 018) it is the program's, and CBC's search around the same LP cost
+  // 4x the LP alone (hedgehog 1.33 -> 0.32 CPU s, scorpion 0.36 -> 0.10). Else the integer
+  // program.
+  std::unique_ptr<GlueProgram> relaxed;
+  if (integerStatus != MipStatus::Infeasible)
   {
-    const std::vector<double> x = relaxed->solver->solution();
-    const auto integral = [&](const std::vector<int>& columns)
+    relaxed = std::make_unique<GlueProgram>(pieces, chords, false, bands, false);
+    if (!relaxed->error.empty())
     {
-      for (const int c : columns)
-        if (c >= 0 && std::abs(x[c] - std::round(x[c])) > 1e-9)
-          return false;
-      return true;
-    };
-    if (integral(relaxed->pieceColumn) && integral(relaxed->chordColumn) &&
-      integral(relaxed->bandColumn))
-      return writeGlueCounts(countsOf(*relaxed, relaxedStatus), chords, pieceSegments, bands);
-    // Fractional: the same program merged into classes of counts that one-piece arcs make equal,
-    // by components (GlueClasses.h); the components the LP leaves integral keep its counts, and
-    // the integer search runs on the one or few it leaves fractional, over its classes instead
-    // of the whole program's columns (qex_botijo_quadcover: 1 607 columns, one component of 156
-    // classes and 84 rows). A component proven infeasible makes the program infeasible (it is
-    // the program restricted to that component's counts): not searched again. Anything else
-    // but a proven optimum (a component's search stopped by its limit, GlueClasses.h) goes to
-    // the whole program below.
-    const GlueRelaxation relaxation = relaxationOf(*relaxed, x);
-    const GlueCounts merged = solveGlueClasses(pieces, chords, bands, &relaxation);
-    if (merged.status == MipStatus::Optimal)
-      return writeGlueCounts(merged, chords, pieceSegments, bands);
-    integerStatus = merged.status == MipStatus::Infeasible ? merged.status : integerStatus;
+      why = relaxed->error;
+      return false;
+    }
+    const MipStatus relaxedStatus = relaxed->solver->solve();
+    // Known before the whole integer program: infeasible when its LP is (qex_botijo_quadcover's
+    // first cut, 7-17 ms) or a merged component is; then not searched again.
+    integerStatus = relaxedStatus == MipStatus::Infeasible ? relaxedStatus : MipStatus::NoSolution;
+    if (relaxedStatus == MipStatus::Optimal)
+    {
+      const std::vector<double> x = relaxed->solver->solution();
+      const auto integral = [&](const std::vector<int>& columns)
+      {
+        for (const int c : columns)
+          if (c >= 0 && std::abs(x[c] - std::round(x[c])) > 1e-9)
+            return false;
+        return true;
+      };
+      if (integral(relaxed->pieceColumn) && integral(relaxed->chordColumn) &&
+        integral(relaxed->bandColumn))
+        return writeGlueCounts(countsOf(*relaxed, relaxedStatus), chords, pieceSegments, bands);
+      // Fractional: merged again, the components the LP leaves integral keeping its counts.
+      const GlueRelaxation relaxation = relaxationOf(*relaxed, x);
+      const GlueCounts merged = solveGlueClasses(pieces, chords, bands, &relaxation);
+      if (merged.status == MipStatus::Optimal)
+        return writeGlueCounts(merged, chords, pieceSegments, bands);
+      integerStatus = merged.status == MipStatus::Infeasible ? merged.status : integerStatus;
+    }
   }
   relaxed.reset();
   GlueCounts whole;

@@ -1,6 +1,7 @@
 #include "Remesh/GlueClasses.h"
 
 #include "Common/UnionFind.h"
+#include "Remesh/CountSearch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,7 +16,14 @@ namespace ql
 namespace
 {
 
-constexpr long long unbounded = std::numeric_limits<int>::max();
+constexpr long long unbounded = ConvexCount::unbounded;
+/// The exact search's limits (CountSearch.h): components of at most maximumSearchedClasses
+/// classes, within searchNodes nodes (the default-path meshes' components of up to 57 classes
+/// take at most 300; one that stops costs about 5 µs a node before CBC takes it); beyond them
+/// CBC, whose setup alone costs more than the search (qex_duck_miq28: one component of 12
+/// classes, 1.5 ms of Clp for the whole LP; 0.07 ms searched).
+constexpr long long searchNodes = 500;
+constexpr size_t maximumSearchedClasses = 60;
 
 /// One count of the program: a piece, a chord or a band (GlueEntities gives its bounds and its
 /// cost as a function of the count, convex and linear between integer breakpoints).
@@ -398,23 +406,43 @@ void startAtRelaxation(const GlueEntities& entities,
   }
 }
 
-/// Classes in no row at their cheapest count, the rest by one LP over all of them (separable
-/// by components).
-MipStatus startAtOwnRelaxation(const GlueEntities& entities,
+/// The component's classes and rows for searchCounts (CountSearch.h): false when a row's
+/// coefficient is not an integer (none is: they count pieces).
+bool searchProgram(const GlueEntities& entities,
   const MergedProgram& merged,
-  double seconds,
-  std::vector<double>& value)
+  size_t component,
+  std::vector<ConvexCount>& counts,
+  std::vector<CountRow>& rows)
 {
-  std::vector<int> inRows;
-  for (size_t c = 0; c < merged.members.size(); ++c)
-    if (merged.rowsOf[c].empty())
-      for (const int k : merged.members[c])
-        value[k] = double(cheapestCount(entities, merged.classes[k]));
-    else
-      inRows.insert(inRows.end(), merged.members[c].begin(), merged.members[c].end());
-  return inRows.empty()
-    ? MipStatus::Optimal
-    : solveClassProgram(entities, merged.classes, inRows, merged.rows, false, seconds, value);
+  const std::vector<int>& members = merged.members[component];
+  std::map<int, int> local;
+  for (const int k : members)
+  {
+    const CountClass& c = merged.classes[k];
+    local[k] = static_cast<int>(counts.size());
+    ConvexCount count;
+    count.lower = c.lower;
+    count.upper = c.upper;
+    count.breaks = c.breaks;
+    for (const long long b : c.breaks)
+      count.values.push_back(classCost(entities, c, b));
+    const long long last = c.breaks.back();
+    if (c.upper > last)
+      count.slopeAbove = classCost(entities, c, last + 1) - count.values.back();
+    counts.push_back(std::move(count));
+  }
+  for (const int r : merged.rowsOf[component])
+  {
+    CountRow row;
+    for (const auto& [k, coefficient] : merged.rows[r])
+    {
+      if (coefficient != std::round(coefficient))
+        return false;
+      row.push_back({ local.at(k), std::llround(coefficient) });
+    }
+    rows.push_back(std::move(row));
+  }
+  return true;
 }
 
 /// An integer program for each component left fractional (a class in no row: its cheapest
@@ -423,6 +451,7 @@ template<typename Remaining>
 MipStatus solveFractionalComponents(const GlueEntities& entities,
   const MergedProgram& merged,
   const Remaining& remaining,
+  bool searchOnly,
   std::vector<double>& value)
 {
   for (size_t c = 0; c < merged.members.size(); ++c)
@@ -436,6 +465,26 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
         value[k] = double(cheapestCount(entities, merged.classes[k]));
       continue;
     }
+    // Small components by an exact search without any solver setup; CBC where it would need
+    // more nodes than searchNodes.
+    std::vector<ConvexCount> counts;
+    std::vector<CountRow> countRows;
+    std::vector<long long> searched;
+    double objective = 0;
+    const MipStatus found = members.size() <= maximumSearchedClasses &&
+        searchProgram(entities, merged, c, counts, countRows)
+      ? searchCounts(counts, countRows, searchNodes, searched, objective)
+      : MipStatus::NoSolution;
+    if (found == MipStatus::Infeasible)
+      return found;
+    if (found == MipStatus::Optimal)
+    {
+      for (size_t i = 0; i < members.size(); ++i)
+        value[members[i]] = double(searched[i]);
+      continue;
+    }
+    if (searchOnly)
+      return MipStatus::NoSolution;
     std::vector<SumRow> componentRows;
     for (const int r : merged.rowsOf[c])
       componentRows.push_back(merged.rows[r]);
@@ -506,7 +555,8 @@ double glueObjective(const GlueCounts& counts,
 GlueCounts solveGlueClasses(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands,
-  const GlueRelaxation* relaxed)
+  const GlueRelaxation* relaxed,
+  bool searchOnly)
 {
   GlueCounts result;
   // All components' searches share half the whole program's limit (wall clock, as CBC's), so
@@ -532,9 +582,15 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   if (relaxed)
     startAtRelaxation(entities, merged, *relaxed, value);
   else
-    result.status = startAtOwnRelaxation(entities, merged, remaining(), value);
-  if (result.status == MipStatus::Optimal)
-    result.status = solveFractionalComponents(entities, merged, remaining, value);
+    std::fill(value.begin(), value.end(), std::numeric_limits<double>::quiet_NaN());
+  if (searchOnly)
+    for (size_t c = 0; c < merged.members.size(); ++c)
+      if (merged.members[c].size() > maximumSearchedClasses && !merged.rowsOf[c].empty())
+      {
+        result.status = MipStatus::NoSolution;
+        return result;
+      }
+  result.status = solveFractionalComponents(entities, merged, remaining, searchOnly, value);
   if (result.status != MipStatus::Optimal)
     return result;
 

@@ -24,24 +24,27 @@ double glueObjective(const GlueCounts& counts,
 /// counts are merged into classes by those equalities; each class has one convex piecewise
 /// linear cost, the sum of its members' (integer breakpoints). What is left are the rows of the
 /// arcs and rims of two or more pieces; the classes they link make independent components.
-/// With `relaxed` (the whole program's LP optimum) each class starts at its count there, else
-/// at its own: a class in no row at its cheapest count (the smallest on ties), the rest by one
-/// LP over the classes (epigraph rows per linear piece of a class's cost). A component left
-/// integral keeps those counts (the LP restricted to a component is that component's LP, so an
-/// integral optimum there is the integer one); each other component is one small integer
-/// program (CBC), over its classes instead of the whole program's columns: qex_botijo_quadcover
-/// 1 607 columns and 1 098 rows, one fractional component of 156 classes and 84 sum rows. Where
-/// the optimum is not unique the counts may differ from the whole program's. Status Optimal when
-/// every component is, else that of the first that is not: Infeasible proves the whole program
-/// infeasible; on any other the caller solves the whole program. The components' searches share
-/// half of GlueCosts::timeLimitSeconds (wall clock): one stopped by it falls back to the whole
-/// program, whose optimum may be another among ties, so the counts are deterministic only while
-/// the components end within it (milliseconds on the default-path meshes). Cost: O(pieces + arcs
+/// With `relaxed` (the whole program's LP optimum) each class starts at its count there: a
+/// component left integral keeps those counts (the LP restricted to a component is that
+/// component's LP, so an integral optimum there is the integer one). A class in no row takes its
+/// cheapest count (the smallest on ties). Each other component is one small integer program over
+/// its classes instead of the whole program's columns: an exact search (CountSearch.h, costs
+/// shifted by the rows' multipliers) for one of at most 60 classes that it settles within 500
+/// nodes, else CBC (qex_botijo_quadcover: 1 607 columns and 1 098 rows, one fractional component
+/// of 156 classes and 84 sum rows). `searchOnly`: no CBC; NoSolution as soon as a component
+/// would need it. Where the optimum is not unique the counts may differ from the whole
+/// program's. Status Optimal when every component is, else that of the first that is not:
+/// Infeasible proves the whole program infeasible; on any other the caller solves the whole
+/// program. The CBC searches share half of GlueCosts::timeLimitSeconds (wall clock): one
+/// stopped by it falls back to the whole program, whose optimum may be another among ties, so
+/// the counts are deterministic only while the components end within it (milliseconds on the
+/// default-path meshes; the exact search is limited by nodes, not time). Cost: O(pieces + arcs
 /// + skips) plus the programs.
 GlueCounts solveGlueClasses(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands,
-  const GlueRelaxation* relaxed = nullptr);
+  const GlueRelaxation* relaxed = nullptr,
+  bool searchOnly = false);
 
 } // namespace ql
 

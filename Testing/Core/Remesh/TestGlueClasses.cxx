@@ -61,19 +61,21 @@ bool isFractional(const ql::GlueRelaxation& relaxation)
   return false;
 }
 
-/// Both merged solves (from the whole LP's optimum and from their own) against the whole
-/// program: its status, and when optimal its objective and counts that glue.
+/// The merged solves (from the whole LP's optimum; without it; without it and without CBC, as
+/// solveGlueCounts first tries) against the whole program: its status, and when optimal its
+/// objective and counts that glue. These programs are small enough for the exact search, so
+/// the search-only solve must answer too.
 void expectTheWholeProgramsAnswer(const Program& program, ql::MipStatus expected)
 {
   const ql::GlueCounts whole = ql::solveWholeGlueProgram(program.pieces, program.chords, nullptr);
   ASSERT_EQ(whole.status, expected);
   const ql::GlueRelaxation relaxation =
     ql::relaxWholeGlueProgram(program.pieces, program.chords, nullptr);
-  for (const bool fromWholeLp : { true, false })
+  for (const int mode : { 0, 1, 2 })
   {
-    SCOPED_TRACE(fromWholeLp ? "from the whole LP" : "from its own LP");
+    SCOPED_TRACE(mode == 0 ? "from the whole LP" : mode == 1 ? "without it" : "search only");
     const ql::GlueCounts merged = ql::solveGlueClasses(
-      program.pieces, program.chords, nullptr, fromWholeLp ? &relaxation : nullptr);
+      program.pieces, program.chords, nullptr, mode == 0 ? &relaxation : nullptr, mode == 2);
     ASSERT_EQ(merged.status, expected);
     if (expected != ql::MipStatus::Optimal)
       continue;

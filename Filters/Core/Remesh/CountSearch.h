@@ -1,0 +1,53 @@
+#ifndef QL_COUNT_SEARCH_H
+#define QL_COUNT_SEARCH_H
+
+#include "Matching/MipSolver.h"
+
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace ql
+{
+
+/// One integer count n in [lower, upper] with a convex cost, linear between its integer
+/// breakpoints: cost(breaks[i]) = values[i] (breaks sorted, breaks.front() == lower), beyond the
+/// last breakpoint values.back() + slopeAbove × (n - breaks.back()).
+struct ConvexCount
+{
+  static constexpr long long unbounded = std::numeric_limits<int>::max();
+  long long lower = 1, upper = unbounded;
+  std::vector<long long> breaks;
+  std::vector<double> values;
+  double slopeAbove = 0;
+  /// The cost at n (lower <= n <= upper). Cost: O(log breaks).
+  double cost(long long n) const;
+};
+
+/// Σ coefficient × n_count = 0.
+using CountRow = std::vector<std::pair<int, long long>>;
+
+/// The exact integer optimum of min Σ cost_k(n_k) subject to `rows`, by depth-first search: the
+/// costs first shifted by multipliers of the rows (a subgradient ascent on the Lagrangian dual;
+/// the objective of counts that satisfy the rows is unchanged), the bounds of every count
+/// narrowed through the rows at each node (interval propagation), a node cut off when Σ_k (least
+/// shifted cost of n_k within its bounds), the Lagrangian bound, cannot beat the best counts
+/// found. It branches on the count whose cost rises most off its cheapest value: that value,
+/// then the ranges below and above it. Open upper bounds are capped (32 beyond the last
+/// breakpoint) in a first search whose best counts then bound the search over the true bounds.
+/// A new best is kept only when strictly better (by 1e-9), so the result is deterministic. Meant
+/// for the glue's small merged components (GlueClasses.h), where one CBC search costs
+/// milliseconds of setup: qex_duck_miq28's 12 classes in 8 rows in 0.07 ms. Status Optimal with
+/// `values` and `objective` (the unshifted costs'), Infeasible when no counts satisfy the rows
+/// and bounds (both proven: the search ran to its end), NoSolution when it would need more than
+/// `nodeLimit` nodes (nothing is proven; the caller solves the program otherwise), Failed for
+/// malformed counts or rows. Cost: O(300 × (terms + breakpoints) + nodes × (counts + terms)).
+MipStatus searchCounts(const std::vector<ConvexCount>& counts,
+  const std::vector<CountRow>& rows,
+  long long nodeLimit,
+  std::vector<long long>& values,
+  double& objective);
+
+} // namespace ql
+
+#endif
