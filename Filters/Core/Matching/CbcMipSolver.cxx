@@ -279,6 +279,13 @@ private:
         static_cast<int>(std::min<long long>(nodeLimit_, std::numeric_limits<int>::max())));
     }
     model.setAllowableFractionGap(gap_);
+    // Strong branching as CBC's default (5 candidates at a node), but each variable's pseudo-costs
+    // trusted after its first strong branch rather than its 10th: fandisk_like_f8000_s0's
+    // component 48 -> 19 ms (20 -> 10 nodes), the others unchanged, the same counts on all 28
+    // default-path meshes (remeshed.obj byte-identical). Strong branching off altogether halved
+    // suzanne_subdiv_f2000_s0's (16 -> 8 ms) but took qex_botijo_miq's from 0 nodes to 30 (7 ->
+    // 33 ms) and gave qex_botijo_quadcover other counts of the same cost.
+    model.setNumberBeforeTrust(1);
     model.branchAndBound();
     return readModel(model);
   }

@@ -68,7 +68,8 @@ public:
   /// the deadline; the preprocessing itself is not interruptible.
   virtual void setPreprocessing(bool on) = 0;
   /// CBC's branch and bound alone (CbcModel::branchAndBound on the LP's optimum: no CbcMain1
-  /// driver, no cut generators, no heuristics, strong branching as CBC's default), for small
+  /// driver, no cut generators, no heuristics; CBC's strong branching, its pseudo-costs trusted
+  /// after one strong branch of a column), for small
   /// programs where the driver's setup and its cut passes cost more than the search (the glue's
   /// merged components, GlueClasses.h). The MIP start, the monitor, the preprocessing, the
   /// threads and setRootOnly do not apply to it; the time and node limits and the gap do.

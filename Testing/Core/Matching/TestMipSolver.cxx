@@ -112,3 +112,100 @@ TEST(MipSolver, PlainSearchStoppedByItsNodeLimitIsNotOptimal)
   if (status == ql::MipStatus::Feasible)
     EXPECT_NEAR(solver->objective(), 1.0, 1e-9);
 }
+
+TEST(MipSolver, PlainSearchProvesAnOptimumThatNeedsManyNodes)
+{
+  // The program of the test above, with 10 x, without a node limit: the plain search (no strong
+  // branching, no cuts) must branch until it proves y = 1, its optimum.
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  solver->setPlainSearch(true);
+  std::vector<int> columns;
+  std::vector<double> coefficients;
+  for (int i = 0; i < 10; ++i)
+  {
+    columns.push_back(solver->addColumn(0, 0, 1, true));
+    coefficients.push_back(2);
+  }
+  columns.push_back(solver->addColumn(1, 0, 1, true));
+  coefficients.push_back(1);
+  solver->addRow(columns, coefficients, 11, 11);
+  ASSERT_EQ(solver->solve(), ql::MipStatus::Optimal);
+  EXPECT_NEAR(solver->objective(), 1.0, 1e-9);
+  const std::vector<double> x = solver->solution();
+  ASSERT_EQ(x.size(), 11u);
+  double sum = 0;
+  for (int i = 0; i < 10; ++i)
+    sum += x[i];
+  EXPECT_NEAR(sum, 5.0, 1e-9);
+  EXPECT_NEAR(x[10], 1.0, 1e-9);
+}
+
+namespace
+{
+/// A program shaped as the glue's merged components (GlueClasses.h), drawn from `seed`: counts
+/// n_k in [1, 30] (integer or not), each priced |n_k - wanted_k| by a deviation column d_k >= ±(n_k
+/// - wanted_k) (wanted fractional, prices 0.25, 1 or graded 2.x as the glue's bands, chords and
+/// skips), tied by rows n_a = n_b + n_c as arcs of two pieces. Deterministic (a fixed LCG).
+std::unique_ptr<ql::MipSolver> glueLikeProgram(unsigned seed, bool integer, bool plain)
+{
+  unsigned state = seed * 2654435761u + 12345u;
+  const auto next = [&state]()
+  {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) % 1000u;
+  };
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  solver->setPlainSearch(plain);
+  solver->setThreads(1, true);
+  const int counts = 12;
+  const double prices[] = { 0.25, 1.0, 2.0, 2.37, 3.1 };
+  std::vector<int> n(counts);
+  for (int k = 0; k < counts; ++k)
+  {
+    n[k] = solver->addColumn(0, 1, 30, integer);
+    const double wanted = 1 + 0.01 * next();
+    const int d = solver->addColumn(prices[next() % 5], 0, infinity, false);
+    solver->addRow({ n[k], d }, { 1, -1 }, -infinity, wanted);
+    solver->addRow({ n[k], d }, { 1, 1 }, wanted, infinity);
+  }
+  for (int r = 0; r < 5; ++r)
+  {
+    const int a = static_cast<int>(next() % counts);
+    const int b = static_cast<int>((a + 1 + next() % (counts - 1)) % counts);
+    int c = static_cast<int>(next() % counts);
+    while (c == a || c == b)
+      c = (c + 1) % counts;
+    solver->addRow({ n[a], n[b], n[c] }, { 1, -1, -1 }, 0, 0);
+  }
+  return solver;
+}
+} // namespace
+
+TEST(MipSolver, PlainSearchReachesTheDriversOptimumOnGlueLikePrograms)
+{
+  // The plain search's branching (MipSolver::setPlainSearch) against CbcMain1 with its cuts and
+  // heuristics: the same optimum on every program (ties may pick other counts), its counts
+  // integral. Counted: the programs whose LP optimum is below the integer one (a search was
+  // needed).
+  int searched = 0;
+  for (unsigned seed = 0; seed < 40; ++seed)
+  {
+    const std::unique_ptr<ql::MipSolver> driver = glueLikeProgram(seed, true, false);
+    const std::unique_ptr<ql::MipSolver> plain = glueLikeProgram(seed, true, true);
+    const std::unique_ptr<ql::MipSolver> lp = glueLikeProgram(seed, false, false);
+    const ql::MipStatus expected = driver->solve();
+    ASSERT_EQ(plain->solve(), expected) << "seed " << seed;
+    if (expected != ql::MipStatus::Optimal)
+      continue;
+    ASSERT_EQ(lp->solve(), ql::MipStatus::Optimal) << "seed " << seed;
+    searched += lp->objective() < driver->objective() - 1e-6 ? 1 : 0;
+    EXPECT_NEAR(plain->objective(), driver->objective(), 1e-6) << "seed " << seed;
+    const std::vector<double> x = plain->solution();
+    for (double v : x)
+      EXPECT_GE(v, -1e-9) << "seed " << seed;
+    for (size_t k = 0; k < 12; ++k)
+      EXPECT_NEAR(x[2 * k], std::round(x[2 * k]), 1e-9) << "seed " << seed;
+  }
+  EXPECT_GE(searched, 20); // 26 of the 40 draws
+}
