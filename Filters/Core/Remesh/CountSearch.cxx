@@ -33,6 +33,8 @@ constexpr int shiftIterations = 300;
 constexpr double shiftStep = 2;
 /// How far the capped first search lets an open count rise beyond its last breakpoint.
 constexpr long long openCap = 32;
+/// Nodes of the first search, on the costs unshifted.
+constexpr long long unshiftedNodes = 100;
 
 long long floorDivision(long long a, long long b)
 {
@@ -68,7 +70,27 @@ public:
       for (const auto& [k, a] : row)
         if (k < 0 || size_t(k) >= n || a == 0)
           return MipStatus::Failed;
+    // The costs as given first, within a few nodes (most small components settle so: the shift's
+    // subgradient ascent would be most of their time, qex_duck_miq28's 12 classes); else shifted.
+    const long long limit = limit_;
+    limit_ = std::min(limit, unshiftedNodes);
+    counts_ = original_;
+    MipStatus status = attempt(values, objective);
+    if (status != MipStatus::NoSolution || limit <= unshiftedNodes)
+      return status;
+    limit_ = limit;
     counts_ = shiftedCosts();
+    return attempt(values, objective);
+  }
+
+private:
+  /// The search (both passes) on counts_ within limit_ nodes.
+  MipStatus attempt(std::vector<long long>& values, double& objective)
+  {
+    const size_t n = original_.size();
+    nodes_ = 0;
+    aborted_ = false;
+    best_.clear();
     std::vector<long long> lo(n), hi(n);
     cheapest_.resize(n);
     for (size_t k = 0; k < n; ++k)
@@ -109,7 +131,6 @@ public:
     return MipStatus::Optimal;
   }
 
-private:
   /// The costs plus s_k n_k with s = Aᵀλ for multipliers λ of the rows: on counts that satisfy
   /// the rows the objective is the same, so the optimum is, but Σ_k (least cost within bounds),
   /// the search's bound, becomes the Lagrangian bound at λ (the LP's bound at the LP's duals).
@@ -368,7 +389,7 @@ private:
   const std::vector<ConvexCount>& original_;
   std::vector<ConvexCount> counts_; ///< the costs the search minimises (shiftedCosts)
   const std::vector<CountRow>& rows_;
-  const long long limit_;
+  long long limit_;
   std::vector<long long> cheapest_;
   long long nodes_ = 0;
   bool aborted_ = false;
