@@ -27,9 +27,10 @@ struct ConvexCount
 /// Σ coefficient × n_count = 0.
 using CountRow = std::vector<std::pair<int, long long>>;
 
-/// The exact integer optimum of min Σ cost_k(n_k) subject to `rows`, by depth-first search: the
-/// costs first shifted by multipliers of the rows (a subgradient ascent on the Lagrangian dual;
-/// the objective of counts that satisfy the rows is unchanged), the bounds of every count
+/// The exact integer optimum of min Σ cost_k(n_k) subject to `rows`, by depth-first search (first
+/// on the costs as given within 100 nodes; where that does not settle, again on the costs
+/// shifted by multipliers of the rows, from a subgradient ascent on the Lagrangian dual, which
+/// leaves the objective of counts that satisfy the rows unchanged): the bounds of every count
 /// narrowed through the rows at each node (interval propagation), a node cut off when Σ_k (least
 /// shifted cost of n_k within its bounds), the Lagrangian bound, cannot beat the best counts
 /// found. It branches on the count whose cost rises most off its cheapest value: that value,
@@ -37,7 +38,7 @@ using CountRow = std::vector<std::pair<int, long long>>;
 /// breakpoint) in a first search whose best counts then bound the search over the true bounds.
 /// A new best is kept only when strictly better (by 1e-9), so the result is deterministic. Meant
 /// for the glue's small merged components (GlueClasses.h), where one CBC search costs
-/// milliseconds of setup: qex_duck_miq28's 12 classes in 8 rows in 0.07 ms. Status Optimal with
+/// milliseconds of setup: qex_duck_miq28's 12 classes in 8 rows in 0.04 ms. Status Optimal with
 /// `values` and `objective` (the unshifted costs'), Infeasible when no counts satisfy the rows
 /// and bounds (both proven: the search ran to its end), NoSolution when it would need more than
 /// `nodeLimit` nodes (nothing is proven; the caller solves the program otherwise), Failed for
