@@ -94,18 +94,14 @@ Vec3 evaluateSurface(const QuadMesh& mesh,
     (x * y) * positions[q[2]] + ((1 - x) * y) * positions[q[3]];
 }
 
-namespace
-{
-constexpr double projectionTolerance = 1e-10; ///< in face uv units
-}
-
 //------------------------------------------------------------------------------
 SurfacePoint projectOntoSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const SurfacePoint& start,
   const Vec3& target,
   int maximumSteps,
-  const std::vector<char>* barrier)
+  const std::vector<char>* barrier,
+  double tolerance)
 {
   SurfacePoint p = start;
   int crossingsInPlace = 0; // crossings without progress: the closest point is on that edge
@@ -125,11 +121,9 @@ SurfacePoint projectOntoSurface(const QuadMesh& mesh,
       break;
     const double g1 = du.dot(r), g2 = dv.dot(r);
     const Vec2 s(-(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det);
-    // The target is off the surface (a smoothing goal), so Gauss-Newton converges only linearly
-    // there: asking for 1e-14 in uv cost ~30 % of a whole run in steps that move nothing a mesh
-    // can see. 1e-10 of a face is far below any element size; the point found is on the
-    // surface whatever the tolerance (it is evaluated from its (face, uv)).
-    if (s.lpNorm<Eigen::Infinity>() < projectionTolerance)
+    // Linear convergence off the surface (defaultProjectionTolerance): the tolerance decides
+    // how many of the last steps are taken; the point is on the surface in any case.
+    if (s.lpNorm<Eigen::Infinity>() < tolerance)
       break;
     // Where the step leaves the unit square, if it does.
     double exitAt = 1;

@@ -37,18 +37,28 @@ Vec3 evaluateSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const SurfacePoint& p);
 
+/// projectOntoSurface's default tolerance: where a Gauss-Newton step is shorter than this (in a
+/// face's uv units) the walk stops. The target is off the surface (a smoothing goal), so
+/// Gauss-Newton converges only linearly there: asking for 1e-14 in uv cost ~30 % of a whole run in
+/// steps that move nothing a mesh can see.
+constexpr double defaultProjectionTolerance = 1e-10;
+
 /// A surface point near `target`, found by Gauss-Newton steps on |B_f(u, v) - target|² that
 /// walk from `start` across interior edges into neighbouring faces (never across the boundary).
 /// Local, so it finds the closest point of the surface region around `start`, not a far sheet
 /// of the surface that happens to be closer. Halfedges marked in `barrier` (per halfedge; both
 /// halves of an edge should be marked, e.g. feature edges) are walls like the boundary: the walk
-/// slides along them and never crosses. Cost: O(faces crossed), at most `maximumSteps`.
+/// slides along them and never crosses. The walk stops once a step is shorter than `tolerance`
+/// (in the face's uv units); the point returned lies on the surface whatever the tolerance (it is
+/// its (face, uv)), only its distance to the closest point depends on it. Cost: O(faces
+/// crossed), at most `maximumSteps`.
 SurfacePoint projectOntoSurface(const QuadMesh& mesh,
   const std::vector<Vec3>& positions,
   const SurfacePoint& start,
   const Vec3& target,
   int maximumSteps = 64,
-  const std::vector<char>* barrier = nullptr);
+  const std::vector<char>* barrier = nullptr,
+  double tolerance = defaultProjectionTolerance);
 
 /// A point of a boundary loop (or of any line of halfedges, see slideAlongLine): the halfedge and
 /// parameter t ∈ [0, 1] from its tail.

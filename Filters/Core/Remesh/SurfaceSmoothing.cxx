@@ -261,7 +261,8 @@ private:
       from,
       target,
       iterations,
-      lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr);
+      lines_.hasFeatures ? &lines_.isFeatureHalfedge : nullptr,
+      options_.projectionTolerance);
   }
 
   /// The figures the guard watches, per face: scaled Jacobian, aspect ratio and the area's

@@ -98,6 +98,15 @@ struct SmoothingOptions
   /// angle is above this (degrees) as placed are kept sharp (SharpEdgeGuard.h): no move takes
   /// one below min(its angle as placed, this + 1°). 0: none.
   double sharpEdgeAngle = 0;
+  /// Where the projection of a moved interior point onto the input surface stops
+  /// (projectOntoSurface's tolerance, in input-face uv units; every point lies on the surface
+  /// whatever it is). A try of the sweeps took ~4 Gauss-Newton steps at 1e-10, the last ones
+  /// moving the landing by less than 1e-5 of an input face, far below what the guard and the
+  /// convergence test (1e-3 and 1e-2 of an element) can see: at 1e-5 the 28 default-path
+  /// remeshes keep their quality figures to 3 digits (ctest -R RemeshDefault, stats.json) and
+  /// the smoothing costs ~10 % less CPU (torus_f2000_s0, crane_blub_quad, quadwild_joint_fine);
+  /// at 1e-4 figures start to move (torus_f2000_s3's aspect-ratio p99 1.96 -> 1.98).
+  double projectionTolerance = 1e-5;
   /// Threads for the moves of one colour (blocks of points sharing no face); the result does
   /// not depend on it.
   int threads = 2;

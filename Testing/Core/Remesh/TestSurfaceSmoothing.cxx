@@ -2,7 +2,8 @@
 // on two (the moves of one colour are independent), a still mesh stops after one sweep, the
 // aspect-ratio and area guards hold back moves that a free smoothing makes, and sweeps that
 // stall hand over to the global steps (to a spread no wider) or go on to their count where those
-// take none, and SmoothingOptions::globalTolerance reaches the global steps' solves.
+// take none, SmoothingOptions::globalTolerance reaches the global steps' solves, and
+// SmoothingOptions::projectionTolerance the projections of the moves.
 #include "Mesh/MeshGenerators.h"
 #include "Mesh/ValidateQuadMesh.h"
 #include "Remesh/SurfaceSmoothing.h"
@@ -273,4 +274,56 @@ TEST(SurfaceSmoothing, GlobalStepsStartAtTheLastFractionTaken)
   EXPECT_EQ(a.moves, b.moves);
   for (size_t v = 0; v < last.mesh.points.size(); ++v)
     ASSERT_EQ(last.mesh.points[v], full.mesh.points[v]) << "point " << v;
+}
+
+TEST(SurfaceSmoothing, ProjectionToleranceStopsTheWalkEarlier)
+{
+  // One bilinear quad that is not planar (a saddle) and a target off it: Gauss-Newton converges
+  // only linearly there, so a loose tolerance stops at another (face, uv) than a tight one, near
+  // it; the tight one is the closest point (the residual is normal to the surface).
+  ql::PolygonMesh saddle;
+  saddle.points = { ql::Vec3(0, 0, 0), ql::Vec3(1, 0, 0), ql::Vec3(1, 1, 1), ql::Vec3(0, 1, 0) };
+  saddle.polygons = { { 0, 1, 2, 3 } };
+  const ql::QuadMesh quads = ql::toQuadMesh(saddle);
+  const ql::SurfacePoint start{ 0, Eigen::Vector2d(0.1, 0.1) };
+  const ql::Vec3 target(0.7, 0.4, 0.9);
+  const ql::SurfacePoint tight =
+    ql::projectOntoSurface(quads, saddle.points, start, target, 64, nullptr, 1e-12);
+  const ql::SurfacePoint loose =
+    ql::projectOntoSurface(quads, saddle.points, start, target, 64, nullptr, 1e-2);
+  ASSERT_EQ(tight.face, 0);
+  ASSERT_EQ(loose.face, 0);
+  EXPECT_NE(tight.uv, loose.uv) << "the loose walk stopped earlier";
+  EXPECT_LT((tight.uv - loose.uv).lpNorm<Eigen::Infinity>(), 0.05);
+  const double u = tight.uv.x(), v = tight.uv.y();
+  const auto& p = saddle.points;
+  const ql::Vec3 du = (1 - v) * (p[1] - p[0]) + v * (p[2] - p[3]);
+  const ql::Vec3 dv = (1 - u) * (p[3] - p[0]) + u * (p[2] - p[1]);
+  const ql::Vec3 r = ql::evaluateSurface(quads, saddle.points, tight) - target;
+  EXPECT_LT(std::abs(r.dot(du)), 1e-9);
+  EXPECT_LT(std::abs(r.dot(dv)), 1e-9);
+}
+
+TEST(SurfaceSmoothing, ProjectionToleranceReachesTheMoves)
+{
+  // The smoothing's projections stop at SmoothingOptions::projectionTolerance: a loose one
+  // (1e-2) gives other points than a tight one (1e-12), and either way every point is the
+  // surface point it records (on the surface whatever the tolerance).
+  SmoothingCase loose = makeCase(8, 0.3), tight = makeCase(8, 0.3);
+  ql::SmoothingOptions options;
+  options.projectionTolerance = 1e-2;
+  smooth(loose, options);
+  options.projectionTolerance = 1e-12;
+  smooth(tight, options);
+  bool differ = false;
+  for (const SmoothingCase* s : { &loose, &tight })
+    for (size_t v = 0; v < s->mesh.points.size(); ++v)
+    {
+      differ = differ || loose.mesh.points[v] != tight.mesh.points[v];
+      ASSERT_LT(
+        (s->mesh.points[v] - ql::evaluateSurface(s->quads, s->input.points, s->where[v])).norm(),
+        1e-12)
+        << "point " << v;
+    }
+  EXPECT_TRUE(differ) << "the tolerance reached the projections";
 }
