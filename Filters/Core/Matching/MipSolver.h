@@ -35,6 +35,14 @@ public:
   virtual void boundFound(double /*bound*/) {}
 };
 
+/// A solved LP's final basis (each column's and row's simplex status), opaque: what
+/// MipSolver::setLinearStart starts another LP of the same shape from.
+struct LinearBasis
+{
+  int columns = 0, rows = 0;
+  std::vector<unsigned char> status; ///< Clp's, columns then rows
+};
+
 /// A small mixed-integer programming interface (STYLE §3), minimisation only: columns, rows
 /// lower <= a·x <= upper, a MIP start, one solve. Only CbcMipSolver.cxx includes CBC, as
 /// LEMON's lemon/cbc.h hides it. An object is used for one solve.
@@ -77,6 +85,14 @@ public:
   /// > 0: the root only, its cut loop capped at this many passes, then the root's heuristics and
   /// no branching (Feasible or NoSolution unless the root closes the gap); 0: the whole search.
   virtual void setRootOnly(int cutPasses) = 0;
+  /// Programs without integer columns only: start the LP from `basis` (linearBasis() of an LP
+  /// with as many columns and rows, say the same program with other bounds) by the dual simplex,
+  /// without presolve; a basis of another shape is ignored. The optimum's objective is the same
+  /// as from scratch; where the optimum is not unique the solution may be another of them. Null:
+  /// from scratch (the default).
+  virtual void setLinearStart(std::shared_ptr<const LinearBasis> basis) = 0;
+  /// After an Optimal solve of a program without integer columns, its final basis; else null.
+  virtual std::shared_ptr<const LinearBasis> linearBasis() const = 0;
   /// Polled during the search (not owned; may be null).
   virtual void setMonitor(MipMonitor* monitor) = 0;
   virtual MipStatus solve() = 0;

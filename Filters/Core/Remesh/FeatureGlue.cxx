@@ -710,7 +710,8 @@ bool solveGlueCounts(const GluePieces& pieces,
   std::vector<int>& pieceSegments,
   std::string& why,
   std::vector<int>* conflictingPieces,
-  std::vector<GlueBand>* bands)
+  std::vector<GlueBand>* bands,
+  std::shared_ptr<const LinearBasis>* lpStart)
 {
   // First without any solver: merged into classes of counts that one-piece arcs make equal, by
   // components (GlueClasses.h), a component without rows at its classes' cheapest counts, one of
@@ -738,7 +739,11 @@ bool solveGlueCounts(const GluePieces& pieces,
       why = relaxed->error;
       return false;
     }
+    if (lpStart)
+      relaxed->solver->setLinearStart(*lpStart);
     const MipStatus relaxedStatus = relaxed->solver->solve();
+    if (lpStart && relaxedStatus == MipStatus::Optimal)
+      *lpStart = relaxed->solver->linearBasis();
     // Known before the whole integer program: infeasible when its LP is (qex_botijo_quadcover's
     // first cut, 7-17 ms) or a merged component is; then not searched again.
     integerStatus = relaxedStatus == MipStatus::Infeasible ? relaxedStatus : MipStatus::NoSolution;

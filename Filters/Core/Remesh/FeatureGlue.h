@@ -8,6 +8,7 @@
 #include "Mesh/QuadMesh.h"
 #include "Remesh/ChordSizing.h"
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -188,14 +189,17 @@ struct GlueBand
 /// pieces of all those arcs, sorted. `bands` (when given): each band's rims sum to its n_around,
 /// which costs |n_around - wanted| like a chord, so that the neighbours' chords decide the rim
 /// pieces instead of the band's input edges. Cost: one MIP of (chords + pieces + bands) × 2 columns
-/// (two when infeasible).
+/// (two when infeasible). `lpStart` (when given): the whole LP starts from the basis it holds
+/// (MipSolver::setLinearStart; the last call's, for the same pieces with other wanted counts)
+/// and gets this call's.
 bool solveGlueCounts(const GluePieces& pieces,
   const QuadMesh& input,
   Chords& chords,
   std::vector<int>& pieceSegments,
   std::string& why,
   std::vector<int>* conflictingPieces = nullptr,
-  std::vector<GlueBand>* bands = nullptr);
+  std::vector<GlueBand>* bands = nullptr,
+  std::shared_ptr<const LinearBasis>* lpStart = nullptr);
 
 /// The counts of solveGlueCounts' program, per piece, chord and band.
 struct GlueCounts

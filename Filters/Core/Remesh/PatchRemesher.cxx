@@ -526,6 +526,7 @@ private:
     constexpr double tolerance = 0.2;
     constexpr int rounds = 4;
     const std::vector<HeldChord> held = chordsAcrossCreaseQuads(chords, arcLengths);
+    glueLpStart_.reset(); // the rounds' programs differ in their wanted counts only
     glueCounts(chords, sized, held);
     const double target = result_.targetFaces;
     if (calibrated <= 0 || !(target > 0))
@@ -674,8 +675,14 @@ private:
     std::vector<int> conflicting;
     if (options_.glueProgramObserver)
       options_.glueProgramObserver(pieces_, chords, glueBands_);
-    if (!solveGlueCounts(
-          pieces_, glue_->input, chords, pieceSegments_, glueFailure_, &conflicting, &glueBands_))
+    if (!solveGlueCounts(pieces_,
+          glue_->input,
+          chords,
+          pieceSegments_,
+          glueFailure_,
+          &conflicting,
+          &glueBands_,
+          &glueLpStart_))
     {
       // The pieces' own edges, not their whole curves: the rest of a curve stays cut (its new
       // ends are slit ends). Whole curves (same session, sharp-edge samples kept):
@@ -1294,6 +1301,8 @@ private:
   std::vector<char> sharpCurveVertex_; ///< per glued input vertex (sharpCurveVertex), when asked
   std::vector<char> presetArc_; ///< glue: per arc, sampled at its glued opposite's parameters
   std::string glueFailure_;
+  /// The last glue round's LP basis, the next round's start (solveGlueCounts' lpStart).
+  std::shared_ptr<const LinearBasis> glueLpStart_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   const std::clock_t startCpu_ = std::clock(); ///< the process's CPU time, all threads
   std::vector<int> segmentsOfArc_;

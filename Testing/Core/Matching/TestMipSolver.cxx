@@ -209,3 +209,69 @@ TEST(MipSolver, PlainSearchReachesTheDriversOptimumOnGlueLikePrograms)
   }
   EXPECT_GE(searched, 20); // 26 of the 40 draws
 }
+
+namespace
+{
+/// min Σ_k |n_k - wanted_k| over n_0 = n_1 + n_2, n_3 = n_0 + n_4, n_k in [1, 50] (an LP of
+/// the glue's shape, deviation columns d_k >= ±(n_k - wanted_k)); the glue's rounds differ so,
+/// in the wanted counts alone.
+std::unique_ptr<ql::MipSolver> wantedCountsLp(const std::vector<double>& wanted)
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
+  std::vector<int> n;
+  for (const double w : wanted)
+  {
+    n.push_back(solver->addColumn(0, 1, 50, false));
+    const int d = solver->addColumn(1, 0, infinity, false);
+    solver->addRow({ n.back(), d }, { 1, -1 }, -infinity, w);
+    solver->addRow({ n.back(), d }, { 1, 1 }, w, infinity);
+  }
+  solver->addRow({ n[0], n[1], n[2] }, { 1, -1, -1 }, 0, 0);
+  solver->addRow({ n[3], n[0], n[4] }, { 1, -1, -1 }, 0, 0);
+  return solver;
+}
+} // namespace
+
+TEST(MipSolver, LinearStartFromAnotherRoundsBasisReachesTheSameOptimum)
+{
+  // The basis of the LP at one set of wanted counts starts the LP at others
+  // (setLinearStart): the optimum must be that of the second LP solved from scratch, not the
+  // first's basis read at the new bounds (most of these move the optimum to another basis).
+  const std::unique_ptr<ql::MipSolver> first = wantedCountsLp({ 7.3, 2.2, 3.9, 13.1, 4.6 });
+  ASSERT_EQ(first->solve(), ql::MipStatus::Optimal);
+  const std::shared_ptr<const ql::LinearBasis> basis = first->linearBasis();
+  ASSERT_NE(basis, nullptr);
+  const std::vector<std::vector<double>> rounds = { { 7.3, 2.2, 3.9, 13.1, 4.6 },
+    { 12.4, 3.7, 6.6, 22.3, 7.8 },
+    { 2.0, 9.5, 1.2, 3.0, 20.0 },
+    { 30.0, 0.2, 0.5, 4.0, 1.0 },
+    { 1.0, 1.0, 1.0, 1.0, 1.0 } };
+  for (size_t r = 0; r < rounds.size(); ++r)
+  {
+    const std::vector<double>& wanted = rounds[r];
+    const std::unique_ptr<ql::MipSolver> cold = wantedCountsLp(wanted);
+    const std::unique_ptr<ql::MipSolver> warm = wantedCountsLp(wanted);
+    warm->setLinearStart(basis);
+    ASSERT_EQ(cold->solve(), ql::MipStatus::Optimal);
+    ASSERT_EQ(warm->solve(), ql::MipStatus::Optimal) << "round " << r;
+    EXPECT_NEAR(warm->objective(), cold->objective(), 1e-9) << "round " << r;
+    const std::vector<double> x = warm->solution();
+    ASSERT_EQ(x.size(), 10u);
+    EXPECT_NEAR(x[0], x[2] + x[4], 1e-9) << "round " << r; // n_0 = n_1 + n_2
+    EXPECT_NEAR(x[6], x[0] + x[8], 1e-9) << "round " << r; // n_3 = n_0 + n_4
+    double deviation = 0;
+    for (int k = 0; k < 5; ++k)
+    {
+      EXPECT_GE(x[2 * k], 1 - 1e-9) << "round " << r;
+      deviation += std::abs(x[2 * k] - wanted[k]);
+    }
+    EXPECT_NEAR(deviation, warm->objective(), 1e-9) << "round " << r;
+    EXPECT_NE(warm->linearBasis(), nullptr);
+  }
+  // A basis of another shape is ignored: the LP is solved from scratch.
+  const std::unique_ptr<ql::MipSolver> other = twoRowProgram(false);
+  other->setLinearStart(basis);
+  ASSERT_EQ(other->solve(), ql::MipStatus::Optimal);
+  EXPECT_NEAR(other->objective(), -4.0 / 3.0, 1e-9);
+}
