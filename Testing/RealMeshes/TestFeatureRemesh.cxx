@@ -286,13 +286,15 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
   const std::string shared = ql::test::sharedDirectory();
   if (shared.empty())
     QL_SHARED_DATA_MISSING() << "shared data folder " << QL_SHARED_DIR << "/data not found";
-  int programs = 0, fractional = 0, infeasible = 0, searchedPrograms = 0;
+  int programs = 0, fractional = 0, infeasible = 0, searchedPrograms = 0, largeSearched = 0;
   for (const char* file : { "real/qex_duck_miq28.obj",
          "real/qex_fandisk.obj",
          "real/qex_botijo_miq.obj",
          "real/qex_botijo_quadcover.obj",
+         "real/quadriflow_gargoyle.obj",
          "quadriflow/suzanne_subdiv_f500_s0.obj",
-         "quadriflow/fandisk_like_f8000_s0.obj" })
+         "quadriflow/fandisk_like_f8000_s0.obj",
+         "large/qm_hedgehog_spikes.obj" })
   {
     SCOPED_TRACE(file);
     const CutOfMesh cutOf(shared + "/data/" + file);
@@ -307,11 +309,16 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
       const ql::GlueRelaxation relaxation = ql::relaxWholeGlueProgram(pieces, chords, &bands);
       const ql::GlueCounts fromWholeLp = ql::solveGlueClasses(pieces, chords, &bands, &relaxation);
       const ql::GlueCounts fromOwnLp = ql::solveGlueClasses(pieces, chords, &bands);
-      // What solveGlueCounts tries first: no solver, only the exact search on components of a
-      // few dozen classes; NoSolution when a component needs CBC, else the same answer.
+      // What solveGlueCounts tries first, without the whole LP: the exact search on components
+      // of a few dozen classes, the classes' LP and CBC on larger ones; NoSolution when a small
+      // component is not settled by the search, else the same optimum.
       const ql::GlueCounts searched = ql::solveGlueClasses(pieces, chords, &bands, nullptr, true);
       if (searched.status != ql::MipStatus::NoSolution)
         ++searchedPrograms;
+      // qm_hedgehog_spikes' 23 212 counts: its large components by the classes' LP.
+      if (searched.status == ql::MipStatus::Optimal &&
+        pieces.pieces.size() + chords.segments.size() > 10000)
+        ++largeSearched;
       if (whole.status == ql::MipStatus::Infeasible)
       {
         // No counts glue (qex_botijo_quadcover's first cut, which run cuts again): nor merged.
@@ -376,4 +383,5 @@ TEST(FeatureRemeshSharedMeshes, GlueClassesSolveTheWholeCountProgram)
             << infeasible << " infeasible\n";
   EXPECT_GT(fractional, 0) << "no program took the integer path: the test checks nothing there";
   EXPECT_GE(searchedPrograms, 2) << "the exact search settled too few programs to be checked";
+  EXPECT_GE(largeSearched, 1) << "no program was large enough for the classes' LP to be checked";
 }

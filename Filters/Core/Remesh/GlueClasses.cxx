@@ -24,6 +24,15 @@ constexpr long long unbounded = ConvexCount::unbounded;
 /// classes, 1.5 ms of Clp for the whole LP; 0.07 ms searched).
 constexpr long long searchNodes = 500;
 constexpr size_t maximumSearchedClasses = 60;
+/// Searching first, a program of more counts than this (pieces, chords and bands) has its
+/// components too large for the search solved by the classes' LP instead of the whole program's
+/// LP: qm_hedgehog_spikes' 23 212 counts (55 948 columns) took 24-51 ms in the whole LP, ~75 % of
+/// its remesh, against ~2 ms in the classes' LP. Below it the whole LP costs a few milliseconds
+/// and decides the ties among optima as before: on the 28 default-path meshes (at most 2 300
+/// counts, quadriflow_gargoyle) the classes' LP chose other optima on three (qex_bunny,
+/// quadriflow_gargoyle, suzanne_subdiv_f8000_s0), of equal cost but not equal smoothing work
+/// (gargoyle's remesh 0.83 -> 1.08 s per 100 000 quads).
+constexpr int classesLpAboveCounts = 10000;
 
 /// One count of the program: a piece, a chord or a band (GlueEntities gives its bounds and its
 /// cost as a function of the count, convex and linear between integer breakpoints).
@@ -445,13 +454,34 @@ bool searchProgram(const GlueEntities& entities,
   return true;
 }
 
+/// The classes' LP (one Clp call, separable by components) over every component with rows too
+/// large for the exact search: their values there, fractional or not; the others untouched.
+MipStatus relaxLargeComponents(const GlueEntities& entities,
+  const MergedProgram& merged,
+  double seconds,
+  std::vector<double>& value)
+{
+  std::vector<int> members;
+  std::vector<SumRow> rows;
+  for (size_t c = 0; c < merged.members.size(); ++c)
+    if (!merged.rowsOf[c].empty() && merged.members[c].size() > maximumSearchedClasses)
+    {
+      members.insert(members.end(), merged.members[c].begin(), merged.members[c].end());
+      for (const int r : merged.rowsOf[c])
+        rows.push_back(merged.rows[r]);
+    }
+  return members.empty()
+    ? MipStatus::Optimal
+    : solveClassProgram(entities, merged.classes, members, rows, false, seconds, value);
+}
+
 /// An integer program for each component left fractional (a class in no row: its cheapest
 /// count), each within what `remaining` gives. Optimal when all are, else the first other status.
 template<typename Remaining>
 MipStatus solveFractionalComponents(const GlueEntities& entities,
   const MergedProgram& merged,
   const Remaining& remaining,
-  bool searchOnly,
+  bool searchFirst,
   std::vector<double>& value)
 {
   for (size_t c = 0; c < merged.members.size(); ++c)
@@ -483,7 +513,7 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
         value[members[i]] = double(searched[i]);
       continue;
     }
-    if (searchOnly)
+    if (searchFirst && members.size() <= maximumSearchedClasses)
       return MipStatus::NoSolution;
     std::vector<SumRow> componentRows;
     for (const int r : merged.rowsOf[c])
@@ -556,7 +586,7 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
   const Chords& chords,
   const std::vector<GlueBand>* bands,
   const GlueRelaxation* relaxed,
-  bool searchOnly)
+  bool searchFirst)
 {
   GlueCounts result;
   // All components' searches share half the whole program's limit (wall clock, as CBC's), so
@@ -576,21 +606,21 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
     return result;
   linkComponents(sums, merged);
 
-  // Given the whole program's LP optimum, each class takes its count there; else its own LP's.
-  // Then an integer program for each component left fractional.
-  std::vector<double> value(merged.classes.size(), 0.0);
+  // Given the whole program's LP optimum, each class takes its count there; searching first,
+  // the components too large for the search take theirs in the classes' LP. Then an integer
+  // program for each component left fractional (or unset).
+  std::vector<double> value(merged.classes.size(), std::numeric_limits<double>::quiet_NaN());
   if (relaxed)
     startAtRelaxation(entities, merged, *relaxed, value);
-  else
-    std::fill(value.begin(), value.end(), std::numeric_limits<double>::quiet_NaN());
-  if (searchOnly)
+  else if (searchFirst && entities.size() > classesLpAboveCounts)
+    result.status = relaxLargeComponents(entities, merged, remaining(), value);
+  else if (searchFirst)
     for (size_t c = 0; c < merged.members.size(); ++c)
       if (merged.members[c].size() > maximumSearchedClasses && !merged.rowsOf[c].empty())
-      {
-        result.status = MipStatus::NoSolution;
-        return result;
-      }
-  result.status = solveFractionalComponents(entities, merged, remaining, searchOnly, value);
+        result.status = MipStatus::NoSolution; // the whole LP decides
+  if (result.status != MipStatus::Optimal)
+    return result;
+  result.status = solveFractionalComponents(entities, merged, remaining, searchFirst, value);
   if (result.status != MipStatus::Optimal)
     return result;
 
