@@ -2,14 +2,15 @@
 
 #include "Common/Assert.h"
 
+#include <algorithm>
+
 namespace ql
 {
 
 //------------------------------------------------------------------------------
 WorkerPool::WorkerPool(int threads)
+  : threads_(std::max(1, threads))
 {
-  for (int t = 1; t < threads; ++t)
-    workers_.emplace_back(&WorkerPool::work, this, t);
 }
 
 //------------------------------------------------------------------------------
@@ -34,6 +35,9 @@ void WorkerPool::run(int parts, const std::function<void(int)>& job)
       job(0);
     return;
   }
+  if (workers_.empty())
+    for (int t = 1; t < threads_; ++t) // before the first generation: each starts at seen 0
+      workers_.emplace_back(&WorkerPool::work, this, t);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &job;

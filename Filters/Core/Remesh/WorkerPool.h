@@ -24,7 +24,7 @@ public:
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  int threads() const { return threads_; }
 
   /// job(0), ..., job(parts - 1); parts <= threads().
   void run(int parts, const std::function<void(int)>& job);
@@ -32,6 +32,10 @@ public:
 private:
   void work(int index);
 
+  int threads_ = 1;
+  /// Started by the first run of more than one part: most smoothings of small meshes (below
+  /// ~4 k points) run every section on the calling thread, and starting and joining a thread
+  /// per remesh cost ~5 % of qex_duck_miq28's.
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;

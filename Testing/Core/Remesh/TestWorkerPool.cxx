@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <vector>
 
 TEST(WorkerPool, EveryPartRunsOncePerCallAndIsDoneOnReturn)
@@ -33,4 +34,33 @@ TEST(WorkerPool, OneThreadRunsOnTheCaller)
   pool.run(1, [&](int part) { runs += part + 1; });
   pool.run(0, [&](int) { runs += 100; });
   EXPECT_EQ(runs, 1);
+}
+
+namespace
+{
+/// The process's threads (Linux: one entry per thread in /proc/self/task); -1 elsewhere.
+int processThreads()
+{
+  std::error_code error;
+  int count = 0;
+  for (std::filesystem::directory_iterator it("/proc/self/task", error), end; !error && it != end;
+       it.increment(error))
+    ++count;
+  return error ? -1 : count;
+}
+} // namespace
+
+TEST(WorkerPool, ThreadsStartWithTheFirstCallOfSeveralParts)
+{
+  const int before = processThreads();
+  if (before < 0)
+    GTEST_SKIP() << "/proc/self/task not readable: the threads cannot be counted here";
+  ql::WorkerPool pool(3);
+  int runs = 0;
+  for (int call = 0; call < 10; ++call)
+    pool.run(1, [&](int) { ++runs; });
+  EXPECT_EQ(processThreads(), before) << "a pool of single-part calls started threads";
+  pool.run(3, [&](int) { ++runs; });
+  EXPECT_EQ(processThreads(), before + 2);
+  EXPECT_EQ(runs, 13);
 }
