@@ -64,6 +64,33 @@ double enumerated(const std::vector<ql::ConvexCount>& counts, const std::vector<
   }
 }
 
+/// What searchCounts gives against the enumeration: Infeasible where neither finds counts,
+/// Optimal where both do and the search's objective is the enumerated one, else Mismatch.
+enum class Enumerated
+{
+  Infeasible,
+  Optimal,
+  Mismatch
+};
+Enumerated searchAgainstEnumeration(const std::vector<ql::ConvexCount>& counts,
+  const std::vector<ql::CountRow>& rows,
+  std::vector<long long>& values,
+  double& objective)
+{
+  const ql::MipStatus status = ql::searchCounts(counts, rows, 100000, values, objective);
+  const double expected = enumerated(counts, rows);
+  if (std::isinf(expected))
+  {
+    EXPECT_EQ(status, ql::MipStatus::Infeasible);
+    return status == ql::MipStatus::Infeasible ? Enumerated::Infeasible : Enumerated::Mismatch;
+  }
+  EXPECT_EQ(status, ql::MipStatus::Optimal);
+  EXPECT_NEAR(objective, expected, 1e-9);
+  return status == ql::MipStatus::Optimal && std::abs(objective - expected) <= 1e-9
+    ? Enumerated::Optimal
+    : Enumerated::Mismatch;
+}
+
 } // namespace
 
 TEST(CountSearch, CostIsLinearBetweenBreakpoints)
@@ -125,17 +152,14 @@ TEST(CountSearch, RandomProgramsReachTheEnumeratedOptimum)
       }
     std::vector<long long> values;
     double objective = 0;
-    const ql::MipStatus status = ql::searchCounts(counts, rows, 100000, values, objective);
-    const double expected = enumerated(counts, rows);
-    if (std::isinf(expected))
+    const Enumerated outcome = searchAgainstEnumeration(counts, rows, values, objective);
+    if (outcome == Enumerated::Infeasible)
     {
       ++infeasible;
-      EXPECT_EQ(status, ql::MipStatus::Infeasible);
       continue;
     }
+    ASSERT_EQ(outcome, Enumerated::Optimal);
     ++optimal;
-    ASSERT_EQ(status, ql::MipStatus::Optimal);
-    EXPECT_NEAR(objective, expected, 1e-9);
     ASSERT_EQ(values.size(), counts.size());
     double cost = 0;
     for (size_t k = 0; k < counts.size(); ++k)
@@ -201,21 +225,16 @@ TEST(CountSearch, RandomConvexCostsReachTheEnumeratedOptimum)
     }
     std::vector<long long> values;
     double objective = 0;
-    const ql::MipStatus status = ql::searchCounts(counts, rows, 100000, values, objective);
-    const double expected = enumerated(counts, rows);
-    if (std::isinf(expected))
-    {
-      EXPECT_EQ(status, ql::MipStatus::Infeasible);
+    const Enumerated outcome = searchAgainstEnumeration(counts, rows, values, objective);
+    if (outcome == Enumerated::Infeasible)
       continue;
-    }
+    ASSERT_EQ(outcome, Enumerated::Optimal);
     ++optimal;
-    ASSERT_EQ(status, ql::MipStatus::Optimal);
-    EXPECT_NEAR(objective, expected, 1e-9);
     // Would the cheapest counts alone (rows ignored) have done? Then the rows did not matter.
     double unconstrained = 0;
     for (const ql::ConvexCount& c : counts)
       unconstrained += *std::min_element(c.values.begin(), c.values.end());
-    improved += expected > unconstrained + 1e-9;
+    improved += objective > unconstrained + 1e-9;
   }
   EXPECT_GT(optimal, 100);
   EXPECT_GT(improved, 50);

@@ -128,6 +128,27 @@ StallRuns smoothStallingAndCounting(ql::SmoothingOptions options)
   runs.counted = smooth(runs.counting, options);
   return runs;
 }
+
+/// The jittered cube (8, 0.3) smoothed with `options`, the one of them at `member` set to `value`.
+SmoothingCase smoothedWith(ql::SmoothingOptions options,
+  double ql::SmoothingOptions::*member,
+  double value)
+{
+  SmoothingCase smoothed = makeCase(8, 0.3);
+  options.*member = value;
+  smooth(smoothed, options);
+  return smoothed;
+}
+
+/// Whether two smoothings of the same case end at different points anywhere.
+bool pointsDiffer(const SmoothingCase& a, const SmoothingCase& b)
+{
+  for (size_t v = 0; v < a.mesh.points.size(); ++v)
+    if (a.mesh.points[v] != b.mesh.points[v])
+      return true;
+  return false;
+}
+
 } // namespace
 
 TEST(SurfaceSmoothing, TwoThreadsGiveTheResultOfOne)
@@ -239,24 +260,14 @@ TEST(SurfaceSmoothing, GlobalToleranceReachesTheGlobalSteps)
   // The global steps' solves stop at SmoothingOptions::globalTolerance: a loose one (1e-1)
   // gives other points than a tight one (1e-8), both with steps taken (the count's sweeps
   // alone would give the same points).
-  SmoothingCase loose = makeCase(8, 0.3), tight = makeCase(8, 0.3);
-  ql::SmoothingOptions options;
-  options.globalTolerance = 1e-1;
-  smooth(loose, options);
-  options.globalTolerance = 1e-8;
-  smooth(tight, options);
-  options.globalSteps = 0;
-  SmoothingCase sweepsOnly = makeCase(8, 0.3);
-  smooth(sweepsOnly, options);
-  const auto differ = [](const SmoothingCase& a, const SmoothingCase& b)
-  {
-    for (size_t v = 0; v < a.mesh.points.size(); ++v)
-      if (a.mesh.points[v] != b.mesh.points[v])
-        return true;
-    return false;
-  };
-  EXPECT_TRUE(differ(tight, sweepsOnly)) << "the global steps moved points";
-  EXPECT_TRUE(differ(loose, tight)) << "the tolerance reached their solves";
+  const auto tolerance = &ql::SmoothingOptions::globalTolerance;
+  const SmoothingCase loose = smoothedWith({}, tolerance, 1e-1),
+                      tight = smoothedWith({}, tolerance, 1e-8);
+  ql::SmoothingOptions withoutSteps;
+  withoutSteps.globalSteps = 0;
+  const SmoothingCase sweepsOnly = smoothedWith(withoutSteps, tolerance, 1e-8);
+  EXPECT_TRUE(pointsDiffer(tight, sweepsOnly)) << "the global steps moved points";
+  EXPECT_TRUE(pointsDiffer(loose, tight)) << "the tolerance reached their solves";
 }
 
 TEST(SurfaceSmoothing, GlobalStepsStartAtTheLastFractionTaken)
@@ -309,21 +320,14 @@ TEST(SurfaceSmoothing, ProjectionToleranceReachesTheMoves)
   // The smoothing's projections stop at SmoothingOptions::projectionTolerance: a loose one
   // (1e-2) gives other points than a tight one (1e-12), and either way every point is the
   // surface point it records (on the surface whatever the tolerance).
-  SmoothingCase loose = makeCase(8, 0.3), tight = makeCase(8, 0.3);
-  ql::SmoothingOptions options;
-  options.projectionTolerance = 1e-2;
-  smooth(loose, options);
-  options.projectionTolerance = 1e-12;
-  smooth(tight, options);
-  bool differ = false;
+  const auto tolerance = &ql::SmoothingOptions::projectionTolerance;
+  const SmoothingCase loose = smoothedWith({}, tolerance, 1e-2),
+                      tight = smoothedWith({}, tolerance, 1e-12);
   for (const SmoothingCase* s : { &loose, &tight })
     for (size_t v = 0; v < s->mesh.points.size(); ++v)
-    {
-      differ = differ || loose.mesh.points[v] != tight.mesh.points[v];
       ASSERT_LT(
         (s->mesh.points[v] - ql::evaluateSurface(s->quads, s->input.points, s->where[v])).norm(),
         1e-12)
         << "point " << v;
-    }
-  EXPECT_TRUE(differ) << "the tolerance reached the projections";
+  EXPECT_TRUE(pointsDiffer(loose, tight)) << "the tolerance reached the projections";
 }
