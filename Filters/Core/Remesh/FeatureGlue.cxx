@@ -182,38 +182,46 @@ void setPieceCosts(GluePiece& piece,
   }
 }
 
-//------------------------------------------------------------------------------
-GluePieces findGluePieces(const QuadMesh& cut,
-  const Layout& layout,
-  const FeatureGlue& glue,
-  const std::vector<char>& remeshed,
-  const std::vector<std::vector<Halfedge>>& loops)
+namespace
 {
-  const QuadMesh& input = glue.input;
+/// How far a curve sample may lie off the input's crease: curvedCreaseTolerance of the input's
+/// bounding box diagonal (0 without points).
+double creaseTolerance(const FeatureGlue& glue)
+{
   Vec3 lowest = Vec3::Constant(std::numeric_limits<double>::infinity()), highest = -lowest;
   for (const Vec3& p : glue.positions)
   {
     lowest = lowest.cwiseMin(p);
     highest = highest.cwiseMax(p);
   }
-  const double tolerance =
-    glue.positions.empty() ? 0.0 : curvedCreaseTolerance * (highest - lowest).norm();
-  // Pieces end at every node of either side and at every feature corner (curve ends).
-  std::vector<char> split(input.numberOfVertices(), 0);
+  return glue.positions.empty() ? 0.0 : curvedCreaseTolerance * (highest - lowest).norm();
+}
+
+/// Per input vertex: 1 where pieces end, at every node of either side and at every feature
+/// corner (curve ends).
+std::vector<char> pieceEnds(const QuadMesh& cut, const Layout& layout, const FeatureGlue& glue)
+{
+  std::vector<char> split(glue.input.numberOfVertices(), 0);
   for (const LayoutNode& node : layout.nodes)
     if (node.vertex != invalidIndex && cut.isBoundaryVertex(node.vertex))
       split[glue.inputVertex[node.vertex]] = 1;
-  for (Vertex v = 0; v < input.numberOfVertices(); ++v)
+  for (Vertex v = 0; v < glue.input.numberOfVertices(); ++v)
     if (glue.features.isCorner[v])
       split[v] = 1;
+  return split;
+}
 
-  // A loop without any split (a curve between two bands: no layout node on either side) is split
-  // at its smallest input vertex, which both sides of the curve share; then every loop is turned
-  // to start at a piece end, so that no piece wraps around its start.
-  std::vector<std::vector<Halfedge>> turned = loops;
-  for (std::vector<Halfedge>& loop : turned)
-  {
-    const auto splitAt = [&](Halfedge h) { return split[glue.inputVertex[cut.tail(h)]] != 0; };
+/// `loops` each turned to start at a piece end, so that no piece wraps around its start; a loop
+/// without any end (a curve between two bands: no layout node on either side) first gets one at
+/// its smallest input vertex, which both sides of the curve share (marked in `split`).
+std::vector<std::vector<Halfedge>> loopsFromPieceEnds(
+  const std::vector<std::vector<Halfedge>>& loops,
+  const QuadMesh& cut,
+  const FeatureGlue& glue,
+  std::vector<char>& split)
+{
+  const auto splitAt = [&](Halfedge h) { return split[glue.inputVertex[cut.tail(h)]] != 0; };
+  for (const std::vector<Halfedge>& loop : loops)
     if (std::none_of(loop.begin(), loop.end(), splitAt))
     {
       Vertex smallest = glue.inputVertex[cut.tail(loop.front())];
@@ -221,22 +229,19 @@ GluePieces findGluePieces(const QuadMesh& cut,
         smallest = std::min(smallest, glue.inputVertex[cut.tail(h)]);
       split[smallest] = 1;
     }
-  }
+  std::vector<std::vector<Halfedge>> turned = loops;
   for (std::vector<Halfedge>& loop : turned)
-    std::rotate(loop.begin(),
-      std::find_if(loop.begin(),
-        loop.end(),
-        [&](Halfedge h) { return split[glue.inputVertex[cut.tail(h)]] != 0; }),
-      loop.end());
+    std::rotate(loop.begin(), std::find_if(loop.begin(), loop.end(), splitAt), loop.end());
+  return turned;
+}
 
-  const int arcs = static_cast<int>(layout.arcs.size());
-  GluePieces result;
-  result.tolerance = tolerance;
-  result.halfedgesOfLoop = turned;
-  result.ofLoop.assign(turned.size(), {});
-  result.ofArc.assign(arcs, {});
-  result.halfedgesOfArc.assign(arcs, {});
-  for (int a = 0; a < arcs; ++a)
+/// Per layout arc: its halfedges in order, for the boundary arcs of remeshed patches (empty for
+/// the others). Throws when such an arc's edge is only partly a mesh edge.
+std::vector<std::vector<Halfedge>> halfedgesOfRemeshedArcs(const Layout& layout,
+  const std::vector<char>& remeshed)
+{
+  std::vector<std::vector<Halfedge>> halfedges(layout.arcs.size());
+  for (size_t a = 0; a < layout.arcs.size(); ++a)
   {
     const LayoutArc& arc = layout.arcs[a];
     if (arc.line >= 0 || arc.leftHalfArc < 0 || !remeshed[layout.halfArcs[arc.leftHalfArc].patch])
@@ -247,9 +252,47 @@ GluePieces findGluePieces(const QuadMesh& cut,
       if (h == invalidIndex)
         throw std::runtime_error(
           "boundary arc " + std::to_string(a) + " is not made of whole mesh edges");
-      result.halfedgesOfArc[a].push_back(h);
+      halfedges[a].push_back(h);
     }
   }
+  return halfedges;
+}
+
+/// Per face of the input: 1 when the remesh replaces it (a remeshed patch's, or a gridded band's
+/// beside one of `loops`).
+std::vector<char> remeshedFaces(const Layout& layout,
+  const std::vector<char>& remeshed,
+  const std::vector<std::vector<Halfedge>>& loops,
+  int faces)
+{
+  std::vector<char> faceRemeshed(faces, 0);
+  for (Face f = 0; f < faces; ++f)
+    faceRemeshed[f] = layout.patchOfFace[f] >= 0 && remeshed[layout.patchOfFace[f]];
+  for (const auto& loop : loops)
+    for (const Halfedge h : loop)
+      faceRemeshed[QuadMesh::faceOf(h)] = 1;
+  return faceRemeshed;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+GluePieces findGluePieces(const QuadMesh& cut,
+  const Layout& layout,
+  const FeatureGlue& glue,
+  const std::vector<char>& remeshed,
+  const std::vector<std::vector<Halfedge>>& loops)
+{
+  const QuadMesh& input = glue.input;
+  const double tolerance = creaseTolerance(glue);
+  std::vector<char> split = pieceEnds(cut, layout, glue);
+  const std::vector<std::vector<Halfedge>> turned = loopsFromPieceEnds(loops, cut, glue, split);
+  const int arcs = static_cast<int>(layout.arcs.size());
+  GluePieces result;
+  result.tolerance = tolerance;
+  result.halfedgesOfLoop = turned;
+  result.ofLoop.assign(turned.size(), {});
+  result.ofArc.assign(arcs, {});
+  result.halfedgesOfArc = halfedgesOfRemeshedArcs(layout, remeshed);
   // One class per piece: consecutive edges of an arc not separated by a split vertex. An edge of
   // a curve is keyed by its lower halfedge, so that both sides walk the same keys.
   const auto key = [&](Halfedge h)
@@ -261,12 +304,8 @@ GluePieces findGluePieces(const QuadMesh& cut,
         if (!split[input.tail(hs[i])])
           classes.unite(key(hs[i - 1]), key(hs[i]));
   std::vector<int> pieceOfClass(input.numberOfHalfedges(), -1);
-  std::vector<char> faceRemeshed(input.numberOfFaces(), 0);
-  for (Face f = 0; f < input.numberOfFaces(); ++f)
-    faceRemeshed[f] = layout.patchOfFace[f] >= 0 && remeshed[layout.patchOfFace[f]];
-  for (const auto& loop : turned)
-    for (const Halfedge h : loop)
-      faceRemeshed[QuadMesh::faceOf(h)] = 1; // a gridded band is remeshed
+  const std::vector<char> faceRemeshed =
+    remeshedFaces(layout, remeshed, turned, input.numberOfFaces());
   // Cuts the halfedges `hs` of an arc or loop into its pieces, appended to `ofIt`.
   const auto cutIntoPieces =
     [&](const std::vector<Halfedge>& hs, std::vector<std::pair<int, bool>>& ofIt)
