@@ -255,7 +255,8 @@ int runBench(int argc, char** argv, int first)
       "grid",
       "target-edge-length",
       "target-faces",
-      "max-memory" });
+      "max-memory",
+      "smoothing-sweeps" });
   const int repeat = arguments.integer("repeat", 10, 1, 100000);
   const std::string until = arguments.text("until", "graph");
   if (until != "base-complex" && until != "graph" && until != "match" && until != "run")

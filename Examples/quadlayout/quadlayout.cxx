@@ -70,7 +70,7 @@ commands:
       time_limit_seconds, solve_seconds, layout_patches to the keys of graph.
   bench [MESH] [--repeat N] [--until base-complex|graph|match|run] [--epsilon E] [--alpha A]
         [--grid K | --target-edge-length H | --target-faces N] [--time-limit S]
-        [--strategy ...] [--feature-angle DEG] [--cut-features] [--json]
+        [--strategy ...] [--feature-angle DEG] [--cut-features] [--smoothing-sweeps N] [--json]
       Run the stages up to --until (default graph; run = through layout and remesh as run
       does it, with --cut-features its re-cut rounds, fallback and guards too, no files;
       total then counts every round) N times (default 10) and report the minimum, median and maximum wall time per
@@ -105,8 +105,8 @@ sampling each curve at the same points (the input's curve vertices where the cou
 the creases are rows of output edges; where the glue cannot count the cut, run cuts again
 without the curve pieces it names (up to 4 rounds) and else falls back to the uncut layout with a
 warning, whose smoothing keeps the curves as far as it can. Then stats.json's
-base-complex figures are those of the cut mesh. run takes --smoothing-sweeps N (default 30; 0:
-the unsmoothed placement).
+base-complex figures are those of the cut mesh. run and bench take --smoothing-sweeps N
+(default 30; 0: the unsmoothed placement).
 
 exit codes: 0 success, 1 the input cannot be read or is not a valid quad mesh (the message
 names the problem and where: file and line, face, edge or point id), 2 usage error.
