@@ -300,11 +300,13 @@ quadlayout_cli_test(BenchBaseComplexOnly EXIT 0 COMMAND ${cli} bench --repeat 2 
 quadlayout_cli_test(BenchRemeshPer100kQuads EXIT 0 COMMAND ${cli} bench --json --repeat 1 --until run
   REGEX "\"remeshed_faces\": [1-9]" "\"remesh_and_smoothing_seconds_per_100k_quads\": {"
     "\"min\": [0-9.e-]+,[^}]*\"min_cpu\": [0-9.e-]+,[^}]*\"smoothing_share\"")
-# bench takes run's --smoothing-sweeps: without sweeps the smoothing is a few per cent of the
-# remesh (its global steps' setup), against ~80 % at the default 30 on the default mesh.
+# bench takes run's --smoothing-sweeps: without sweeps the smoothing's share is what runs whatever
+# the count (the spare capacity's release, the crease sharpening and snapping), 0.02 on the
+# default mesh, against ~0.8 at the default 30: below 0.3 it was read. (The share is printed in
+# decimals from 1e-4 on; the test's arguments cannot hold a regex alternation.)
 quadlayout_cli_test(BenchSmoothingSweeps EXIT 0 COMMAND ${cli} bench --json --repeat 1 --until run
   --smoothing-sweeps 0
-  REGEX "\"smoothing_share\": 0\\.0")
+  REGEX "\"smoothing_share\": 0\\.[0-2]")
 # bench --until run --cut-features times what run does: where the glue cannot count the first
 # cut (crane_blub_quad: 2 re-cuts, qex_botijo_quadcover: 1), it cuts again in every repeat, as
 # run does, and ends with run's mesh (it used to stop at "no segment counts glue").

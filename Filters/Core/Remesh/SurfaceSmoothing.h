@@ -100,9 +100,12 @@ struct SmoothingOptions
   double sharpEdgeAngle = 0;
   /// Where the projection of a moved interior point onto the input surface stops
   /// (projectOntoSurface's tolerance, in input-face uv units; every point lies on the surface
-  /// whatever it is). A try of the sweeps took ~4 Gauss-Newton steps at 1e-10, the last ones
-  /// moving the landing by less than 1e-5 of an input face, far below what the guard and the
-  /// convergence test (1e-3 and 1e-2 of an element) can see: at 1e-5 the 28 default-path
+  /// whatever it is; the walk stops on its step, the distance left is about as small). A try of
+  /// the sweeps took ~4 Gauss-Newton steps at 1e-10, the last ones moving the landing by less
+  /// than 1e-5 of an input face, far below what the guard and the convergence test (1e-3 and
+  /// 1e-2 of an element) can see while output elements are not much smaller than input faces
+  /// (the default sizing: the input's mean edge length; a far finer --target-faces would want a
+  /// tolerance scaled by the element over the input face): at 1e-5 the 28 default-path
   /// remeshes keep their quality figures to 3 digits (ctest -R RemeshDefault, stats.json) and
   /// the smoothing costs ~10 % less CPU (torus_f2000_s0, crane_blub_quad, quadwild_joint_fine);
   /// at 1e-4 figures start to move (torus_f2000_s3's aspect-ratio p99 1.96 -> 1.98).

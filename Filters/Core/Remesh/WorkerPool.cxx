@@ -3,6 +3,7 @@
 #include "Common/Assert.h"
 
 #include <algorithm>
+#include <exception>
 
 namespace ql
 {
@@ -36,8 +37,7 @@ void WorkerPool::run(int parts, const std::function<void(int)>& job)
     return;
   }
   if (workers_.empty())
-    for (int t = 1; t < threads_; ++t) // before the first generation: each starts at seen 0
-      workers_.emplace_back(&WorkerPool::work, this, t);
+    startWorkers();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &job;
@@ -46,10 +46,50 @@ void WorkerPool::run(int parts, const std::function<void(int)>& job)
     ++generation_;
   }
   start_.notify_all();
-  job(0);
+  // The other parts use the caller's frame (the job's captures): wait for them even when a part
+  // throws, then pass the exception on to the caller.
+  std::exception_ptr failed;
+  try
+  {
+    job(0);
+  }
+  catch (...)
+  {
+    failed = std::current_exception();
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
+  if (!failed)
+    std::swap(failed, workerFailure_);
+  workerFailure_ = nullptr;
+  if (failed)
+    std::rethrow_exception(failed); // part 0's, else the first worker's
+}
+
+//------------------------------------------------------------------------------
+void WorkerPool::startWorkers()
+{
+  // Before the first generation, so that each worker starts at seen 0. All or none: a pool
+  // with fewer workers than threads_ would wait for parts nobody runs.
+  try
+  {
+    for (int t = 1; t < threads_; ++t)
+      workers_.emplace_back(&WorkerPool::work, this, t);
+  }
+  catch (...)
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (std::thread& worker : workers_)
+      worker.join();
+    workers_.clear();
+    stop_ = false;
+    throw;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -69,9 +109,19 @@ void WorkerPool::work(int index)
         continue;
       job = job_;
     }
-    (*job)(index);
+    std::exception_ptr failed;
+    try
+    {
+      (*job)(index);
+    }
+    catch (...)
+    {
+      failed = std::current_exception();
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (failed && !workerFailure_)
+        workerFailure_ = failed;
       --pending_;
     }
     done_.notify_one();

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
 #include <vector>
 
 TEST(WorkerPool, EveryPartRunsOncePerCallAndIsDoneOnReturn)
@@ -52,6 +57,8 @@ int processThreads()
 
 TEST(WorkerPool, ThreadsStartWithTheFirstCallOfSeveralParts)
 {
+  // Counts the whole process's threads: right in a process of its own (ctest runs each test so),
+  // not under a tool that starts threads of its own at the first pthread_create (TSan).
   const int before = processThreads();
   if (before < 0)
     GTEST_SKIP() << "/proc/self/task not readable: the threads cannot be counted here";
@@ -63,4 +70,36 @@ TEST(WorkerPool, ThreadsStartWithTheFirstCallOfSeveralParts)
   pool.run(3, [&](int) { ++runs; });
   EXPECT_EQ(processThreads(), before + 2);
   EXPECT_EQ(runs, 13);
+}
+
+TEST(WorkerPool, APartThatThrowsStillLetsTheOthersFinish)
+{
+  // Part 0 (the caller) or a worker's part throws: run waits for every other part (they use the
+  // caller's frame), then throws; the pool keeps working for the next calls.
+  ql::WorkerPool pool(3);
+  for (const int throwing : { 0, 1, 2 })
+  {
+    std::vector<int> done(3, 0);
+    EXPECT_THROW(pool.run(3,
+                   [&](int part)
+                   {
+                     if (part == throwing)
+                       throw std::runtime_error("part " + std::to_string(part));
+                     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                     done[part] = 1;
+                   }),
+      std::runtime_error)
+      << "part " << throwing;
+    for (int part = 0; part < 3; ++part)
+      EXPECT_EQ(done[part], part == throwing ? 0 : 1) << "part " << part << " of " << throwing;
+  }
+  int runs = 0;
+  std::mutex counting;
+  pool.run(3,
+    [&](int)
+    {
+      std::lock_guard<std::mutex> lock(counting);
+      ++runs;
+    });
+  EXPECT_EQ(runs, 3);
 }
