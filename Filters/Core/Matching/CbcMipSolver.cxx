@@ -342,11 +342,13 @@ private:
       // feasible, so only the rows it leaves infeasible are pivoted): the glue's second round
       // on qm_hedgehog_spikes (55 640 rows, its chords' wanted counts changed) takes 0 pivots
       // from the first round's basis: 24-26 ms in the remesh instead of ~34 from scratch, and
-      // the same solution. Clp's status 0 is optimal, 1 primal infeasible; anything else
-      // (numerical trouble, a limit) is solved again from scratch below.
+      // the same solution. Only a clean optimum (status 0, secondary status 0: optimal unscaled
+      // too) is taken from the warm start; an infeasibility or anything else (numerical
+      // trouble, a limit) is solved again from scratch below, so that a basis from another
+      // program can never decide that a program has no counts.
       model.copyinStatus(linearStart_->status.data());
       model.dual();
-      if (model.status() == 0 || model.status() == 1)
+      if (model.status() == 0 && model.secondaryStatus() == 0)
       {
         return readLinearProgram(model);
       }

@@ -49,6 +49,24 @@ long long ceilDivision(long long a, long long b)
   return -floorDivision(-a, b);
 }
 
+/// Breakpoints strictly increasing and slopes that do not decrease (the last piece's included):
+/// the bound of the search (each count's least cost within its bounds) holds for convex costs
+/// only.
+bool isConvex(const ConvexCount& c)
+{
+  double slope = -std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < c.breaks.size(); ++i)
+  {
+    if (c.breaks[i] <= c.breaks[i - 1])
+      return false;
+    const double next = (c.values[i] - c.values[i - 1]) / double(c.breaks[i] - c.breaks[i - 1]);
+    if (next < slope - tie * std::max(1.0, std::abs(slope)))
+      return false;
+    slope = next;
+  }
+  return c.upper <= c.breaks.back() || c.slopeAbove >= slope - tie * std::max(1.0, std::abs(slope));
+}
+
 class Search
 {
 public:
@@ -64,7 +82,7 @@ public:
     const size_t n = original_.size();
     for (const ConvexCount& c : original_)
       if (c.breaks.empty() || c.breaks.size() != c.values.size() || c.breaks.front() != c.lower ||
-        c.lower > c.upper)
+        c.lower > c.upper || c.breaks.back() > c.upper || !isConvex(c))
         return MipStatus::Failed;
     for (const CountRow& row : rows_)
       for (const auto& [k, a] : row)
@@ -159,7 +177,7 @@ private:
         for (const auto& [r, a] : rowsOf[k])
           shift += lambda[r] * double(a);
         const bool open = c.upper >= ConvexCount::unbounded;
-        if (open && c.slopeAbove + shift < -tie)
+        if (open && c.slopeAbove + shift < 0) // as attempt() refuses it
           valid = false;
         const long long top = open ? c.breaks.back() + 100 : c.upper;
         long long arg = c.lower;

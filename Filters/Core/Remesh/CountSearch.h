@@ -36,13 +36,19 @@ using CountRow = std::vector<std::pair<int, long long>>;
 /// found. It branches on the count whose cost rises most off its cheapest value: that value,
 /// then the ranges below and above it. Open upper bounds are capped (32 beyond the last
 /// breakpoint) in a first search whose best counts then bound the search over the true bounds.
-/// A new best is kept only when strictly better (by 1e-9), so the result is deterministic. Meant
+/// The search is deterministic; among tied optima it keeps the first found (a new best only when
+/// better by 1e-9). The node limit is the unshifted pass's 100 and then the shifted pass's
+/// `nodeLimit`, each shared by its capped and open searches (so a program whose capped search
+/// needs more than half a pass's nodes may not settle). Recursion depth grows with the nodes
+/// (about one level per two nodes on an open range): keep `nodeLimit` to thousands. Meant
 /// for the glue's small merged components (GlueClasses.h), where one CBC search costs
 /// milliseconds of setup: qex_duck_miq28's 12 classes in 8 rows in 0.04 ms. Status Optimal with
 /// `values` and `objective` (the unshifted costs'), Infeasible when no counts satisfy the rows
 /// and bounds (both proven: the search ran to its end), NoSolution when it would need more than
 /// `nodeLimit` nodes (nothing is proven; the caller solves the program otherwise), Failed for
-/// malformed counts or rows. Cost: O(300 × (terms + breakpoints) + nodes × (counts + terms)).
+/// malformed counts or rows (breakpoints not increasing or beyond the upper bound, a cost that
+/// is not convex, a zero coefficient, a count index out of range). Cost: O(300 × (terms +
+/// breakpoints) + nodes × (counts + terms)).
 MipStatus searchCounts(const std::vector<ConvexCount>& counts,
   const std::vector<CountRow>& rows,
   long long nodeLimit,

@@ -18,8 +18,9 @@ namespace
 
 constexpr long long unbounded = ConvexCount::unbounded;
 /// The exact search's limits (CountSearch.h): components of at most maximumSearchedClasses
-/// classes, within searchNodes nodes (the default-path meshes' components of up to 57 classes
-/// take at most 300; one that stops costs about 5 µs a node before CBC takes it); beyond them
+/// classes, within 100 nodes on their costs and then searchNodes on shifted costs (the
+/// default-path meshes' components of up to 57 classes take at most 300; one that stops costs
+/// about 5 µs a node before CBC takes it); beyond them
 /// CBC, whose setup alone costs more than the search (qex_duck_miq28: one component of 12
 /// classes, 1.5 ms of Clp for the whole LP; 0.07 ms searched).
 constexpr long long searchNodes = 500;

@@ -258,8 +258,9 @@ TEST(CountSearch, OpenBoundsFindTheIntegerOptimum)
 TEST(CountSearch, NodeLimitLeavesNothingProven)
 {
   // Open counts whose every value contradicts another row (x0 = x1, x0 = x1 + x2, x2 >= 1): the
-  // capped search finds nothing and the open one cannot end; neither Optimal nor Infeasible may
-  // be claimed then. A node limit of 1 stops any program with a row.
+  // capped search finds nothing and the open one cannot end within the limit, so no counts may
+  // be claimed (a search that proved the infeasibility would be right too). A node limit of 1
+  // stops a feasible program with a row.
   const long long open = ql::ConvexCount::unbounded;
   const std::vector<ql::ConvexCount> counts = {
     absolute(1, open, 3, 1), absolute(1, open, 1, 0), absolute(1, open, 1, 0)
@@ -268,7 +269,9 @@ TEST(CountSearch, NodeLimitLeavesNothingProven)
     { { 0, 1 }, { 1, -1 }, { 2, -1 } } };
   std::vector<long long> values;
   double objective = 0;
-  EXPECT_EQ(ql::searchCounts(counts, rows, 500, values, objective), ql::MipStatus::NoSolution);
+  const ql::MipStatus contradicted = ql::searchCounts(counts, rows, 500, values, objective);
+  EXPECT_TRUE(
+    contradicted == ql::MipStatus::NoSolution || contradicted == ql::MipStatus::Infeasible);
   const std::vector<ql::CountRow> one = { { { 0, 1 }, { 1, -1 }, { 2, -1 } } };
   EXPECT_EQ(ql::searchCounts(counts, one, 1, values, objective), ql::MipStatus::NoSolution);
   ASSERT_EQ(ql::searchCounts(counts, one, 1000, values, objective), ql::MipStatus::Optimal);
@@ -284,4 +287,19 @@ TEST(CountSearch, MalformedCountsFail)
   EXPECT_EQ(ql::searchCounts({ c }, {}, 100, values, objective), ql::MipStatus::Failed);
   EXPECT_EQ(ql::searchCounts({ absolute(1, 5, 3, 1) }, { { { 1, 1 } } }, 100, values, objective),
     ql::MipStatus::Failed); // a row naming no count
+  // Not convex: slopes -1 then -2 (the search's bound would not hold).
+  ql::ConvexCount concave;
+  concave.lower = 1;
+  concave.upper = 3;
+  concave.breaks = { 1, 2, 3 };
+  concave.values = { 0, -1, -3 };
+  EXPECT_EQ(ql::searchCounts({ concave }, {}, 100, values, objective), ql::MipStatus::Failed);
+  // Convex to its last breakpoint, then a smaller slope above it.
+  ql::ConvexCount bent = absolute(1, 6, 3, 1); // slope -1 to 3, then +1
+  bent.slopeAbove = -2;
+  EXPECT_EQ(ql::searchCounts({ bent }, {}, 100, values, objective), ql::MipStatus::Failed);
+  // The same count convex: solved.
+  concave.values = { 0, -1, -1.5 };
+  ASSERT_EQ(ql::searchCounts({ concave }, {}, 100, values, objective), ql::MipStatus::Optimal);
+  EXPECT_EQ(values, (std::vector<long long>{ 3 }));
 }
