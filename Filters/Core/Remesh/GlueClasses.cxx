@@ -282,6 +282,20 @@ struct MergedProgram
   std::vector<std::vector<int>> rowsOf;  ///< per component: its rows
 };
 
+/// Whether component `c` has rows and more classes than the exact search takes (CBC's, or
+/// searching first on a large program the classes' LP's).
+bool tooLargeToSearch(const MergedProgram& merged, size_t c)
+{
+  return !merged.rowsOf[c].empty() && merged.members[c].size() > maximumSearchedClasses;
+}
+
+/// Component `c`'s rows, appended to `rows`.
+void appendRowsOf(const MergedProgram& merged, size_t c, std::vector<SumRow>& rows)
+{
+  for (const int r : merged.rowsOf[c])
+    rows.push_back(merged.rows[r]);
+}
+
 /// The sum rows (chord - Σ its arc's pieces, band - Σ each rim's pieces; one piece: merged) and
 /// the classes with their members, bounds (the tightest) and breakpoints. Failed for an arc
 /// with pieces but no chord (the whole program reports it), Infeasible for a class whose bounds
@@ -465,11 +479,10 @@ MipStatus relaxLargeComponents(const GlueEntities& entities,
   std::vector<int> members;
   std::vector<SumRow> rows;
   for (size_t c = 0; c < merged.members.size(); ++c)
-    if (!merged.rowsOf[c].empty() && merged.members[c].size() > maximumSearchedClasses)
+    if (tooLargeToSearch(merged, c))
     {
       members.insert(members.end(), merged.members[c].begin(), merged.members[c].end());
-      for (const int r : merged.rowsOf[c])
-        rows.push_back(merged.rows[r]);
+      appendRowsOf(merged, c, rows);
     }
   return members.empty()
     ? MipStatus::Optimal
@@ -502,8 +515,8 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
     std::vector<CountRow> countRows;
     std::vector<long long> searched;
     double objective = 0;
-    const MipStatus found = members.size() <= maximumSearchedClasses &&
-        searchProgram(entities, merged, c, counts, countRows)
+    const MipStatus found =
+      !tooLargeToSearch(merged, c) && searchProgram(entities, merged, c, counts, countRows)
       ? searchCounts(counts, countRows, searchNodes, searched, objective)
       : MipStatus::NoSolution;
     if (found == MipStatus::Infeasible)
@@ -514,11 +527,10 @@ MipStatus solveFractionalComponents(const GlueEntities& entities,
         value[members[i]] = double(searched[i]);
       continue;
     }
-    if (searchFirst && members.size() <= maximumSearchedClasses)
+    if (searchFirst && !tooLargeToSearch(merged, c))
       return MipStatus::NoSolution;
     std::vector<SumRow> componentRows;
-    for (const int r : merged.rowsOf[c])
-      componentRows.push_back(merged.rows[r]);
+    appendRowsOf(merged, c, componentRows);
     const double seconds = remaining();
     const MipStatus status = seconds > 0
       ? solveClassProgram(entities, merged.classes, members, componentRows, true, seconds, value)
@@ -617,7 +629,7 @@ GlueCounts solveGlueClasses(const GluePieces& pieces,
     result.status = relaxLargeComponents(entities, merged, remaining(), value);
   else if (searchFirst)
     for (size_t c = 0; c < merged.members.size(); ++c)
-      if (merged.members[c].size() > maximumSearchedClasses && !merged.rowsOf[c].empty())
+      if (tooLargeToSearch(merged, c))
         result.status = MipStatus::NoSolution; // the whole LP decides
   if (result.status != MipStatus::Optimal)
     return result;
