@@ -19,6 +19,7 @@
 #include <functional>
 #include <iostream>
 #include <sys/stat.h>
+#include <utility>
 
 namespace qlcli
 {
@@ -65,20 +66,16 @@ JsonObject runFigures(StagePipeline& pipeline, vtkPolyData* remeshed)
   json.add("remeshed_vertices", static_cast<long long>(remeshed->GetNumberOfPoints()));
   json.add("layout_nodes", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutNodes));
   json.add("layout_arcs", field(remeshed, vtkQuadLayoutArrays::NumberOfLayoutArcs));
-  if (vtkDataArray* a =
-        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::AspectRatioStatistics))
-    json.add("patch_aspect_ratio",
-      JsonObject()
-        .add("min", a->GetComponent(0, 0))
-        .add("max", a->GetComponent(0, 1))
-        .add("mean", a->GetComponent(0, 2)));
-  if (vtkDataArray* a =
-        remeshed->GetFieldData()->GetArray(vtkQuadLayoutArrays::CornerAngleStatistics))
-    json.add("patch_corner_angle_degrees",
-      JsonObject()
-        .add("min", a->GetComponent(0, 0))
-        .add("max", a->GetComponent(0, 1))
-        .add("mean", a->GetComponent(0, 2)));
+  // The patch statistics field arrays (min, max, mean), where the remesher wrote them.
+  for (const auto& [array, key] :
+    { std::pair{ vtkQuadLayoutArrays::AspectRatioStatistics, "patch_aspect_ratio" },
+      std::pair{ vtkQuadLayoutArrays::CornerAngleStatistics, "patch_corner_angle_degrees" } })
+    if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(array))
+      json.add(key,
+        JsonObject()
+          .add("min", a->GetComponent(0, 0))
+          .add("max", a->GetComponent(0, 1))
+          .add("mean", a->GetComponent(0, 2)));
   return json;
 }
 
