@@ -87,25 +87,36 @@ TEST(MipSolver, PlainSearchReportsInfeasiblePrograms)
   EXPECT_EQ(solver->solve(), ql::MipStatus::Infeasible);
 }
 
-TEST(MipSolver, PlainSearchStoppedByItsNodeLimitIsNotOptimal)
+namespace
 {
-  // min y subject to 2 (x_1 + ... + x_20) + y = 21, all binary: the LP's optimum is 0 (y = 0,
-  // the x fractional), the integer one 1 (y = 1, ten x at 1), and without cuts only a search of
-  // many nodes proves that y = 0 has no integer solution. Stopped after one node the plain
-  // search must say so: Feasible or NoSolution, never Optimal.
+/// min y subject to 2 (x_1 + ... + x_n) + y = n + 1 (n even), all binary, as a plain search: the
+/// LP's optimum is 0 (y = 0, the x fractional), the integer one 1 (y = 1, n / 2 of the x at 1), and
+/// without cuts only a search of many nodes proves that y = 0 has no integer solution. Columns
+/// x_1 .. x_n, then y.
+std::unique_ptr<ql::MipSolver> oddSumProgram(int n)
+{
   std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
   solver->setPlainSearch(true);
-  solver->setNodeLimit(1);
   std::vector<int> columns;
   std::vector<double> coefficients;
-  for (int i = 0; i < 20; ++i)
+  for (int i = 0; i < n; ++i)
   {
     columns.push_back(solver->addColumn(0, 0, 1, true));
     coefficients.push_back(2);
   }
   columns.push_back(solver->addColumn(1, 0, 1, true));
   coefficients.push_back(1);
-  solver->addRow(columns, coefficients, 21, 21);
+  solver->addRow(columns, coefficients, n + 1, n + 1);
+  return solver;
+}
+} // namespace
+
+TEST(MipSolver, PlainSearchStoppedByItsNodeLimitIsNotOptimal)
+{
+  // oddSumProgram(20) stopped after one node: the plain search must say so, Feasible or
+  // NoSolution, never Optimal.
+  std::unique_ptr<ql::MipSolver> solver = oddSumProgram(20);
+  solver->setNodeLimit(1);
   const ql::MipStatus status = solver->solve();
   EXPECT_TRUE(status == ql::MipStatus::Feasible || status == ql::MipStatus::NoSolution)
     << static_cast<int>(status);
@@ -115,20 +126,9 @@ TEST(MipSolver, PlainSearchStoppedByItsNodeLimitIsNotOptimal)
 
 TEST(MipSolver, PlainSearchProvesAnOptimumThatNeedsManyNodes)
 {
-  // The program of the test above, with 10 x, without a node limit: the plain search (no strong
-  // branching, no cuts) must branch until it proves y = 1, its optimum.
-  std::unique_ptr<ql::MipSolver> solver = ql::makeCbcMipSolver();
-  solver->setPlainSearch(true);
-  std::vector<int> columns;
-  std::vector<double> coefficients;
-  for (int i = 0; i < 10; ++i)
-  {
-    columns.push_back(solver->addColumn(0, 0, 1, true));
-    coefficients.push_back(2);
-  }
-  columns.push_back(solver->addColumn(1, 0, 1, true));
-  coefficients.push_back(1);
-  solver->addRow(columns, coefficients, 11, 11);
+  // oddSumProgram(10) without a node limit: the plain search (no cuts) must branch until it
+  // proves y = 1, its optimum.
+  std::unique_ptr<ql::MipSolver> solver = oddSumProgram(10);
   ASSERT_EQ(solver->solve(), ql::MipStatus::Optimal);
   EXPECT_NEAR(solver->objective(), 1.0, 1e-9);
   const std::vector<double> x = solver->solution();
